@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(v3c VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(V3C_WERROR "Treat warnings as errors" OFF)
+option(V3C_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(V3C_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(V3C_BUILD_TESTS "Build the tests" ON)
+set(V3C_STREAMS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/streams" CACHE PATH
+    "Directory of the external test streams (vpcc/, vdmc/, draco/, hevc/)")
+
+include(GNUInstallDirs)
+include(cmake/Options.cmake)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_subdirectory(syntax)
+add_subdirectory(parser)
+add_subdirectory(cli)
+
+if(V3C_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/Install.cmake)

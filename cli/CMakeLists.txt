@@ -1,0 +1,10 @@
+add_executable(v3c_cli
+  args.cpp
+  main.cpp
+  output.cpp
+  parse_command.cpp
+  parse_output.cpp
+  rewrite_command.cpp)
+set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
+target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
+target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::warnings)

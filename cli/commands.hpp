@@ -1,0 +1,13 @@
+// The subcommands of `v3c`. Each takes its arguments (without the subcommand) and returns the
+// process exit code (see Exit in args.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace v3c::cli {
+
+int parse_command(const std::vector<std::string>& args);
+int rewrite_command(const std::vector<std::string>& args);
+
+}  // namespace v3c::cli

@@ -1,0 +1,43 @@
+// v3c: bitstream conformance and analysis for V3C (ISO/IEC 23090-5) and V-DMC (ISO/IEC 23090-29).
+#include <fmt/format.h>
+
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+
+namespace {
+
+constexpr const char* kHelp = R"(Usage: v3c <command> [options]
+
+Bitstream conformance and analysis for V3C (ISO/IEC 23090-5: V-PCC) and V-DMC
+(ISO/IEC 23090-29).
+
+Commands:
+  parse FILE      every V3C unit and syntax element, as JSON, NDJSON or a text trace
+  rewrite FILE    parse, then write back through the syntax writer (byte-exact for valid streams)
+
+Run 'v3c <command> --help' for the options of a command.
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    fmt::print(args.empty() ? stderr : stdout, "{}", kHelp);
+    return args.empty() ? v3c::cli::kUsage : v3c::cli::kOk;
+  }
+  if (args[0] == "--version") {
+    fmt::print("v3c {}\n", V3C_VERSION);
+    return v3c::cli::kOk;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  if (command == "parse") return v3c::cli::parse_command(args);
+  if (command == "rewrite") return v3c::cli::rewrite_command(args);
+  fmt::print(stderr, "v3c: error: unknown command '{}' (see v3c --help)\n", command);
+  return v3c::cli::kUsage;
+}

@@ -1,0 +1,181 @@
+#include "parse_output.hpp"
+
+#include <fmt/format.h>
+
+#include "output.hpp"
+#include "v3c/syntax/sinks/json_sink.hpp"
+#include "v3c/syntax/sinks/text_sinks.hpp"
+
+namespace v3c::cli {
+namespace {
+
+constexpr int kSchemaVersion = 1;
+
+Json diagnostic_json(const Diagnostic& d) {
+  Json j = Json::object();
+  j["severity"] = to_string(d.severity);
+  j["code"] = d.code;
+  if (!d.clause.empty()) j["clause"] = d.clause;
+  j["message"] = d.message;
+  j["path"] = d.path;
+  j["byte"] = d.bit / 8;
+  j["bit"] = d.bit;
+  return j;
+}
+
+Json summary_json(const ParseSummary& s, const DiagnosticCollector& diags) {
+  Json j = Json::object();
+  j["units"] = s.units;
+  j["unit_errors"] = s.unit_errors;
+  j["errors"] = diags.count(Severity::error);
+  j["warnings"] = diags.count(Severity::warning);
+  j["infos"] = diags.count(Severity::info);
+  j["complete"] = s.fatal == nullptr && s.unit_errors == 0;
+  return j;
+}
+
+Json file_json(const ParseSummary& s) {
+  Json j = Json::object();
+  j["name"] = s.file_name;
+  j["size"] = s.file_size;
+  return j;
+}
+
+// Writes `j` as the value of a member at nesting level 1 of the document.
+void write_member_value(std::FILE* out, const Json& j, bool compact) {
+  if (compact) {
+    fmt::print(out, "{}", j.dump());
+    return;
+  }
+  std::string s = j.dump(2);
+  std::string indented;
+  indented.reserve(s.size() + s.size() / 8);
+  for (char c : s) {
+    indented += c;
+    if (c == '\n') indented += "    ";
+  }
+  fmt::print(out, "{}", indented);
+}
+
+class JsonOutput final : public ParseOutput {
+ public:
+  JsonOutput(std::FILE* out, bool compact) : out_(out), compact_(compact), units_(true) {
+    sinks_.add(&header_);
+  }
+  Sink* sink() override { return &sinks_; }
+  void begin(const ParseSummary& s) override {
+    fmt::print(out_, "{{\n  \"schema_version\": {},\n  \"file\": {}", kSchemaVersion,
+               file_json(s).dump());
+  }
+  void header_done() override {
+    const Json h = header_.take();
+    for (const auto& [k, v] : h.items()) {
+      fmt::print(out_, ",\n  \"{}\": ", k);
+      write_member_value(out_, v, compact_);
+    }
+    fmt::print(out_, ",\n  \"units\": [");
+    sinks_ = MultiSink({&units_});
+    units_open_ = true;
+  }
+  void unit_done(const Error* error) override {
+    Json u = units_.take();
+    if (error) u["error"] = error_json(*error);
+    fmt::print(out_, "{}\n    ", first_unit_ ? "" : ",");
+    first_unit_ = false;
+    write_member_value(out_, u, compact_);
+  }
+  void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
+    if (!units_open_) header_done();  // the header failed: keep the document whole
+    fmt::print(out_, "{}],\n  \"summary\": {}", first_unit_ ? "" : "\n  ",
+               summary_json(s, diags).dump());
+    Json d = Json::array();
+    for (const auto& x : diags.kept()) d.push_back(diagnostic_json(x));
+    fmt::print(out_, ",\n  \"diagnostics\": ");
+    write_member_value(out_, d, compact_);
+    if (s.fatal) {
+      fmt::print(out_, ",\n  \"error\": ");
+      write_member_value(out_, error_json(*s.fatal), compact_);
+    }
+    fmt::print(out_, "\n}}\n");
+  }
+
+ private:
+  std::FILE* out_;
+  bool compact_;
+  bool first_unit_ = true;
+  bool units_open_ = false;
+  JsonSink header_;
+  JsonSink units_;
+  MultiSink sinks_;
+};
+
+class NdjsonOutput final : public ParseOutput {
+ public:
+  explicit NdjsonOutput(std::FILE* out) : out_(out), sink_(out) {}
+  Sink* sink() override { return &sink_; }
+  void begin(const ParseSummary& s) override {
+    Json j = Json::object();
+    j["schema_version"] = kSchemaVersion;
+    j["file"] = file_json(s);
+    fmt::print(out_, "{}\n", j.dump());
+  }
+  void header_done() override {}
+  void unit_done(const Error* error) override {
+    if (!error) return;
+    sink_.flush();
+    fmt::print(out_, "{}\n", Json{{"error", error_json(*error)}}.dump());
+  }
+  void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
+    sink_.flush();
+    if (s.fatal) fmt::print(out_, "{}\n", Json{{"error", error_json(*s.fatal)}}.dump());
+    fmt::print(out_, "{}\n", Json{{"summary", summary_json(s, diags)}}.dump());
+  }
+
+ private:
+  std::FILE* out_;
+  NdjsonSink sink_;
+};
+
+class TextOutput final : public ParseOutput {
+ public:
+  explicit TextOutput(std::FILE* out) : out_(out), sink_(out) {}
+  Sink* sink() override { return &sink_; }
+  void begin(const ParseSummary& s) override {
+    fmt::print(out_, "# {} ({} bytes)\n#   byte.bit   len  element = value  descriptor\n",
+               s.file_name, s.file_size);
+  }
+  void header_done() override {}
+  void unit_done(const Error* error) override {
+    if (!error) return;
+    sink_.flush();
+    fmt::print(out_, "!! error at byte {} bit {} in {}: {}\n", error->bit / 8, error->bit % 8,
+               error->path, error->message);
+  }
+  void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
+    sink_.flush();
+    if (s.fatal)
+      fmt::print(out_, "!! error at byte {} bit {} in {}: {}\n", s.fatal->bit / 8, s.fatal->bit % 8,
+                 s.fatal->path, s.fatal->message);
+    fmt::print(out_, "# {} units, {} errors, {} warnings\n", s.units,
+               diags.count(Severity::error) + s.unit_errors + (s.fatal ? 1 : 0),
+               diags.count(Severity::warning));
+  }
+
+ private:
+  std::FILE* out_;
+  TraceSink sink_;
+};
+
+}  // namespace
+
+std::unique_ptr<ParseOutput> make_json_output(std::FILE* out, bool compact) {
+  return std::make_unique<JsonOutput>(out, compact);
+}
+std::unique_ptr<ParseOutput> make_ndjson_output(std::FILE* out) {
+  return std::make_unique<NdjsonOutput>(out);
+}
+std::unique_ptr<ParseOutput> make_text_output(std::FILE* out) {
+  return std::make_unique<TextOutput>(out);
+}
+
+}  // namespace v3c::cli

@@ -1,0 +1,73 @@
+// v3c rewrite: parse a stream, then write it back through the Writer.
+#include <fmt/format.h>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "v3c/parser/input_file.hpp"
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/parser/stream_writer.hpp"
+
+namespace v3c::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: v3c rewrite FILE -o OUT
+
+Parses a V3C sample stream and writes it back through the syntax writer. For every valid
+stream OUT is byte-identical to FILE: a check of the parser and writer on real data.
+
+Options:
+  -o, --output OUT   the file to write (required)
+  -h, --help         this help
+
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
+)";
+
+}  // namespace
+
+int rewrite_command(const std::vector<std::string>& argv) {
+  Args args(argv, {"--output"}, {"--help"});
+  if (!args.ok()) {
+    print_error(args.error() + " (see v3c rewrite --help)");
+    return kUsage;
+  }
+  if (args.has("--help")) {
+    fmt::print("{}", kHelp);
+    return kOk;
+  }
+  if (args.positional().size() != 1 || !args.has("--output")) {
+    print_error("rewrite takes one input file and -o OUT (see v3c rewrite --help)");
+    return kUsage;
+  }
+  InputFile input;
+  if (Status st = input.open(args.positional()[0]); !st.ok()) {
+    print_error(st.error().message);
+    return kIo;
+  }
+  Output out;
+  if (!out.open(args.value("--output"), true)) return kIo;
+
+  StreamParser parser(input.data(), ParseOptions{Depth::full});
+  StreamWriter writer(out.file());
+  Status st = parser.read_header();
+  if (st.ok()) st = writer.write_header(parser.header());
+  SampleStreamV3cUnit unit;
+  int code = kOk;
+  while (st.ok() && parser.next(unit, st)) {
+    if (!st.ok()) break;
+    if (!unit.payload_status.ok()) {
+      st = unit.payload_status;
+      break;
+    }
+    st = writer.write_unit(unit);
+    input.release_before(parser.position());
+  }
+  if (!st.ok()) {
+    print_error(st);
+    code = kInvalid;
+  }
+  if (!out.close()) return kIo;
+  return code;
+}
+
+}  // namespace v3c::cli

@@ -1,0 +1,38 @@
+// A read-only memory map of an input file. Pages already parsed can be released, so memory
+// stays flat however long the file is.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "v3c/syntax/status.hpp"
+
+namespace v3c {
+
+class InputFile {
+ public:
+  InputFile() = default;
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  InputFile(InputFile&& o) noexcept;
+  InputFile& operator=(InputFile&& o) noexcept;
+  ~InputFile();
+
+  // Opens and maps `path`. An empty file maps to an empty span.
+  [[nodiscard]] Status open(const std::string& path);
+  std::span<const uint8_t> data() const { return {data_, size_}; }
+  uint64_t size() const { return size_; }
+  const std::string& path() const { return path_; }
+  // Drops the pages wholly before byte `offset` from memory; they are read again if touched.
+  void release_before(uint64_t offset);
+
+ private:
+  void close();
+  std::string path_;
+  const uint8_t* data_ = nullptr;
+  uint64_t size_ = 0;
+  uint64_t released_ = 0;
+};
+
+}  // namespace v3c

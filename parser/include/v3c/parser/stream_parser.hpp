@@ -1,0 +1,54 @@
+// Reads a V3C sample stream (ISO/IEC 23090-5 Annex C) one unit at a time, so a file of any
+// length parses in constant memory. Events go to the sink that is set at the time.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "v3c/parser/vps_store.hpp"
+#include "v3c/syntax/v3c/v3c_unit.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+struct ParseOptions {
+  Depth depth = Depth::full;
+};
+
+class StreamParser {
+ public:
+  StreamParser(std::span<const uint8_t> file, ParseOptions options, Sink* sink = nullptr);
+  StreamParser(const StreamParser&) = delete;
+  StreamParser& operator=(const StreamParser&) = delete;
+
+  void set_sink(Sink* sink) { reader_.set_sink(sink); }
+
+  // Reads the sample stream header; call once, first.
+  [[nodiscard]] Status read_header();
+  const SampleStreamV3cHeader& header() const { return header_; }
+
+  // Reads the next unit into `unit` (opening the scope units[index] for the sink). Returns false
+  // at the end of the file. A framing failure (a unit past the end of the file) fails `status`
+  // and ends the stream; a failure inside a unit is in unit.payload_status and parsing goes on.
+  bool next(SampleStreamV3cUnit& unit, Status& status);
+
+  uint64_t unit_index() const { return index_; }    // index of the unit last read
+  uint64_t unit_offset() const { return offset_; }  // byte offset of its v3c_unit_header
+  uint64_t position() const { return bits_.position() / 8; }
+  const VpsStore& vps_store() const { return vps_; }
+
+ private:
+  std::span<const uint8_t> file_;
+  ParseOptions options_;
+  BitReader bits_;
+  PositionMap map_;
+  Reader reader_;
+  SampleStreamV3cHeader header_;
+  VpsStore vps_;
+  UnitContext context_;
+  uint64_t index_ = 0;
+  uint64_t next_index_ = 0;
+  uint64_t offset_ = 0;
+};
+
+}  // namespace v3c

@@ -1,0 +1,69 @@
+#include "v3c/parser/input_file.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <utility>
+
+namespace v3c {
+
+InputFile::InputFile(InputFile&& o) noexcept { *this = std::move(o); }
+
+InputFile& InputFile::operator=(InputFile&& o) noexcept {
+  if (this != &o) {
+    close();
+    path_ = std::move(o.path_);
+    data_ = std::exchange(o.data_, nullptr);
+    size_ = std::exchange(o.size_, 0);
+    released_ = std::exchange(o.released_, 0);
+  }
+  return *this;
+}
+
+InputFile::~InputFile() { close(); }
+
+void InputFile::close() {
+  if (data_ && size_) munmap(const_cast<uint8_t*>(data_), size_);
+  data_ = nullptr;
+  size_ = 0;
+}
+
+Status InputFile::open(const std::string& path) {
+  close();
+  path_ = path;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Status(Error{"cannot open " + path + ": " + std::strerror(errno), "", 0});
+  struct stat st {};
+  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return Status(Error{path + " is not a regular file", "", 0});
+  }
+  size_ = static_cast<uint64_t>(st.st_size);
+  if (size_ > 0) {
+    void* p = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      const int err = errno;
+      ::close(fd);
+      size_ = 0;
+      return Status(Error{"cannot map " + path + ": " + std::strerror(err), "", 0});
+    }
+    data_ = static_cast<const uint8_t*>(p);
+    madvise(p, size_, MADV_SEQUENTIAL);
+  }
+  ::close(fd);
+  return {};
+}
+
+void InputFile::release_before(uint64_t offset) {
+  const auto page = static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
+  const uint64_t end = (offset / page) * page;
+  if (!data_ || end <= released_ + 64 * page) return;  // release in chunks, not page by page
+  madvise(const_cast<uint8_t*>(data_) + released_, end - released_, MADV_DONTNEED);
+  released_ = end;
+}
+
+}  // namespace v3c

@@ -1,0 +1,38 @@
+#include "v3c/parser/stream_parser.hpp"
+
+#include <fmt/format.h>
+
+namespace v3c {
+
+StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, Sink* sink)
+    : file_(file), options_(options), bits_(file), reader_(bits_, map_, sink) {
+  context_.depth = options_.depth;
+  context_.vps_by_id = [this](unsigned id) { return vps_.get(id); };
+}
+
+Status StreamParser::read_header() {
+  if (file_.empty()) return Status(Error{"the file is empty: no sample_stream_v3c_header", "", 0});
+  return sample_stream_v3c_header(reader_, header_);
+}
+
+bool StreamParser::next(SampleStreamV3cUnit& unit, Status& status) {
+  status = {};
+  if (bits_.bits_left() == 0) return false;
+  unit = SampleStreamV3cUnit{};
+  index_ = next_index_++;
+  auto scope = reader_.scope(Name("units", index_), "ISO/IEC 23090-5 C.2.2");
+  const unsigned size_bytes = header_.size_bytes();
+  offset_ = bits_.position() / 8 + size_bytes;
+  if (bits_.bits_left() >= 8u * size_bytes) {
+    reader_.attribute("offset", offset_);
+    reader_.attribute("size", bits_.peek(8 * size_bytes));
+  }
+  status = sample_stream_v3c_unit(reader_, unit, header_, context_);
+  if (!status.ok()) return true;
+  if (unit.payload_status.ok() && !unit.unit.opaque_payload &&
+      unit.unit.header.vuh_unit_type == V3C_VPS)
+    vps_.put(unit.unit.vps);
+  return true;
+}
+
+}  // namespace v3c

@@ -1,0 +1,57 @@
+// BitReader: MSB-first reads over a byte range with a sticky error flag. Positions are in bits
+// from the start of the range; PositionMap turns them into absolute file positions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace v3c {
+
+// Maps a bit position inside a buffer to an absolute bit position in the file. A buffer taken
+// straight from the file has only a base; an RBSP with emulation-prevention bytes removed also
+// lists, in RBSP byte positions, where each removed byte stood.
+struct PositionMap {
+  uint64_t base_bit = 0;
+  std::vector<uint64_t> removed_before;  // RBSP byte index before which one 0x03 was removed
+
+  uint64_t file_bit(uint64_t bit) const;
+};
+
+class BitReader {
+ public:
+  BitReader() = default;
+  explicit BitReader(std::span<const uint8_t> data)
+      : data_(data.data()), size_bits_(static_cast<uint64_t>(data.size()) * 8), end_(size_bits_) {}
+
+  // Reads n bits (0..64) MSB first. Past the end: returns 0, sets the error flag and leaves the
+  // position at the end.
+  uint64_t read(unsigned n);
+  // Reads an Exp-Golomb ue(v). More than 32 leading zeros or a truncated code set the error.
+  uint64_t read_ue();
+  // True when a bit equal to 1 follows the next bit, i.e. the rest is not just rbsp_trailing_bits.
+  bool more_rbsp_data() const;
+  uint64_t peek(unsigned n) const;
+
+  uint64_t position() const { return pos_; }
+  uint64_t end() const { return end_; }
+  uint64_t bits_left() const { return end_ - pos_; }
+  bool byte_aligned() const { return (pos_ & 7) == 0; }
+  bool error() const { return error_; }
+  const uint8_t* data() const { return data_; }
+  void seek(uint64_t bit) { pos_ = bit <= end_ ? bit : end_; }
+
+  // Narrows the readable end to pos + n_bits (never beyond the current end); returns the old end.
+  uint64_t push_end(uint64_t n_bits);
+  void pop_end(uint64_t old_end) { end_ = old_end; }
+
+ private:
+  const uint8_t* data_ = nullptr;
+  uint64_t size_bits_ = 0;
+  uint64_t end_ = 0;
+  uint64_t pos_ = 0;
+  bool error_ = false;
+};
+
+}  // namespace v3c

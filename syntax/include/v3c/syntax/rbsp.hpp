@@ -1,0 +1,25 @@
+// Emulation prevention (ISO/IEC 23090-5 8.3.5 / ITU-T H.265 7.4.2): NAL unit payload <-> RBSP.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "v3c/syntax/bit_reader.hpp"
+
+namespace v3c {
+
+struct Rbsp {
+  std::vector<uint8_t> bytes;
+  PositionMap map;  // RBSP bit -> file bit
+};
+
+// Removes every emulation_prevention_three_byte (0x03 after 0x00 0x00) from a NAL unit payload
+// that starts at file byte `file_offset`, keeping where each one stood.
+Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset);
+
+// The reverse: inserts 0x03 wherever 0x00 0x00 is followed by a byte <= 0x03, and after a
+// payload that would end in 0x00 0x00 (H.265 7.4.2: the last byte of a NAL unit is never 0x00).
+std::vector<uint8_t> insert_emulation_prevention(std::span<const uint8_t> rbsp);
+
+}  // namespace v3c

@@ -1,0 +1,71 @@
+// NAL unit headers: the V3C one shared by the atlas, common-atlas, base-mesh and AC-displacement
+// sub-bitstreams (ISO/IEC 23090-5 8.3.5.2), and the video ones of AVC, HEVC and VVC.
+#pragma once
+
+#include <cstdint>
+
+#include "v3c/syntax/v3c/names.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+struct NalUnitHeader {
+  uint8_t nal_forbidden_zero_bit = 0;
+  uint8_t nal_unit_type = 0;
+  uint8_t nal_layer_id = 0;
+  uint8_t nal_temporal_id_plus1 = 1;
+};
+
+template <class V, class H>
+Status nal_unit_header(V& v, H& h, NameFn type_names) {
+  auto scope = v.scope("nal_unit_header", "ISO/IEC 23090-5 8.3.5.2");
+  TRY(v.fixed(1, "nal_forbidden_zero_bit", h.nal_forbidden_zero_bit, 0));
+  TRY(v.u(6, "nal_unit_type", h.nal_unit_type, type_names));
+  TRY(v.u(6, "nal_layer_id", h.nal_layer_id));
+  TRY(v.u(3, "nal_temporal_id_plus1", h.nal_temporal_id_plus1));
+  if (h.nal_temporal_id_plus1 == 0)
+    v.diagnose(Severity::error, "temporal-id-plus1-zero", "nal_temporal_id_plus1 shall not be 0");
+  return {};
+}
+
+enum class VideoCodec : uint8_t { avc, hevc, vvc };
+const char* to_string(VideoCodec c);
+// Number of bytes of the NAL unit header of the codec.
+constexpr unsigned nal_header_bytes(VideoCodec c) { return c == VideoCodec::avc ? 1 : 2; }
+
+// One struct for the three codecs; each uses its own fields.
+struct VideoNalUnitHeader {
+  uint8_t forbidden_zero_bit = 0;
+  uint8_t nal_ref_idc = 0;  // AVC
+  uint8_t nal_unit_type = 0;
+  uint8_t nuh_reserved_zero_bit = 0;  // VVC
+  uint8_t nuh_layer_id = 0;           // HEVC, VVC
+  uint8_t nuh_temporal_id_plus1 = 1;  // HEVC, VVC
+};
+
+// ITU-T H.264 7.3.1, H.265 7.3.1.2, H.266 7.3.1.2.
+template <class V, class H>
+Status video_nal_unit_header(V& v, H& h, VideoCodec codec) {
+  auto scope = v.scope("nal_unit_header");
+  TRY(v.fixed(1, "forbidden_zero_bit", h.forbidden_zero_bit, 0));
+  switch (codec) {
+    case VideoCodec::avc:
+      TRY(v.u(2, "nal_ref_idc", h.nal_ref_idc));
+      TRY(v.u(5, "nal_unit_type", h.nal_unit_type, names::avc_nal_unit_type));
+      break;
+    case VideoCodec::hevc:
+      TRY(v.u(6, "nal_unit_type", h.nal_unit_type, names::hevc_nal_unit_type));
+      TRY(v.u(6, "nuh_layer_id", h.nuh_layer_id));
+      TRY(v.u(3, "nuh_temporal_id_plus1", h.nuh_temporal_id_plus1));
+      break;
+    case VideoCodec::vvc:
+      TRY(v.reserved(1, "nuh_reserved_zero_bit", h.nuh_reserved_zero_bit));
+      TRY(v.u(6, "nuh_layer_id", h.nuh_layer_id));
+      TRY(v.u(5, "nal_unit_type", h.nal_unit_type, names::vvc_nal_unit_type));
+      TRY(v.u(3, "nuh_temporal_id_plus1", h.nuh_temporal_id_plus1));
+      break;
+  }
+  return {};
+}
+
+}  // namespace v3c

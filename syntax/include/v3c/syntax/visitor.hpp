@@ -1,0 +1,385 @@
+// The three visitors that drive every descriptor: Reader fills a structure from bits, Writer
+// writes it back, Measurer counts the bits a structure takes. Descriptors are templates over
+// them (see ARCHITECTURE.md); `V::reading` selects the rare direction-specific line.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "v3c/syntax/bit_reader.hpp"
+#include "v3c/syntax/bit_writer.hpp"
+#include "v3c/syntax/bytes.hpp"
+#include "v3c/syntax/event.hpp"
+#include "v3c/syntax/sink.hpp"
+#include "v3c/syntax/status.hpp"
+
+namespace v3c {
+
+// A nested byte range entered with enter() and closed with leave(): a unit payload, a NAL unit,
+// an extension of signalled length.
+struct Range {
+  uint64_t start = 0;
+  uint64_t end = 0;
+  uint64_t saved_end = 0;
+  const char* what = "";
+};
+
+namespace detail {
+template <class T>
+constexpr bool fits_unsigned(uint64_t x) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return x <= 1;
+  } else {
+    return x <= static_cast<uint64_t>(std::numeric_limits<T>::max());
+  }
+}
+template <class T>
+constexpr uint64_t as_u64(const T& v) {
+  if constexpr (std::is_same_v<T, bool>) {
+    return v ? 1u : 0u;
+  } else {
+    return static_cast<uint64_t>(v);
+  }
+}
+}  // namespace detail
+
+// What the three visitors share: the scope stack (the path), diagnostics and event emission.
+class Visitor {
+ public:
+  class Scope {
+   public:
+    explicit Scope(Visitor* v) : v_(v) {}
+    Scope(Scope&& o) noexcept : v_(std::exchange(o.v_, nullptr)) {}
+    Scope(const Scope&) = delete;
+    Scope& operator=(const Scope&) = delete;
+    Scope& operator=(Scope&&) = delete;
+    ~Scope() {
+      if (v_) v_->close_scope();
+    }
+
+   private:
+    Visitor* v_;
+  };
+
+  Visitor(const Visitor&) = delete;
+  Visitor& operator=(const Visitor&) = delete;
+
+  // Opens a structure. `clause` names the spec clause for diagnostics raised inside it.
+  [[nodiscard]] Scope scope(const Name& n, const char* clause = nullptr) {
+    path_.push_back({n, clause ? clause : current_clause()});
+    if (sink_) sink_->begin(n);
+    return Scope(this);
+  }
+
+  // A conformance finding that does not stop parsing.
+  void diagnose(Severity severity, const char* code, std::string message);
+  // A plain fact about the structure being visited (not a syntax element).
+  void attribute(std::string_view key, uint64_t value) {
+    if (sink_) sink_->attribute(key, value);
+  }
+  void attribute(std::string_view key, std::string_view value) {
+    if (sink_) sink_->attribute(key, value);
+  }
+
+  std::string path() const;
+  const char* current_clause() const { return path_.empty() ? "" : path_.back().clause; }
+  Sink* sink() const { return sink_; }
+  void set_sink(Sink* s) { sink_ = s; }
+  // Absolute position in the file of the next bit to be visited.
+  virtual uint64_t file_bit() const = 0;
+
+  // A failure at the current position, with the current path.
+  Status fail(std::string message) const { return fail_at(file_bit(), std::move(message)); }
+  Status fail_at(uint64_t bit, std::string message) const;
+
+ protected:
+  explicit Visitor(Sink* sink) : sink_(sink) {}
+  ~Visitor() = default;
+
+  void close_scope() {
+    path_.pop_back();
+    if (sink_) sink_->end();
+  }
+  void emit(const Name& name, Desc desc, unsigned width, uint64_t bit, uint64_t len, uint64_t value,
+            bool is_signed, NameFn names) {
+    if (!sink_) return;
+    Element e;
+    e.name = name;
+    e.desc = desc;
+    e.width = static_cast<uint8_t>(width);
+    e.bit = bit;
+    e.len = len;
+    e.value = value;
+    e.is_signed = is_signed;
+    e.value_name = names ? names(value) : nullptr;
+    sink_->element(e);
+  }
+
+  struct PathEntry {
+    Name name;
+    const char* clause;
+  };
+  Sink* sink_;
+  std::vector<PathEntry> path_;
+};
+
+class Reader final : public Visitor {
+ public:
+  static constexpr bool reading = true;
+
+  Reader(BitReader& bits, const PositionMap& map, Sink* sink = nullptr)
+      : Visitor(sink), br_(bits), map_(map) {}
+
+  template <class T>
+  Status u(unsigned n, const Name& name, T& field, NameFn names = nullptr) {
+    const uint64_t start = br_.position();
+    const uint64_t x = br_.read(n);
+    if (br_.error()) return truncated(name, desc_string(Desc::u, n), start);
+    TRY(store(name, field, x, start));
+    emit(name, Desc::u, n, map_.file_bit(start), n, x, false, names);
+    return {};
+  }
+
+  template <class T>
+  Status ue(const Name& name, T& field, NameFn names = nullptr) {
+    const uint64_t start = br_.position();
+    const uint64_t x = br_.read_ue();
+    if (br_.error()) return truncated(name, "ue(v)", start);
+    TRY(store(name, field, x, start));
+    emit(name, Desc::ue, 0, map_.file_bit(start), br_.position() - start, x, false, names);
+    return {};
+  }
+
+  template <class T>
+  Status se(const Name& name, T& field) {
+    static_assert(std::is_signed_v<T>, "se(v) needs a signed field");
+    const uint64_t start = br_.position();
+    const uint64_t k = br_.read_ue();
+    if (br_.error()) return truncated(name, "se(v)", start);
+    const int64_t x = (k & 1) ? static_cast<int64_t>((k + 1) / 2) : -static_cast<int64_t>(k / 2);
+    if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max())
+      return fail_at(map_.file_bit(start), value_too_large(name, static_cast<uint64_t>(x)));
+    field = static_cast<T>(x);
+    emit(name, Desc::se, 0, map_.file_bit(start), br_.position() - start, static_cast<uint64_t>(x),
+         true, nullptr);
+    return {};
+  }
+
+  // f(n): a fixed-pattern field. A mismatch is an error diagnostic; the value read is kept.
+  template <class T>
+  Status fixed(unsigned n, const Name& name, T& field, uint64_t expected) {
+    const uint64_t start = br_.position();
+    TRY(read_plain(n, name, field, Desc::f));
+    if (detail::as_u64(field) != expected)
+      diagnose_at(start, Severity::error, "fixed-bit-mismatch",
+                  to_string(name) + " is " + std::to_string(detail::as_u64(field)) + ", shall be " +
+                      std::to_string(expected));
+    return {};
+  }
+
+  // A reserved field: read and kept (so rewriting is exact); a value other than `expected` is a
+  // warning, since decoders shall ignore it.
+  template <class T>
+  Status reserved(unsigned n, const Name& name, T& field, uint64_t expected = 0) {
+    const uint64_t start = br_.position();
+    TRY(read_plain(n, name, field, Desc::u));
+    if (detail::as_u64(field) != expected)
+      diagnose_at(start, Severity::warning, "reserved-value",
+                  to_string(name) + " is " + std::to_string(detail::as_u64(field)) + ", shall be " +
+                      std::to_string(expected));
+    return {};
+  }
+
+  // `count` opaque bytes, one event. A view into the input where byte aligned, else a copy.
+  Status bytes(const Name& name, Bytes& field, uint64_t count);
+
+  template <class T, class U>
+  Status infer(const Name& name, T& field, U value) {
+    field = static_cast<T>(value);
+    if (sink_) {
+      Element e;
+      e.name = name;
+      e.desc = Desc::inferred;
+      e.bit = file_bit();
+      e.value = detail::as_u64(field);
+      e.is_signed = std::is_signed_v<T> && !std::is_same_v<T, bool>;
+      e.inferred = true;
+      sink_->element(e);
+    }
+    return {};
+  }
+
+  Status byte_alignment();                  // alignment_bit_equal_to_one, then zero bits
+  Status length_alignment(uint64_t start);  // zero bits up to a byte boundary counted from start
+  Status rbsp_trailing_bits();              // rbsp_stop_one_bit, then rbsp_alignment_zero_bits
+
+  // Resizes a container to a count read from the stream, after checking that the bits left can
+  // hold `count` entries of at least `min_bits` each.
+  template <class Vec>
+  Status resize(Vec& vec, uint64_t count, uint64_t min_bits, const char* what) {
+    const uint64_t per = min_bits ? min_bits : 1;
+    if (count > br_.bits_left() / per)
+      return fail(std::string(what) + " count " + std::to_string(count) + " needs at least " +
+                  std::to_string(per) + " bits each, but only " + std::to_string(br_.bits_left()) +
+                  " bits are left");
+    vec.resize(static_cast<size_t>(count));
+    return {};
+  }
+
+  // Enters a nested range of n_bytes; fails when it runs past the enclosing range.
+  Status enter(uint64_t n_bytes, const char* what, Range& r);
+  // Leaves it: unread bits are a diagnostic (error) and are skipped.
+  Status leave(Range& r);
+  // Leaves a range after a failure inside it, positioned at its end.
+  void abandon(Range& r);
+
+  uint64_t position() const { return br_.position(); }
+  uint64_t bits_left() const { return br_.bits_left(); }
+  bool byte_aligned() const { return br_.byte_aligned(); }
+  bool more_rbsp_data() const { return br_.more_rbsp_data(); }
+  const BitReader& bits() const { return br_; }
+  uint64_t file_bit() const override { return map_.file_bit(br_.position()); }
+
+ private:
+  template <class T>
+  Status read_plain(unsigned n, const Name& name, T& field, Desc d) {
+    const uint64_t start = br_.position();
+    const uint64_t x = br_.read(n);
+    if (br_.error()) return truncated(name, desc_string(d, n), start);
+    TRY(store(name, field, x, start));
+    emit(name, d, n, map_.file_bit(start), n, x, false, nullptr);
+    return {};
+  }
+  template <class T>
+  Status store(const Name& name, T& field, uint64_t x, uint64_t start) {
+    if (!detail::fits_unsigned<T>(x))
+      return fail_at(map_.file_bit(start), value_too_large(name, x));
+    if constexpr (std::is_same_v<T, bool>) {
+      field = x != 0;
+    } else {
+      field = static_cast<T>(x);
+    }
+    return {};
+  }
+  Status truncated(const Name& name, const std::string& desc, uint64_t start);
+  static std::string value_too_large(const Name& name, uint64_t x);
+  void diagnose_at(uint64_t pos, Severity s, const char* code, std::string msg);
+
+  BitReader& br_;
+  const PositionMap& map_;
+};
+
+// Writes a structure back to bits. With no BitWriter it only counts: that is the Measurer.
+class Writer : public Visitor {
+ public:
+  static constexpr bool reading = false;
+
+  explicit Writer(BitWriter* out, uint64_t base_bit = 0, Sink* sink = nullptr)
+      : Visitor(sink), out_(out), base_(base_bit) {}
+  virtual ~Writer() = default;
+
+  template <class T>
+  Status u(unsigned n, const Name& name, const T& field, NameFn names = nullptr) {
+    const uint64_t x = detail::as_u64(field);
+    if (n < 64 && (x >> n) != 0) return fail(does_not_fit(name, x, desc_string(Desc::u, n)));
+    put(name, Desc::u, n, x, n, false, names);
+    return {};
+  }
+  template <class T>
+  Status ue(const Name& name, const T& field, NameFn names = nullptr) {
+    const uint64_t x = detail::as_u64(field);
+    if (x > (uint64_t{1} << 32) - 2) return fail(does_not_fit(name, x, "ue(v)"));
+    const uint64_t start = pos_;
+    if (out_) out_->write_ue(x);
+    pos_ += ue_bits(x);
+    emit(name, Desc::ue, 0, base_ + start, pos_ - start, x, false, names);
+    return {};
+  }
+  template <class T>
+  Status se(const Name& name, const T& field) {
+    const int64_t x = static_cast<int64_t>(field);
+    const uint64_t k = x > 0 ? 2 * static_cast<uint64_t>(x) - 1 : 2 * static_cast<uint64_t>(-x);
+    if (k > (uint64_t{1} << 32) - 2) return fail(does_not_fit(name, k, "se(v)"));
+    const uint64_t start = pos_;
+    if (out_) out_->write_ue(k);
+    pos_ += ue_bits(k);
+    emit(name, Desc::se, 0, base_ + start, pos_ - start, static_cast<uint64_t>(x), true, nullptr);
+    return {};
+  }
+  template <class T>
+  Status fixed(unsigned n, const Name& name, const T& field, uint64_t /*expected*/) {
+    const uint64_t x = detail::as_u64(field);
+    if (n < 64 && (x >> n) != 0) return fail(does_not_fit(name, x, desc_string(Desc::f, n)));
+    put(name, Desc::f, n, x, n, false, nullptr);
+    return {};
+  }
+  template <class T>
+  Status reserved(unsigned n, const Name& name, const T& field, uint64_t /*expected*/ = 0) {
+    return u(n, name, field);
+  }
+  Status bytes(const Name& name, const Bytes& field, uint64_t count);
+
+  template <class T, class U>
+  Status infer(const Name& name, const T& field, U value) {
+    if (detail::as_u64(field) != detail::as_u64(static_cast<T>(value)))
+      return fail(to_string(name) + " is inferred to be " +
+                  std::to_string(detail::as_u64(static_cast<T>(value))) +
+                  " but the structure holds " + std::to_string(detail::as_u64(field)));
+    if (sink_) {
+      Element e;
+      e.name = name;
+      e.desc = Desc::inferred;
+      e.bit = file_bit();
+      e.value = detail::as_u64(field);
+      e.inferred = true;
+      sink_->element(e);
+    }
+    return {};
+  }
+
+  Status byte_alignment();
+  Status length_alignment(uint64_t start);
+  Status rbsp_trailing_bits();
+
+  template <class Vec>
+  Status resize(const Vec& vec, uint64_t count, uint64_t /*min_bits*/, const char* what) {
+    if (vec.size() != count)
+      return fail(std::string(what) + ": the count says " + std::to_string(count) +
+                  " but the structure holds " + std::to_string(vec.size()));
+    return {};
+  }
+
+  Status enter(uint64_t n_bytes, const char* what, Range& r);
+  Status leave(Range& r);
+
+  uint64_t position() const { return pos_; }
+  bool byte_aligned() const { return (pos_ & 7) == 0; }
+  uint64_t file_bit() const override { return base_ + pos_; }
+
+ private:
+  void put(const Name& name, Desc d, unsigned width, uint64_t x, unsigned n, bool is_signed,
+           NameFn names) {
+    const uint64_t start = pos_;
+    if (out_) out_->write(x, n);
+    pos_ += n;
+    emit(name, d, width, base_ + start, n, x, is_signed, names);
+  }
+  static std::string does_not_fit(const Name& name, uint64_t x, const std::string& desc);
+
+  BitWriter* out_;
+  uint64_t base_;
+  uint64_t pos_ = 0;
+};
+
+// Counts the bits a structure takes, without writing them.
+class Measurer final : public Writer {
+ public:
+  explicit Measurer(Sink* sink = nullptr) : Writer(nullptr, 0, sink) {}
+  uint64_t bits() const { return position(); }
+};
+
+}  // namespace v3c
