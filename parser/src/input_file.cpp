@@ -62,7 +62,11 @@ void InputFile::release_before(uint64_t offset) {
   const auto page = static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
   const uint64_t end = (offset / page) * page;
   if (!data_ || end <= released_ + 64 * page) return;  // release in chunks, not page by page
-  madvise(const_cast<uint8_t*>(data_) + released_, end - released_, MADV_DONTNEED);
+  // A fault just past the released range can map a whole large page-cache folio again, pages
+  // before the range included; starting again from a 2 MiB boundary drops those too.
+  constexpr uint64_t kFolio = uint64_t{2} << 20;
+  const uint64_t start = (released_ / kFolio) * kFolio;
+  madvise(const_cast<uint8_t*>(data_) + start, end - start, MADV_DONTNEED);
   released_ = end;
 }
 

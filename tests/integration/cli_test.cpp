@@ -1,0 +1,199 @@
+// The v3c command line: exit codes, and the JSON, NDJSON and text it prints, on real streams and
+// on damaged copies of them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "support/streams.hpp"
+
+namespace v3c {
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("v3c_cli_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunResult run(const std::string& args) {
+    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd =
+        std::string(V3C_CLI_PATH) + " " + args + " > " + out.string() + " 2> " + err.string();
+    const int status = std::system(cmd.c_str());
+    RunResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  fs::path write_copy(const std::string& name, std::vector<uint8_t> data) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(data.data()),
+               static_cast<std::streamsize>(data.size()));
+    return p;
+  }
+  static fs::path s13() {
+    return test::streams_dir() / "vdmc" / "s13_ai_geometry_only" / "s13_ai_geometry_only.vdmc";
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cli, UsageErrorsExitWith1) {
+  EXPECT_EQ(run("").code, 1);
+  EXPECT_EQ(run("frobnicate").code, 1);
+  EXPECT_EQ(run("parse").code, 1);
+  EXPECT_EQ(run("parse --format xml x").code, 1);
+  EXPECT_EQ(run("parse --depth deep x").code, 1);
+  EXPECT_EQ(run("rewrite x").code, 1);
+  const RunResult help = run("parse --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--depth units|nal|full"), std::string::npos);
+  EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST_F(Cli, MissingFileExitsWith2) {
+  const RunResult r = run("parse " + (dir_ / "absent.vdmc").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos);
+}
+
+TEST_F(Cli, JsonOfARealStream) {
+  V3C_REQUIRE_STREAMS();
+  const RunResult r = run("parse " + s13().string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j.at("schema_version"), 1);
+  EXPECT_EQ(j.at("file").at("size"), 6582);
+  EXPECT_EQ(
+      j.at("sample_stream_v3c_header").at("ssvh_unit_size_precision_bytes_minus1").at("value"), 1);
+  const Json& units = j.at("units");
+  ASSERT_EQ(units.size(), 4u);
+  EXPECT_EQ(units[0].at("offset"), 3);
+  EXPECT_EQ(units[0].at("size"), 35);
+  EXPECT_EQ(units[0].at("v3c_unit_header").at("vuh_unit_type").at("name"), "V3C_VPS");
+  const Json& ptl = units[0].at("v3c_parameter_set").at("profile_tier_level");
+  EXPECT_EQ(ptl.at("ptl_profile_toolset_idc").at("value"), 129);
+  EXPECT_EQ(ptl.at("ptl_profile_toolset_idc").at("desc"), "u(8)");
+  EXPECT_EQ(ptl.at("ptl_profile_toolset_idc").at("bit"), 3 * 8 + 32 + 8);
+  EXPECT_EQ(units[1].at("v3c_unit_header").at("vuh_unit_type").at("name"), "V3C_AD");
+  const Json& nal = units[1].at("nal_units");
+  ASSERT_GE(nal.size(), 3u);
+  EXPECT_EQ(nal[0].at("nal_unit_header").at("nal_unit_type").at("name"), "NAL_ASPS");
+  EXPECT_EQ(units[2].at("nal_units")[0].at("nal_unit_header").at("nal_unit_type").at("name"),
+            "NAL_BMSPS");
+  EXPECT_EQ(units[3].at("codec"), "HEVC");
+  EXPECT_EQ(units[3].at("nal_units")[0].at("nal_unit_header").at("nal_unit_type").at("name"),
+            "VPS_NUT");
+  EXPECT_EQ(j.at("summary").at("complete"), true);
+  EXPECT_TRUE(j.at("diagnostics").empty());
+  // --compact is the same document.
+  const RunResult c = run("parse --compact " + s13().string());
+  EXPECT_EQ(Json::parse(c.out), j);
+}
+
+TEST_F(Cli, DepthUnitsKeepsPayloadsAsBytes) {
+  V3C_REQUIRE_STREAMS();
+  const RunResult r = run("parse --depth units " + s13().string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  for (const auto& u : j.at("units")) {
+    EXPECT_FALSE(u.contains("nal_units"));
+    EXPECT_EQ(u.at("v3c_unit_payload").at("size"), u.at("size").get<uint64_t>() - 4);
+  }
+}
+
+TEST_F(Cli, TruncatedStreamKeepsPartialJsonAndExitsWith3) {
+  V3C_REQUIRE_STREAMS();
+  auto data = test::read_file(s13());
+  data.resize(1000);  // inside the base-mesh unit
+  const fs::path cut = write_copy("cut.vdmc", data);
+  const RunResult r = run("parse " + cut.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("runs past the end"), std::string::npos) << r.err;
+  const Json j = Json::parse(r.out);  // still one valid document
+  EXPECT_EQ(j.at("units").size(), 3u);
+  EXPECT_EQ(j.at("error").at("byte"), 217);  // behind the size field of the cut unit
+  EXPECT_NE(j.at("error").at("path").get<std::string>().find("units[2]"), std::string::npos);
+  EXPECT_EQ(j.at("summary").at("complete"), false);
+
+  const RunResult nd = run("parse --format ndjson " + cut.string());
+  EXPECT_EQ(nd.code, 3);
+  EXPECT_NE(nd.out.find("\"error\""), std::string::npos);
+  const RunResult rw = run("rewrite " + cut.string() + " -o " + (dir_ / "rw.vdmc").string());
+  EXPECT_EQ(rw.code, 3);
+}
+
+TEST_F(Cli, StrictTurnsErrorDiagnosticsIntoExit3) {
+  V3C_REQUIRE_STREAMS();
+  const RunResult r = run("parse " + s13().string());
+  const Json j = Json::parse(r.out);
+  const uint64_t header = j.at("units")[1].at("nal_units")[0].at("offset");
+  auto data = test::read_file(s13());
+  data[header] |= 0x80;  // nal_forbidden_zero_bit of the ASPS
+  const fs::path bad = write_copy("forbidden.vdmc", data);
+  const RunResult lax = run("parse " + bad.string());
+  EXPECT_EQ(lax.code, 0);
+  const Json d = Json::parse(lax.out).at("diagnostics");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].at("code"), "fixed-bit-mismatch");
+  EXPECT_EQ(d[0].at("byte"), header);
+  EXPECT_EQ(d[0].at("path"), "units[1].nal_units[0].nal_unit_header");
+  EXPECT_EQ(run("parse --strict " + bad.string()).code, 3);
+  EXPECT_EQ(run("parse --strict " + s13().string()).code, 0);
+}
+
+TEST_F(Cli, NdjsonAndTextFormats) {
+  V3C_REQUIRE_STREAMS();
+  const RunResult nd = run("parse --format ndjson " + s13().string());
+  ASSERT_EQ(nd.code, 0);
+  size_t lines = 0;
+  for (size_t start = 0; start < nd.out.size(); ++lines) {
+    const size_t end = nd.out.find('\n', start);
+    ASSERT_NE(end, std::string::npos);
+    ASSERT_TRUE(Json::accept(nd.out.substr(start, end - start)))
+        << nd.out.substr(start, end - start);
+    start = end + 1;
+  }
+  EXPECT_GT(lines, 100u);
+  EXPECT_NE(
+      nd.out.find(R"("path":"units[0].v3c_unit_header.vuh_unit_type","value":0,"name":"V3C_VPS")"),
+      std::string::npos);
+  const RunResult text = run("parse --format text " + s13().string());
+  ASSERT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("vuh_unit_type = 0 (V3C_VPS)  u(5)"), std::string::npos);
+}
+
+TEST_F(Cli, RewriteIsByteExactAndOutputFlagWorks) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path out = dir_ / "rw.vdmc";
+  const RunResult r = run("rewrite " + s13().string() + " -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(slurp(out), slurp(s13()));
+  const fs::path json = dir_ / "out.json";
+  ASSERT_EQ(run("parse " + s13().string() + " -o " + json.string()).code, 0);
+  EXPECT_TRUE(Json::accept(slurp(json)));
+}
+
+}  // namespace
+}  // namespace v3c

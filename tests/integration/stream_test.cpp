@@ -1,0 +1,69 @@
+// Every V3C stream in the external set: parses with no error diagnostic, and the Writer gives
+// back the file byte for byte.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "support/streams.hpp"
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/parser/stream_writer.hpp"
+#include "v3c/syntax/sinks/stats_sink.hpp"
+
+namespace v3c {
+namespace {
+
+class EveryStream : public ::testing::TestWithParam<std::string> {};
+
+std::vector<std::string> stream_names() {
+  std::vector<std::string> names;
+  for (const auto& p : test::all_v3c_streams()) names.push_back(p.string());
+  if (names.empty()) names.push_back("none");  // one case, which skips
+  return names;
+}
+
+std::string case_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = std::filesystem::path(info.param).stem().string();
+  for (char& c : s)
+    if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+TEST_P(EveryStream, ParsesWithoutErrorAndRewritesByteForByte) {
+  V3C_REQUIRE_STREAMS();
+  const auto data = test::read_file(GetParam());
+  ASSERT_FALSE(data.empty());
+  DiagnosticCollector diags;
+  StreamParser parser(data, ParseOptions{Depth::full}, &diags);
+  ASSERT_TRUE(parser.read_header().ok());
+
+  std::FILE* out = std::tmpfile();
+  ASSERT_NE(out, nullptr);
+  StreamWriter writer(out);
+  ASSERT_TRUE(writer.write_header(parser.header()).ok());
+  SampleStreamV3cUnit unit;
+  Status st;
+  size_t units = 0;
+  while (parser.next(unit, st)) {
+    ASSERT_TRUE(st.ok()) << st.describe();
+    ASSERT_TRUE(unit.payload_status.ok()) << unit.payload_status.describe();
+    const Status w = writer.write_unit(unit);
+    ASSERT_TRUE(w.ok()) << "unit " << units << ": " << w.describe();
+    ++units;
+  }
+  EXPECT_GE(units, 4u);
+  for (const auto& d : diags.kept())
+    ADD_FAILURE() << to_string(d.severity) << " " << d.code << " at " << d.path << ": "
+                  << d.message;
+
+  std::vector<uint8_t> written(static_cast<size_t>(writer.bytes_written()));
+  std::rewind(out);
+  ASSERT_EQ(std::fread(written.data(), 1, written.size(), out), written.size());
+  std::fclose(out);
+  ASSERT_EQ(written.size(), data.size());
+  EXPECT_TRUE(written == data) << "rewrite differs from the input";
+}
+
+INSTANTIATE_TEST_SUITE_P(Streams, EveryStream, ::testing::ValuesIn(stream_names()), case_name);
+
+}  // namespace
+}  // namespace v3c

@@ -1,0 +1,5 @@
+# Our element events against the bitstream traces of the V-DMC test model v14 (the 13 streams of
+# ../shared/streams/vdmc/): sample-stream level, every V3C unit header, the whole VPS.
+v3c_add_test(tm_trace_test conformance
+  tm_trace_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/tm_trace.cpp)

@@ -1,0 +1,8 @@
+v3c_add_test(syntax_unit_test unit
+  bit_io_test.cpp
+  rbsp_test.cpp
+  visitor_test.cpp
+  sinks_test.cpp
+  v3c_roundtrip_test.cpp)
+v3c_add_test(example_test unit example_test.cpp)
+add_dependencies(example_test v3c_make_example)
