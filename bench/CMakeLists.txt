@@ -1,0 +1,3 @@
+# Benchmark helpers; run the benchmark with scripts/bench.sh.
+add_executable(v3c_make_big_stream make_big_stream.cpp)
+target_link_libraries(v3c_make_big_stream PRIVATE v3c::parser v3c::warnings)
