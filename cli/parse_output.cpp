@@ -41,19 +41,23 @@ Json file_json(const ParseSummary& s) {
   return j;
 }
 
-// Writes `j` as the value of a member at nesting level 1 of the document.
-void write_member_value(std::FILE* out, const Json& j, bool compact) {
+// Writes `j` as a value nested `indent` spaces deep in the document.
+void write_nested(std::FILE* out, const Json& j, bool compact, size_t indent) {
   if (compact) {
     fmt::print(out, "{}", j.dump());
     return;
   }
-  std::string s = j.dump(2);
+  const std::string s = j.dump(2);
+  const std::string pad(indent, ' ');
   std::string indented;
-  indented.reserve(s.size() + s.size() / 8);
-  for (char c : s) {
-    indented += c;
-    if (c == '\n') indented += "    ";
+  indented.reserve(s.size() + s.size() / 4);
+  size_t start = 0;
+  for (size_t nl = s.find('\n'); nl != std::string::npos; nl = s.find('\n', start)) {
+    indented.append(s, start, nl + 1 - start);
+    indented += pad;
+    start = nl + 1;
   }
+  indented.append(s, start, std::string::npos);
   fmt::print(out, "{}", indented);
 }
 
@@ -71,7 +75,7 @@ class JsonOutput final : public ParseOutput {
     const Json h = header_.take();
     for (const auto& [k, v] : h.items()) {
       fmt::print(out_, ",\n  \"{}\": ", k);
-      write_member_value(out_, v, compact_);
+      write_nested(out_, v, compact_, 2);
     }
     fmt::print(out_, ",\n  \"units\": [");
     sinks_ = MultiSink({&units_});
@@ -82,7 +86,7 @@ class JsonOutput final : public ParseOutput {
     if (error) u["error"] = error_json(*error);
     fmt::print(out_, "{}\n    ", first_unit_ ? "" : ",");
     first_unit_ = false;
-    write_member_value(out_, u, compact_);
+    write_nested(out_, u, compact_, 4);
   }
   void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
     if (!units_open_) header_done();  // the header failed: keep the document whole
@@ -91,10 +95,10 @@ class JsonOutput final : public ParseOutput {
     Json d = Json::array();
     for (const auto& x : diags.kept()) d.push_back(diagnostic_json(x));
     fmt::print(out_, ",\n  \"diagnostics\": ");
-    write_member_value(out_, d, compact_);
+    write_nested(out_, d, compact_, 2);
     if (s.fatal) {
       fmt::print(out_, ",\n  \"error\": ");
-      write_member_value(out_, error_json(*s.fatal), compact_);
+      write_nested(out_, error_json(*s.fatal), compact_, 2);
     }
     fmt::print(out_, "\n}}\n");
   }

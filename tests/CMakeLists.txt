@@ -21,3 +21,8 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+
+# cmake --install gives a usable package: a consumer project finds it with find_package(v3c).
+add_test(NAME install_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_consumer PROPERTIES LABELS unit TIMEOUT 300)

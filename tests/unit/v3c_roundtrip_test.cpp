@@ -2,6 +2,8 @@
 // of every field included, and the Measurer agrees with the Writer.
 #include <gtest/gtest.h>
 
+#include <deque>
+
 #include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
@@ -21,10 +23,17 @@ std::vector<uint8_t> write(const S& s, D desc) {
   return bw.take();
 }
 
+// The buffers read back: a structure read keeps views into them (its Bytes), so they live as
+// long as the test program.
+std::vector<uint8_t>& keep(std::vector<uint8_t> bytes) {
+  static std::deque<std::vector<uint8_t>> buffers;
+  return buffers.emplace_back(std::move(bytes));
+}
+
 // Writes s, reads it back with no diagnostic of severity error, writes the copy: same bytes.
 template <class S, class D>
 S round_trip(const S& s, D desc) {
-  const auto bytes = write(s, desc);
+  const auto& bytes = keep(write(s, desc));
   BitReader br(bytes);
   PositionMap map;
   DiagnosticCollector diags;

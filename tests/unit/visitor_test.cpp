@@ -201,5 +201,33 @@ TEST(Visitor, BytesAreAViewWhenAlignedAndACopyOtherwise) {
   EXPECT_EQ(back.second, p.second);
 }
 
+TEST(Visitor, MoreRbspDataDrivesAnOptionalTail) {
+  struct Tail {
+    uint8_t head = 0;
+    bool has_tail = false;
+    uint8_t tail = 0;
+  };
+  auto desc = [](auto& v, auto& s) -> Status {
+    TRY(v.u(8, "head", s.head));
+    if (v.more_rbsp_data(s.has_tail)) TRY(v.u(3, "tail", s.tail));
+    return v.rbsp_trailing_bits();
+  };
+  for (bool with_tail : {false, true}) {
+    Tail t{0x42, with_tail, 5};
+    BitWriter bw;
+    Writer w(&bw);
+    ASSERT_TRUE(desc(w, t).ok());
+    EXPECT_EQ(bw.buffer().size(), 2u);
+    BitReader br(bw.buffer());
+    PositionMap map;
+    Reader r(br, map);
+    Tail back;
+    ASSERT_TRUE(desc(r, back).ok());
+    EXPECT_EQ(back.has_tail, with_tail);
+    EXPECT_EQ(back.tail, with_tail ? 5 : 0);
+    EXPECT_EQ(br.bits_left(), 0u);
+  }
+}
+
 }  // namespace
 }  // namespace v3c

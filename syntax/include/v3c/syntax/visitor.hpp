@@ -237,10 +237,16 @@ class Reader final : public Visitor {
   // Leaves a range after a failure inside it, positioned at its end.
   void abandon(Range& r);
 
+  // more_rbsp_data() of the spec: whether syntax follows before rbsp_trailing_bits. Reading
+  // records the answer in `present`, so that writing reproduces the same structure.
+  bool more_rbsp_data(bool& present) const {
+    present = br_.more_rbsp_data();
+    return present;
+  }
+
   uint64_t position() const { return br_.position(); }
   uint64_t bits_left() const { return br_.bits_left(); }
   bool byte_aligned() const { return br_.byte_aligned(); }
-  bool more_rbsp_data() const { return br_.more_rbsp_data(); }
   const BitReader& bits() const { return br_; }
   uint64_t file_bit() const override { return map_.file_bit(br_.position()); }
 
@@ -355,6 +361,8 @@ class Writer : public Visitor {
 
   Status enter(uint64_t n_bytes, const char* what, Range& r);
   Status leave(Range& r);
+
+  bool more_rbsp_data(const bool& present) const { return present; }
 
   uint64_t position() const { return pos_; }
   bool byte_aligned() const { return (pos_ & 7) == 0; }
