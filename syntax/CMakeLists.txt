@@ -1,10 +1,12 @@
 add_library(v3c_syntax
+  src/atlas_names.cpp
   src/bit_reader.cpp
   src/bit_writer.cpp
   src/event.cpp
   src/json_sink.cpp
   src/names.cpp
   src/rbsp.cpp
+  src/sei.cpp
   src/stats_sink.cpp
   src/status.cpp
   src/text_sinks.cpp

@@ -89,11 +89,35 @@ Status Reader::length_alignment(uint64_t start) {
 }
 
 Status Reader::rbsp_trailing_bits() {
+  trailing_ = TrailingBits::normal;
+  if (br_.bits_left() == 0) {
+    trailing_ = TrailingBits::absent;
+    diagnose(Severity::error, "rbsp-trailing-bits-missing",
+             "the RBSP ends without rbsp_trailing_bits (no rbsp_stop_one_bit)");
+    return {};
+  }
+  const uint64_t start = br_.position();
   bool one = false;
-  TRY(fixed(1, "rbsp_stop_one_bit", one, 1));
+  TRY(read_plain(1, "rbsp_stop_one_bit", one, Desc::f));
+  if (!one) {
+    trailing_ = TrailingBits::zero_stop;
+    diagnose_at(
+        start, Severity::error, "rbsp-trailing-bits-missing",
+        "rbsp_stop_one_bit is 0: the RBSP ends with zero bits instead of rbsp_trailing_bits");
+  }
   const auto k = static_cast<unsigned>((8 - (br_.position() & 7)) & 7);
   uint64_t zeros = 0;
   if (k) TRY(fixed(k, "rbsp_alignment_zero_bit", zeros, 0));
+  return {};
+}
+
+Status Reader::take_raw(uint64_t count, std::span<const uint8_t>& out) {
+  if (!br_.byte_aligned()) return fail("internal: a raw payload must start on a byte boundary");
+  if (count > br_.bits_left() / 8)
+    return fail(fmt::format("a payload of {} bytes runs past the end: {} bytes left", count,
+                            br_.bits_left() / 8));
+  out = std::span<const uint8_t>(br_.data() + br_.position() / 8, static_cast<size_t>(count));
+  br_.seek(br_.position() + count * 8);
   return {};
 }
 
@@ -166,7 +190,12 @@ Status Writer::length_alignment(uint64_t start) {
 }
 
 Status Writer::rbsp_trailing_bits() {
-  TRY(fixed(1, "rbsp_stop_one_bit", 1u, 1));
+  if (trailing_ == TrailingBits::absent) {
+    if (!byte_aligned())
+      return fail("an RBSP without rbsp_trailing_bits must end on a byte boundary");
+    return {};
+  }
+  TRY(fixed(1, "rbsp_stop_one_bit", trailing_ == TrailingBits::normal ? 1u : 0u, 1));
   const auto k = static_cast<unsigned>((8 - (pos_ & 7)) & 7);
   if (k) TRY(fixed(k, "rbsp_alignment_zero_bit", 0u, 0));
   return {};

@@ -30,6 +30,9 @@ void fuzz_one(const uint8_t* data, size_t size) {
   v3c::SampleStreamV3cUnit unit;
   v3c::Status st;
   uint64_t start = first;
+  v3c::AtlasStore written_sets;  // the writer's parameter sets, carried from unit to unit
+  v3c::UnitContext write_context;
+  write_context.atlas_sets = &written_sets;
   while (parser.next(unit, st)) {
     (void)json.take();
     if (!st.ok()) break;
@@ -38,8 +41,7 @@ void fuzz_one(const uint8_t* data, size_t size) {
     if (unit.payload_status.ok() && errors_before == 0) {
       v3c::BitWriter bits;
       v3c::Writer w(&bits);
-      const v3c::Status ws =
-          v3c::sample_stream_v3c_unit(w, unit, parser.header(), v3c::UnitContext{});
+      const v3c::Status ws = v3c::sample_stream_v3c_unit(w, unit, parser.header(), write_context);
       if (!ws.ok() || bits.buffer().size() != end - start ||
           !std::equal(bits.buffer().begin(), bits.buffer().end(), data + start)) {
         std::fprintf(stderr, "rewrite differs for the unit at byte %llu: %s\n",

@@ -51,9 +51,21 @@ TEST_P(EveryStream, ParsesWithoutErrorAndRewritesByteForByte) {
     ++units;
   }
   EXPECT_GE(units, 4u);
-  for (const auto& d : diags.kept())
+  // uvgVPCCenc 1.1.0 byte-aligns its ASPS without rbsp_trailing_bits when the last element ends
+  // on a byte boundary (its atlas_context.cpp writes uvg_bitstream_align there): exactly that
+  // one non-conformance is expected in the V-PCC streams, and nothing else anywhere.
+  const bool vpcc = GetParam().find("/vpcc/") != std::string::npos;
+  size_t expected = 0;
+  for (const auto& d : diags.kept()) {
+    if (vpcc && d.code == "rbsp-trailing-bits-missing" &&
+        d.path == "units[1].nal_units[0].atlas_sequence_parameter_set_rbsp") {
+      ++expected;
+      continue;
+    }
     ADD_FAILURE() << to_string(d.severity) << " " << d.code << " at " << d.path << ": "
                   << d.message;
+  }
+  EXPECT_EQ(expected, vpcc ? 1u : 0u);
 
   std::vector<uint8_t> written(static_cast<size_t>(writer.bytes_written()));
   std::rewind(out);

@@ -3,6 +3,10 @@ v3c_add_test(syntax_unit_test unit
   rbsp_test.cpp
   visitor_test.cpp
   sinks_test.cpp
-  v3c_roundtrip_test.cpp)
+  v3c_roundtrip_test.cpp
+  atlas_roundtrip_test.cpp)
 v3c_add_test(example_test unit example_test.cpp)
 add_dependencies(example_test v3c_make_example)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sei.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/vdmc_patches.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/vpcc_atlas.cmake OPTIONAL)

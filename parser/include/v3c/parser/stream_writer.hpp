@@ -9,7 +9,7 @@ namespace v3c {
 
 class StreamWriter {
  public:
-  explicit StreamWriter(std::FILE* out) : out_(out) {}
+  explicit StreamWriter(std::FILE* out) : out_(out) { context_.atlas_sets = &atlas_sets_; }
 
   [[nodiscard]] Status write_header(const SampleStreamV3cHeader& h);
   [[nodiscard]] Status write_unit(const SampleStreamV3cUnit& unit);
@@ -19,6 +19,7 @@ class StreamWriter {
   [[nodiscard]] Status flush(BitWriter& bits);
   std::FILE* out_;
   SampleStreamV3cHeader header_;
+  AtlasStore atlas_sets_;
   UnitContext context_;
   uint64_t written_ = 0;
 };

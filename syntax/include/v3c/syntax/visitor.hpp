@@ -47,6 +47,14 @@ constexpr uint64_t as_u64(const T& v) {
 }
 }  // namespace detail
 
+// How an RBSP ended. Some encoders write byte alignment (zero bits) where rbsp_trailing_bits
+// belong; the reader records what it found so that the writer can reproduce it exactly.
+enum class TrailingBits : uint8_t {
+  normal,     // rbsp_stop_one_bit, then zero bits
+  zero_stop,  // a zero bit where rbsp_stop_one_bit belongs, then zero bits
+  absent,     // the RBSP ended on a byte boundary with no trailing bits
+};
+
 // What the three visitors share: the scope stack (the path), diagnostics and event emission.
 class Visitor {
  public:
@@ -87,10 +95,22 @@ class Visitor {
 
   std::string path() const;
   const char* current_clause() const { return path_.empty() ? "" : path_.back().clause; }
+  // A visitor of a nested buffer (an RBSP) continues the path and the sink of its parent.
+  void continue_from(const Visitor& parent) {
+    path_ = parent.path_;
+    sink_ = parent.sink_;
+  }
   Sink* sink() const { return sink_; }
   void set_sink(Sink* s) { sink_ = s; }
   // Absolute position in the file of the next bit to be visited.
   virtual uint64_t file_bit() const = 0;
+
+  // An element that is not read through this visitor but is part of what it covers, such as an
+  // emulation_prevention_three_byte removed before the RBSP was parsed.
+  void note_element(const Name& name, Desc desc, unsigned width, uint64_t bit, uint64_t len,
+                    uint64_t value) {
+    emit(name, desc, width, bit, len, value, false, nullptr);
+  }
 
   // A failure at the current position, with the current path.
   Status fail(std::string message) const { return fail_at(file_bit(), std::move(message)); }
@@ -116,6 +136,18 @@ class Visitor {
     e.value = value;
     e.is_signed = is_signed;
     e.value_name = names ? names(value) : nullptr;
+    sink_->element(e);
+  }
+
+  void emit_inferred(const Name& name, uint64_t value, bool is_signed) {
+    if (!sink_) return;
+    Element e;
+    e.name = name;
+    e.desc = Desc::inferred;
+    e.bit = file_bit();
+    e.value = value;
+    e.is_signed = is_signed;
+    e.inferred = true;
     sink_->element(e);
   }
 
@@ -200,35 +232,32 @@ class Reader final : public Visitor {
   template <class T, class U>
   Status infer(const Name& name, T& field, U value) {
     field = static_cast<T>(value);
-    if (sink_) {
-      Element e;
-      e.name = name;
-      e.desc = Desc::inferred;
-      e.bit = file_bit();
-      e.value = detail::as_u64(field);
-      e.is_signed = std::is_signed_v<T> && !std::is_same_v<T, bool>;
-      e.inferred = true;
-      sink_->element(e);
-    }
+    emit_inferred(name, detail::as_u64(field), std::is_signed_v<T> && !std::is_same_v<T, bool>);
     return {};
   }
 
   Status byte_alignment();                  // alignment_bit_equal_to_one, then zero bits
   Status length_alignment(uint64_t start);  // zero bits up to a byte boundary counted from start
   Status rbsp_trailing_bits();              // rbsp_stop_one_bit, then rbsp_alignment_zero_bits
+  TrailingBits trailing_bits() const { return trailing_; }  // of the last rbsp_trailing_bits
 
   // Resizes a container to a count read from the stream, after checking that the bits left can
   // hold `count` entries of at least `min_bits` each.
   template <class Vec>
   Status resize(Vec& vec, uint64_t count, uint64_t min_bits, const char* what) {
-    const uint64_t per = min_bits ? min_bits : 1;
-    if (count > br_.bits_left() / per)
+    // Entries that may take no bits (inferred ones, min_bits 0) have a fixed bound instead.
+    if (min_bits == 0 ? count > kMaxUncodedEntries : count > br_.bits_left() / min_bits)
       return fail(std::string(what) + " count " + std::to_string(count) + " needs at least " +
-                  std::to_string(per) + " bits each, but only " + std::to_string(br_.bits_left()) +
-                  " bits are left");
+                  std::to_string(min_bits) + " bits each, but only " +
+                  std::to_string(br_.bits_left()) + " bits are left");
     vec.resize(static_cast<size_t>(count));
     return {};
   }
+  static constexpr uint64_t kMaxUncodedEntries = uint64_t{1} << 16;
+
+  // The next `count` bytes without an event (byte aligned): a payload that is parsed further
+  // in a buffer of its own, such as a NAL unit's RBSP.
+  Status take_raw(uint64_t count, std::span<const uint8_t>& out);
 
   // Enters a nested range of n_bytes; fails when it runs past the enclosing range.
   Status enter(uint64_t n_bytes, const char* what, Range& r);
@@ -277,6 +306,7 @@ class Reader final : public Visitor {
 
   BitReader& br_;
   const PositionMap& map_;
+  TrailingBits trailing_ = TrailingBits::normal;
 };
 
 // Writes a structure back to bits. With no BitWriter it only counts: that is the Measurer.
@@ -335,21 +365,15 @@ class Writer : public Visitor {
       return fail(to_string(name) + " is inferred to be " +
                   std::to_string(detail::as_u64(static_cast<T>(value))) +
                   " but the structure holds " + std::to_string(detail::as_u64(field)));
-    if (sink_) {
-      Element e;
-      e.name = name;
-      e.desc = Desc::inferred;
-      e.bit = file_bit();
-      e.value = detail::as_u64(field);
-      e.inferred = true;
-      sink_->element(e);
-    }
+    emit_inferred(name, detail::as_u64(field), std::is_signed_v<T> && !std::is_same_v<T, bool>);
     return {};
   }
 
   Status byte_alignment();
   Status length_alignment(uint64_t start);
   Status rbsp_trailing_bits();
+  // What rbsp_trailing_bits() writes: normal, or what the reader found in the input.
+  void set_trailing_bits(TrailingBits t) { trailing_ = t; }
 
   template <class Vec>
   Status resize(const Vec& vec, uint64_t count, uint64_t /*min_bits*/, const char* what) {
@@ -361,6 +385,11 @@ class Writer : public Visitor {
 
   Status enter(uint64_t n_bytes, const char* what, Range& r);
   Status leave(Range& r);
+  // Writes bytes without an event (the counterpart of Reader::take_raw).
+  void put_raw(std::span<const uint8_t> bytes) {
+    if (out_) out_->write_bytes(bytes);
+    pos_ += 8 * static_cast<uint64_t>(bytes.size());
+  }
 
   bool more_rbsp_data(const bool& present) const { return present; }
 
@@ -381,6 +410,7 @@ class Writer : public Visitor {
   BitWriter* out_;
   uint64_t base_;
   uint64_t pos_ = 0;
+  TrailingBits trailing_ = TrailingBits::normal;
 };
 
 // Counts the bits a structure takes, without writing them.

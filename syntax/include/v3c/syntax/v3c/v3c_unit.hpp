@@ -7,7 +7,9 @@
 #include <functional>
 #include <vector>
 
+#include "v3c/syntax/atlas/atlas_nal_unit.hpp"
 #include "v3c/syntax/bytes.hpp"
+#include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
 #include "v3c/syntax/v3c/sample_stream.hpp"
 #include "v3c/syntax/v3c/v3c_parameter_set.hpp"
@@ -26,7 +28,11 @@ enum class Depth : uint8_t {
 struct NalUnit {
   uint64_t ssnu_nal_unit_size = 0;
   NalUnitHeader header;
-  Bytes payload;  // the bytes after the header, emulation prevention included
+  bool rbsp_parsed = false;   // the RBSP was parsed (into `atlas`); else `payload` holds it
+  Bytes payload;              // the bytes after the header, emulation prevention included
+  std::vector<uint8_t> rbsp;  // reading: the RBSP the parsed structures point into
+  AtlasRbsp atlas;            // V3C_AD units
+  TrailingBits trailing_bits = TrailingBits::normal;  // as found in the input
 };
 
 struct NalSampleStream {
@@ -65,14 +71,60 @@ struct UnitContext {
   Depth depth = Depth::full;
   // The VPS with a given id, or nullptr if none was received.
   std::function<const V3cParameterSet*(unsigned)> vps_by_id;
+  // The atlas parameter sets received so far; the atlas units update it, reading and writing
+  // alike. Without it (nullptr) atlas RBSPs are not parsed.
+  AtlasStore* atlas_sets = nullptr;
 };
 
 NameFn nal_unit_type_names(uint64_t v3c_unit_type);
 // The video codec of a unit from the codec group of its VPS; HEVC when unknown.
 VideoCodec video_codec_of(const V3cParameterSet* vps);
 
+// The RBSP of a NAL unit, parsed in a buffer of its own: emulation-prevention bytes are removed
+// when reading (and reported as elements at their place in the file) and inserted when writing.
+template <class V, class N, class Parse>
+Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
+  const uint64_t start = v.file_bit();
+  std::vector<uint64_t> removed;  // RBSP byte positions before which an EPB stood
+  if constexpr (V::reading) {
+    std::span<const uint8_t> raw;
+    TRY(v.take_raw(payload_bytes, raw));
+    n.payload = Bytes(raw);
+    Rbsp r = extract_rbsp(raw, start / 8);
+    n.rbsp = std::move(r.bytes);
+    removed = r.map.removed_before;
+    BitReader bits(n.rbsp);
+    Reader sub(bits, r.map);
+    sub.continue_from(v);
+    TRY(parse(sub));
+    n.trailing_bits = sub.trailing_bits();
+    if (bits.bits_left() > 0)
+      sub.diagnose(Severity::error, "trailing-data",
+                   std::to_string(bits.bits_left()) + " bits follow the rbsp_trailing_bits");
+  } else {
+    BitWriter out;
+    Writer sub(&out, start);
+    sub.continue_from(v);
+    sub.set_trailing_bits(n.trailing_bits);
+    TRY(parse(sub));
+    const std::vector<uint8_t> bytes = insert_emulation_prevention(out.buffer());
+    for (size_t i = 0, k = 0; i < bytes.size(); ++i) {
+      if (i >= 2 && bytes[i] == 3 && bytes[i - 1] == 0 && bytes[i - 2] == 0) {
+        removed.push_back(i - k);
+        ++k;
+      }
+    }
+    v.put_raw(bytes);
+  }
+  for (size_t i = 0; i < removed.size(); ++i)
+    v.note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8,
+                   start + 8 * (removed[i] + i), 8, 3);
+  return {};
+}
+
 template <class V, class N>
-Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names, Depth depth) {
+Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names, Depth depth,
+                              uint64_t unit_type, AtlasParameterSets* atlas) {
   TRY(v.u(8 * size_bytes, "ssnu_nal_unit_size", n.ssnu_nal_unit_size));
   v.attribute("offset", v.file_bit() / 8);
   v.attribute("size", n.ssnu_nal_unit_size);
@@ -86,15 +138,30 @@ Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names
     return v.leave(r);
   }
   TRY(nal_unit_header(v, n.header, type_names));
-  (void)depth;  // the RBSP descriptors come with the atlas and V-DMC sub-bitstreams
-  TRY(v.bytes("nal_unit_payload", n.payload, n.ssnu_nal_unit_size - 2));
+  const uint64_t payload_bytes = n.ssnu_nal_unit_size - 2;
+  if constexpr (V::reading) {
+    n.rbsp_parsed = depth == Depth::full && unit_type == V3C_AD && atlas &&
+                    is_parsed_atlas_nal_unit(n.header.nal_unit_type);
+  }
+  if (!n.rbsp_parsed) {
+    TRY(v.bytes("nal_unit_payload", n.payload, payload_bytes));
+    return v.leave(r);
+  }
+  if (!atlas) return v.fail("internal: an atlas RBSP to write without its parameter sets");
+  TRY(nal_unit_rbsp(v, n, payload_bytes, [&](auto& sub) {
+    return atlas_rbsp(sub, n.atlas, n.header.nal_unit_type, *atlas);
+  }));
   return v.leave(r);
 }
 
 // The payload of V3C_AD, V3C_CAD, V3C_BMD and V3C_ADD units (ISO/IEC 23090-5 D.2).
 template <class V, class S>
-Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth) {
+Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, AtlasParameterSets* atlas) {
   TRY(sample_stream_nal_header(v, s.header));
+  if (unit_type == V3C_CAD && depth == Depth::full)
+    v.diagnose(Severity::info, "cad-not-parsed",
+               "common atlas data: its NAL units are listed, their RBSPs are not parsed (no public "
+               "syntax in the test models)");
   const NameFn type_names = nal_unit_type_names(unit_type);
   const unsigned size_bytes = s.header.size_bytes();
   if constexpr (V::reading) {
@@ -105,12 +172,14 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth) {
         return v.fail("a NAL unit size field needs " + std::to_string(size_bytes) +
                       " bytes, only " + std::to_string(v.bits_left() / 8) + " are left");
       s.nal_units.emplace_back();
-      TRY(sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth));
+      TRY(sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth, unit_type,
+                                 atlas));
     }
   } else {
     for (size_t k = 0; k < s.nal_units.size(); ++k) {
       auto scope = v.scope(Name("nal_units", k), "ISO/IEC 23090-5 D.2.2");
-      TRY(sample_stream_nal_unit(v, s.nal_units[k], size_bytes, type_names, depth));
+      TRY(sample_stream_nal_unit(v, s.nal_units[k], size_bytes, type_names, depth, unit_type,
+                                 atlas));
     }
   }
   return {};
@@ -171,7 +240,11 @@ Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
         "vuh_unit_type " + std::to_string(type) + " is reserved; its payload is kept as bytes");
   if (u.opaque_payload) return v.bytes("v3c_unit_payload", u.payload, payload_bytes);
   if (type == V3C_VPS) return v3c_parameter_set(v, u.vps);
-  if (is_nal_sample_stream_unit(type)) return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth);
+  if (is_nal_sample_stream_unit(type)) {
+    AtlasParameterSets* atlas =
+        ctx.atlas_sets ? &(*ctx.atlas_sets)[u.header.vuh_atlas_id] : nullptr;
+    return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, atlas);
+  }
   if constexpr (V::reading) {
     const V3cParameterSet* vps =
         ctx.vps_by_id ? ctx.vps_by_id(u.header.vuh_v3c_parameter_set_id) : nullptr;

@@ -1,0 +1,620 @@
+// The V-PCC patch data units of an atlas tile (ISO/IEC 23090-5 8.3.7.2 to 8.3.7.8, with the
+// point_local_reconstruction_data of 8.3.7.9), and the 2-D placement of each patch in the atlas
+// frame as the decoding process derives it (TilePatch2dPosX, TilePatch2dSizeX, ... of 9.2.7).
+//
+// Inter, merge and skip patches are coded against patches of reference atlas frames. Parsing
+// needs those only for point_local_reconstruction_data (its block count is the patch size,
+// which such a patch codes as a difference); deriving the placement needs them always. Both come
+// through a VpccTileState: one per tile, updated by each patch in order, reading and writing
+// alike, and holding the placements of the reference frames' co-located tiles.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "v3c/syntax/atlas/atlas_tile_header.hpp"
+#include "v3c/syntax/atlas/common.hpp"
+#include "v3c/syntax/atlas/tile_context.hpp"
+#include "v3c/syntax/atlas/vpcc_extensions.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+// atdu_patch_mode of I tiles (I_*) and of P tiles (P_*) of V-PCC.
+struct VpccPatchMode {
+  static constexpr unsigned I_INTRA = 0;
+  static constexpr unsigned I_RAW = 1;
+  static constexpr unsigned I_EOM = 2;
+  static constexpr unsigned I_END = 14;
+  static constexpr unsigned P_SKIP = 0;
+  static constexpr unsigned P_MERGE = 1;
+  static constexpr unsigned P_INTER = 2;
+  static constexpr unsigned P_INTRA = 3;
+  static constexpr unsigned P_RAW = 4;
+  static constexpr unsigned P_EOM = 5;
+  static constexpr unsigned P_END = 14;
+};
+
+// "I_RAW", "P_MERGE", ...; nullptr for a mode reserved in that tile type.
+constexpr const char* vpcc_patch_mode_name(uint64_t ath_type, uint64_t mode) {
+  constexpr std::array<const char*, 3> i_modes{"I_INTRA", "I_RAW", "I_EOM"};
+  constexpr std::array<const char*, 6> p_modes{"P_SKIP",  "P_MERGE", "P_INTER",
+                                               "P_INTRA", "P_RAW",   "P_EOM"};
+  if (mode == 14) return ath_type == I_TILE ? "I_END" : "P_END";
+  if (ath_type == I_TILE) return mode < i_modes.size() ? i_modes[mode] : nullptr;
+  if (ath_type == P_TILE) return mode < p_modes.size() ? p_modes[mode] : nullptr;
+  return nullptr;
+}
+
+struct PatchDataUnit {
+  uint32_t pdu_2d_pos_x = 0;
+  uint32_t pdu_2d_pos_y = 0;
+  uint32_t pdu_2d_size_x_minus1 = 0;
+  uint32_t pdu_2d_size_y_minus1 = 0;
+  uint32_t pdu_3d_offset_u = 0;
+  uint32_t pdu_3d_offset_v = 0;
+  uint32_t pdu_3d_offset_d = 0;
+  uint32_t pdu_3d_range_d = 0;
+  uint8_t pdu_projection_id = 0;
+  uint8_t pdu_orientation_index = 0;
+  bool pdu_lod_enabled_flag = false;
+  uint16_t pdu_lod_scale_x_minus1 = 0;
+  uint16_t pdu_lod_scale_y_idc = 0;
+  std::vector<PlrMapData> plrd;  // point_local_reconstruction_data by map; empty without PLR
+};
+
+struct InterPatchDataUnit {
+  uint8_t ipdu_ref_index = 0;
+  int32_t ipdu_patch_index = 0;
+  int32_t ipdu_2d_pos_x = 0;
+  int32_t ipdu_2d_pos_y = 0;
+  int32_t ipdu_2d_delta_size_x = 0;
+  int32_t ipdu_2d_delta_size_y = 0;
+  int32_t ipdu_3d_offset_u = 0;
+  int32_t ipdu_3d_offset_v = 0;
+  int32_t ipdu_3d_offset_d = 0;
+  int32_t ipdu_3d_range_d = 0;
+  std::vector<PlrMapData> plrd;
+};
+
+struct MergePatchDataUnit {
+  uint8_t mpdu_ref_index = 0;
+  bool mpdu_override_2d_params_flag = false;
+  bool mpdu_override_3d_params_flag = false;
+  bool mpdu_override_plr_flag = false;
+  int32_t mpdu_2d_pos_x = 0;
+  int32_t mpdu_2d_pos_y = 0;
+  int32_t mpdu_2d_delta_size_x = 0;
+  int32_t mpdu_2d_delta_size_y = 0;
+  int32_t mpdu_3d_offset_u = 0;
+  int32_t mpdu_3d_offset_v = 0;
+  int32_t mpdu_3d_offset_d = 0;
+  int32_t mpdu_3d_range_d = 0;
+  std::vector<PlrMapData> plrd;
+};
+
+struct SkipPatchDataUnit {};
+
+struct RawPatchDataUnit {
+  bool rpdu_patch_in_auxiliary_video_flag = false;
+  uint32_t rpdu_2d_pos_x = 0;
+  uint32_t rpdu_2d_pos_y = 0;
+  uint32_t rpdu_2d_size_x_minus1 = 0;
+  uint32_t rpdu_2d_size_y_minus1 = 0;
+  uint32_t rpdu_3d_offset_u = 0;
+  uint32_t rpdu_3d_offset_v = 0;
+  uint32_t rpdu_3d_offset_d = 0;
+  uint32_t rpdu_points_minus1 = 0;
+};
+
+// epdu_associated_patch_idx[i] and epdu_points[i].
+struct EomPatchAssociation {
+  uint32_t epdu_associated_patch_idx = 0;
+  uint32_t epdu_points = 0;
+};
+
+struct EomPatchDataUnit {
+  bool epdu_patch_in_auxiliary_video_flag = false;
+  uint32_t epdu_2d_pos_x = 0;
+  uint32_t epdu_2d_pos_y = 0;
+  uint32_t epdu_2d_size_x_minus1 = 0;
+  uint32_t epdu_2d_size_y_minus1 = 0;
+  uint32_t epdu_patch_count_minus1 = 0;
+  std::vector<EomPatchAssociation> associations;  // [i], epdu_patch_count_minus1 + 1 of them
+};
+
+// One patch: reading makes the alternative its patch mode names; monostate before that.
+using VpccPatch =
+    std::variant<std::monostate, PatchDataUnit, InterPatchDataUnit, MergePatchDataUnit,
+                 SkipPatchDataUnit, RawPatchDataUnit, EomPatchDataUnit>;
+
+// The syntax structure of each alternative of VpccPatch, by index.
+constexpr const char* vpcc_patch_structure_name(size_t index) {
+  constexpr std::array<const char*, 7> names{"no patch data unit",    "patch_data_unit",
+                                             "inter_patch_data_unit", "merge_patch_data_unit",
+                                             "skip_patch_data_unit",  "raw_patch_data_unit",
+                                             "eom_patch_data_unit"};
+  return index < names.size() ? names[index] : "?";
+}
+
+// The placement of a patch in the atlas frame, in atlas samples: TilePatch2dPosX/Y, and
+// TilePatch2dSizeX/Y in the patch's own axes, which pdu_orientation_index may transpose in the
+// atlas (atlas_size_x() and atlas_size_y() give its extent there). `known` is false when the
+// placement depends on a reference patch that was not given.
+struct VpccPatch2d {
+  int64_t pos_x = 0;
+  int64_t pos_y = 0;
+  int64_t size_x = 0;
+  int64_t size_y = 0;
+  uint8_t orientation = 0;  // pdu_orientation_index, inherited by predicted patches
+  bool known = false;
+  bool in_auxiliary_video = false;  // a raw or EOM patch placed in the auxiliary video instead
+
+  // FPO_SWAP, FPO_ROT90, FPO_ROT270 and FPO_MROT90 exchange the patch's width and height.
+  bool transposed() const {
+    return orientation == 1 || orientation == 2 || orientation == 4 || orientation == 6;
+  }
+  int64_t atlas_size_x() const { return transposed() ? size_y : size_x; }
+  int64_t atlas_size_y() const { return transposed() ? size_x : size_y; }
+};
+
+// What the patches of one tile need beyond the tile header and the parameter sets.
+struct VpccTileState {
+  // The placements of the patches of the co-located tile in each reference atlas frame, by
+  // reference index (the order of the tile's reference atlas frame list); nullptr or missing:
+  // that frame is not known.
+  std::vector<const std::vector<VpccPatch2d>*> references;
+  int64_t pred_patch_idx = 0;        // PredPatchIdx
+  std::vector<VpccPatch2d> patches;  // the tile's patches so far, by patch index
+  bool record = true;                // keep `patches` (a caller that needs none clears it)
+
+  void add(const VpccPatch2d& r) {
+    if (record) patches.push_back(r);
+  }
+
+  const VpccPatch2d* reference(unsigned ref_index, int64_t patch_index) const {
+    if (ref_index >= references.size() || !references[ref_index] || patch_index < 0) return nullptr;
+    const auto& ref = *references[ref_index];
+    return static_cast<uint64_t>(patch_index) < ref.size() ? &ref[static_cast<size_t>(patch_index)]
+                                                           : nullptr;
+  }
+};
+
+// PatchPackingBlockSize.
+inline int64_t vpcc_patch_packing_block_size(const AtlasTileContext& ctx) {
+  return int64_t{1} << ctx.asps.asps_log2_patch_packing_block_size;
+}
+
+// BlockCnt( xSize, ySize ): the patch packing blocks a patch of that size covers.
+inline uint64_t vpcc_block_count(const VpccPatch2d& r, const AtlasTileContext& ctx) {
+  const int64_t b = vpcc_patch_packing_block_size(ctx);
+  if (r.size_x <= 0 || r.size_y <= 0) return 0;
+  const auto x = static_cast<uint64_t>((r.size_x + b - 1) / b);
+  const auto y = static_cast<uint64_t>((r.size_y + b - 1) / b);
+  // Saturates: a count that large is refused by the resize of plr_data anyway.
+  if (x > UINT32_MAX || y > UINT32_MAX) return UINT64_MAX;
+  return x * y;
+}
+
+// NumRefIdxActive of the tile.
+inline unsigned vpcc_num_ref_idx_active(const AtlasTileContext& ctx) {
+  const AtlasTileHeader& ath = ctx.ath;
+  if (ath.ath_type != P_TILE && ath.ath_type != SKIP_TILE) return 0;
+  if (ath.ath_num_ref_idx_active_override_flag) return ath.ath_num_ref_idx_active_minus1 + 1;
+  const uint32_t entries = ath.active_ref_list(ctx.asps).num_ref_entries;
+  const uint32_t fallback = ctx.afps.afps_num_ref_idx_default_active_minus1 + 1;
+  return entries < fallback ? entries : fallback;
+}
+
+// AuxTileHeight[ TileIDToIndex[ ath_id ] ] > 0: the tile has rows in the auxiliary video.
+inline bool vpcc_tile_has_auxiliary_video(const AtlasTileContext& ctx) {
+  const TileLayout& t = ctx.afps.tiles;
+  for (size_t i = 0; i < t.tile_id.size() && i < t.auxiliary_video_tile_row_height.size(); ++i)
+    if (t.tile_id[i] == ctx.ath.ath_id) return t.auxiliary_video_tile_row_height[i] > 0;
+  return false;
+}
+
+// The bits of rpdu_3d_offset_u, _v, _d: ath_raw_3d_offset_axis_bit_count_minus1 + 1, that
+// element inferred, when not coded, as Max(0, asps_geometry_3d_bit_depth_minus1 -
+// asps_geometry_2d_bit_depth_minus1) - 1.
+inline unsigned vpcc_raw_3d_offset_bits(const AtlasTileContext& ctx) {
+  if (ctx.afps.afps_raw_3d_offset_bit_count_explicit_mode_flag)
+    return ctx.ath.ath_raw_3d_offset_axis_bit_count_minus1 + 1;
+  const int d3 = ctx.asps.asps_geometry_3d_bit_depth_minus1;
+  const int d2 = ctx.asps.asps_geometry_2d_bit_depth_minus1;
+  return d3 > d2 ? static_cast<unsigned>(d3 - d2) : 0u;
+}
+
+// The placement of each kind of patch. Inter, merge and skip patches take it from a reference
+// patch and move PredPatchIdx as the V-PCC test model does.
+inline VpccPatch2d vpcc_patch_2d(const PatchDataUnit& u, const AtlasTileContext& ctx) {
+  const int64_t b = vpcc_patch_packing_block_size(ctx);
+  VpccPatch2d r;
+  r.pos_x = int64_t{u.pdu_2d_pos_x} * b;
+  r.pos_y = int64_t{u.pdu_2d_pos_y} * b;
+  r.size_x = (int64_t{u.pdu_2d_size_x_minus1} + 1) << ctx.ath.ath_patch_size_x_info_quantizer;
+  r.size_y = (int64_t{u.pdu_2d_size_y_minus1} + 1) << ctx.ath.ath_patch_size_y_info_quantizer;
+  r.orientation = u.pdu_orientation_index;
+  r.known = true;
+  return r;
+}
+
+inline VpccPatch2d vpcc_patch_2d(const InterPatchDataUnit& u, const AtlasTileContext& ctx,
+                                 VpccTileState& s) {
+  const int64_t ref_patch_idx = s.pred_patch_idx + u.ipdu_patch_index;  // RefPatchIdx
+  s.pred_patch_idx = ref_patch_idx + 1;
+  const VpccPatch2d* ref = s.reference(u.ipdu_ref_index, ref_patch_idx);
+  if (!ref || !ref->known) return {};
+  const int64_t b = vpcc_patch_packing_block_size(ctx);
+  VpccPatch2d r = *ref;
+  r.pos_x += int64_t{u.ipdu_2d_pos_x} * b;
+  r.pos_y += int64_t{u.ipdu_2d_pos_y} * b;
+  r.size_x +=
+      int64_t{u.ipdu_2d_delta_size_x} * (int64_t{1} << ctx.ath.ath_patch_size_x_info_quantizer);
+  r.size_y +=
+      int64_t{u.ipdu_2d_delta_size_y} * (int64_t{1} << ctx.ath.ath_patch_size_y_info_quantizer);
+  return r;
+}
+
+inline VpccPatch2d vpcc_patch_2d(const MergePatchDataUnit& u, unsigned p,
+                                 const AtlasTileContext& ctx, VpccTileState& s) {
+  s.pred_patch_idx = p;
+  const VpccPatch2d* ref = s.reference(u.mpdu_ref_index, p);
+  if (!ref || !ref->known) return {};
+  VpccPatch2d r = *ref;
+  if (u.mpdu_override_2d_params_flag) {
+    const int64_t b = vpcc_patch_packing_block_size(ctx);
+    r.pos_x += int64_t{u.mpdu_2d_pos_x} * b;
+    r.pos_y += int64_t{u.mpdu_2d_pos_y} * b;
+    r.size_x +=
+        int64_t{u.mpdu_2d_delta_size_x} * (int64_t{1} << ctx.ath.ath_patch_size_x_info_quantizer);
+    r.size_y +=
+        int64_t{u.mpdu_2d_delta_size_y} * (int64_t{1} << ctx.ath.ath_patch_size_y_info_quantizer);
+  }
+  return r;
+}
+
+inline VpccPatch2d vpcc_patch_2d(const SkipPatchDataUnit&, unsigned p, VpccTileState& s) {
+  s.pred_patch_idx += p;
+  const VpccPatch2d* ref = s.reference(0, p);
+  return ref ? *ref : VpccPatch2d{};
+}
+
+// Raw and EOM patches are placed in whole patch packing blocks.
+inline VpccPatch2d vpcc_block_patch_2d(uint32_t pos_x, uint32_t pos_y, uint32_t size_x_minus1,
+                                       uint32_t size_y_minus1, bool in_auxiliary_video,
+                                       const AtlasTileContext& ctx) {
+  const int64_t b = vpcc_patch_packing_block_size(ctx);
+  VpccPatch2d r;
+  r.pos_x = int64_t{pos_x} * b;
+  r.pos_y = int64_t{pos_y} * b;
+  r.size_x = (int64_t{size_x_minus1} + 1) * b;
+  r.size_y = (int64_t{size_y_minus1} + 1) * b;
+  r.known = true;
+  r.in_auxiliary_video = in_auxiliary_video;
+  return r;
+}
+
+// Derives the placement of patch p, the next patch of the tile, from its parsed data unit, and
+// adds it to the state: for a caller that has the patches but did not visit them with the state.
+inline VpccPatch2d vpcc_derive_patch_2d(VpccTileState& s, const VpccPatch& patch, unsigned p,
+                                        const AtlasTileContext& ctx) {
+  VpccPatch2d r;
+  if (const auto* pdu = std::get_if<PatchDataUnit>(&patch)) {
+    r = vpcc_patch_2d(*pdu, ctx);
+  } else if (const auto* ipdu = std::get_if<InterPatchDataUnit>(&patch)) {
+    r = vpcc_patch_2d(*ipdu, ctx, s);
+  } else if (const auto* mpdu = std::get_if<MergePatchDataUnit>(&patch)) {
+    r = vpcc_patch_2d(*mpdu, p, ctx, s);
+  } else if (const auto* spdu = std::get_if<SkipPatchDataUnit>(&patch)) {
+    r = vpcc_patch_2d(*spdu, p, s);
+  } else if (const auto* rpdu = std::get_if<RawPatchDataUnit>(&patch)) {
+    r = vpcc_block_patch_2d(rpdu->rpdu_2d_pos_x, rpdu->rpdu_2d_pos_y, rpdu->rpdu_2d_size_x_minus1,
+                            rpdu->rpdu_2d_size_y_minus1, rpdu->rpdu_patch_in_auxiliary_video_flag,
+                            ctx);
+  } else if (const auto* epdu = std::get_if<EomPatchDataUnit>(&patch)) {
+    r = vpcc_block_patch_2d(epdu->epdu_2d_pos_x, epdu->epdu_2d_pos_y, epdu->epdu_2d_size_x_minus1,
+                            epdu->epdu_2d_size_y_minus1, epdu->epdu_patch_in_auxiliary_video_flag,
+                            ctx);
+  }
+  s.add(r);
+  return r;
+}
+
+namespace detail {
+
+inline Status vpcc_no_miv_extension(const Visitor& v, const AtlasTileContext& ctx,
+                                    const char* what) {
+  if (ctx.asps.asps_miv_extension_present_flag)
+    return v.fail(std::string(what) + " (ISO/IEC 23090-12) is not parsed by this version");
+  return {};
+}
+
+// The reference index of an inter or merge patch: coded when NumRefIdxActive > 1, else 0.
+template <class V, class T>
+Status vpcc_ref_index(V& v, const char* name, T& field, const AtlasTileContext& ctx) {
+  const unsigned active = vpcc_num_ref_idx_active(ctx);
+  if (active > 1) {
+    TRY(v.ue(name, field));
+    if (field >= active)
+      v.diagnose(Severity::error, "ref-index-range",
+                 std::string(name) + " " + std::to_string(field) +
+                     " shall be less than NumRefIdxActive (" + std::to_string(active) + ")");
+  } else {
+    TRY(v.infer(name, field, 0));
+  }
+  return {};
+}
+
+// point_local_reconstruction_data of a patch whose size depends on a reference patch.
+template <class V, class D>
+Status vpcc_predicted_plr_data(V& v, D& plrd, const VpccPatch2d& r, const AtlasTileContext& ctx,
+                               const char* what) {
+  if (!r.known)
+    return v.fail(std::string("point_local_reconstruction_data of this ") + what +
+                  " needs the size of its reference patch, and the reference atlas frame was not "
+                  "given to this parse");
+  return point_local_reconstruction_data(v, plrd, ctx.asps.plr, vpcc_block_count(r, ctx));
+}
+
+}  // namespace detail
+
+template <class V, class U>
+Status patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s) {
+  auto scope = v.scope("patch_data_unit", "ISO/IEC 23090-5 8.3.7.3");
+  const AtlasSequenceParameterSet& asps = ctx.asps;
+  const AtlasTileHeader& ath = ctx.ath;
+  TRY(v.ue("pdu_2d_pos_x", u.pdu_2d_pos_x));
+  TRY(v.ue("pdu_2d_pos_y", u.pdu_2d_pos_y));
+  TRY(v.ue("pdu_2d_size_x_minus1", u.pdu_2d_size_x_minus1));
+  TRY(v.ue("pdu_2d_size_y_minus1", u.pdu_2d_size_y_minus1));
+  const unsigned uv_bits = asps.asps_geometry_3d_bit_depth_minus1 + 1u;
+  TRY(v.u(uv_bits, "pdu_3d_offset_u", u.pdu_3d_offset_u));
+  TRY(v.u(uv_bits, "pdu_3d_offset_v", u.pdu_3d_offset_v));
+  if (ath.ath_pos_min_d_quantizer > uv_bits)
+    return v.fail("ath_pos_min_d_quantizer " + std::to_string(ath.ath_pos_min_d_quantizer) +
+                  " leaves pdu_3d_offset_d fewer than 0 bits");
+  TRY(v.u(uv_bits - ath.ath_pos_min_d_quantizer, "pdu_3d_offset_d", u.pdu_3d_offset_d));
+  if (asps.asps_normal_axis_max_delta_value_enabled_flag) {
+    const unsigned depth =
+        (asps.asps_geometry_2d_bit_depth_minus1 < asps.asps_geometry_3d_bit_depth_minus1
+             ? asps.asps_geometry_2d_bit_depth_minus1
+             : asps.asps_geometry_3d_bit_depth_minus1) +
+        1u;
+    if (ath.ath_pos_delta_max_d_quantizer > depth)
+      return v.fail("ath_pos_delta_max_d_quantizer " +
+                    std::to_string(ath.ath_pos_delta_max_d_quantizer) +
+                    " leaves pdu_3d_range_d fewer than 0 bits");
+    TRY(v.u(depth - ath.ath_pos_delta_max_d_quantizer, "pdu_3d_range_d", u.pdu_3d_range_d));
+  }
+  TRY(v.u(ceil_log2(uint64_t{asps.asps_max_number_projections_minus1} + 1), "pdu_projection_id",
+          u.pdu_projection_id));
+  if (u.pdu_projection_id > asps.asps_max_number_projections_minus1)
+    v.diagnose(Severity::error, "value-range",
+               "pdu_projection_id " + std::to_string(u.pdu_projection_id) +
+                   " exceeds asps_max_number_projections_minus1");
+  TRY(v.u(asps.asps_use_eight_orientations_flag ? 3 : 1, "pdu_orientation_index",
+          u.pdu_orientation_index));
+  if (ctx.afps.afps_lod_mode_enabled_flag) {
+    TRY(v.u(1, "pdu_lod_enabled_flag", u.pdu_lod_enabled_flag));
+  } else {
+    TRY(v.infer("pdu_lod_enabled_flag", u.pdu_lod_enabled_flag, 0));
+  }
+  if (u.pdu_lod_enabled_flag) {
+    TRY(v.ue("pdu_lod_scale_x_minus1", u.pdu_lod_scale_x_minus1));
+    TRY(v.ue("pdu_lod_scale_y_idc", u.pdu_lod_scale_y_idc));
+  }
+  const VpccPatch2d r = vpcc_patch_2d(u, ctx);
+  if (asps.asps_plr_enabled_flag)
+    TRY(point_local_reconstruction_data(v, u.plrd, asps.plr, vpcc_block_count(r, ctx)));
+  TRY(detail::vpcc_no_miv_extension(v, ctx, "pdu_miv_extension"));
+  s.add(r);
+  return {};
+}
+
+template <class V, class U>
+Status inter_patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s) {
+  auto scope = v.scope("inter_patch_data_unit", "ISO/IEC 23090-5 8.3.7.6");
+  TRY(detail::vpcc_ref_index(v, "ipdu_ref_index", u.ipdu_ref_index, ctx));
+  TRY(v.se("ipdu_patch_index", u.ipdu_patch_index));
+  TRY(v.se("ipdu_2d_pos_x", u.ipdu_2d_pos_x));
+  TRY(v.se("ipdu_2d_pos_y", u.ipdu_2d_pos_y));
+  TRY(v.se("ipdu_2d_delta_size_x", u.ipdu_2d_delta_size_x));
+  TRY(v.se("ipdu_2d_delta_size_y", u.ipdu_2d_delta_size_y));
+  TRY(v.se("ipdu_3d_offset_u", u.ipdu_3d_offset_u));
+  TRY(v.se("ipdu_3d_offset_v", u.ipdu_3d_offset_v));
+  TRY(v.se("ipdu_3d_offset_d", u.ipdu_3d_offset_d));
+  if (ctx.asps.asps_normal_axis_max_delta_value_enabled_flag)
+    TRY(v.se("ipdu_3d_range_d", u.ipdu_3d_range_d));
+  const VpccPatch2d r = vpcc_patch_2d(u, ctx, s);
+  if (ctx.asps.asps_plr_enabled_flag)
+    TRY(detail::vpcc_predicted_plr_data(v, u.plrd, r, ctx, "inter patch"));
+  TRY(detail::vpcc_no_miv_extension(v, ctx, "ipdu_miv_extension"));
+  s.add(r);
+  return {};
+}
+
+template <class V, class U>
+Status merge_patch_data_unit(V& v, U& u, unsigned p, const AtlasTileContext& ctx,
+                             VpccTileState& s) {
+  auto scope = v.scope("merge_patch_data_unit", "ISO/IEC 23090-5 8.3.7.5");
+  const bool plr = ctx.asps.asps_plr_enabled_flag;
+  bool override_plr = false;  // overridePlrFlag
+  TRY(detail::vpcc_ref_index(v, "mpdu_ref_index", u.mpdu_ref_index, ctx));
+  TRY(v.u(1, "mpdu_override_2d_params_flag", u.mpdu_override_2d_params_flag));
+  if (u.mpdu_override_2d_params_flag) {
+    TRY(v.se("mpdu_2d_pos_x", u.mpdu_2d_pos_x));
+    TRY(v.se("mpdu_2d_pos_y", u.mpdu_2d_pos_y));
+    TRY(v.se("mpdu_2d_delta_size_x", u.mpdu_2d_delta_size_x));
+    TRY(v.se("mpdu_2d_delta_size_y", u.mpdu_2d_delta_size_y));
+    override_plr = plr;
+  } else {
+    TRY(v.u(1, "mpdu_override_3d_params_flag", u.mpdu_override_3d_params_flag));
+    if (u.mpdu_override_3d_params_flag) {
+      TRY(v.se("mpdu_3d_offset_u", u.mpdu_3d_offset_u));
+      TRY(v.se("mpdu_3d_offset_v", u.mpdu_3d_offset_v));
+      TRY(v.se("mpdu_3d_offset_d", u.mpdu_3d_offset_d));
+      if (ctx.asps.asps_normal_axis_max_delta_value_enabled_flag)
+        TRY(v.se("mpdu_3d_range_d", u.mpdu_3d_range_d));
+      if (plr) {
+        TRY(v.u(1, "mpdu_override_plr_flag", u.mpdu_override_plr_flag));
+        override_plr = u.mpdu_override_plr_flag;
+      }
+    }
+  }
+  const VpccPatch2d r = vpcc_patch_2d(u, p, ctx, s);
+  if (override_plr && plr) TRY(detail::vpcc_predicted_plr_data(v, u.plrd, r, ctx, "merge patch"));
+  TRY(detail::vpcc_no_miv_extension(v, ctx, "mpdu_miv_extension"));
+  s.add(r);
+  return {};
+}
+
+template <class V, class U>
+Status skip_patch_data_unit(V& v, U& u, unsigned p, VpccTileState& s) {
+  auto scope = v.scope("skip_patch_data_unit", "ISO/IEC 23090-5 8.3.7.4");
+  s.add(vpcc_patch_2d(u, p, s));
+  return {};
+}
+
+template <class V, class U>
+Status raw_patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s) {
+  auto scope = v.scope("raw_patch_data_unit", "ISO/IEC 23090-5 8.3.7.7");
+  if (vpcc_tile_has_auxiliary_video(ctx)) {
+    TRY(v.u(1, "rpdu_patch_in_auxiliary_video_flag", u.rpdu_patch_in_auxiliary_video_flag));
+  } else {
+    TRY(v.infer("rpdu_patch_in_auxiliary_video_flag", u.rpdu_patch_in_auxiliary_video_flag, 0));
+  }
+  TRY(v.ue("rpdu_2d_pos_x", u.rpdu_2d_pos_x));
+  TRY(v.ue("rpdu_2d_pos_y", u.rpdu_2d_pos_y));
+  TRY(v.ue("rpdu_2d_size_x_minus1", u.rpdu_2d_size_x_minus1));
+  TRY(v.ue("rpdu_2d_size_y_minus1", u.rpdu_2d_size_y_minus1));
+  const unsigned bits = vpcc_raw_3d_offset_bits(ctx);
+  if (bits > 32) return v.fail("rpdu_3d_offset_u would be longer than 32 bits");
+  TRY(v.u(bits, "rpdu_3d_offset_u", u.rpdu_3d_offset_u));
+  TRY(v.u(bits, "rpdu_3d_offset_v", u.rpdu_3d_offset_v));
+  TRY(v.u(bits, "rpdu_3d_offset_d", u.rpdu_3d_offset_d));
+  TRY(v.ue("rpdu_points_minus1", u.rpdu_points_minus1));
+  s.add(vpcc_block_patch_2d(u.rpdu_2d_pos_x, u.rpdu_2d_pos_y, u.rpdu_2d_size_x_minus1,
+                            u.rpdu_2d_size_y_minus1, u.rpdu_patch_in_auxiliary_video_flag, ctx));
+  return {};
+}
+
+template <class V, class U>
+Status eom_patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s) {
+  auto scope = v.scope("eom_patch_data_unit", "ISO/IEC 23090-5 8.3.7.8");
+  if (vpcc_tile_has_auxiliary_video(ctx)) {
+    TRY(v.u(1, "epdu_patch_in_auxiliary_video_flag", u.epdu_patch_in_auxiliary_video_flag));
+  } else {
+    TRY(v.infer("epdu_patch_in_auxiliary_video_flag", u.epdu_patch_in_auxiliary_video_flag, 0));
+  }
+  TRY(v.ue("epdu_2d_pos_x", u.epdu_2d_pos_x));
+  TRY(v.ue("epdu_2d_pos_y", u.epdu_2d_pos_y));
+  TRY(v.ue("epdu_2d_size_x_minus1", u.epdu_2d_size_x_minus1));
+  TRY(v.ue("epdu_2d_size_y_minus1", u.epdu_2d_size_y_minus1));
+  TRY(v.ue("epdu_patch_count_minus1", u.epdu_patch_count_minus1));
+  const uint64_t count = uint64_t{u.epdu_patch_count_minus1} + 1;
+  TRY(v.resize(u.associations, count, 2, "epdu_patch_count_minus1"));
+  for (uint64_t i = 0; i < count; ++i) {
+    auto& a = u.associations[i];
+    TRY(v.ue(Name("epdu_associated_patch_idx", i), a.epdu_associated_patch_idx));
+    TRY(v.ue(Name("epdu_points", i), a.epdu_points));
+  }
+  s.add(vpcc_block_patch_2d(u.epdu_2d_pos_x, u.epdu_2d_pos_y, u.epdu_2d_size_x_minus1,
+                            u.epdu_2d_size_y_minus1, u.epdu_patch_in_auxiliary_video_flag, ctx));
+  return {};
+}
+
+namespace detail {
+
+// The index of alternative T in VpccPatch.
+template <class T, size_t I = 0>
+constexpr size_t vpcc_patch_index() {
+  if constexpr (std::is_same_v<T, std::variant_alternative_t<I, VpccPatch>>) {
+    return I;
+  } else {
+    return vpcc_patch_index<T, I + 1>();
+  }
+}
+
+// The alternative T of a patch: made when reading, looked up when writing, where a patch that
+// holds another alternative is a clear failure.
+template <class T, class V, class P, class F>
+Status vpcc_patch_as(V& v, P& patch, unsigned p, uint64_t ath_type, unsigned mode, F visit) {
+  if constexpr (V::reading) {
+    return visit(patch.template emplace<T>());
+  } else {
+    auto* t = std::get_if<T>(&patch);
+    if (!t)
+      return v.fail("patch " + std::to_string(p) + " has atdu_patch_mode " + std::to_string(mode) +
+                    " (" + vpcc_patch_mode_name(ath_type, mode) + "), which needs a " +
+                    vpcc_patch_structure_name(vpcc_patch_index<T>()) +
+                    ", but the structure holds a " + vpcc_patch_structure_name(patch.index()));
+    return visit(*t);
+  }
+}
+
+}  // namespace detail
+
+// patch_information_data( tileID, patchIdx, patchMode ) (ISO/IEC 23090-5 8.3.7.2), within the
+// scope the tile data unit opened. `s` is the tile's state: patches visit it in order.
+template <class V, class P>
+Status vpcc_patch_information_data(V& v, P& patch, unsigned p, unsigned patch_mode,
+                                   const AtlasTileContext& ctx, VpccTileState& s) {
+  using M = VpccPatchMode;
+  const uint32_t type = ctx.ath.ath_type;
+  if (type != I_TILE && type != P_TILE) {
+    const char* name = atlas_tile_type_name(type);
+    return v.fail("ath_type " + std::to_string(type) + " (" + (name ? name : "reserved") +
+                  ") has no V-PCC patch data units");
+  }
+  const char* mode_name = vpcc_patch_mode_name(type, patch_mode);
+  if (!mode_name || patch_mode == M::I_END)
+    return v.fail("atdu_patch_mode " + std::to_string(patch_mode) + " of patch " +
+                  std::to_string(p) + " is " + (mode_name ? "the end mode" : "reserved") + " in a" +
+                  (type == I_TILE ? "n I_TILE" : " P_TILE") + ": no patch data unit");
+  const bool raw = type == I_TILE ? patch_mode == M::I_RAW : patch_mode == M::P_RAW;
+  const bool eom = type == I_TILE ? patch_mode == M::I_EOM : patch_mode == M::P_EOM;
+  if (raw && !ctx.asps.asps_raw_patch_enabled_flag)
+    v.diagnose(Severity::error, "raw-patch-disabled",
+               std::string(mode_name) + " patch while asps_raw_patch_enabled_flag is 0");
+  if (eom && !ctx.asps.asps_eom_patch_enabled_flag)
+    v.diagnose(Severity::error, "eom-patch-disabled",
+               std::string(mode_name) + " patch while asps_eom_patch_enabled_flag is 0");
+  const bool intra = type == I_TILE ? patch_mode == M::I_INTRA : patch_mode == M::P_INTRA;
+  if (raw)
+    return detail::vpcc_patch_as<RawPatchDataUnit>(
+        v, patch, p, type, patch_mode, [&](auto& u) { return raw_patch_data_unit(v, u, ctx, s); });
+  if (eom)
+    return detail::vpcc_patch_as<EomPatchDataUnit>(
+        v, patch, p, type, patch_mode, [&](auto& u) { return eom_patch_data_unit(v, u, ctx, s); });
+  if (intra)
+    return detail::vpcc_patch_as<PatchDataUnit>(
+        v, patch, p, type, patch_mode, [&](auto& u) { return patch_data_unit(v, u, ctx, s); });
+  if (patch_mode == M::P_INTER)
+    return detail::vpcc_patch_as<InterPatchDataUnit>(v, patch, p, type, patch_mode, [&](auto& u) {
+      return inter_patch_data_unit(v, u, ctx, s);
+    });
+  if (patch_mode == M::P_MERGE)
+    return detail::vpcc_patch_as<MergePatchDataUnit>(v, patch, p, type, patch_mode, [&](auto& u) {
+      return merge_patch_data_unit(v, u, p, ctx, s);
+    });
+  return detail::vpcc_patch_as<SkipPatchDataUnit>(
+      v, patch, p, type, patch_mode, [&](auto& u) { return skip_patch_data_unit(v, u, p, s); });
+}
+
+// The form atlas_tile_data_unit calls today: a state of its own for this one patch, so no
+// reference frames and no earlier patches. Everything parses except the
+// point_local_reconstruction_data of inter and merge patches, which fails clearly.
+template <class V, class P>
+Status vpcc_patch_information_data(V& v, P& patch, unsigned p, unsigned patch_mode,
+                                   const AtlasTileContext& ctx) {
+  VpccTileState s;
+  s.record = false;
+  return vpcc_patch_information_data(v, patch, p, patch_mode, ctx, s);
+}
+
+}  // namespace v3c
