@@ -54,9 +54,23 @@ Status measure_extension_payload(const V3cParameterSet& vps, size_t i, uint64_t&
 }
 }  // namespace
 
-Status finalize_sizes(SampleStreamV3cUnit& s) {
+Status finalize_sizes(SampleStreamV3cUnit& s, AtlasStore* atlas_sets) {
   V3cUnit& u = s.unit;
-  for (auto& n : u.nal_stream.nal_units) n.ssnu_nal_unit_size = 2 + n.payload.size();
+  AtlasStore local_sets;
+  AtlasStore& sets = atlas_sets ? *atlas_sets : local_sets;
+  AtlasStore measure_sets = sets;  // as they were before this unit
+  for (auto& n : u.nal_stream.nal_units) {
+    if (!n.rbsp_parsed) {
+      n.ssnu_nal_unit_size = 2 + n.payload.size();
+      continue;
+    }
+    // A parsed RBSP: its size is what it writes, emulation prevention included.
+    BitWriter bits;
+    Writer w(&bits);
+    w.set_trailing_bits(n.trailing_bits);
+    TRY(atlas_rbsp(w, n.atlas, n.header.nal_unit_type, sets[u.header.vuh_atlas_id]));
+    n.ssnu_nal_unit_size = 2 + insert_emulation_prevention(bits.buffer()).size();
+  }
   for (auto& n : u.video.nal_units)
     n.nal_unit_length = static_cast<uint32_t>(nal_header_bytes(u.video.codec) + n.payload.size());
   auto& vps = u.vps;
@@ -74,8 +88,10 @@ Status finalize_sizes(SampleStreamV3cUnit& s) {
     vps.vps_extension_count = static_cast<uint8_t>(vps.extensions.size());
     vps.vps_extension_length_minus1 = static_cast<uint32_t>(total - 1);
   }
+  UnitContext ctx;
+  ctx.atlas_sets = &measure_sets;
   Measurer m;
-  TRY(v3c_unit(m, u, 4 + u.payload.size(), UnitContext{}));
+  TRY(v3c_unit(m, u, 4 + u.payload.size(), ctx));
   s.ssvu_v3c_unit_size = m.bits() / 8;
   return {};
 }

@@ -148,23 +148,10 @@ SampleStreamV3cUnit round_trip_unit(V3cUnit u, StatsSink* stats = nullptr) {
   write_ctx.atlas_sets = &write_sets;
   SampleStreamV3cUnit s;
   s.unit = std::move(u);
-  // NAL unit sizes depend on emulation prevention: find each from what it writes.
-  for (auto& n : s.unit.nal_stream.nal_units) {
-    AtlasParameterSets& sets = write_sets[s.unit.header.vuh_atlas_id];
-    BitWriter bw;
-    Writer w(&bw);
-    EXPECT_TRUE(atlas_rbsp(w, n.atlas, n.header.nal_unit_type, sets).ok());
-    n.ssnu_nal_unit_size = 2 + insert_emulation_prevention(bw.buffer()).size();
-  }
-  write_sets.clear();
-  Measurer m;
   {
-    AtlasStore measure_sets;
-    UnitContext ctx;
-    ctx.atlas_sets = &measure_sets;
-    s.ssvu_v3c_unit_size = 4;
-    EXPECT_TRUE(v3c_unit(m, s.unit, 4, ctx).ok());
-    s.ssvu_v3c_unit_size = m.bits() / 8;
+    AtlasStore size_sets;
+    const Status fs = finalize_sizes(s, &size_sets);
+    EXPECT_TRUE(fs.ok()) << fs.describe();
   }
   BitWriter bw;
   Writer w(&bw, 0, stats);

@@ -25,7 +25,9 @@ class StreamWriter {
 };
 
 // Sets every size field of a unit (ssvu_v3c_unit_size, NAL unit sizes, VPS extension lengths)
-// from what its content measures, for streams built by hand.
-[[nodiscard]] Status finalize_sizes(SampleStreamV3cUnit& unit);
+// from what its content measures, for streams built by hand. Parsed atlas RBSPs are measured
+// with the parameter sets of `atlas_sets` (those of earlier units; nullptr: none), which the
+// unit's own parameter sets then update.
+[[nodiscard]] Status finalize_sizes(SampleStreamV3cUnit& unit, AtlasStore* atlas_sets = nullptr);
 
 }  // namespace v3c
