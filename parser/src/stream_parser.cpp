@@ -8,7 +8,7 @@ StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, 
     : file_(file), options_(options), bits_(file), reader_(bits_, map_, sink) {
   context_.depth = options_.depth;
   context_.vps_by_id = [this](unsigned id) { return vps_.get(id); };
-  context_.atlas_sets = &atlas_sets_;
+  context_.parameter_sets = &parameter_sets_;
 }
 
 Status StreamParser::read_header() {

@@ -54,11 +54,11 @@ Status measure_extension_payload(const V3cParameterSet& vps, size_t i, uint64_t&
 }
 }  // namespace
 
-Status finalize_sizes(SampleStreamV3cUnit& s, AtlasStore* atlas_sets) {
+Status finalize_sizes(SampleStreamV3cUnit& s, ParameterSetStore* parameter_sets) {
   V3cUnit& u = s.unit;
-  AtlasStore local_sets;
-  AtlasStore& sets = atlas_sets ? *atlas_sets : local_sets;
-  AtlasStore measure_sets = sets;  // as they were before this unit
+  ParameterSetStore local_sets;
+  ParameterSetStore& sets = parameter_sets ? *parameter_sets : local_sets;
+  ParameterSetStore measure_sets = sets;  // as they were before this unit
   for (auto& n : u.nal_stream.nal_units) {
     if (!n.rbsp_parsed) {
       n.ssnu_nal_unit_size = 2 + n.payload.size();
@@ -68,7 +68,7 @@ Status finalize_sizes(SampleStreamV3cUnit& s, AtlasStore* atlas_sets) {
     BitWriter bits;
     Writer w(&bits);
     w.set_trailing_bits(n.trailing_bits);
-    TRY(atlas_rbsp(w, n.atlas, n.header.nal_unit_type, sets[u.header.vuh_atlas_id]));
+    TRY(sub_bitstream_rbsp(w, n, u.header.vuh_unit_type, sets[u.header.vuh_atlas_id]));
     n.ssnu_nal_unit_size = 2 + insert_emulation_prevention(bits.buffer()).size();
   }
   for (auto& n : u.video.nal_units)
@@ -89,7 +89,7 @@ Status finalize_sizes(SampleStreamV3cUnit& s, AtlasStore* atlas_sets) {
     vps.vps_extension_length_minus1 = static_cast<uint32_t>(total - 1);
   }
   UnitContext ctx;
-  ctx.atlas_sets = &measure_sets;
+  ctx.parameter_sets = &measure_sets;
   Measurer m;
   TRY(v3c_unit(m, u, 4 + u.payload.size(), ctx));
   s.ssvu_v3c_unit_size = m.bits() / 8;

@@ -30,9 +30,9 @@ void fuzz_one(const uint8_t* data, size_t size) {
   v3c::SampleStreamV3cUnit unit;
   v3c::Status st;
   uint64_t start = first;
-  v3c::AtlasStore written_sets;  // the writer's parameter sets, carried from unit to unit
+  v3c::ParameterSetStore written_sets;  // the writer's parameter sets, carried from unit to unit
   v3c::UnitContext write_context;
-  write_context.atlas_sets = &written_sets;
+  write_context.parameter_sets = &written_sets;
   while (parser.next(unit, st)) {
     (void)json.take();
     if (!st.ok()) break;

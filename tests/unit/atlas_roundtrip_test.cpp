@@ -143,13 +143,13 @@ SampleStreamV3cUnit round_trip_unit(V3cUnit u, StatsSink* stats = nullptr) {
   SampleStreamV3cHeader h;
   h.ssvh_unit_size_precision_bytes_minus1 = 3;
   static std::deque<std::vector<uint8_t>> keep;
-  AtlasStore write_sets;
+  ParameterSetStore write_sets;
   UnitContext write_ctx;
-  write_ctx.atlas_sets = &write_sets;
+  write_ctx.parameter_sets = &write_sets;
   SampleStreamV3cUnit s;
   s.unit = std::move(u);
   {
-    AtlasStore size_sets;
+    ParameterSetStore size_sets;
     const Status fs = finalize_sizes(s, &size_sets);
     EXPECT_TRUE(fs.ok()) << fs.describe();
   }
@@ -163,18 +163,18 @@ SampleStreamV3cUnit round_trip_unit(V3cUnit u, StatsSink* stats = nullptr) {
   PositionMap map;
   DiagnosticCollector diags;
   Reader r(br, map, &diags);
-  AtlasStore read_sets;
+  ParameterSetStore read_sets;
   UnitContext read_ctx;
-  read_ctx.atlas_sets = &read_sets;
+  read_ctx.parameter_sets = &read_sets;
   SampleStreamV3cUnit back;
   EXPECT_TRUE(sample_stream_v3c_unit(r, back, h, read_ctx).ok());
   EXPECT_TRUE(back.payload_status.ok()) << back.payload_status.describe();
   EXPECT_EQ(br.bits_left(), 0u);
   for (const auto& d : diags.kept()) ADD_FAILURE() << d.code << " " << d.path << ": " << d.message;
 
-  AtlasStore again_sets;
+  ParameterSetStore again_sets;
   UnitContext again_ctx;
-  again_ctx.atlas_sets = &again_sets;
+  again_ctx.parameter_sets = &again_sets;
   BitWriter bw2;
   Writer w2(&bw2);
   EXPECT_TRUE(sample_stream_v3c_unit(w2, back, h, again_ctx).ok());
@@ -246,9 +246,9 @@ TEST(AtlasRoundTrip, TileOfAMissingFrameParameterSetIsAnError) {
   u.nal_stream.nal_units.push_back(parsed_nal(1, tile));
   BitWriter bw;
   Writer w(&bw);
-  AtlasStore sets;
-  EXPECT_TRUE(atlas_rbsp(w, u.nal_stream.nal_units[0].atlas, 36, sets[0]).ok());
-  const Status st = atlas_rbsp(w, u.nal_stream.nal_units[1].atlas, 1, sets[0]);
+  ParameterSetStore sets;
+  EXPECT_TRUE(atlas_rbsp(w, u.nal_stream.nal_units[0].atlas, 36, sets[0].atlas).ok());
+  const Status st = atlas_rbsp(w, u.nal_stream.nal_units[1].atlas, 1, sets[0].atlas);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message.find("names no atlas frame parameter set"), std::string::npos);
 }

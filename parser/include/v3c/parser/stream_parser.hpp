@@ -45,7 +45,7 @@ class StreamParser {
   Reader reader_;
   SampleStreamV3cHeader header_;
   VpsStore vps_;
-  AtlasStore atlas_sets_;
+  ParameterSetStore parameter_sets_;
   UnitContext context_;
   uint64_t index_ = 0;
   uint64_t next_index_ = 0;

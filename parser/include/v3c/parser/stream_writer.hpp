@@ -9,7 +9,7 @@ namespace v3c {
 
 class StreamWriter {
  public:
-  explicit StreamWriter(std::FILE* out) : out_(out) { context_.atlas_sets = &atlas_sets_; }
+  explicit StreamWriter(std::FILE* out) : out_(out) { context_.parameter_sets = &parameter_sets_; }
 
   [[nodiscard]] Status write_header(const SampleStreamV3cHeader& h);
   [[nodiscard]] Status write_unit(const SampleStreamV3cUnit& unit);
@@ -19,15 +19,15 @@ class StreamWriter {
   [[nodiscard]] Status flush(BitWriter& bits);
   std::FILE* out_;
   SampleStreamV3cHeader header_;
-  AtlasStore atlas_sets_;
+  ParameterSetStore parameter_sets_;
   UnitContext context_;
   uint64_t written_ = 0;
 };
 
 // Sets every size field of a unit (ssvu_v3c_unit_size, NAL unit sizes, VPS extension lengths)
-// from what its content measures, for streams built by hand. Parsed atlas RBSPs are measured
-// with the parameter sets of `atlas_sets` (those of earlier units; nullptr: none), which the
-// unit's own parameter sets then update.
-[[nodiscard]] Status finalize_sizes(SampleStreamV3cUnit& unit, AtlasStore* atlas_sets = nullptr);
+// from what its content measures, for streams built by hand. Parsed RBSPs are measured with
+// the parameter sets of `sets` (those of earlier units; nullptr: none), which the unit's own
+// parameter sets then update.
+[[nodiscard]] Status finalize_sizes(SampleStreamV3cUnit& unit, ParameterSetStore* sets = nullptr);
 
 }  // namespace v3c

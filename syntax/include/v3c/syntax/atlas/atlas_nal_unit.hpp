@@ -5,7 +5,6 @@
 
 #include <array>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <variant>
 
@@ -43,9 +42,6 @@ struct AtlasParameterSets {
     return id < afps.size() && afps[id] ? &*afps[id] : nullptr;
   }
 };
-
-// Parameter sets of every atlas of the stream, by vuh_atlas_id.
-using AtlasStore = std::map<unsigned, AtlasParameterSets>;
 
 constexpr bool is_atlas_tile_layer(unsigned t) { return t <= 11 || (t >= 16 && t <= 27); }
 

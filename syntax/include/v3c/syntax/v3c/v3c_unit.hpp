@@ -7,10 +7,10 @@
 #include <functional>
 #include <vector>
 
-#include "v3c/syntax/atlas/atlas_nal_unit.hpp"
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
+#include "v3c/syntax/v3c/parameter_set_store.hpp"
 #include "v3c/syntax/v3c/sample_stream.hpp"
 #include "v3c/syntax/v3c/v3c_parameter_set.hpp"
 #include "v3c/syntax/v3c/v3c_unit_header.hpp"
@@ -28,10 +28,12 @@ enum class Depth : uint8_t {
 struct NalUnit {
   uint64_t ssnu_nal_unit_size = 0;
   NalUnitHeader header;
-  bool rbsp_parsed = false;   // the RBSP was parsed (into `atlas`); else `payload` holds it
-  Bytes payload;              // the bytes after the header, emulation prevention included
-  std::vector<uint8_t> rbsp;  // reading: the RBSP the parsed structures point into
-  AtlasRbsp atlas;            // V3C_AD units
+  bool rbsp_parsed = false;       // the RBSP was parsed (into the member of its unit type)
+  Bytes payload;                  // the bytes after the header, emulation prevention included
+  std::vector<uint8_t> rbsp;      // reading: the RBSP the parsed structures point into
+  AtlasRbsp atlas;                // V3C_AD units
+  BaseMeshRbsp base_mesh;         // V3C_BMD units
+  DisplacementRbsp displacement;  // V3C_ADD units
   TrailingBits trailing_bits = TrailingBits::normal;  // as found in the input
 };
 
@@ -71,9 +73,10 @@ struct UnitContext {
   Depth depth = Depth::full;
   // The VPS with a given id, or nullptr if none was received.
   std::function<const V3cParameterSet*(unsigned)> vps_by_id;
-  // The atlas parameter sets received so far; the atlas units update it, reading and writing
-  // alike. Without it (nullptr) atlas RBSPs are not parsed.
-  AtlasStore* atlas_sets = nullptr;
+  // The parameter sets of the NAL sub-bitstreams received so far; the atlas, base-mesh and
+  // displacement units update it, reading and writing alike. Without it (nullptr) their RBSPs
+  // are not parsed.
+  ParameterSetStore* parameter_sets = nullptr;
 };
 
 NameFn nal_unit_type_names(uint64_t v3c_unit_type);
@@ -122,9 +125,39 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
   return {};
 }
 
+// Whether this version parses the RBSP of a NAL unit of this type in a unit of this type.
+constexpr bool is_parsed_nal_unit(uint64_t unit_type, unsigned nal_unit_type) {
+  switch (unit_type) {
+    case V3C_AD:
+      return is_parsed_atlas_nal_unit(nal_unit_type);
+    case V3C_BMD:
+      return is_parsed_base_mesh_nal_unit(nal_unit_type);
+    case V3C_ADD:
+      return is_parsed_displacement_nal_unit(nal_unit_type);
+    default:
+      return false;
+  }
+}
+
+// The RBSP of a NAL unit is_parsed_nal_unit() accepts, with the parameter sets of its atlas.
+template <class V, class N>
+Status sub_bitstream_rbsp(V& v, N& n, uint64_t unit_type, SubBitstreamSets& sets) {
+  const unsigned type = n.header.nal_unit_type;
+  switch (unit_type) {
+    case V3C_AD:
+      return atlas_rbsp(v, n.atlas, type, sets.atlas);
+    case V3C_BMD:
+      return base_mesh_rbsp(v, n.base_mesh, type, sets.base_mesh);
+    case V3C_ADD:
+      return displacement_rbsp(v, n.displacement, type, sets.displacement);
+    default:
+      return v.fail("internal: no RBSP syntax for this unit type");
+  }
+}
+
 template <class V, class N>
 Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names, Depth depth,
-                              uint64_t unit_type, AtlasParameterSets* atlas) {
+                              uint64_t unit_type, SubBitstreamSets* sets) {
   TRY(v.u(8 * size_bytes, "ssnu_nal_unit_size", n.ssnu_nal_unit_size));
   v.attribute("offset", v.file_bit() / 8);
   v.attribute("size", n.ssnu_nal_unit_size);
@@ -140,23 +173,22 @@ Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names
   TRY(nal_unit_header(v, n.header, type_names));
   const uint64_t payload_bytes = n.ssnu_nal_unit_size - 2;
   if constexpr (V::reading) {
-    n.rbsp_parsed = depth == Depth::full && unit_type == V3C_AD && atlas &&
-                    is_parsed_atlas_nal_unit(n.header.nal_unit_type);
+    n.rbsp_parsed =
+        depth == Depth::full && sets && is_parsed_nal_unit(unit_type, n.header.nal_unit_type);
   }
   if (!n.rbsp_parsed) {
     TRY(v.bytes("nal_unit_payload", n.payload, payload_bytes));
     return v.leave(r);
   }
-  if (!atlas) return v.fail("internal: an atlas RBSP to write without its parameter sets");
-  TRY(nal_unit_rbsp(v, n, payload_bytes, [&](auto& sub) {
-    return atlas_rbsp(sub, n.atlas, n.header.nal_unit_type, *atlas);
-  }));
+  if (!sets) return v.fail("internal: a parsed RBSP to write without its parameter sets");
+  TRY(nal_unit_rbsp(v, n, payload_bytes,
+                    [&](auto& sub) { return sub_bitstream_rbsp(sub, n, unit_type, *sets); }));
   return v.leave(r);
 }
 
 // The payload of V3C_AD, V3C_CAD, V3C_BMD and V3C_ADD units (ISO/IEC 23090-5 D.2).
 template <class V, class S>
-Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, AtlasParameterSets* atlas) {
+Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstreamSets* sets) {
   TRY(sample_stream_nal_header(v, s.header));
   if (unit_type == V3C_CAD && depth == Depth::full)
     v.diagnose(Severity::info, "cad-not-parsed",
@@ -173,13 +205,13 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, AtlasParam
                       " bytes, only " + std::to_string(v.bits_left() / 8) + " are left");
       s.nal_units.emplace_back();
       TRY(sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth, unit_type,
-                                 atlas));
+                                 sets));
     }
   } else {
     for (size_t k = 0; k < s.nal_units.size(); ++k) {
       auto scope = v.scope(Name("nal_units", k), "ISO/IEC 23090-5 D.2.2");
       TRY(sample_stream_nal_unit(v, s.nal_units[k], size_bytes, type_names, depth, unit_type,
-                                 atlas));
+                                 sets));
     }
   }
   return {};
@@ -241,9 +273,9 @@ Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
   if (u.opaque_payload) return v.bytes("v3c_unit_payload", u.payload, payload_bytes);
   if (type == V3C_VPS) return v3c_parameter_set(v, u.vps);
   if (is_nal_sample_stream_unit(type)) {
-    AtlasParameterSets* atlas =
-        ctx.atlas_sets ? &(*ctx.atlas_sets)[u.header.vuh_atlas_id] : nullptr;
-    return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, atlas);
+    SubBitstreamSets* sets =
+        ctx.parameter_sets ? &(*ctx.parameter_sets)[u.header.vuh_atlas_id] : nullptr;
+    return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, sets);
   }
   if constexpr (V::reading) {
     const V3cParameterSet* vps =
