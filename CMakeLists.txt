@@ -24,6 +24,9 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(syntax)
 add_subdirectory(parser)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/decoder/CMakeLists.txt)
+  add_subdirectory(decoder)
+endif()
 add_subdirectory(cli)
 add_subdirectory(streams)
 
