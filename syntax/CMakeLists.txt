@@ -3,7 +3,9 @@ add_library(v3c_syntax
   src/bit_reader.cpp
   src/bit_writer.cpp
   src/event.cpp
+  src/hevc_tools.cpp
   src/json_sink.cpp
+  src/mesh_codec_names.cpp
   src/names.cpp
   src/rbsp.cpp
   src/sei.cpp

@@ -9,6 +9,10 @@
 
 namespace v3c {
 
+// The name of a bmsps_intra_mesh_codec_id ("mpeg_edgebreaker", "draco"), or nullptr if it has
+// none.
+const char* mesh_codec_name(uint64_t codec_id);
+
 struct MeshCodecPayload {
   Bytes data;
 };
