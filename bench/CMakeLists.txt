@@ -1,3 +1,5 @@
 # Benchmark helpers; run the benchmark with scripts/bench.sh.
 add_executable(v3c_make_big_stream make_big_stream.cpp)
 target_link_libraries(v3c_make_big_stream PRIVATE v3c::parser v3c::warnings)
+add_executable(v3c_atlas_bench atlas_bench.cpp)
+target_link_libraries(v3c_atlas_bench PRIVATE v3c::parser v3c::warnings)

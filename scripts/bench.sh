@@ -11,6 +11,9 @@
 #   b) the same on a 4x smaller stream                          (peak RSS must not grow)
 #   c) v3c parse MID --format json|ndjson -o OUT, MID ~100 MB    (MB/s of JSON output)
 #   d) v3c rewrite BIG -o OUT                                    (MB/s)
+#   e) atlas data of >= 1M patches, made with our Writer from the V-PCC and a V-DMC stream's
+#      atlas (v3c_atlas_bench make): patch data units per second through the Reader with no
+#      sink (v3c_atlas_bench read), and v3c parse --format json on it (MB/s of JSON)
 # Each figure is the best of $V3C_BENCH_RUNS runs (default 3). Wall time is taken with a
 # nanosecond clock around the command; peak RSS is "Maximum resident set size" from
 # /usr/bin/time -v. Writes the results to docs/benchmarks.md.
@@ -27,6 +30,10 @@ OUT_MD="$ROOT/docs/benchmarks.md"
 
 # Targets.
 FRAMING_TARGET_MBS=1000      # >= 1 GB/s at --depth units
+ATLAS_PATCHES=1000000        # patches in each atlas benchmark stream
+PDU_TARGET=5000000           # >= 5M patch data units per second, Reader with no sink
+JSON_TARGET_MBS=50           # >= 50 MB/s of JSON on the atlas stream
+ATLAS_SOURCES=(vpcc/bunny_vox9_RA_4f.vpcc vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc)
 RSS_GROWTH_SLACK_KB=4096     # big-file peak RSS may exceed the 4x smaller file's by 25% + 4 MiB
 
 die() { echo "bench.sh: $*" >&2; exit 1; }
@@ -47,9 +54,10 @@ fi
 BUILD_TYPE="$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$BUILD_DIR/CMakeCache.txt")"
 [[ "$BUILD_TYPE" == "Release" ]] ||
   die "$BUILD_DIR is a '$BUILD_TYPE' build; give a Release build directory (or a new one)"
-cmake --build "$BUILD_DIR" -j"$(nproc)" --target v3c_cli v3c_make_big_stream >/dev/null
+cmake --build "$BUILD_DIR" -j"$(nproc)" --target v3c_cli v3c_make_big_stream v3c_atlas_bench >/dev/null
 V3C="$BUILD_DIR/cli/v3c"
 MAKE_BIG="$BUILD_DIR/bench/v3c_make_big_stream"
+ATLAS_BENCH="$BUILD_DIR/bench/v3c_atlas_bench"
 [[ -x "$V3C" && -x "$MAKE_BIG" ]] || die "build did not produce $V3C and $MAKE_BIG"
 COMPILER="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$BUILD_DIR/CMakeCache.txt")"
 COMPILER_VERSION="$("$COMPILER" --version | head -n1)"
@@ -132,7 +140,35 @@ if cmp -s "$WORK/big.v3c" "$WORK/rewritten.v3c"; then
 else
   REWRITE_IDENTICAL="**differs from the input**"
 fi
-rm -f "$WORK/rewritten.v3c"
+rm -f "$WORK/rewritten.v3c" "$WORK/big.v3c"
+
+echo "e) atlas data: patch data units per second, JSON"
+ATLAS_ROWS=""
+PDU_OK=1
+JSON_OK=1
+PDU_WORST=""
+JSON_WORST=""
+for rel in "${ATLAS_SOURCES[@]}"; do
+  src="$STREAMS_DIR/$rel"
+  [[ -f "$src" ]] || die "missing $src"
+  "$ATLAS_BENCH" make "$src" "$WORK/atlas.v3c" "$ATLAS_PATCHES" >"$WORK/make.txt"
+  patches="$(sed -n 's/^patches=//p' "$WORK/make.txt")"
+  bytes="$(sed -n 's/^bytes=//p' "$WORK/make.txt")"
+  "$ATLAS_BENCH" read "$WORK/atlas.v3c" "$RUNS" >"$WORK/read.txt"
+  read_s="$(sed -n 's/^seconds=//p' "$WORK/read.txt")"
+  pdus="$(sed -n 's/^pdus_per_second=//p' "$WORK/read.txt")"
+  measure "$WORK/atlas.json" "$V3C" parse "$WORK/atlas.v3c" --format json -o "$WORK/atlas.json"
+  json_bytes="$(stat -c %s "$WORK/atlas.json")"
+  json_mbs="$(mbs "$json_bytes" "$BEST_S")"
+  rm -f "$WORK/atlas.json" "$WORK/atlas.v3c"
+  ((pdus >= PDU_TARGET)) || PDU_OK=0
+  ((json_mbs >= JSON_TARGET_MBS)) || JSON_OK=0
+  if [[ -z "$PDU_WORST" ]] || ((pdus < PDU_WORST)); then PDU_WORST="$pdus"; fi
+  if [[ -z "$JSON_WORST" ]] || ((json_mbs < JSON_WORST)); then JSON_WORST="$json_mbs"; fi
+  ATLAS_ROWS+="| e) atlas of \`$rel\`, Reader, no sink | $patches patches, $(mb "$bytes") MB | $read_s | **$(awk -v p="$pdus" 'BEGIN {printf "%.2f", p / 1e6}')M patch data units/s** | |
+| e) the same, \`parse --format json -o OUT\` | $(mb "$bytes") MB -> $(mb "$json_bytes") MB JSON | $BEST_S | **$json_mbs MB/s** of output | $(mib "$BEST_RSS_KB") MiB |
+"
+done
 
 # --- verdicts -----------------------------------------------------------------------------------
 if ((FRAME_BIG_MBS >= FRAMING_TARGET_MBS)); then
@@ -147,6 +183,17 @@ if ((FRAME_BIG_RSS <= RSS_LIMIT)); then
 else
   MEM_OK=0
   MEM_VERDICT="**MISSED**: peak RSS grows with the file: $(mib "$FRAME_SMALL_RSS") MiB for $(mb "$SMALL_SIZE") MB, $(mib "$FRAME_BIG_RSS") MiB for $(mb "$BIG_SIZE") MB (about $(awk -v r="$FRAME_BIG_RSS" -v b="$BIG_SIZE" 'BEGIN {printf "%.0f", r * 1024 * 100 / b}')% of the file size stays resident)."
+fi
+
+if ((PDU_OK)); then
+  PDU_VERDICT="**met**: at least $(awk -v p="$PDU_WORST" 'BEGIN {printf "%.2f", p / 1e6}')M patch data units/s (target >= $((PDU_TARGET / 1000000))M)."
+else
+  PDU_VERDICT="**MISSED**: $(awk -v p="$PDU_WORST" 'BEGIN {printf "%.2f", p / 1e6}')M patch data units/s on one stream, below the target of $((PDU_TARGET / 1000000))M."
+fi
+if ((JSON_OK)); then
+  JSON_VERDICT="**met**: at least $JSON_WORST MB/s of JSON on the atlas streams (target >= $JSON_TARGET_MBS MB/s)."
+else
+  JSON_VERDICT="**MISSED**: $JSON_WORST MB/s of JSON on one atlas stream, below the target of $JSON_TARGET_MBS MB/s."
 fi
 
 # --- report -------------------------------------------------------------------------------------
@@ -166,13 +213,16 @@ TABLE="| measurement | input | seconds (best of $RUNS) | throughput | peak RSS |
 | b) the same, 4x smaller file | $(mb "$SMALL_SIZE") MB | $FRAME_SMALL_S | $FRAME_SMALL_MBS MB/s of input | **$(mib "$FRAME_SMALL_RSS") MiB** |
 | c) \`parse --format json -o OUT\` (depth full) | $(mb "$MID_SIZE") MB -> $(mb "$JSON_BYTES") MB JSON | $JSON_S | **$JSON_MBS MB/s** of output ($JSON_IN_MBS MB/s of input) | $(mib "$JSON_RSS") MiB |
 | c) \`parse --format ndjson -o OUT\` (depth full) | $(mb "$MID_SIZE") MB -> $(mb "$NDJSON_BYTES") MB NDJSON | $NDJSON_S | **$NDJSON_MBS MB/s** of output ($NDJSON_IN_MBS MB/s of input) | $(mib "$NDJSON_RSS") MiB |
-| d) \`rewrite -o OUT\` | $(mb "$BIG_SIZE") MB | $REWRITE_S | **$REWRITE_MBS MB/s** of input | $(mib "$REWRITE_RSS") MiB |"
+| d) \`rewrite -o OUT\` | $(mb "$BIG_SIZE") MB | $REWRITE_S | **$REWRITE_MBS MB/s** of input | $(mib "$REWRITE_RSS") MiB |
+${ATLAS_ROWS%$'\n'}"
 
 echo
 echo "$TABLE"
 echo
 echo "framing speed target: $SPEED_VERDICT"
 echo "flat memory target:   $MEM_VERDICT"
+echo "patch data units:     $PDU_VERDICT"
+echo "atlas JSON:           $JSON_VERDICT"
 
 mkdir -p "$(dirname "$OUT_MD")"
 {
@@ -199,6 +249,14 @@ a size, so every file below is a valid stream of real units:
   element per NAL unit, so the output is small next to the input.
 - **d) rewrite**: \`v3c rewrite BIG -o OUT\` (parse at full depth and write back) on the
   $(mb "$BIG_SIZE") MB stream, file bytes / wall seconds. The output was $REWRITE_IDENTICAL.
+- **e) atlas data**: \`v3c_atlas_bench make\` (bench/atlas_bench.cpp) parses the atlas of a real
+  stream at full depth and writes, through our Writer, a stream of its VPS and atlas units
+  whose tile layers repeat the source's until there are at least $ATLAS_PATCHES patches (no
+  video). \`v3c_atlas_bench read\` then parses it at full depth with no sink, in process, and
+  counts patch data units of every mode per second (best of $RUNS); \`v3c parse --format json\`
+  on the same file gives JSON MB/s (output bytes / wall seconds, parsing included). The V-PCC
+  source has ~250 patches a tile; the V-DMC one has a few mesh patches a tile, so its figure
+  includes more tile-layer and NAL-unit overhead per patch.
 
 Each figure is the best (shortest) of $RUNS runs; peak RSS is the largest "Maximum resident set
 size" that \`/usr/bin/time -v\` reported over the runs. Wall time comes from a nanosecond clock
@@ -227,6 +285,8 @@ $TABLE
 
 - Framing at \`--depth units\` >= 1 GB/s: $SPEED_VERDICT
 - Memory independent of file size at \`--depth units\`: $MEM_VERDICT
+- Patch data units through the Reader with no sink >= 5M/s on one core: $PDU_VERDICT
+- JSON of the atlas streams >= 50 MB/s: $JSON_VERDICT
 EOF
   if ((MEM_OK == 0)); then
     cat <<'EOF'

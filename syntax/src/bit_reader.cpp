@@ -13,7 +13,7 @@ uint64_t PositionMap::file_bit(uint64_t bit) const {
   return base_bit + bit + 8 * n;
 }
 
-uint64_t BitReader::read(unsigned n) {
+uint64_t BitReader::read_slow(unsigned n) {
   if (n == 0) return 0;
   if (n > 64 || n > end_ - pos_) {
     error_ = true;
@@ -23,16 +23,6 @@ uint64_t BitReader::read(unsigned n) {
   uint64_t value = 0;
   uint64_t pos = pos_;
   unsigned left = n;
-  // Whole-word fast path: 8 bytes hold any 57-bit field at any bit offset.
-  const uint64_t byte = pos >> 3;
-  const unsigned off = static_cast<unsigned>(pos & 7);
-  if (left <= 57 && byte + 8 <= (size_bits_ >> 3)) {
-    uint64_t w = 0;
-    for (int i = 0; i < 8; ++i) w = (w << 8) | data_[byte + static_cast<uint64_t>(i)];
-    value = (w << off) >> (64 - left);
-    pos_ += n;
-    return value;
-  }
   while (left > 0) {
     const unsigned in_byte = 8 - static_cast<unsigned>(pos & 7);
     const unsigned take = std::min(in_byte, left);
@@ -52,7 +42,7 @@ uint64_t BitReader::peek(unsigned n) const {
   return copy.error_ ? 0 : v;
 }
 
-uint64_t BitReader::read_ue() {
+uint64_t BitReader::read_ue_slow() {
   unsigned zeros = 0;
   while (true) {
     if (pos_ >= end_) {

@@ -5,17 +5,20 @@ namespace v3c {
 Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset) {
   Rbsp out;
   out.map.base_bit = file_offset * 8;
-  out.bytes.reserve(payload.size());
+  out.bytes.resize(payload.size());
+  uint8_t* dst = out.bytes.data();
+  size_t n = 0;
   unsigned zeros = 0;
-  for (uint8_t b : payload) {
+  for (const uint8_t b : payload) {
     if (zeros >= 2 && b == 0x03) {
-      out.map.removed_before.push_back(out.bytes.size());
+      out.map.removed_before.push_back(n);
       zeros = 0;
       continue;
     }
-    out.bytes.push_back(b);
+    dst[n++] = b;
     zeros = b == 0 ? zeros + 1 : 0;
   }
+  out.bytes.resize(n);
   return out;
 }
 

@@ -452,7 +452,8 @@ auto tile_desc(const TileCase& c) {
         v, l.header, c.nal_unit_type, [&c](uint32_t) { return &c.asps; },
         [&c](uint32_t) { return &c.afps; }, asps, afps));
     const AtlasTileContext ctx{*asps, *afps, l.header, c.nal_unit_type};
-    TRY(atlas_tile_data_unit(v, l.data, ctx));
+    VpccTileState state;
+    TRY(atlas_tile_data_unit(v, l.data, ctx, state));
     return v.rbsp_trailing_bits();
   };
 }
@@ -663,6 +664,69 @@ TEST(VpccAtlas, PredictedPatchesWithPlrThroughTheTileState) {
   BitWriter bw;
   Writer w(&bw);
   const Status st = vpcc_patch_information_data(w, patches[0], 0, M::P_INTER, ctx);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("reference"), std::string::npos) << st.error().message;
+}
+
+// Across tile layers: an inter patch with point local reconstruction finds its reference patch
+// in the frame its tile's reference list names (AFOC - 1 here), through the atlas frames the
+// layers share, reading and writing alike; without that frame it fails clearly.
+TEST(VpccAtlas, InterPatchWithPlrPredictsFromTheReferenceAtlasFrame) {
+  const TileCase c{vpcc_asps(true), vpcc_afps(false), kIdrNLp};
+  AtlasTileLayer f0 = intra_tile(c);  // patch 0: 2 x 3 blocks
+  f0.header.ath_atlas_frm_order_cnt_lsb = 0xFFFF;
+  AtlasTileLayer f1;
+  f1.header = tile_header(P_TILE, c.afps);
+  f1.header.ath_atlas_frm_order_cnt_lsb = 0;  // wraps: AFOC 0x10000, its first reference 0xFFFF
+  f1.data.atdu_patch_mode = {VpccPatchMode::P_INTER, VpccPatchMode::P_END};
+  InterPatchDataUnit i;
+  i.ipdu_ref_index = 0;
+  i.ipdu_patch_index = 0;
+  i.ipdu_2d_delta_size_y = 16;  // 3 blocks high grown by 16 samples: 2 x 4 = 8 blocks
+  i.plrd.resize(2);
+  i.plrd[0].plrd_level = true;  // inferred: 8 blocks <= 64
+  i.plrd[0].plrd_present_flag = true;
+  i.plrd[0].plrd_mode_minus1 = 3;
+  i.plrd[1].plrd_level = false;
+  i.plrd[1].plrd_present_block_flag = {1, 0, 0, 0, 0, 0, 0, 1};
+  i.plrd[1].plrd_block_mode_minus1 = {1, 0, 0, 0, 0, 0, 0, 0};
+  f1.data.vpcc = {i};
+
+  const auto find_asps = [&c](uint32_t) { return &c.asps; };
+  const auto find_afps = [&c](uint32_t) { return &c.afps; };
+  AtlasFrameCounter written;
+  std::vector<std::vector<uint8_t>> layers;
+  for (const auto* l : {&f0, &f1}) {
+    BitWriter bw;
+    Writer w(&bw);
+    const unsigned type = l == &f0 ? kIdrNLp : kTrailR;
+    const Status st = atlas_tile_layer_rbsp(w, *l, type, find_asps, find_afps, written);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    layers.push_back(bw.take());
+  }
+  AtlasFrameCounter read;
+  std::vector<AtlasTileLayer> back(2);
+  for (size_t k = 0; k < 2; ++k) {
+    BitReader br(layers[k]);
+    PositionMap map;
+    DiagnosticCollector diags;
+    Reader r(br, map, &diags);
+    const Status st =
+        atlas_tile_layer_rbsp(r, back[k], k == 0 ? kIdrNLp : kTrailR, find_asps, find_afps, read);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    EXPECT_EQ(diags.count(Severity::error), 0u);
+  }
+  const auto& ib = std::get<InterPatchDataUnit>(back[1].data.vpcc[0]);
+  EXPECT_EQ(ib.plrd[1].plrd_present_block_flag.size(), 8u);
+  EXPECT_EQ(ib.plrd[0].plrd_mode_minus1, 3);
+
+  // The P tile alone, with no earlier frame: its reference patch is unknown.
+  AtlasFrameCounter fresh;
+  BitReader br(layers[1]);
+  PositionMap map;
+  Reader r(br, map);
+  AtlasTileLayer alone;
+  const Status st = atlas_tile_layer_rbsp(r, alone, kTrailR, find_asps, find_afps, fresh);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message.find("reference"), std::string::npos) << st.error().message;
 }

@@ -2,8 +2,10 @@
 // from the start of the range; PositionMap turns them into absolute file positions.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -27,9 +29,28 @@ class BitReader {
 
   // Reads n bits (0..64) MSB first. Past the end: returns 0, sets the error flag and leaves the
   // position at the end.
-  uint64_t read(unsigned n);
+  uint64_t read(unsigned n) {
+    // Fast path: 8 bytes at the current byte hold any field of up to 57 bits.
+    if (n - 1 < 57 && n <= end_ - pos_ && (pos_ >> 3) + 8 <= (size_bits_ >> 3)) {
+      const uint64_t value = (word() << (pos_ & 7)) >> (64 - n);
+      pos_ += n;
+      return value;
+    }
+    return read_slow(n);
+  }
   // Reads an Exp-Golomb ue(v). More than 32 leading zeros or a truncated code set the error.
-  uint64_t read_ue();
+  uint64_t read_ue() {
+    if ((pos_ >> 3) + 8 <= (size_bits_ >> 3)) {
+      const uint64_t w = word() << (pos_ & 7);
+      const auto zeros = static_cast<unsigned>(std::countl_zero(w));
+      const unsigned len = 2 * zeros + 1;
+      if (zeros <= 28 && len <= end_ - pos_) {
+        pos_ += len;
+        return (w >> (64 - len)) - 1;
+      }
+    }
+    return read_ue_slow();
+  }
   // True when a bit equal to 1 follows the next bit, i.e. the rest is not just rbsp_trailing_bits.
   bool more_rbsp_data() const;
   uint64_t peek(unsigned n) const;
@@ -47,6 +68,16 @@ class BitReader {
   void pop_end(uint64_t old_end) { end_ = old_end; }
 
  private:
+  // The 8 bytes from the current byte on, big-endian; the caller checks they are in the buffer.
+  uint64_t word() const {
+    uint64_t w;
+    std::memcpy(&w, data_ + (pos_ >> 3), 8);
+    if constexpr (std::endian::native == std::endian::little) w = __builtin_bswap64(w);
+    return w;
+  }
+  uint64_t read_slow(unsigned n);
+  uint64_t read_ue_slow();
+
   const uint8_t* data_ = nullptr;
   uint64_t size_bits_ = 0;
   uint64_t end_ = 0;

@@ -172,7 +172,7 @@ class Reader final : public Visitor {
     const uint64_t x = br_.read(n);
     if (br_.error()) return truncated(name, desc_string(Desc::u, n), start);
     TRY(store(name, field, x, start));
-    emit(name, Desc::u, n, map_.file_bit(start), n, x, false, names);
+    if (sink_) emit(name, Desc::u, n, map_.file_bit(start), n, x, false, names);
     return {};
   }
 
@@ -182,7 +182,8 @@ class Reader final : public Visitor {
     const uint64_t x = br_.read_ue();
     if (br_.error()) return truncated(name, "ue(v)", start);
     TRY(store(name, field, x, start));
-    emit(name, Desc::ue, 0, map_.file_bit(start), br_.position() - start, x, false, names);
+    if (sink_)
+      emit(name, Desc::ue, 0, map_.file_bit(start), br_.position() - start, x, false, names);
     return {};
   }
 
@@ -196,8 +197,9 @@ class Reader final : public Visitor {
     if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max())
       return fail_at(map_.file_bit(start), value_too_large(name, static_cast<uint64_t>(x)));
     field = static_cast<T>(x);
-    emit(name, Desc::se, 0, map_.file_bit(start), br_.position() - start, static_cast<uint64_t>(x),
-         true, nullptr);
+    if (sink_)
+      emit(name, Desc::se, 0, map_.file_bit(start), br_.position() - start,
+           static_cast<uint64_t>(x), true, nullptr);
     return {};
   }
 
@@ -286,7 +288,7 @@ class Reader final : public Visitor {
     const uint64_t x = br_.read(n);
     if (br_.error()) return truncated(name, desc_string(d, n), start);
     TRY(store(name, field, x, start));
-    emit(name, d, n, map_.file_bit(start), n, x, false, nullptr);
+    if (sink_) emit(name, d, n, map_.file_bit(start), n, x, false, nullptr);
     return {};
   }
   template <class T>
@@ -332,7 +334,7 @@ class Writer : public Visitor {
     const uint64_t start = pos_;
     if (out_) out_->write_ue(x);
     pos_ += ue_bits(x);
-    emit(name, Desc::ue, 0, base_ + start, pos_ - start, x, false, names);
+    if (sink_) emit(name, Desc::ue, 0, base_ + start, pos_ - start, x, false, names);
     return {};
   }
   template <class T>
@@ -343,7 +345,8 @@ class Writer : public Visitor {
     const uint64_t start = pos_;
     if (out_) out_->write_ue(k);
     pos_ += ue_bits(k);
-    emit(name, Desc::se, 0, base_ + start, pos_ - start, static_cast<uint64_t>(x), true, nullptr);
+    if (sink_)
+      emit(name, Desc::se, 0, base_ + start, pos_ - start, static_cast<uint64_t>(x), true, nullptr);
     return {};
   }
   template <class T>
@@ -403,7 +406,7 @@ class Writer : public Visitor {
     const uint64_t start = pos_;
     if (out_) out_->write(x, n);
     pos_ += n;
-    emit(name, d, width, base_ + start, n, x, is_signed, names);
+    if (sink_) emit(name, d, width, base_ + start, n, x, is_signed, names);
   }
   static std::string does_not_fit(const Name& name, uint64_t x, const std::string& desc);
 

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "v3c/syntax/atlas/atlas_frames.hpp"
 #include "v3c/syntax/atlas/atlas_tile_header.hpp"
 #include "v3c/syntax/atlas/tile_context.hpp"
 #include "v3c/syntax/atlas/vdmc_patches.hpp"
@@ -27,14 +28,13 @@ struct AtlasTileLayer {
   AtlasTileDataUnit data;
 };
 
+// `vpcc_state` holds the placements of the reference frames' co-located tiles and receives those
+// of this tile's V-PCC patches.
 template <class V, class D>
-Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx) {
+Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx, VpccTileState& vpcc_state) {
   auto scope = v.scope("atlas_tile_data_unit", "ISO/IEC 23090-5 8.3.7.1");
   if (ctx.ath.is_skip()) return {};
   const bool vdmc = ctx.asps.asps_vdmc_extension_present_flag;
-  // Patch prediction state within the tile. Reference frames are not tracked yet, so the PLR
-  // data of V-PCC inter and merge patches (sized from their reference patch) cannot be read.
-  VpccTileState vpcc_state;
   auto patch = [&](size_t p) -> Status {
     auto s = v.scope(Name("patch_information_data", p), "ISO/IEC 23090-5 8.3.7.2");
     const unsigned mode = d.atdu_patch_mode[p];
@@ -68,21 +68,6 @@ Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx) {
   return {};
 }
 
-// Counts atlas frames in decoding order: a tile whose ath_atlas_frm_order_cnt_lsb differs from
-// the previous tile's starts a new frame.
-struct AtlasFrameCounter {
-  uint64_t frames = 0;
-  bool any = false;
-  uint32_t last_afoc_lsb = 0;
-
-  uint64_t frame_of(uint32_t afoc_lsb) {
-    if (!any || afoc_lsb != last_afoc_lsb) ++frames;
-    any = true;
-    last_afoc_lsb = afoc_lsb;
-    return frames - 1;
-  }
-};
-
 template <class V, class L, class FindAsps, class FindAfps>
 Status atlas_tile_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindAsps find_asps,
                              FindAfps find_afps, AtlasFrameCounter& frames) {
@@ -90,9 +75,18 @@ Status atlas_tile_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindAsps find_a
   const AtlasSequenceParameterSet* asps = nullptr;
   const AtlasFrameParameterSet* afps = nullptr;
   TRY(atlas_tile_header(v, l.header, nal_unit_type, find_asps, find_afps, asps, afps));
-  v.attribute("atlas_frame_index", frames.frame_of(l.header.ath_atlas_frm_order_cnt_lsb));
+  v.attribute("atlas_frame_index", frames.frame_of(l.header, nal_unit_type, *asps));
   const AtlasTileContext ctx{*asps, *afps, l.header, nal_unit_type};
-  TRY(atlas_tile_data_unit(v, l.data, ctx));
+  VpccTileState state;
+  const bool vpcc = !asps->asps_vdmc_extension_present_flag;
+  if (vpcc) state.references = frames.references(l.header, *asps);
+  TRY(atlas_tile_data_unit(v, l.data, ctx, state));
+  if (vpcc) {
+    // A skip tile repeats the patches of its first reference frame.
+    if (l.header.is_skip() && !state.references.empty() && state.references[0])
+      state.patches = *state.references[0];
+    frames.record(l.header.ath_id, std::move(state.patches));
+  }
   return v.rbsp_trailing_bits();
 }
 

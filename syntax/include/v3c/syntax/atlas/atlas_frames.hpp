@@ -1,0 +1,109 @@
+// The atlas frames of one atlas in decoding order: their index, their atlas frame order count
+// (ISO/IEC 23090-5 8.2.3.1) and the patch placements of their V-PCC tiles, which the inter,
+// merge and skip patches of later frames predict from (the reference atlas frame list of each
+// tile, 8.2.3.2, equation 26 for short-term entries).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <vector>
+
+#include "v3c/syntax/atlas/asps.hpp"
+#include "v3c/syntax/atlas/atlas_tile_header.hpp"
+#include "v3c/syntax/atlas/vpcc_patches.hpp"
+
+namespace v3c {
+
+class AtlasFrameCounter {
+ public:
+  // Frames kept for reference: the largest decoded atlas frame buffer, and the current frame.
+  static constexpr size_t kKeptFrames = 17;
+
+  // The frame a tile belongs to, in decoding order: a tile whose ath_atlas_frm_order_cnt_lsb
+  // differs from the previous tile's starts a new frame.
+  uint64_t frame_of(const AtlasTileHeader& ath, unsigned nal_unit_type,
+                    const AtlasSequenceParameterSet& asps) {
+    const uint32_t lsb = ath.ath_atlas_frm_order_cnt_lsb;
+    if (frames_ == 0 || lsb != last_lsb_) start_frame(lsb, nal_unit_type, asps);
+    return frames_ - 1;
+  }
+
+  // The patch placements of the co-located tile (same ath_id) in each frame of the tile's
+  // reference atlas frame list, by reference index; nullptr where that frame or tile is not
+  // known.
+  std::vector<const std::vector<VpccPatch2d>*> references(
+      const AtlasTileHeader& ath, const AtlasSequenceParameterSet& asps) const {
+    const RefListStruct& list = ath.active_ref_list(asps);
+    std::vector<const std::vector<VpccPatch2d>*> out;
+    if (decoded_.empty()) return out;
+    const int64_t current = decoded_.back().afoc;
+    const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
+    int64_t previous = current;
+    for (uint32_t i = 0; i < list.num_ref_entries && i < list.st_ref_atlas_frame_flag.size(); ++i) {
+      const Frame* f = nullptr;
+      if (list.st_ref_atlas_frame_flag[i]) {
+        const int64_t delta =
+            (list.straf_entry_sign_flag[i] ? 1 : -1) * int64_t{list.abs_delta_afoc_st[i]};
+        previous -= delta;
+        f = find(previous, 0);
+      } else {
+        f = find(list.afoc_lsb_lt[i], max_lsb);
+      }
+      const std::vector<VpccPatch2d>* tile = nullptr;
+      if (f) {
+        const auto it = f->tiles.find(ath.ath_id);
+        if (it != f->tiles.end()) tile = &it->second;
+      }
+      out.push_back(tile);
+    }
+    return out;
+  }
+
+  // Keeps the placements of a tile of the current frame.
+  void record(uint32_t tile_id, std::vector<VpccPatch2d> patches) {
+    if (!decoded_.empty()) decoded_.back().tiles[tile_id] = std::move(patches);
+  }
+
+ private:
+  struct Frame {
+    int64_t afoc = 0;
+    std::map<uint32_t, std::vector<VpccPatch2d>> tiles;  // by ath_id
+  };
+
+  // The most recent earlier frame whose order count is `afoc` (max_lsb 0) or whose order count
+  // modulo max_lsb is `afoc` (a long-term entry, identified by its LSBs).
+  const Frame* find(int64_t afoc, int64_t max_lsb) const {
+    for (size_t k = decoded_.size() - 1; k-- > 0;) {
+      const int64_t a = decoded_[k].afoc;
+      if (max_lsb ? ((a % max_lsb) + max_lsb) % max_lsb == afoc : a == afoc) return &decoded_[k];
+    }
+    return nullptr;
+  }
+
+  void start_frame(uint32_t lsb, unsigned nal_unit_type, const AtlasSequenceParameterSet& asps) {
+    const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
+    // BLA, GBLA, IDR and GIDR atlas frames (16..25) start the count again.
+    const bool restart = frames_ == 0 || (nal_unit_type >= 16 && nal_unit_type <= 25);
+    int64_t msb = 0;
+    if (!restart) {
+      const int64_t l = lsb;
+      const int64_t prev = last_lsb_;
+      msb = last_msb_;
+      if (l < prev && prev - l >= max_lsb / 2) msb += max_lsb;
+      if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
+    }
+    last_msb_ = msb;
+    last_lsb_ = lsb;
+    ++frames_;
+    if (decoded_.size() == kKeptFrames) decoded_.pop_front();
+    decoded_.push_back(Frame{msb + lsb, {}});
+  }
+
+  uint64_t frames_ = 0;
+  uint32_t last_lsb_ = 0;
+  int64_t last_msb_ = 0;
+  std::deque<Frame> decoded_;
+};
+
+}  // namespace v3c
