@@ -68,6 +68,13 @@ Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx, VpccTileSta
   return {};
 }
 
+// A tile on its own, without reference frames (V-DMC tiles need none).
+template <class V, class D>
+Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx) {
+  VpccTileState vpcc_state;
+  return atlas_tile_data_unit(v, d, ctx, vpcc_state);
+}
+
 template <class V, class L, class FindAsps, class FindAfps>
 Status atlas_tile_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindAsps find_asps,
                              FindAfps find_afps, AtlasFrameCounter& frames) {
