@@ -1,7 +1,9 @@
 add_library(v3c_syntax
   src/atlas_names.cpp
+  src/base_mesh_names.cpp
   src/bit_reader.cpp
   src/bit_writer.cpp
+  src/displacement_names.cpp
   src/event.cpp
   src/hevc_tools.cpp
   src/json_sink.cpp

@@ -38,4 +38,13 @@ std::vector<uint8_t> insert_emulation_prevention(std::span<const uint8_t> rbsp) 
   return out;
 }
 
+bool lacks_emulation_prevention(std::span<const uint8_t> payload) {
+  unsigned zeros = 0;
+  for (const uint8_t b : payload) {
+    if (zeros >= 2 && b <= 0x02) return true;
+    zeros = b == 0 ? zeros + 1 : 0;
+  }
+  return false;
+}
+
 }  // namespace v3c

@@ -106,7 +106,12 @@ TEST_F(Cli, JsonOfARealStream) {
   EXPECT_EQ(units[3].at("nal_units")[0].at("nal_unit_header").at("nal_unit_type").at("name"),
             "VPS_NUT");
   EXPECT_EQ(j.at("summary").at("complete"), true);
-  EXPECT_TRUE(j.at("diagnostics").empty());
+  // Only the warnings that the test model's base-mesh NAL units lack emulation prevention.
+  for (const auto& d : j.at("diagnostics")) {
+    EXPECT_EQ(d.at("code"), "emulation-prevention-missing");
+    EXPECT_EQ(d.at("severity"), "warning");
+    EXPECT_EQ(d.at("path").get<std::string>().rfind("units[2].", 0), 0u) << d.at("path");
+  }
   // --compact is the same document.
   const RunResult c = run("parse --compact " + s13().string());
   EXPECT_EQ(Json::parse(c.out), j);
@@ -154,7 +159,10 @@ TEST_F(Cli, StrictTurnsErrorDiagnosticsIntoExit3) {
   const fs::path bad = write_copy("forbidden.vdmc", data);
   const RunResult lax = run("parse " + bad.string());
   EXPECT_EQ(lax.code, 0);
-  const Json d = Json::parse(lax.out).at("diagnostics");
+  const Json all = Json::parse(lax.out).at("diagnostics");
+  Json d = Json::array();
+  for (const auto& x : all)
+    if (x.at("code") != "emulation-prevention-missing") d.push_back(x);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].at("code"), "fixed-bit-mismatch");
   EXPECT_EQ(d[0].at("byte"), header);

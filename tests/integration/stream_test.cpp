@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "support/streams.hpp"
 #include "v3c/parser/stream_parser.hpp"
@@ -43,7 +45,9 @@ TEST_P(EveryStream, ParsesWithoutErrorAndRewritesByteForByte) {
   SampleStreamV3cUnit unit;
   Status st;
   size_t units = 0;
+  std::vector<uint64_t> types;
   while (parser.next(unit, st)) {
+    types.push_back(unit.unit.header.vuh_unit_type);
     ASSERT_TRUE(st.ok()) << st.describe();
     ASSERT_TRUE(unit.payload_status.ok()) << unit.payload_status.describe();
     const Status w = writer.write_unit(unit);
@@ -51,21 +55,37 @@ TEST_P(EveryStream, ParsesWithoutErrorAndRewritesByteForByte) {
     ++units;
   }
   EXPECT_GE(units, 4u);
-  // uvgVPCCenc 1.1.0 byte-aligns its ASPS without rbsp_trailing_bits when the last element ends
-  // on a byte boundary (its atlas_context.cpp writes uvg_bitstream_align there): exactly that
-  // one non-conformance is expected in the V-PCC streams, and nothing else anywhere.
+  // Two non-conformances of the encoders are expected, and nothing else anywhere:
+  // - uvgVPCCenc 1.1.0 byte-aligns its ASPS without rbsp_trailing_bits when the last element
+  //   ends on a byte boundary (its atlas_context.cpp writes uvg_bitstream_align there): exactly
+  //   once in each V-PCC stream;
+  // - the V-DMC test model writes its base-mesh and displacement NAL units without emulation
+  //   prevention (no 0x03 insertion in its writers): every BMSPS of these streams holds five
+  //   zero bytes in a row, so each stream has at least that warning, and only on BMD and ADD
+  //   units.
   const bool vpcc = GetParam().find("/vpcc/") != std::string::npos;
-  size_t expected = 0;
+  size_t trailing_bits = 0;
+  size_t no_epb = 0;
   for (const auto& d : diags.kept()) {
     if (vpcc && d.code == "rbsp-trailing-bits-missing" &&
         d.path == "units[1].nal_units[0].atlas_sequence_parameter_set_rbsp") {
-      ++expected;
+      ++trailing_bits;
+      continue;
+    }
+    if (!vpcc && d.code == "emulation-prevention-missing" && d.severity == Severity::warning) {
+      const size_t k = std::stoul(d.path.substr(6));  // "units[k]..."
+      ASSERT_LT(k, types.size());
+      EXPECT_TRUE(types[k] == V3C_BMD || types[k] == V3C_ADD) << d.path;
+      ++no_epb;
       continue;
     }
     ADD_FAILURE() << to_string(d.severity) << " " << d.code << " at " << d.path << ": "
                   << d.message;
   }
-  EXPECT_EQ(expected, vpcc ? 1u : 0u);
+  EXPECT_EQ(trailing_bits, vpcc ? 1u : 0u);
+  if (!vpcc) {
+    EXPECT_GE(no_epb, 1u);
+  }
 
   std::vector<uint8_t> written(static_cast<size_t>(writer.bytes_written()));
   std::rewind(out);

@@ -22,4 +22,8 @@ Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset);
 // payload that would end in 0x00 0x00 (H.265 7.4.2: the last byte of a NAL unit is never 0x00).
 std::vector<uint8_t> insert_emulation_prevention(std::span<const uint8_t> rbsp);
 
+// Whether a NAL unit payload holds 0x000000, 0x000001 or 0x000002, which emulation prevention
+// rules out: the payload was written without it.
+bool lacks_emulation_prevention(std::span<const uint8_t> payload);
+
 }  // namespace v3c

@@ -2,25 +2,93 @@
 // and the parameter sets they activate.
 #pragma once
 
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <variant>
 
+#include "v3c/syntax/atlas/atlas_nal_unit.hpp"
+#include "v3c/syntax/displacement/dfps.hpp"
+#include "v3c/syntax/displacement/displacement_layer.hpp"
+#include "v3c/syntax/displacement/dsps.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
 
-using DisplacementRbsp = std::variant<std::monostate>;
+using DisplacementRbsp =
+    std::variant<std::monostate, DisplSequenceParameterSet, DisplFrameParameterSet,
+                 DisplacementLayer, FillerData, EmptyRbsp>;
 
-// The displacement parameter sets received so far in one atlas, by id.
-struct DisplacementParameterSets {};
+// The displacement parameter sets received so far in one atlas, by id; a set re-sent replaces
+// the earlier one.
+struct DisplacementParameterSets {
+  std::array<std::optional<DisplSequenceParameterSet>, 16> dsps;
+  std::array<std::optional<DisplFrameParameterSet>, 64> dfps;
+  DisplacementFrameCounter frames;
 
-// Whether this version parses the RBSP of a displacement NAL unit type; the others stay bytes.
-constexpr bool is_parsed_displacement_nal_unit(unsigned) { return false; }
+  const DisplSequenceParameterSet* find_dsps(uint32_t id) const {
+    return id < dsps.size() && dsps[id] ? &*dsps[id] : nullptr;
+  }
+  const DisplFrameParameterSet* find_dfps(uint32_t id) const {
+    return id < dfps.size() && dfps[id] ? &*dfps[id] : nullptr;
+  }
+};
+
+constexpr unsigned kDisplNalDsps = 30;
+constexpr unsigned kDisplNalDfps = 31;
+
+// The NAL unit types carrying a displacement_layer_rbsp: the VCL types (TRAIL_N .. SKIP_R and
+// BLA_W_LP .. CRA).
+constexpr bool is_displacement_layer(unsigned t) { return t <= 11 || (t >= 16 && t <= 21); }
+
+// Whether this version parses the RBSP of a displacement NAL unit type; the others (AUD, SEI,
+// reserved and unspecified types) stay bytes.
+constexpr bool is_parsed_displacement_nal_unit(unsigned t) {
+  return is_displacement_layer(t) || t == kDisplNalDsps || t == kDisplNalDfps ||
+         (t >= 33 && t <= 35);
+}
 
 // Visits the RBSP of a displacement NAL unit of a type is_parsed_displacement_nal_unit()
 // accepts, and keeps the parameter sets it carries in `sets`.
 template <class V, class R>
-Status displacement_rbsp(V& v, R&, unsigned, DisplacementParameterSets&) {
-  return v.fail("internal: displacement RBSPs are not parsed");
+Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementParameterSets& sets) {
+  const auto mismatch = [&] { return v.fail("the NAL unit's content does not match its type"); };
+  const auto find_dsps = [&](uint32_t id) { return sets.find_dsps(id); };
+  const auto find_dfps = [&](uint32_t id) { return sets.find_dfps(id); };
+  if (nal_unit_type == kDisplNalDsps) {
+    auto* s = rbsp_alternative<DisplSequenceParameterSet, V>(rbsp);
+    if (!s) return mismatch();
+    TRY(displ_sequence_parameter_set_rbsp(v, *s));
+    sets.dsps[s->dsps_sequence_parameter_set_id & 15] = *s;
+    return {};
+  }
+  if (nal_unit_type == kDisplNalDfps) {
+    auto* f = rbsp_alternative<DisplFrameParameterSet, V>(rbsp);
+    if (!f) return mismatch();
+    TRY(displ_frame_parameter_set_rbsp(v, *f, find_dsps));
+    sets.dfps[f->dfps_displ_frame_parameter_set_id & 63] = *f;
+    return {};
+  }
+  if (nal_unit_type == 33 || nal_unit_type == 34) {
+    if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
+    if constexpr (V::reading) {
+      if (v.bits_left() != 0)
+        v.diagnose(Severity::error, "trailing-data",
+                   "an end of sequence or end of sub-bitstream NAL unit has a payload");
+    }
+    return {};
+  }
+  if (nal_unit_type == 35) {
+    auto* f = rbsp_alternative<FillerData, V>(rbsp);
+    if (!f) return mismatch();
+    return filler_data_rbsp(v, *f);
+  }
+  if (!is_displacement_layer(nal_unit_type))
+    return v.fail("internal: no RBSP syntax for displacement NAL unit type " +
+                  std::to_string(nal_unit_type));
+  auto* l = rbsp_alternative<DisplacementLayer, V>(rbsp);
+  if (!l) return mismatch();
+  return displacement_layer_rbsp(v, *l, nal_unit_type, find_dsps, find_dfps, sets.frames);
 }
 
 }  // namespace v3c

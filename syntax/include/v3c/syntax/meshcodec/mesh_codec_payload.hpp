@@ -3,26 +3,77 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "v3c/syntax/bytes.hpp"
+#include "v3c/syntax/meshcodec/draco_header.hpp"
+#include "v3c/syntax/meshcodec/edgebreaker.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
+
+// bmsps_intra_mesh_codec_id as the V-DMC test model v14.0 reads it: the base-mesh decoder casts
+// it to vmesh::GeometryCodecId (source/lib/basemeshDecoder/baseMeshDecoder.cpp), whose values
+// are DRACO = 0 and MPEG = 1 (source/lib/vmeshCommon/util/mesh.hpp). The MANIFEST confirms it for
+// s7 (Draco, intra mesh codec id 0).
+inline constexpr uint64_t kMeshCodecDraco = 0;
+inline constexpr uint64_t kMeshCodecMpegEdgebreaker = 1;
 
 // The name of a bmsps_intra_mesh_codec_id ("mpeg_edgebreaker", "draco"), or nullptr if it has
 // none.
 const char* mesh_codec_name(uint64_t codec_id);
 
 struct MeshCodecPayload {
-  Bytes data;
+  Bytes data;           // a codec this project does not parse: the whole payload
+  MeshCoding meb;       // kMeshCodecMpegEdgebreaker
+  DracoPayload draco;   // kMeshCodecDraco
+  Bytes trailing_data;  // bytes after the end of a parsed bitstream (an error)
 };
 
+namespace mesh_codec_detail {
+
+template <class V, class P>
+Status parse(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
+  if (codec_id == kMeshCodecMpegEdgebreaker) return mesh_coding(v, p.meb);
+  return draco_payload(v, p.draco, bytes);
+}
+
+}  // namespace mesh_codec_detail
+
 // Visits `bytes` bytes of mesh-codec payload coded with the codec of bmsps_intra_mesh_codec_id
-// `codec_id`.
+// `codec_id`. The payload shall be consumed exactly: bytes left over are kept as
+// mesh_codec_trailing_data with an error diagnostic; a bitstream running past the end fails.
 template <class V, class P>
 Status mesh_codec_payload(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
-  (void)codec_id;
-  return v.bytes("mesh_codec_payload", p.data, bytes);
+  const char* codec = mesh_codec_name(codec_id);
+  if (!codec) {
+    v.diagnose(Severity::warning, "mesh-codec-unknown",
+               "bmsps_intra_mesh_codec_id " + std::to_string(codec_id) +
+                   " names no known mesh codec; its payload is kept as bytes");
+    return v.bytes("mesh_codec_payload", p.data, bytes);
+  }
+  v.attribute("mesh_codec", codec);
+  Range r;
+  TRY(v.enter(bytes, "the mesh codec payload", r));
+  const uint64_t start = v.position();
+  Status st = mesh_codec_detail::parse(v, p, codec_id, bytes);
+  if (!st.ok()) {
+    if constexpr (V::reading) v.abandon(r);
+    return st;
+  }
+  const uint64_t used_bits = v.position() - start;
+  uint64_t left = 0;
+  if constexpr (V::reading) {
+    left = (8 * bytes - used_bits) / 8;
+    if (left)
+      v.diagnose(Severity::error, "mesh-codec-trailing-data",
+                 std::to_string(left) + " byte" + (left == 1 ? "" : "s") + " of the " + codec +
+                     " payload of " + std::to_string(bytes) + " bytes left after its bitstream");
+  } else {
+    left = p.trailing_data.size();
+  }
+  if (left) TRY(v.bytes("mesh_codec_trailing_data", p.trailing_data, left));
+  return v.leave(r);
 }
 
 }  // namespace v3c

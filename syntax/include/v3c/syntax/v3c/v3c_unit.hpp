@@ -35,6 +35,9 @@ struct NalUnit {
   BaseMeshRbsp base_mesh;         // V3C_BMD units
   DisplacementRbsp displacement;  // V3C_ADD units
   TrailingBits trailing_bits = TrailingBits::normal;  // as found in the input
+  // False when the payload was written without emulation prevention (as the V-DMC test model
+  // writes its NAL sub-bitstreams): its RBSP is the payload itself, read and written as is.
+  bool emulation_prevention = true;
 };
 
 struct NalSampleStream {
@@ -93,7 +96,18 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
     std::span<const uint8_t> raw;
     TRY(v.take_raw(payload_bytes, raw));
     n.payload = Bytes(raw);
-    Rbsp r = extract_rbsp(raw, start / 8);
+    Rbsp r;
+    if (lacks_emulation_prevention(raw)) {
+      n.emulation_prevention = false;
+      v.diagnose(Severity::warning, "emulation-prevention-missing",
+                 "the NAL unit payload holds a byte pattern that emulation prevention rules out "
+                 "(0x000000, 0x000001 or 0x000002): it is read as written, without removing "
+                 "emulation prevention bytes");
+      r.bytes.assign(raw.begin(), raw.end());
+      r.map.base_bit = start;
+    } else {
+      r = extract_rbsp(raw, start / 8);
+    }
     n.rbsp = std::move(r.bytes);
     removed = r.map.removed_before;
     BitReader bits(n.rbsp);
@@ -110,8 +124,9 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
     sub.continue_from(v);
     sub.set_trailing_bits(n.trailing_bits);
     TRY(parse(sub));
-    const std::vector<uint8_t> bytes = insert_emulation_prevention(out.buffer());
-    for (size_t i = 0, k = 0; i < bytes.size(); ++i) {
+    const std::vector<uint8_t> bytes =
+        n.emulation_prevention ? insert_emulation_prevention(out.buffer()) : out.buffer();
+    for (size_t i = 0, k = 0; n.emulation_prevention && i < bytes.size(); ++i) {
       if (i >= 2 && bytes[i] == 3 && bytes[i - 1] == 0 && bytes[i - 2] == 0) {
         removed.push_back(i - k);
         ++k;

@@ -1,0 +1,231 @@
+// SEI RBSPs of the base-mesh sub-bitstream: sei_rbsp, sei_message and sei_payload framed as in
+// the atlas (ISO/IEC 23090-5 8.3.6.4, 8.3.8, F.2.1), with the base-mesh payload table
+// (ISO/IEC 23090-29 H.14.1.1): filler, user data and the base-mesh attribute transformation
+// parameters (H.14.1.10) are parsed; the other listed types, for which the test model has no
+// syntax, and the reserved ones are one bytes element with a diagnostic.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "v3c/syntax/sei/sei.hpp"
+#include "v3c/syntax/sei/sei_basic.hpp"
+#include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+// Base-mesh SEI payloadType values (../shared/reference/V3C-TABLES.md).
+enum BaseMeshSeiPayloadType : uint16_t {
+  BMSEI_BUFFERING_PERIOD = 0,
+  BMSEI_FRAME_TIMING = 1,
+  BMSEI_FILLER_PAYLOAD = 2,
+  BMSEI_USER_DATA_REGISTERED_ITU_T_T35 = 3,
+  BMSEI_USER_DATA_UNREGISTERED = 4,
+  BMSEI_RECOVERY_POINT = 5,
+  BMSEI_NO_RECONSTRUCTION = 6,
+  BMSEI_TIME_CODE = 7,
+  BMSEI_MANIFEST = 8,
+  BMSEI_PREFIX_INDICATION = 9,
+  BMSEI_COMPONENT_CODEC_MAPPING = 10,
+  BMSEI_ATTRIBUTE_TRANSFORMATION_PARAMS = 11,
+};
+
+// Base-mesh NAL unit types of the SEI RBSPs.
+constexpr unsigned BASEMESH_NAL_PREFIX_NSEI = 36;
+constexpr unsigned BASEMESH_NAL_SUFFIX_NSEI = 37;
+constexpr unsigned BASEMESH_NAL_PREFIX_ESEI = 38;
+constexpr unsigned BASEMESH_NAL_SUFFIX_ESEI = 39;
+
+namespace names {
+const char* base_mesh_sei_payload_type(uint64_t v);  // nullptr for a reserved type
+}  // namespace names
+
+// Whether the base-mesh sei_payload() of the NAL unit kind lists payloadType.
+constexpr bool base_mesh_sei_payload_listed(uint64_t t, bool prefix) {
+  return prefix ? t <= BMSEI_ATTRIBUTE_TRANSFORMATION_PARAMS
+                : (t == BMSEI_FILLER_PAYLOAD || t == BMSEI_USER_DATA_REGISTERED_ITU_T_T35 ||
+                   t == BMSEI_USER_DATA_UNREGISTERED);
+}
+
+struct BaseMeshAttributeTransformationDimension {
+  bool bmatp_scale_params_enabled_flag = false;
+  bool bmatp_offset_params_enabled_flag = false;
+  uint32_t bmatp_attribute_scale = 0;
+  int32_t bmatp_attribute_offset = 0;
+  bool operator==(const BaseMeshAttributeTransformationDimension&) const = default;
+};
+
+struct BaseMeshAttributeTransformationUpdate {
+  uint8_t bmatp_attribute_idx = 0;
+  uint8_t bmatp_dimension_minus1 = 0;
+  std::vector<BaseMeshAttributeTransformationDimension> dimensions;  // by i
+  bool operator==(const BaseMeshAttributeTransformationUpdate&) const = default;
+};
+
+struct BaseMeshAttributeTransformationParams {
+  bool bmatp_cancel_flag = false;
+  uint32_t bmatp_num_attribute_updates = 0;
+  std::vector<BaseMeshAttributeTransformationUpdate> updates;  // by j
+  bool bmatp_persistence_flag = false;
+  bool operator==(const BaseMeshAttributeTransformationParams&) const = default;
+};
+
+using BaseMeshSeiPayloadData =
+    std::variant<ReservedSeiMessage, FillerPayload, UserDataRegisteredItuTT35, UserDataUnregistered,
+                 BaseMeshAttributeTransformationParams>;
+
+// As SeiPayload of the atlas: the payload, then what ends sei_payload() as read.
+struct BaseMeshSeiPayload {
+  BaseMeshSeiPayloadData data;
+  bool more_data_in_payload = false;
+  uint64_t sp_reserved_payload_extension_length = 0;
+  std::vector<uint64_t> sp_reserved_payload_extension_data;
+  bool operator==(const BaseMeshSeiPayload&) const = default;
+};
+
+struct BaseMeshSeiMessage {
+  std::vector<uint8_t> sm_payload_type_byte;
+  std::vector<uint8_t> sm_payload_size_byte;
+  uint64_t payloadType = 0;
+  uint64_t payloadSize = 0;
+  BaseMeshSeiPayload payload;
+  bool more_rbsp_data = false;
+  bool operator==(const BaseMeshSeiMessage&) const = default;
+};
+
+struct BaseMeshSeiRbsp {
+  std::vector<BaseMeshSeiMessage> messages;
+  bool operator==(const BaseMeshSeiRbsp&) const = default;
+};
+
+// Fills in the framing of messages built by hand from payloadType and the payload (see
+// finalize_sei_message()); `nal_unit_type` is that of the SEI NAL unit.
+Status finalize_base_mesh_sei_rbsp(BaseMeshSeiRbsp& s, unsigned nal_unit_type);
+
+template <class V, class S>
+Status base_mesh_attribute_transformation_params(V& v, S& s) {
+  auto scope = v.scope("basemesh_attribute_transformation_params", "ISO/IEC 23090-29 H.14.1.10");
+  TRY(v.u(1, "bmatp_cancel_flag", s.bmatp_cancel_flag));
+  if (s.bmatp_cancel_flag) return {};
+  TRY(v.ue("bmatp_num_attribute_updates", s.bmatp_num_attribute_updates));
+  TRY(v.resize(s.updates, s.bmatp_num_attribute_updates, 18, "bmatp_num_attribute_updates"));
+  for (uint32_t j = 0; j < s.bmatp_num_attribute_updates; ++j) {
+    auto& u = s.updates[j];
+    TRY(v.u(8, Name("bmatp_attribute_idx", j), u.bmatp_attribute_idx));
+    const unsigned a = u.bmatp_attribute_idx;
+    TRY(v.u(8, Name("bmatp_dimension_minus1", a), u.bmatp_dimension_minus1));
+    TRY(v.resize(u.dimensions, u.bmatp_dimension_minus1 + 1u, 2, "bmatp_dimension_minus1"));
+    for (unsigned i = 0; i <= u.bmatp_dimension_minus1; ++i) {
+      auto& d = u.dimensions[i];
+      TRY(v.u(1, Name("bmatp_scale_params_enabled_flag", a, i), d.bmatp_scale_params_enabled_flag));
+      TRY(v.u(1, Name("bmatp_offset_params_enabled_flag", a, i),
+              d.bmatp_offset_params_enabled_flag));
+      if (d.bmatp_scale_params_enabled_flag)
+        TRY(v.u(32, Name("bmatp_attribute_scale", a, i), d.bmatp_attribute_scale));
+      if (d.bmatp_offset_params_enabled_flag)
+        TRY(sei_detail::i_n(v, 32, Name("bmatp_attribute_offset", a, i), d.bmatp_attribute_offset));
+    }
+  }
+  TRY(v.u(1, "bmatp_persistence_flag", s.bmatp_persistence_flag));
+  return {};
+}
+
+namespace base_mesh_detail {
+
+template <class V, class P>
+Status sei_payload_body(V& v, P& p, uint64_t payloadType, uint64_t payloadSize, bool prefix) {
+  auto& d = p.data;
+  const char* name = names::base_mesh_sei_payload_type(payloadType);
+  const auto as_bytes = [&] {
+    return sei_detail::as_alternative<ReservedSeiMessage>(
+        v, d, "reserved_message", [&](auto& x) { return reserved_message(v, x, payloadSize); });
+  };
+  if (!base_mesh_sei_payload_listed(payloadType, prefix)) {
+    if (base_mesh_sei_payload_listed(payloadType, !prefix)) {
+      v.diagnose(Severity::warning, "sei-payload-wrong-nal-type",
+                 std::string(name) + " (payloadType " + std::to_string(payloadType) + ") is a " +
+                     (prefix ? "suffix" : "prefix") + " SEI message but is in a " +
+                     (prefix ? "prefix" : "suffix") + " SEI NAL unit: kept as bytes");
+    } else {
+      v.diagnose(
+          Severity::info, "sei-payload-not-parsed",
+          "base-mesh payloadType " + std::to_string(payloadType) + " is reserved: kept as bytes");
+    }
+    return as_bytes();
+  }
+  switch (payloadType) {
+    case BMSEI_FILLER_PAYLOAD:
+      return sei_detail::as_alternative<FillerPayload>(
+          v, d, name, [&](auto& x) { return filler_payload(v, x, payloadSize); });
+    case BMSEI_USER_DATA_REGISTERED_ITU_T_T35:
+      return sei_detail::as_alternative<UserDataRegisteredItuTT35>(
+          v, d, name, [&](auto& x) { return user_data_registered_itu_t_t35(v, x, payloadSize); });
+    case BMSEI_USER_DATA_UNREGISTERED:
+      return sei_detail::as_alternative<UserDataUnregistered>(
+          v, d, name, [&](auto& x) { return user_data_unregistered(v, x, payloadSize); });
+    case BMSEI_ATTRIBUTE_TRANSFORMATION_PARAMS:
+      return sei_detail::as_alternative<BaseMeshAttributeTransformationParams>(
+          v, d, name, [&](auto& x) { return base_mesh_attribute_transformation_params(v, x); });
+    default:
+      v.diagnose(Severity::info, "sei-payload-not-parsed",
+                 std::string(name) + " (base-mesh payloadType " + std::to_string(payloadType) +
+                     ") has no syntax in the test model: kept as bytes");
+      return as_bytes();
+  }
+}
+
+}  // namespace base_mesh_detail
+
+template <class V, class P>
+Status base_mesh_sei_payload(V& v, P& p, uint64_t payloadType, uint64_t payloadSize, bool prefix) {
+  auto scope = v.scope("sei_payload", "ISO/IEC 23090-29 H.14.1.1");
+  const uint64_t end = v.position() + 8 * payloadSize;
+  TRY(base_mesh_detail::sei_payload_body(v, p, payloadType, payloadSize, prefix));
+  return sei_detail::sei_payload_end(v, p, end);
+}
+
+template <class V, class M>
+Status base_mesh_sei_message(V& v, M& m, bool prefix, size_t index) {
+  auto scope = v.scope(Name("sei_message", index), "ISO/IEC 23090-5 8.3.8");
+  uint64_t type = 0;
+  uint64_t size = 0;
+  TRY(sei_detail::ff_coded(v, "sm_payload_type_byte", m.sm_payload_type_byte, type));
+  TRY(v.infer("payloadType", m.payloadType, type));
+  TRY(sei_detail::ff_coded(v, "sm_payload_size_byte", m.sm_payload_size_byte, size));
+  TRY(v.infer("payloadSize", m.payloadSize, size));
+  const char* name = names::base_mesh_sei_payload_type(type);
+  v.attribute("payload_name", name ? name : "reserved");
+  const std::string what = std::string("the base-mesh sei_payload of payloadType ") +
+                           std::to_string(type) + " (" + (name ? name : "reserved") + ")";
+  Range r;
+  TRY(v.enter(size, what.c_str(), r));
+  TRY(base_mesh_sei_payload(v, m.payload, type, size, prefix));
+  return v.leave(r);
+}
+
+template <class V, class S>
+Status base_mesh_sei_rbsp(V& v, S& s, unsigned nal_unit_type) {
+  auto scope = v.scope("sei_rbsp", "ISO/IEC 23090-5 8.3.6.4");
+  const bool prefix =
+      nal_unit_type == BASEMESH_NAL_PREFIX_NSEI || nal_unit_type == BASEMESH_NAL_PREFIX_ESEI;
+  if constexpr (V::reading) s.messages.clear();
+  size_t i = 0;
+  do {
+    if constexpr (V::reading) {
+      s.messages.emplace_back();
+    } else if (i >= s.messages.size()) {
+      return v.fail("sei_rbsp: more_rbsp_data is set after the last message of the structure");
+    }
+    TRY(base_mesh_sei_message(v, s.messages[i], prefix, i));
+    ++i;
+  } while (v.more_rbsp_data(s.messages[i - 1].more_rbsp_data));
+  if (i != s.messages.size())
+    return v.fail("sei_rbsp: the structure holds " + std::to_string(s.messages.size()) +
+                  " messages but more_rbsp_data ends it after " + std::to_string(i));
+  return v.rbsp_trailing_bits();
+}
+
+}  // namespace v3c

@@ -1,0 +1,78 @@
+// displacement_layer_rbsp and the displacement data units (ISO/IEC 23090-29 J.7.1.2,
+// J.7.1.2.6): the header, then the arithmetic-coded data of an intra or inter layer (its size,
+// then one bytes event) or no data.
+#pragma once
+
+#include <cstdint>
+
+#include "v3c/syntax/bytes.hpp"
+#include "v3c/syntax/displacement/displacement_header.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+struct DisplacementDataUnit {
+  uint32_t payload_size = 0;  // dduintra_payload_size or dduinter_payload_size, in bytes
+  Bytes coded_data;
+};
+
+struct DisplacementLayer {
+  DisplacementHeader header;
+  DisplacementDataUnit data;
+};
+
+// Counts displacement frames in decoding order: a layer whose dh_displ_frm_order_cnt_lsb
+// differs from the previous layer's starts a new frame.
+struct DisplacementFrameCounter {
+  uint64_t frames = 0;
+  bool any = false;
+  uint32_t last_dfoc_lsb = 0;
+
+  uint64_t frame_of(uint32_t dfoc_lsb) {
+    if (!any || dfoc_lsb != last_dfoc_lsb) ++frames;
+    any = true;
+    last_dfoc_lsb = dfoc_lsb;
+    return frames - 1;
+  }
+};
+
+constexpr const char* displacement_data_unit_word(uint32_t dh_type) {
+  return dh_type == kIDispl ? "intra" : dh_type == kPDispl ? "inter" : "no_data";
+}
+
+template <class V, class D>
+Status displacement_data_unit_intra(V& v, D& d) {
+  auto scope = v.scope("displacement_data_unit_intra", "ISO/IEC 23090-29 J.7.1.2.6");
+  TRY(v.ue("dduintra_payload_size", d.payload_size));
+  return v.bytes("dduintra_coded_data", d.coded_data, d.payload_size);
+}
+
+template <class V, class D>
+Status displacement_data_unit_inter(V& v, D& d) {
+  auto scope = v.scope("displacement_data_unit_inter", "ISO/IEC 23090-29 J.7.1.2.6");
+  TRY(v.ue("dduinter_payload_size", d.payload_size));
+  return v.bytes("dduinter_coded_data", d.coded_data, d.payload_size);
+}
+
+template <class V, class D>
+Status displacement_data_unit(V& v, D& d, uint32_t dh_type) {
+  auto scope = v.scope("displacement_data_unit", "ISO/IEC 23090-29 J.7.1.2.6");
+  if (dh_type == kIDispl) return displacement_data_unit_intra(v, d);
+  if (dh_type == kPDispl) return displacement_data_unit_inter(v, d);
+  auto none = v.scope("displacement_no_data_unit", "ISO/IEC 23090-29 J.7.1.2.6");
+  return {};
+}
+
+template <class V, class L, class FindDsps, class FindDfps>
+Status displacement_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindDsps find_dsps,
+                               FindDfps find_dfps, DisplacementFrameCounter& frames) {
+  auto scope = v.scope("displacement_layer_rbsp", "ISO/IEC 23090-29 J.7.1.2");
+  DisplacementActiveSets active;
+  TRY(displacement_header(v, l.header, nal_unit_type, find_dsps, find_dfps, active));
+  v.attribute("displacement_frame_index", frames.frame_of(l.header.dh_displ_frm_order_cnt_lsb));
+  v.attribute("data_unit_type", displacement_data_unit_word(l.header.dh_type));
+  TRY(displacement_data_unit(v, l.data, l.header.dh_type));
+  return v.rbsp_trailing_bits();
+}
+
+}  // namespace v3c

@@ -1,0 +1,20 @@
+# Static-mesh coding payloads (MPEG Edgebreaker, ISO/IEC 23090-29 Annex I; the Draco header):
+# hand-built round trips, truncation, and every intra submesh payload and Draco file of the
+# external streams, the Draco headers checked against Debian's libdraco (linked here only).
+find_package(draco CONFIG QUIET)
+if(NOT TARGET draco::draco)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(V3C_DRACO IMPORTED_TARGET draco)
+  endif()
+endif()
+if(TARGET draco::draco OR TARGET PkgConfig::V3C_DRACO)
+  v3c_add_test(mesh_codec_test unit mesh_codec_test.cpp)
+  if(TARGET draco::draco)
+    target_link_libraries(mesh_codec_test PRIVATE draco::draco)
+  else()
+    target_link_libraries(mesh_codec_test PRIVATE PkgConfig::V3C_DRACO)
+  endif()
+else()
+  message(WARNING "libdraco not found (Debian: libdraco-dev): mesh_codec_test is not built")
+endif()
