@@ -5,6 +5,8 @@ add_library(v3c_syntax
   src/bit_writer.cpp
   src/displacement_names.cpp
   src/event.cpp
+  src/hevc_names.cpp
+  src/hevc_parameter_sets.cpp
   src/hevc_tools.cpp
   src/json_sink.cpp
   src/mesh_codec_names.cpp

@@ -1,0 +1,53 @@
+// HEVC parameter-set NAL units (ITU-T H.265 7.3.1.1, 7.3.2.2, 7.3.2.3) read from and written to
+// whole NAL units: the 2-byte header, then the RBSP with emulation prevention (7.4.2).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "v3c/syntax/sink.hpp"
+#include "v3c/syntax/status.hpp"
+#include "v3c/syntax/v3c/nal_unit_header.hpp"
+#include "v3c/syntax/video/hevc_pps.hpp"
+#include "v3c/syntax/video/hevc_sps.hpp"
+
+namespace v3c {
+
+// nal_unit_type values of H.265 Table 7-1.
+constexpr uint8_t kHevcVpsNut = 32;
+constexpr uint8_t kHevcSpsNut = 33;
+constexpr uint8_t kHevcPpsNut = 34;
+
+// The SPS and PPS received so far, by id; a set re-sent replaces the earlier one.
+struct HevcParameterSets {
+  std::array<std::optional<HevcSps>, 16> sps;
+  std::array<std::optional<HevcPps>, 64> pps;
+
+  const HevcSps* find_sps(uint32_t id) const { return id < 16 && sps[id] ? &*sps[id] : nullptr; }
+};
+
+// What one NAL unit held.
+struct HevcNalUnitInfo {
+  VideoNalUnitHeader header;
+  const HevcSps* sps = nullptr;  // into the HevcParameterSets, when the NAL unit is an SPS
+  const HevcPps* pps = nullptr;  // likewise for a PPS
+};
+
+// Reads one NAL unit, given from its header on, that starts at file byte `file_offset`: its
+// header, and when it is an SPS or a PPS its RBSP into `sets` (a PPS is read with the SPS its
+// pps_seq_parameter_set_id names, if received). Fails when the header or the parameter set
+// cannot be read, or when bits follow its rbsp_trailing_bits; other NAL unit types are not read
+// past the header.
+Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offset,
+                          HevcParameterSets& sets, HevcNalUnitInfo& info, Sink* sink = nullptr);
+
+// The NAL unit (header, then the RBSP with emulation prevention) of an SPS or a PPS.
+Status write_hevc_sps_nal_unit(const VideoNalUnitHeader& header, const HevcSps& sps,
+                               std::vector<uint8_t>& out);
+Status write_hevc_pps_nal_unit(const VideoNalUnitHeader& header, const HevcPps& pps,
+                               const HevcSps* sps, std::vector<uint8_t>& out);
+
+}  // namespace v3c

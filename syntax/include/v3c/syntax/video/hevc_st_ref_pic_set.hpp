@@ -1,0 +1,133 @@
+// st_ref_pic_set of HEVC (ITU-T H.265 7.3.7), with the derivation of DeltaPocS0/S1 (7.4.8)
+// that later sets predicted from this one need for their element counts.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c {
+
+struct HevcStRefPicSet {
+  bool inter_ref_pic_set_prediction_flag = false;
+  uint32_t delta_idx_minus1 = 0;
+  bool delta_rps_sign = false;
+  uint32_t abs_delta_rps_minus1 = 0;
+  std::vector<uint8_t> used_by_curr_pic_flag;  // [j], NumDeltaPocs[RefRpsIdx] + 1 of them
+  std::vector<uint8_t> use_delta_flag;
+  uint32_t num_negative_pics = 0;
+  uint32_t num_positive_pics = 0;
+  std::vector<uint32_t> delta_poc_s0_minus1;
+  std::vector<uint8_t> used_by_curr_pic_s0_flag;
+  std::vector<uint32_t> delta_poc_s1_minus1;
+  std::vector<uint8_t> used_by_curr_pic_s1_flag;
+};
+
+// DeltaPocS0 and DeltaPocS1 of one set (their sizes are NumNegativePics and NumPositivePics).
+struct HevcRpsDeltas {
+  std::vector<int32_t> s0;
+  std::vector<int32_t> s1;
+  size_t num_delta_pocs() const { return s0.size() + s1.size(); }
+};
+
+// More pictures than a DPB can hold (MaxDpbSize is at most 16) is an error of the stream.
+constexpr uint32_t kHevcMaxRpsPictures = 16;
+
+namespace detail {
+// 7.4.8, equations 7-61 and 7-62: the set predicted from `ref` with deltaRps.
+inline HevcRpsDeltas predict_rps(const HevcRpsDeltas& ref, int32_t delta_rps,
+                                 const std::vector<uint8_t>& use_delta_flag) {
+  HevcRpsDeltas out;
+  const size_t neg = ref.s0.size();
+  const size_t all = ref.num_delta_pocs();
+  for (size_t j = ref.s1.size(); j-- > 0;) {
+    const int32_t d = ref.s1[j] + delta_rps;
+    if (d < 0 && use_delta_flag[neg + j]) out.s0.push_back(d);
+  }
+  if (delta_rps < 0 && use_delta_flag[all]) out.s0.push_back(delta_rps);
+  for (size_t j = 0; j < neg; ++j) {
+    const int32_t d = ref.s0[j] + delta_rps;
+    if (d < 0 && use_delta_flag[j]) out.s0.push_back(d);
+  }
+  for (size_t j = neg; j-- > 0;) {
+    const int32_t d = ref.s0[j] + delta_rps;
+    if (d > 0 && use_delta_flag[j]) out.s1.push_back(d);
+  }
+  if (delta_rps > 0 && use_delta_flag[all]) out.s1.push_back(delta_rps);
+  for (size_t j = 0; j < ref.s1.size(); ++j) {
+    const int32_t d = ref.s1[j] + delta_rps;
+    if (d > 0 && use_delta_flag[neg + j]) out.s1.push_back(d);
+  }
+  return out;
+}
+}  // namespace detail
+
+// `deltas` holds the sets 0..stRpsIdx-1 of the SPS; the derived one is appended.
+template <class V, class R>
+Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_term_ref_pic_sets,
+                           std::vector<HevcRpsDeltas>& deltas) {
+  auto scope = v.scope(Name("st_ref_pic_set", st_rps_idx), "ITU-T H.265 7.3.7");
+  if (st_rps_idx != 0)
+    TRY(v.u(1, "inter_ref_pic_set_prediction_flag", r.inter_ref_pic_set_prediction_flag));
+  if (r.inter_ref_pic_set_prediction_flag) {
+    if (st_rps_idx == num_short_term_ref_pic_sets) {
+      TRY(v.ue("delta_idx_minus1", r.delta_idx_minus1));
+      if (r.delta_idx_minus1 >= st_rps_idx)
+        return v.fail("delta_idx_minus1 shall be in 0..stRpsIdx - 1");
+    }
+    TRY(v.u(1, "delta_rps_sign", r.delta_rps_sign));
+    TRY(v.ue("abs_delta_rps_minus1", r.abs_delta_rps_minus1));
+    if (r.abs_delta_rps_minus1 > 32767) return v.fail("abs_delta_rps_minus1 shall be in 0..32767");
+    const unsigned ref_idx = st_rps_idx - (r.delta_idx_minus1 + 1);
+    if (ref_idx >= deltas.size()) return v.fail("the reference set of this one is unknown");
+    const HevcRpsDeltas& ref = deltas[ref_idx];
+    const size_t n = ref.num_delta_pocs() + 1;
+    TRY(v.resize(r.used_by_curr_pic_flag, n, 1, "NumDeltaPocs[RefRpsIdx]"));
+    TRY(v.resize(r.use_delta_flag, n, 0, "NumDeltaPocs[RefRpsIdx]"));
+    for (size_t j = 0; j < n; ++j) {
+      TRY(v.u(1, Name("used_by_curr_pic_flag", j), r.used_by_curr_pic_flag[j]));
+      if (!r.used_by_curr_pic_flag[j]) {
+        TRY(v.u(1, Name("use_delta_flag", j), r.use_delta_flag[j]));
+      } else {
+        TRY(v.infer(Name("use_delta_flag", j), r.use_delta_flag[j], 1));
+      }
+    }
+    const int32_t magnitude = static_cast<int32_t>(r.abs_delta_rps_minus1) + 1;
+    const int32_t delta_rps = r.delta_rps_sign ? -magnitude : magnitude;
+    deltas.push_back(detail::predict_rps(ref, delta_rps, r.use_delta_flag));
+    if (deltas.back().num_delta_pocs() > kHevcMaxRpsPictures)
+      return v.fail("the predicted set holds more than 16 pictures");
+    return {};
+  }
+  TRY(v.ue("num_negative_pics", r.num_negative_pics));
+  if (r.num_negative_pics > kHevcMaxRpsPictures) return v.fail("num_negative_pics exceeds 16");
+  TRY(v.ue("num_positive_pics", r.num_positive_pics));
+  if (r.num_negative_pics + r.num_positive_pics > kHevcMaxRpsPictures)
+    return v.fail("num_negative_pics + num_positive_pics exceeds 16");
+  TRY(v.resize(r.delta_poc_s0_minus1, r.num_negative_pics, 2, "num_negative_pics"));
+  TRY(v.resize(r.used_by_curr_pic_s0_flag, r.num_negative_pics, 0, "num_negative_pics"));
+  TRY(v.resize(r.delta_poc_s1_minus1, r.num_positive_pics, 2, "num_positive_pics"));
+  TRY(v.resize(r.used_by_curr_pic_s1_flag, r.num_positive_pics, 0, "num_positive_pics"));
+  HevcRpsDeltas d;
+  int32_t poc = 0;
+  for (unsigned i = 0; i < r.num_negative_pics; ++i) {
+    TRY(v.ue(Name("delta_poc_s0_minus1", i), r.delta_poc_s0_minus1[i]));
+    if (r.delta_poc_s0_minus1[i] > 32767) return v.fail("delta_poc_s0_minus1 shall be < 32768");
+    TRY(v.u(1, Name("used_by_curr_pic_s0_flag", i), r.used_by_curr_pic_s0_flag[i]));
+    poc -= static_cast<int32_t>(r.delta_poc_s0_minus1[i]) + 1;
+    d.s0.push_back(poc);
+  }
+  poc = 0;
+  for (unsigned i = 0; i < r.num_positive_pics; ++i) {
+    TRY(v.ue(Name("delta_poc_s1_minus1", i), r.delta_poc_s1_minus1[i]));
+    if (r.delta_poc_s1_minus1[i] > 32767) return v.fail("delta_poc_s1_minus1 shall be < 32768");
+    TRY(v.u(1, Name("used_by_curr_pic_s1_flag", i), r.used_by_curr_pic_s1_flag[i]));
+    poc += static_cast<int32_t>(r.delta_poc_s1_minus1[i]) + 1;
+    d.s1.push_back(poc);
+  }
+  deltas.push_back(std::move(d));
+  return {};
+}
+
+}  // namespace v3c
