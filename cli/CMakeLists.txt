@@ -1,5 +1,7 @@
 add_executable(v3c_cli
   args.cpp
+  decode_command.cpp
+  extract_command.cpp
   main.cpp
   output.cpp
   parse_command.cpp
@@ -7,4 +9,4 @@ add_executable(v3c_cli
   rewrite_command.cpp)
 set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
 target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
-target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::warnings)
+target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::decoder v3c::warnings)

@@ -9,5 +9,7 @@ namespace v3c::cli {
 
 int parse_command(const std::vector<std::string>& args);
 int rewrite_command(const std::vector<std::string>& args);
+int extract_command(const std::vector<std::string>& args);
+int decode_command(const std::vector<std::string>& args);
 
 }  // namespace v3c::cli

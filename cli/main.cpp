@@ -17,6 +17,8 @@ Bitstream conformance and analysis for V3C (ISO/IEC 23090-5: V-PCC) and V-DMC
 Commands:
   parse FILE      every V3C unit and syntax element, as JSON, NDJSON or a text trace
   rewrite FILE    parse, then write back through the syntax writer (byte-exact for valid streams)
+  extract FILE    one video sub-bitstream (--unit avd|gvd|ovd|pvd) as an Annex-B HEVC stream
+  decode FILE     decode the video sub-bitstreams (--video) to YUV, PNG and picture hashes
 
 Run 'v3c <command> --help' for the options of a command.
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   if (command == "parse") return v3c::cli::parse_command(args);
   if (command == "rewrite") return v3c::cli::rewrite_command(args);
+  if (command == "extract") return v3c::cli::extract_command(args);
+  if (command == "decode") return v3c::cli::decode_command(args);
   fmt::print(stderr, "v3c: error: unknown command '{}' (see v3c --help)\n", command);
   return v3c::cli::kUsage;
 }

@@ -1,0 +1,222 @@
+// v3c decode --video: the video sub-bitstreams decoded to raw YUV (and attribute video to PNG),
+// with the per-picture plane hashes.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "v3c/decoder/video/picture_hash.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
+#include "v3c/decoder/video/video_decoder.hpp"
+#include "v3c/decoder/video/yuv_to_rgb.hpp"
+#include "v3c/parser/input_file.hpp"
+#include "v3c/parser/stream_parser.hpp"
+
+namespace v3c::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kHelp = R"(Usage: v3c decode FILE --video -o DIR [options]
+
+Decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a V3C
+sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
+its pictures in output order; attribute video also gives one PNG a picture (BT.709 YUV to RGB
+as the V-DMC test model converts its texture). U is the index of the unit in the file, as in
+v3c parse.
+
+Options:
+  --video            decode the video sub-bitstreams (required: the only decoding so far)
+  -o, --output DIR   the directory to write to (created if needed; required)
+  --hashes FILE      write the MD5 of each plane of each picture as JSON:
+                     {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]}, ...]}
+  --frames N         decode only the first N pictures of each video unit
+  --no-png           do not write PNG files
+  -h, --help         this help
+
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode (the other units
+are still decoded).
+)";
+
+const char* type_name(uint8_t t) {
+  switch (t) {
+    case V3C_OVD:
+      return "ovd";
+    case V3C_GVD:
+      return "gvd";
+    case V3C_AVD:
+      return "avd";
+    default:
+      return "pvd";
+  }
+}
+
+std::string unit_stem(uint64_t index, const V3cUnitHeader& h) {
+  std::string s =
+      fmt::format("unit{:03}_{}_atlas{}", index, type_name(h.vuh_unit_type), h.vuh_atlas_id);
+  if (h.vuh_unit_type == V3C_AVD) s += fmt::format("_attr{}", h.vuh_attribute_index);
+  if (h.vuh_unit_type == V3C_AVD || h.vuh_unit_type == V3C_GVD)
+    s += fmt::format("_map{}", h.vuh_map_index);
+  return s;
+}
+
+struct UnitWriter {
+  fs::path dir;
+  std::string stem;
+  bool png = false;
+  bool progress = false;
+  uint64_t unit_index = 0;
+  nlohmann::ordered_json* hashes = nullptr;
+  std::FILE* yuv = nullptr;
+  fs::path yuv_path;
+  Status error;
+
+  ~UnitWriter() {
+    if (yuv) std::fclose(yuv);
+  }
+
+  bool picture(const video::Picture& p) {
+    if (!yuv) {
+      yuv_path = dir / fmt::format("{}_{}x{}_{}.yuv", stem, p.width(), p.height(),
+                                   video::raw_format_name(p));
+      yuv = std::fopen(yuv_path.c_str(), "wb");
+      if (!yuv) return io_error(yuv_path);
+    }
+    for (const video::Plane& plane : p.planes) {
+      const size_t row = size_t{plane.width} * plane.bytes_per_sample();
+      for (uint32_t y = 0; y < plane.height; ++y)
+        if (std::fwrite(plane.data.data() + size_t{y} * plane.stride, 1, row, yuv) != row)
+          return io_error(yuv_path);
+    }
+    if (hashes) {
+      (*hashes)["pictures"].push_back(nlohmann::ordered_json{
+          {"unit", unit_index}, {"index", p.index}, {"planes", video::picture_md5s(p)}});
+    }
+    if (png) {
+      video::RgbImage rgb;
+      error = video::yuv_to_rgb_bt709(p, rgb);
+      if (!error.ok()) return false;
+      error = video::write_png((dir / fmt::format("{}_{:04}.png", stem, p.index)).string(), rgb);
+      if (!error.ok()) return false;
+    }
+    if (progress) fmt::print(stderr, "\rv3c: unit {}: {} pictures", unit_index, p.index + 1);
+    return true;
+  }
+
+  bool io_error(const fs::path& path) {
+    error = Status(Error{"cannot write " + path.string(), {}, 0});
+    return false;
+  }
+
+  bool close() {
+    const bool ok = !yuv || std::fclose(yuv) == 0;
+    yuv = nullptr;
+    return ok;
+  }
+};
+
+}  // namespace
+
+int decode_command(const std::vector<std::string>& argv) {
+  Args args(argv, {"--output", "--hashes", "--frames"}, {"--video", "--no-png", "--help"});
+  if (!args.ok()) {
+    print_error(args.error() + " (see v3c decode --help)");
+    return kUsage;
+  }
+  if (args.has("--help")) {
+    fmt::print("{}", kHelp);
+    return kOk;
+  }
+  if (args.positional().size() != 1 || !args.has("--output")) {
+    print_error("decode takes one input file and -o DIR (see v3c decode --help)");
+    return kUsage;
+  }
+  if (!args.has("--video")) {
+    print_error("decode needs --video: only the video sub-bitstreams are decoded so far");
+    return kUsage;
+  }
+  video::DecodeOptions options;
+  if (auto frames = args.value("--frames")) {
+    try {
+      size_t used = 0;
+      options.max_pictures = std::stoull(*frames, &used);
+      if (used != frames->size() || options.max_pictures == 0) throw std::invalid_argument("");
+    } catch (const std::exception&) {
+      print_error("--frames takes a positive number, not '" + *frames + "'");
+      return kUsage;
+    }
+  }
+
+  InputFile input;
+  if (Status st = input.open(args.positional()[0]); !st.ok()) {
+    print_error(st.error().message);
+    return kIo;
+  }
+  const fs::path dir = *args.value("--output");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    print_error("cannot create the directory " + dir.string());
+    return kIo;
+  }
+  nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
+  const bool progress = ::isatty(::fileno(stderr)) != 0;
+
+  StreamParser parser(input.data(), ParseOptions{Depth::nal});
+  Status fatal = parser.read_header();
+  SampleStreamV3cUnit unit;
+  int code = kOk;
+  size_t failed = 0;
+  while (fatal.ok() && parser.next(unit, fatal)) {
+    if (!fatal.ok()) break;
+    const V3cUnitHeader& h = unit.unit.header;
+    if (!is_video_unit(h.vuh_unit_type)) continue;
+    const uint64_t index = parser.unit_index();
+    const std::string where = fmt::format("unit {} at byte {}", index, parser.unit_offset());
+    if (!unit.payload_status.ok()) {
+      print_error(where + ": " + unit.payload_status.describe());
+      ++failed;
+      continue;
+    }
+    UnitWriter writer;
+    writer.dir = dir;
+    writer.stem = unit_stem(index, h);
+    writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png");
+    writer.progress = progress;
+    writer.unit_index = index;
+    writer.hashes = args.has("--hashes") ? &hashes : nullptr;
+    Status st = video::decode_unit(
+        unit.unit, [&](const video::Picture& p) { return writer.picture(p); }, options);
+    if (progress) fmt::print(stderr, "\n");
+    if (!writer.close() && writer.error.ok())
+      writer.error = Status(Error{"cannot write " + writer.yuv_path.string(), {}, 0});
+    if (!writer.error.ok()) {
+      print_error(where + ": " + writer.error.error().message);
+      code = kIo;
+    } else if (!st.ok()) {
+      print_error(where + ": " + st.error().message);
+      ++failed;
+    }
+    input.release_before(parser.position());
+  }
+  if (!fatal.ok()) {
+    print_error(fatal);
+    ++failed;
+  }
+  if (auto path = args.value("--hashes")) {
+    Output out;
+    if (!out.open(path, false)) return kIo;
+    fmt::print(out.file(), "{}\n", hashes.dump(2));
+    if (!out.close()) return kIo;
+  }
+  if (code != kOk) return code;
+  return failed > 0 ? kInvalid : kOk;
+}
+
+}  // namespace v3c::cli

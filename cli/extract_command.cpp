@@ -1,0 +1,127 @@
+// v3c extract: one video sub-bitstream of a V3C sample stream as an Annex-B byte stream.
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "v3c/parser/annexb.hpp"
+#include "v3c/parser/input_file.hpp"
+#include "v3c/parser/stream_parser.hpp"
+
+namespace v3c::cli {
+namespace {
+
+constexpr const char* kHelp =
+    R"(Usage: v3c extract FILE --unit avd|gvd|ovd|pvd [options] -o OUT.hevc
+
+Writes the video sub-bitstream of the chosen V3C units as an Annex-B byte stream (every NAL
+unit behind a start code), ready for any HEVC decoder. All matching units are concatenated in
+stream order.
+
+Options:
+  --unit avd|gvd|ovd|pvd  attribute, geometry, occupancy or packed video (required)
+  --atlas N               only units of atlas N (vuh_atlas_id)
+  --attribute N           only attribute units of attribute N (vuh_attribute_index)
+  --map N                 only units of map N (vuh_map_index)
+  -o, --output OUT        the file to write (required; - for standard output)
+  -h, --help              this help
+
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream or no matching unit.
+)";
+
+std::optional<uint8_t> unit_type_of(const std::string& name) {
+  if (name == "ovd") return V3C_OVD;
+  if (name == "gvd") return V3C_GVD;
+  if (name == "avd") return V3C_AVD;
+  if (name == "pvd") return V3C_PVD;
+  return std::nullopt;
+}
+
+// A non-negative integer option; false (and a message) when malformed.
+bool number_option(const Args& args, const std::string& name, std::optional<unsigned>& out) {
+  const auto v = args.value(name);
+  if (!v) return true;
+  try {
+    size_t used = 0;
+    const unsigned long n = std::stoul(*v, &used);
+    if (used == v->size() && n < 256) {
+      out = static_cast<unsigned>(n);
+      return true;
+    }
+  } catch (const std::exception&) {
+  }
+  print_error(fmt::format("{} takes a number from 0 to 255, not '{}'", name, *v));
+  return false;
+}
+
+}  // namespace
+
+int extract_command(const std::vector<std::string>& argv) {
+  Args args(argv, {"--unit", "--atlas", "--attribute", "--map", "--output"}, {"--help"});
+  if (!args.ok()) {
+    print_error(args.error() + " (see v3c extract --help)");
+    return kUsage;
+  }
+  if (args.has("--help")) {
+    fmt::print("{}", kHelp);
+    return kOk;
+  }
+  if (args.positional().size() != 1 || !args.has("--unit") || !args.has("--output")) {
+    print_error("extract takes one input file, --unit and -o OUT (see v3c extract --help)");
+    return kUsage;
+  }
+  const auto type = unit_type_of(*args.value("--unit"));
+  if (!type) {
+    print_error("unknown unit '" + *args.value("--unit") + "': use avd, gvd, ovd or pvd");
+    return kUsage;
+  }
+  std::optional<unsigned> atlas, attribute, map;
+  if (!number_option(args, "--atlas", atlas) || !number_option(args, "--attribute", attribute) ||
+      !number_option(args, "--map", map))
+    return kUsage;
+
+  InputFile input;
+  if (Status st = input.open(args.positional()[0]); !st.ok()) {
+    print_error(st.error().message);
+    return kIo;
+  }
+  Output out;
+  if (!out.open(args.value("--output"), true)) return kIo;
+
+  StreamParser parser(input.data(), ParseOptions{Depth::nal});
+  Status fatal = parser.read_header();
+  SampleStreamV3cUnit unit;
+  size_t matched = 0;
+  int code = kOk;
+  while (fatal.ok() && parser.next(unit, fatal)) {
+    if (!fatal.ok()) break;
+    const V3cUnitHeader& h = unit.unit.header;
+    if (h.vuh_unit_type != *type || (atlas && h.vuh_atlas_id != *atlas) ||
+        (attribute && h.vuh_attribute_index != *attribute) || (map && h.vuh_map_index != *map))
+      continue;
+    if (!unit.payload_status.ok()) {
+      print_error(fmt::format("unit {} at byte {}: {}", parser.unit_index(), parser.unit_offset(),
+                              unit.payload_status.describe()));
+      code = kInvalid;
+      continue;
+    }
+    const std::vector<uint8_t> bytes = to_annex_b(unit.unit.video);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size()) break;
+    ++matched;
+    input.release_before(parser.position());
+  }
+  if (!fatal.ok()) {
+    print_error(fatal);
+    code = kInvalid;
+  }
+  if (!out.close()) return kIo;
+  if (matched == 0 && code == kOk) {
+    print_error("no " + *args.value("--unit") + " unit matches");
+    return kInvalid;
+  }
+  return code;
+}
+
+}  // namespace v3c::cli

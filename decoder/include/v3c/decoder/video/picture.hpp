@@ -1,0 +1,44 @@
+// A decoded video picture: its planes as owned samples, in output order within its unit.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace v3c::video {
+
+enum class ChromaFormat : uint8_t { yuv400 = 0, yuv420 = 1, yuv422 = 2, yuv444 = 3 };
+const char* to_string(ChromaFormat f);
+
+// One plane. Samples of up to 8 bits are one byte each; wider samples are two bytes,
+// little-endian, whatever the host. `stride` is in bytes.
+struct Plane {
+  uint32_t width = 0;
+  uint32_t height = 0;
+  uint32_t stride = 0;
+  uint8_t bit_depth = 8;
+  std::vector<uint8_t> data;
+
+  uint32_t bytes_per_sample() const { return bit_depth > 8 ? 2u : 1u; }
+  uint16_t sample(uint32_t x, uint32_t y) const {
+    const size_t at = size_t{y} * stride + size_t{x} * bytes_per_sample();
+    if (bit_depth <= 8) return data[at];
+    return static_cast<uint16_t>(data[at] | (data[at + 1] << 8));
+  }
+};
+
+struct Picture {
+  uint64_t index = 0;  // output order within the video sub-bitstream
+  ChromaFormat chroma_format = ChromaFormat::yuv420;
+  std::vector<Plane> planes;  // Y, Cb, Cr (Y only for 4:0:0)
+
+  uint32_t width() const { return planes.empty() ? 0 : planes[0].width; }
+  uint32_t height() const { return planes.empty() ? 0 : planes[0].height; }
+  uint8_t bit_depth() const { return planes.empty() ? 0 : planes[0].bit_depth; }
+};
+
+// FFmpeg's name of the raw layout of such pictures, e.g. "yuv420p10le": what a player needs to
+// read a .yuv file of them.
+std::string raw_format_name(const Picture& p);
+
+}  // namespace v3c::video
