@@ -376,12 +376,13 @@ TEST(BaseMeshRoundTrip, EveryStructureWithEdgeValues) {
   std::vector<std::string> summary;
   for (const auto& a : rec.all)
     if (a.rfind("base_mesh_frame_index", 0) == 0 || a.rfind("submesh_", 0) == 0 ||
-        a.rfind("mesh_codec", 0) == 0)
+        a.rfind("mesh_codec", 0) == 0 || a.rfind("inter_mesh_codec_id", 0) == 0)
       summary.push_back(a);
+  // The codec of an I submesh is its static-mesh codec, that of a P submesh its motion codec.
   const std::vector<std::string> expected = {
-      "base_mesh_frame_index=0", "submesh_id=31", "submesh_type=I",    "mesh_codec=200",
-      "base_mesh_frame_index=1", "submesh_id=0",  "submesh_type=P",    "mesh_codec=200",
-      "base_mesh_frame_index=2", "submesh_id=17", "submesh_type=SKIP", "mesh_codec=200"};
+      "base_mesh_frame_index=0", "submesh_id=31", "submesh_type=I",   "mesh_codec=200",
+      "base_mesh_frame_index=1", "submesh_id=0",  "submesh_type=P",   "inter_mesh_codec_id=255",
+      "base_mesh_frame_index=2", "submesh_id=17", "submesh_type=SKIP"};
   EXPECT_EQ(summary, expected);
 }
 

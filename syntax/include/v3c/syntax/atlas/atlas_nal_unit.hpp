@@ -72,6 +72,18 @@ Status filler_data_rbsp(V& v, R& r) {
   return v.rbsp_trailing_bits();
 }
 
+// end_of_sequence_rbsp and end_of_atlas_sub_bitstream_rbsp (8.3.6.7, 8.3.6.8), and their
+// base-mesh and displacement counterparts: empty.
+template <class V>
+Status empty_rbsp(V& v) {
+  if constexpr (V::reading) {
+    if (v.bits_left() != 0)
+      v.diagnose(Severity::error, "trailing-data",
+                 "an end of sequence or end of sub-bitstream NAL unit has a payload");
+  }
+  return {};
+}
+
 // The alternative T of an RBSP variant: made when reading, looked up when writing (nullptr when
 // the structure holds another one).
 template <class T, class V, class R>
@@ -109,12 +121,7 @@ Status atlas_rbsp(V& v, R& rbsp, unsigned nal_unit_type, AtlasParameterSets& set
   }
   if (nal_unit_type == 40 || nal_unit_type == 41) {
     if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
-    if constexpr (V::reading) {
-      if (v.bits_left() != 0)
-        v.diagnose(Severity::error, "trailing-data",
-                   "an end of sequence or end of sub-bitstream NAL unit has a payload");
-    }
-    return {};
+    return empty_rbsp(v);
   }
   if (nal_unit_type == 47) {
     auto* a = rbsp_alternative<AtlasAdaptationParameterSet, V>(rbsp);

@@ -26,7 +26,7 @@ const char* base_mesh_submesh_type(uint64_t v);  // "P_BASEMESH", ...
 
 // "I", "P" or "SKIP"; nullptr for a reserved type.
 constexpr const char* submesh_type_letter(uint64_t t) {
-  return t == I_BASEMESH ? "I" : t == P_BASEMESH ? "P" : t == SKIP_BASEMESH ? "SKIP" : nullptr;
+  return t == I_BASEMESH ? "I" : t == P_BASEMESH ? "P" : t == SKIP_BASEMESH ? "SKIP" : "reserved";
 }
 
 struct BaseMeshSubmeshHeader {
@@ -252,10 +252,16 @@ Status base_mesh_submesh_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindSps 
   v.attribute("base_mesh_frame_index", frames.frame_of(l.header.smh_basemesh_frm_order_cnt_lsb));
   v.attribute("submesh_id", l.header.smh_id);
   v.attribute("submesh_type", submesh_type_letter(l.header.smh_type));
-  if (const char* codec = mesh_codec_name(sps->bmsps_intra_mesh_codec_id)) {
-    v.attribute("mesh_codec", codec);
-  } else {
-    v.attribute("mesh_codec", uint64_t{sps->bmsps_intra_mesh_codec_id});
+  // The codec of the submesh's payload: the static-mesh codec of an I submesh, the motion codec
+  // (bmsps_inter_mesh_codec_id, which has no public names) of a P submesh.
+  if (l.header.smh_type == P_BASEMESH) {
+    v.attribute("inter_mesh_codec_id", uint64_t{sps->bmsps_inter_mesh_codec_id});
+  } else if (l.header.smh_type == I_BASEMESH) {
+    if (const char* codec = mesh_codec_name(sps->bmsps_intra_mesh_codec_id)) {
+      v.attribute("mesh_codec", codec);
+    } else {
+      v.attribute("mesh_codec", uint64_t{sps->bmsps_intra_mesh_codec_id});
+    }
   }
   TRY(base_mesh_submesh_data_unit(v, l, *sps, *fps));
   return v.rbsp_trailing_bits();

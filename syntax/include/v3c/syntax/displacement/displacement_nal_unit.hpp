@@ -71,12 +71,7 @@ Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementPara
   }
   if (nal_unit_type == 33 || nal_unit_type == 34) {
     if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
-    if constexpr (V::reading) {
-      if (v.bits_left() != 0)
-        v.diagnose(Severity::error, "trailing-data",
-                   "an end of sequence or end of sub-bitstream NAL unit has a payload");
-    }
-    return {};
+    return empty_rbsp(v);
   }
   if (nal_unit_type == 35) {
     auto* f = rbsp_alternative<FillerData, V>(rbsp);
