@@ -61,7 +61,8 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
       (d->nb_components != 1 && d->nb_components != 3) || d->comp[0].depth > 16)
     return fail(what,
                 std::string("unexpected decoded picture format ") + (d ? d->name : "unknown"));
-  out = Picture{};
+  // `out` is reused from picture to picture: its planes keep their buffers (no new allocation,
+  // page faults or zero-filling per picture when the size stays).
   out.index = index;
   if (d->nb_components == 1) {
     out.chroma_format = ChromaFormat::yuv400;
@@ -75,8 +76,9 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
     return fail(what, std::string("unexpected chroma subsampling in ") + d->name);
   }
   const bool big_endian = (d->flags & AV_PIX_FMT_FLAG_BE) != 0;
+  out.planes.resize(static_cast<size_t>(d->nb_components));
   for (int c = 0; c < d->nb_components; ++c) {
-    Plane p;
+    Plane& p = out.planes[static_cast<size_t>(c)];
     p.bit_depth = static_cast<uint8_t>(d->comp[c].depth);
     const int shift_w = c == 0 ? 0 : d->log2_chroma_w;
     const int shift_h = c == 0 ? 0 : d->log2_chroma_h;
@@ -101,7 +103,6 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
         }
       }
     }
-    out.planes.push_back(std::move(p));
   }
   return {};
 }
@@ -171,18 +172,18 @@ class Session {
                     "decoding picture " + std::to_string(index_) + " failed: " + av_message(e));
       if (frame_->decode_error_flags != 0)
         return fail(what_, "picture " + std::to_string(index_) + " decoded with errors");
-      Picture picture;
-      Status st = to_picture(*frame_, index_, what_, picture);
+      Status st = to_picture(*frame_, index_, what_, picture_);
       av_frame_unref(frame_.get());
       TRY(st);
       ++index_;
-      if (!on_picture_(picture) || (options_.max_pictures && index_ >= options_.max_pictures))
+      if (!on_picture_(picture_) || (options_.max_pictures && index_ >= options_.max_pictures))
         stopped_ = true;
     }
     return {};
   }
 
   std::string what_;
+  Picture picture_;  // the picture handed on, its buffers reused
   const PictureFn& on_picture_;
   DecodeOptions options_;
   std::unique_ptr<AVCodecContext, CodecDeleter> context_;
