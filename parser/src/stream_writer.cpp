@@ -69,9 +69,7 @@ Status finalize_sizes(SampleStreamV3cUnit& s, ParameterSetStore* parameter_sets)
     Writer w(&bits);
     w.set_trailing_bits(n.trailing_bits);
     TRY(sub_bitstream_rbsp(w, n, u.header.vuh_unit_type, sets[u.header.vuh_atlas_id]));
-    n.ssnu_nal_unit_size =
-        2 + (n.emulation_prevention ? insert_emulation_prevention(bits.buffer()).size()
-                                    : bits.buffer().size());
+    n.ssnu_nal_unit_size = 2 + nal_unit_payload(n, bits.buffer()).size();
   }
   for (auto& n : u.video.nal_units)
     n.nal_unit_length = static_cast<uint32_t>(nal_header_bytes(u.video.codec) + n.payload.size());

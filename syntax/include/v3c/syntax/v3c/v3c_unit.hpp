@@ -40,6 +40,13 @@ struct NalUnit {
   bool emulation_prevention = true;
 };
 
+// The payload of a NAL unit written from `rbsp`: emulation prevention inserted, unless the unit
+// was read without it (then the RBSP is written as is, as it was found).
+inline std::vector<uint8_t> nal_unit_payload(const NalUnit& n, std::span<const uint8_t> rbsp) {
+  if (!n.emulation_prevention) return {rbsp.begin(), rbsp.end()};
+  return insert_emulation_prevention(rbsp);
+}
+
 struct NalSampleStream {
   SampleStreamNalHeader header;
   std::vector<NalUnit> nal_units;
@@ -124,8 +131,7 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
     sub.continue_from(v);
     sub.set_trailing_bits(n.trailing_bits);
     TRY(parse(sub));
-    const std::vector<uint8_t> bytes =
-        n.emulation_prevention ? insert_emulation_prevention(out.buffer()) : out.buffer();
+    const std::vector<uint8_t> bytes = nal_unit_payload(n, out.buffer());
     for (size_t i = 0, k = 0; n.emulation_prevention && i < bytes.size(); ++i) {
       if (i >= 2 && bytes[i] == 3 && bytes[i - 1] == 0 && bytes[i - 2] == 0) {
         removed.push_back(i - k);
