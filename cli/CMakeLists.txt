@@ -1,5 +1,6 @@
 add_executable(v3c_cli
   args.cpp
+  command_line.cpp
   decode_command.cpp
   extract_command.cpp
   main.cpp

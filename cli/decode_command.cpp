@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "args.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
@@ -89,9 +89,8 @@ struct UnitWriter {
       if (!yuv) return io_error(yuv_path);
     }
     for (const video::Plane& plane : p.planes) {
-      const size_t row = size_t{plane.width} * plane.bytes_per_sample();
       for (uint32_t y = 0; y < plane.height; ++y)
-        if (std::fwrite(plane.data.data() + size_t{y} * plane.stride, 1, row, yuv) != row)
+        if (std::fwrite(plane.row(y), 1, plane.row_bytes(), yuv) != plane.row_bytes())
           return io_error(yuv_path);
     }
     if (hashes) {
@@ -124,40 +123,29 @@ struct UnitWriter {
 }  // namespace
 
 int decode_command(const std::vector<std::string>& argv) {
-  Args args(argv, {"--output", "--hashes", "--frames"}, {"--video", "--no-png", "--help"});
-  if (!args.ok()) {
-    print_error(args.error() + " (see v3c decode --help)");
-    return kUsage;
-  }
-  if (args.has("--help")) {
-    fmt::print("{}", kHelp);
-    return kOk;
-  }
-  if (args.positional().size() != 1 || !args.has("--output")) {
-    print_error("decode takes one input file and -o DIR (see v3c decode --help)");
-    return kUsage;
-  }
+  int exit = kOk;
+  const auto command_line = read_command_line(argv,
+                                              {.name = "decode",
+                                               .help = kHelp,
+                                               .with_value = {"--output", "--hashes", "--frames"},
+                                               .switches = {"--video", "--no-png"},
+                                               .inputs = 1,
+                                               .required = {"--output"},
+                                               .usage = "one input file and -o DIR"},
+                                              exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
   if (!args.has("--video")) {
     print_error("decode needs --video: only the video sub-bitstreams are decoded so far");
     return kUsage;
   }
   video::DecodeOptions options;
-  if (auto frames = args.value("--frames")) {
-    try {
-      size_t used = 0;
-      options.max_pictures = std::stoull(*frames, &used);
-      if (used != frames->size() || options.max_pictures == 0) throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      print_error("--frames takes a positive number, not '" + *frames + "'");
-      return kUsage;
-    }
-  }
+  std::optional<uint64_t> frames;
+  if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
+  options.max_pictures = frames.value_or(0);
 
   InputFile input;
-  if (Status st = input.open(args.positional()[0]); !st.ok()) {
-    print_error(st.error().message);
-    return kIo;
-  }
+  if (!open_input(args.positional()[0], input)) return kIo;
   const fs::path dir = *args.value("--output");
   std::error_code ec;
   fs::create_directories(dir, ec);

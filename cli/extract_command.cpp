@@ -3,7 +3,7 @@
 
 #include <optional>
 
-#include "args.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "v3c/parser/annexb.hpp"
@@ -40,53 +40,35 @@ std::optional<uint8_t> unit_type_of(const std::string& name) {
 }
 
 // A non-negative integer option; false (and a message) when malformed.
-bool number_option(const Args& args, const std::string& name, std::optional<unsigned>& out) {
-  const auto v = args.value(name);
-  if (!v) return true;
-  try {
-    size_t used = 0;
-    const unsigned long n = std::stoul(*v, &used);
-    if (used == v->size() && n < 256) {
-      out = static_cast<unsigned>(n);
-      return true;
-    }
-  } catch (const std::exception&) {
-  }
-  print_error(fmt::format("{} takes a number from 0 to 255, not '{}'", name, *v));
-  return false;
-}
-
 }  // namespace
 
 int extract_command(const std::vector<std::string>& argv) {
-  Args args(argv, {"--unit", "--atlas", "--attribute", "--map", "--output"}, {"--help"});
-  if (!args.ok()) {
-    print_error(args.error() + " (see v3c extract --help)");
-    return kUsage;
-  }
-  if (args.has("--help")) {
-    fmt::print("{}", kHelp);
-    return kOk;
-  }
-  if (args.positional().size() != 1 || !args.has("--unit") || !args.has("--output")) {
-    print_error("extract takes one input file, --unit and -o OUT (see v3c extract --help)");
-    return kUsage;
-  }
+  int exit = kOk;
+  const auto command_line =
+      read_command_line(argv,
+                        {.name = "extract",
+                         .help = kHelp,
+                         .with_value = {"--unit", "--atlas", "--attribute", "--map", "--output"},
+                         .switches = {},
+                         .inputs = 1,
+                         .required = {"--unit", "--output"},
+                         .usage = "one input file, --unit and -o OUT"},
+                        exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
   const auto type = unit_type_of(*args.value("--unit"));
   if (!type) {
     print_error("unknown unit '" + *args.value("--unit") + "': use avd, gvd, ovd or pvd");
     return kUsage;
   }
-  std::optional<unsigned> atlas, attribute, map;
-  if (!number_option(args, "--atlas", atlas) || !number_option(args, "--attribute", attribute) ||
-      !number_option(args, "--map", map))
+  std::optional<uint64_t> atlas, attribute, map;
+  if (!number_option(args, "--atlas", 0, 63, atlas) ||
+      !number_option(args, "--attribute", 0, 127, attribute) ||
+      !number_option(args, "--map", 0, 15, map))
     return kUsage;
 
   InputFile input;
-  if (Status st = input.open(args.positional()[0]); !st.ok()) {
-    print_error(st.error().message);
-    return kIo;
-  }
+  if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
   if (!out.open(args.value("--output"), true)) return kIo;
 

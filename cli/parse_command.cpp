@@ -1,7 +1,7 @@
 // v3c parse: a V3C sample stream to JSON, NDJSON or a text trace.
 #include <fmt/format.h>
 
-#include "args.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "parse_output.hpp"
@@ -31,19 +31,18 @@ Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
 }  // namespace
 
 int parse_command(const std::vector<std::string>& argv) {
-  Args args(argv, {"--format", "--output", "--depth"}, {"--strict", "--compact", "--help"});
-  if (!args.ok()) {
-    print_error(args.error() + " (see v3c parse --help)");
-    return kUsage;
-  }
-  if (args.has("--help")) {
-    fmt::print("{}", kHelp);
-    return kOk;
-  }
-  if (args.positional().size() != 1) {
-    print_error("parse takes one input file (see v3c parse --help)");
-    return kUsage;
-  }
+  int exit = kOk;
+  const auto command_line = read_command_line(argv,
+                                              {.name = "parse",
+                                               .help = kHelp,
+                                               .with_value = {"--format", "--output", "--depth"},
+                                               .switches = {"--strict", "--compact"},
+                                               .inputs = 1,
+                                               .required = {},
+                                               .usage = "one input file"},
+                                              exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
   const std::string format = args.value("--format").value_or("json");
   if (format != "json" && format != "ndjson" && format != "text") {
     print_error("unknown format '" + format + "': use json, ndjson or text");
@@ -63,10 +62,7 @@ int parse_command(const std::vector<std::string>& argv) {
   }
 
   InputFile input;
-  if (Status st = input.open(args.positional()[0]); !st.ok()) {
-    print_error(st.error().message);
-    return kIo;
-  }
+  if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
   if (!out.open(args.value("--output"), false)) return kIo;
 

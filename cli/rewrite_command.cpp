@@ -1,7 +1,7 @@
 // v3c rewrite: parse a stream, then write it back through the Writer.
 #include <fmt/format.h>
 
-#include "args.hpp"
+#include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "v3c/parser/input_file.hpp"
@@ -26,24 +26,20 @@ Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
 }  // namespace
 
 int rewrite_command(const std::vector<std::string>& argv) {
-  Args args(argv, {"--output"}, {"--help"});
-  if (!args.ok()) {
-    print_error(args.error() + " (see v3c rewrite --help)");
-    return kUsage;
-  }
-  if (args.has("--help")) {
-    fmt::print("{}", kHelp);
-    return kOk;
-  }
-  if (args.positional().size() != 1 || !args.has("--output")) {
-    print_error("rewrite takes one input file and -o OUT (see v3c rewrite --help)");
-    return kUsage;
-  }
+  int exit = kOk;
+  const auto command_line = read_command_line(argv,
+                                              {.name = "rewrite",
+                                               .help = kHelp,
+                                               .with_value = {"--output"},
+                                               .switches = {},
+                                               .inputs = 1,
+                                               .required = {"--output"},
+                                               .usage = "one input file and -o OUT"},
+                                              exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
   InputFile input;
-  if (Status st = input.open(args.positional()[0]); !st.ok()) {
-    print_error(st.error().message);
-    return kIo;
-  }
+  if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
   if (!out.open(args.value("--output"), true)) return kIo;
 

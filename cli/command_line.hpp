@@ -1,0 +1,39 @@
+// What every subcommand does first: read its options, answer --help, check the usage, open the
+// input, read numeric options.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "v3c/parser/input_file.hpp"
+
+namespace v3c::cli {
+
+struct CommandSpec {
+  const char* name;                      // "parse"
+  const char* help;                      // printed by --help
+  std::set<std::string> with_value;      // options taking a value ("-o" is "--output")
+  std::set<std::string> switches;        // options without one ("--help" is implied)
+  size_t inputs = 1;                     // positional arguments
+  std::vector<std::string> required;     // options that must be given, e.g. "--output"
+  const char* usage = "one input file";  // what the command takes, for usage errors
+};
+
+// The arguments, or nullopt when the command is done: `exit` is then kOk after --help and
+// kUsage after a usage error (printed).
+std::optional<Args> read_command_line(const std::vector<std::string>& argv, const CommandSpec& spec,
+                                      int& exit);
+
+// Opens (maps) an input file; false, with the error printed, when it cannot.
+bool open_input(const std::string& path, InputFile& input);
+
+// A decimal option in [min, max]; false, with the error printed, when it is not one. `out` is
+// left alone when the option is absent.
+bool number_option(const Args& args, const std::string& name, uint64_t min, uint64_t max,
+                   std::optional<uint64_t>& out);
+
+}  // namespace v3c::cli
