@@ -1,12 +1,14 @@
-# cmake --install: bin/v3c, public headers, libraries and a package config for find_package(v3c).
+# cmake --install: bin/v3c, public headers, libraries, the image module (lib/v3c/v3c_image.so)
+# and a package config for find_package(v3c).
 include(CMakePackageConfigHelpers)
 
-install(TARGETS v3c_warnings v3c_options v3c_syntax v3c_parser EXPORT v3cTargets
+install(TARGETS v3c_warnings v3c_options v3c_syntax v3c_parser v3c_decoder EXPORT v3cTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS v3c_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY syntax/include/ parser/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS v3c_image LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/v3c)
+install(DIRECTORY syntax/include/ parser/include/ decoder/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT v3cTargets NAMESPACE v3c:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/v3c)
 
 configure_package_config_file(cmake/v3cConfig.cmake.in

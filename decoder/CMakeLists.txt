@@ -1,10 +1,16 @@
 # v3c::decoder: decoding of the V3C video sub-bitstreams with FFmpeg's libavcodec, picture
-# hashes, and the test model's YUV to RGB conversion with PNG output (OpenImageIO).
+# hashes, and the test model's YUV to RGB conversion with PNG output. PNG goes through the image
+# module v3c_image.so (OpenImageIO), which the decoder loads only when it writes or reads one.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(V3C_AV REQUIRED IMPORTED_TARGET libavcodec libavutil)
 # OpenImageIO through pkg-config: Debian 12's CMake package config of libopenimageio-dev names
 # the command-line tools (/usr/bin/iconvert, ...) of another package and fails without them.
 pkg_check_modules(V3C_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+
+add_library(v3c_image MODULE src/image/image_module.cpp)
+set_target_properties(v3c_image PROPERTIES PREFIX "" OUTPUT_NAME v3c_image
+  CXX_VISIBILITY_PRESET hidden)
+target_link_libraries(v3c_image PRIVATE PkgConfig::V3C_OIIO v3c::warnings v3c::options)
 
 add_library(v3c_decoder
   src/video/annexb_split.cpp
@@ -21,4 +27,12 @@ target_include_directories(v3c_decoder PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(v3c_decoder
   PUBLIC v3c::parser
-  PRIVATE PkgConfig::V3C_AV PkgConfig::V3C_OIIO v3c::warnings)
+  PRIVATE PkgConfig::V3C_AV ${CMAKE_DL_LIBS} v3c::warnings)
+# Where png_writer.cpp looks for the module (see there).
+file(RELATIVE_PATH V3C_IMAGE_MODULE_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
+  "${CMAKE_INSTALL_FULL_LIBDIR}/v3c")
+set_property(SOURCE src/video/png_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  V3C_IMAGE_MODULE_FROM_BINDIR="${V3C_IMAGE_MODULE_FROM_BINDIR}"
+  V3C_IMAGE_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/v3c/v3c_image.so"
+  V3C_IMAGE_MODULE_BUILT="$<TARGET_FILE:v3c_image>")
+add_dependencies(v3c_decoder v3c_image)

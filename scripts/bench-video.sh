@@ -110,8 +110,8 @@ ${ROWS%$'\n'}
 
 Target, within 10% of FFmpeg: $VERDICT
 
-The benchmark program does not load OpenImageIO; the \`v3c\` command does (for its PNG files),
-which adds about 120 MiB to its peak RSS (docs/video.md).
+Neither the benchmark program nor \`v3c\` maps OpenImageIO until a PNG is written: it lives
+in the image module, loaded on first use (docs/video.md).
 MD
 } >"$OUT_MD"
 cat "$OUT_MD"

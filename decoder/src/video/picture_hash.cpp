@@ -20,9 +20,7 @@ Md5Ptr new_md5() {
 }
 
 void add_plane(AVMD5* m, const Plane& p) {
-  const size_t row = size_t{p.width} * p.bytes_per_sample();
-  for (uint32_t y = 0; y < p.height; ++y)
-    av_md5_update(m, p.data.data() + size_t{y} * p.stride, row);
+  for (uint32_t y = 0; y < p.height; ++y) av_md5_update(m, p.row(y), p.row_bytes());
 }
 
 std::string finish(AVMD5* m) {

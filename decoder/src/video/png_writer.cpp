@@ -1,9 +1,15 @@
 #include "v3c/decoder/video/png_writer.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
+#include <mutex>
+
+#include "../image/image_module.hpp"
 
 namespace v3c::video {
 namespace {
@@ -12,32 +18,78 @@ Status fail(const std::string& path, const std::string& message) {
   return Status(Error{path + ": " + message, {}, 0});
 }
 
+// Where v3c_image.so may be: $V3C_IMAGE_MODULE alone when set; else next to an installed program
+// (<prefix>/bin/../lib/v3c), in the configured install prefix, in the build tree.
+std::vector<std::string> module_candidates() {
+  if (const char* env = std::getenv("V3C_IMAGE_MODULE"); env && *env) return {env};
+  std::vector<std::string> paths;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    paths.push_back(
+        (exe.parent_path() / V3C_IMAGE_MODULE_FROM_BINDIR / "v3c_image.so").lexically_normal());
+  paths.emplace_back(V3C_IMAGE_MODULE_INSTALLED);
+  paths.emplace_back(V3C_IMAGE_MODULE_BUILT);
+  return paths;
+}
+
+struct Loaded {
+  const image::ImageModule* module = nullptr;
+  std::string error;
+};
+
+const Loaded& load_module() {
+  static Loaded loaded;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    std::string tried;
+    for (const std::string& path : module_candidates()) {
+      if (::access(path.c_str(), R_OK) != 0) {
+        tried += (tried.empty() ? "" : ", ") + path;
+        continue;
+      }
+      void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        const char* why = ::dlerror();
+        loaded.error = "cannot load the image module " + path + ": " + (why ? why : "?");
+        return;
+      }
+      using Entry = const image::ImageModule* (*)();
+      auto entry = reinterpret_cast<Entry>(::dlsym(handle, image::kImageModuleEntry));
+      const image::ImageModule* m = entry ? entry() : nullptr;
+      if (!m || m->version != image::kImageModuleVersion) {
+        loaded.error = "the image module " + path + " is not this version's";
+        return;
+      }
+      loaded.module = m;
+      return;
+    }
+    loaded.error = "the image module v3c_image.so is not installed (looked for " + tried +
+                   "; set V3C_IMAGE_MODULE to its path)";
+  });
+  return loaded;
+}
+
 }  // namespace
 
 Status write_png(const std::string& path, const RgbImage& image) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) return fail(path, "cannot create a PNG writer: " + OIIO::geterror());
-  const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 3,
-                             OIIO::TypeDesc::UINT8);
-  if (!out->open(path, spec)) return fail(path, "cannot open: " + out->geterror());
-  const bool written = out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data());
-  const bool closed = out->close();
-  if (!written || !closed) return fail(path, "cannot write: " + out->geterror());
+  const Loaded& loaded = load_module();
+  if (!loaded.module) return fail(path, loaded.error);
+  if (image.pixels.size() != size_t{image.width} * image.height * 3)
+    return fail(path, "the image has not width x height x 3 samples");
+  std::string error;
+  if (!loaded.module->write_png(path.c_str(), image.width, image.height, image.pixels.data(),
+                                &error))
+    return fail(path, error);
   return {};
 }
 
 Status read_rgb(const std::string& path, RgbImage& image) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return fail(path, "cannot open: " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.nchannels < 3 || spec.width <= 0 || spec.height <= 0)
-    return fail(path, "not an RGB image");
-  image.width = static_cast<uint32_t>(spec.width);
-  image.height = static_cast<uint32_t>(spec.height);
-  image.pixels.resize(size_t{image.width} * image.height * 3);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, image.pixels.data()))
-    return fail(path, "cannot read: " + in->geterror());
-  in->close();
+  const Loaded& loaded = load_module();
+  if (!loaded.module) return fail(path, loaded.error);
+  std::string error;
+  if (!loaded.module->read_rgb(path.c_str(), &image.width, &image.height, &image.pixels, &error))
+    return fail(path, error);
   return {};
 }
 

@@ -61,8 +61,7 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
       (d->nb_components != 1 && d->nb_components != 3) || d->comp[0].depth > 16)
     return fail(what,
                 std::string("unexpected decoded picture format ") + (d ? d->name : "unknown"));
-  // `out` is reused from picture to picture: its planes keep their buffers (no new allocation,
-  // page faults or zero-filling per picture when the size stays).
+  // `out` is reused from picture to picture, its planes pointing into `f`.
   out.index = index;
   if (d->nb_components == 1) {
     out.chroma_format = ChromaFormat::yuv400;
@@ -75,6 +74,8 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
   } else {
     return fail(what, std::string("unexpected chroma subsampling in ") + d->name);
   }
+  // Little-endian samples (and bytes) are handed on in place, in the frame's buffers; only
+  // big-endian wide samples are rearranged into the plane's own storage.
   const bool big_endian = (d->flags & AV_PIX_FMT_FLAG_BE) != 0;
   out.planes.resize(static_cast<size_t>(d->nb_components));
   for (int c = 0; c < d->nb_components; ++c) {
@@ -84,25 +85,26 @@ Status to_picture(const AVFrame& f, uint64_t index, const std::string& what, Pic
     const int shift_h = c == 0 ? 0 : d->log2_chroma_h;
     p.width = static_cast<uint32_t>(-((-f.width) >> shift_w));
     p.height = static_cast<uint32_t>(-((-f.height) >> shift_h));
-    p.stride = p.width * p.bytes_per_sample();
-    p.data.resize(size_t{p.stride} * p.height);
     const int plane_index = d->comp[c].plane;
-    const uint8_t* src = f.data[plane_index];
-    const auto linesize = static_cast<ptrdiff_t>(f.linesize[plane_index]);
+    const int linesize = f.linesize[plane_index];
+    if (linesize < 0 || static_cast<size_t>(linesize) < p.row_bytes())
+      return fail(what, "unexpected line size in the decoded picture");
+    if (!big_endian || p.bit_depth <= 8) {
+      p.data = f.data[plane_index];
+      p.stride = static_cast<size_t>(linesize);
+      continue;
+    }
+    p.stride = p.row_bytes();
+    p.storage.resize(p.stride * p.height);
     for (uint32_t y = 0; y < p.height; ++y) {
-      const uint8_t* row = src + static_cast<ptrdiff_t>(y) * linesize;
-      uint8_t* dst = p.data.data() + size_t{y} * p.stride;
-      if (p.bit_depth <= 8) {
-        std::copy(row, row + p.width, dst);
-      } else {
-        for (uint32_t x = 0; x < p.width; ++x) {
-          const uint8_t lo = big_endian ? row[2 * x + 1] : row[2 * x];
-          const uint8_t hi = big_endian ? row[2 * x] : row[2 * x + 1];
-          dst[2 * x] = lo;
-          dst[2 * x + 1] = hi;
-        }
+      const uint8_t* row = f.data[plane_index] + size_t{y} * static_cast<size_t>(linesize);
+      uint8_t* dst = p.storage.data() + size_t{y} * p.stride;
+      for (uint32_t x = 0; x < p.width; ++x) {
+        dst[2 * x] = row[2 * x + 1];
+        dst[2 * x + 1] = row[2 * x];
       }
     }
+    p.data = p.storage.data();
   }
   return {};
 }
@@ -173,17 +175,17 @@ class Session {
       if (frame_->decode_error_flags != 0)
         return fail(what_, "picture " + std::to_string(index_) + " decoded with errors");
       Status st = to_picture(*frame_, index_, what_, picture_);
+      const bool go_on = st.ok() && on_picture_(picture_);
       av_frame_unref(frame_.get());
       TRY(st);
       ++index_;
-      if (!on_picture_(picture_) || (options_.max_pictures && index_ >= options_.max_pictures))
-        stopped_ = true;
+      if (!go_on || (options_.max_pictures && index_ >= options_.max_pictures)) stopped_ = true;
     }
     return {};
   }
 
   std::string what_;
-  Picture picture_;  // the picture handed on, its buffers reused
+  Picture picture_;  // the picture handed on, pointing into frame_
   const PictureFn& on_picture_;
   DecodeOptions options_;
   std::unique_ptr<AVCodecContext, CodecDeleter> context_;

@@ -1,4 +1,5 @@
-// A decoded video picture: its planes as owned samples, in output order within its unit.
+// A decoded video picture: its planes, in output order within its unit. The samples belong to
+// the decoder and stay valid only while the picture is handed on (copy what must outlive it).
 #pragma once
 
 #include <cstdint>
@@ -11,15 +12,19 @@ enum class ChromaFormat : uint8_t { yuv400 = 0, yuv420 = 1, yuv422 = 2, yuv444 =
 const char* to_string(ChromaFormat f);
 
 // One plane. Samples of up to 8 bits are one byte each; wider samples are two bytes,
-// little-endian, whatever the host. `stride` is in bytes.
+// little-endian, whatever the host. `stride` is in bytes; `data` points at the first row, in
+// the decoder's frame buffer, or in `storage` where the samples had to be rearranged.
 struct Plane {
   uint32_t width = 0;
   uint32_t height = 0;
-  uint32_t stride = 0;
+  size_t stride = 0;
   uint8_t bit_depth = 8;
-  std::vector<uint8_t> data;
+  const uint8_t* data = nullptr;
+  std::vector<uint8_t> storage;
 
   uint32_t bytes_per_sample() const { return bit_depth > 8 ? 2u : 1u; }
+  size_t row_bytes() const { return size_t{width} * bytes_per_sample(); }
+  const uint8_t* row(uint32_t y) const { return data + size_t{y} * stride; }
   uint16_t sample(uint32_t x, uint32_t y) const {
     const size_t at = size_t{y} * stride + size_t{x} * bytes_per_sample();
     if (bit_depth <= 8) return data[at];

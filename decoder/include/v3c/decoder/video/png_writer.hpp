@@ -1,4 +1,4 @@
-// PNG files of RGB images, through OpenImageIO.
+// PNG files of RGB images, through OpenImageIO in the image module (loaded on first use).
 #pragma once
 
 #include <string>

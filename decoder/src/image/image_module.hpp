@@ -1,0 +1,28 @@
+// The interface between v3c::decoder and the image module (v3c_image.so), the one part of v3c
+// that links OpenImageIO. The module is loaded with dlopen only when an image is written or
+// read, so the other commands do not map OpenImageIO's ~260 shared libraries (about 120 MiB of
+// resident memory and a quarter of a second at start-up). Both sides are built together.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace v3c::image {
+
+struct ImageModule {
+  uint32_t version;
+  // An 8-bit RGB image, rows top to bottom, as PNG. False with `error` set on failure.
+  bool (*write_png)(const char* path, uint32_t width, uint32_t height, const uint8_t* rgb,
+                    std::string* error);
+  // Any image OpenImageIO reads, as 8-bit RGB (alpha dropped).
+  bool (*read_rgb)(const char* path, uint32_t* width, uint32_t* height, std::vector<uint8_t>* rgb,
+                   std::string* error);
+};
+
+constexpr uint32_t kImageModuleVersion = 1;
+constexpr const char* kImageModuleEntry = "v3c_image_module";
+
+}  // namespace v3c::image
+
+extern "C" const v3c::image::ImageModule* v3c_image_module();
