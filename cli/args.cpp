@@ -31,6 +31,7 @@ Args::Args(std::vector<std::string> argv, std::set<std::string> with_value,
         error_ = "option " + name + " needs a value";
         return;
       }
+      all_values_[name].push_back(values_[name]);
     } else if (switches.count(name) && !inline_value) {
       values_[name] = "";
     } else {
@@ -38,6 +39,11 @@ Args::Args(std::vector<std::string> argv, std::set<std::string> with_value,
       return;
     }
   }
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  auto it = all_values_.find(name);
+  return it == all_values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::optional<std::string> Args::value(const std::string& name) const {
