@@ -27,6 +27,7 @@ add_subdirectory(parser)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/decoder/CMakeLists.txt)
   add_subdirectory(decoder)
 endif()
+add_subdirectory(analyzer)
 add_subdirectory(cli)
 add_subdirectory(streams)
 

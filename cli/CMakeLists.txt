@@ -2,12 +2,14 @@ add_executable(v3c_cli
   args.cpp
   command_line.cpp
   decode_command.cpp
+  diff_command.cpp
   extract_command.cpp
   main.cpp
   output.cpp
   parse_command.cpp
   parse_output.cpp
-  rewrite_command.cpp)
+  rewrite_command.cpp
+  stats_command.cpp)
 set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
 target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
-target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::decoder v3c::warnings)
+target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::analyzer v3c::decoder v3c::warnings)

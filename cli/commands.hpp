@@ -11,5 +11,7 @@ int parse_command(const std::vector<std::string>& args);
 int rewrite_command(const std::vector<std::string>& args);
 int extract_command(const std::vector<std::string>& args);
 int decode_command(const std::vector<std::string>& args);
+int stats_command(const std::vector<std::string>& args);
+int diff_command(const std::vector<std::string>& args);
 
 }  // namespace v3c::cli

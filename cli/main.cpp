@@ -19,9 +19,13 @@ Commands:
   rewrite FILE    parse, then write back through the syntax writer (byte-exact for valid streams)
   extract FILE    one video sub-bitstream (--unit avd|gvd|ovd|pvd) as an Annex-B HEVC stream
   decode FILE     decode the video sub-bitstreams (--video) to YUV, PNG and picture hashes
+  stats FILE      where the bits go: per unit, NAL unit, structure, element, frame and picture,
+                  as JSON, CSV, a text table or an HTML report
+  diff A B        two streams element by element, with the bit cost delta of each structure
 
 Run 'v3c <command> --help' for the options of a command.
-Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream; diff: 4 the streams
+differ.
 )";
 
 }  // namespace
@@ -42,6 +46,8 @@ int main(int argc, char** argv) {
   if (command == "rewrite") return v3c::cli::rewrite_command(args);
   if (command == "extract") return v3c::cli::extract_command(args);
   if (command == "decode") return v3c::cli::decode_command(args);
+  if (command == "stats") return v3c::cli::stats_command(args);
+  if (command == "diff") return v3c::cli::diff_command(args);
   fmt::print(stderr, "v3c: error: unknown command '{}' (see v3c --help)\n", command);
   return v3c::cli::kUsage;
 }

@@ -1,10 +1,14 @@
-// v3c parse: a V3C sample stream to JSON, NDJSON or a text trace.
+// v3c parse: a V3C sample stream to JSON, NDJSON or a text trace, or (--select) the values of
+// chosen elements.
 #include <fmt/format.h>
+
+#include <memory>
 
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
 #include "parse_output.hpp"
+#include "v3c/analyzer/element_select.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/parser/stream_parser.hpp"
 
@@ -16,36 +20,95 @@ constexpr const char* kHelp = R"(Usage: v3c parse FILE [options]
 Parses a V3C sample stream (V-PCC, V-DMC) down to each syntax element.
 
 Options:
-  --format json|ndjson|text  output format (default json): one JSON document, one JSON line
-                             per element, or a text trace with bit positions
+  --format json|ndjson|text  output format (default json, text with --select): one JSON
+                             document, one JSON line per element, or a text trace with bit
+                             positions
+  --select PATH              print only the elements whose path matches PATH (repeatable: the
+                             union, in stream order). PATH is segments joined by '.': a name
+                             (any subscripts), a name with subscripts such as nal_units[2] or
+                             vps_frame_width[*] (exactly those), '*' (any one segment) or '**'
+                             (any number of segments). Examples:
+                               units[*].v3c_unit_header.vuh_unit_type
+                               units[1].**.ath_type
+                             Output: text lines PATH = VALUE (NAME), a bytes payload as
+                             N bytes; json: {"schema_version":1,"matches":[{"path",
+                             "value","name" (named values only),"descriptor","bit","len"}]};
+                             ndjson: one match object a line
+  --values-only              with --select and text: print only the value, one a line
   -o, --output OUT           write to OUT instead of standard output
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
                              headers (nal), or expand everything parsed (full, default)
   --strict                   exit with 3 when any diagnostic of severity error is raised
-  --compact                  JSON: one line per unit instead of indented output
+  --compact                  JSON: one line per unit instead of indented output (no effect
+                             with --select)
   -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
 )";
 
+bool read_patterns(const std::vector<std::string>& texts,
+                   std::vector<analyzer::SelectPattern>& patterns) {
+  for (const std::string& text : texts) {
+    analyzer::SelectPattern p;
+    if (Status st = analyzer::parse_select_pattern(text, p); !st.ok()) {
+      print_error(fmt::format("--select '{}': {}", text, st.error().message));
+      return false;
+    }
+    patterns.push_back(std::move(p));
+  }
+  return true;
+}
+
+// The matches of --select, as text, JSON or NDJSON; nothing else goes to the output.
+class SelectOutput final : public ParseOutput {
+ public:
+  SelectOutput(std::vector<analyzer::SelectPattern> patterns,
+               std::unique_ptr<analyzer::MatchWriter> writer)
+      : writer_(std::move(writer)), sink_(std::move(patterns), *writer_) {}
+  Sink* sink() override { return &sink_; }
+  void begin(const ParseSummary&) override { writer_->begin(); }
+  void header_done() override {}
+  void unit_done(const Error*) override {}
+  void finish(const ParseSummary&, const DiagnosticCollector&) override { writer_->finish(); }
+
+ private:
+  std::unique_ptr<analyzer::MatchWriter> writer_;
+  analyzer::SelectSink sink_;
+};
+
+std::unique_ptr<analyzer::MatchWriter> make_match_writer(const std::string& format, std::FILE* out,
+                                                         bool values_only) {
+  if (format == "json") return analyzer::make_json_match_writer(out);
+  if (format == "ndjson") return analyzer::make_ndjson_match_writer(out);
+  return analyzer::make_text_match_writer(out, values_only);
+}
+
 }  // namespace
 
 int parse_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line = read_command_line(argv,
-                                              {.name = "parse",
-                                               .help = kHelp,
-                                               .with_value = {"--format", "--output", "--depth"},
-                                               .switches = {"--strict", "--compact"},
-                                               .inputs = 1,
-                                               .required = {},
-                                               .usage = "one input file"},
-                                              exit);
+  const auto command_line =
+      read_command_line(argv,
+                        {.name = "parse",
+                         .help = kHelp,
+                         .with_value = {"--format", "--output", "--depth", "--select"},
+                         .switches = {"--strict", "--compact", "--values-only"},
+                         .inputs = 1,
+                         .required = {},
+                         .usage = "one input file"},
+                        exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  const std::string format = args.value("--format").value_or("json");
+  const bool selecting = args.has("--select");
+  const std::string format = args.value("--format").value_or(selecting ? "text" : "json");
   if (format != "json" && format != "ndjson" && format != "text") {
     print_error("unknown format '" + format + "': use json, ndjson or text");
+    return kUsage;
+  }
+  std::vector<analyzer::SelectPattern> patterns;
+  if (!read_patterns(args.values("--select"), patterns)) return kUsage;
+  if (args.has("--values-only") && (!selecting || format != "text")) {
+    print_error("--values-only goes with --select and --format text");
     return kUsage;
   }
   ParseOptions options;
@@ -67,7 +130,10 @@ int parse_command(const std::vector<std::string>& argv) {
   if (!out.open(args.value("--output"), false)) return kIo;
 
   std::unique_ptr<ParseOutput> output;
-  if (format == "json") {
+  if (selecting) {
+    output = std::make_unique<SelectOutput>(
+        std::move(patterns), make_match_writer(format, out.file(), args.has("--values-only")));
+  } else if (format == "json") {
     output = make_json_output(out.file(), args.has("--compact"));
   } else if (format == "ndjson") {
     output = make_ndjson_output(out.file());

@@ -2,13 +2,13 @@
 # and a package config for find_package(v3c).
 include(CMakePackageConfigHelpers)
 
-install(TARGETS v3c_warnings v3c_options v3c_syntax v3c_parser v3c_decoder EXPORT v3cTargets
+install(TARGETS v3c_warnings v3c_options v3c_syntax v3c_parser v3c_analyzer v3c_decoder EXPORT v3cTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS v3c_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS v3c_image LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/v3c)
-install(DIRECTORY syntax/include/ parser/include/ decoder/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY syntax/include/ parser/include/ analyzer/include/ decoder/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT v3cTargets NAMESPACE v3c:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/v3c)
 
 configure_package_config_file(cmake/v3cConfig.cmake.in

@@ -10,6 +10,7 @@ packages=(
   libopenimageio-dev
   libavcodec-dev libavformat-dev libavutil-dev ffmpeg
   clang libclang-rt-14-dev clang-format
+  chromium  # headless browser for the HTML report test (tests/integration/html_report_test.cpp)
 )
 
 missing=()

@@ -1,0 +1,15 @@
+# v3c::analyzer: where the bits go (bit allocation roll-ups, frames, pictures, report writers),
+# stream diff and element selection.
+add_library(v3c_analyzer
+  src/bit_allocation.cpp
+  src/element_select.cpp
+  src/html_report.cpp
+  src/stats_output.cpp
+  src/stream_diff.cpp
+  src/video_pictures.cpp)
+add_library(v3c::analyzer ALIAS v3c_analyzer)
+set_target_properties(v3c_analyzer PROPERTIES EXPORT_NAME analyzer OUTPUT_NAME v3c_analyzer)
+target_include_directories(v3c_analyzer PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(v3c_analyzer PUBLIC v3c::parser nlohmann_json::nlohmann_json PRIVATE fmt::fmt v3c::warnings)

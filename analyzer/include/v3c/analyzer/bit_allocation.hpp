@@ -1,0 +1,179 @@
+// Where the bits of a V3C sample stream go: a sink over the parse events that rolls every
+// element's bits up by unit type, NAL unit type, structure and element, and splits them by
+// frame, video picture, patch mode, tile and submesh (docs/stats.md).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "v3c/analyzer/video_pictures.hpp"
+#include "v3c/parser/vps_store.hpp"
+#include "v3c/syntax/sink.hpp"
+#include "v3c/syntax/v3c/v3c_unit.hpp"
+
+namespace v3c::analyzer {
+
+// One node of the roll-up: a unit type, NAL unit type, structure or element.
+struct BitNode {
+  enum class Kind : uint8_t { file, unit_type, nal_unit_type, structure, element };
+  std::string name;
+  const char* key = nullptr;  // the name as the events give it (compared first, by address)
+  Kind kind = Kind::structure;
+  uint64_t count = 0;
+  uint64_t bits = 0;
+  std::vector<std::unique_ptr<BitNode>> children;
+
+  // The child of that name and kind, made if new. `static_name` must outlive the tree (the
+  // events' names do): it is compared by address first.
+  BitNode* child(const char* static_name, Kind child_kind);
+  BitNode* child(const std::string& name, Kind child_kind);
+  void merge(const BitNode& other);  // adds other's counts and bits, children by name
+};
+const char* to_string(BitNode::Kind k);
+
+// Bits of a V3C unit or NAL unit: its size field, its header and the rest.
+struct BitSplit {
+  uint64_t size_field_bits = 0;
+  uint64_t header_bits = 0;
+  uint64_t payload_bits = 0;
+  uint64_t bits() const { return size_field_bits + header_bits + payload_bits; }
+  void add(const BitSplit& o) {
+    size_field_bits += o.size_field_bits;
+    header_bits += o.header_bits;
+    payload_bits += o.payload_bits;
+  }
+};
+
+// The frame components, in report order.
+enum class Component : uint8_t {
+  atlas,
+  common_atlas,
+  base_mesh,
+  displacement,
+  occupancy_video,
+  geometry_video,
+  attribute_video,
+  packed_video
+};
+constexpr size_t kComponents = 8;
+const char* to_string(Component c);
+std::optional<Component> component_of(uint64_t unit_type);
+
+struct UnitStats {
+  uint64_t index = 0;
+  uint8_t type = 0;
+  std::string type_name;
+  std::optional<uint32_t> atlas_id, attribute_index, map_index;
+  uint64_t byte_offset = 0;
+  BitSplit split;
+  uint64_t nal_units = 0;
+};
+
+struct UnitTypeStats {
+  std::string name;  // "V3C_AD"
+  uint64_t units = 0;
+  BitSplit split;
+};
+
+struct NalTypeStats {
+  std::string unit_type, nal_unit_type;
+  uint64_t count = 0;
+  BitSplit split;
+  uint64_t emulation_prevention_bits = 0;
+  uint64_t trailing_bits = 0;
+};
+
+struct FrameStats {
+  uint64_t frame = 0;  // output order
+  std::array<uint64_t, kComponents> bits{};
+  std::array<bool, kComponents> present{};
+  uint64_t patches = 0;    // patch data units of the atlas frame (end markers not counted)
+  uint64_t submeshes = 0;  // submesh layers of the base-mesh frame
+  uint64_t total() const;
+};
+
+struct PictureStats {
+  uint64_t unit = 0;
+  uint8_t unit_type = 0;
+  std::optional<uint32_t> atlas_id, attribute_index, map_index;
+  VideoPicture picture;
+  uint64_t frame = 0;
+};
+
+struct PatchModeStats {
+  uint32_t atlas_id = 0;
+  std::string mode;
+  uint64_t count = 0;
+  uint64_t bits = 0;
+};
+
+struct TileStats {
+  uint32_t atlas_id = 0;
+  uint64_t tile_id = 0;
+  uint64_t layers = 0;
+  uint64_t bits = 0;
+};
+
+struct SubmeshStats {
+  uint32_t atlas_id = 0;
+  uint64_t submesh_id = 0;
+  uint64_t layers = 0;
+  uint64_t bits = 0;
+  std::map<std::string, uint64_t> types;  // "I", "P", "SKIP"
+};
+
+class BitAllocation final : public Sink {
+ public:
+  BitAllocation();
+  ~BitAllocation() override;
+
+  void begin(const Name& n) override;
+  void end() override;
+  void element(const Element& e) override;
+  void attribute(std::string_view key, uint64_t value) override;
+  void attribute(std::string_view key, std::string_view value) override;
+
+  // After the parser has read a unit (its events already seen): the pictures of a video unit.
+  // `vps` is the unit's active VPS where known. A video unit whose pictures cannot be told
+  // apart counts as one block of its component (with the reason in `warnings`).
+  void unit_done(const SampleStreamV3cUnit& unit, const V3cParameterSet* vps);
+  // After the last unit: frames in output order, pending bits placed.
+  void finish(uint64_t file_bytes);
+
+  uint64_t total_bits() const { return total_bits_; }
+  uint64_t file_bytes() const { return file_bytes_; }
+  uint64_t sample_stream_header_bits() const { return stream_header_bits_; }
+  uint64_t non_frame_bits() const { return non_frame_bits_; }
+  const BitNode& tree() const { return *root_; }
+  const std::vector<UnitStats>& units() const { return units_; }
+  const std::map<uint8_t, UnitTypeStats>& by_unit_type() const { return by_unit_type_; }
+  std::vector<NalTypeStats> by_nal_unit_type() const;
+  const std::vector<FrameStats>& frames() const { return frames_; }
+  std::array<bool, kComponents> components_present() const;
+  const std::vector<PictureStats>& pictures() const { return pictures_; }
+  std::vector<PatchModeStats> patch_modes() const;
+  std::vector<TileStats> tiles() const;
+  std::vector<SubmeshStats> submeshes() const;
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+  std::unique_ptr<BitNode> root_;
+  std::vector<UnitStats> units_;
+  std::map<uint8_t, UnitTypeStats> by_unit_type_;  // by vuh_unit_type
+  std::vector<FrameStats> frames_;
+  std::vector<PictureStats> pictures_;
+  std::vector<std::string> warnings_;
+  uint64_t total_bits_ = 0;
+  uint64_t file_bytes_ = 0;
+  uint64_t stream_header_bits_ = 0;
+  uint64_t non_frame_bits_ = 0;
+};
+
+}  // namespace v3c::analyzer

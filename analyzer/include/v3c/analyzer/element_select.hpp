@@ -1,0 +1,112 @@
+// Element selection (`v3c parse --select PATH`): path patterns over the parse events, a sink
+// that passes on the elements whose path matches, and writers for the matches.
+//
+// A pattern is segments joined by '.', matched against the scope names of an element followed
+// by the element's own name:
+//   name          that name, with any subscripts (vps_frame_width matches vps_frame_width[0])
+//   name[1][*]    that name with exactly these subscripts; [*] is any one subscript
+//   *             any one segment
+//   **            any number of segments, none included
+// The whole path must match: units[*].v3c_unit_header.vuh_unit_type, **.nal_unit_type.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "v3c/syntax/sink.hpp"
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::analyzer {
+
+struct SelectSubscript {
+  bool any = false;  // [*]
+  int32_t value = 0;
+};
+
+struct SelectSegment {
+  enum class Kind : uint8_t { name, any_one, any_many };
+  Kind kind = Kind::name;
+  std::string name;
+  // Written with subscripts: the element's or scope's subscripts must then match them exactly.
+  bool subscripted = false;
+  std::array<SelectSubscript, 3> sub{};
+  uint8_t count = 0;
+};
+
+struct SelectPattern {
+  std::string text;
+  std::vector<SelectSegment> segments;
+};
+
+// Parses `text` into `out`. A malformed pattern fails with a message naming the 1-based
+// character position: "expected ']' at position 9".
+[[nodiscard]] Status parse_select_pattern(std::string_view text, SelectPattern& out);
+
+// Whether one segment matches one scope or element name.
+bool segment_matches(const SelectSegment& s, const Name& n);
+
+// Receives the selected elements in stream order. `path` is the full path with subscripts,
+// "units[0].v3c_parameter_set.vps_frame_width[0]"; it lives only during the call.
+class MatchWriter {
+ public:
+  virtual ~MatchWriter() = default;
+  virtual void begin() {}
+  virtual void match(std::string_view path, const Element& e) = 0;
+  // Completes the output (closes the JSON document) and flushes it.
+  virtual void finish() {}
+};
+
+// Passes each element whose path matches any of the patterns, once, to the writer. Matching
+// runs segment by segment as scopes open: each open scope keeps the pattern states still alive
+// there, so below a scope where none is alive an event costs a counter update, and a path string
+// is only built for a match.
+class SelectSink final : public Sink {
+ public:
+  SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out);
+  void begin(const Name& n) override;
+  void end() override;
+  void element(const Element& e) override;
+
+  uint64_t matches() const { return matches_; }
+
+ private:
+  // A pattern with `index` of its segments matched so far.
+  struct State {
+    uint32_t pattern;
+    uint32_t index;
+  };
+  void add_state(State s);  // with the states that skip the `**` at s.index
+  const SelectSegment& segment(const State& s) const {
+    return patterns_[s.pattern].segments[s.index];
+  }
+  // The state after `s` consumed a segment: the next one, or still its `**`.
+  State advance(State s) const;
+  void write_match(const Element& e);
+
+  std::vector<SelectPattern> patterns_;
+  // accepting_[p][i]: segments i.. of pattern p are all `**`, so a path may end there.
+  std::vector<std::vector<bool>> accepting_;
+  MatchWriter& out_;
+  // The live states of every open scope that has some, one frame after another.
+  std::vector<State> states_;
+  std::vector<size_t> frame_start_;
+  std::vector<Name> scopes_;  // the open scopes of those frames
+  size_t dead_depth_ = 0;     // scopes open below the last frame with live states
+  std::string path_;
+  uint64_t matches_ = 0;
+};
+
+// "PATH = VALUE (NAME)" a line, or with `values_only` "VALUE"; b(8) payloads give their size,
+// "N bytes".
+std::unique_ptr<MatchWriter> make_text_match_writer(std::FILE* out, bool values_only);
+// {"schema_version":1,"matches":[{"path","value","name"?,"descriptor","bit","len"}, ...]}
+std::unique_ptr<MatchWriter> make_json_match_writer(std::FILE* out);
+// One match object a line.
+std::unique_ptr<MatchWriter> make_ndjson_match_writer(std::FILE* out);
+
+}  // namespace v3c::analyzer

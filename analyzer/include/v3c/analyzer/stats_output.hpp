@@ -1,0 +1,42 @@
+// `v3c stats` documents: the whole analysis of a stream (analyze_stream) and its JSON, CSV and
+// text forms (docs/stats.md).
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "v3c/analyzer/bit_allocation.hpp"
+#include "v3c/parser/input_file.hpp"
+
+namespace v3c::analyzer {
+
+struct AnalyzeResult {
+  Status fatal;  // a framing failure that ended the stream
+  uint64_t units = 0;
+  std::vector<std::string> errors;  // units whose payload failed to parse, with where and why
+};
+
+// Parses the whole file (full depth) into `allocation`, releasing parsed pages as it goes.
+// `progress` (may be empty) gets the byte position after each unit.
+AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation,
+                             const std::function<void(uint64_t)>& progress = {});
+
+constexpr int kStatsSchemaVersion = 1;
+
+// The whole document; without rows, "units", "frames" and "pictures" are empty arrays.
+nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& file_name,
+                                  bool with_rows = true);
+// The same document written as it is made, row by row (memory: one row, not the document).
+// False when writing failed.
+bool write_stats_json(const BitAllocation& a, const std::string& file_name, std::FILE* out,
+                      bool compact);
+// One row per frame and component: frame,component,bits.
+std::string stats_csv(const BitAllocation& a);
+// Tables for a terminal.
+std::string stats_text(const BitAllocation& a, const std::string& file_name);
+
+}  // namespace v3c::analyzer

@@ -1,0 +1,309 @@
+#include "v3c/analyzer/stats_output.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/syntax/v3c/names.hpp"
+
+namespace v3c::analyzer {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json optional_number(const std::optional<uint32_t>& v) { return v ? Json(*v) : Json(nullptr); }
+
+Json split_json(uint64_t count_value, const char* count_key, const BitSplit& s) {
+  Json j;
+  j[count_key] = count_value;
+  j["bits"] = s.bits();
+  j["size_field_bits"] = s.size_field_bits;
+  j["header_bits"] = s.header_bits;
+  j["payload_bits"] = s.payload_bits;
+  return j;
+}
+
+Json tree_json(const BitNode& n) {
+  Json j;
+  j["name"] = n.name;
+  j["kind"] = to_string(n.kind);
+  j["count"] = n.count;
+  j["bits"] = n.bits;
+  if (!n.children.empty()) {
+    std::vector<const BitNode*> sorted;
+    for (const auto& c : n.children) sorted.push_back(c.get());
+    // Largest first, so the roll-up reads top-down.
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const BitNode* a, const BitNode* b) { return a->bits > b->bits; });
+    Json children = Json::array();
+    for (const BitNode* c : sorted) children.push_back(tree_json(*c));
+    j["children"] = std::move(children);
+  }
+  return j;
+}
+
+Json unit_row(const UnitStats& u) {
+  Json ju;
+  ju["index"] = u.index;
+  ju["type"] = u.type_name;
+  ju["atlas_id"] = optional_number(u.atlas_id);
+  ju["attribute_index"] = optional_number(u.attribute_index);
+  ju["map_index"] = optional_number(u.map_index);
+  ju["byte_offset"] = u.byte_offset;
+  ju["bits"] = u.split.bits();
+  ju["size_field_bits"] = u.split.size_field_bits;
+  ju["header_bits"] = u.split.header_bits;
+  ju["payload_bits"] = u.split.payload_bits;
+  ju["nal_units"] = u.nal_units;
+  return ju;
+}
+
+Json frame_row(const FrameStats& f, const std::array<bool, kComponents>& present) {
+  Json jf;
+  jf["frame"] = f.frame;
+  jf["bits"] = f.total();
+  Json jc = Json::object();
+  for (size_t c = 0; c < kComponents; ++c)
+    if (present[c]) jc[to_string(static_cast<Component>(c))] = f.bits[c];
+  jf["components"] = std::move(jc);
+  if (present[static_cast<size_t>(Component::atlas)]) jf["patches"] = f.patches;
+  if (present[static_cast<size_t>(Component::base_mesh)]) jf["submeshes"] = f.submeshes;
+  return jf;
+}
+
+Json picture_row(const PictureStats& p) {
+  Json jp;
+  jp["unit"] = p.unit;
+  const char* type_name = names::v3c_unit_type(p.unit_type);
+  jp["type"] = type_name ? type_name : std::to_string(p.unit_type);
+  jp["atlas_id"] = optional_number(p.atlas_id);
+  jp["attribute_index"] = optional_number(p.attribute_index);
+  jp["map_index"] = optional_number(p.map_index);
+  jp["decode_index"] = p.picture.decode_index;
+  jp["output_index"] = p.picture.output_index;
+  jp["poc"] = p.picture.poc;
+  const char* nal_name = names::hevc_nal_unit_type(p.picture.nal_unit_type);
+  jp["nal_unit_type"] = nal_name ? nal_name : std::to_string(p.picture.nal_unit_type);
+  jp["slice_type"] = std::string(1, p.picture.slice_type);
+  jp["frame"] = p.frame;
+  jp["nal_units"] = p.picture.nal_count;
+  jp["bits"] = p.picture.bits;
+  return jp;
+}
+
+std::string percent(uint64_t part, uint64_t whole) {
+  return whole ? fmt::format("{:.2f}%", 100.0 * double(part) / double(whole)) : "-";
+}
+
+}  // namespace
+
+AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation,
+                             const std::function<void(uint64_t)>& progress) {
+  AnalyzeResult result;
+  StreamParser parser(input.data(), ParseOptions{Depth::full}, &allocation);
+  result.fatal = parser.read_header();
+  if (result.fatal.ok()) {
+    SampleStreamV3cUnit unit;
+    while (parser.next(unit, result.fatal)) {
+      ++result.units;
+      if (!result.fatal.ok()) break;
+      if (!unit.payload_status.ok())
+        result.errors.push_back(fmt::format("unit {} at byte {}: {}", parser.unit_index(),
+                                            parser.unit_offset(), unit.payload_status.describe()));
+      allocation.unit_done(unit, parser.vps_store().get(unit.unit.header.vuh_v3c_parameter_set_id));
+      input.release_before(parser.position());
+      if (progress) progress(parser.position());
+    }
+  }
+  allocation.finish(input.size());
+  return result;
+}
+
+nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& file_name,
+                                  bool with_rows) {
+  Json j;
+  j["schema_version"] = kStatsSchemaVersion;
+  j["file"] = file_name;
+  j["file_bytes"] = a.file_bytes();
+  j["total_bits"] = a.total_bits();
+  j["unparsed_bits"] =
+      8 * a.file_bytes() > a.total_bits() ? 8 * a.file_bytes() - a.total_bits() : 0;
+  j["sample_stream_header_bits"] = a.sample_stream_header_bits();
+  Json by_type = Json::object();
+  for (const auto& [code, v] : a.by_unit_type())
+    by_type[v.name] = split_json(v.units, "units", v.split);
+  j["by_unit_type"] = std::move(by_type);
+
+  Json units = Json::array();
+  if (with_rows)
+    for (const UnitStats& u : a.units()) units.push_back(unit_row(u));
+  j["units"] = std::move(units);
+
+  Json nals = Json::array();
+  for (const NalTypeStats& n : a.by_nal_unit_type()) {
+    Json jn;
+    jn["unit_type"] = n.unit_type;
+    jn["nal_unit_type"] = n.nal_unit_type;
+    jn["count"] = n.count;
+    jn["bits"] = n.split.bits();
+    jn["size_field_bits"] = n.split.size_field_bits;
+    jn["header_bits"] = n.split.header_bits;
+    jn["payload_bits"] = n.split.payload_bits;
+    jn["emulation_prevention_bits"] = n.emulation_prevention_bits;
+    jn["trailing_bits"] = n.trailing_bits;
+    nals.push_back(std::move(jn));
+  }
+  j["by_nal_unit_type"] = std::move(nals);
+  j["tree"] = tree_json(a.tree());
+
+  const auto present = a.components_present();
+  Json components = Json::array();
+  for (size_t c = 0; c < kComponents; ++c)
+    if (present[c]) components.push_back(to_string(static_cast<Component>(c)));
+  j["components"] = std::move(components);
+  Json frames = Json::array();
+  if (with_rows)
+    for (const FrameStats& f : a.frames()) frames.push_back(frame_row(f, present));
+  j["frames"] = std::move(frames);
+  j["non_frame_bits"] = a.non_frame_bits();
+
+  Json pictures = Json::array();
+  if (with_rows)
+    for (const PictureStats& p : a.pictures()) pictures.push_back(picture_row(p));
+  j["pictures"] = std::move(pictures);
+
+  Json modes = Json::array();
+  for (const PatchModeStats& m : a.patch_modes())
+    modes.push_back(
+        {{"atlas_id", m.atlas_id}, {"mode", m.mode}, {"count", m.count}, {"bits", m.bits}});
+  j["patch_modes"] = std::move(modes);
+  Json tiles = Json::array();
+  for (const TileStats& t : a.tiles())
+    tiles.push_back(
+        {{"atlas_id", t.atlas_id}, {"tile_id", t.tile_id}, {"frames", t.layers}, {"bits", t.bits}});
+  j["tiles"] = std::move(tiles);
+  Json submeshes = Json::array();
+  for (const SubmeshStats& s : a.submeshes()) {
+    Json types = {{"I", 0}, {"P", 0}, {"SKIP", 0}};
+    for (const auto& [t, n] : s.types) types[t] = n;
+    submeshes.push_back({{"atlas_id", s.atlas_id},
+                         {"submesh_id", s.submesh_id},
+                         {"layers", s.layers},
+                         {"bits", s.bits},
+                         {"types", std::move(types)}});
+  }
+  j["submeshes"] = std::move(submeshes);
+  if (!a.warnings().empty()) j["warnings"] = a.warnings();
+  return j;
+}
+
+bool write_stats_json(const BitAllocation& a, const std::string& file_name, std::FILE* out,
+                      bool compact) {
+  const Json head = stats_json(a, file_name, false);
+  const auto present = a.components_present();
+  const char* nl = compact ? "" : "\n";
+  const char* indent = compact ? "" : "  ";
+  std::string text = "{";
+  text += nl;
+  bool first = true;
+  auto flush = [&] {
+    const bool ok = std::fwrite(text.data(), 1, text.size(), out) == text.size();
+    text.clear();
+    return ok;
+  };
+  bool ok = true;
+  for (const auto& [key, value] : head.items()) {
+    if (!first) text += std::string(",") + nl;
+    first = false;
+    text += indent + Json(key).dump() + (compact ? ":" : ": ");
+    // The per-unit, per-frame and per-picture arrays are written row by row.
+    size_t rows = 0;
+    std::function<Json(size_t)> row;
+    if (key == "units") {
+      rows = a.units().size();
+      row = [&](size_t i) { return unit_row(a.units()[i]); };
+    } else if (key == "frames") {
+      rows = a.frames().size();
+      row = [&](size_t i) { return frame_row(a.frames()[i], present); };
+    } else if (key == "pictures") {
+      rows = a.pictures().size();
+      row = [&](size_t i) { return picture_row(a.pictures()[i]); };
+    }
+    if (!row) {
+      std::string v = value.dump(compact ? -1 : 2);
+      if (!compact)
+        for (size_t at = v.find('\n'); at != std::string::npos; at = v.find('\n', at + 3))
+          v.insert(at + 1, "  ");
+      text += v;
+      continue;
+    }
+    text += "[";
+    for (size_t i = 0; i < rows; ++i) {
+      text += (i ? std::string(",") : std::string()) + nl + indent + indent + row(i).dump();
+      if (text.size() > (1u << 16)) ok = flush() && ok;
+    }
+    text += rows ? std::string(nl) + indent + "]" : "]";
+  }
+  text += nl;
+  text += "}\n";
+  return flush() && ok;
+}
+
+std::string stats_csv(const BitAllocation& a) {
+  std::string out = "frame,component,bits\n";
+  const auto present = a.components_present();
+  for (const FrameStats& f : a.frames())
+    for (size_t c = 0; c < kComponents; ++c)
+      if (present[c])
+        out += fmt::format("{},{},{}\n", f.frame, to_string(static_cast<Component>(c)), f.bits[c]);
+  return out;
+}
+
+std::string stats_text(const BitAllocation& a, const std::string& file_name) {
+  const uint64_t total = a.total_bits();
+  std::string out = fmt::format("{}: {} bytes, {} bits\n\n", file_name, a.file_bytes(), total);
+  out += fmt::format("{:<10} {:>6} {:>12} {:>8} {:>10} {:>10} {:>12}\n", "unit type", "units",
+                     "bits", "share", "size bits", "header", "payload");
+  for (const auto& [code, v] : a.by_unit_type())
+    out += fmt::format("{:<10} {:>6} {:>12} {:>8} {:>10} {:>10} {:>12}\n", v.name, v.units,
+                       v.split.bits(), percent(v.split.bits(), total), v.split.size_field_bits,
+                       v.split.header_bits, v.split.payload_bits);
+  out += fmt::format("{:<10} {:>6} {:>12}\n\n", "(stream)", "", a.sample_stream_header_bits());
+
+  out += fmt::format("{:<10} {:<22} {:>6} {:>12} {:>8} {:>8}\n", "unit type", "NAL unit type",
+                     "count", "bits", "share", "EPB");
+  for (const NalTypeStats& n : a.by_nal_unit_type())
+    out += fmt::format("{:<10} {:<22} {:>6} {:>12} {:>8} {:>8}\n", n.unit_type, n.nal_unit_type,
+                       n.count, n.split.bits(), percent(n.split.bits(), total),
+                       n.emulation_prevention_bits / 8);
+
+  const auto present = a.components_present();
+  if (!a.frames().empty()) {
+    out += fmt::format("\n{:>6}", "frame");
+    for (size_t c = 0; c < kComponents; ++c)
+      if (present[c]) out += fmt::format(" {:>16}", to_string(static_cast<Component>(c)));
+    const bool atlas = present[static_cast<size_t>(Component::atlas)];
+    const bool base_mesh = present[static_cast<size_t>(Component::base_mesh)];
+    out += fmt::format(" {:>12}", "total");
+    if (atlas) out += fmt::format(" {:>8}", "patches");
+    if (base_mesh) out += fmt::format(" {:>9}", "submeshes");
+    out += "\n";
+    for (const FrameStats& f : a.frames()) {
+      out += fmt::format("{:>6}", f.frame);
+      for (size_t c = 0; c < kComponents; ++c)
+        if (present[c]) out += fmt::format(" {:>16}", f.bits[c]);
+      out += fmt::format(" {:>12}", f.total());
+      if (atlas) out += fmt::format(" {:>8}", f.patches);
+      if (base_mesh) out += fmt::format(" {:>9}", f.submeshes);
+      out += "\n";
+    }
+  }
+  out += fmt::format("\n{} frames; {} bits in no frame (stream and unit headers, VPS)\n",
+                     a.frames().size(), a.non_frame_bits());
+  for (const std::string& w : a.warnings()) out += "warning: " + w + "\n";
+  return out;
+}
+
+}  // namespace v3c::analyzer

@@ -1,0 +1,715 @@
+#include "v3c/analyzer/stream_diff.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/syntax/sinks/stats_sink.hpp"
+
+namespace v3c::analyzer {
+
+const char* to_string(Side s) { return s == Side::a ? "a" : "b"; }
+
+const char* to_string(DiffEvent::Kind k) {
+  switch (k) {
+    case DiffEvent::Kind::element:
+      return "element";
+    case DiffEvent::Kind::structure:
+      return "structure";
+    case DiffEvent::Kind::structure_end:
+      return "structure_end";
+    case DiffEvent::Kind::unit_end:
+      return "unit_end";
+  }
+  return "?";
+}
+
+const char* to_string(Difference::Kind k) {
+  switch (k) {
+    case Difference::Kind::value:
+      return "value";
+    case Difference::Kind::structure:
+      return "structure";
+    case Difference::Kind::only_in_a:
+      return "only_in_a";
+    case Difference::Kind::only_in_b:
+      return "only_in_b";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr const char* kHeaderType = "sample_stream_v3c_header";
+
+// One copy of each name and value name, shared by both streams: names compare by pointer, and
+// outlive the events that carried them.
+class Interner {
+ public:
+  const std::string* get(const char* text) {
+    if (!text) return nullptr;
+    auto [it, fresh] = by_pointer_.try_emplace(text, nullptr);
+    if (fresh || *it->second != text) it->second = &*names_.emplace(text).first;
+    return it->second;
+  }
+
+ private:
+  std::unordered_set<std::string> names_;
+  std::unordered_map<const char*, const std::string*> by_pointer_;  // names are mostly literals
+};
+
+// A scope or an element of one unit, as the comparison needs it.
+struct Event {
+  enum class Kind : uint8_t { begin, end, element };
+  Kind kind = Kind::element;
+  Desc desc = Desc::u;
+  uint8_t width = 0;
+  uint8_t sub_count = 0;
+  bool is_signed = false;
+  bool bytes_in_file = false;  // b(8): the payload is in the file, else in the unit's copy
+  std::array<int32_t, 3> sub{};
+  const std::string* text = nullptr;
+  const std::string* value_name = nullptr;
+  uint64_t bit = 0;  // scopes: the position of the next element
+  uint64_t len = 0;
+  uint64_t value = 0;
+  uint64_t bytes_offset = 0;
+};
+
+bool same_name(const Event& x, const Event& y) {
+  return x.kind == y.kind && x.text == y.text && x.sub_count == y.sub_count && x.sub == y.sub;
+}
+
+std::string name_string(const Event& e) {
+  std::string s = e.text ? *e.text : std::string();
+  for (uint8_t i = 0; i < e.sub_count; ++i) s += fmt::format("[{}]", e.sub[i]);
+  return s;
+}
+
+// Collects the events of one unit (or of the sample stream header).
+class UnitRecorder final : public Sink {
+ public:
+  UnitRecorder(std::span<const uint8_t> file, Interner& names) : file_(file), names_(names) {}
+
+  void clear() {
+    events_.clear();
+    copies_.clear();
+    pending_.clear();
+    bits_ = 0;
+    end_bit_ = 0;
+    type_.clear();
+  }
+
+  void begin(const Name& n) override { add_scope(Event::Kind::begin, &n); }
+  void end() override { add_scope(Event::Kind::end, nullptr); }
+
+  void element(const Element& e) override {
+    Event ev;
+    ev.kind = Event::Kind::element;
+    set_name(ev, e.name);
+    ev.desc = e.desc;
+    ev.width = e.width;
+    ev.is_signed = e.is_signed;
+    ev.value_name = names_.get(e.value_name);
+    ev.bit = e.bit;
+    ev.len = e.len;
+    ev.value = e.value;
+    if (e.desc == Desc::bytes) keep_bytes(ev, e.bytes);
+    for (const size_t i : pending_) events_[i].bit = e.bit;
+    pending_.clear();
+    bits_ += e.len;
+    end_bit_ = std::max(end_bit_, e.bit + e.len);
+    if (type_.empty() && std::strcmp(e.name.text, "vuh_unit_type") == 0)
+      type_ = e.value_name ? e.value_name : fmt::format("vuh_unit_type {}", e.value);
+    events_.push_back(ev);
+  }
+
+  // Scopes after the last element are placed at the end of the unit.
+  void finish() {
+    for (const size_t i : pending_) events_[i].bit = end_bit_;
+    pending_.clear();
+  }
+
+  const std::vector<Event>& events() const { return events_; }
+  uint64_t bits() const { return bits_; }
+  uint64_t end_bit() const { return end_bit_; }
+  const std::string& type() const { return type_; }
+  std::span<const uint8_t> bytes_of(const Event& e) const {
+    const auto n = static_cast<size_t>(e.len / 8);
+    const auto offset = static_cast<size_t>(e.bytes_offset);
+    return e.bytes_in_file ? file_.subspan(offset, n) : std::span(copies_).subspan(offset, n);
+  }
+
+ private:
+  void add_scope(Event::Kind kind, const Name* n) {
+    Event ev;
+    ev.kind = kind;
+    if (n) set_name(ev, *n);
+    ev.bit = end_bit_;
+    pending_.push_back(events_.size());
+    events_.push_back(ev);
+  }
+  void set_name(Event& ev, const Name& n) {
+    ev.text = names_.get(n.text);
+    ev.sub_count = n.count;
+    ev.sub = n.sub;
+  }
+  // Payloads read in place stay in the file; those of a nested buffer (an RBSP) are copied,
+  // since that buffer may move while the unit is read.
+  void keep_bytes(Event& ev, std::span<const uint8_t> bytes) {
+    const std::less<const uint8_t*> before;
+    const uint8_t* begin = file_.data();
+    const uint8_t* end = begin + file_.size();
+    if (bytes.empty() ||
+        (!before(bytes.data(), begin) && !before(end, bytes.data() + bytes.size()))) {
+      ev.bytes_in_file = true;
+      ev.bytes_offset = bytes.empty() ? 0 : static_cast<uint64_t>(bytes.data() - begin);
+      return;
+    }
+    ev.bytes_offset = copies_.size();
+    copies_.insert(copies_.end(), bytes.begin(), bytes.end());
+  }
+
+  std::span<const uint8_t> file_;
+  Interner& names_;
+  std::vector<Event> events_;
+  std::vector<uint8_t> copies_;
+  std::vector<size_t> pending_;  // scopes waiting for the position of the next element
+  uint64_t bits_ = 0;
+  uint64_t end_bit_ = 0;
+  std::string type_;
+};
+
+// One stream: its parser, the events of its current unit, its bit statistics.
+class StreamSide {
+ public:
+  StreamSide(std::span<const uint8_t> file, Interner& names)
+      : recorder_(file, names), sinks_({&recorder_, &stats_}), parser_(file, {}, &sinks_) {}
+
+  [[nodiscard]] Status read_header() {
+    recorder_.clear();
+    Status st = parser_.read_header();
+    recorder_.finish();
+    return st;
+  }
+  // Reads the next unit; false at the end of the stream. `failure` is a framing failure or a
+  // failure inside the unit.
+  bool next(Status& failure) {
+    recorder_.clear();
+    if (!parser_.next(unit_, failure)) return false;
+    if (failure.ok()) failure = unit_.payload_status;
+    recorder_.finish();
+    ++units_;
+    return true;
+  }
+
+  const UnitRecorder& recorder() const { return recorder_; }
+  const StatsSink& stats() const { return stats_; }
+  uint64_t position() const { return parser_.position(); }
+  uint64_t units() const { return units_; }
+  std::string unit_type() const { return recorder_.type().empty() ? "unknown" : recorder_.type(); }
+
+ private:
+  UnitRecorder recorder_;
+  StatsSink stats_;
+  MultiSink sinks_;
+  StreamParser parser_;
+  SampleStreamV3cUnit unit_;
+  uint64_t units_ = 0;
+};
+
+// The path of the structures open at an event, from the scope events on the stack.
+std::string scope_path(const std::vector<const Event*>& stack) {
+  std::string s;
+  for (const Event* e : stack) {
+    if (!s.empty()) s += '.';
+    s += name_string(*e);
+  }
+  return s;
+}
+
+std::string joined(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+DiffEvent element_event(const Event& e, const std::string& path) {
+  DiffEvent d;
+  d.kind = DiffEvent::Kind::element;
+  d.path = path;
+  d.bit = e.bit;
+  d.desc = desc_string(e.desc, e.width);
+  d.len = e.len;
+  d.value = e.value;
+  d.is_signed = e.is_signed;
+  if (e.value_name) d.value_name = *e.value_name;
+  return d;
+}
+
+// What one stream holds at event `i` where the paths part.
+DiffEvent event_at(const UnitRecorder& r, size_t i, const std::vector<const Event*>& stack) {
+  const std::string parent = scope_path(stack);
+  if (i >= r.events().size()) {
+    DiffEvent d;
+    d.kind = DiffEvent::Kind::unit_end;
+    d.path = r.events().empty() ? std::string("the stream") : name_string(r.events().front());
+    d.bit = r.end_bit();
+    return d;
+  }
+  const Event& e = r.events()[i];
+  if (e.kind == Event::Kind::element) return element_event(e, joined(parent, name_string(e)));
+  DiffEvent d;
+  d.kind =
+      e.kind == Event::Kind::begin ? DiffEvent::Kind::structure : DiffEvent::Kind::structure_end;
+  d.path = e.kind == Event::Kind::begin ? joined(parent, name_string(e)) : parent;
+  d.bit = e.bit;
+  return d;
+}
+
+std::optional<uint64_t> first_mismatch(std::span<const uint8_t> x, std::span<const uint8_t> y) {
+  const auto [px, py] = std::mismatch(x.begin(), x.end(), y.begin(), y.end());
+  if (px == x.end() && py == y.end()) return std::nullopt;
+  return static_cast<uint64_t>(px - x.begin());
+}
+
+// Compares two elements of the same path; the first differing payload byte goes to `byte`.
+bool same_element(const UnitRecorder& ra, const Event& x, const UnitRecorder& rb, const Event& y,
+                  std::optional<uint64_t>& byte) {
+  if (x.desc != y.desc || x.width != y.width || x.len != y.len || x.value != y.value ||
+      x.is_signed != y.is_signed)
+    return false;
+  if (x.desc != Desc::bytes) return true;
+  byte = first_mismatch(ra.bytes_of(x), rb.bytes_of(y));
+  return !byte;
+}
+
+// The differences inside one unit present in both streams: the first one, and how many.
+std::optional<Difference> compare_unit(const UnitRecorder& ra, const UnitRecorder& rb) {
+  std::optional<Difference> first;
+  uint64_t count = 0;
+  std::vector<const Event*> stack;
+  const auto& ea = ra.events();
+  const auto& eb = rb.events();
+  size_t i = 0;
+  for (; i < ea.size() && i < eb.size(); ++i) {
+    const Event& x = ea[i];
+    const Event& y = eb[i];
+    if (!same_name(x, y)) break;
+    if (x.kind == Event::Kind::begin) {
+      stack.push_back(&x);
+    } else if (x.kind == Event::Kind::end) {
+      if (!stack.empty()) stack.pop_back();
+    } else {
+      std::optional<uint64_t> byte;
+      if (same_element(ra, x, rb, y, byte)) continue;
+      ++count;
+      if (first) continue;
+      const std::string path = joined(scope_path(stack), name_string(x));
+      first = Difference{};
+      first->kind = Difference::Kind::value;
+      first->path = path;
+      first->a = element_event(x, path);
+      first->b = element_event(y, path);
+      first->first_differing_byte = x.len == y.len ? byte : std::nullopt;
+    }
+  }
+  if (i < ea.size() || i < eb.size()) {
+    ++count;
+    Difference::Divergence at{event_at(ra, i, stack), event_at(rb, i, stack)};
+    if (!first) {
+      first = Difference{};
+      first->kind = Difference::Kind::structure;
+      first->path = i < ea.size() ? at.a.path : at.b.path;
+      first->a = at.a;
+      first->b = at.b;
+    }
+    first->divergence = std::move(at);
+  }
+  if (first) first->differing_elements = count;
+  return first;
+}
+
+// A unit that only one stream has: one difference, at its first event.
+Difference only_in(Side side, const UnitRecorder& r) {
+  Difference d;
+  d.kind = side == Side::a ? Difference::Kind::only_in_a : Difference::Kind::only_in_b;
+  DiffEvent e = event_at(r, 0, {});
+  d.path = e.path;
+  (side == Side::a ? d.a : d.b) = std::move(e);
+  d.differing_elements = 1;
+  return d;
+}
+
+class Comparison {
+ public:
+  Comparison(const DiffOptions& options, DiffResult& result) : options_(options), r_(result) {}
+
+  void header(const StreamSide& a, const StreamSide& b) {
+    if (auto d = compare_unit(a.recorder(), b.recorder()))
+      add(std::move(*d), std::nullopt, kHeaderType);
+  }
+  void unit(uint64_t index, const StreamSide& a, const StreamSide& b) {
+    ++r_.units_compared;
+    count_bits(&a, &b);
+    if (auto d = compare_unit(a.recorder(), b.recorder())) add(std::move(*d), index, a.unit_type());
+  }
+  void only(Side side, uint64_t index, const StreamSide& s) {
+    count_bits(side == Side::a ? &s : nullptr, side == Side::b ? &s : nullptr);
+    add(only_in(side, s.recorder()), index, s.unit_type());
+  }
+  void failure(Side side, const Status& st) {
+    if (!st.ok()) r_.failures.push_back({side, st.error()});
+  }
+
+ private:
+  void count_bits(const StreamSide* a, const StreamSide* b) {
+    if (a) r_.by_unit_type[a->unit_type()].a += a->recorder().bits();
+    if (b) r_.by_unit_type[b->unit_type()].b += b->recorder().bits();
+  }
+  void add(Difference d, std::optional<uint64_t> unit, const std::string& type) {
+    d.unit = unit;
+    d.type = type;
+    if (unit) ++r_.differing_units;
+    r_.differing_elements += d.differing_elements;
+    if (!r_.first_difference) r_.first_difference = d;
+    if (options_.max_differences == 0 || r_.differences.size() < options_.max_differences)
+      r_.differences.push_back(std::move(d));
+  }
+
+  const DiffOptions& options_;
+  DiffResult& r_;
+};
+
+void count_structures(const StreamSide& a, const StreamSide& b, DiffResult& r) {
+  for (const auto& [key, entry] : a.stats().structures()) r.by_structure[key].a = entry.bits;
+  for (const auto& [key, entry] : b.stats().structures()) r.by_structure[key].b = entry.bits;
+  r.bits = {a.stats().total_bits(), b.stats().total_bits()};
+  r.units_a = a.units();
+  r.units_b = b.units();
+}
+
+Status first_failure(const DiffResult& r) {
+  if (r.failures.empty()) return {};
+  const ParseFailure& f = r.failures.front();
+  Error e = f.error;
+  e.message =
+      fmt::format("stream {} cannot be parsed: {}", f.side == Side::a ? 'A' : 'B', e.message);
+  return Status(std::move(e));
+}
+
+// Reads the next unit of a stream that has not ended; false when it has.
+bool advance(StreamSide& s, bool& ended, Status& failure) {
+  if (ended) return false;
+  ended = !s.next(failure);
+  return !ended;
+}
+
+}  // namespace
+
+Status diff_streams(std::span<const uint8_t> a, std::span<const uint8_t> b,
+                    const DiffOptions& options, DiffResult& result) {
+  result = {};
+  Interner names;
+  StreamSide sa(a, names);
+  StreamSide sb(b, names);
+  Comparison cmp(options, result);
+
+  const Status ha = sa.read_header();
+  const Status hb = sb.read_header();
+  cmp.header(sa, sb);
+  cmp.failure(Side::a, ha);
+  cmp.failure(Side::b, hb);
+
+  const bool headers_read = result.complete();
+  bool ended_a = !headers_read;
+  bool ended_b = !headers_read;
+  for (uint64_t index = 0; result.complete(); ++index) {
+    Status fa, fb;
+    const bool more_a = advance(sa, ended_a, fa);
+    const bool more_b = advance(sb, ended_b, fb);
+    if (!more_a && !more_b) break;
+    if (more_a && more_b) {
+      cmp.unit(index, sa, sb);
+    } else if (more_a) {
+      cmp.only(Side::a, index, sa);
+    } else {
+      cmp.only(Side::b, index, sb);
+    }
+    cmp.failure(Side::a, fa);
+    cmp.failure(Side::b, fb);
+    if (options.consumed) options.consumed(sa.position(), sb.position());
+  }
+  count_structures(sa, sb, result);
+  return first_failure(result);
+}
+
+std::vector<std::pair<std::string, BitPair>> differing_rows(
+    const std::map<std::string, BitPair>& table) {
+  std::vector<std::pair<std::string, BitPair>> rows;
+  for (const auto& [key, bits] : table)
+    if (bits.a != bits.b) rows.emplace_back(key, bits);
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+    const auto dx = x.second.delta() < 0 ? -x.second.delta() : x.second.delta();
+    const auto dy = y.second.delta() < 0 ? -y.second.delta() : y.second.delta();
+    return dx > dy;
+  });
+  return rows;
+}
+
+// ------------------------------------------------------------------------------------------ JSON
+
+namespace {
+
+Json value_json(const DiffEvent& e) {
+  return e.is_signed ? Json(static_cast<int64_t>(e.value)) : Json(e.value);
+}
+
+Json event_json(const std::optional<DiffEvent>& e) {
+  if (!e) return nullptr;
+  Json j = Json::object();
+  j["event"] = to_string(e->kind);
+  j["path"] = e->path;
+  if (e->kind == DiffEvent::Kind::element) {
+    j["desc"] = e->desc;
+    j["value"] = value_json(*e);
+    if (!e->value_name.empty()) j["name"] = e->value_name;
+  }
+  j["byte"] = e->bit / 8;
+  j["bit_in_byte"] = e->bit % 8;
+  j["bit"] = e->bit;
+  if (e->kind == DiffEvent::Kind::element) j["len"] = e->len;
+  return j;
+}
+
+Json difference_json(const Difference& d) {
+  Json j = Json::object();
+  j["unit"] = d.unit ? Json(*d.unit) : Json(nullptr);
+  j["type"] = d.type;
+  j["kind"] = to_string(d.kind);
+  j["path"] = d.path;
+  j["differing_elements"] = d.differing_elements;
+  j["a"] = event_json(d.a);
+  j["b"] = event_json(d.b);
+  if (d.first_differing_byte) j["first_differing_byte"] = *d.first_differing_byte;
+  j["paths_part"] =
+      d.divergence ? Json{{"a", event_json(d.divergence->a)}, {"b", event_json(d.divergence->b)}}
+                   : Json(nullptr);
+  return j;
+}
+
+Json bits_json(const BitPair& p) { return Json{{"a", p.a}, {"b", p.b}, {"delta", p.delta()}}; }
+
+Json rows_json(const std::map<std::string, BitPair>& table, const char* key) {
+  Json rows = Json::array();
+  for (const auto& [name, bits] : differing_rows(table)) {
+    Json row = Json::object();
+    row[key] = name;
+    row["a"] = bits.a;
+    row["b"] = bits.b;
+    row["delta"] = bits.delta();
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json failure_json(const ParseFailure& f) {
+  return Json{{"stream", to_string(f.side)},
+              {"message", f.error.message},
+              {"path", f.error.path},
+              {"byte", f.error.bit / 8},
+              {"bit", f.error.bit}};
+}
+
+}  // namespace
+
+Json diff_json(const DiffResult& r, const DiffInputs& in, uint64_t max_differences) {
+  Json j = Json::object();
+  j["schema_version"] = 1;
+  j["a"] = Json{{"file", in.a_name}, {"bytes", in.a_bytes}, {"units", r.units_a}};
+  j["b"] = Json{{"file", in.b_name}, {"bytes", in.b_bytes}, {"units", r.units_b}};
+  j["identical"] = r.identical();
+  j["complete"] = r.complete();
+  Json errors = Json::array();
+  for (const ParseFailure& f : r.failures) errors.push_back(failure_json(f));
+  j["errors"] = std::move(errors);
+  j["units_compared"] = r.units_compared;
+  j["differing_units"] = r.differing_units;
+  j["differing_elements"] = r.differing_elements;
+  j["first_difference"] = r.first_difference ? difference_json(*r.first_difference) : Json(nullptr);
+  j["max_differences"] = max_differences;
+  Json list = Json::array();
+  for (const Difference& d : r.differences) list.push_back(difference_json(d));
+  j["differences"] = std::move(list);
+  j["bits"] = bits_json(r.bits);
+  j["by_unit_type"] = rows_json(r.by_unit_type, "unit_type");
+  j["by_structure"] = rows_json(r.by_structure, "structure");
+  return j;
+}
+
+// ------------------------------------------------------------------------------------------ text
+
+namespace {
+
+std::string position(uint64_t bit) { return fmt::format("{}.{}", bit / 8, bit % 8); }
+
+std::string value_text(const DiffEvent& e) {
+  if (e.desc == "b(8)") return fmt::format("{} bytes", e.value);
+  std::string s =
+      e.is_signed ? std::to_string(static_cast<int64_t>(e.value)) : std::to_string(e.value);
+  if (!e.value_name.empty()) s += " (" + e.value_name + ")";
+  return s;
+}
+
+// "element P = 3 u(8) at 12.3, 8 bits", "structure P at 12.3", "end of P at 12.3".
+std::string event_text(const DiffEvent& e) {
+  switch (e.kind) {
+    case DiffEvent::Kind::element:
+      return fmt::format("element {} = {} {} at {}, {} bits", e.path, value_text(e), e.desc,
+                         position(e.bit), e.len);
+    case DiffEvent::Kind::structure:
+      return fmt::format("structure {} at {}", e.path, position(e.bit));
+    case DiffEvent::Kind::structure_end:
+    case DiffEvent::Kind::unit_end:
+      return fmt::format("end of {} at {}", e.path, position(e.bit));
+  }
+  return {};
+}
+
+// The same, short, for the table of units: the last name of the path, without the value.
+std::string event_brief(const DiffEvent& e) {
+  const size_t dot = e.path.rfind('.');
+  const std::string name = dot == std::string::npos ? e.path : e.path.substr(dot + 1);
+  switch (e.kind) {
+    case DiffEvent::Kind::element:
+      return name;
+    case DiffEvent::Kind::structure:
+      return "structure " + name;
+    case DiffEvent::Kind::structure_end:
+    case DiffEvent::Kind::unit_end:
+      return "end of " + name;
+  }
+  return {};
+}
+
+std::string parting_text(const DiffEvent& a, const DiffEvent& b) {
+  return fmt::format("paths part: A {} at {} / B {} at {}", event_brief(a), position(a.bit),
+                     event_brief(b), position(b.bit));
+}
+
+std::string unit_label(const Difference& d) {
+  return d.unit ? fmt::format("unit {} ({})", *d.unit, d.type) : std::string(kHeaderType);
+}
+
+void first_difference_text(std::string& out, const Difference& d) {
+  switch (d.kind) {
+    case Difference::Kind::value: {
+      out += fmt::format("first difference, in {}:\n  {}\n", unit_label(d), d.path);
+      const size_t width = std::max(value_text(*d.a).size(), value_text(*d.b).size());
+      for (const auto& [side, e] : {std::pair{'A', &*d.a}, std::pair{'B', &*d.b}})
+        out += fmt::format("    {}: {:<{}}  {} at {}, {} bits\n", side, value_text(*e), width,
+                           e->desc, position(e->bit), e->len);
+      if (d.first_differing_byte)
+        out += fmt::format("    the payloads differ from byte {} on\n", *d.first_differing_byte);
+      if (d.divergence)
+        out += fmt::format("  then the paths part:\n    A: {}\n    B: {}\n",
+                           event_text(d.divergence->a), event_text(d.divergence->b));
+      return;
+    }
+    case Difference::Kind::structure:
+      out += fmt::format("first difference, in {}: the paths part\n    A: {}\n    B: {}\n",
+                         unit_label(d), event_text(*d.a), event_text(*d.b));
+      return;
+    case Difference::Kind::only_in_a:
+      out += fmt::format("first difference: {} is only in A\n    A: {}\n", unit_label(d),
+                         event_text(*d.a));
+      return;
+    case Difference::Kind::only_in_b:
+      out += fmt::format("first difference: {} is only in B\n    B: {}\n", unit_label(d),
+                         event_text(*d.b));
+      return;
+  }
+}
+
+std::string summary_text(const Difference& d) {
+  switch (d.kind) {
+    case Difference::Kind::value:
+      return fmt::format("{}: {} -> {}", d.path, value_text(*d.a), value_text(*d.b));
+    case Difference::Kind::structure:
+      return parting_text(*d.a, *d.b);
+    case Difference::Kind::only_in_a:
+      return "only in A";
+    case Difference::Kind::only_in_b:
+      return "only in B";
+  }
+  return {};
+}
+
+void units_text(std::string& out, const DiffResult& r) {
+  out += fmt::format("\ndiffering units ({} of {} listed):\n", r.differences.size(),
+                     r.differing_units + (r.first_difference && !r.first_difference->unit));
+  size_t width = std::strlen("type");
+  for (const Difference& d : r.differences) width = std::max(width, d.type.size());
+  const auto row = [&](const std::string& unit, const std::string& type,
+                       const std::string& elements, const std::string& text) {
+    out += fmt::format("  {:>6}  {:<{}}  {:>8}  {}\n", unit, type, width, elements, text);
+  };
+  row("unit", "type", "elements", "first difference");
+  for (const Difference& d : r.differences) {
+    row(d.unit ? std::to_string(*d.unit) : std::string("header"), d.type,
+        std::to_string(d.differing_elements), summary_text(d));
+    if (d.kind == Difference::Kind::value && d.divergence)
+      row("", "", "", "then " + parting_text(d.divergence->a, d.divergence->b));
+  }
+}
+
+void table_text(std::string& out, const char* title, const char* column,
+                const std::map<std::string, BitPair>& table, const BitPair& total) {
+  const auto rows = differing_rows(table);
+  if (rows.empty()) return;
+  out += fmt::format("\n{} (rows that differ, largest |delta| first):\n", title);
+  out += fmt::format("  {:>12} {:>12} {:>12}  {}\n", "A bits", "B bits", "delta", column);
+  for (const auto& [key, bits] : rows)
+    out += fmt::format("  {:>12} {:>12} {:>+12}  {}\n", bits.a, bits.b, bits.delta(), key);
+  out += fmt::format("  {:>12} {:>12} {:>+12}  {}\n", total.a, total.b, total.delta(), "total");
+}
+
+}  // namespace
+
+std::string diff_text(const DiffResult& r, const DiffInputs& in) {
+  if (r.identical())
+    return fmt::format("identical: {} and {} have the same syntax ({} units, {} bits)\n", in.a_name,
+                       in.b_name, r.units_a, r.bits.a);
+  std::string out;
+  out += fmt::format("A: {} ({} bytes, {} units)\n", in.a_name, in.a_bytes, r.units_a);
+  out += fmt::format("B: {} ({} bytes, {} units)\n", in.b_name, in.b_bytes, r.units_b);
+  for (const ParseFailure& f : r.failures)
+    out += fmt::format("stream {} cannot be parsed: {}\n", f.side == Side::a ? 'A' : 'B',
+                       Status(f.error).describe());
+  if (!r.first_difference) {
+    out += fmt::format("no difference in the {} units compared{}\n", r.units_compared,
+                       r.complete() ? "" : " up to there");
+  } else {
+    out += fmt::format(
+        "streams differ: {} of {} units compared differ{}, {} differing element{}\n",
+        r.differing_units, r.units_compared,
+        r.units_a != r.units_b ? fmt::format(" (A has {} units, B {})", r.units_a, r.units_b) : "",
+        r.differing_elements, r.differing_elements == 1 ? "" : "s");
+    out += '\n';
+    first_difference_text(out, *r.first_difference);
+    units_text(out, r);
+  }
+  BitPair units_total;
+  for (const auto& [type, bits] : r.by_unit_type) {
+    units_total.a += bits.a;
+    units_total.b += bits.b;
+  }
+  table_text(out, "bits by unit type", "unit type", r.by_unit_type, units_total);
+  table_text(out, "bits by structure", "structure", r.by_structure, r.bits);
+  return out;
+}
+
+}  // namespace v3c::analyzer

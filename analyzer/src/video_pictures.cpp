@@ -1,0 +1,319 @@
+#include "v3c/analyzer/video_pictures.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <optional>
+#include <span>
+#include <string>
+
+#include "v3c/syntax/bit_reader.hpp"
+#include "v3c/syntax/bit_writer.hpp"
+#include "v3c/syntax/rbsp.hpp"
+#include "v3c/syntax/v3c/names.hpp"
+#include "v3c/syntax/video/hevc_parameter_sets.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c::analyzer {
+
+namespace {
+
+// nal_unit_type values of ITU-T H.265 Table 7-1 used here.
+namespace nut {
+constexpr uint8_t RADL_N = 6;
+constexpr uint8_t RADL_R = 7;
+constexpr uint8_t RASL_N = 8;
+constexpr uint8_t RASL_R = 9;
+constexpr uint8_t RSV_VCL_N14 = 14;
+constexpr uint8_t BLA_W_LP = 16;
+constexpr uint8_t BLA_N_LP = 18;
+constexpr uint8_t IDR_W_RADL = 19;
+constexpr uint8_t IDR_N_LP = 20;
+constexpr uint8_t CRA_NUT = 21;
+constexpr uint8_t RSV_IRAP_VCL23 = 23;
+constexpr uint8_t VPS_NUT = 32;
+constexpr uint8_t AUD_NUT = 35;
+constexpr uint8_t EOS_NUT = 36;
+constexpr uint8_t EOB_NUT = 37;
+constexpr uint8_t PREFIX_SEI_NUT = 39;
+constexpr uint8_t RSV_NVCL41 = 41;
+constexpr uint8_t RSV_NVCL44 = 44;
+constexpr uint8_t UNSPEC48 = 48;
+constexpr uint8_t UNSPEC55 = 55;
+}  // namespace nut
+
+constexpr unsigned kHeaderBytes = nal_header_bytes(VideoCodec::hevc);
+constexpr uint64_t kLengthFieldBytes = 4;  // nal_unit_length of a video sub-bitstream
+
+// The VCL NAL unit types that carry a slice_segment_layer_rbsp (7.4.2.2), the reserved ones
+// excepted.
+constexpr bool is_slice_segment(uint8_t t) {
+  return t <= nut::RASL_R || (t >= nut::BLA_W_LP && t <= nut::CRA_NUT);
+}
+constexpr bool is_irap(uint8_t t) { return t >= nut::BLA_W_LP && t <= nut::RSV_IRAP_VCL23; }
+constexpr bool is_idr(uint8_t t) { return t == nut::IDR_W_RADL || t == nut::IDR_N_LP; }
+constexpr bool is_bla(uint8_t t) { return t >= nut::BLA_W_LP && t <= nut::BLA_N_LP; }
+constexpr bool is_rasl(uint8_t t) { return t == nut::RASL_N || t == nut::RASL_R; }
+constexpr bool is_radl(uint8_t t) { return t == nut::RADL_N || t == nut::RADL_R; }
+// A sub-layer non-reference picture (7.4.2.2): TRAIL_N, TSA_N, STSA_N, RADL_N, RASL_N and
+// RSV_VCL_N10/12/14.
+constexpr bool is_sub_layer_non_reference(uint8_t t) { return t <= nut::RSV_VCL_N14 && t % 2 == 0; }
+// The non-VCL NAL unit types of which the first after the last VCL NAL unit of a picture starts
+// the next access unit (7.4.2.4.4).
+constexpr bool starts_access_unit(uint8_t t) {
+  return (t >= nut::VPS_NUT && t <= nut::AUD_NUT) || t == nut::PREFIX_SEI_NUT ||
+         (t >= nut::RSV_NVCL41 && t <= nut::RSV_NVCL44) ||
+         (t >= nut::UNSPEC48 && t <= nut::UNSPEC55);
+}
+
+// The first elements of slice_segment_header (7.3.6.1), as far as a picture needs them.
+struct SliceSegmentHeaderStart {
+  bool first_slice_segment_in_pic_flag = false;
+  bool no_output_of_prior_pics_flag = false;
+  uint32_t slice_pic_parameter_set_id = 0;
+  uint32_t slice_type = 0;
+  bool pic_output_flag = true;
+  uint8_t colour_plane_id = 0;
+  uint32_t slice_pic_order_cnt_lsb = 0;
+  const HevcSps* sps = nullptr;  // the SPS and PPS the segment refers to
+  const HevcPps* pps = nullptr;
+};
+
+// slice_segment_header (7.3.6.1) up to slice_pic_order_cnt_lsb; of a segment that is not the
+// first of its picture only first_slice_segment_in_pic_flag (its dependent_slice_segment_flag
+// and slice_segment_address are not needed).
+Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t nal_unit_type,
+                                  const HevcParameterSets& sets) {
+  auto scope = v.scope("slice_segment_header", "ITU-T H.265 7.3.6.1");
+  TRY(v.u(1, "first_slice_segment_in_pic_flag", s.first_slice_segment_in_pic_flag));
+  if (!s.first_slice_segment_in_pic_flag) return {};
+  if (is_irap(nal_unit_type))
+    TRY(v.u(1, "no_output_of_prior_pics_flag", s.no_output_of_prior_pics_flag));
+  TRY(v.ue("slice_pic_parameter_set_id", s.slice_pic_parameter_set_id));
+  if (s.slice_pic_parameter_set_id >= sets.pps.size())
+    return v.fail("slice_pic_parameter_set_id " + std::to_string(s.slice_pic_parameter_set_id) +
+                  " shall be in 0..63");
+  const auto& pps = sets.pps[s.slice_pic_parameter_set_id];
+  if (!pps)
+    return v.fail("slice_pic_parameter_set_id " + std::to_string(s.slice_pic_parameter_set_id) +
+                  " refers to a PPS that has not been received");
+  s.pps = &*pps;
+  s.sps = sets.find_sps(pps->pps_seq_parameter_set_id);
+  if (!s.sps)
+    return v.fail("the PPS " + std::to_string(s.slice_pic_parameter_set_id) + " refers to SPS " +
+                  std::to_string(pps->pps_seq_parameter_set_id) + ", which has not been received");
+  for (unsigned i = 0; i < s.pps->num_extra_slice_header_bits; ++i) {
+    bool slice_reserved_flag = false;
+    TRY(v.u(1, Name("slice_reserved_flag", i), slice_reserved_flag));
+  }
+  TRY(v.ue("slice_type", s.slice_type));
+  if (s.slice_type > 2) return v.fail("slice_type shall be 0 (B), 1 (P) or 2 (I)");
+  if (s.pps->output_flag_present_flag) TRY(v.u(1, "pic_output_flag", s.pic_output_flag));
+  if (s.sps->separate_colour_plane_flag) TRY(v.u(2, "colour_plane_id", s.colour_plane_id));
+  if (!is_idr(nal_unit_type))
+    TRY(v.u(s.sps->log2_max_pic_order_cnt_lsb_minus4 + 4, "slice_pic_order_cnt_lsb",
+            s.slice_pic_order_cnt_lsb));
+  return {};
+}
+
+// The elements above take at most 158 bits (two ue(v) of at most 32 leading zeros, 7 extra
+// bits, a 16-bit POC LSB); the first 96 bytes of a payload hold at least 64 RBSP bytes, whatever
+// its emulation prevention. Only those are unescaped, not the slice data.
+constexpr size_t kSliceHeaderBytes = 96;
+
+// `payload_offset`: where the payload starts in the sub-bitstream.
+Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t payload_offset,
+                                 const HevcParameterSets& sets, SliceSegmentHeaderStart& s) {
+  const std::span<const uint8_t> payload = nal.payload.view();
+  const Rbsp rbsp =
+      extract_rbsp(payload.first(std::min(payload.size(), kSliceHeaderBytes)), payload_offset);
+  BitReader bits(rbsp.bytes);
+  Reader r(bits, rbsp.map);
+  auto scope = r.scope(Name("nal_units", index));
+  return slice_segment_header_start(r, s, nal.header.nal_unit_type, sets);
+}
+
+// An SPS or a PPS into `sets`; `header_offset`: where its NAL unit header is in the
+// sub-bitstream.
+Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset,
+                          HevcParameterSets& sets) {
+  BitWriter head;
+  Writer w(&head);
+  TRY(video_nal_unit_header(w, nal.header, VideoCodec::hevc));
+  std::vector<uint8_t> bytes = head.take();
+  bytes.insert(bytes.end(), nal.payload.view().begin(), nal.payload.view().end());
+  HevcNalUnitInfo info;
+  return read_hevc_nal_unit(bytes, header_offset, sets, info);
+}
+
+// A failure inside NAL unit `index`, its message prefixed with the unit and its type, its path
+// with the unit when the step that failed did not know it.
+Status in_nal_unit(const Status& st, size_t index, uint8_t nal_unit_type) {
+  if (st.ok()) return st;
+  Error e = st.error();
+  const std::string unit = "nal_units[" + std::to_string(index) + "]";
+  const char* type = names::hevc_nal_unit_type(nal_unit_type);
+  e.message = "video NAL unit " + std::to_string(index) + " (" +
+              (type ? type : std::to_string(nal_unit_type)) + "): " + e.message;
+  if (e.path.rfind(unit, 0) != 0) e.path = e.path.empty() ? unit : unit + "." + e.path;
+  return Status(std::move(e));
+}
+
+// What the decoding process keeps from one picture to the next for picture order counts
+// (8.3.1) and coded video sequences.
+struct PocState {
+  bool first_picture = true;           // no picture yet
+  bool after_end_of_sequence = false;  // an EOS or EOB NAL unit since the last picture
+  bool prev_tid0_pic_present = false;  // prevTid0Pic
+  uint32_t prev_tid0_pic_order_cnt_lsb = 0;
+  int64_t prev_tid0_pic_order_cnt_msb = 0;
+  bool irap_no_rasl_output_flag = false;  // NoRaslOutputFlag of the last IRAP picture
+  uint32_t cvs = 0;
+};
+
+// PicOrderCntVal (8.3.1), the CVS and PicOutputFlag (8.1.3) of the next picture in decoding
+// order, whose first slice segment has header `sh`.
+void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
+                          const SliceSegmentHeaderStart& sh, VideoPicture& pic) {
+  const uint8_t t = h.nal_unit_type;
+  // HandleCraAsBlaFlag is 0: a CRA picture has NoRaslOutputFlag 1 only as the first picture of
+  // the bitstream or the first after an end of sequence.
+  const bool no_rasl_output_flag =
+      is_irap(t) && (is_idr(t) || is_bla(t) || st.first_picture || st.after_end_of_sequence);
+  if (is_irap(t)) {
+    if (no_rasl_output_flag && !st.first_picture) ++st.cvs;
+    st.irap_no_rasl_output_flag = no_rasl_output_flag;
+  }
+  const uint32_t lsb = sh.slice_pic_order_cnt_lsb;
+  int64_t msb = 0;
+  if (!(is_irap(t) && no_rasl_output_flag) && st.prev_tid0_pic_present) {
+    const int64_t max_lsb = int64_t{1} << (sh.sps->log2_max_pic_order_cnt_lsb_minus4 + 4);
+    const int64_t prev_lsb = st.prev_tid0_pic_order_cnt_lsb;
+    const int64_t prev_msb = st.prev_tid0_pic_order_cnt_msb;
+    if (lsb < prev_lsb && prev_lsb - lsb >= max_lsb / 2)
+      msb = prev_msb + max_lsb;  // (8-1)
+    else if (lsb > prev_lsb && lsb - prev_lsb > max_lsb / 2)
+      msb = prev_msb - max_lsb;
+    else
+      msb = prev_msb;
+  }
+  pic.poc = msb + lsb;
+  pic.cvs = st.cvs;
+  pic.nal_unit_type = t;
+  pic.slice_type = "BPI"[sh.slice_type];
+  pic.pic_output_flag = !(is_rasl(t) && st.irap_no_rasl_output_flag) && sh.pic_output_flag;
+  const unsigned temporal_id = h.nuh_temporal_id_plus1 > 0 ? h.nuh_temporal_id_plus1 - 1u : 0u;
+  if (temporal_id == 0 && !is_rasl(t) && !is_radl(t) && !is_sub_layer_non_reference(t)) {
+    st.prev_tid0_pic_present = true;
+    st.prev_tid0_pic_order_cnt_lsb = lsb;
+    st.prev_tid0_pic_order_cnt_msb = msb;
+  }
+  st.first_picture = false;
+  st.after_end_of_sequence = false;
+}
+
+// Groups the NAL units into pictures as they come (7.4.2.4.4).
+class PictureGrouper {
+ public:
+  explicit PictureGrouper(std::vector<VideoPicture>& out) : out_(out) {}
+
+  // NAL unit `index`, whose nal_unit_length field is at `offset` in the sub-bitstream.
+  Status add(const VideoNalUnit& nal, size_t index, uint64_t offset) {
+    // Too short for a header (the parser reported it): part of the current access unit.
+    if (nal.nal_unit_length < kHeaderBytes) return {};
+    const VideoNalUnitHeader& h = nal.header;
+    const uint8_t t = h.nal_unit_type;
+    // A layer above the base: part of the access unit it is in.
+    if (h.nuh_layer_id != 0) return {};
+    const uint64_t header_offset = offset + kLengthFieldBytes;
+    if (t == kHevcSpsNut || t == kHevcPpsNut)
+      TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_), index, t));
+    if (is_slice_segment(t)) return add_slice_segment(nal, index, header_offset + kHeaderBytes);
+    if (starts_access_unit(t) && !out_.empty() && !next_start_) next_start_ = index;
+    if (t == nut::EOS_NUT || t == nut::EOB_NUT) poc_.after_end_of_sequence = true;
+    return {};
+  }
+
+  // After the last NAL unit: the last picture's extent.
+  void finish(size_t nal_units) {
+    if (!out_.empty()) out_.back().nal_count = nal_units - out_.back().first_nal;
+  }
+
+ private:
+  Status add_slice_segment(const VideoNalUnit& nal, size_t index, uint64_t payload_offset) {
+    const uint8_t t = nal.header.nal_unit_type;
+    SliceSegmentHeaderStart sh;
+    TRY(in_nal_unit(read_slice_segment_header(nal, index, payload_offset, sets_, sh), index, t));
+    if (!sh.first_slice_segment_in_pic_flag) {
+      if (out_.empty())
+        return in_nal_unit(Status(Error{"the first slice segment of the sub-bitstream has "
+                                        "first_slice_segment_in_pic_flag 0: it starts no picture",
+                                        "", 8 * payload_offset}),
+                           index, t);
+      next_start_.reset();  // a later VCL NAL unit of the current picture
+      return {};
+    }
+    // The NAL units before the first picture belong to it.
+    const size_t first = out_.empty() ? 0 : next_start_.value_or(index);
+    if (!out_.empty()) out_.back().nal_count = first - out_.back().first_nal;
+    VideoPicture& pic = out_.emplace_back();
+    pic.decode_index = out_.size() - 1;
+    pic.first_nal = first;
+    decode_picture_order(poc_, nal.header, sh, pic);
+    next_start_.reset();
+    return {};
+  }
+
+  std::vector<VideoPicture>& out_;
+  HevcParameterSets sets_;
+  PocState poc_;
+  // The first NAL unit that starts an access unit since the last VCL NAL unit, if any.
+  std::optional<size_t> next_start_;
+};
+
+void count_bits(const VideoSubBitstream& video, std::vector<VideoPicture>& pictures) {
+  for (VideoPicture& p : pictures) {
+    p.bits = 0;
+    for (size_t i = p.first_nal; i < p.first_nal + p.nal_count; ++i)
+      p.bits += 8 * (kLengthFieldBytes + video.nal_units[i].nal_unit_length);
+  }
+}
+
+// output_index: the rank by (cvs, poc), ties (which a conforming stream does not have) in
+// decoding order.
+void rank_output_order(std::vector<VideoPicture>& pictures) {
+  std::vector<size_t> order(pictures.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    const VideoPicture& x = pictures[a];
+    const VideoPicture& y = pictures[b];
+    return x.cvs != y.cvs ? x.cvs < y.cvs : x.poc < y.poc;
+  });
+  for (size_t k = 0; k < order.size(); ++k) pictures[order[k]].output_index = k;
+}
+
+}  // namespace
+
+Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out) {
+  out.clear();
+  if (video.codec != VideoCodec::hevc)
+    return Status(Error{std::string("video pictures of a ") + to_string(video.codec) +
+                            " video sub-bitstream: not supported (only HEVC is)",
+                        "", 0});
+  PictureGrouper grouper(out);
+  uint64_t offset = 0;
+  for (size_t i = 0; i < video.nal_units.size(); ++i) {
+    const VideoNalUnit& nal = video.nal_units[i];
+    const Status st = grouper.add(nal, i, offset);
+    if (!st.ok()) {
+      out.clear();
+      return st;
+    }
+    offset += kLengthFieldBytes + nal.nal_unit_length;
+  }
+  grouper.finish(video.nal_units.size());
+  count_bits(video, out);
+  rank_output_order(out);
+  return {};
+}
+
+}  // namespace v3c::analyzer

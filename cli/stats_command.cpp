@@ -1,0 +1,90 @@
+// v3c stats: where the bits of a stream go (docs/stats.md).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "v3c/analyzer/html_report.hpp"
+#include "v3c/analyzer/stats_output.hpp"
+
+namespace v3c::cli {
+namespace {
+
+constexpr const char* kHelp = R"(Usage: v3c stats FILE [options]
+
+Where the bits of a V3C sample stream go: per V3C unit type, NAL unit type, syntax structure
+and element, per frame (by component: atlas, base mesh, displacement, each video), per video
+picture, patch mode, tile and submesh. The totals add up to the file size exactly.
+
+Options:
+  --format text|json|csv|html  text tables (default), the JSON document (docs/stats.md), tidy
+                               CSV (frame,component,bits), or a self-contained HTML report
+  -o, --output OUT             write to OUT instead of standard output
+  --compact                    JSON: on one line
+  -h, --help                   this help
+
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream (what was parsed is
+still reported).
+)";
+
+}  // namespace
+
+int stats_command(const std::vector<std::string>& argv) {
+  int exit = kOk;
+  const auto command_line = read_command_line(argv,
+                                              {.name = "stats",
+                                               .help = kHelp,
+                                               .with_value = {"--format", "--output"},
+                                               .switches = {"--compact"},
+                                               .inputs = 1,
+                                               .required = {},
+                                               .usage = "one input file"},
+                                              exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
+  const std::string format = args.value("--format").value_or("text");
+  if (format != "text" && format != "json" && format != "csv" && format != "html") {
+    print_error("unknown format '" + format + "': use text, json, csv or html");
+    return kUsage;
+  }
+  InputFile input;
+  if (!open_input(args.positional()[0], input)) return kIo;
+  Output out;
+  if (!out.open(args.value("--output"), false)) return kIo;
+
+  const bool progress = ::isatty(::fileno(stderr)) != 0 && input.size() > (64u << 20);
+  analyzer::BitAllocation allocation;
+  const analyzer::AnalyzeResult result =
+      analyzer::analyze_stream(input, allocation, [&](uint64_t position) {
+        if (progress)
+          fmt::print(stderr, "\rv3c: {:.0f}%", 100.0 * double(position) / double(input.size()));
+      });
+  if (progress) fmt::print(stderr, "\r          \r");
+  for (const std::string& e : result.errors) print_error(e);
+  if (!result.fatal.ok()) print_error(result.fatal);
+
+  if (format == "json") {
+    if (!analyzer::write_stats_json(allocation, input.path(), out.file(), args.has("--compact")) ||
+        !out.close()) {
+      print_error("cannot write " + out.name());
+      return kIo;
+    }
+    return result.fatal.ok() && result.errors.empty() ? kOk : kInvalid;
+  }
+  std::string text;
+  if (format == "text") {
+    text = analyzer::stats_text(allocation, input.path());
+  } else if (format == "csv") {
+    text = analyzer::stats_csv(allocation);
+  } else {
+    text = analyzer::html_report(analyzer::stats_json(allocation, input.path()));
+  }
+  if (std::fwrite(text.data(), 1, text.size(), out.file()) != text.size() || !out.close()) {
+    print_error("cannot write " + out.name());
+    return kIo;
+  }
+  return result.fatal.ok() && result.errors.empty() ? kOk : kInvalid;
+}
+
+}  // namespace v3c::cli

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# Benchmark of `v3c stats` (issue: no slower than parsing with a null sink by more than 20%,
+# memory independent of the stream's length).
+#
+#   bash scripts/bench-stats.sh [BUILD_DIR]
+#
+# Builds a Release tree in BUILD_DIR (default: build-bench at the project root) if needed. Inputs
+# (in a temporary directory removed on exit): the largest V3C sample stream under
+# ${V3C_STREAMS_DIR:-../shared/streams}; a synthetic stream of >= 1 GiB made of its units
+# repeated (v3c_make_big_stream) and one of 1/4 of that size; the same two from the stream with
+# the most syntax per byte (vdmc s3, atlas + base mesh + video); and an atlas sub-bitstream of
+# 1M V-DMC mesh patches made by our Writer (v3c_atlas_bench make). For each: the best of
+# $V3C_BENCH_RUNS (default 3) in-process runs of the parser with no sink and of the bit
+# allocation (bench/stats_bench.cpp), their ratio, and the peak RSS of `v3c stats --format json`
+# (/usr/bin/time -v). The parser alone is timed twice: with no sink (it then makes no events at
+# all) and with a sink that ignores every event ("parse with a null sink", the issue's baseline).
+# Writes docs/benchmarks-stats.md.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${1:-$ROOT/build-bench}"
+STREAMS_DIR="${V3C_STREAMS_DIR:-$ROOT/../shared/streams}"
+RUNS="${V3C_BENCH_RUNS:-3}"
+BIG_BYTES=$((1 << 30))
+SMALL_BYTES=$((BIG_BYTES / 4))
+SLOWDOWN_TARGET=1.20  # stats time / null-sink parse time
+OUT_MD="$ROOT/docs/benchmarks-stats.md"
+
+die() { echo "bench-stats.sh: $*" >&2; exit 1; }
+[[ -x /usr/bin/time ]] || die "/usr/bin/time missing (apt-get install time)"
+
+if [[ ! -f "$BUILD_DIR/CMakeCache.txt" ]]; then
+  cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DV3C_BUILD_TESTS=OFF >/dev/null
+fi
+BUILD_TYPE="$(sed -n 's/^CMAKE_BUILD_TYPE:[A-Z]*=//p' "$BUILD_DIR/CMakeCache.txt")"
+[[ "$BUILD_TYPE" == "Release" ]] || die "$BUILD_DIR is a '$BUILD_TYPE' build; give a Release one"
+cmake --build "$BUILD_DIR" -j"$(nproc)" \
+  --target v3c_cli v3c_make_big_stream v3c_atlas_bench v3c_stats_bench >/dev/null
+V3C="$BUILD_DIR/cli/v3c"
+MAKE_BIG="$BUILD_DIR/bench/v3c_make_big_stream"
+ATLAS_BENCH="$BUILD_DIR/bench/v3c_atlas_bench"
+STATS_BENCH="$BUILD_DIR/bench/v3c_stats_bench"
+
+[[ -d "$STREAMS_DIR" ]] || die "no streams directory $STREAMS_DIR (set V3C_STREAMS_DIR)"
+LARGEST="$(find "$STREAMS_DIR" -type f \( -name '*.vdmc' -o -name '*.vpcc' \) -printf '%s %p\n' |
+  sort -n | tail -n1 | cut -d' ' -f2-)"
+SYNTAX="$STREAMS_DIR/vdmc/s3_ld_inter_gvd/s3_ld_inter_gvd.vdmc"
+ATLAS_SOURCE="$STREAMS_DIR/vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc"
+[[ -f "$LARGEST" && -f "$SYNTAX" && -f "$ATLAS_SOURCE" ]] || die "streams missing under $STREAMS_DIR"
+
+WORK="$(mktemp -d "${TMPDIR:-/tmp}/v3c-bench-stats.XXXXXX")"
+trap 'rm -rf "$WORK"' EXIT
+
+ROWS=""
+WORST=""
+MEM_ROWS=""
+MEM_OK=1
+
+# run_case LABEL FILE: null-sink parse and stats times, their ratio, and v3c stats' peak RSS.
+run_case() {
+  local label="$1" file="$2" bytes parse_s null_s stats_s ratio rss
+  bytes="$(stat -c %s "$file")"
+  parse_s="$("$STATS_BENCH" "$file" parse "$RUNS" | sed -n 's/^seconds=//p')"
+  null_s="$("$STATS_BENCH" "$file" null "$RUNS" | sed -n 's/^seconds=//p')"
+  stats_s="$("$STATS_BENCH" "$file" stats "$RUNS" | sed -n 's/^seconds=//p')"
+  ratio="$(awk -v a="$stats_s" -v b="$null_s" 'BEGIN {printf "%.2f", a / b}')"
+  /usr/bin/time -v -o "$WORK/time.txt" "$V3C" stats "$file" --format json -o /dev/null ||
+    die "v3c stats failed on $file"
+  rss="$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$WORK/time.txt")"
+  LAST_RSS="$rss"
+  if [[ -z "$WORST" ]] || awk -v a="$ratio" -v b="$WORST" 'BEGIN {exit !(a > b)}'; then
+    WORST="$ratio"
+  fi
+  ROWS+="| $label | $(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}') | $(awk -v b="$bytes" -v s="$parse_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$null_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$stats_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | **$ratio** | $(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}') |
+"
+}
+
+for source in "$LARGEST" "$SYNTAX"; do
+  rel="${source#"$STREAMS_DIR"/}"
+  echo "source: $rel"
+  run_case "\`$rel\`" "$source"
+  "$MAKE_BIG" "$source" "$WORK/small.v3c" "$SMALL_BYTES" >/dev/null
+  run_case "\`$rel\` repeated to 1/4 GiB" "$WORK/small.v3c"
+  small_rss="$LAST_RSS"
+  rm -f "$WORK/small.v3c"
+  "$MAKE_BIG" "$source" "$WORK/big.v3c" "$BIG_BYTES" >/dev/null
+  run_case "\`$rel\` repeated to 1 GiB" "$WORK/big.v3c"
+  big_rss="$LAST_RSS"
+  rm -f "$WORK/big.v3c"
+  growth="$(awk -v a="$big_rss" -v b="$small_rss" 'BEGIN {printf "%.1f", (a - b) / 1024}')"
+  # Flat: the 4x longer stream may use at most 25% + 4 MiB more.
+  if ((big_rss > small_rss + small_rss / 4 + 4096)); then MEM_OK=0; fi
+  MEM_ROWS+="| \`$rel\` | $(awk -v k="$small_rss" 'BEGIN {printf "%.1f", k / 1024}') | $(awk -v k="$big_rss" 'BEGIN {printf "%.1f", k / 1024}') | $growth |
+"
+done
+
+echo "atlas of 1M patches"
+"$ATLAS_BENCH" make "$ATLAS_SOURCE" "$WORK/atlas.v3c" 1000000 >/dev/null
+run_case "atlas of 1M mesh patches (\`${ATLAS_SOURCE#"$STREAMS_DIR"/}\`, our Writer)" "$WORK/atlas.v3c"
+rm -f "$WORK/atlas.v3c"
+
+if awk -v a="$WORST" -v t="$SLOWDOWN_TARGET" 'BEGIN {exit !(a <= t)}'; then
+  SPEED_VERDICT="**met**: stats takes at most $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
+else
+  SPEED_VERDICT="**MISSED**: stats takes up to $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
+fi
+if ((MEM_OK)); then
+  MEM_VERDICT="**met**: the peak RSS of a 4x longer stream stays within 25% + 4 MiB."
+else
+  MEM_VERDICT="**MISSED**: the peak RSS grows with the stream's length (see the table)."
+fi
+
+CPU_MODEL="$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -n1)"
+cat >"$OUT_MD" <<MD
+# \`v3c stats\` benchmark
+
+Generated by \`bash scripts/bench-stats.sh [BUILD_DIR]\`; rerun it to refresh this file.
+
+Each input is read at full depth by the parser with no sink (it then makes no events), by the
+parser with a sink that ignores every event (the null sink), and by the bit allocation of
+\`v3c stats\` (bench/stats_bench.cpp, in one process, the best of $RUNS runs each; MB/s of
+input); \`v3c stats FILE --format json -o /dev/null\` gives the peak RSS (\`/usr/bin/time -v\`).
+Ratio = stats time / null-sink parse time (1.00: no cost over parsing).
+
+Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).
+
+| input | MB | parse, no sink (MB/s) | parse, null sink (MB/s) | stats (MB/s) | ratio | v3c stats peak RSS (MiB) |
+|---|---:|---:|---:|---:|---:|---:|
+$ROWS
+Target, at most 20% slower than the null-sink parse: $SPEED_VERDICT
+
+| source | peak RSS, 1/4 GiB (MiB) | peak RSS, 1 GiB (MiB) | growth (MiB) |
+|---|---:|---:|---:|
+$MEM_ROWS
+Target, memory independent of length: $MEM_VERDICT
+The report keeps one row per V3C unit, frame and video picture (some 100 bytes each); the
+roll-up tree, NAL unit types, patch modes, tiles and submeshes are bounded by the syntax, not the
+length.
+MD
+echo "wrote $OUT_MD"

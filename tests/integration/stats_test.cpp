@@ -1,0 +1,338 @@
+// Bit allocation (v3c stats) on the external streams: the totals add up to the file size, unit
+// sizes and frame counts equal the MANIFEST's, and the per-frame bits of the atlas, base-mesh
+// and displacement sub-bitstreams equal what the V-DMC reference decoder's syntax trace gives.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+
+#include "support/streams.hpp"
+#include "v3c/analyzer/stats_output.hpp"
+
+namespace v3c::analyzer {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+struct Analyzed {
+  std::unique_ptr<BitAllocation> allocation = std::make_unique<BitAllocation>();
+  AnalyzeResult result;
+  Json json;
+};
+
+Analyzed analyze(const fs::path& path) {
+  Analyzed a;
+  InputFile input;
+  EXPECT_TRUE(input.open(path.string()).ok());
+  a.result = analyze_stream(input, *a.allocation);
+  a.json = stats_json(*a.allocation, path.filename().string());
+  return a;
+}
+
+// Every node's bits are its children's (a leaf: an element).
+void expect_tree_adds_up(const Json& node, const std::string& path) {
+  if (!node.contains("children")) return;
+  uint64_t sum = 0;
+  for (const Json& c : node["children"]) {
+    sum += c["bits"].get<uint64_t>();
+    expect_tree_adds_up(c, path + "/" + c["name"].get<std::string>());
+  }
+  EXPECT_EQ(sum, node["bits"].get<uint64_t>()) << path;
+}
+
+TEST(Stats, TotalsAddUpToTheFileSize) {
+  V3C_REQUIRE_STREAMS();
+  for (const fs::path& path : test::all_v3c_streams()) {
+    SCOPED_TRACE(path.string());
+    const Analyzed a = analyze(path);
+    ASSERT_TRUE(a.result.fatal.ok());
+    EXPECT_TRUE(a.result.errors.empty());
+    const Json& j = a.json;
+    const uint64_t file_bits = 8 * fs::file_size(path);
+    EXPECT_EQ(j["total_bits"].get<uint64_t>(), file_bits);
+    EXPECT_EQ(j["unparsed_bits"].get<uint64_t>(), 0u);
+    EXPECT_EQ(j["tree"]["bits"].get<uint64_t>(), file_bits);
+    expect_tree_adds_up(j["tree"], "file");
+    // The first two levels are the unit types and their NAL unit types, as in the tables.
+    std::map<std::string, uint64_t> tree_types, table_types, tree_nals, table_nals;
+    for (const Json& t : j["tree"]["children"]) {
+      if (t["kind"] != "unit_type") continue;
+      tree_types[t["name"]] = t["bits"];
+      for (const Json& n : t.value("children", Json::array()))
+        if (n["kind"] == "nal_unit_type")
+          tree_nals[t["name"].get<std::string>() + "/" + n["name"].get<std::string>()] = n["bits"];
+    }
+    for (const auto& [name, v] : j["by_unit_type"].items()) table_types[name] = v["bits"];
+    for (const Json& n : j["by_nal_unit_type"])
+      table_nals[n["unit_type"].get<std::string>() + "/" + n["nal_unit_type"].get<std::string>()] =
+          n["bits"];
+    EXPECT_EQ(tree_types, table_types);
+    EXPECT_EQ(tree_nals, table_nals);
+
+    uint64_t by_type = j["sample_stream_header_bits"].get<uint64_t>();
+    for (const auto& [name, v] : j["by_unit_type"].items()) {
+      const uint64_t bits = v["bits"].get<uint64_t>();
+      EXPECT_EQ(bits, v["size_field_bits"].get<uint64_t>() + v["header_bits"].get<uint64_t>() +
+                          v["payload_bits"].get<uint64_t>());
+      by_type += bits;
+    }
+    EXPECT_EQ(by_type, file_bits);
+
+    uint64_t frames = j["non_frame_bits"].get<uint64_t>();
+    for (const Json& f : j["frames"]) {
+      uint64_t components = 0;
+      for (const auto& [c, bits] : f["components"].items()) components += bits.get<uint64_t>();
+      EXPECT_EQ(components, f["bits"].get<uint64_t>());
+      frames += components;
+    }
+    EXPECT_EQ(frames, file_bits);
+
+    // NAL units: their size fields, headers and payloads are their units' payloads.
+    uint64_t nal_bits = 0;
+    for (const Json& n : j["by_nal_unit_type"]) nal_bits += n["bits"].get<uint64_t>();
+    uint64_t nal_unit_payloads = 0;
+    for (const Json& u : j["units"])
+      if (u["nal_units"].get<uint64_t>() > 0)
+        nal_unit_payloads += u["payload_bits"].get<uint64_t>();
+    EXPECT_LE(nal_bits, nal_unit_payloads);
+    EXPECT_GE(nal_bits + 8 * j["units"].size(), nal_unit_payloads);  // + sample stream NAL headers
+  }
+}
+
+// The V-DMC table of the MANIFEST: frames and "VPS(44) AD(224) ..." unit sizes, per stream.
+struct ManifestRow {
+  uint64_t frames = 0;
+  std::vector<std::pair<std::string, uint64_t>> units;
+};
+
+std::map<std::string, ManifestRow> vdmc_manifest() {
+  std::ifstream in(test::streams_dir() / "MANIFEST.md");
+  std::map<std::string, ManifestRow> rows;
+  const std::regex row(R"(^\| (s\d+_\w+) \| (\d+) \| (\d+) \| .* \| ((?:[A-Z]+\(\d+\) ?)+) \|$)");
+  const std::regex unit(R"(([A-Z]+)\((\d+)\))");
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_match(line, m, row)) continue;
+    ManifestRow r;
+    r.frames = std::stoull(m[2]);
+    const std::string units = m[4];
+    for (auto it = std::sregex_iterator(units.begin(), units.end(), unit);
+         it != std::sregex_iterator(); ++it)
+      r.units.emplace_back("V3C_" + (*it)[1].str(), std::stoull((*it)[2]));
+    rows[m[1]] = r;
+  }
+  return rows;
+}
+
+TEST(Stats, UnitsAndFramesAreTheManifests) {
+  V3C_REQUIRE_STREAMS();
+  const auto manifest = vdmc_manifest();
+  ASSERT_EQ(manifest.size(), 13u);
+  for (const auto& [name, row] : manifest) {
+    SCOPED_TRACE(name);
+    const fs::path path = test::streams_dir() / "vdmc" / name / (name + ".vdmc");
+    const Analyzed a = analyze(path);
+    const Json& units = a.json["units"];
+    // ssvh_unit_size_precision_bytes_minus1: the first 3 bits of the file.
+    const uint64_t size_bits = 8 * ((test::read_file(path).at(0) >> 5) + 1u);
+    ASSERT_EQ(units.size(), row.units.size());
+    for (size_t i = 0; i < units.size(); ++i) {
+      EXPECT_EQ(units[i]["type"], row.units[i].first);
+      EXPECT_EQ(units[i]["size_field_bits"].get<uint64_t>(), size_bits);
+      EXPECT_EQ(units[i]["header_bits"].get<uint64_t>() + units[i]["payload_bits"].get<uint64_t>(),
+                8 * row.units[i].second);
+    }
+    EXPECT_EQ(a.json["frames"].size(), row.frames);
+    for (const Json& f : a.json["frames"])
+      for (const auto& [c, bits] : f["components"].items())
+        EXPECT_GT(bits.get<uint64_t>(), 0u) << "frame " << f["frame"] << " " << c;
+    // One picture a frame in each video unit.
+    std::map<uint64_t, uint64_t> pictures;
+    for (const Json& p : a.json["pictures"]) pictures[p["unit"].get<uint64_t>()]++;
+    for (const Json& u : units) {
+      const std::string type = u["type"];
+      if (type == "V3C_GVD" || type == "V3C_AVD" || type == "V3C_PVD") {
+        EXPECT_EQ(pictures[u["index"].get<uint64_t>()], row.frames) << type;
+      }
+    }
+  }
+  // V-PCC: 2 and 4 frames; two maps time-interleaved in the geometry and attribute video.
+  for (const auto& [name, frames] : std::map<std::string, uint64_t>{{"bunny_vox9_AI_2f.vpcc", 2},
+                                                                    {"bunny_vox9_RA_4f.vpcc", 4}}) {
+    SCOPED_TRACE(name);
+    const Analyzed a = analyze(test::streams_dir() / "vpcc" / name);
+    EXPECT_EQ(a.json["frames"].size(), frames);
+    std::map<std::string, uint64_t> nal_counts;
+    for (const Json& n : a.json["by_nal_unit_type"])
+      if (n["unit_type"] == "V3C_AD") nal_counts[n["nal_unit_type"]] = n["count"];
+    // MANIFEST: ASPS, AFPS, one IDR_N_LP a frame, EOB.
+    EXPECT_EQ(nal_counts,
+              (std::map<std::string, uint64_t>{
+                  {"NAL_ASPS", 1}, {"NAL_AFPS", 1}, {"NAL_IDR_N_LP", frames}, {"NAL_EOB", 1}}));
+    std::map<std::string, uint64_t> pictures;
+    for (const Json& p : a.json["pictures"]) pictures[p["type"]]++;
+    EXPECT_EQ(pictures["V3C_OVD"], frames);
+    EXPECT_EQ(pictures["V3C_GVD"], 2 * frames);
+    EXPECT_EQ(pictures["V3C_AVD"], 2 * frames);
+  }
+}
+
+// Bits per output frame of the atlas, base-mesh and displacement NAL units, from the reference
+// decoder's trace: "X_NALUSIZE = N u(k)" opens a NAL unit of k + 8N bits; the frame order count
+// LSB after it names its frame (the streams are short: order count = LSB). NAL units without one
+// count with the next frame of their sub-bitstream, those after the last with the last decoded.
+std::map<std::string, std::map<uint64_t, uint64_t>> trace_frame_bits(const fs::path& trace) {
+  std::ifstream in(trace);
+  const std::regex size(R"(^\[[ 0-9-]+\](AD|BM|DISPL)_NALUSIZE \.* = (\d+) +u\((\d+)\))");
+  const std::regex lsb(
+      R"(^\[[ 0-9-]+\](AtlasFrmOrderCntLsb|SmhBasemeshFrmOrderCntLsb|DisplFrmOrderCntLsb) \.* = (\d+))");
+  const std::map<std::string, std::string> component{
+      {"AD", "atlas"}, {"BM", "base_mesh"}, {"DISPL", "displacement"}};
+  std::map<std::string, std::map<uint64_t, uint64_t>> out;
+  std::map<std::string, uint64_t> pending;
+  std::map<std::string, int64_t> last_frame;
+  std::string current;
+  uint64_t current_bits = 0;
+  std::optional<uint64_t> current_frame;
+  auto close = [&] {
+    if (current.empty()) return;
+    if (current_frame) {
+      out[current][*current_frame] += pending[current] + current_bits;
+      pending[current] = 0;
+      last_frame[current] = static_cast<int64_t>(*current_frame);
+    } else {
+      pending[current] += current_bits;
+    }
+    current.clear();
+  };
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, size)) {
+      close();
+      current = component.at(m[1]);
+      current_bits = std::stoull(m[3]) + 8 * std::stoull(m[2]);
+      current_frame.reset();
+    } else if (std::regex_search(line, m, lsb) && !current.empty() && !current_frame) {
+      current_frame = std::stoull(m[2]);
+    }
+  }
+  close();
+  for (const auto& [c, bits] : pending)
+    if (bits && last_frame.count(c)) out[c][static_cast<uint64_t>(last_frame[c])] += bits;
+  return out;
+}
+
+TEST(Stats, FrameBitsEqualTheReferenceTrace) {
+  V3C_REQUIRE_STREAMS();
+  for (const auto& [name, row] : vdmc_manifest()) {
+    SCOPED_TRACE(name);
+    const fs::path dir = test::streams_dir() / "vdmc" / name;
+    const auto expected = trace_frame_bits(dir / (name + "_hls_dec_bitstream.txt"));
+    ASSERT_TRUE(expected.count("atlas") && expected.count("base_mesh"));
+    const Analyzed a = analyze(dir / (name + ".vdmc"));
+    for (const auto& [component, frames] : expected) {
+      SCOPED_TRACE(component);
+      ASSERT_EQ(frames.size(), a.json["frames"].size());
+      for (const auto& [frame, bits] : frames) {
+        ASSERT_LT(frame, a.json["frames"].size());
+        EXPECT_EQ(a.json["frames"][frame]["components"][component].get<uint64_t>(), bits)
+            << "frame " << frame;
+      }
+    }
+  }
+}
+
+// Patches per atlas frame: the sum of TileTotalMeshpatches over the tiles of each
+// AtlasFrameOrderCntVal in the reference decoder's tile log.
+std::map<uint64_t, uint64_t> tile_log_patches(const fs::path& log) {
+  std::ifstream in(log);
+  const std::regex tile(R"(AtlasFrameOrderCntVal = (\d+),.*TileTotalMeshpatches = +(\d+))");
+  std::map<uint64_t, uint64_t> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, tile)) out[std::stoull(m[1])] += std::stoull(m[2]);
+  }
+  return out;
+}
+
+TEST(Stats, PatchesPerFrameEqualTheTileLog) {
+  V3C_REQUIRE_STREAMS();
+  for (const auto& [name, row] : vdmc_manifest()) {
+    SCOPED_TRACE(name);
+    const fs::path dir = test::streams_dir() / "vdmc" / name;
+    const auto expected = tile_log_patches(dir / (name + "_GOF_0_conformance_dec_tile_log.txt"));
+    ASSERT_EQ(expected.size(), row.frames);
+    const Analyzed a = analyze(dir / (name + ".vdmc"));
+    for (const auto& [frame, patches] : expected) {
+      ASSERT_LT(frame, a.json["frames"].size());
+      EXPECT_EQ(a.json["frames"][frame]["patches"].get<uint64_t>(), patches) << "frame " << frame;
+    }
+  }
+}
+
+TEST(Stats, SubmeshesAndTilesOfS6) {
+  V3C_REQUIRE_STREAMS();
+  // MANIFEST: 3 submeshes in 2 geometry tiles plus an attribute tile, 3 frames.
+  const Analyzed a =
+      analyze(test::streams_dir() / "vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc");
+  ASSERT_EQ(a.json["submeshes"].size(), 3u);
+  for (const Json& s : a.json["submeshes"]) {
+    EXPECT_EQ(s["layers"].get<uint64_t>(), 3u);
+    EXPECT_EQ(s["types"]["I"].get<uint64_t>(), 3u);
+  }
+  ASSERT_EQ(a.json["tiles"].size(), 3u);
+  for (const Json& t : a.json["tiles"]) EXPECT_EQ(t["frames"].get<uint64_t>(), 3u);
+}
+
+TEST(Stats, CliFormats) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path stream = test::streams_dir() / "vdmc/s3_ld_inter_gvd/s3_ld_inter_gvd.vdmc";
+  const fs::path dir = fs::temp_directory_path() / ("v3c_stats_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const std::string format : {"json", "csv", "text", "html"}) {
+    const fs::path out = dir / ("out." + format);
+    const std::string command = std::string(V3C_CLI_PATH) + " stats " + stream.string() +
+                                " --format " + format + " -o " + out.string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    std::ifstream in(out);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (format == "json") {
+      const Json j = Json::parse(text);
+      // Written row by row, it is the document stats_json makes in memory.
+      Analyzed in_memory = analyze(stream);
+      in_memory.json["file"] = stream.string();
+      EXPECT_EQ(j, in_memory.json);
+      const std::string compact_command = command + " --compact";
+      ASSERT_EQ(std::system(compact_command.c_str()), 0);
+      std::ifstream compact_in(out);
+      const std::string compact((std::istreambuf_iterator<char>(compact_in)),
+                                std::istreambuf_iterator<char>());
+      EXPECT_EQ(std::count(compact.begin(), compact.end(), '\n'), 1);
+      EXPECT_EQ(Json::parse(compact), j);
+      EXPECT_EQ(j["schema_version"], 1);
+      EXPECT_EQ(j["total_bits"].get<uint64_t>(), 8 * fs::file_size(stream));
+    } else if (format == "csv") {
+      // 8 frames x 4 components (atlas, base mesh, geometry and attribute video), + header.
+      EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 8 * 4);
+      EXPECT_EQ(text.rfind("frame,component,bits\n", 0), 0u);
+    } else if (format == "text") {
+      EXPECT_NE(text.find("V3C_AVD"), std::string::npos);
+    } else {
+      EXPECT_EQ(text.rfind("<!DOCTYPE html>", 0), 0u);
+    }
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace v3c::analyzer
