@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "support/cli.hpp"
 #include "support/streams.hpp"
 #include "v3c/analyzer/stream_diff.hpp"
 
@@ -324,46 +325,13 @@ TEST(diff, PathsPartAndTheNextUnitIsCompared) {
 
 // ------------------------------------------------------------------------------ command line
 
-struct RunResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using test::RunResult;
+using test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-class diff_cli : public ::testing::Test {
+// `v3c diff ARGS`.
+class diff_cli : public test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("v3c_diff_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RunResult run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd =
-        std::string(V3C_CLI_PATH) + " diff " + args + " > " + out.string() + " 2> " + err.string();
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-  fs::path write_copy(const std::string& name, const std::vector<uint8_t>& data) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary)
-        .write(reinterpret_cast<const char*>(data.data()),
-               static_cast<std::streamsize>(data.size()));
-    return p;
-  }
-  fs::path dir_;
+  RunResult run(const std::string& args) const { return CliTest::run("diff " + args); }
 };
 
 TEST_F(diff_cli, UsageAndInputErrors) {

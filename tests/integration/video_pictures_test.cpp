@@ -23,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "support/picture_log.hpp"
 #include "support/streams.hpp"
 #include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/parser/annexb.hpp"
@@ -542,55 +543,9 @@ std::map<std::pair<std::string, std::string>, uint64_t> manifest_vdmc_unit_sizes
   return sizes;
 }
 
-// One video sub-bitstream of a V-DMC reference decoder picture log.
-struct LogSection {
-  uint8_t unit_type = 0;
-  int map = 0;
-  int attribute = 0;
-  size_t pictures = 0;
-};
-std::vector<LogSection> picture_log(const fs::path& dir) {
-  std::vector<LogSection> sections;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().filename().string().find("_conformance_dec_picture_log.txt") == std::string::npos)
-      continue;
-    std::istringstream in(slurp(e.path()));
-    const std::regex map_re(R"(MapIdx = (\d+))"), attr_re(R"(AttrIdx = (\d+))");
-    for (std::string line; std::getline(in, line);) {
-      while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-      std::smatch m;
-      if (line == "Geometry" || line == "Attribute" || line == "PackedVideo" ||
-          line == "Occupancy") {
-        LogSection s;
-        s.unit_type = line == "Geometry"    ? V3C_GVD
-                      : line == "Attribute" ? V3C_AVD
-                      : line == "Occupancy" ? V3C_OVD
-                                            : V3C_PVD;
-        sections.push_back(s);
-      } else if (sections.empty()) {
-        continue;
-      } else if (line.find("IdxOutOrderCntVal = ") != std::string::npos) {
-        ++sections.back().pictures;
-      } else if (std::regex_search(line, m, map_re)) {
-        sections.back().map = std::stoi(m[1]);
-        if (std::regex_search(line, m, attr_re)) sections.back().attribute = std::stoi(m[1]);
-      }
-    }
-  }
-  return sections;
-}
-
-const LogSection* find_section(const std::vector<LogSection>& log, const V3cUnitHeader& h) {
-  for (const LogSection& s : log) {
-    if (s.unit_type != h.vuh_unit_type) continue;
-    if (h.vuh_unit_type == V3C_GVD && s.map != h.vuh_map_index) continue;
-    if (h.vuh_unit_type == V3C_AVD &&
-        (s.map != h.vuh_map_index || s.attribute != h.vuh_attribute_index))
-      continue;
-    return &s;
-  }
-  return nullptr;
-}
+using test::find_section;
+using test::picture_log;
+using LogSection = test::PictureLogSection;
 
 TEST(VideoPicturesStreams, CountsAndBitsMatchTheManifestAndPictureLogs) {
   V3C_REQUIRE_STREAMS();
@@ -624,7 +579,7 @@ TEST(VideoPicturesStreams, CountsAndBitsMatchTheManifestAndPictureLogs) {
       } else {
         const LogSection* section = find_section(log, u.header);
         ASSERT_NE(section, nullptr) << "no picture log section for this unit";
-        EXPECT_EQ(u.pictures.size(), section->pictures);
+        EXPECT_EQ(u.pictures.size(), section->pictures.size());
         const auto size = vdmc_sizes.find({path.stem().string(), type});
         ASSERT_NE(size, vdmc_sizes.end());
         EXPECT_EQ(u.size, size->second) << "the MANIFEST's unit size";

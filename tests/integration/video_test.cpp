@@ -14,6 +14,7 @@
 #include <regex>
 #include <sstream>
 
+#include "support/picture_log.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/video/hevc_tool_support.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
@@ -66,56 +67,9 @@ std::string manifest_girlshy_md5() {
   return m[1];
 }
 
-// One video sub-bitstream of a reference decoder picture log.
-struct LogSection {
-  uint8_t unit_type = 0;
-  int map = 0;
-  int attribute = 0;
-  std::vector<Md5s> pictures;  // in output order
-};
-std::vector<LogSection> picture_log(const fs::path& dir) {
-  std::vector<LogSection> sections;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (name.find("_conformance_dec_picture_log.txt") == std::string::npos) continue;
-    std::istringstream in(slurp(e.path()));
-    const std::regex map_re(R"(MapIdx = (\d+))"), attr_re(R"(AttrIdx = (\d+))");
-    const std::regex pic_re(
-        R"(IdxOutOrderCntVal = (\d+),\s+MD5checksumChan0 = ([0-9a-f]{32}),\s+MD5checksumChan1 = ([0-9a-f]{32}),\s+MD5checksumChan2 = ([0-9a-f]{32}))");
-    for (std::string line; std::getline(in, line);) {
-      while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-      std::smatch m;
-      if (line == "Geometry" || line == "Attribute" || line == "PackedVideo" ||
-          line == "Occupancy") {
-        LogSection s;
-        s.unit_type = line == "Geometry"    ? V3C_GVD
-                      : line == "Attribute" ? V3C_AVD
-                      : line == "Occupancy" ? V3C_OVD
-                                            : V3C_PVD;
-        sections.push_back(s);
-      } else if (!sections.empty() && std::regex_search(line, m, pic_re)) {
-        EXPECT_EQ(std::stoul(m[1]), sections.back().pictures.size()) << name << ": " << line;
-        sections.back().pictures.push_back({m[2], m[3], m[4]});
-      } else if (!sections.empty() && std::regex_search(line, m, map_re)) {
-        sections.back().map = std::stoi(m[1]);
-        if (std::regex_search(line, m, attr_re)) sections.back().attribute = std::stoi(m[1]);
-      }
-    }
-  }
-  return sections;
-}
-
-const LogSection* find_section(const std::vector<LogSection>& log, const V3cUnitHeader& h) {
-  for (const LogSection& s : log) {
-    if (s.unit_type != h.vuh_unit_type) continue;
-    if (h.vuh_unit_type == V3C_GVD && s.map != h.vuh_map_index) continue;
-    if (h.vuh_unit_type == V3C_AVD &&
-        (s.map != h.vuh_map_index || s.attribute != h.vuh_attribute_index))
-      continue;
-    return &s;
-  }
-  return nullptr;
-}
+using test::find_section;
+using test::picture_log;
+using LogSection = test::PictureLogSection;
 
 // ---- our decoder over every video unit of a stream ----
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "support/cli.hpp"
 #include "support/streams.hpp"
 
 namespace v3c {
@@ -388,16 +389,7 @@ TEST(ElementSelectWriter, Ndjson) {
 
 // ---- the command line on the real streams --------------------------------------------------
 
-struct RunResult {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::RunResult;
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -406,27 +398,8 @@ std::vector<std::string> lines_of(const std::string& s) {
   return out;
 }
 
-class ElementSelectCli : public ::testing::Test {
+class ElementSelectCli : public test::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("v3c_select_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  RunResult run(const std::string& args) {
-    const fs::path out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd =
-        std::string(V3C_CLI_PATH) + " " + args + " > " + out.string() + " 2> " + err.string();
-    const int status = std::system(cmd.c_str());
-    RunResult r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
   // `v3c parse FILE ARGS`, expected to succeed; its stdout lines.
   std::vector<std::string> select(const fs::path& file, const std::string& args) {
     const RunResult r = run("parse " + file.string() + " " + args);
@@ -437,7 +410,6 @@ class ElementSelectCli : public ::testing::Test {
   static fs::path vdmc(const std::string& name) {
     return test::streams_dir() / "vdmc" / name / (name + ".vdmc");
   }
-  fs::path dir_;
 };
 
 // The "V3C units (payload bytes)" column of the MANIFEST, and the V-PCC unit order.
