@@ -12,8 +12,17 @@
 namespace v3c::analyzer {
 
 BitNode* BitNode::child(const char* static_name, Kind child_kind) {
-  for (auto& c : children)
-    if (c->key == static_name && c->kind == child_kind) return c.get();
+  // Elements come in the same order structure after structure: try where the last one was.
+  const size_t n = children.size();
+  for (size_t k = 0; k < n; ++k) {
+    size_t i = next_hint + k;
+    if (i >= n) i -= n;
+    BitNode* c = children[i].get();
+    if (c->key == static_name && c->kind == child_kind) {
+      next_hint = i + 1 < n ? i + 1 : 0;
+      return c;
+    }
+  }
   BitNode* node = child(std::string(static_name), child_kind);
   node->key = static_name;
   return node;
@@ -156,7 +165,8 @@ class NameTable {
   };
   const Info& operator()(const char* name) {
     // A direct-mapped cache in front of the map: a structure's few dozen names stay in it.
-    Slot& slot = cache_[(reinterpret_cast<uintptr_t>(name) >> 3) % cache_.size()];
+    const uint64_t hash = uint64_t{reinterpret_cast<uintptr_t>(name)} * 0x9E3779B97F4A7C15u;
+    Slot& slot = cache_[hash >> (64 - kCacheBits)];
     if (slot.name == name) return *slot.info;
     auto it = by_address_.find(name);
     if (it == by_address_.end()) {
@@ -175,7 +185,8 @@ class NameTable {
   };
   std::unordered_map<const char*, Info> by_address_;  // nodes never move: Info* stay valid
   std::unordered_map<std::string_view, const char*> by_text_;
-  std::array<Slot, 1024> cache_{};
+  static constexpr unsigned kCacheBits = 8;
+  std::array<Slot, size_t{1} << kCacheBits> cache_{};
 };
 
 // Where an element's bits count in its unit and NAL unit.
@@ -250,7 +261,8 @@ struct BitAllocation::State {
   std::string nal_submesh_type;
   uint64_t ath_type = 0;
   // Patches: the mode of the patch being read.
-  std::string patch_mode;
+  PatchModeStats* patch_mode = nullptr;  // of the patch being read (a node of `modes`)
+  std::tuple<uint32_t, uint64_t, unsigned> patch_mode_key;  // its atlas, ath_type and mode
   std::map<uint32_t, bool> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id
 
   std::map<std::pair<uint8_t, unsigned>, NalTypeStats> nal_types;  // by unit and NAL unit type
@@ -267,12 +279,24 @@ struct BitAllocation::State {
     return {unit.type, unit.atlas_id.value_or(0), video ? unit.attribute_index.value_or(0) : 0,
             video ? unit.map_index.value_or(0) : 0};
   }
+  // The unit's track, looked up once a unit.
   Track& track() {
+    if (unit_track) return *unit_track;
     Track& t = tracks[track_key()];
     t.component = component_of(unit.type).value_or(Component::atlas);
     t.video = is_video_unit(unit.type);
+    unit_track = &t;
     return t;
   }
+  Track* unit_track = nullptr;  // std::map nodes do not move
+
+  // The NAL unit type table row of this unit type and NAL unit type, looked up once.
+  NalTypeStats& nal_type_stats(uint8_t unit_type, unsigned nal_unit_type) {
+    NalTypeStats*& cached = nal_type_cache[unit_type & 31u][nal_unit_type & 63u];
+    if (!cached) cached = &nal_types[{unit_type, nal_unit_type}];
+    return *cached;
+  }
+  std::array<std::array<NalTypeStats*, 64>, 32> nal_type_cache{};  // 5-bit and 6-bit types
 };
 
 BitAllocation::BitAllocation() : s_(std::make_unique<State>()), root_(std::make_unique<BitNode>()) {
@@ -294,6 +318,7 @@ void BitAllocation::begin(const Name& n) {
     s.in_unit = true;
     s.unit_depth = depth;
     s.unit = UnitStats{};
+    s.unit_track = nullptr;
     s.unit.index = n.count ? static_cast<uint64_t>(n.sub[0]) : 0;
     s.resolve_depth = depth;  // the unit type names its node
   } else if (s.in_unit && !s.in_nal && depth == s.unit_depth + 1 && role == Role::nal_units) {
@@ -362,9 +387,11 @@ void BitAllocation::end() {
   if (s.in_nal && depth == s.nal_depth) {
     s.in_nal = false;
     const uint64_t nal_bits = s.nal_split.bits();
-    auto& nt = s.nal_types[{s.unit.type, s.nal_type_value}];
-    nt.unit_type = s.unit.type_name;
-    nt.nal_unit_type = s.nal_type;
+    NalTypeStats& nt = s.nal_type_stats(s.unit.type, s.nal_type_value);
+    if (nt.count == 0) {
+      nt.unit_type = s.unit.type_name;
+      nt.nal_unit_type = s.nal_type;
+    }
     nt.count++;
     nt.split.add(s.nal_split);
     nt.emulation_prevention_bits += s.nal_epb;
@@ -435,9 +462,8 @@ void BitAllocation::end() {
     ut.split.add(s.unit.split);
     units_.push_back(s.unit);
   }
-  if (scope.role == Role::patch_information_data && !s.patch_mode.empty()) {
-    PatchModeStats& m = s.modes[{s.unit.atlas_id.value_or(0), s.patch_mode}];
-    m.bits += bits;
+  if (scope.role == Role::patch_information_data && s.patch_mode) {
+    s.patch_mode->bits += bits;
   }
 }
 
@@ -500,16 +526,22 @@ void BitAllocation::element(const Element& e) {
     if (role == Role::atdu_patch_mode) {
       const uint32_t atlas = s.unit.atlas_id.value_or(0);
       const unsigned mode = static_cast<unsigned>(e.value);
-      const char* mode_name = s.vdmc_atlas[atlas]
-                                  ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
-                                  : vpcc_patch_mode_name(s.ath_type, mode);
-      s.patch_mode = mode_name ? mode_name : "mode_" + std::to_string(mode);
       if (mode != 14) s.nal_patches++;  // 14: the end of the tile's patches
-      PatchModeStats& m = s.modes[{atlas, s.patch_mode}];
-      m.atlas_id = atlas;
-      m.mode = s.patch_mode;
-      m.count++;
-      m.bits += e.len;
+      // Patches of a tile mostly share their mode: the row is looked up when it changes.
+      const std::tuple<uint32_t, uint64_t, unsigned> key{atlas, s.ath_type, mode};
+      if (!s.patch_mode || key != s.patch_mode_key) {
+        const char* mode_name = s.vdmc_atlas[atlas]
+                                    ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
+                                    : vpcc_patch_mode_name(s.ath_type, mode);
+        const std::string mode_text = mode_name ? mode_name : "mode_" + std::to_string(mode);
+        PatchModeStats& m = s.modes[{atlas, mode_text}];
+        m.atlas_id = atlas;
+        m.mode = mode_text;
+        s.patch_mode = &m;
+        s.patch_mode_key = key;
+      }
+      s.patch_mode->count++;
+      s.patch_mode->bits += e.len;
     }
   }
 

@@ -27,6 +27,7 @@ struct BitNode {
   uint64_t count = 0;
   uint64_t bits = 0;
   std::vector<std::unique_ptr<BitNode>> children;
+  size_t next_hint = 0;  // where the next child looked up is likely to be (syntax repeats)
 
   // The child of that name and kind, made if new. `static_name` must outlive the tree (the
   // events' names do): it is compared by address first.
