@@ -369,7 +369,10 @@ void BitAllocation::end() {
       node->count++;
       s.stack[s.resolve_depth].node = node;
       for (const auto& d : s.deferred) {
-        BitNode* at = s.stack[d.depth].node ? s.stack[d.depth].node : node;
+        // A scope opened and closed again before the type (a truncated header) is gone: its
+        // elements count in the node itself.
+        BitNode* at =
+            d.depth < s.stack.size() && s.stack[d.depth].node ? s.stack[d.depth].node : node;
         BitNode* e = at->child(d.name, BitNode::Kind::element);
         e->count++;
         e->bits += d.len;
@@ -564,7 +567,8 @@ void BitAllocation::element(const Element& e) {
       s.stack[d].counted = true;
     }
     for (const auto& d : s.deferred) {
-      BitNode* el = s.stack[d.depth].node->child(d.name, BitNode::Kind::element);
+      BitNode* at = d.depth < s.stack.size() ? s.stack[d.depth].node : node;
+      BitNode* el = at->child(d.name, BitNode::Kind::element);
       el->count++;
       el->bits += d.len;
     }

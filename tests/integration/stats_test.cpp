@@ -294,6 +294,37 @@ TEST(Stats, SubmeshesAndTilesOfS6) {
   for (const Json& t : a.json["tiles"]) EXPECT_EQ(t["frames"].get<uint64_t>(), 3u);
 }
 
+// A stream cut anywhere: the bits read are all accounted for, in the tree, the unit types and
+// the frames, and nothing is lost or counted twice (run under ASan in CI).
+TEST(Stats, TruncatedStreamsStillAddUp) {
+  V3C_REQUIRE_STREAMS();
+  for (const char* name : {"vdmc/s13_ai_geometry_only/s13_ai_geometry_only.vdmc",
+                           "vdmc/s5_ld_inter_acd/s5_ld_inter_acd.vdmc"}) {
+    const auto data = test::read_file(test::streams_dir() / name);
+    ASSERT_FALSE(data.empty());
+    const fs::path cut =
+        fs::temp_directory_path() / ("v3c_stats_cut_" + std::to_string(::getpid()) + ".v3c");
+    for (size_t size = 1; size < data.size(); size += 1 + size / 16) {
+      SCOPED_TRACE(std::string(name) + " cut at " + std::to_string(size));
+      {
+        std::ofstream out(cut, std::ios::binary);
+        out.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(size));
+      }
+      const Analyzed a = analyze(cut);
+      const Json& j = a.json;
+      const uint64_t total = j["total_bits"].get<uint64_t>();
+      EXPECT_LE(total, 8 * size);
+      EXPECT_EQ(total + j["unparsed_bits"].get<uint64_t>(), 8 * size);
+      EXPECT_EQ(j["tree"]["bits"].get<uint64_t>(), total);
+      expect_tree_adds_up(j["tree"], "file");
+      uint64_t frames = j["non_frame_bits"].get<uint64_t>();
+      for (const Json& f : j["frames"]) frames += f["bits"].get<uint64_t>();
+      EXPECT_EQ(frames, total);
+    }
+    fs::remove(cut);
+  }
+}
+
 TEST(Stats, CliFormats) {
   V3C_REQUIRE_STREAMS();
   const fs::path stream = test::streams_dir() / "vdmc/s3_ld_inter_gvd/s3_ld_inter_gvd.vdmc";
