@@ -23,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "support/cli.hpp"
 #include "support/picture_log.hpp"
 #include "support/streams.hpp"
 #include "v3c/analyzer/video_pictures.hpp"
@@ -454,10 +455,7 @@ TEST(VideoPictures, ArbitraryNalUnitsNeverCrash) {
 
 // ---------------------------------------------------------------- the streams
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::slurp;
 
 const char* unit_name(uint8_t type) {
   switch (type) {
