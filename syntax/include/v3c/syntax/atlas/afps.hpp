@@ -42,6 +42,52 @@ struct TileLayout {
     return m;
   }
   uint32_t tile_count() const { return num_tiles_in_atlas_frame_minus1 + 1; }
+
+  // TileOffsetX, TileOffsetY, TileWidth and TileHeight of every tile, by tile index (ISO/IEC
+  // 23090-5 8.4.6.2.2): partitions of 64 samples, the last column and row taking the rest of the
+  // frame.
+  struct Rect {
+    uint64_t x = 0, y = 0, width = 0, height = 0;
+  };
+  std::vector<Rect> tile_rects(uint64_t frame_width, uint64_t frame_height) const {
+    if (single_tile_in_atlas_frame_flag) return {Rect{0, 0, frame_width, frame_height}};
+    // The start of each partition column (row), and the frame's end after the last one.
+    auto starts = [this](uint64_t count, uint64_t frame, uint32_t uniform_minus1,
+                         const std::vector<uint32_t>& each_minus1) {
+      std::vector<uint64_t> s(static_cast<size_t>(count) + 1, frame);
+      uint64_t pos = 0;
+      for (size_t k = 0; k < count; ++k) {
+        s[k] = std::min(pos, frame);
+        const uint32_t m = uniform_partition_spacing_flag ? uniform_minus1
+                           : k < each_minus1.size()       ? each_minus1[k]
+                                                          : 0;
+        pos += 64 * (uint64_t{m} + 1);
+      }
+      return s;
+    };
+    const uint64_t cols = uint64_t{num_partition_columns_minus1} + 1;
+    const uint64_t rows = uint64_t{num_partition_rows_minus1} + 1;
+    const auto x =
+        starts(cols, frame_width, partition_cols_width_minus1, partition_column_width_minus1);
+    const auto y =
+        starts(rows, frame_height, partition_rows_height_minus1, partition_row_height_minus1);
+    std::vector<Rect> out;
+    for (size_t i = 0; i < tile_count(); ++i) {
+      uint64_t left = i % cols, top = i / cols, right = left, bottom = top;
+      if (!single_partition_per_tile_flag) {
+        if (i >= top_left_partition_idx.size()) break;
+        left = top_left_partition_idx[i] % cols;
+        top = top_left_partition_idx[i] / cols;
+        right = left + bottom_right_partition_column_offset[i];
+        bottom = top + bottom_right_partition_row_offset[i];
+      }
+      const uint64_t x0 = x[std::min(left, cols)], y0 = y[std::min(top, rows)];
+      const uint64_t x1 = std::max(x0, x[std::min(right + 1, cols)]);
+      const uint64_t y1 = std::max(y0, y[std::min(bottom + 1, rows)]);
+      out.push_back({x0, y0, x1 - x0, y1 - y0});
+    }
+    return out;
+  }
 };
 
 struct AfpsVdmcExtension {

@@ -1,7 +1,8 @@
 // The atlas frames of one atlas in decoding order: their index, their atlas frame order count
-// (ISO/IEC 23090-5 8.2.3.1) and the patch placements of their V-PCC tiles, which the inter,
-// merge and skip patches of later frames predict from (the reference atlas frame list of each
-// tile, 8.2.3.2, equation 26 for short-term entries).
+// (ISO/IEC 23090-5 8.2.3.1) and what each tile keeps for later frames (for the parser, the patch
+// placements of V-PCC tiles), which the inter, merge and skip patches of later frames predict
+// from (the reference atlas frame list of each tile, 8.2.3.2, equation 26 for short-term
+// entries).
 #pragma once
 
 #include <cstdint>
@@ -15,7 +16,8 @@
 
 namespace v3c {
 
-class AtlasFrameCounter {
+template <class Tile>
+class AtlasFrameList {
  public:
   // Frames kept for reference: the largest decoded atlas frame buffer, and the current frame.
   static constexpr size_t kKeptFrames = 17;
@@ -29,13 +31,15 @@ class AtlasFrameCounter {
     return frames_ - 1;
   }
 
-  // The patch placements of the co-located tile (same ath_id) in each frame of the tile's
-  // reference atlas frame list, by reference index; nullptr where that frame or tile is not
-  // known.
-  std::vector<const std::vector<VpccPatch2d>*> references(
-      const AtlasTileHeader& ath, const AtlasSequenceParameterSet& asps) const {
+  // Atlas frame order count of the current frame.
+  int64_t current_order() const { return decoded_.empty() ? 0 : decoded_.back().afoc; }
+
+  // What the co-located tile (same ath_id) kept in each frame of the tile's reference atlas frame
+  // list, by reference index; nullptr where that frame or tile is not known.
+  std::vector<const Tile*> references(const AtlasTileHeader& ath,
+                                      const AtlasSequenceParameterSet& asps) const {
     const RefListStruct& list = ath.active_ref_list(asps);
-    std::vector<const std::vector<VpccPatch2d>*> out;
+    std::vector<const Tile*> out;
     if (decoded_.empty()) return out;
     const int64_t current = decoded_.back().afoc;
     const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
@@ -50,7 +54,7 @@ class AtlasFrameCounter {
       } else {
         f = find(list.afoc_lsb_lt[i], max_lsb);
       }
-      const std::vector<VpccPatch2d>* tile = nullptr;
+      const Tile* tile = nullptr;
       if (f) {
         const auto it = f->tiles.find(ath.ath_id);
         if (it != f->tiles.end()) tile = &it->second;
@@ -60,15 +64,15 @@ class AtlasFrameCounter {
     return out;
   }
 
-  // Keeps the placements of a tile of the current frame.
-  void record(uint32_t tile_id, std::vector<VpccPatch2d> patches) {
-    if (!decoded_.empty()) decoded_.back().tiles[tile_id] = std::move(patches);
+  // Keeps what a tile of the current frame leaves for later frames.
+  void record(uint32_t tile_id, Tile tile) {
+    if (!decoded_.empty()) decoded_.back().tiles[tile_id] = std::move(tile);
   }
 
  private:
   struct Frame {
     int64_t afoc = 0;
-    std::map<uint32_t, std::vector<VpccPatch2d>> tiles;  // by ath_id
+    std::map<uint32_t, Tile> tiles;  // by ath_id
   };
 
   // The most recent earlier frame whose order count is `afoc` (max_lsb 0) or whose order count
@@ -105,5 +109,7 @@ class AtlasFrameCounter {
   int64_t last_msb_ = 0;
   std::deque<Frame> decoded_;
 };
+
+using AtlasFrameCounter = AtlasFrameList<std::vector<VpccPatch2d>>;
 
 }  // namespace v3c
