@@ -4,6 +4,7 @@ add_library(v3c_analyzer
   src/bit_allocation.cpp
   src/element_select.cpp
   src/html_report.cpp
+  src/patch_tracker.cpp
   src/stats_output.cpp
   src/stream_diff.cpp
   src/video_pictures.cpp)

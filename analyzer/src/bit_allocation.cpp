@@ -96,6 +96,12 @@ uint64_t FrameStats::total() const {
   return t;
 }
 
+uint64_t GroupStats::total() const {
+  uint64_t t = 0;
+  for (uint64_t b : bits) t += b;
+  return t;
+}
+
 namespace {
 
 // The scope and element names the analysis looks at.
@@ -121,6 +127,7 @@ enum class Role : uint8_t {
   ath_type,
   asps_vdmc_extension_present_flag,
   atdu_patch_mode,
+  lod_idx,  // mdu_lod_idx, imdu_lod_idx
 };
 
 Role role_of_text(std::string_view n) {
@@ -149,6 +156,8 @@ Role role_of_text(std::string_view n) {
       {"ath_type", Role::ath_type},
       {"asps_vdmc_extension_present_flag", Role::asps_vdmc_extension_present_flag},
       {"atdu_patch_mode", Role::atdu_patch_mode},
+      {"mdu_lod_idx", Role::lod_idx},
+      {"imdu_lod_idx", Role::lod_idx},
   };
   const auto it = kRoles.find(n);
   return it == kRoles.end() ? Role::none : it->second;
@@ -207,7 +216,13 @@ struct CodedFrame {
   uint64_t bits = 0;
   uint64_t patches = 0;
   uint64_t submeshes = 0;
+  bool irap = true;  // every NAL unit (picture) of the frame of an IRAP type
 };
+
+// BLA, IDR, CRA and the reserved IRAP types: 16..23 in HEVC and in the NAL sub-bitstreams.
+constexpr bool is_irap(unsigned nal_unit_type) {
+  return nal_unit_type >= 16 && nal_unit_type <= 23;
+}
 
 // One sub-bitstream: the frames of a NAL sub-bitstream (decoding order, sorted at the end), or
 // of a video sub-bitstream (output order, as the pictures give it).
@@ -264,6 +279,8 @@ struct BitAllocation::State {
   PatchModeStats* patch_mode = nullptr;  // of the patch being read (a node of `modes`)
   std::tuple<uint32_t, uint64_t, unsigned> patch_mode_key;  // its atlas, ath_type and mode
   std::map<uint32_t, bool> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id
+  int64_t patch_lod = -1;               // of the patch being read; -1: none coded
+  std::map<std::pair<uint32_t, int64_t>, LodStats> lods;
 
   std::map<std::pair<uint8_t, unsigned>, NalTypeStats> nal_types;  // by unit and NAL unit type
   std::map<std::pair<uint32_t, std::string>, PatchModeStats> modes;
@@ -351,6 +368,7 @@ void BitAllocation::begin(const Name& n) {
       s.nal_header_depth = depth;
     }
     if (s.in_nal && role == Role::atlas_tile_header) s.nal_tile = 0;
+    if (role == Role::patch_information_data) s.patch_lod = -1;
   }
   s.stack.push_back(scope);
 }
@@ -432,6 +450,7 @@ void BitAllocation::end() {
         }
         t.frames[f].bits += t.pending + nal_bits;
         t.frames[f].patches += s.nal_patches;
+        t.frames[f].irap = t.frames[f].irap && is_irap(s.nal_type_value);
         if (s.nal_submesh) t.frames[f].submeshes++;
         t.pending = 0;
       } else {
@@ -465,8 +484,18 @@ void BitAllocation::end() {
     ut.split.add(s.unit.split);
     units_.push_back(s.unit);
   }
-  if (scope.role == Role::patch_information_data && s.patch_mode) {
-    s.patch_mode->bits += bits;
+  if (scope.role == Role::patch_information_data) {
+    if (s.patch_mode) s.patch_mode->bits += bits;
+    const uint32_t atlas = s.unit.atlas_id.value_or(0);
+    const bool attribute_tile =
+        s.ath_type == P_TILE_ATTR || s.ath_type == I_TILE_ATTR || s.ath_type == SKIP_TILE_ATTR;
+    if (s.vdmc_atlas[atlas] && !attribute_tile) {
+      LodStats& l = s.lods[{atlas, s.patch_lod}];
+      l.atlas_id = atlas;
+      l.lod = s.patch_lod;
+      l.patches++;
+      l.bits += bits;
+    }
   }
 }
 
@@ -524,6 +553,7 @@ void BitAllocation::element(const Element& e) {
         s.ath_type = e.value;
       }
     }
+    if (role == Role::lod_idx) s.patch_lod = static_cast<int64_t>(e.value);
     if (role == Role::asps_vdmc_extension_present_flag)
       s.vdmc_atlas[s.unit.atlas_id.value_or(0)] = e.value != 0;
     if (role == Role::atdu_patch_mode) {
@@ -602,6 +632,7 @@ void BitAllocation::attribute(std::string_view key, std::string_view value) {
 
 void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameterSet* vps) {
   State& s = *s_;
+  if (ssu.unit.header.vuh_unit_type == V3C_AD) patches_.add_unit(ssu);
   if (units_.empty()) return;
   const UnitStats& u = units_.back();
   const auto component = component_of(u.type);
@@ -635,6 +666,7 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
     if (frame >= t.frames.size()) t.frames.resize(frame + 1);
     t.frames[frame].order = static_cast<int64_t>(frame);
     t.frames[frame].bits += p.bits;
+    t.frames[frame].irap = t.frames[frame].irap && is_irap(p.nal_unit_type);
     frames_in_unit = std::max(frames_in_unit, p.output_index / per_frame + 1);
     PictureStats ps;
     ps.unit = u.index;
@@ -678,10 +710,45 @@ void BitAllocation::finish(uint64_t file_bytes) {
       frames_[rank].present[c] = true;
       frames_[rank].patches += coded.patches;
       frames_[rank].submeshes += coded.submeshes;
+      frames_[rank].random_access = frames_[rank].random_access && coded.irap;
       frame_bits += t.frames[order[rank]].bits;
     }
   }
   non_frame_bits_ = total_bits_ - frame_bits;
+  add_patch_coherence();
+}
+
+void BitAllocation::add_patch_coherence() {
+  patches_.finish();
+  // Each atlas's frames in output order, as the tracks above rank them.
+  std::map<uint32_t, std::vector<const PatchFrame*>> by_atlas;
+  for (const PatchFrame& f : patches_.frames()) by_atlas[f.atlas_id].push_back(&f);
+  for (auto& [atlas, list] : by_atlas) {
+    std::stable_sort(list.begin(), list.end(), [](const PatchFrame* a, const PatchFrame* b) {
+      return std::tie(a->cvs, a->order) < std::tie(b->cvs, b->order);
+    });
+    if (frames_.size() < list.size()) {
+      const size_t old = frames_.size();
+      frames_.resize(list.size());
+      for (size_t i = old; i < frames_.size(); ++i) frames_[i].frame = i;
+    }
+    for (size_t rank = 0; rank < list.size(); ++rank) {
+      const PatchFrame& p = *list[rank];
+      FrameStats& f = frames_[rank];
+      f.new_patches += p.new_patches;
+      f.carried_patches += p.carried_patches;
+      auto add = [](std::optional<uint64_t>& to, uint64_t v) { to = to.value_or(0) + v; };
+      if (p.covered_area) {
+        add(f.frame_area, p.frame_width * p.frame_height);
+        add(f.covered_area, *p.covered_area);
+      }
+      if (p.attribute_covered_area) {
+        add(f.attribute_frame_area, p.attribute_frame_width * p.attribute_frame_height);
+        add(f.attribute_covered_area, *p.attribute_covered_area);
+      }
+    }
+  }
+  for (const std::string& w : patches_.warnings()) warnings_.push_back(w);
 }
 
 std::array<bool, kComponents> BitAllocation::components_present() const {
@@ -712,6 +779,27 @@ std::vector<TileStats> BitAllocation::tiles() const {
 std::vector<SubmeshStats> BitAllocation::submeshes() const {
   std::vector<SubmeshStats> out;
   for (const auto& [key, v] : s_->submeshes) out.push_back(v);
+  return out;
+}
+
+std::vector<GroupStats> BitAllocation::groups() const {
+  // A group starts at the first frame and at every random access point.
+  std::vector<GroupStats> out;
+  for (const FrameStats& f : frames_) {
+    if (out.empty() || f.random_access) {
+      out.emplace_back();
+      out.back().first_frame = f.frame;
+    }
+    GroupStats& g = out.back();
+    g.frames++;
+    for (size_t c = 0; c < kComponents; ++c) g.bits[c] += f.bits[c];
+  }
+  return out;
+}
+
+std::vector<LodStats> BitAllocation::lods() const {
+  std::vector<LodStats> out;
+  for (const auto& [key, v] : s_->lods) out.push_back(v);
   return out;
 }
 

@@ -15,6 +15,12 @@ using Json = nlohmann::ordered_json;
 
 Json optional_number(const std::optional<uint32_t>& v) { return v ? Json(*v) : Json(nullptr); }
 
+// A share of a frame's area, or null where it is not known.
+Json occupancy(const std::optional<uint64_t>& covered, const std::optional<uint64_t>& area) {
+  if (!covered || !area || *area == 0) return nullptr;
+  return static_cast<double>(*covered) / static_cast<double>(*area);
+}
+
 Json split_json(uint64_t count_value, const char* count_key, const BitSplit& s) {
   Json j;
   j[count_key] = count_value;
@@ -60,17 +66,43 @@ Json unit_row(const UnitStats& u) {
   return ju;
 }
 
+Json components_json(const std::array<uint64_t, kComponents>& bits,
+                     const std::array<bool, kComponents>& present) {
+  Json jc = Json::object();
+  for (size_t c = 0; c < kComponents; ++c)
+    if (present[c]) jc[to_string(static_cast<Component>(c))] = bits[c];
+  return jc;
+}
+
 Json frame_row(const FrameStats& f, const std::array<bool, kComponents>& present) {
   Json jf;
   jf["frame"] = f.frame;
   jf["bits"] = f.total();
-  Json jc = Json::object();
-  for (size_t c = 0; c < kComponents; ++c)
-    if (present[c]) jc[to_string(static_cast<Component>(c))] = f.bits[c];
-  jf["components"] = std::move(jc);
-  if (present[static_cast<size_t>(Component::atlas)]) jf["patches"] = f.patches;
+  jf["components"] = components_json(f.bits, present);
+  jf["random_access"] = f.random_access;
+  if (present[static_cast<size_t>(Component::atlas)]) {
+    jf["patches"] = f.patches;
+    jf["new_patches"] = f.new_patches;
+    jf["carried_patches"] = f.carried_patches;
+    jf["occupancy"] = occupancy(f.covered_area, f.frame_area);
+    if (f.attribute_frame_area)
+      jf["texture_occupancy"] = occupancy(f.attribute_covered_area, f.attribute_frame_area);
+  }
   if (present[static_cast<size_t>(Component::base_mesh)]) jf["submeshes"] = f.submeshes;
   return jf;
+}
+
+Json coherence_json(const BitAllocation& a) {
+  const Lifespans l = a.patch_tracker().lifespans();
+  Json j;
+  j["lineages"] = l.lineages;
+  j["mean_lifespan"] = l.mean;
+  j["longest_lifespan"] = l.longest;
+  Json histogram = Json::array();
+  for (const auto& [frames, count] : l.histogram)
+    histogram.push_back({{"frames", frames}, {"lineages", count}});
+  j["lifespans"] = std::move(histogram);
+  return j;
 }
 
 Json picture_row(const PictureStats& p) {
@@ -168,6 +200,21 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
     for (const FrameStats& f : a.frames()) frames.push_back(frame_row(f, present));
   j["frames"] = std::move(frames);
   j["non_frame_bits"] = a.non_frame_bits();
+  Json groups = Json::array();
+  for (const GroupStats& g : a.groups())
+    groups.push_back({{"first_frame", g.first_frame},
+                      {"frames", g.frames},
+                      {"bits", g.total()},
+                      {"components", components_json(g.bits, present)}});
+  j["groups"] = std::move(groups);
+  if (present[static_cast<size_t>(Component::atlas)]) j["patch_coherence"] = coherence_json(a);
+  Json lods = Json::array();
+  for (const LodStats& l : a.lods())
+    lods.push_back({{"atlas_id", l.atlas_id},
+                    {"lod", l.lod >= 0 ? Json(l.lod) : Json("inherited")},
+                    {"patches", l.patches},
+                    {"bits", l.bits}});
+  j["lods"] = std::move(lods);
 
   Json pictures = Json::array();
   if (with_rows)
@@ -287,7 +334,8 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
     const bool atlas = present[static_cast<size_t>(Component::atlas)];
     const bool base_mesh = present[static_cast<size_t>(Component::base_mesh)];
     out += fmt::format(" {:>12}", "total");
-    if (atlas) out += fmt::format(" {:>8}", "patches");
+    if (atlas)
+      out += fmt::format(" {:>8} {:>5} {:>7} {:>9}", "patches", "new", "carried", "occupancy");
     if (base_mesh) out += fmt::format(" {:>9}", "submeshes");
     out += "\n";
     for (const FrameStats& f : a.frames()) {
@@ -295,13 +343,31 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
       for (size_t c = 0; c < kComponents; ++c)
         if (present[c]) out += fmt::format(" {:>16}", f.bits[c]);
       out += fmt::format(" {:>12}", f.total());
-      if (atlas) out += fmt::format(" {:>8}", f.patches);
+      if (atlas) {
+        const bool known = f.covered_area && f.frame_area && *f.frame_area;
+        out += fmt::format(" {:>8} {:>5} {:>7} {:>9}", f.patches, f.new_patches, f.carried_patches,
+                           known ? percent(*f.covered_area, *f.frame_area) : "-");
+      }
       if (base_mesh) out += fmt::format(" {:>9}", f.submeshes);
       out += "\n";
     }
   }
   out += fmt::format("\n{} frames; {} bits in no frame (stream and unit headers, VPS)\n",
                      a.frames().size(), a.non_frame_bits());
+  const auto groups = a.groups();
+  if (groups.size() > 1 || (!groups.empty() && present[static_cast<size_t>(Component::atlas)]))
+    for (const GroupStats& g : groups)
+      out += fmt::format("group of frames {}..{}: {} bits\n", g.first_frame,
+                         g.first_frame + g.frames - 1, g.total());
+  if (present[static_cast<size_t>(Component::atlas)]) {
+    const Lifespans l = a.patch_tracker().lifespans();
+    out += fmt::format("patch lineages: {}, mean lifespan {:.2f} frames, longest {}\n", l.lineages,
+                       l.mean, l.longest);
+  }
+  for (const LodStats& l : a.lods())
+    out += fmt::format("atlas {} LoD {}: {} patches, {} bits\n", l.atlas_id,
+                       l.lod >= 0 ? std::to_string(l.lod) : std::string("inherited"), l.patches,
+                       l.bits);
   for (const std::string& w : a.warnings()) out += "warning: " + w + "\n";
   return out;
 }

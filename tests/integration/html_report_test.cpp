@@ -895,10 +895,11 @@ TEST_F(html_report_browser, RealStream) {
        {std::pair{"nal-unit-types", "by_nal_unit_type"}, std::pair{"frames", "frames"},
         std::pair{"pictures", "pictures"}, std::pair{"patch-modes", "patch_modes"},
         std::pair{"tiles", "tiles"}, std::pair{"submeshes", "submeshes"},
-        std::pair{"units", "units"}}) {
+        std::pair{"groups", "groups"}, std::pair{"lods", "lods"}, std::pair{"units", "units"}}) {
     const int want = d.contains(key) && !d[key].empty() ? rows(d[key]) : -1;
     EXPECT_EQ(table_rows(dom, id), want) << id;
   }
+  EXPECT_EQ(table_rows(dom, "lifespans"), rows(d["patch_coherence"]["lifespans"]));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "v3c/analyzer/patch_tracker.hpp"
 #include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/parser/vps_store.hpp"
 #include "v3c/syntax/sink.hpp"
@@ -95,7 +96,32 @@ struct FrameStats {
   std::array<bool, kComponents> present{};
   uint64_t patches = 0;    // patch data units of the atlas frame (end markers not counted)
   uint64_t submeshes = 0;  // submesh layers of the base-mesh frame
+  // Patch coherence (PatchTracker), summed over the atlases.
+  uint64_t new_patches = 0;
+  uint64_t carried_patches = 0;
+  // Every component's coded frame (atlas, base-mesh, displacement frame, video picture) an
+  // intra random access point (IRAP NAL unit types): a group of frames starts here.
+  bool random_access = true;
+  std::optional<uint64_t> frame_area, covered_area;                      // geometry atlas
+  std::optional<uint64_t> attribute_frame_area, attribute_covered_area;  // V-DMC texture
   uint64_t total() const;
+};
+
+// Frames from one random access point to the next (output order).
+struct GroupStats {
+  uint64_t first_frame = 0;
+  uint64_t frames = 0;
+  std::array<uint64_t, kComponents> bits{};
+  uint64_t total() const;
+};
+
+// Patches of a V-DMC atlas by level of detail (mdu_lod_idx, imdu_lod_idx; merge and skip
+// patches code none and count as "inherited", lod -1).
+struct LodStats {
+  uint32_t atlas_id = 0;
+  int64_t lod = 0;
+  uint64_t patches = 0;
+  uint64_t bits = 0;
 };
 
 struct PictureStats {
@@ -160,9 +186,14 @@ class BitAllocation final : public Sink {
   std::vector<PatchModeStats> patch_modes() const;
   std::vector<TileStats> tiles() const;
   std::vector<SubmeshStats> submeshes() const;
+  std::vector<GroupStats> groups() const;
+  std::vector<LodStats> lods() const;
+  const PatchTracker& patch_tracker() const { return patches_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
+  void add_patch_coherence();  // finish(): the tracker's figures into frames_
+
   struct State;
   std::unique_ptr<State> s_;
   std::unique_ptr<BitNode> root_;
@@ -170,6 +201,7 @@ class BitAllocation final : public Sink {
   std::map<uint8_t, UnitTypeStats> by_unit_type_;  // by vuh_unit_type
   std::vector<FrameStats> frames_;
   std::vector<PictureStats> pictures_;
+  PatchTracker patches_;
   std::vector<std::string> warnings_;
   uint64_t total_bits_ = 0;
   uint64_t file_bytes_ = 0;
