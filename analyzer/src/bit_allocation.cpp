@@ -198,6 +198,32 @@ class NameTable {
   std::array<Slot, size_t{1} << kCacheBits> cache_{};
 };
 
+// A direct-mapped cache of (parent, canonical name, kind) -> child in front of
+// BitNode::child: one multiply and compare for the lookups that repeat element after element.
+class ChildCache {
+ public:
+  BitNode* operator()(BitNode* parent, const char* name, BitNode::Kind kind) {
+    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
+                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu) ^
+                       static_cast<uint64_t>(kind);
+    Slot& slot = slots_[h >> (64 - kBits)];
+    if (slot.parent == parent && slot.name == name && slot.kind == kind) return slot.child;
+    BitNode* c = parent->child(name, kind);
+    slot = Slot{parent, name, kind, c};
+    return c;
+  }
+
+ private:
+  struct Slot {
+    BitNode* parent = nullptr;
+    const char* name = nullptr;
+    BitNode::Kind kind = BitNode::Kind::file;
+    BitNode* child = nullptr;
+  };
+  static constexpr unsigned kBits = 12;
+  std::array<Slot, size_t{1} << kBits> slots_{};
+};
+
 // Where an element's bits count in its unit and NAL unit.
 enum class Part : uint8_t { none, size_field, header, payload };
 
@@ -242,6 +268,7 @@ using TrackKey = std::tuple<uint8_t, uint32_t, uint32_t, uint32_t>;
 
 struct BitAllocation::State {
   NameTable names;
+  ChildCache children;
   std::vector<Scope> stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
   struct Deferred {
@@ -355,7 +382,7 @@ void BitAllocation::begin(const Name& n) {
   } else {
     BitNode* parent = s.stack.back().node;
     if (parent) {
-      scope.node = parent->child(info.canonical, BitNode::Kind::structure);
+      scope.node = s.children(parent, info.canonical, BitNode::Kind::structure);
       scope.node->count++;
       scope.counted = true;
     }
@@ -608,7 +635,7 @@ void BitAllocation::element(const Element& e) {
   }
   BitNode* at = s.stack.back().node;
   if (!at) return;
-  BitNode* el = at->child(name, BitNode::Kind::element);
+  BitNode* el = s.children(at, name, BitNode::Kind::element);
   el->count++;
   el->bits += e.len;
 }

@@ -214,7 +214,8 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
 // Groups the NAL units into pictures as they come (7.4.2.4.4).
 class PictureGrouper {
  public:
-  explicit PictureGrouper(std::vector<VideoPicture>& out) : out_(out) {}
+  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets)
+      : out_(out), sets_(sets) {}
 
   // NAL unit `index`, whose nal_unit_length field is at `offset` in the sub-bitstream.
   Status add(const VideoNalUnit& nal, size_t index, uint64_t offset) {
@@ -228,7 +229,7 @@ class PictureGrouper {
     if (t == kHevcSpsNut || t == kHevcPpsNut)
       TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_), index, t));
     if (is_slice_segment(t)) return add_slice_segment(nal, index, header_offset + kHeaderBytes);
-    if (starts_access_unit(t) && !out_.empty() && !next_start_) next_start_ = index;
+    if (starts_access_unit(t) && !out_.empty() && next_start_ == kNone) next_start_ = index;
     if (t == nut::EOS_NUT || t == nut::EOB_NUT) poc_.after_end_of_sequence = true;
     return {};
   }
@@ -249,25 +250,26 @@ class PictureGrouper {
                                         "first_slice_segment_in_pic_flag 0: it starts no picture",
                                         "", 8 * payload_offset}),
                            index, t);
-      next_start_.reset();  // a later VCL NAL unit of the current picture
+      next_start_ = kNone;  // a later VCL NAL unit of the current picture
       return {};
     }
     // The NAL units before the first picture belong to it.
-    const size_t first = out_.empty() ? 0 : next_start_.value_or(index);
+    const size_t first = out_.empty() ? 0 : next_start_ != kNone ? next_start_ : index;
     if (!out_.empty()) out_.back().nal_count = first - out_.back().first_nal;
     VideoPicture& pic = out_.emplace_back();
     pic.decode_index = out_.size() - 1;
     pic.first_nal = first;
     decode_picture_order(poc_, nal.header, sh, pic);
-    next_start_.reset();
+    next_start_ = kNone;
     return {};
   }
 
   std::vector<VideoPicture>& out_;
-  HevcParameterSets sets_;
+  HevcParameterSets& sets_;
   PocState poc_;
   // The first NAL unit that starts an access unit since the last VCL NAL unit, if any.
-  std::optional<size_t> next_start_;
+  static constexpr size_t kNone = SIZE_MAX;
+  size_t next_start_ = kNone;
 };
 
 void count_bits(const VideoSubBitstream& video, std::vector<VideoPicture>& pictures) {
@@ -299,7 +301,11 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
     return Status(Error{std::string("video pictures of a ") + to_string(video.codec) +
                             " video sub-bitstream: not supported (only HEVC is)",
                         "", 0});
-  PictureGrouper grouper(out);
+  // The parameter sets take some 37 KB: made once a thread, emptied for each sub-bitstream.
+  thread_local HevcParameterSets sets;
+  for (auto& sps : sets.sps) sps.reset();
+  for (auto& pps : sets.pps) pps.reset();
+  PictureGrouper grouper(out, sets);
   uint64_t offset = 0;
   for (size_t i = 0; i < video.nal_units.size(); ++i) {
     const VideoNalUnit& nal = video.nal_units[i];
