@@ -2,6 +2,8 @@
 # stream diff and element selection.
 add_library(v3c_analyzer
   src/bit_allocation.cpp
+  src/bit_allocation_frames.cpp
+  src/bit_node.cpp
   src/element_select.cpp
   src/html_report.cpp
   src/patch_tracker.cpp

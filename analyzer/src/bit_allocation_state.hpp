@@ -1,0 +1,143 @@
+// The state of the bit allocation sink between events (bit_allocation.cpp for the events,
+// bit_allocation_frames.cpp for the frames, pictures and tables made of them).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "roll_up_names.hpp"
+#include "v3c/analyzer/bit_allocation.hpp"
+
+namespace v3c::analyzer {
+namespace detail {
+
+// Where an element's bits count in its unit and NAL unit.
+enum class Part : uint8_t { none, size_field, header, payload };
+
+struct Scope {
+  const char* name = "";    // canonical (NameTable)
+  BitNode* node = nullptr;  // null while the unit or NAL unit type is not known yet
+  uint64_t start_bits = 0;  // total_bits when the scope opened
+  bool counted = false;
+  Role role = Role::none;
+};
+
+// A frame of a NAL sub-bitstream, in decoding order.
+struct CodedFrame {
+  int64_t order = 0;  // frame order count (its MSB derived from the LSB sequence)
+  uint32_t cvs = 0;
+  uint64_t bits = 0;
+  uint64_t patches = 0;
+  uint64_t submeshes = 0;
+  bool irap = true;  // every NAL unit (picture) of the frame of an IRAP type
+};
+
+// BLA, IDR, CRA and the reserved IRAP types: 16..23 in HEVC and in the NAL sub-bitstreams.
+constexpr bool is_irap(unsigned nal_unit_type) {
+  return nal_unit_type >= 16 && nal_unit_type <= 23;
+}
+
+// One sub-bitstream: the frames of a NAL sub-bitstream (decoding order, sorted at the end), or
+// of a video sub-bitstream (output order, as the pictures give it).
+struct Track {
+  Component component = Component::atlas;
+  bool video = false;
+  std::vector<CodedFrame> frames;
+  uint64_t pending = 0;             // bits of NAL units waiting for the next frame
+  uint64_t frames_before_unit = 0;  // video: frames of the earlier units of this track
+  uint32_t last_lsb = 0;
+  int64_t last_msb = 0;
+};
+
+using TrackKey = std::tuple<uint8_t, uint32_t, uint32_t, uint32_t>;
+
+}  // namespace detail
+
+struct BitAllocation::State {
+  using Role = detail::Role;
+  using Scope = detail::Scope;
+  using Track = detail::Track;
+  using TrackKey = detail::TrackKey;
+  detail::NameTable names;
+  detail::ChildCache children;
+  std::vector<Scope> stack;
+  // Events seen before the unit or NAL unit type that names their node: replayed then.
+  struct Deferred {
+    size_t depth;
+    const char* name;
+    uint64_t len;
+  };
+  std::vector<Deferred> deferred;
+  size_t resolve_depth = 0;  // depth of the scope whose node waits for its type; 0: none
+
+  // The unit being read.
+  bool in_unit = false;
+  size_t unit_depth = 0;
+  UnitStats unit;
+  bool unit_header = false;
+  size_t unit_header_depth = 0;
+  // The NAL unit being read.
+  bool in_nal = false;
+  size_t nal_depth = 0;
+  bool nal_header = false;
+  size_t nal_header_depth = 0;
+  BitSplit nal_split;
+  std::string nal_type;
+  unsigned nal_type_value = 0;
+  uint64_t nal_epb = 0;
+  uint64_t nal_trailing = 0;
+  std::optional<uint64_t> nal_frame;
+  std::optional<std::pair<uint64_t, uint8_t>> nal_lsb;  // value, width
+  std::optional<uint64_t> nal_tile;
+  std::optional<uint64_t> nal_submesh;
+  uint64_t nal_patches = 0;
+  std::string nal_submesh_type;
+  uint64_t ath_type = 0;
+  // Patches: the mode of the patch being read.
+  PatchModeStats* patch_mode = nullptr;  // of the patch being read (a node of `modes`)
+  std::tuple<uint32_t, uint64_t, unsigned> patch_mode_key;  // its atlas, ath_type and mode
+  std::map<uint32_t, bool> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id
+  int64_t patch_lod = -1;               // of the patch being read; -1: none coded
+  std::map<std::pair<uint32_t, int64_t>, LodStats> lods;
+
+  std::map<std::pair<uint8_t, unsigned>, NalTypeStats> nal_types;  // by unit and NAL unit type
+  std::map<std::pair<uint32_t, std::string>, PatchModeStats> modes;
+  std::map<std::pair<uint32_t, uint64_t>, TileStats> tiles;
+  std::map<std::pair<uint32_t, uint64_t>, SubmeshStats> submeshes;
+  std::map<TrackKey, Track> tracks;
+  uint64_t stream_header_bits = 0;
+
+  size_t depth() const { return stack.size(); }
+
+  TrackKey track_key() const {
+    const bool video = is_video_unit(unit.type);
+    return {unit.type, unit.atlas_id.value_or(0), video ? unit.attribute_index.value_or(0) : 0,
+            video ? unit.map_index.value_or(0) : 0};
+  }
+  // The unit's track, looked up once a unit.
+  Track& track() {
+    if (unit_track) return *unit_track;
+    Track& t = tracks[track_key()];
+    t.component = component_of(unit.type).value_or(Component::atlas);
+    t.video = is_video_unit(unit.type);
+    unit_track = &t;
+    return t;
+  }
+  Track* unit_track = nullptr;  // std::map nodes do not move
+
+  // The NAL unit type table row of this unit type and NAL unit type, looked up once.
+  NalTypeStats& nal_type_stats(uint8_t unit_type, unsigned nal_unit_type) {
+    NalTypeStats*& cached = nal_type_cache[unit_type & 31u][nal_unit_type & 63u];
+    if (!cached) cached = &nal_types[{unit_type, nal_unit_type}];
+    return *cached;
+  }
+  std::array<std::array<NalTypeStats*, 64>, 32> nal_type_cache{};  // 5-bit and 6-bit types
+};
+
+}  // namespace v3c::analyzer
