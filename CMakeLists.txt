@@ -35,7 +35,10 @@ enable_testing()
 if(V3C_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
-if(V3C_BUILD_TESTS OR V3C_FUZZ)
+# The fuzz targets' replay tools and their tests (on by default with the tests). The sanitizer
+# stage of CI leaves them out: the fuzz stage runs the same code under ASan and UBSan.
+option(V3C_FUZZ_REPLAY "Build the fuzz targets' replay tools and their tests" ON)
+if((V3C_BUILD_TESTS AND V3C_FUZZ_REPLAY) OR V3C_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 

@@ -10,6 +10,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "output.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
@@ -38,10 +39,10 @@ Options:
                      {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]}, ...]}
   --frames N         decode only the first N pictures of each video unit
   --no-png           do not write PNG files
-  -h, --help         this help
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help         this help
 
-Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode (the other units
-are still decoded).
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode or exceeded a
+limit (the other units are still decoded).
 )";
 
 const char* type_name(uint8_t t) {
@@ -124,15 +125,16 @@ struct UnitWriter {
 
 int decode_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line = read_command_line(argv,
-                                              {.name = "decode",
-                                               .help = kHelp,
-                                               .with_value = {"--output", "--hashes", "--frames"},
-                                               .switches = {"--video", "--no-png"},
-                                               .inputs = 1,
-                                               .required = {"--output"},
-                                               .usage = "one input file and -o DIR"},
-                                              exit);
+  const auto command_line =
+      read_command_line(argv,
+                        {.name = "decode",
+                         .help = kHelp,
+                         .with_value = with_limit_options({"--output", "--hashes", "--frames"}),
+                         .switches = {"--video", "--no-png"},
+                         .inputs = 1,
+                         .required = {"--output"},
+                         .usage = "one input file and -o DIR"},
+                        exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   if (!args.has("--video")) {
@@ -143,6 +145,7 @@ int decode_command(const std::vector<std::string>& argv) {
   std::optional<uint64_t> frames;
   if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
   options.max_pictures = frames.value_or(0);
+  if (!read_limits(args, options.limits)) return kUsage;
 
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
@@ -156,7 +159,7 @@ int decode_command(const std::vector<std::string>& argv) {
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
 
-  StreamParser parser(input.data(), ParseOptions{Depth::nal});
+  StreamParser parser(input.data(), ParseOptions{.depth = Depth::nal, .limits = options.limits});
   Status fatal = parser.read_header();
   SampleStreamV3cUnit unit;
   int code = kOk;

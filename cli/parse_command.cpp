@@ -6,6 +6,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "output.hpp"
 #include "parse_output.hpp"
 #include "v3c/analyzer/element_select.hpp"
@@ -41,9 +42,10 @@ Options:
   --strict                   exit with 3 when any diagnostic of severity error is raised
   --compact                  JSON: one line per unit instead of indented output (no effect
                              with --select)
-  -h, --help                 this help
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
-Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream.
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream (a limit exceeded
+included; what was parsed before is still printed).
 )";
 
 bool read_patterns(const std::vector<std::string>& texts,
@@ -87,16 +89,16 @@ std::unique_ptr<analyzer::MatchWriter> make_match_writer(const std::string& form
 
 int parse_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line =
-      read_command_line(argv,
-                        {.name = "parse",
-                         .help = kHelp,
-                         .with_value = {"--format", "--output", "--depth", "--select"},
-                         .switches = {"--strict", "--compact", "--values-only"},
-                         .inputs = 1,
-                         .required = {},
-                         .usage = "one input file"},
-                        exit);
+  const auto command_line = read_command_line(
+      argv,
+      {.name = "parse",
+       .help = kHelp,
+       .with_value = with_limit_options({"--format", "--output", "--depth", "--select"}),
+       .switches = {"--strict", "--compact", "--values-only"},
+       .inputs = 1,
+       .required = {},
+       .usage = "one input file"},
+      exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   const bool selecting = args.has("--select");
@@ -112,6 +114,7 @@ int parse_command(const std::vector<std::string>& argv) {
     return kUsage;
   }
   ParseOptions options;
+  if (!read_limits(args, options.limits)) return kUsage;
   const std::string depth = args.value("--depth").value_or("full");
   if (depth == "units") {
     options.depth = Depth::units;
@@ -134,7 +137,7 @@ int parse_command(const std::vector<std::string>& argv) {
     output = std::make_unique<SelectOutput>(
         std::move(patterns), make_match_writer(format, out.file(), args.has("--values-only")));
   } else if (format == "json") {
-    output = make_json_output(out.file(), args.has("--compact"));
+    output = make_json_output(out.file(), args.has("--compact"), options.limits.max_memory);
   } else if (format == "ndjson") {
     output = make_ndjson_output(out.file());
   } else {
@@ -156,12 +159,17 @@ int parse_command(const std::vector<std::string>& argv) {
     while (parser.next(unit, fatal)) {
       summary.units++;
       const Error* unit_error = nullptr;
+      const std::optional<Error> cut = output->cut(fmt::format("units[{}]", parser.unit_index()));
       if (!fatal.ok()) {
         unit_error = &fatal.error();
       } else if (!unit.payload_status.ok()) {
         unit_error = &unit.payload_status.error();
         summary.unit_errors++;
         print_error(unit.payload_status);
+      } else if (cut) {
+        unit_error = &*cut;
+        summary.unit_errors++;
+        print_error(Status(*cut));
       }
       output->unit_done(fatal.ok() ? unit_error : nullptr);
       if (!fatal.ok()) break;

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "capped_sink.hpp"
 #include "output.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
 #include "v3c/syntax/sinks/text_sinks.hpp"
 
@@ -63,7 +65,12 @@ void write_nested(std::FILE* out, const Json& j, bool compact, size_t indent) {
 
 class JsonOutput final : public ParseOutput {
  public:
-  JsonOutput(std::FILE* out, bool compact) : out_(out), compact_(compact), units_(true) {
+  JsonOutput(std::FILE* out, bool compact, uint64_t max_memory)
+      : out_(out),
+        compact_(compact),
+        max_memory_(max_memory),
+        units_(true),
+        capped_(units_, max_memory) {
     sinks_.add(&header_);
   }
   Sink* sink() override { return &sinks_; }
@@ -78,10 +85,18 @@ class JsonOutput final : public ParseOutput {
       write_nested(out_, v, compact_, 2);
     }
     fmt::print(out_, ",\n  \"units\": [");
-    sinks_ = MultiSink({&units_});
+    sinks_ = MultiSink({&capped_});
     units_open_ = true;
   }
+  std::optional<Error> cut(const std::string& path) const override {
+    if (!capped_.cut_bit()) return std::nullopt;
+    return Error{fmt::format("the JSON of this unit is cut here: it would take more than {} "
+                             "(raise it with {}, or use --format ndjson, which streams)",
+                             describe_bytes(max_memory_), kMaxMemoryOption),
+                 path, *capped_.cut_bit()};
+  }
   void unit_done(const Error* error) override {
+    capped_.reset();
     Json u = units_.take();
     if (error) u["error"] = error_json(*error);
     fmt::print(out_, "{}\n    ", first_unit_ ? "" : ",");
@@ -108,8 +123,10 @@ class JsonOutput final : public ParseOutput {
   bool compact_;
   bool first_unit_ = true;
   bool units_open_ = false;
+  uint64_t max_memory_;
   JsonSink header_;
   JsonSink units_;
+  CappedSink capped_;
   MultiSink sinks_;
 };
 
@@ -172,8 +189,8 @@ class TextOutput final : public ParseOutput {
 
 }  // namespace
 
-std::unique_ptr<ParseOutput> make_json_output(std::FILE* out, bool compact) {
-  return std::make_unique<JsonOutput>(out, compact);
+std::unique_ptr<ParseOutput> make_json_output(std::FILE* out, bool compact, uint64_t max_memory) {
+  return std::make_unique<JsonOutput>(out, compact, max_memory);
 }
 std::unique_ptr<ParseOutput> make_ndjson_output(std::FILE* out) {
   return std::make_unique<NdjsonOutput>(out);

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "v3c/syntax/sink.hpp"
@@ -27,12 +28,16 @@ class ParseOutput {
   virtual Sink* sink() = 0;
   virtual void begin(const ParseSummary& s) = 0;
   virtual void header_done() = 0;
+  // Whether the output had to cut the unit now complete (its events passed the memory limit),
+  // as an error at `path`; ask before unit_done.
+  virtual std::optional<Error> cut(const std::string& /*path*/) const { return std::nullopt; }
   // A unit is complete (or failed: `error` is its failure, else nullptr).
   virtual void unit_done(const Error* error) = 0;
   virtual void finish(const ParseSummary& s, const DiagnosticCollector& diags) = 0;
 };
 
-std::unique_ptr<ParseOutput> make_json_output(std::FILE* out, bool compact);
+// The JSON tree of one unit is kept within `max_memory` (Limits::max_memory).
+std::unique_ptr<ParseOutput> make_json_output(std::FILE* out, bool compact, uint64_t max_memory);
 std::unique_ptr<ParseOutput> make_ndjson_output(std::FILE* out);
 std::unique_ptr<ParseOutput> make_text_output(std::FILE* out);
 

@@ -17,6 +17,7 @@ add_library(v3c_decoder
   src/video/hevc_tool_support.cpp
   src/video/picture.cpp
   src/video/picture_hash.cpp
+  src/video/picture_limits.cpp
   src/video/png_writer.cpp
   src/video/video_decoder.cpp
   src/video/yuv_to_rgb.cpp)

@@ -5,7 +5,12 @@
 namespace v3c {
 
 StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, Sink* sink)
-    : file_(file), options_(options), bits_(file), reader_(bits_, map_, sink) {
+    : file_(file),
+      options_(options),
+      budget_{options.limits, 0},
+      bits_(file),
+      reader_(bits_, map_, sink) {
+  reader_.set_budget(&budget_);
   context_.depth = options_.depth;
   context_.vps_by_id = [this](unsigned id) { return vps_.get(id); };
   context_.parameter_sets = &parameter_sets_;
@@ -20,6 +25,7 @@ bool StreamParser::next(SampleStreamV3cUnit& unit, Status& status) {
   status = {};
   if (bits_.bits_left() == 0) return false;
   unit = SampleStreamV3cUnit{};
+  budget_.used = 0;
   index_ = next_index_++;
   auto scope = reader_.scope(Name("units", index_), "ISO/IEC 23090-5 C.2.2");
   const unsigned size_bytes = header_.size_bytes();

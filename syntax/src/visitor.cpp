@@ -45,6 +45,23 @@ void Reader::diagnose_at(uint64_t pos, Severity s, const char* code, std::string
       Diagnostic{s, code, current_clause(), std::move(msg), path(), map_.file_bit(pos)});
 }
 
+Status Reader::charge(uint64_t bytes, const char* what) {
+  const Limits& l = limits();
+  if (bytes > l.max_memory - std::min(budget_->used, l.max_memory))
+    return fail(
+        fmt::format("{}: {} more would take the memory held for this stream to {} bytes, "
+                    "over the limit of {} (raise it with {})",
+                    what, describe_bytes(bytes), budget_->used + bytes,
+                    describe_bytes(l.max_memory), kMaxMemoryOption));
+  budget_->used += bytes;
+  return {};
+}
+
+Status Reader::count_exceeded(uint64_t count, const char* what) const {
+  return fail(fmt::format("{} count {} exceeds the limit of {} entries (raise it with {})", what,
+                          count, limits().max_count, kMaxCountOption));
+}
+
 Status Reader::bytes(const Name& name, Bytes& field, uint64_t count) {
   const uint64_t start = br_.position();
   if (count > br_.bits_left() / 8)

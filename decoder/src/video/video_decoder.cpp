@@ -1,11 +1,15 @@
 #include "v3c/decoder/video/video_decoder.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <vector>
 
 #include "v3c/decoder/video/annexb_split.hpp"
 #include "v3c/decoder/video/hevc_tool_support.hpp"
+#include "v3c/decoder/video/picture_limits.hpp"
 #include "v3c/parser/annexb.hpp"
 #include "v3c/syntax/video/hevc_tools.hpp"
 
@@ -125,6 +129,10 @@ class Session {
     if (!context_ || !parser_ || !packet_ || !frame_) return fail(what_, "out of memory");
     context_->thread_count = 1;
     context_->err_recognition = AV_EF_EXPLODE;
+    // A backstop for the SPS check: every picture format takes at least a byte a sample.
+    context_->max_pixels =
+        static_cast<int64_t>(std::min<uint64_t>(options_.limits.max_frame_memory, INT64_MAX));
+    picture_start_ = Clock::now();
     if (int e = avcodec_open2(context_.get(), codec, nullptr); e < 0)
       return fail(what_, "cannot open the HEVC decoder: " + av_message(e));
     return {};
@@ -161,13 +169,27 @@ class Session {
   bool stopped() const { return stopped_; }
 
  private:
+  using Clock = std::chrono::steady_clock;
+
+  // libavcodec cannot be interrupted inside a call, so the deadline is checked after each.
+  Status check_time() const {
+    const std::chrono::duration<double> spent = Clock::now() - picture_start_;
+    if (spent.count() <= options_.limits.max_frame_time) return {};
+    return fail(what_, fmt::format("picture {} (access unit {}) took {:.3f} s to decode, over the "
+                                   "limit of {} s (raise it with {})",
+                                   index_, access_units_, spent.count(),
+                                   options_.limits.max_frame_time, kMaxFrameTimeOption));
+  }
+
   Status send(const AVPacket* packet) {
     int e = avcodec_send_packet(context_.get(), packet);
     if (e < 0 && e != AVERROR_EOF)
       return fail(what_, "decoding access unit " + std::to_string(access_units_) +
                              " failed: " + av_message(e));
+    TRY(check_time());
     while (!stopped_) {
       e = avcodec_receive_frame(context_.get(), frame_.get());
+      TRY(check_time());
       if (e == AVERROR(EAGAIN) || e == AVERROR_EOF) break;
       if (e < 0)
         return fail(what_,
@@ -179,6 +201,7 @@ class Session {
       av_frame_unref(frame_.get());
       TRY(st);
       ++index_;
+      picture_start_ = Clock::now();
       if (!go_on || (options_.max_pictures && index_ >= options_.max_pictures)) stopped_ = true;
     }
     return {};
@@ -195,6 +218,7 @@ class Session {
   uint64_t access_units_ = 0;
   uint64_t index_ = 0;
   bool stopped_ = false;
+  Clock::time_point picture_start_;  // when decoding of picture index_ began
 };
 
 const char* unit_type_name(uint8_t t) {
@@ -239,6 +263,7 @@ Status decode_annex_b(std::span<const uint8_t> stream, VideoCodec codec, const s
     for (const std::string& t : missing) list += (list.empty() ? "" : ", ") + t;
     return fail(what, "not supported: " + list + " (libavcodec " + libavcodec_version() + ")");
   }
+  TRY(check_picture_limits(nal_units, options.limits, what));
 
   Session session(what, on_picture, options);
   TRY(session.open());

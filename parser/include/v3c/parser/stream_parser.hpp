@@ -6,6 +6,7 @@
 #include <span>
 
 #include "v3c/parser/vps_store.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -13,6 +14,8 @@ namespace v3c {
 
 struct ParseOptions {
   Depth depth = Depth::full;
+  // Limits::max_memory is charged per unit: the parser holds one unit at a time.
+  Limits limits = {};
 };
 
 class StreamParser {
@@ -40,6 +43,7 @@ class StreamParser {
  private:
   std::span<const uint8_t> file_;
   ParseOptions options_;
+  MemoryBudget budget_;
   BitReader bits_;
   PositionMap map_;
   Reader reader_;

@@ -14,6 +14,7 @@
 #include "v3c/syntax/bit_writer.hpp"
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/event.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sink.hpp"
 #include "v3c/syntax/status.hpp"
 
@@ -166,6 +167,16 @@ class Reader final : public Visitor {
   Reader(BitReader& bits, const PositionMap& map, Sink* sink = nullptr)
       : Visitor(sink), br_(bits), map_(map) {}
 
+  // The limits and the memory tally this reader honours; by default its own, with the default
+  // limits. A reader of a nested buffer shares its parent's (continue_from).
+  void set_budget(MemoryBudget* budget) { budget_ = budget ? budget : &own_budget_; }
+  const Limits& limits() const { return budget_->limits; }
+  using Visitor::continue_from;
+  void continue_from(const Reader& parent) {
+    Visitor::continue_from(parent);
+    budget_ = parent.budget_;
+  }
+
   template <class T>
   Status u(unsigned n, const Name& name, T& field, NameFn names = nullptr) {
     const uint64_t start = br_.position();
@@ -244,18 +255,43 @@ class Reader final : public Visitor {
   TrailingBits trailing_bits() const { return trailing_; }  // of the last rbsp_trailing_bits
 
   // Resizes a container to a count read from the stream, after checking that the bits left can
-  // hold `count` entries of at least `min_bits` each.
+  // hold `count` entries of at least `min_bits` each, and the count and memory limits.
   template <class Vec>
   Status resize(Vec& vec, uint64_t count, uint64_t min_bits, const char* what) {
+    TRY(check_count(count, what));
     // Entries that may take no bits (inferred ones, min_bits 0) have a fixed bound instead.
     if (min_bits == 0 ? count > kMaxUncodedEntries : count > br_.bits_left() / min_bits)
       return fail(std::string(what) + " count " + std::to_string(count) + " needs at least " +
                   std::to_string(min_bits) + " bits each, but only " +
                   std::to_string(br_.bits_left()) + " bits are left");
+    TRY(charge(count * sizeof(typename Vec::value_type), what));
     vec.resize(static_cast<size_t>(count));
     return {};
   }
   static constexpr uint64_t kMaxUncodedEntries = uint64_t{1} << 16;
+
+  // Appends an entry to a list that the stream ends by a marker or by the end of its range (the
+  // patches of a tile, the NAL units of a unit), within the count and memory limits.
+  template <class Vec>
+  Status append(Vec& vec, const char* what) {
+    if (vec.size() >= limits().max_count) return count_exceeded(vec.size() + 1, what);
+    // Growth is explicit so that the buffer charged is the one allocated; the old one lives on
+    // while the entries move, which charging every buffer (twice the last) accounts for.
+    if (vec.size() == vec.capacity()) {
+      const uint64_t grown = vec.capacity() ? 2 * uint64_t{vec.capacity()} : 1;
+      TRY(charge(grown * sizeof(typename Vec::value_type), what));
+      vec.reserve(static_cast<size_t>(grown));
+    }
+    vec.emplace_back();
+    return {};
+  }
+
+  // Checks a count read from the stream against Limits::max_count.
+  Status check_count(uint64_t count, const char* what) const {
+    return count > limits().max_count ? count_exceeded(count, what) : Status{};
+  }
+  // Charges `bytes` that are about to be allocated against Limits::max_memory.
+  Status charge(uint64_t bytes, const char* what);
 
   // The next `count` bytes without an event (byte aligned): a payload that is parsed further
   // in a buffer of its own, such as a NAL unit's RBSP.
@@ -305,10 +341,13 @@ class Reader final : public Visitor {
   Status truncated(const Name& name, const std::string& desc, uint64_t start);
   static std::string value_too_large(const Name& name, uint64_t x);
   void diagnose_at(uint64_t pos, Severity s, const char* code, std::string msg);
+  Status count_exceeded(uint64_t count, const char* what) const;
 
   BitReader& br_;
   const PositionMap& map_;
   TrailingBits trailing_ = TrailingBits::normal;
+  MemoryBudget own_budget_;
+  MemoryBudget* budget_ = &own_budget_;
 };
 
 // Writes a structure back to bits. With no BitWriter it only counts: that is the Measurer.
@@ -320,16 +359,37 @@ class Writer : public Visitor {
       : Visitor(sink), out_(out), base_(base_bit) {}
   virtual ~Writer() = default;
 
+  // For structure-aware fuzzing: changes the value of one element, and the structure with it, so
+  // that what follows is written from the changed structure. Only fields the structure lets
+  // change (non-const lvalues) count; `index` counts them in writing order, across the writers
+  // of nested buffers (continue_from). Once it is done, inferred fields take their inferred
+  // values and containers their signalled counts, as reading the changed bits would give.
+  struct ElementEdit {
+    uint64_t index = UINT64_MAX;
+    uint64_t value = 0;  // u(n), f(n): modulo 2^n; ue(v): modulo 2^32 - 1; se(v): as int64_t
+    bool add = false;    // `value` is added to the old value (modulo the same range)
+    uint64_t count = 0;  // editable elements visited so far
+    bool done() const { return count > index; }
+  };
+  void set_edit(ElementEdit* edit) { edit_ = edit; }
+  using Visitor::continue_from;
+  void continue_from(const Writer& parent) {
+    Visitor::continue_from(parent);
+    edit_ = parent.edit_;
+  }
+
   template <class T>
-  Status u(unsigned n, const Name& name, const T& field, NameFn names = nullptr) {
-    const uint64_t x = detail::as_u64(field);
+  Status u(unsigned n, const Name& name, T&& field, NameFn names = nullptr) {
+    uint64_t x = detail::as_u64(field);
+    if (edit_) x = edited_unsigned(field, x, n < 64 ? (uint64_t{1} << n) - 1 : UINT64_MAX);
     if (n < 64 && (x >> n) != 0) return fail(does_not_fit(name, x, desc_string(Desc::u, n)));
     put(name, Desc::u, n, x, n, false, names);
     return {};
   }
   template <class T>
-  Status ue(const Name& name, const T& field, NameFn names = nullptr) {
-    const uint64_t x = detail::as_u64(field);
+  Status ue(const Name& name, T&& field, NameFn names = nullptr) {
+    uint64_t x = detail::as_u64(field);
+    if (edit_) x = edited_unsigned(field, x, (uint64_t{1} << 32) - 2);
     if (x > (uint64_t{1} << 32) - 2) return fail(does_not_fit(name, x, "ue(v)"));
     const uint64_t start = pos_;
     if (out_) out_->write_ue(x);
@@ -338,8 +398,9 @@ class Writer : public Visitor {
     return {};
   }
   template <class T>
-  Status se(const Name& name, const T& field) {
-    const int64_t x = static_cast<int64_t>(field);
+  Status se(const Name& name, T&& field) {
+    int64_t x = static_cast<int64_t>(field);
+    if (edit_) x = edited_signed(field, x);
     const uint64_t k = x > 0 ? 2 * static_cast<uint64_t>(x) - 1 : 2 * static_cast<uint64_t>(-x);
     if (k > (uint64_t{1} << 32) - 2) return fail(does_not_fit(name, k, "se(v)"));
     const uint64_t start = pos_;
@@ -350,25 +411,39 @@ class Writer : public Visitor {
     return {};
   }
   template <class T>
-  Status fixed(unsigned n, const Name& name, const T& field, uint64_t /*expected*/) {
-    const uint64_t x = detail::as_u64(field);
+  Status fixed(unsigned n, const Name& name, T&& field, uint64_t /*expected*/) {
+    uint64_t x = detail::as_u64(field);
+    if (edit_) x = edited_unsigned(field, x, n < 64 ? (uint64_t{1} << n) - 1 : UINT64_MAX);
     if (n < 64 && (x >> n) != 0) return fail(does_not_fit(name, x, desc_string(Desc::f, n)));
     put(name, Desc::f, n, x, n, false, nullptr);
     return {};
   }
   template <class T>
-  Status reserved(unsigned n, const Name& name, const T& field, uint64_t /*expected*/ = 0) {
-    return u(n, name, field);
+  Status reserved(unsigned n, const Name& name, T&& field, uint64_t /*expected*/ = 0) {
+    return u(n, name, std::forward<T>(field));
   }
   Status bytes(const Name& name, const Bytes& field, uint64_t count);
+  // After an edit, a count that changed gives zero bytes more, or fewer bytes.
+  Status bytes(const Name& name, Bytes& field, uint64_t count) {
+    if (edit_ && edit_->done() && field.size() != count && count <= kMaxEditedEntries) {
+      std::vector<uint8_t> resized(field.view().begin(), field.view().end());
+      resized.resize(static_cast<size_t>(count));
+      field = Bytes(std::move(resized));
+    }
+    return bytes(name, std::as_const(field), count);
+  }
 
   template <class T, class U>
-  Status infer(const Name& name, const T& field, U value) {
-    if (detail::as_u64(field) != detail::as_u64(static_cast<T>(value)))
+  Status infer(const Name& name, T&& field, U value) {
+    using F = std::remove_cvref_t<T>;
+    if constexpr (editable<T>) {
+      if (edit_ && edit_->done()) field = static_cast<F>(value);
+    }
+    if (detail::as_u64(field) != detail::as_u64(static_cast<F>(value)))
       return fail(to_string(name) + " is inferred to be " +
-                  std::to_string(detail::as_u64(static_cast<T>(value))) +
+                  std::to_string(detail::as_u64(static_cast<F>(value))) +
                   " but the structure holds " + std::to_string(detail::as_u64(field)));
-    emit_inferred(name, detail::as_u64(field), std::is_signed_v<T> && !std::is_same_v<T, bool>);
+    emit_inferred(name, detail::as_u64(field), std::is_signed_v<F> && !std::is_same_v<F, bool>);
     return {};
   }
 
@@ -379,7 +454,11 @@ class Writer : public Visitor {
   void set_trailing_bits(TrailingBits t) { trailing_ = t; }
 
   template <class Vec>
-  Status resize(const Vec& vec, uint64_t count, uint64_t /*min_bits*/, const char* what) {
+  Status resize(Vec&& vec, uint64_t count, uint64_t /*min_bits*/, const char* what) {
+    if constexpr (editable<Vec> && requires { vec.resize(size_t{}); }) {
+      if (edit_ && edit_->done() && count <= kMaxEditedEntries)
+        vec.resize(static_cast<size_t>(count));
+    }
     if (vec.size() != count)
       return fail(std::string(what) + ": the count says " + std::to_string(count) +
                   " but the structure holds " + std::to_string(vec.size()));
@@ -410,10 +489,52 @@ class Writer : public Visitor {
   }
   static std::string does_not_fit(const Name& name, uint64_t x, const std::string& desc);
 
+  // Bounds the entries an edit may add to a container.
+  static constexpr uint64_t kMaxEditedEntries = 4096;
+  template <class T>
+  static constexpr bool editable =
+      std::is_lvalue_reference_v<T> && !std::is_const_v<std::remove_reference_t<T>>;
+
+  // The value to write for the next element: the edit's when it is this one, stored into the
+  // field when the field can take it.
+  template <class T>
+  uint64_t edited_unsigned(T&& field, uint64_t x, uint64_t max) {
+    using F = std::remove_cvref_t<T>;
+    if constexpr (!editable<T> || !std::is_integral_v<F>) {
+      return x;
+    } else {
+      if (edit_->count++ != edit_->index) return x;
+      const uint64_t range = max == UINT64_MAX ? 0 : max + 1;  // 0: all of uint64_t
+      uint64_t y = edit_->add ? x + edit_->value : edit_->value;
+      if (range) y %= range;
+      if (!detail::fits_unsigned<F>(y) || detail::as_u64(static_cast<F>(y)) != y) return x;
+      field = static_cast<F>(y);
+      return y;
+    }
+  }
+  template <class T>
+  int64_t edited_signed(T&& field, int64_t x) {
+    using F = std::remove_cvref_t<T>;
+    if constexpr (!editable<T> || !std::is_integral_v<F> || std::is_same_v<F, bool>) {
+      return x;
+    } else {
+      if (edit_->count++ != edit_->index) return x;
+      constexpr int64_t kMax = (int64_t{1} << 31) - 1;  // what se(v) can code
+      const auto v = static_cast<int64_t>(edit_->value);
+      const int64_t d = v > kMax ? kMax : v < -kMax ? -kMax : v;
+      int64_t y = edit_->add ? x + d : d;
+      if (y > kMax || y < -kMax) y = 0;
+      if (!std::in_range<F>(y)) return x;
+      field = static_cast<F>(y);
+      return y;
+    }
+  }
+
   BitWriter* out_;
   uint64_t base_;
   uint64_t pos_ = 0;
   TrailingBits trailing_ = TrailingBits::normal;
+  ElementEdit* edit_ = nullptr;
 };
 
 // Counts the bits a structure takes, without writing them.

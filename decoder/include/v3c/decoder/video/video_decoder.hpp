@@ -8,6 +8,7 @@
 #include <string>
 
 #include "v3c/decoder/video/picture.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
@@ -18,13 +19,17 @@ using PictureFn = std::function<bool(const Picture&)>;
 
 struct DecodeOptions {
   uint64_t max_pictures = 0;  // 0: all
+  // max_frame_memory and max_memory are checked on each SPS before decoding (and passed to
+  // libavcodec as max_pixels), max_frame_time after each call into the decoder.
+  Limits limits = {};
 };
 
 // "GVD unit (atlas 0, map 0)": how errors name a unit.
 std::string describe_unit(const V3cUnitHeader& header);
 
 // Decodes a video unit (its NAL units, in the codec of its VPS). Refuses a codec that cannot be
-// decoded and an HEVC stream enabling a tool the linked libavcodec lacks ("not supported: ...").
+// decoded, an HEVC stream enabling a tool the linked libavcodec lacks ("not supported: ..."),
+// and pictures over the limits.
 Status decode_unit(const V3cUnit& unit, const PictureFn& on_picture, DecodeOptions options = {});
 
 // The same for an Annex-B byte stream; `what` names it in errors.

@@ -49,9 +49,9 @@ Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx, VpccTileSta
       d.atdu_patch_mode.push_back(mode);
       if (mode == kPatchModeEnd) break;
       if (vdmc) {
-        d.vdmc.emplace_back();
+        TRY(v.append(d.vdmc, "patches"));
       } else {
-        d.vpcc.emplace_back();
+        TRY(v.append(d.vpcc, "patches"));
       }
       TRY(patch(p));
     }

@@ -66,12 +66,19 @@ Status base_mesh_submesh_information(V& v, S& s) {
   return {};
 }
 
-template <class V, class F>
-Status base_mesh_frame_parameter_set_rbsp(V& v, F& f) {
+// `find_sps(id)` gives the BMSPS received so far with that id, or nullptr. The BMFPS parses
+// without it, so a missing one is a diagnostic, raised at the id that names it.
+template <class V, class F, class FindSps>
+Status base_mesh_frame_parameter_set_rbsp(V& v, F& f, FindSps find_sps) {
   auto scope = v.scope("base_mesh_frame_parameter_set_rbsp", "ISO/IEC 23090-29 Annex H");
   TRY(v.ue("bfps_mesh_sequence_parameter_set_id", f.bfps_mesh_sequence_parameter_set_id));
   if (f.bfps_mesh_sequence_parameter_set_id > 15)
     return v.fail("bfps_mesh_sequence_parameter_set_id shall be in 0..15");
+  if (!find_sps(f.bfps_mesh_sequence_parameter_set_id))
+    v.diagnose(Severity::error, "missing-parameter-set",
+               "bfps_mesh_sequence_parameter_set_id " +
+                   std::to_string(f.bfps_mesh_sequence_parameter_set_id) +
+                   " names no base-mesh sequence parameter set received before");
   TRY(v.ue("bfps_mesh_frame_parameter_set_id", f.bfps_mesh_frame_parameter_set_id));
   if (f.bfps_mesh_frame_parameter_set_id > 63)
     return v.fail("bfps_mesh_frame_parameter_set_id shall be in 0..63");

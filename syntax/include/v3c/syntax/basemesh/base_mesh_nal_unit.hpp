@@ -91,12 +91,8 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
     case BASEMESH_NAL_BMFPS: {
       auto* f = rbsp_alternative<BaseMeshFrameParameterSet, V>(rbsp);
       if (!f) return mismatch();
-      TRY(base_mesh_frame_parameter_set_rbsp(v, *f));
-      if (!sets.find_sps(f->bfps_mesh_sequence_parameter_set_id))
-        v.diagnose(Severity::error, "missing-parameter-set",
-                   "bfps_mesh_sequence_parameter_set_id " +
-                       std::to_string(f->bfps_mesh_sequence_parameter_set_id) +
-                       " names no base-mesh sequence parameter set received before");
+      TRY(base_mesh_frame_parameter_set_rbsp(v, *f,
+                                             [&](uint32_t id) { return sets.find_sps(id); }));
       sets.fps[f->bfps_mesh_frame_parameter_set_id & 63] = *f;
       return {};
     }

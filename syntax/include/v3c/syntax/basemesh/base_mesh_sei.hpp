@@ -215,7 +215,7 @@ Status base_mesh_sei_rbsp(V& v, S& s, unsigned nal_unit_type) {
   size_t i = 0;
   do {
     if constexpr (V::reading) {
-      s.messages.emplace_back();
+      TRY(v.append(s.messages, "SEI messages"));
     } else if (i >= s.messages.size()) {
       return v.fail("sei_rbsp: more_rbsp_data is set after the last message of the structure");
     }

@@ -244,7 +244,7 @@ Status sei_rbsp(V& v, S& s, const SeiContext& ctx) {
   size_t i = 0;
   do {
     if constexpr (V::reading) {
-      s.messages.emplace_back();
+      TRY(v.append(s.messages, "SEI messages"));
     } else if (i >= s.messages.size()) {
       return v.fail("sei_rbsp: more_rbsp_data is set after the last message of the structure");
     }

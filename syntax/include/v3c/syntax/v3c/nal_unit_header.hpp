@@ -65,6 +65,8 @@ Status video_nal_unit_header(V& v, H& h, VideoCodec codec) {
       TRY(v.u(3, "nuh_temporal_id_plus1", h.nuh_temporal_id_plus1));
       break;
   }
+  if (codec != VideoCodec::avc && h.nuh_temporal_id_plus1 == 0)
+    v.diagnose(Severity::error, "temporal-id-plus1-zero", "nuh_temporal_id_plus1 shall not be 0");
   return {};
 }
 

@@ -222,9 +222,11 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
       auto scope = v.scope(Name("nal_units", s.nal_units.size()), "ISO/IEC 23090-5 D.2.2");
       // Each NAL unit takes at least its size field and a 2-byte header.
       if (v.bits_left() < 8 * (size_bytes + 2u))
-        return v.fail("a NAL unit size field needs " + std::to_string(size_bytes) +
-                      " bytes, only " + std::to_string(v.bits_left() / 8) + " are left");
-      s.nal_units.emplace_back();
+        return v.fail("a NAL unit needs at least " + std::to_string(size_bytes + 2u) +
+                      " bytes (its " + std::to_string(size_bytes) +
+                      "-byte ssnu_nal_unit_size and 2-byte header), " +
+                      std::to_string(v.bits_left() / 8) + " left");
+      TRY(v.append(s.nal_units, "NAL units"));
       TRY(sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth, unit_type,
                                  sets));
     }
@@ -267,7 +269,7 @@ Status video_sub_bitstream(V& v, S& s) {
       if (v.bits_left() < 32)
         return v.fail("a video NAL unit length needs 4 bytes, only " +
                       std::to_string(v.bits_left() / 8) + " are left");
-      s.nal_units.emplace_back();
+      TRY(v.append(s.nal_units, "video NAL units"));
       TRY(video_nal_unit(v, s.nal_units.back(), s.codec));
     }
   } else {
@@ -293,20 +295,24 @@ Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
         "vuh_unit_type " + std::to_string(type) + " is reserved; its payload is kept as bytes");
   if (u.opaque_payload) return v.bytes("v3c_unit_payload", u.payload, payload_bytes);
   if (type == V3C_VPS) return v3c_parameter_set(v, u.vps);
+  const V3cParameterSet* vps = nullptr;
+  if constexpr (V::reading) {
+    // Every unit but the VPS names its VPS (8.4.2.2); a NAL sub-bitstream is checked only when
+    // there is a VPS store to look in.
+    vps = ctx.vps_by_id ? ctx.vps_by_id(u.header.vuh_v3c_parameter_set_id) : nullptr;
+    const bool video = !is_nal_sample_stream_unit(type);
+    if (!vps && (video || ctx.vps_by_id))
+      v.diagnose(Severity::error, "missing-vps",
+                 "vuh_v3c_parameter_set_id " + std::to_string(u.header.vuh_v3c_parameter_set_id) +
+                     " names no V3C parameter set received before" +
+                     (video ? "; assuming HEVC video" : ""));
+  }
   if (is_nal_sample_stream_unit(type)) {
     SubBitstreamSets* sets =
         ctx.parameter_sets ? &(*ctx.parameter_sets)[u.header.vuh_atlas_id] : nullptr;
     return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, sets);
   }
-  if constexpr (V::reading) {
-    const V3cParameterSet* vps =
-        ctx.vps_by_id ? ctx.vps_by_id(u.header.vuh_v3c_parameter_set_id) : nullptr;
-    if (!vps)
-      v.diagnose(Severity::error, "missing-vps",
-                 "vuh_v3c_parameter_set_id " + std::to_string(u.header.vuh_v3c_parameter_set_id) +
-                     " names no V3C parameter set received before; assuming HEVC video");
-    u.video.codec = video_codec_of(vps);
-  }
+  if constexpr (V::reading) u.video.codec = video_codec_of(vps);
   return video_sub_bitstream(v, u.video);
 }
 
