@@ -1,20 +1,117 @@
 #!/usr/bin/env bash
-# Runs the parse fuzzer: scripts/fuzz.sh BUILD_DIR SECONDS [CORPUS_DIR]
-# The seed corpus is the bundled example, the regression inputs and every V3C stream of the
-# external set; new inputs found go to CORPUS_DIR (default: a temporary folder). A crash leaves
-# its input as crash-* in the current folder: add it to tests/fuzz/regressions/.
+# Runs the libFuzzer targets (ASan, UBSan) of a build configured with -DV3C_FUZZ=ON (clang):
+#
+#   scripts/fuzz.sh BUILD_DIR SECONDS [TARGET...]     each target for SECONDS (default: all)
+#
+# Seeds are made first, by v3c_fuzz_seed_extract, from streams/example and every stream of
+# V3C_STREAMS_DIR (default ../shared/streams); the committed regressions/<target>/ inputs are
+# seeds too. Environment:
+#   V3C_FUZZ_RUNS=N       stop each target after N executions (-runs=N; SECONDS still bounds it,
+#                         0 for no time bound): the long run, see scripts/fuzz-long.sh
+#   V3C_FUZZ_WORK=DIR     keep seeds, corpora, logs and crash inputs there (default: a temporary
+#                         folder, removed at the end unless something was found)
+#   V3C_FUZZ_TIMEOUT=S    seconds an input may take (default 10); V3C_FUZZ_RSS_MB (default 2048)
+#   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
+#                         v3c_fuzz_seed_extract does, CI takes the one of its test build)
+# Prints, per target, the executions and a summary table (markdown). A crash, leak, timeout or
+# out-of-memory input stays in WORK/artifacts/<target>/; the script says where to add it as a
+# regression (tests/fuzz/regressions/<target>/). Exits 1 when any target found something.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=$1
-seconds=$2
-streams=${V3C_STREAMS_DIR:-$root/../shared/streams}
-corpus=${3:-$(mktemp -d)}
-mkdir -p "$corpus"
-seeds=$(mktemp -d)
-trap 'rm -rf "$seeds"' EXIT
-cp "$root"/streams/example/*.v3c "$root"/tests/fuzz/regressions/* "$seeds"/
-if [ -d "$streams" ]; then
-  find "$streams" \( -name '*.vpcc' -o -name '*.vdmc' \) -size -100k -exec cp {} "$seeds"/ \;
+if [ $# -lt 2 ]; then
+  echo "usage: scripts/fuzz.sh BUILD_DIR SECONDS [TARGET...]" >&2
+  exit 2
 fi
-"$build/tests/fuzz/parse_fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 \
-  -rss_limit_mb=2048 -print_final_stats=1 "$corpus" "$seeds"
+build=$(cd "$1" && pwd)
+seconds=$2
+shift 2
+all_targets=(v3c_stream atlas_data common_atlas_data base_mesh_data displacement_data
+  edgebreaker draco video_unit decoder)
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
+streams=${V3C_STREAMS_DIR:-$root/../shared/streams}
+runs=${V3C_FUZZ_RUNS:-}
+timeout=${V3C_FUZZ_TIMEOUT:-10}
+rss=${V3C_FUZZ_RSS_MB:-2048}
+fuzz=$build/tests/fuzz
+if [ -n "${V3C_FUZZ_WORK:-}" ]; then
+  work=$V3C_FUZZ_WORK
+  keep=1
+else
+  work=$(mktemp -d)
+  keep=0
+fi
+mkdir -p "$work"
+
+# Longest input libFuzzer makes (and seeds are cut to): whole streams and video units need more.
+max_len() {
+  case $1 in
+    v3c_stream | decoder | video_unit) echo 65536 ;;
+    *) echo 16384 ;;
+  esac
+}
+
+inputs=("$root"/streams/example/*)
+if [ -d "$streams" ]; then
+  while IFS= read -r f; do inputs+=("$f"); done < <(find "$streams" -type f \
+    \( -name '*.vpcc' -o -name '*.vdmc' -o -name '*.v3c' -o -name '*.drc' -o -name '*.h265' \) | sort)
+else
+  echo "== fuzz: no external streams at $streams: seeds from streams/example only"
+fi
+rm -rf "$work/seeds"
+"${V3C_FUZZ_SEED_EXTRACT:-$fuzz/v3c_fuzz_seed_extract}" "$work/seeds" "${inputs[@]}"
+
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+found=0
+table="| target | execs | seconds | exec/s | peak RSS (MB) | result |
+|---|---|---|---|---|---|"
+for t in "${targets[@]}"; do
+  bin=$fuzz/${t}_fuzzer
+  if [ ! -x "$bin" ]; then
+    echo "== fuzz: $bin is not built" >&2
+    exit 2
+  fi
+  corpus=$work/corpus/$t
+  artifacts=$work/artifacts/$t
+  log=$work/logs/$t.log
+  mkdir -p "$corpus" "$artifacts" "$work/logs" "$work/seeds/$t"
+  seeds=("$work/seeds/$t")
+  [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
+  args=(-timeout="$timeout" -rss_limit_mb="$rss" -max_len="$(max_len "$t")" -print_final_stats=1
+    -artifact_prefix="$artifacts/")
+  [ "$seconds" != 0 ] && args+=(-max_total_time="$seconds")
+  [ -n "$runs" ] && args+=(-runs="$runs")
+  echo "== fuzz: $t (${seconds}s${runs:+, at most $runs runs})"
+  start=$(date +%s.%N)
+  rc=0
+  "$bin" "${args[@]}" "$corpus" "${seeds[@]}" >"$log" 2>&1 || rc=$?
+  end=$(date +%s.%N)
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  peak=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+  took=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }')
+  rate=$(awk -v n="${execs:-0}" -v s="$took" 'BEGIN { printf "%.0f", (s > 0 ? n / s : 0) }')
+  result=ok
+  if [ "$rc" != 0 ]; then
+    found=1
+    result=$(grep -o -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error|rewrite differs|out-of-memory|timeout' "$log" || echo "exit $rc")
+    echo "   FOUND ($result); the log: $log"
+    for a in "$artifacts"/*; do
+      [ -f "$a" ] || continue
+      echo "   input: $a"
+      echo "   add it as a regression: cp '$a' $root/tests/fuzz/regressions/$t/<what-it-is>"
+    done
+    if [ -z "$execs" ]; then
+      execs=$(grep -o -E '^#[0-9]+' "$log" | tail -1 | tr -d '#' || true)
+    fi
+  fi
+  echo "   ${execs:-?} executions in ${took}s (${rate}/s), peak RSS ${peak:-?} MB: $result"
+  table+=$'\n'"| $t | ${execs:-?} | $took | $rate | ${peak:-?} | $result |"
+done
+echo
+echo "$table"
+if [ "$found" = 1 ]; then
+  echo "== fuzz: findings kept in $work"
+  exit 1
+fi
+[ "$keep" = 1 ] || rm -rf "$work"

@@ -4,6 +4,7 @@
 # This is what CI runs (.ci/run). External streams: V3C_STREAMS_DIR (default ../shared/streams).
 #   scripts/test.sh            everything
 #   V3C_FUZZ_SECONDS=0 scripts/test.sh   skip the fuzz run
+#   V3C_FUZZ_TARGETS="v3c_stream atlas_data" scripts/test.sh   fuzz only those targets
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -16,24 +17,33 @@ else
   echo "== external streams NOT FOUND at $streams: the conformance tests will be skipped"
 fi
 
-echo "== build (RelWithDebInfo, warnings as errors)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
+# -O2 without debug information: -g makes the template-heavy files take half as long again to
+# compile, and CI has 30 minutes on 2 cores. (A developer's build keeps RelWithDebInfo.)
+echo "== build (-O2, warnings as errors)"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
+  -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure)
 
 echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DV3C_SANITIZE=ON -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON \
-  -DV3C_STREAMS_DIR="$streams" >/dev/null
+  -DV3C_FUZZ_REPLAY=OFF -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E install_consumer)
 
-seconds=${V3C_FUZZ_SECONDS:-60}
+# The fuzz targets (V3C_FUZZ_TARGETS, default all) for V3C_FUZZ_SECONDS each (default 8);
+# docs/fuzzing.md has what the stage costs. The seeds come from the extractor of the test build.
+seconds=${V3C_FUZZ_SECONDS:-8}
 if [ "$seconds" != 0 ]; then
-  echo "== fuzz: parse_fuzzer for ${seconds}s (clang, libFuzzer, ASan, UBSan)"
+  read -r -a fuzz_targets <<<"${V3C_FUZZ_TARGETS:-}"
+  fuzz_build=(v3c_fuzzers)
+  [ ${#fuzz_targets[@]} -eq 0 ] || fuzz_build=("${fuzz_targets[@]/%/_fuzzer}")
+  echo "== fuzz: ${V3C_FUZZ_TARGETS:-every target} for ${seconds}s each (clang, libFuzzer, ASan, UBSan)"
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DV3C_FUZZ=ON -DV3C_BUILD_TESTS=OFF -DV3C_WERROR=ON >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target parse_fuzzer
-  bash scripts/fuzz.sh build-fuzz "$seconds"
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only" -DV3C_FUZZ=ON -DV3C_BUILD_TESTS=OFF -DV3C_WERROR=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
+  cmake --build build-fuzz -j"$jobs" --target "${fuzz_build[@]}"
+  V3C_STREAMS_DIR="$streams" V3C_FUZZ_SEED_EXTRACT=build/tests/fuzz/v3c_fuzz_seed_extract \
+    bash scripts/fuzz.sh build-fuzz "$seconds" "${fuzz_targets[@]}"
 fi
 echo "== all tests passed"

@@ -1,0 +1,146 @@
+#include "fuzz_support.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
+#include "v3c/syntax/sinks/json_sink.hpp"
+#include "v3c/syntax/sinks/stats_sink.hpp"
+
+namespace v3c::fuzz {
+namespace {
+
+constexpr uint8_t kExampleStream[] = {
+#include "example_stream.inc"
+};
+
+// Whether a warning was raised that announces a rewrite that is not exact: a non-minimal
+// varint of a mesh codec, which the writer writes in its minimal form (known finding 2 of
+// docs/fuzzing.md). V3C_FUZZ_STRICT=1 in the environment ignores it.
+class InexactRewrite final : public Sink {
+ public:
+  void diagnostic(const Diagnostic& d) override {
+    if (d.code == "varint-not-minimal") found = true;
+  }
+  bool found = false;
+};
+
+bool strict() {
+  static const bool s = std::getenv("V3C_FUZZ_STRICT") != nullptr;
+  return s;
+}
+
+// Every sink the parse command can attach, with the diagnostics counted.
+struct AllSinks {
+  JsonSink json{true};
+  StatsSink stats;
+  DiagnosticCollector diags{16};
+  InexactRewrite inexact;
+  MultiSink sinks{{&json, &stats, &diags, &inexact}};
+  // Whether what was read shall be written back exactly.
+  bool exact() const { return diags.count(Severity::error) == 0 && (strict() || !inexact.found); }
+};
+
+// An emulation_prevention_three_byte followed by a byte above 0x03, which emulation prevention
+// rules out: the reader removes it without a diagnostic, the writer does not put it back (known
+// finding 1 of docs/fuzzing.md). Such inputs are not rewrite mismatches until it is fixed;
+// V3C_FUZZ_STRICT=1 in the environment reports them anyway.
+bool known_rewrite_finding(std::span<const uint8_t> input) {
+  if (strict()) return false;
+  for (size_t i = 3; i < input.size(); ++i)
+    if (input[i] > 0x03 && input[i - 1] == 0x03 && input[i - 2] == 0 && input[i - 3] == 0)
+      return true;
+  return false;
+}
+
+void check_rewrite(const char* what, const BitWriter& bits, std::span<const uint8_t> input,
+                   uint64_t start, const Status& ws) {
+  const bool same =
+      ws.ok() && std::equal(bits.buffer().begin(), bits.buffer().end(), input.begin(), input.end());
+  if (same || known_rewrite_finding(input)) return;
+  rewrite_differs(what, start, ws.ok() ? "other bytes" : ws.describe().c_str());
+}
+
+}  // namespace
+
+std::span<const uint8_t> example_stream() { return kExampleStream; }
+
+const V3cParameterSet& example_vps() {
+  static const V3cParameterSet vps = [] {
+    StreamParser parser(example_stream(), ParseOptions{Depth::full});
+    SampleStreamV3cUnit unit;
+    Status st = parser.read_header();
+    while (st.ok() && parser.next(unit, st)) {
+      if (st.ok() && unit.payload_status.ok() && unit.unit.header.vuh_unit_type == V3C_VPS)
+        return unit.unit.vps;
+    }
+    std::fprintf(stderr, "the embedded example stream has no VPS\n");
+    std::abort();
+  }();
+  return vps;
+}
+
+void rewrite_differs(const char* what, uint64_t byte, const char* why) {
+  std::fprintf(stderr, "rewrite differs for %s at byte %llu: %s\n", what,
+               static_cast<unsigned long long>(byte), why);
+  std::abort();
+}
+
+void v3c_stream(std::span<const uint8_t> input) {
+  AllSinks s;
+  StreamParser parser(input, ParseOptions{Depth::full}, &s.sinks);
+  if (!parser.read_header().ok()) return;
+  SampleStreamV3cUnit unit;
+  Status st;
+  uint64_t start = parser.position();
+  ParameterSetStore written_sets;  // the writer's parameter sets, carried from unit to unit
+  UnitContext write_context;
+  write_context.parameter_sets = &written_sets;
+  while (parser.next(unit, st)) {
+    (void)s.json.take();
+    if (!st.ok()) break;
+    const uint64_t end = parser.position();
+    if (unit.payload_status.ok() && s.exact()) {
+      BitWriter bits;
+      Writer w(&bits);
+      const Status ws =
+          sample_stream_v3c_unit(w, std::as_const(unit), parser.header(), write_context);
+      check_rewrite("the V3C unit", bits, input.subspan(start, end - start), start, ws);
+    }
+    start = end;
+  }
+}
+
+void nal_sample_stream(std::span<const uint8_t> input, uint8_t unit_type) {
+  AllSinks s;
+  BitReader bits(input);
+  PositionMap map;
+  Reader r(bits, map, &s.sinks);
+  NalSampleStream stream;
+  ParameterSetStore sets;
+  if (!nal_sub_bitstream(r, stream, unit_type, Depth::full, &sets[0]).ok() || !s.exact()) return;
+  BitWriter out;
+  Writer w(&out);
+  ParameterSetStore written_sets;
+  const Status ws =
+      nal_sub_bitstream(w, std::as_const(stream), unit_type, Depth::full, &written_sets[0]);
+  check_rewrite("the NAL sample stream", out, input, 0, ws);
+}
+
+void mesh_codec(std::span<const uint8_t> input, uint64_t codec_id) {
+  AllSinks s;
+  BitReader bits(input);
+  PositionMap map;
+  Reader r(bits, map, &s.sinks);
+  MeshCodecPayload payload;
+  if (!mesh_codec_payload(r, payload, codec_id, input.size()).ok() || !s.exact()) return;
+  BitWriter out;
+  Writer w(&out);
+  const Status ws = mesh_codec_payload(w, std::as_const(payload), codec_id, input.size());
+  check_rewrite("the mesh codec payload", out, input, 0, ws);
+}
+
+}  // namespace v3c::fuzz

@@ -1,0 +1,298 @@
+// Splits streams into seed inputs for every fuzz target:
+//
+//   v3c_fuzz_seed_extract OUT_DIR FILE...
+//
+// writes OUT_DIR/<target>/<file stem>_<part>: from a V3C sample stream (any other extension)
+// the stream itself when small, and a copy written through the Writer with each video unit
+// cut to its first picture (v3c_stream, decoder); the payload of each AD, CAD, BMD and ADD unit
+// (atlas_data, ...) and a copy with its first NAL units only; each video unit's payload
+// (video_unit), whole when small and cut to its first picture; the mesh-codec payload of each
+// intra submesh, written through the Writer (edgebreaker, draco). A .drc file is a draco seed, an
+// Annex-B .h265 / .265 / .hevc file gives a video_unit seed.
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "v3c/decoder/video/annexb_split.hpp"
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/parser/stream_writer.hpp"
+#include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
+
+namespace v3c::fuzz {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr size_t kWholeStreamBytes = 128 * 1024;  // larger streams are seeds only when cut
+constexpr size_t kWholeVideoBytes = 64 * 1024;
+constexpr size_t kFirstNalUnits = 4;
+constexpr size_t kMaxSeedBytes = 64 * 1024;  // the longest input scripts/fuzz.sh lets be made
+
+struct Seeds {
+  fs::path out;
+  int written = 0;
+
+  void put(const char* target, const std::string& name, std::span<const uint8_t> bytes) {
+    if (bytes.size() > kMaxSeedBytes) return;
+    const fs::path dir = out / target;
+    fs::create_directories(dir);
+    std::ofstream f(dir / name, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+    ++written;
+  }
+};
+
+std::vector<uint8_t> slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Whether an HEVC NAL unit (from its header on) starts a picture: a VCL NAL unit with
+// first_slice_segment_in_pic_flag.
+bool starts_picture(std::span<const uint8_t> nal) {
+  return nal.size() >= 3 && ((nal[0] >> 1) & 0x3f) < 32 && (nal[2] & 0x80) != 0;
+}
+
+std::span<const uint8_t> nal_bytes(const VideoNalUnit& n, std::vector<uint8_t>& scratch) {
+  scratch.assign(
+      {static_cast<uint8_t>((n.header.nal_unit_type << 1) | (n.header.nuh_layer_id >> 5)),
+       static_cast<uint8_t>(((n.header.nuh_layer_id & 31) << 3) | n.header.nuh_temporal_id_plus1)});
+  scratch.insert(scratch.end(), n.payload.view().begin(), n.payload.view().end());
+  return scratch;
+}
+
+// The NAL units up to the second picture.
+void cut_to_first_picture(VideoSubBitstream& video) {
+  std::vector<uint8_t> scratch;
+  size_t pictures = 0;
+  for (size_t k = 0; k < video.nal_units.size(); ++k) {
+    if (starts_picture(nal_bytes(video.nal_units[k], scratch)) && ++pictures == 2) {
+      video.nal_units.resize(k);
+      return;
+    }
+  }
+}
+
+template <class Payload>
+std::vector<uint8_t> written(const Payload& write) {
+  BitWriter bits;
+  Writer w(&bits);
+  if (!write(w).ok()) return {};
+  return bits.take();
+}
+
+// The intra submesh payloads of a base-mesh unit, with the codec of their BMSPS.
+void mesh_seeds(Seeds& seeds, const std::string& stem, const NalSampleStream& s) {
+  std::array<int, 16> codec_of_sps{};  // bmsps_intra_mesh_codec_id by id, -1: not received
+  codec_of_sps.fill(-1);
+  std::array<int, 64> sps_of_fps{};
+  sps_of_fps.fill(-1);
+  for (size_t k = 0; k < s.nal_units.size(); ++k) {
+    const NalUnit& n = s.nal_units[k];
+    if (!n.rbsp_parsed) continue;
+    if (const auto* sps = std::get_if<BaseMeshSequenceParameterSet>(&n.base_mesh)) {
+      codec_of_sps[sps->bmsps_sequence_parameter_set_id & 15] = sps->bmsps_intra_mesh_codec_id;
+    } else if (const auto* fps = std::get_if<BaseMeshFrameParameterSet>(&n.base_mesh)) {
+      // bfps_mesh_frame_parameter_set_id is 0..63.
+      sps_of_fps[fps->bfps_mesh_frame_parameter_set_id & 63] =
+          static_cast<int>(fps->bfps_mesh_sequence_parameter_set_id & 15);
+    } else if (const auto* layer = std::get_if<BaseMeshSubmeshLayer>(&n.base_mesh)) {
+      if (layer->header.smh_type != I_BASEMESH) continue;
+      const int sps_id = sps_of_fps[layer->header.smh_submesh_frame_parameter_set_id & 63];
+      const int codec = sps_id < 0 ? -1 : codec_of_sps[static_cast<size_t>(sps_id)];
+      if (codec < 0) continue;
+      const auto id = static_cast<uint64_t>(codec);
+      const std::vector<uint8_t> bytes = written([&](Writer& w) {
+        return mesh_codec_payload(w, layer->intra.payload, id, layer->intra.payload_bytes);
+      });
+      const char* target = id == kMeshCodecDraco             ? "draco"
+                           : id == kMeshCodecMpegEdgebreaker ? "edgebreaker"
+                                                             : nullptr;
+      if (target && !bytes.empty()) seeds.put(target, stem + "_nal" + std::to_string(k), bytes);
+    }
+  }
+}
+
+const char* nal_target(uint64_t unit_type) {
+  switch (unit_type) {
+    case V3C_AD:
+      return "atlas_data";
+    case V3C_CAD:
+      return "common_atlas_data";
+    case V3C_BMD:
+      return "base_mesh_data";
+    default:
+      return "displacement_data";
+  }
+}
+
+void unit_seeds(Seeds& seeds, const std::string& stem, SampleStreamV3cUnit& s,
+                std::span<const uint8_t> payload) {
+  V3cUnit& u = s.unit;
+  const uint64_t type = u.header.vuh_unit_type;
+  if (is_nal_sample_stream_unit(type)) {
+    seeds.put(nal_target(type), stem + ".bin", payload);
+    if (type == V3C_BMD) mesh_seeds(seeds, stem, u.nal_stream);
+    if (u.nal_stream.nal_units.size() > kFirstNalUnits) {
+      SampleStreamV3cUnit first;
+      first.unit.header = u.header;
+      first.unit.nal_stream.header = u.nal_stream.header;
+      for (size_t k = 0; k < kFirstNalUnits; ++k)
+        first.unit.nal_stream.nal_units.push_back(std::move(u.nal_stream.nal_units[k]));
+      ParameterSetStore sets;
+      if (!finalize_sizes(first, &sets).ok()) return;
+      ParameterSetStore written_sets;
+      const std::vector<uint8_t> bytes = written([&](Writer& w) {
+        return nal_sub_bitstream(w, first.unit.nal_stream, type, Depth::full, &written_sets[0]);
+      });
+      if (!bytes.empty()) seeds.put(nal_target(type), stem + "_first.bin", bytes);
+    }
+  } else if (is_video_unit(type)) {
+    if (payload.size() <= kWholeVideoBytes) seeds.put("video_unit", stem + ".bin", payload);
+    cut_to_first_picture(u.video);
+    if (!finalize_sizes(s).ok()) return;
+    const std::vector<uint8_t> bytes =
+        written([&](Writer& w) { return video_sub_bitstream(w, u.video); });
+    if (!bytes.empty()) seeds.put("video_unit", stem + "_first.bin", bytes);
+  }
+}
+
+void stream_seeds(Seeds& seeds, const fs::path& path, std::span<const uint8_t> file) {
+  const std::string stem = path.stem().string();
+  if (file.size() <= kWholeStreamBytes) seeds.put("v3c_stream", stem + ".v3c", file);
+  StreamParser parser(file, ParseOptions{Depth::full});
+  if (!parser.read_header().ok()) return;
+  std::deque<SampleStreamV3cUnit> units;
+  Status st;
+  for (;;) {
+    units.emplace_back();
+    if (!parser.next(units.back(), st) || !st.ok()) break;
+    SampleStreamV3cUnit& s = units.back();
+    if (!s.payload_status.ok()) continue;
+    const uint64_t at = parser.unit_offset() + 4;
+    unit_seeds(seeds, stem + "_u" + std::to_string(parser.unit_index()), s,
+               file.subspan(at, s.ssvu_v3c_unit_size - 4));
+  }
+  units.pop_back();
+  // The stream written back with each video unit cut to its first picture. unit_seeds() moved
+  // the first NAL units of long NAL sample streams away, so those units are read again.
+  StreamParser again(file, ParseOptions{Depth::full});
+  if (!again.read_header().ok()) return;
+  BitWriter bits;
+  Writer w(&bits);
+  if (!sample_stream_v3c_header(w, again.header()).ok()) return;
+  ParameterSetStore sets;
+  ParameterSetStore written_sets;
+  UnitContext ctx;
+  ctx.parameter_sets = &written_sets;
+  SampleStreamV3cUnit s;
+  while (again.next(s, st) && st.ok()) {
+    if (!s.payload_status.ok()) return;
+    if (is_video_unit(s.unit.header.vuh_unit_type)) cut_to_first_picture(s.unit.video);
+    if (!finalize_sizes(s, &sets).ok()) return;
+    if (!sample_stream_v3c_unit(w, s, again.header(), ctx).ok()) return;
+  }
+  const std::vector<uint8_t> cut = bits.take();
+  seeds.put("v3c_stream", stem + "_first.v3c", cut);
+  seeds.put("decoder", stem + "_first.v3c", cut);
+}
+
+// An Annex-B stream as the payload of a video unit: NAL units with 4-byte lengths.
+void annex_b_seeds(Seeds& seeds, const fs::path& path, std::span<const uint8_t> file) {
+  std::vector<uint8_t> all;
+  std::vector<uint8_t> first;
+  size_t pictures = 0;
+  for (const auto nal : video::split_annex_b(file)) {
+    if (starts_picture(nal)) ++pictures;
+    for (std::vector<uint8_t>* out : {&all, &first}) {
+      if (out == &first && pictures >= 2) continue;
+      for (int shift = 24; shift >= 0; shift -= 8)
+        out->push_back(static_cast<uint8_t>(nal.size() >> shift));
+      out->insert(out->end(), nal.begin(), nal.end());
+    }
+  }
+  const std::string stem = path.stem().string();
+  if (all.size() <= kWholeVideoBytes) seeds.put("video_unit", stem + ".bin", all);
+  seeds.put("video_unit", stem + "_first.bin", first);
+}
+
+// Seeds built in code and written through the Writer, for targets the bundled example does not
+// cover: a common-atlas NAL sample stream (its RBSPs are bytes) and a Draco payload with the test
+// model's option byte and metadata.
+void built_in_seeds(Seeds& seeds) {
+  SampleStreamV3cUnit cad;
+  cad.unit.header.vuh_unit_type = V3C_CAD;
+  cad.unit.nal_stream.header.ssnh_unit_size_precision_bytes_minus1 = 1;
+  for (const uint8_t type : {uint8_t{36}, uint8_t{10}, uint8_t{41}}) {
+    NalUnit n;
+    n.header.nal_unit_type = type;
+    n.payload = Bytes(std::vector<uint8_t>{0x40, 0x80});
+    cad.unit.nal_stream.nal_units.push_back(std::move(n));
+  }
+  if (finalize_sizes(cad).ok()) {
+    const std::vector<uint8_t> bytes = written([&](Writer& w) {
+      return nal_sub_bitstream(w, cad.unit.nal_stream, V3C_CAD, Depth::full, nullptr);
+    });
+    if (!bytes.empty()) seeds.put("common_atlas_data", "built_in.bin", bytes);
+  }
+  MeshCodecPayload draco;
+  draco.draco.tm_options_present = true;
+  draco.draco.tm_options.tm_draco_use_position_flag = true;
+  draco.draco.header.major_version = 2;
+  draco.draco.header.minor_version = 2;
+  draco.draco.header.encoder_type = 1;  // triangular mesh
+  draco.draco.header.encoder_method = 1;
+  draco.draco.header.flags = kDracoMetadataFlagMask;
+  draco.draco.metadata.file_metadata.num_entries = 1;
+  DracoMetadataEntry entry;
+  entry.key_size = 4;
+  entry.key = Bytes(std::vector<uint8_t>{'n', 'a', 'm', 'e'});
+  entry.value_size = 3;
+  entry.value = Bytes(std::vector<uint8_t>{'v', '3', 'c'});
+  draco.draco.metadata.file_metadata.entries.push_back(std::move(entry));
+  draco.draco.geometry_data = Bytes(std::vector<uint8_t>(16, 0));
+  // The payload size is the one that leaves the geometry data its 16 bytes.
+  for (uint64_t bytes = 16; bytes < 256; ++bytes) {
+    const std::vector<uint8_t> out =
+        written([&](Writer& w) { return mesh_codec_payload(w, draco, kMeshCodecDraco, bytes); });
+    if (!out.empty()) {
+      seeds.put("draco", "built_in.bin", out);
+      break;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace v3c::fuzz
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: v3c_fuzz_seed_extract OUT_DIR FILE...\n");
+    return 1;
+  }
+  v3c::fuzz::Seeds seeds{argv[1]};
+  // A folder for every target, seeds or none, for the replay tests.
+  for (const char* t : {"v3c_stream", "atlas_data", "common_atlas_data", "base_mesh_data",
+                        "displacement_data", "edgebreaker", "draco", "video_unit", "decoder"})
+    std::filesystem::create_directories(seeds.out / t);
+  v3c::fuzz::built_in_seeds(seeds);
+  for (int i = 2; i < argc; ++i) {
+    const std::filesystem::path p(argv[i]);
+    const std::vector<uint8_t> file = v3c::fuzz::slurp(p);
+    const std::string ext = p.extension().string();
+    if (ext == ".drc") {
+      seeds.put("draco", p.filename().string(), file);
+    } else if (ext == ".h265" || ext == ".265" || ext == ".hevc") {
+      v3c::fuzz::annex_b_seeds(seeds, p, file);
+    } else {
+      v3c::fuzz::stream_seeds(seeds, p, file);
+    }
+  }
+  std::printf("%d seeds in %s\n", seeds.written, argv[1]);
+  return 0;
+}
