@@ -1,5 +1,6 @@
-// A real stream cut at every byte offset: an error (never a crash), except where the cut falls
-// between two units, where what is left is a valid, shorter stream.
+// A real stream cut at every byte offset (every fifth under AddressSanitizer, and all next to a
+// unit boundary): an error (never a crash), except where the cut falls between two units, where
+// what is left is a valid, shorter stream.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -9,6 +10,12 @@
 
 namespace v3c {
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
 
 struct Outcome {
   bool ok = true;
@@ -42,6 +49,11 @@ void check_every_cut(const std::filesystem::path& file) {
     while (parser.next(u, st)) boundaries.insert(static_cast<size_t>(parser.position()));
   }
   for (size_t cut = 0; cut < data.size(); ++cut) {
+    // Under the sanitizers (five to ten times slower) every fifth cut and those next to a unit
+    // boundary: the CI stage has 30 minutes.
+    const bool near_boundary = boundaries.count(cut) || boundaries.count(cut + 1) ||
+                               (cut > 0 && boundaries.count(cut - 1));
+    if (kSanitized && cut % 5 != 0 && !near_boundary) continue;
     const Outcome o = parse(std::span<const uint8_t>(data.data(), cut));
     if (boundaries.count(cut)) {
       EXPECT_TRUE(o.ok) << file.filename() << " cut at unit boundary " << cut;

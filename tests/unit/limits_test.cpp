@@ -18,6 +18,12 @@
 namespace v3c {
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
@@ -213,7 +219,9 @@ TEST(StreamLimits, PeakMemoryOfAHostileStreamStaysWithinTheLimits) {
   const uint64_t by_count = peak_growth([&] { EXPECT_FALSE(parse_all(data, Limits{}).ok()); });
   std::printf("peak growth, default limits: %llu bytes (charged bound %llu)\n",
               static_cast<unsigned long long>(by_count), static_cast<unsigned long long>(charged));
-  EXPECT_LT(by_count, charged + (8u << 20));
+  // AddressSanitizer holds freed blocks in quarantine: the buffers the vector grew out of (at
+  // most half the charged bound) stay counted in the peak.
+  EXPECT_LT(by_count, (kSanitized ? charged + charged / 2 : charged) + (8u << 20));
   // A 16 MiB memory limit stops it sooner.
   const Limits small{.max_memory = 16u << 20};
   const uint64_t by_memory = peak_growth([&] { EXPECT_FALSE(parse_all(data, small).ok()); });
