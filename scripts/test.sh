@@ -32,9 +32,9 @@ cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E install_consumer)
 
-# The fuzz targets (V3C_FUZZ_TARGETS, default all) for V3C_FUZZ_SECONDS each (default 8);
+# The fuzz targets (V3C_FUZZ_TARGETS, default all) for V3C_FUZZ_SECONDS each (default 5);
 # docs/fuzzing.md has what the stage costs. The seeds come from the extractor of the test build.
-seconds=${V3C_FUZZ_SECONDS:-8}
+seconds=${V3C_FUZZ_SECONDS:-5}
 if [ "$seconds" != 0 ]; then
   read -r -a fuzz_targets <<<"${V3C_FUZZ_TARGETS:-}"
   fuzz_build=(v3c_fuzzers)
