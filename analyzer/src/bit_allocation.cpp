@@ -50,8 +50,8 @@ uint64_t GroupStats::total() const {
   return t;
 }
 
-using detail::is_irap;
 using detail::CodedFrame;
+using detail::is_irap;
 using detail::NameTable;
 using detail::Part;
 using detail::Role;

@@ -5,17 +5,12 @@
 
 #include <set>
 
+#include "support/sanitizer.hpp"
 #include "support/streams.hpp"
 #include "v3c/parser/stream_parser.hpp"
 
 namespace v3c {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
 
 struct Outcome {
   bool ok = true;
@@ -53,7 +48,7 @@ void check_every_cut(const std::filesystem::path& file) {
     // boundary: the CI stage has 30 minutes.
     const bool near_boundary = boundaries.count(cut) || boundaries.count(cut + 1) ||
                                (cut > 0 && boundaries.count(cut - 1));
-    if (kSanitized && cut % 5 != 0 && !near_boundary) continue;
+    if (test::kSanitized && cut % 5 != 0 && !near_boundary) continue;
     const Outcome o = parse(std::span<const uint8_t>(data.data(), cut));
     if (boundaries.count(cut)) {
       EXPECT_TRUE(o.ok) << file.filename() << " cut at unit boundary " << cut;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/sanitizer.hpp"
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/bit_reader.hpp"
 #include "v3c/syntax/limits.hpp"
@@ -17,12 +18,6 @@
 
 namespace v3c {
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
@@ -221,7 +216,7 @@ TEST(StreamLimits, PeakMemoryOfAHostileStreamStaysWithinTheLimits) {
               static_cast<unsigned long long>(by_count), static_cast<unsigned long long>(charged));
   // AddressSanitizer holds freed blocks in quarantine: the buffers the vector grew out of (at
   // most half the charged bound) stay counted in the peak.
-  EXPECT_LT(by_count, (kSanitized ? charged + charged / 2 : charged) + (8u << 20));
+  EXPECT_LT(by_count, (test::kSanitized ? charged + charged / 2 : charged) + (8u << 20));
   // A 16 MiB memory limit stops it sooner.
   const Limits small{.max_memory = 16u << 20};
   const uint64_t by_memory = peak_growth([&] { EXPECT_FALSE(parse_all(data, small).ok()); });
