@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <utility>
 
 namespace v3c::names {
@@ -189,6 +190,9 @@ constexpr std::array<const char*, 16> kMeshAttributeTypes = {
 
 const char* v3c_unit_type(uint64_t v) { return lookup(kV3cUnitTypes, v); }
 const char* atlas_nal_unit_type(uint64_t v) { return lookup(kAtlasNal, v); }
+const char* common_atlas_nal_unit_type(uint64_t v) {
+  return v >= 48 && v <= 52 ? nullptr : lookup(kAtlasNal, v);
+}
 const char* basemesh_nal_unit_type(uint64_t v) {
   if (v == 30) return "NAL_BMSPS";
   if (v == 31) return "NAL_BMFPS";
@@ -202,7 +206,39 @@ const char* displacement_nal_unit_type(uint64_t v) {
 const char* hevc_nal_unit_type(uint64_t v) { return lookup(kHevcNal, v); }
 const char* avc_nal_unit_type(uint64_t v) { return lookup(kAvcNal, v); }
 const char* vvc_nal_unit_type(uint64_t v) { return lookup(kVvcNal, v); }
-const char* codec_group(uint64_t v) { return lookup_pairs(kCodecGroups, v); }
+namespace {
+
+constexpr std::array<std::pair<uint64_t, const char*>, 3> kNonVideoCodecGroups = {{
+    {0, "base mesh Main"},
+    {1, "base mesh Main, AC displacement Main"},
+    {7, "non-video MP4RA"},
+}};
+
+bool is_video_codec_group(uint64_t v) { return v <= 4 || v == 15; }
+
+}  // namespace
+
+const char* codec_group(uint64_t v) {
+  if (const char* plain = lookup_pairs(kCodecGroups, v)) return plain;
+  // The two codes of V-DMC (names.hpp), named once.
+  static const std::array<std::string, 128> composite = [] {
+    std::array<std::string, 128> out;
+    for (uint64_t idc = 16; idc < 128; ++idc) {
+      const char* video = lookup_pairs(kCodecGroups, vdmc_video_codec_group(idc));
+      const char* non_video = lookup_pairs(kNonVideoCodecGroups, vdmc_non_video_codec_group(idc));
+      if (video && non_video && is_video_codec_group(vdmc_video_codec_group(idc)))
+        out[idc] = std::string(video) + "; " + non_video;
+    }
+    return out;
+  }();
+  return v < composite.size() && !composite[v].empty() ? composite[v].c_str() : nullptr;
+}
+
+bool is_specified_codec_group(uint64_t idc, bool vdmc) {
+  if (!vdmc) return idc <= 4 || idc == 127;
+  return is_video_codec_group(vdmc_video_codec_group(idc)) &&
+         lookup_pairs(kNonVideoCodecGroups, vdmc_non_video_codec_group(idc)) != nullptr;
+}
 const char* toolset(uint64_t v) { return lookup_pairs(kToolsets, v); }
 const char* reconstruction(uint64_t v) { return lookup_pairs(kReconstructions, v); }
 const char* vps_extension_type(uint64_t v) { return lookup(kVpsExtensionTypes, v); }

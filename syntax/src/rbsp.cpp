@@ -9,9 +9,11 @@ Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset) {
   uint8_t* dst = out.bytes.data();
   size_t n = 0;
   unsigned zeros = 0;
-  for (const uint8_t b : payload) {
+  for (size_t i = 0; i < payload.size(); ++i) {
+    const uint8_t b = payload[i];
     if (zeros >= 2 && b == 0x03) {
       out.map.removed_before.push_back(n);
+      if (i + 1 < payload.size() && payload[i + 1] > 0x03) out.misplaced.push_back(i);
       zeros = 0;
       continue;
     }

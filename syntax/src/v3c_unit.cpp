@@ -20,6 +20,8 @@ NameFn nal_unit_type_names(uint64_t v3c_unit_type) {
       return names::basemesh_nal_unit_type;
     case V3C_ADD:
       return names::displacement_nal_unit_type;
+    case V3C_CAD:
+      return names::common_atlas_nal_unit_type;
     default:
       return names::atlas_nal_unit_type;
   }
@@ -27,7 +29,10 @@ NameFn nal_unit_type_names(uint64_t v3c_unit_type) {
 
 VideoCodec video_codec_of(const V3cParameterSet* vps) {
   if (!vps) return VideoCodec::hevc;
-  switch (vps->ptl.ptl_profile_codec_group_idc) {
+  const uint64_t idc = vps->ptl.ptl_profile_codec_group_idc;
+  switch (names::is_vdmc_toolset(vps->ptl.ptl_profile_toolset_idc)
+              ? names::vdmc_video_codec_group(idc)
+              : idc) {
     case 0:
       return VideoCodec::avc;
     case 3:

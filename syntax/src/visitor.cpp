@@ -25,6 +25,19 @@ void Visitor::diagnose(Severity severity, const char* code, std::string message)
       Diagnostic{severity, code, current_clause(), std::move(message), path(), file_bit()});
 }
 
+void Visitor::diagnose_at_file_bit(uint64_t file_bit, Severity severity, const char* code,
+                                   std::string message) {
+  if (!sink_) return;
+  sink_->diagnostic(
+      Diagnostic{severity, code, current_clause(), std::move(message), path(), file_bit});
+}
+
+void Visitor::report(const Status& failure, const char* code) {
+  if (!sink_ || failure.ok()) return;
+  const Error& e = failure.error();
+  sink_->diagnostic(Diagnostic{Severity::error, code, current_clause(), e.message, e.path, e.bit});
+}
+
 // ---------------------------------------------------------------------------------------- Reader
 
 Status Reader::truncated(const Name& name, const std::string& desc, uint64_t start) {

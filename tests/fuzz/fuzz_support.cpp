@@ -17,50 +17,29 @@ constexpr uint8_t kExampleStream[] = {
 #include "example_stream.inc"
 };
 
-// Whether a warning was raised that announces a rewrite that is not exact: a non-minimal
-// varint of a mesh codec, which the writer writes in its minimal form (known finding 2 of
-// docs/fuzzing.md). V3C_FUZZ_STRICT=1 in the environment ignores it.
-class InexactRewrite final : public Sink {
- public:
-  void diagnostic(const Diagnostic& d) override {
-    if (d.code == "varint-not-minimal") found = true;
-  }
-  bool found = false;
-};
-
-bool strict() {
-  static const bool s = std::getenv("V3C_FUZZ_STRICT") != nullptr;
-  return s;
-}
-
 // Every sink the parse command can attach, with the diagnostics counted.
 struct AllSinks {
   JsonSink json{true};
   StatsSink stats;
   DiagnosticCollector diags{16};
-  InexactRewrite inexact;
-  MultiSink sinks{{&json, &stats, &diags, &inexact}};
+  MultiSink sinks{{&json, &stats, &diags}};
   // Whether what was read shall be written back exactly.
-  bool exact() const { return diags.count(Severity::error) == 0 && (strict() || !inexact.found); }
+  bool exact() const { return diags.count(Severity::error) == 0; }
 };
 
-// An emulation_prevention_three_byte followed by a byte above 0x03, which emulation prevention
-// rules out: the reader removes it without a diagnostic, the writer does not put it back (known
-// finding 1 of docs/fuzzing.md). Such inputs are not rewrite mismatches until it is fixed;
-// V3C_FUZZ_STRICT=1 in the environment reports them anyway.
-bool known_rewrite_finding(std::span<const uint8_t> input) {
-  if (strict()) return false;
-  for (size_t i = 3; i < input.size(); ++i)
-    if (input[i] > 0x03 && input[i - 1] == 0x03 && input[i - 2] == 0 && input[i - 3] == 0)
-      return true;
-  return false;
-}
+// The diagnostics only: the sub-bitstream targets. The JSON and statistics sinks see the same
+// events through v3c_stream, and took half of these targets' time.
+struct Diagnostics {
+  DiagnosticCollector diags{16};
+  Sink* sinks = &diags;
+  bool exact() const { return diags.count(Severity::error) == 0; }
+};
 
 void check_rewrite(const char* what, const BitWriter& bits, std::span<const uint8_t> input,
                    uint64_t start, const Status& ws) {
   const bool same =
       ws.ok() && std::equal(bits.buffer().begin(), bits.buffer().end(), input.begin(), input.end());
-  if (same || known_rewrite_finding(input)) return;
+  if (same) return;
   rewrite_differs(what, start, ws.ok() ? "other bytes" : ws.describe().c_str());
 }
 
@@ -115,10 +94,10 @@ void v3c_stream(std::span<const uint8_t> input) {
 }
 
 void nal_sample_stream(std::span<const uint8_t> input, uint8_t unit_type) {
-  AllSinks s;
+  Diagnostics s;
   BitReader bits(input);
   PositionMap map;
-  Reader r(bits, map, &s.sinks);
+  Reader r(bits, map, s.sinks);
   NalSampleStream stream;
   ParameterSetStore sets;
   if (!nal_sub_bitstream(r, stream, unit_type, Depth::full, &sets[0]).ok() || !s.exact()) return;
@@ -131,10 +110,10 @@ void nal_sample_stream(std::span<const uint8_t> input, uint8_t unit_type) {
 }
 
 void mesh_codec(std::span<const uint8_t> input, uint64_t codec_id) {
-  AllSinks s;
+  Diagnostics s;
   BitReader bits(input);
   PositionMap map;
-  Reader r(bits, map, &s.sinks);
+  Reader r(bits, map, s.sinks);
   MeshCodecPayload payload;
   if (!mesh_codec_payload(r, payload, codec_id, input.size()).ok() || !s.exact()) return;
   BitWriter out;

@@ -233,6 +233,16 @@ void check_partial_results(const Json& expect, const Json& doc, const Json& base
   for (size_t k = 0; k < after.units.size() && k < units.size(); ++k) {
     EXPECT_EQ(units[k].at("offset"), after.units[k].header) << "units[" << k << "]";
     EXPECT_EQ(units[k].at("size"), after.units[k].size) << "units[" << k << "]";
+    // Every NAL unit the framing delimits is listed at its place, after a failure too.
+    const std::vector<malformed::NalLayout>& framed = after.units[k].nals;
+    const Json& nals = units[k].value("nal_units", Json::array());
+    EXPECT_GE(nals.size(), framed.size()) << "units[" << k << "] lost NAL units";
+    for (size_t n = 0; n < framed.size() && n < nals.size(); ++n) {
+      EXPECT_EQ(nals[n].value("offset", Json()), framed[n].header)
+          << "units[" << k << "].nal_units[" << n << "]";
+      EXPECT_EQ(nals[n].value("size", Json()), framed[n].size)
+          << "units[" << k << "].nal_units[" << n << "]";
+    }
   }
   // Inside the damaged unit: its NAL units before the bad one as in the clean stream, and how
   // many NAL units its JSON lists (the bad one included).

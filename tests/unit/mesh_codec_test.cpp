@@ -616,6 +616,43 @@ TEST(MebByHand, VariableLengthCodesAreMsbFirst) {
   EXPECT_EQ(bytes[after_packet + 1], 0x01);  // vi(v) -1
 }
 
+// A vu(v) may take more bytes than its value needs (leading zero groups): the reader warns and
+// keeps the length, so that the rewrite gives the same bytes.
+TEST(MebByHand, LongerThanNeededVariableLengthCodesRewriteAsRead) {
+  MeshCodecPayload p;
+  p.meb.position.mesh_triangle_count = 128;
+  p.meb.position.mesh_geo_entropy_packet_size = 300;
+  p.meb.position.mesh_geo_entropy_packet = counting(300, 0);
+  p.meb.header.position_encoding.mesh_position_reverse_unification_flag = true;
+  p.meb.position.difference.mesh_add_point_count = 1;
+  p.meb.position.difference.mesh_add_point_idx_delta = {-1};
+  auto bytes = write(p, kMeshCodecMpegEdgebreaker, meb_size(p));
+  // As in VariableLengthCodesAreMsbFirst: mesh_triangle_count 0x81 0x00 at byte 3,
+  // mesh_add_point_count 0x01 after the packet. Give each a leading zero group.
+  const size_t add_point_count = 13 + 300;
+  ASSERT_EQ(bytes[add_point_count], 0x01);
+  bytes.insert(bytes.begin() + add_point_count, 0x80);
+  ASSERT_EQ(bytes[3], 0x81);
+  bytes.insert(bytes.begin() + 3, 0x80);
+  ReadResult r;
+  read(bytes, kMeshCodecMpegEdgebreaker, r);
+  ASSERT_TRUE(r.status.ok()) << r.status.describe();
+  EXPECT_EQ(r.diags.count(Severity::warning), 2u) << listed(r.diags);
+  EXPECT_EQ(r.diags.count(Severity::error), 0u) << listed(r.diags);
+  EXPECT_EQ(r.payload.meb.position.mesh_triangle_count, 128u);
+  EXPECT_EQ(r.payload.meb.position.difference.mesh_add_point_count, 1u);
+  EXPECT_EQ(r.rec.elements["mesh_triangle_count"].len, 24u);
+  EXPECT_EQ(write(r.payload, kMeshCodecMpegEdgebreaker, bytes.size()), bytes);
+  // A structure changed after reading keeps the lengths of the varints it still has.
+  MeshCodecPayload q = r.payload;
+  q.meb.position.mesh_triangle_count = 5;
+  const auto rewritten = write(q, kMeshCodecMpegEdgebreaker, bytes.size());
+  ASSERT_EQ(rewritten.size(), bytes.size());
+  EXPECT_EQ(rewritten[3], 0x80);
+  EXPECT_EQ(rewritten[4], 0x80);
+  EXPECT_EQ(rewritten[5], 0x05);
+}
+
 TEST(MebByHand, TruncationFailsAtTheElementThatRunsPastTheEnd) {
   const MeshCodecPayload p = hand_built_meb();
   const uint64_t n = meb_size(p);

@@ -22,6 +22,20 @@ TEST(Rbsp, RemovesEmulationPreventionBytesAndMapsPositions) {
   EXPECT_EQ(r.map.file_bit(9 * 8), 112u * 8);
 }
 
+// 00 00 03 followed by a byte above 0x03 is never written by emulation prevention: the 0x03 is
+// removed as a decoder removes it, and its place is reported. At the end of the payload, and
+// before 0x00..0x03, it is an ordinary emulation_prevention_three_byte.
+TEST(Rbsp, ReportsAThreeByteFollowedByAByteAboveThree) {
+  const std::vector<uint8_t> payload{0x00, 0x00, 0x03, 0x20, 0x00, 0x00, 0x03, 0x03,
+                                     0x00, 0x00, 0x03, 0x04, 0x00, 0x00, 0x03};
+  const Rbsp r = extract_rbsp(payload, 0);
+  EXPECT_EQ(r.bytes, (std::vector<uint8_t>{0x00, 0x00, 0x20, 0x00, 0x00, 0x03, 0x00, 0x00, 0x04,
+                                           0x00, 0x00}));
+  EXPECT_EQ(r.map.removed_before, (std::vector<uint64_t>{2, 5, 8, 11}));
+  EXPECT_EQ(r.misplaced, (std::vector<uint64_t>{2, 10}));
+  EXPECT_TRUE(extract_rbsp(std::vector<uint8_t>{0x00, 0x00, 0x03, 0x01}, 0).misplaced.empty());
+}
+
 TEST(Rbsp, InsertionIsTheInverseOfExtraction) {
   const std::vector<std::vector<uint8_t>> cases{{},
                                                 {0x00},

@@ -12,10 +12,13 @@ namespace v3c {
 struct Rbsp {
   std::vector<uint8_t> bytes;
   PositionMap map;  // RBSP bit -> file bit
+  // Payload offsets of the 0x03 bytes removed although the byte after them is above 0x03, which
+  // an encoder never writes (H.265 7.4.2: 0x000003 is followed by 0x00..0x03 or nothing).
+  std::vector<uint64_t> misplaced;
 };
 
 // Removes every emulation_prevention_three_byte (0x03 after 0x00 0x00) from a NAL unit payload
-// that starts at file byte `file_offset`, keeping where each one stood.
+// that starts at file byte `file_offset`, keeping where each one stood, as a decoder does.
 Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset);
 
 // The reverse: inserts 0x03 wherever 0x00 0x00 is followed by a byte <= 0x03, and after a

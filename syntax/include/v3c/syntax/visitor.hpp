@@ -3,6 +3,7 @@
 // them (see ARCHITECTURE.md); `V::reading` selects the rare direction-specific line.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -86,6 +87,12 @@ class Visitor {
 
   // A conformance finding that does not stop parsing.
   void diagnose(Severity severity, const char* code, std::string message);
+  // The same at an absolute bit of the file.
+  void diagnose_at_file_bit(uint64_t file_bit, Severity severity, const char* code,
+                            std::string message);
+  // A failure the framing went on past (a NAL unit after which the next one is read): an error
+  // diagnostic with its message, path and position.
+  void report(const Status& failure, const char* code);
   // A plain fact about the structure being visited (not a syntax element).
   void attribute(std::string_view key, uint64_t value) {
     if (sink_) sink_->attribute(key, value);
@@ -116,6 +123,39 @@ class Visitor {
   // A failure at the current position, with the current path.
   Status fail(std::string message) const { return fail_at(file_bit(), std::move(message)); }
   Status fail_at(uint64_t bit, std::string message) const;
+
+  // Mesh-codec varints written in more bytes than their value needs (meshcodec/varint.hpp).
+  // While a payload is visited, the Reader records each one by its ordinal among the payload's
+  // varints and the Writer gives it the same length again, so that rewriting is exact.
+  struct LongVarint {
+    uint32_t ordinal = 0;
+    uint8_t bytes = 0;
+  };
+  void record_long_varints(std::vector<LongVarint>* out) {
+    long_varints_out_ = out;
+    long_varints_in_ = nullptr;
+    varint_ordinal_ = 0;
+  }
+  void replay_long_varints(const std::vector<LongVarint>* in) {
+    long_varints_in_ = in;
+    long_varints_out_ = nullptr;
+    varint_ordinal_ = 0;
+  }
+  // Reading: a varint of `bytes` bytes was read, longer than needed or not.
+  void varint_read(unsigned bytes, bool longer_than_needed) {
+    const uint32_t ordinal = varint_ordinal_++;
+    if (longer_than_needed && long_varints_out_)
+      long_varints_out_->push_back({ordinal, static_cast<uint8_t>(bytes)});
+  }
+  // Writing: the length the next varint had when read if longer than needed, else 0.
+  unsigned varint_written_length() {
+    const uint32_t ordinal = varint_ordinal_++;
+    if (!long_varints_in_) return 0;
+    const auto& in = *long_varints_in_;
+    const auto it = std::lower_bound(in.begin(), in.end(), ordinal,
+                                     [](const LongVarint& l, uint32_t o) { return l.ordinal < o; });
+    return it != in.end() && it->ordinal == ordinal ? it->bytes : 0;
+  }
 
  protected:
   explicit Visitor(Sink* sink) : sink_(sink) {}
@@ -158,6 +198,9 @@ class Visitor {
   };
   Sink* sink_;
   std::vector<PathEntry> path_;
+  std::vector<LongVarint>* long_varints_out_ = nullptr;
+  const std::vector<LongVarint>* long_varints_in_ = nullptr;
+  uint32_t varint_ordinal_ = 0;
 };
 
 class Reader final : public Visitor {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/meshcodec/draco_header.hpp"
@@ -28,6 +29,7 @@ struct MeshCodecPayload {
   MeshCoding meb;       // kMeshCodecMpegEdgebreaker
   DracoPayload draco;   // kMeshCodecDraco
   Bytes trailing_data;  // bytes after the end of a parsed bitstream (an error)
+  std::vector<Visitor::LongVarint> long_varints;  // varints longer than needed, to write so
 };
 
 namespace mesh_codec_detail {
@@ -56,7 +58,14 @@ Status mesh_codec_payload(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
   Range r;
   TRY(v.enter(bytes, "the mesh codec payload", r));
   const uint64_t start = v.position();
+  if constexpr (V::reading) {
+    p.long_varints.clear();
+    v.record_long_varints(&p.long_varints);
+  } else {
+    v.replay_long_varints(&p.long_varints);
+  }
   Status st = mesh_codec_detail::parse(v, p, codec_id, bytes);
+  v.replay_long_varints(nullptr);
   if (!st.ok()) {
     if constexpr (V::reading) v.abandon(r);
     return st;

@@ -6,9 +6,11 @@
 //   - Draco's varint: the same groups, least significant first (LEB128);
 //   - Draco's little-endian 16-bit integers.
 // Each is one element event (descriptor u with the bit length taken). The reader accepts a
-// non-minimal encoding with a warning; the writer always writes the minimal one.
+// non-minimal encoding with a warning and records its length (Visitor::LongVarint), which the
+// writer gives back; else the writer writes the minimal one.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -54,10 +56,12 @@ Status read_groups(V& v, const Name& name, const char* desc, Order order, uint64
     value = (value << 7) | (b[idx] & 0x7fu);
   }
   const uint8_t top = order == Order::msb_first ? b[0] : b[count - 1];
-  if (count > 1 && (top & 0x7f) == 0)
+  const bool longer = count > 1 && (top & 0x7f) == 0;
+  v.varint_read(count, longer);
+  if (longer)
     v.diagnose(Severity::warning, "varint-not-minimal",
                to_string(name) + ": " + desc + " of " + std::to_string(count) +
-                   " bytes has a leading zero group; rewriting gives the minimal form");
+                   " bytes has a leading zero group");
   return {};
 }
 
@@ -72,7 +76,7 @@ Status write_groups(V& v, const Name& name, const char* desc, Order order, uint6
                     unsigned& count) {
   if (!v.byte_aligned())
     return v.fail(to_string(name) + ": " + desc + " must start on a byte boundary");
-  count = groups_needed(x);
+  count = std::max(groups_needed(x), v.varint_written_length());
   if (count > kMaxGroups)
     return v.fail(to_string(name) + " = " + std::to_string(x) + " does not fit in " + desc);
   std::array<uint8_t, kMaxGroups> b{};

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/visitor.hpp"
@@ -25,6 +27,13 @@ Status nal_unit_header(V& v, H& h, NameFn type_names) {
   TRY(v.u(3, "nal_temporal_id_plus1", h.nal_temporal_id_plus1));
   if (h.nal_temporal_id_plus1 == 0)
     v.diagnose(Severity::error, "temporal-id-plus1-zero", "nal_temporal_id_plus1 shall not be 0");
+  // Reserved types are named NAL_RSV_* in the tables of names.cpp. A conforming stream does not
+  // use them (an error, as a reserved vuh_unit_type); decoders ignore them.
+  const char* type = type_names ? type_names(h.nal_unit_type) : nullptr;
+  if (type && std::string_view(type).starts_with("NAL_RSV"))
+    v.diagnose(Severity::error, "reserved-nal-unit-type",
+               "nal_unit_type " + std::to_string(h.nal_unit_type) + " (" + type +
+                   ") is reserved: a decoder ignores the NAL unit; it is kept as bytes");
   return {};
 }
 

@@ -8,6 +8,9 @@ namespace v3c::names {
 
 const char* v3c_unit_type(uint64_t v);
 const char* atlas_nal_unit_type(uint64_t v);
+// The atlas names but for 48..52, which the common-atlas NAL unit types of MIV (ISO/IEC 23090-12)
+// use and the public tables do not name.
+const char* common_atlas_nal_unit_type(uint64_t v);
 const char* basemesh_nal_unit_type(uint64_t v);
 const char* displacement_nal_unit_type(uint64_t v);
 const char* hevc_nal_unit_type(uint64_t v);
@@ -25,5 +28,14 @@ const char* pin_region_type(uint64_t v);      // pin_region_type_id_minus2 + 2: 
 constexpr bool is_vdmc_toolset(uint64_t toolset_idc) {
   return toolset_idc == 128 || toolset_idc == 129;
 }
+
+// In a V-DMC stream ptl_profile_codec_group_idc holds two codes, as the test model v14.0 reads
+// it (ProfileTierLevel::setPtlCodecGroupIdc): the video codec group in its low 4 bits (0..4 as
+// in V-PCC, 15 MP4RA) and the non-video one in its high 3 bits (0 base mesh Main, 1 base mesh
+// Main with AC displacement Main, 7 MP4RA). The test model's s2 and s5 streams signal 17.
+constexpr unsigned vdmc_video_codec_group(uint64_t idc) { return idc & 15u; }
+constexpr unsigned vdmc_non_video_codec_group(uint64_t idc) { return (idc >> 4) & 7u; }
+// Whether a ptl_profile_codec_group_idc is specified, not reserved, in a stream of that kind.
+bool is_specified_codec_group(uint64_t idc, bool vdmc);
 
 }  // namespace v3c::names

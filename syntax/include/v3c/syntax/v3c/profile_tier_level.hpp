@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "v3c/syntax/v3c/names.hpp"
@@ -98,10 +99,24 @@ Status profile_tier_level(V& v, P& p) {
   auto scope = v.scope("profile_tier_level", "ISO/IEC 23090-5 8.3.4.2");
   TRY(v.u(1, "ptl_tier_flag", p.ptl_tier_flag));
   TRY(v.u(7, "ptl_profile_codec_group_idc", p.ptl_profile_codec_group_idc, names::codec_group));
+  const uint64_t after_codec_group = v.file_bit();
   TRY(v.u(8, "ptl_profile_toolset_idc", p.ptl_profile_toolset_idc, names::toolset));
   TRY(v.u(8, "ptl_profile_reconstruction_idc", p.ptl_profile_reconstruction_idc,
           names::reconstruction));
   const bool vdmc = names::is_vdmc_toolset(p.ptl_profile_toolset_idc);
+  if (!names::is_specified_codec_group(p.ptl_profile_codec_group_idc, vdmc))
+    v.diagnose_at_file_bit(
+        after_codec_group, Severity::error, "value-range",
+        "ptl_profile_codec_group_idc " + std::to_string(p.ptl_profile_codec_group_idc) +
+            (vdmc ? " (video " +
+                        std::to_string(
+                            names::vdmc_video_codec_group(p.ptl_profile_codec_group_idc)) +
+                        ", non-video " +
+                        std::to_string(
+                            names::vdmc_non_video_codec_group(p.ptl_profile_codec_group_idc)) +
+                        ")"
+                  : std::string()) +
+            " is reserved: the video sub-bitstreams are read as HEVC");
   if (vdmc) {
     TRY(v.u(1, "ptl_attribute_tier_flag", p.ptl_attribute_tier_flag));
     TRY(v.u(8, "ptl_attribute_level_idc", p.ptl_attribute_level_idc));

@@ -3,6 +3,8 @@
 // sub-bitstreams, or the NAL units of a video sub-bitstream, each with a 4-byte length.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -38,6 +40,9 @@ struct NalUnit {
   // False when the payload was written without emulation prevention (as the V-DMC test model
   // writes its NAL sub-bitstreams): its RBSP is the payload itself, read and written as is.
   bool emulation_prevention = true;
+  // Reading: a failure inside the NAL unit, after which the next NAL unit was read (its size
+  // field delimits this one).
+  Status status;
 };
 
 // The payload of a NAL unit written from `rbsp`: emulation prevention inserted, unless the unit
@@ -114,6 +119,13 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
       r.map.base_bit = start;
     } else {
       r = extract_rbsp(raw, start / 8);
+      for (const uint64_t at : r.misplaced)
+        v.diagnose_at_file_bit(
+            start + 8 * at, Severity::error, "emulation-prevention-misplaced",
+            fmt::format("0x000003 followed by 0x{:02x}: emulation prevention puts 0x03 only "
+                        "before 0x00..0x03 (ISO/IEC 23090-5 8.3.5, H.265 7.4.2); the 0x03 is "
+                        "removed as an emulation_prevention_three_byte",
+                        raw[at + 1]));
     }
     n.rbsp = std::move(r.bytes);
     removed = r.map.removed_before;
@@ -202,8 +214,16 @@ Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names
     return v.leave(r);
   }
   if (!sets) return v.fail("internal: a parsed RBSP to write without its parameter sets");
-  TRY(nal_unit_rbsp(v, n, payload_bytes,
-                    [&](auto& sub) { return sub_bitstream_rbsp(sub, n, unit_type, *sets); }));
+  Status st = nal_unit_rbsp(
+      v, n, payload_bytes, [&](auto& sub) { return sub_bitstream_rbsp(sub, n, unit_type, *sets); });
+  if constexpr (V::reading) {
+    if (!st.ok()) {
+      v.abandon(r);
+      n.status = std::move(st);
+      return {};
+    }
+  }
+  TRY(st);
   return v.leave(r);
 }
 
@@ -218,6 +238,9 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
   const NameFn type_names = nal_unit_type_names(unit_type);
   const unsigned size_bytes = s.header.size_bytes();
   if constexpr (V::reading) {
+    // A failure inside a NAL unit does not end the unit: the next size field is read. The first
+    // such failure is the unit's; the later ones are reported as they come.
+    Status first_failure;
     while (v.bits_left() > 0) {
       auto scope = v.scope(Name("nal_units", s.nal_units.size()), "ISO/IEC 23090-5 D.2.2");
       // Each NAL unit takes at least its size field and a 2-byte header.
@@ -227,9 +250,16 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
                       "-byte ssnu_nal_unit_size and 2-byte header), " +
                       std::to_string(v.bits_left() / 8) + " left");
       TRY(v.append(s.nal_units, "NAL units"));
-      TRY(sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth, unit_type,
-                                 sets));
+      auto& n = s.nal_units.back();
+      TRY(sample_stream_nal_unit(v, n, size_bytes, type_names, depth, unit_type, sets));
+      if (n.status.ok()) continue;
+      if (first_failure.ok()) {
+        first_failure = n.status;
+      } else {
+        v.report(n.status, "nal-unit-failed");
+      }
     }
+    return first_failure;
   } else {
     for (size_t k = 0; k < s.nal_units.size(); ++k) {
       auto scope = v.scope(Name("nal_units", k), "ISO/IEC 23090-5 D.2.2");
