@@ -11,6 +11,7 @@
 #   V3C_FUZZ_WORK=DIR     keep seeds, corpora, logs and crash inputs there (default: a temporary
 #                         folder, removed at the end unless something was found)
 #   V3C_FUZZ_TIMEOUT=S    seconds an input may take (default 10); V3C_FUZZ_RSS_MB (default 2048)
+#   V3C_FUZZ_FLAGS="..."  more libFuzzer flags, as words (scripts/fuzz-long.sh: -entropic=0)
 #   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
 #                         v3c_fuzz_seed_extract does, CI takes the one of its test build)
 # Prints, per target, the executions and a summary table (markdown). A crash, leak, timeout or
@@ -82,6 +83,8 @@ for t in "${targets[@]}"; do
     -artifact_prefix="$artifacts/")
   [ "$seconds" != 0 ] && args+=(-max_total_time="$seconds")
   [ -n "$runs" ] && args+=(-runs="$runs")
+  # shellcheck disable=SC2206 # flags are words
+  [ -n "${V3C_FUZZ_FLAGS:-}" ] && args+=(${V3C_FUZZ_FLAGS})
   echo "== fuzz: $t (${seconds}s${runs:+, at most $runs runs})"
   start=$(date +%s.%N)
   rc=0

@@ -2,22 +2,37 @@
 
 namespace v3c {
 
+StatsSink::Node StatsSink::child(std::string_view name, bool element) {
+  const std::string* parent = open_.empty() ? nullptr : open_.back().node.key;
+  const auto found = children_.find(ChildView{parent, name, element});
+  if (found != children_.end()) return found->second;
+  std::string key = parent ? *parent + "." + std::string(name) : std::string(name);
+  auto& map = element ? elements_ : structures_;
+  auto& slot = *map.try_emplace(std::move(key)).first;
+  const Node node{&slot.first, &slot.second};
+  children_.emplace(ChildKey{parent, std::string(name), element}, node);
+  return node;
+}
+
 void StatsSink::begin(const Name& n) {
-  keys_.push_back(keys_.empty() ? std::string(n.text) : keys_.back() + "." + n.text);
-  structures_[keys_.back()].count++;
+  const Node node = child(n.text, false);
+  node.entry->count++;
+  open_.push_back({node, 0});
 }
 
 void StatsSink::end() {
-  if (!keys_.empty()) keys_.pop_back();
+  if (open_.empty()) return;
+  const Open closed = open_.back();
+  open_.pop_back();
+  closed.node.entry->bits += closed.bits;
+  if (!open_.empty()) open_.back().bits += closed.bits;
 }
 
 void StatsSink::element(const Element& e) {
-  const std::string key =
-      keys_.empty() ? std::string(e.name.text) : keys_.back() + "." + e.name.text;
-  auto& entry = elements_[key];
-  entry.count++;
-  entry.bits += e.len;
-  for (const auto& k : keys_) structures_[k].bits += e.len;
+  const Node node = child(e.name.text, true);
+  node.entry->count++;
+  node.entry->bits += e.len;
+  if (!open_.empty()) open_.back().bits += e.len;
   total_bits_ += e.len;
 }
 

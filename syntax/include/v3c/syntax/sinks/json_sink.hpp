@@ -19,7 +19,7 @@ class JsonSink final : public Sink {
   // With `top_scope_is_root`, the outermost scope (say units[7]) is the root object itself, so
   // a document can be streamed one top-level entry at a time.
   explicit JsonSink(bool top_scope_is_root = false) : flatten_top_(top_scope_is_root) {
-    stack_.push_back(&root_);
+    stack_.push_back({&root_});
   }
   void begin(const Name& n) override;
   void end() override;
@@ -32,11 +32,16 @@ class JsonSink final : public Sink {
   Json take();
 
  private:
+  // An object being filled, and where its last member lookup ended.
+  struct Open {
+    Json* object = nullptr;
+    size_t hint = 0;
+  };
   Json& slot(const Name& n);
   bool flatten_top_;
   unsigned depth_ = 0;
   Json root_ = Json::object();
-  std::vector<Json*> stack_;
+  std::vector<Open> stack_;
 };
 
 }  // namespace v3c

@@ -3,8 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "v3c/syntax/sink.hpp"
@@ -27,7 +30,46 @@ class StatsSink final : public Sink {
   uint64_t total_bits() const { return total_bits_; }
 
  private:
-  std::vector<std::string> keys_;
+  // An entry of elements_ or structures_, found by its parent structure and its own name
+  // without building the dotted key each time.
+  struct Node {
+    const std::string* key = nullptr;  // the key in its map
+    Entry* entry = nullptr;
+  };
+  struct ChildKey {
+    const std::string* parent;  // nullptr at the top
+    std::string name;
+    bool element;
+  };
+  struct ChildView {
+    const std::string* parent;
+    std::string_view name;
+    bool element;
+  };
+  struct ChildHash {
+    using is_transparent = void;
+    template <class K>
+    size_t operator()(const K& k) const {
+      return std::hash<std::string_view>{}(k.name) ^ (std::hash<const void*>{}(k.parent) * 31u) ^
+             (k.element ? 0x9e3779b9u : 0u);
+    }
+  };
+  struct ChildEqual {
+    using is_transparent = void;
+    template <class A, class B>
+    bool operator()(const A& a, const B& b) const {
+      return a.parent == b.parent && a.element == b.element &&
+             std::string_view(a.name) == std::string_view(b.name);
+    }
+  };
+  struct Open {
+    Node node;
+    uint64_t bits = 0;  // of the elements inside it so far; added to its entry at end()
+  };
+  Node child(std::string_view name, bool element);
+
+  std::vector<Open> open_;
+  std::unordered_map<ChildKey, Node, ChildHash, ChildEqual> children_;
   std::map<std::string, Entry> elements_;
   std::map<std::string, Entry> structures_;
   uint64_t total_bits_ = 0;
