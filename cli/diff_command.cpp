@@ -4,6 +4,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "output.hpp"
 #include "v3c/analyzer/stream_diff.hpp"
 
@@ -28,7 +29,7 @@ Options:
   --format text|json         output format (default text)
   -o, --output OUT           write to OUT instead of standard output
   --max-differences N        list at most N differing units (default 20; 0 lists all)
-  -h, --help                 this help
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 the syntax is identical, 1 usage, 2 input/output error, 3 a stream cannot be
 parsed (the comparison up to there is still printed), 4 the streams differ.
@@ -45,16 +46,16 @@ void print_failures(const analyzer::DiffResult& result, const analyzer::DiffInpu
 
 int diff_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line =
-      read_command_line(argv,
-                        {.name = "diff",
-                         .help = kHelp,
-                         .with_value = {"--format", "--output", "--max-differences"},
-                         .switches = {},
-                         .inputs = 2,
-                         .required = {},
-                         .usage = "two input files"},
-                        exit);
+  const auto command_line = read_command_line(
+      argv,
+      {.name = "diff",
+       .help = kHelp,
+       .with_value = with_limit_options({"--format", "--output", "--max-differences"}),
+       .switches = {},
+       .inputs = 2,
+       .required = {},
+       .usage = "two input files"},
+      exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   const std::string format = args.value("--format").value_or("text");
@@ -71,6 +72,7 @@ int diff_command(const std::vector<std::string>& argv) {
   if (!out.open(args.value("--output"), false)) return kIo;
 
   analyzer::DiffOptions options;
+  if (!read_limits(args, options.limits)) return kUsage;
   options.max_differences = *max_differences;
   options.consumed = [&](uint64_t a_byte, uint64_t b_byte) {
     a.release_before(a_byte);

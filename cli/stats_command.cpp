@@ -4,6 +4,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "limit_options.hpp"
 #include "output.hpp"
 #include "v3c/analyzer/html_report.hpp"
 #include "v3c/analyzer/stats_output.hpp"
@@ -22,7 +23,7 @@ Options:
                                CSV (frame,component,bits), or a self-contained HTML report
   -o, --output OUT             write to OUT instead of standard output
   --compact                    JSON: on one line
-  -h, --help                   this help
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                   this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream (what was parsed is
 still reported).
@@ -32,15 +33,16 @@ still reported).
 
 int stats_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line = read_command_line(argv,
-                                              {.name = "stats",
-                                               .help = kHelp,
-                                               .with_value = {"--format", "--output"},
-                                               .switches = {"--compact"},
-                                               .inputs = 1,
-                                               .required = {},
-                                               .usage = "one input file"},
-                                              exit);
+  const auto command_line =
+      read_command_line(argv,
+                        {.name = "stats",
+                         .help = kHelp,
+                         .with_value = with_limit_options({"--format", "--output"}),
+                         .switches = {"--compact"},
+                         .inputs = 1,
+                         .required = {},
+                         .usage = "one input file"},
+                        exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   const std::string format = args.value("--format").value_or("text");
@@ -53,10 +55,12 @@ int stats_command(const std::vector<std::string>& argv) {
   Output out;
   if (!out.open(args.value("--output"), false)) return kIo;
 
+  Limits limits;
+  if (!read_limits(args, limits)) return kUsage;
   const bool progress = ::isatty(::fileno(stderr)) != 0 && input.size() > (64u << 20);
   analyzer::BitAllocation allocation;
   const analyzer::AnalyzeResult result =
-      analyzer::analyze_stream(input, allocation, [&](uint64_t position) {
+      analyzer::analyze_stream(input, allocation, limits, [&](uint64_t position) {
         if (progress)
           fmt::print(stderr, "\rv3c: {:.0f}%", 100.0 * double(position) / double(input.size()));
       });

@@ -131,10 +131,10 @@ std::string percent(uint64_t part, uint64_t whole) {
 
 }  // namespace
 
-AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation,
+AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits,
                              const std::function<void(uint64_t)>& progress) {
   AnalyzeResult result;
-  StreamParser parser(input.data(), ParseOptions{Depth::full}, &allocation);
+  StreamParser parser(input.data(), ParseOptions{Depth::full, limits}, &allocation);
   result.fatal = parser.read_header();
   if (result.fatal.ok()) {
     SampleStreamV3cUnit unit;

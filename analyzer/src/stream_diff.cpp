@@ -188,8 +188,10 @@ class UnitRecorder final : public Sink {
 // One stream: its parser, the events of its current unit, its bit statistics.
 class StreamSide {
  public:
-  StreamSide(std::span<const uint8_t> file, Interner& names)
-      : recorder_(file, names), sinks_({&recorder_, &stats_}), parser_(file, {}, &sinks_) {}
+  StreamSide(std::span<const uint8_t> file, Interner& names, const Limits& limits)
+      : recorder_(file, names),
+        sinks_({&recorder_, &stats_}),
+        parser_(file, ParseOptions{Depth::full, limits}, &sinks_) {}
 
   [[nodiscard]] Status read_header() {
     recorder_.clear();
@@ -414,8 +416,8 @@ Status diff_streams(std::span<const uint8_t> a, std::span<const uint8_t> b,
                     const DiffOptions& options, DiffResult& result) {
   result = {};
   Interner names;
-  StreamSide sa(a, names);
-  StreamSide sb(b, names);
+  StreamSide sa(a, names, options.limits);
+  StreamSide sb(b, names, options.limits);
   Comparison cmp(options, result);
 
   const Status ha = sa.read_header();

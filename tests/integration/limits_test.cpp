@@ -172,7 +172,7 @@ TEST(DecoderLimits, APictureOverTheTimeLimitIsNamed) {
 class LimitsCli : public test::CliTest {};
 
 TEST_F(LimitsCli, HelpListsTheLimitOptions) {
-  for (const char* command : {"parse", "decode"}) {
+  for (const char* command : {"parse", "decode", "stats", "diff"}) {
     const auto r = run(std::string(command) + " --help");
     EXPECT_EQ(r.code, 0);
     for (const char* option :
@@ -203,6 +203,19 @@ TEST_F(LimitsCli, ParseOverALoweredLimitExitsThreeAndKeepsWhatItParsed) {
   EXPECT_EQ(c.code, 3) << c.err;
   EXPECT_PRED2(contains, c.err, "exceeds the limit of 1 entries (raise it with --max-count)");
   EXPECT_PRED2(contains, c.out, "\"schema_version\"");
+}
+
+TEST_F(LimitsCli, StatsAndDiffTakeTheLimitsToo) {
+  const std::string in = kExample.string();
+  const auto s = run("stats " + in + " --format json --max-count 1");
+  EXPECT_EQ(s.code, 3) << s.err;
+  EXPECT_PRED2(contains, s.err, "exceeds the limit of 1 entries (raise it with --max-count)");
+  EXPECT_PRED2(contains, s.out, "\"total_bits\"");  // the document is still written
+  EXPECT_EQ(run("stats " + in + " --max-count 0").code, 1);
+  const auto d = run("diff " + in + " " + in + " --max-memory 1K");
+  EXPECT_EQ(d.code, 3) << d.err;
+  EXPECT_PRED2(contains, d.err, "(raise it with --max-memory)");
+  EXPECT_EQ(run("diff " + in + " " + in + " --max-count 100000").code, 0);
 }
 
 TEST_F(LimitsCli, DecodeOverALimitFailsThatUnitAndDecodesTheOthers) {

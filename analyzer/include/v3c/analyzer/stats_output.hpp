@@ -11,6 +11,7 @@
 
 #include "v3c/analyzer/bit_allocation.hpp"
 #include "v3c/parser/input_file.hpp"
+#include "v3c/syntax/limits.hpp"
 
 namespace v3c::analyzer {
 
@@ -20,9 +21,9 @@ struct AnalyzeResult {
   std::vector<std::string> errors;  // units whose payload failed to parse, with where and why
 };
 
-// Parses the whole file (full depth) into `allocation`, releasing parsed pages as it goes.
-// `progress` (may be empty) gets the byte position after each unit.
-AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation,
+// Parses the whole file (full depth, within `limits`) into `allocation`, releasing parsed pages
+// as it goes. `progress` (may be empty) gets the byte position after each unit.
+AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits = {},
                              const std::function<void(uint64_t)>& progress = {});
 
 constexpr int kStatsSchemaVersion = 1;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
 #include "v3c/syntax/status.hpp"
 
@@ -25,6 +26,8 @@ struct DiffOptions {
   // Called after each unit (pair) with the byte positions the two parsers have reached: nothing
   // before them is looked at again, so a caller may release those pages of mapped files.
   std::function<void(uint64_t a_byte, uint64_t b_byte)> consumed;
+  // What each parser may take (docs/limits.md).
+  Limits limits = {};
 };
 
 // Where one stream stands at a difference: an element, or the start or end of a structure, or
