@@ -94,6 +94,7 @@ void BitAllocation::begin(const Name& n) {
     s.nal_submesh.reset();
     s.nal_submesh_type.clear();
     s.nal_patches = 0;
+    s.nal_intra_mesh.reset();
     if (s.stack.back().node) s.resolve_depth = depth;  // the NAL unit type names its node
   } else {
     BitNode* parent = s.stack.back().node;
@@ -195,6 +196,7 @@ void BitAllocation::end() {
         t.frames[f].patches += s.nal_patches;
         t.frames[f].irap = t.frames[f].irap && is_irap(s.nal_type_value);
         if (s.nal_submesh) t.frames[f].submeshes++;
+        if (s.nal_intra_mesh) t.frames[f].intra += *s.nal_intra_mesh;
         t.pending = 0;
       } else {
         t.pending += nal_bits;
@@ -294,6 +296,10 @@ void BitAllocation::element(const Element& e) {
         s.nal_tile = e.value;
       } else if (role == Role::ath_type) {
         s.ath_type = e.value;
+      } else if (role == Role::mesh_triangle_count) {
+        s.nal_intra_mesh = MeshCounts{1, e.value, 0};
+      } else if (role == Role::mesh_position_count && s.nal_intra_mesh) {
+        s.nal_intra_mesh->vertices += e.value;
       }
     }
     if (role == Role::lod_idx) s.patch_lod = static_cast<int64_t>(e.value);

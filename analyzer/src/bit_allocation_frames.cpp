@@ -92,6 +92,7 @@ void BitAllocation::finish(uint64_t file_bytes) {
       frames_[rank].present[c] = true;
       frames_[rank].patches += coded.patches;
       frames_[rank].submeshes += coded.submeshes;
+      frames_[rank].intra_mesh += coded.intra;
       frames_[rank].random_access = frames_[rank].random_access && coded.irap;
       frame_bits += t.frames[order[rank]].bits;
     }

@@ -35,6 +35,7 @@ struct CodedFrame {
   uint64_t bits = 0;
   uint64_t patches = 0;
   uint64_t submeshes = 0;
+  MeshCounts intra;  // of the submeshes coded intra (MPEG Edgebreaker)
   bool irap = true;  // every NAL unit (picture) of the frame of an IRAP type
 };
 
@@ -97,6 +98,7 @@ struct BitAllocation::State {
   std::optional<uint64_t> nal_tile;
   std::optional<uint64_t> nal_submesh;
   uint64_t nal_patches = 0;
+  std::optional<MeshCounts> nal_intra_mesh;  // an Edgebreaker submesh: its counts
   std::string nal_submesh_type;
   uint64_t ath_type = 0;
   // Patches: the mode of the patch being read.

@@ -35,6 +35,8 @@ enum class Role : uint8_t {
   asps_vdmc_extension_present_flag,
   atdu_patch_mode,
   lod_idx,  // mdu_lod_idx, imdu_lod_idx
+  mesh_triangle_count,
+  mesh_position_count,  // mesh_position_start_count, fine and coarse residual counts
 };
 
 inline Role role_of_text(std::string_view n) {
@@ -65,6 +67,10 @@ inline Role role_of_text(std::string_view n) {
       {"atdu_patch_mode", Role::atdu_patch_mode},
       {"mdu_lod_idx", Role::lod_idx},
       {"imdu_lod_idx", Role::lod_idx},
+      {"mesh_triangle_count", Role::mesh_triangle_count},
+      {"mesh_position_start_count", Role::mesh_position_count},
+      {"mesh_position_fine_residuals_count", Role::mesh_position_count},
+      {"mesh_position_coarse_residuals_count", Role::mesh_position_count},
   };
   const auto it = kRoles.find(n);
   return it == kRoles.end() ? Role::none : it->second;

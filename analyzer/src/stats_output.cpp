@@ -88,7 +88,12 @@ Json frame_row(const FrameStats& f, const std::array<bool, kComponents>& present
     if (f.attribute_frame_area)
       jf["texture_occupancy"] = occupancy(f.attribute_covered_area, f.attribute_frame_area);
   }
-  if (present[static_cast<size_t>(Component::base_mesh)]) jf["submeshes"] = f.submeshes;
+  if (present[static_cast<size_t>(Component::base_mesh)]) {
+    jf["submeshes"] = f.submeshes;
+    jf["intra_mesh"] = {{"submeshes", f.intra_mesh.submeshes},
+                        {"triangles", f.intra_mesh.triangles},
+                        {"vertices", f.intra_mesh.vertices}};
+  }
   return jf;
 }
 
@@ -336,7 +341,7 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
     out += fmt::format(" {:>12}", "total");
     if (atlas)
       out += fmt::format(" {:>8} {:>5} {:>7} {:>9}", "patches", "new", "carried", "occupancy");
-    if (base_mesh) out += fmt::format(" {:>9}", "submeshes");
+    if (base_mesh) out += fmt::format(" {:>9} {:>9} {:>9}", "submeshes", "triangles", "vertices");
     out += "\n";
     for (const FrameStats& f : a.frames()) {
       out += fmt::format("{:>6}", f.frame);
@@ -348,7 +353,13 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
         out += fmt::format(" {:>8} {:>5} {:>7} {:>9}", f.patches, f.new_patches, f.carried_patches,
                            known ? percent(*f.covered_area, *f.frame_area) : "-");
       }
-      if (base_mesh) out += fmt::format(" {:>9}", f.submeshes);
+      if (base_mesh) {
+        // The counts of the intra submeshes; "-" for a frame of inter or skip submeshes only.
+        const bool counted = f.intra_mesh.submeshes > 0;
+        out += fmt::format(" {:>9} {:>9} {:>9}", f.submeshes,
+                           counted ? std::to_string(f.intra_mesh.triangles) : "-",
+                           counted ? std::to_string(f.intra_mesh.vertices) : "-");
+      }
       out += "\n";
     }
   }

@@ -294,6 +294,30 @@ TEST(Stats, SubmeshesAndTilesOfS6) {
   for (const Json& t : a.json["tiles"]) EXPECT_EQ(t["frames"].get<uint64_t>(), 3u);
 }
 
+// MANIFEST: s4's base mesh is the source torus, 7168 vertices and 14336 triangles; s1's is the
+// decimated mesh whose Draco form in s7 decodes to 215 vertices and 430 triangles (libdraco).
+// Both are all-intra, one Edgebreaker submesh a frame.
+TEST(Stats, IntraMeshCountsAreTheManifests) {
+  V3C_REQUIRE_STREAMS();
+  const std::map<std::string, std::pair<uint64_t, uint64_t>> meshes = {
+      {"s4_ai_lossless", {14336, 7168}}, {"s1_ai_gvd", {430, 215}}};
+  for (const auto& [name, counts] : meshes) {
+    const Analyzed a = analyze(test::streams_dir() / "vdmc" / name / (name + ".vdmc"));
+    ASSERT_FALSE(a.json["frames"].empty()) << name;
+    for (const Json& f : a.json["frames"]) {
+      EXPECT_EQ(f["submeshes"].get<uint64_t>(), 1u) << name;
+      EXPECT_EQ(f["intra_mesh"]["submeshes"].get<uint64_t>(), 1u) << name;
+      EXPECT_EQ(f["intra_mesh"]["triangles"].get<uint64_t>(), counts.first) << name;
+      EXPECT_EQ(f["intra_mesh"]["vertices"].get<uint64_t>(), counts.second) << name;
+    }
+  }
+  // s7 codes its base meshes with Draco, whose geometry is not parsed: no counts.
+  const Analyzed d =
+      analyze(test::streams_dir() / "vdmc/s7_ai_draco_basemesh/s7_ai_draco_basemesh.vdmc");
+  for (const Json& f : d.json["frames"])
+    EXPECT_EQ(f["intra_mesh"]["submeshes"].get<uint64_t>(), 0u);
+}
+
 // A stream cut anywhere: the bits read are all accounted for, in the tree, the unit types and
 // the frames, and nothing is lost or counted twice (run under ASan in CI).
 TEST(Stats, TruncatedStreamsStillAddUp) {

@@ -90,12 +90,30 @@ struct NalTypeStats {
   uint64_t trailing_bits = 0;
 };
 
+// The triangles and vertices an intra submesh codes: MPEG Edgebreaker's mesh_triangle_count,
+// and its positions (mesh_position_start_count plus the fine and coarse residual counts; the
+// MANIFEST's vertex counts of s1 and s4).
+struct MeshCounts {
+  uint64_t submeshes = 0;
+  uint64_t triangles = 0;
+  uint64_t vertices = 0;
+  MeshCounts& operator+=(const MeshCounts& o) {
+    submeshes += o.submeshes;
+    triangles += o.triangles;
+    vertices += o.vertices;
+    return *this;
+  }
+};
+
 struct FrameStats {
   uint64_t frame = 0;  // output order
   std::array<uint64_t, kComponents> bits{};
   std::array<bool, kComponents> present{};
   uint64_t patches = 0;    // patch data units of the atlas frame (end markers not counted)
   uint64_t submeshes = 0;  // submesh layers of the base-mesh frame
+  // Those of them coded intra with MPEG Edgebreaker, with their triangles and vertices (inter
+  // and skip submeshes keep their reference's connectivity; Draco geometry is not parsed).
+  MeshCounts intra_mesh;
   // Patch coherence (PatchTracker), summed over the atlases.
   uint64_t new_patches = 0;
   uint64_t carried_patches = 0;
