@@ -423,7 +423,9 @@ Status mesh_attribute_coding_payload(V& v, M& m) {
     const unsigned depth = a.encoding.mesh_attribute_bit_depth_minus1 + 1u;
     TRY(v.resize(p.mesh_attribute_start, uint64_t{p.mesh_attribute_start_count} * n, depth,
                  "mesh_attribute_start_count"));
-    for (uint32_t j = 0; j < p.mesh_attribute_start_count; ++j)
+    // A type without components (reserved) codes no start values, however large the count:
+    // the count is not looped over then.
+    for (uint32_t j = 0; n > 0 && j < p.mesh_attribute_start_count; ++j)
       for (uint32_t k = 0; k < n; ++k)
         TRY(v.u(depth, Name("mesh_attribute_start", i, j, k), p.mesh_attribute_start[j * n + k]));
     TRY(padding_to_byte_alignment(v));
