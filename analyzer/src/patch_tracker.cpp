@@ -207,7 +207,6 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
       frames_.push_back(std::move(pf));
     }
     PatchFrame& frame = frames_[a.current];
-    if (ath.ath_type != I_TILE && ath.ath_type != I_TILE_ATTR) frame.intra = false;
 
     const bool attribute_tile = is_attribute_tile(ath.ath_type);
     const TileLayout::Rect* tile_rect =

@@ -27,7 +27,6 @@ struct PatchFrame {
   uint64_t decode_index = 0;  // atlas frame in decoding order
   uint32_t cvs = 0;           // coded atlas sequence (IDR, BLA and the like start one)
   int64_t order = 0;          // atlas frame order count
-  bool intra = true;          // every tile of the frame an I tile
   uint64_t patches = 0;
   uint64_t new_patches = 0;
   uint64_t carried_patches = 0;
