@@ -592,9 +592,9 @@ TEST(MebByHand, WriteReadWriteWithEdgeValues) {
   EXPECT_EQ(r.rec.elements["mesh_modify_point_idx_delta[0]"].len, 16u);
 }
 
-// vu(v) is MSB-first (the test model's readVu): 128 is 0x81 0x00, 300 is 0x82 0x2C; vi(v) of -1
-// is vu(v) of 1.
-TEST(MebByHand, VariableLengthCodesAreMsbFirst) {
+// A mesh with a triangle count of 128 (two vu(v) bytes), a 300-byte geometry packet and one
+// added point of index delta -1.
+MeshCodecPayload two_byte_counts_meb() {
   MeshCodecPayload p;
   p.meb.position.mesh_triangle_count = 128;
   p.meb.position.mesh_position_start_count = 0;
@@ -603,6 +603,13 @@ TEST(MebByHand, VariableLengthCodesAreMsbFirst) {
   p.meb.header.position_encoding.mesh_position_reverse_unification_flag = true;
   p.meb.position.difference.mesh_add_point_count = 1;
   p.meb.position.difference.mesh_add_point_idx_delta = {-1};
+  return p;
+}
+
+// vu(v) is MSB-first (the test model's readVu): 128 is 0x81 0x00, 300 is 0x82 0x2C; vi(v) of -1
+// is vu(v) of 1.
+TEST(MebByHand, VariableLengthCodesAreMsbFirst) {
+  const MeshCodecPayload p = two_byte_counts_meb();
   const uint64_t n = meb_size(p);
   const auto bytes = write(p, kMeshCodecMpegEdgebreaker, n);
   // header: u(2) u(2) u(5) ue(v) u(1) u(1) u(1) u(5) ue(v) u(2) = 21 bits, padded to 3 bytes.
@@ -619,13 +626,7 @@ TEST(MebByHand, VariableLengthCodesAreMsbFirst) {
 // A vu(v) may take more bytes than its value needs (leading zero groups): the reader warns and
 // keeps the length, so that the rewrite gives the same bytes.
 TEST(MebByHand, LongerThanNeededVariableLengthCodesRewriteAsRead) {
-  MeshCodecPayload p;
-  p.meb.position.mesh_triangle_count = 128;
-  p.meb.position.mesh_geo_entropy_packet_size = 300;
-  p.meb.position.mesh_geo_entropy_packet = counting(300, 0);
-  p.meb.header.position_encoding.mesh_position_reverse_unification_flag = true;
-  p.meb.position.difference.mesh_add_point_count = 1;
-  p.meb.position.difference.mesh_add_point_idx_delta = {-1};
+  const MeshCodecPayload p = two_byte_counts_meb();
   auto bytes = write(p, kMeshCodecMpegEdgebreaker, meb_size(p));
   // As in VariableLengthCodesAreMsbFirst: mesh_triangle_count 0x81 0x00 at byte 3,
   // mesh_add_point_count 0x01 after the packet. Give each a leading zero group.
