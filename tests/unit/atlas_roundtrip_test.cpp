@@ -253,5 +253,38 @@ TEST(AtlasRoundTrip, TileOfAMissingFrameParameterSetIsAnError) {
   EXPECT_NE(st.error().message.find("names no atlas frame parameter set"), std::string::npos);
 }
 
+// A NAL sample stream of 1-byte sizes: an AFPS naming the missing ASPS 0 (it fails), then the same
+// AFPS again (it fails alike, read at the next size field), then a size field of 255 bytes with
+// 2 left. The first failure is the stream's; the later two are nal-unit-failed diagnostics.
+TEST(AtlasRoundTrip, NalUnitsAfterAFailedOneAreRead) {
+  // nal_unit_header of NAL_AFPS (37): 0 100101 000000 001; RBSP: afps_atlas_frame_parameter_set_id
+  // ue(v) '1', afps_atlas_sequence_parameter_set_id ue(v) '1', then bits that are never reached.
+  const std::vector<uint8_t> bytes = {0x00,                    // ssnh: 1-byte ssnu_nal_unit_size
+                                      0x03, 0x4a, 0x01, 0xc0,  // NAL unit 0
+                                      0x03, 0x4a, 0x01, 0xc0,  // NAL unit 1
+                                      0xff, 0x4a, 0x01};       // NAL unit 2: 255 bytes announced
+  DiagnosticCollector diags;
+  BitReader bits(bytes);
+  PositionMap map;
+  Reader r(bits, map, &diags);
+  NalSampleStream stream;
+  ParameterSetStore sets;
+  const Status st = nal_sub_bitstream(r, stream, V3C_AD, Depth::full, &sets[0]);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("names no atlas sequence parameter set"), std::string::npos)
+      << st.describe();
+  EXPECT_EQ(st.error().bit, 8u * 4 + 2);  // after the two ue(v) of NAL unit 0
+  ASSERT_EQ(stream.nal_units.size(), 3u);
+  EXPECT_FALSE(stream.nal_units[0].status.ok());
+  EXPECT_FALSE(stream.nal_units[1].status.ok());
+  ASSERT_EQ(diags.kept().size(), 2u);
+  EXPECT_EQ(diags.kept()[0].code, "nal-unit-failed");
+  EXPECT_EQ(diags.kept()[0].bit, 8u * 8 + 2);  // the same place in NAL unit 1
+  EXPECT_EQ(diags.kept()[0].path, "nal_units[1].atlas_frame_parameter_set_rbsp");
+  EXPECT_EQ(diags.kept()[1].code, "nal-unit-failed");
+  EXPECT_NE(diags.kept()[1].message.find("runs past the end"), std::string::npos)
+      << diags.kept()[1].message;
+}
+
 }  // namespace
 }  // namespace v3c

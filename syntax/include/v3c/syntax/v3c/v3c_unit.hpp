@@ -239,25 +239,35 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
   const unsigned size_bytes = s.header.size_bytes();
   if constexpr (V::reading) {
     // A failure inside a NAL unit does not end the unit: the next size field is read. The first
-    // such failure is the unit's; the later ones are reported as they come.
+    // failure is the unit's; the later ones are reported as they come.
     Status first_failure;
+    const auto failed = [&](Status st) {
+      if (first_failure.ok()) {
+        first_failure = std::move(st);
+      } else {
+        v.report(st, "nal-unit-failed");
+      }
+    };
     while (v.bits_left() > 0) {
       auto scope = v.scope(Name("nal_units", s.nal_units.size()), "ISO/IEC 23090-5 D.2.2");
       // Each NAL unit takes at least its size field and a 2-byte header.
-      if (v.bits_left() < 8 * (size_bytes + 2u))
-        return v.fail("a NAL unit needs at least " + std::to_string(size_bytes + 2u) +
-                      " bytes (its " + std::to_string(size_bytes) +
-                      "-byte ssnu_nal_unit_size and 2-byte header), " +
-                      std::to_string(v.bits_left() / 8) + " left");
-      TRY(v.append(s.nal_units, "NAL units"));
-      auto& n = s.nal_units.back();
-      TRY(sample_stream_nal_unit(v, n, size_bytes, type_names, depth, unit_type, sets));
-      if (n.status.ok()) continue;
-      if (first_failure.ok()) {
-        first_failure = n.status;
+      Status framing;
+      if (v.bits_left() < 8 * (size_bytes + 2u)) {
+        framing =
+            v.fail("a NAL unit needs at least " + std::to_string(size_bytes + 2u) + " bytes (its " +
+                   std::to_string(size_bytes) + "-byte ssnu_nal_unit_size and 2-byte header), " +
+                   std::to_string(v.bits_left() / 8) + " left");
       } else {
-        v.report(n.status, "nal-unit-failed");
+        framing = v.append(s.nal_units, "NAL units");
       }
+      if (framing.ok())
+        framing = sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth,
+                                         unit_type, sets);
+      if (!framing.ok()) {  // nothing delimits what follows: the unit ends here
+        failed(std::move(framing));
+        return first_failure;
+      }
+      if (!s.nal_units.back().status.ok()) failed(s.nal_units.back().status);
     }
     return first_failure;
   } else {
