@@ -44,6 +44,9 @@ endif()
 
 include(cmake/Install.cmake)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+# The benchmarks (bench/, scripts/bench*.sh). The sanitizer stage of CI leaves them out: they are
+# no tests, and the warnings build compiles them.
+option(V3C_BUILD_BENCH "Build the benchmarks" ON)
+if(V3C_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

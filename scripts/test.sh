@@ -17,17 +17,18 @@ else
   echo "== external streams NOT FOUND at $streams: the conformance tests will be skipped"
 fi
 
-# -O2 without debug information: -g makes the template-heavy files take half as long again to
-# compile, and CI has 30 minutes on 2 cores. (A developer's build keeps RelWithDebInfo.)
-echo "== build (-O2, warnings as errors)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" \
+# -O1 without debug information: CI has 30 minutes on 2 cores, and the template-heavy test files
+# compile in half the time of -O2 (66 s against 37 s for atlas_roundtrip_test.cpp), -g adding half
+# again. The flow-based warnings still run at -O1; a developer's build keeps RelWithDebInfo (-O2).
+echo "== build (-O1, warnings as errors)"
+cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
   -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure)
 
 echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DV3C_SANITIZE=ON -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON \
-  -DV3C_FUZZ_REPLAY=OFF -DV3C_STREAMS_DIR="$streams" >/dev/null
+  -DV3C_FUZZ_REPLAY=OFF -DV3C_BUILD_BENCH=OFF -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E install_consumer)
