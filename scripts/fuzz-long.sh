@@ -6,7 +6,10 @@
 #
 #   scripts/fuzz-long.sh BUILD_DIR [RUNS [MAX_SECONDS [TARGET...]]]
 #
-# The corpora, logs and findings are kept in V3C_FUZZ_WORK (default ./fuzz-long-work).
+# The corpora, logs and findings are kept in V3C_FUZZ_WORK (default ./fuzz-long-work), so that
+# a later run resumes from the corpus the earlier ones grew. Every run adds its lines to
+# WORK/ledger.tsv; at the end the script prints, per target, the runs of the ledger summed: the
+# executions, the seconds, the commits they ran on and whether every one ended ok.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ]; then
@@ -18,4 +21,24 @@ runs=${2:-1000000}
 max_seconds=${3:-7200}
 shift $(($# < 3 ? $# : 3))
 export V3C_FUZZ_WORK=${V3C_FUZZ_WORK:-$PWD/fuzz-long-work}
-V3C_FUZZ_RUNS=$runs exec bash "$root/scripts/fuzz.sh" "$build" "$max_seconds" "$@"
+rc=0
+V3C_FUZZ_RUNS=$runs bash "$root/scripts/fuzz.sh" "$build" "$max_seconds" "$@" || rc=$?
+ledger=$V3C_FUZZ_WORK/ledger.tsv
+if [ -f "$ledger" ]; then
+  echo
+  echo "All the runs of $ledger, summed per target:"
+  echo
+  awk -F'\t' '
+    { t = $3; if (!(t in runs)) order[++n] = t
+      runs[t]++; execs[t] += $4; secs[t] += $5
+      if ($6 != "ok") bad[t] = bad[t] (bad[t] ? ", " : "") $6
+      if (index(" " commits[t] " ", " " $2 " ") == 0) commits[t] = commits[t] (commits[t] ? " " : "") $2 }
+    END {
+      print "| target | runs | execs | seconds | commits | result |"
+      print "|---|---|---|---|---|---|"
+      for (i = 1; i <= n; i++) { t = order[i]
+        printf "| %s | %d | %d | %d | %s | %s |\n", t, runs[t], execs[t], secs[t], commits[t],
+          (t in bad ? bad[t] : "ok") }
+    }' "$ledger"
+fi
+exit "$rc"

@@ -9,7 +9,9 @@
 #   V3C_FUZZ_RUNS=N       stop each target after N executions (-runs=N; SECONDS still bounds it,
 #                         0 for no time bound): the long run, see scripts/fuzz-long.sh
 #   V3C_FUZZ_WORK=DIR     keep seeds, corpora, logs and crash inputs there (default: a temporary
-#                         folder, removed at the end unless something was found)
+#                         folder, removed at the end unless something was found), and add a line
+#                         per target run to DIR/ledger.tsv (date, commit, target, executions,
+#                         seconds, result), which scripts/fuzz-long.sh sums
 #   V3C_FUZZ_TIMEOUT=S    seconds an input may take (default 10); V3C_FUZZ_RSS_MB (default 2048)
 #   V3C_FUZZ_FLAGS="..."  more libFuzzer flags, as words (scripts/fuzz-long.sh: -entropic=0)
 #   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
@@ -64,6 +66,8 @@ rm -rf "$work/seeds"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
+[ -z "$(git -C "$root" status --porcelain --untracked-files=no 2>/dev/null)" ] || commit+="+changes"
 found=0
 table="| target | execs | seconds | exec/s | peak RSS (MB) | result |
 |---|---|---|---|---|---|"
@@ -110,6 +114,10 @@ for t in "${targets[@]}"; do
   fi
   echo "   ${execs:-?} executions in ${took}s (${rate}/s), peak RSS ${peak:-?} MB: $result"
   table+=$'\n'"| $t | ${execs:-?} | $took | $rate | ${peak:-?} | $result |"
+  if [ "$keep" = 1 ]; then
+    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$commit" "$t" "${execs:-0}" \
+      "$took" "$result" >>"$work/ledger.tsv"
+  fi
 done
 echo
 echo "$table"

@@ -12,7 +12,8 @@ using detail::is_irap;
 using detail::Track;
 using detail::TrackKey;
 
-void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameterSet* vps) {
+void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameterSet* vps,
+                              const Limits& limits) {
   State& s = *s_;
   if (ssu.unit.header.vuh_unit_type == V3C_AD) patches_.add_unit(ssu);
   if (units_.empty()) return;
@@ -25,7 +26,7 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
   t.component = *component;
   t.video = true;
   std::vector<VideoPicture> pictures;
-  const Status st = video_pictures(ssu.unit.video, pictures);
+  const Status st = video_pictures(ssu.unit.video, pictures, limits);
   uint64_t per_frame = 1;
   if (vps && u.type != V3C_OVD && u.type != V3C_PVD) {
     if (const VpsAtlas* a = vps->find_atlas(u.atlas_id.value_or(0));

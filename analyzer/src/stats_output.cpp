@@ -149,7 +149,8 @@ AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const 
       if (!unit.payload_status.ok())
         result.errors.push_back(fmt::format("unit {} at byte {}: {}", parser.unit_index(),
                                             parser.unit_offset(), unit.payload_status.describe()));
-      allocation.unit_done(unit, parser.vps_store().get(unit.unit.header.vuh_v3c_parameter_set_id));
+      allocation.unit_done(unit, parser.vps_store().get(unit.unit.header.vuh_v3c_parameter_set_id),
+                           limits);
       input.release_before(parser.position());
       if (progress) progress(parser.position());
     }

@@ -134,15 +134,16 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
 
 // An SPS or a PPS into `sets`; `header_offset`: where its NAL unit header is in the
 // sub-bitstream.
-Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset,
-                          HevcParameterSets& sets) {
+Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, HevcParameterSets& sets,
+                          const Limits& limits) {
   BitWriter head;
   Writer w(&head);
   TRY(video_nal_unit_header(w, nal.header, VideoCodec::hevc));
   std::vector<uint8_t> bytes = head.take();
   bytes.insert(bytes.end(), nal.payload.view().begin(), nal.payload.view().end());
   HevcNalUnitInfo info;
-  return read_hevc_nal_unit(bytes, header_offset, sets, info);
+  MemoryBudget budget{limits};
+  return read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, &budget);
 }
 
 // A failure inside NAL unit `index`, its message prefixed with the unit and its type, its path
@@ -214,8 +215,8 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
 // Groups the NAL units into pictures as they come (7.4.2.4.4).
 class PictureGrouper {
  public:
-  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets)
-      : out_(out), sets_(sets) {}
+  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets, const Limits& limits)
+      : out_(out), sets_(sets), limits_(limits) {}
 
   // NAL unit `index`, whose nal_unit_length field is at `offset` in the sub-bitstream.
   Status add(const VideoNalUnit& nal, size_t index, uint64_t offset) {
@@ -227,7 +228,7 @@ class PictureGrouper {
     if (h.nuh_layer_id != 0) return {};
     const uint64_t header_offset = offset + kLengthFieldBytes;
     if (t == kHevcSpsNut || t == kHevcPpsNut)
-      TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_), index, t));
+      TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_, limits_), index, t));
     if (is_slice_segment(t)) return add_slice_segment(nal, index, header_offset + kHeaderBytes);
     if (starts_access_unit(t) && !out_.empty() && next_start_ == kNone) next_start_ = index;
     if (t == nut::EOS_NUT || t == nut::EOB_NUT) poc_.after_end_of_sequence = true;
@@ -266,6 +267,7 @@ class PictureGrouper {
 
   std::vector<VideoPicture>& out_;
   HevcParameterSets& sets_;
+  const Limits& limits_;
   PocState poc_;
   // The first NAL unit that starts an access unit since the last VCL NAL unit, if any.
   static constexpr size_t kNone = SIZE_MAX;
@@ -295,7 +297,8 @@ void rank_output_order(std::vector<VideoPicture>& pictures) {
 
 }  // namespace
 
-Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out) {
+Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out,
+                      const Limits& limits) {
   out.clear();
   if (video.codec != VideoCodec::hevc)
     return Status(Error{std::string("video pictures of a ") + to_string(video.codec) +
@@ -305,7 +308,7 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
   thread_local HevcParameterSets sets;
   for (auto& sps : sets.sps) sps.reset();
   for (auto& pps : sets.pps) pps.reset();
-  PictureGrouper grouper(out, sets);
+  PictureGrouper grouper(out, sets, limits);
   uint64_t offset = 0;
   for (size_t i = 0; i < video.nal_units.size(); ++i) {
     const VideoNalUnit& nal = video.nal_units[i];

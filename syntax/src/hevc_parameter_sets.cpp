@@ -14,7 +14,7 @@ constexpr unsigned kHeaderBytes = nal_header_bytes(VideoCodec::hevc);
 // Runs `parse` over the RBSP of the NAL unit after its header; nothing may follow the
 // rbsp_trailing_bits.
 template <class Parse>
-Status read_rbsp(std::span<const uint8_t> nal_unit, uint64_t file_offset, const Visitor& parent,
+Status read_rbsp(std::span<const uint8_t> nal_unit, uint64_t file_offset, const Reader& parent,
                  TrailingBits& trailing, Parse parse) {
   Rbsp rbsp = extract_rbsp(nal_unit.subspan(kHeaderBytes), file_offset + kHeaderBytes);
   BitReader bits(rbsp.bytes);
@@ -46,11 +46,13 @@ Status write_nal_unit(const VideoNalUnitHeader& header, TrailingBits trailing,
 }  // namespace
 
 Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offset,
-                          HevcParameterSets& sets, HevcNalUnitInfo& info, Sink* sink) {
+                          HevcParameterSets& sets, HevcNalUnitInfo& info, Sink* sink,
+                          MemoryBudget* budget) {
   info = {};
   BitReader bits(nal_unit);
   PositionMap map{file_offset * 8, {}};
   Reader r(bits, map, sink);
+  r.set_budget(budget);
   auto scope = r.scope("nal_unit", "ITU-T H.265 7.3.1.1");
   if (nal_unit.size() < kHeaderBytes)
     return r.fail("an HEVC NAL unit of " + std::to_string(nal_unit.size()) +

@@ -100,13 +100,16 @@ void add_pps_tools(const HevcPps& p, ToolSet& t) {
   t[extension_data] |= p.pps_extension_4bits != 0;
 }
 
-// Reads the NAL units in order, calling `on` for each; stops at the first that fails.
+// Reads the NAL units in order, each within `limits`, calling `on` for each; stops at the first
+// that fails.
 template <class On>
-Status for_each_parameter_set(std::span<const std::span<const uint8_t>> nal_units, On on) {
+Status for_each_parameter_set(std::span<const std::span<const uint8_t>> nal_units,
+                              const Limits& limits, On on) {
   HevcParameterSets sets;
   for (const auto& nal : nal_units) {
     HevcNalUnitInfo info;
-    TRY(read_hevc_nal_unit(nal, 0, sets, info));
+    MemoryBudget budget{limits};
+    TRY(read_hevc_nal_unit(nal, 0, sets, info, nullptr, &budget));
     if (on(info)) break;
   }
   return {};
@@ -115,9 +118,9 @@ Status for_each_parameter_set(std::span<const std::span<const uint8_t>> nal_unit
 }  // namespace
 
 std::vector<std::string> hevc_tools_enabled(std::span<const std::span<const uint8_t>> nal_units,
-                                            Status& status) {
+                                            Status& status, const Limits& limits) {
   ToolSet tools{};
-  status = for_each_parameter_set(nal_units, [&](const HevcNalUnitInfo& info) {
+  status = for_each_parameter_set(nal_units, limits, [&](const HevcNalUnitInfo& info) {
     if (info.sps) add_sps_tools(*info.sps, tools);
     if (info.pps) add_pps_tools(*info.pps, tools);
     return false;
@@ -128,9 +131,10 @@ std::vector<std::string> hevc_tools_enabled(std::span<const std::span<const uint
   return out;
 }
 
-HevcProfile hevc_profile(std::span<const std::span<const uint8_t>> nal_units, Status& status) {
+HevcProfile hevc_profile(std::span<const std::span<const uint8_t>> nal_units, Status& status,
+                         const Limits& limits) {
   HevcProfile out;
-  status = for_each_parameter_set(nal_units, [&](const HevcNalUnitInfo& info) {
+  status = for_each_parameter_set(nal_units, limits, [&](const HevcNalUnitInfo& info) {
     if (!info.sps || info.header.nuh_layer_id != 0) return false;
     const HevcSps& s = *info.sps;
     const HevcProfileInfo& g = s.profile_tier_level.general;

@@ -31,7 +31,7 @@ struct AllSinks {
 // events through v3c_stream, and took half of these targets' time.
 struct Diagnostics {
   DiagnosticCollector diags{16};
-  Sink* sinks = &diags;
+  Sink* sink() { return &diags; }
   bool exact() const { return diags.count(Severity::error) == 0; }
 };
 
@@ -97,7 +97,7 @@ void nal_sample_stream(std::span<const uint8_t> input, uint8_t unit_type) {
   Diagnostics s;
   BitReader bits(input);
   PositionMap map;
-  Reader r(bits, map, s.sinks);
+  Reader r(bits, map, s.sink());
   NalSampleStream stream;
   ParameterSetStore sets;
   if (!nal_sub_bitstream(r, stream, unit_type, Depth::full, &sets[0]).ok() || !s.exact()) return;
@@ -113,7 +113,7 @@ void mesh_codec(std::span<const uint8_t> input, uint64_t codec_id) {
   Diagnostics s;
   BitReader bits(input);
   PositionMap map;
-  Reader r(bits, map, s.sinks);
+  Reader r(bits, map, s.sink());
   MeshCodecPayload payload;
   if (!mesh_codec_payload(r, payload, codec_id, input.size()).ok() || !s.exact()) return;
   BitWriter out;

@@ -13,6 +13,7 @@
 
 #include "support/cli.hpp"
 #include "support/streams.hpp"
+#include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/decoder/video/annexb_split.hpp"
 #include "v3c/decoder/video/picture_limits.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
@@ -33,16 +34,21 @@ bool contains(const std::string& text, const std::string& part) {
 
 fs::path bunny() { return test::streams_dir() / "vpcc" / "bunny_vox9_AI_2f.vpcc"; }
 
-// The Annex-B stream of the first video unit of type `type` in `data`.
-std::vector<uint8_t> video_unit(std::span<const uint8_t> data, uint8_t type) {
+// The video sub-bitstream of the first video unit of type `type` in `data`.
+VideoSubBitstream video_sub_bitstream(std::span<const uint8_t> data, uint8_t type) {
   StreamParser parser(data, ParseOptions{.depth = Depth::nal, .limits = {}});
   EXPECT_TRUE(parser.read_header().ok());
   SampleStreamV3cUnit unit;
   Status st;
   while (parser.next(unit, st) && st.ok())
-    if (unit.unit.header.vuh_unit_type == type) return to_annex_b(unit.unit.video);
+    if (unit.unit.header.vuh_unit_type == type) return unit.unit.video;
   ADD_FAILURE() << "no unit of type " << int{type};
   return {};
+}
+
+// The same as an Annex-B stream.
+std::vector<uint8_t> video_unit(std::span<const uint8_t> data, uint8_t type) {
+  return to_annex_b(video_sub_bitstream(data, type));
 }
 
 // `stream` with each SPS's picture size replaced.
@@ -165,6 +171,40 @@ TEST(DecoderLimits, APictureOverTheTimeLimitIsNamed) {
   EXPECT_PRED2(contains, st.error().message,
                "s to decode, over the limit of 1e-07 s (raise it with --max-frame-time)");
   EXPECT_EQ(pictures, 0u);
+}
+
+// ---- the video parameter sets ----
+
+// s11's attribute video: FFmpeg's trace_headers reads num_short_term_ref_pic_sets 5 in its SPS
+// (and 3 sub-layers, num_tile_columns_minus1 0), so a count limit of 4 refuses the SPS, in the
+// decoder and in the analyzer, and one of 5 passes.
+TEST(VideoParameterSetLimits, TheCountLimitAppliesToTheListsOfAnSps) {
+  V3C_REQUIRE_STREAMS();
+  const auto data =
+      test::read_file(test::streams_dir() / "vdmc" / "s11_ra_inter_gvd" / "s11_ra_inter_gvd.vdmc");
+  const VideoSubBitstream video = video_sub_bitstream(data, V3C_AVD);
+  const std::vector<uint8_t> annex_b = to_annex_b(video);
+  const auto nal_units = video::split_annex_b(annex_b);
+  const std::string refused =
+      "num_short_term_ref_pic_sets count 5 exceeds the limit of 4 entries (raise it with "
+      "--max-count)";
+  const Limits four{.max_count = 4};
+  const Limits five{.max_count = 5};
+
+  uint64_t pictures = 0;
+  const Status decoded = decode(annex_b, four, pictures);
+  ASSERT_FALSE(decoded.ok());
+  EXPECT_PRED2(contains, decoded.error().message, refused);
+  EXPECT_EQ(pictures, 0u);
+  EXPECT_FALSE(video::check_picture_limits(nal_units, four, "s11").ok());
+  EXPECT_TRUE(video::check_picture_limits(nal_units, five, "s11").ok());
+
+  std::vector<analyzer::VideoPicture> grouped;
+  const Status analyzed = analyzer::video_pictures(video, grouped, four);
+  ASSERT_FALSE(analyzed.ok());
+  EXPECT_PRED2(contains, analyzed.error().message, refused);
+  ASSERT_TRUE(analyzer::video_pictures(video, grouped, five).ok());
+  EXPECT_EQ(grouped.size(), 9u);  // the MANIFEST's 9 frames
 }
 
 // ---- the command line ----

@@ -277,13 +277,20 @@ TEST(AtlasRoundTrip, NalUnitsAfterAFailedOneAreRead) {
   ASSERT_EQ(stream.nal_units.size(), 3u);
   EXPECT_FALSE(stream.nal_units[0].status.ok());
   EXPECT_FALSE(stream.nal_units[1].status.ok());
-  ASSERT_EQ(diags.kept().size(), 2u);
-  EXPECT_EQ(diags.kept()[0].code, "nal-unit-failed");
-  EXPECT_EQ(diags.kept()[0].bit, 8u * 8 + 2);  // the same place in NAL unit 1
-  EXPECT_EQ(diags.kept()[0].path, "nal_units[1].atlas_frame_parameter_set_rbsp");
-  EXPECT_EQ(diags.kept()[1].code, "nal-unit-failed");
-  EXPECT_NE(diags.kept()[1].message.find("runs past the end"), std::string::npos)
-      << diags.kept()[1].message;
+  // Each missing ASPS is a missing-parameter-set diagnostic where its AFPS fails, too.
+  const auto& kept = diags.kept();
+  ASSERT_EQ(kept.size(), 4u);
+  EXPECT_EQ(kept[0].code, "missing-parameter-set");
+  EXPECT_EQ(kept[0].bit, 8u * 4 + 2);
+  EXPECT_EQ(kept[0].path, "nal_units[0].atlas_frame_parameter_set_rbsp");
+  for (const size_t k : {size_t{1}, size_t{2}}) {
+    EXPECT_EQ(kept[k].bit, 8u * 8 + 2);  // the same place in NAL unit 1
+    EXPECT_EQ(kept[k].path, "nal_units[1].atlas_frame_parameter_set_rbsp");
+  }
+  EXPECT_EQ(kept[1].code, "missing-parameter-set");
+  EXPECT_EQ(kept[2].code, "nal-unit-failed");
+  EXPECT_EQ(kept[3].code, "nal-unit-failed");
+  EXPECT_NE(kept[3].message.find("runs past the end"), std::string::npos) << kept[3].message;
 }
 
 }  // namespace

@@ -254,7 +254,8 @@ Status decode_annex_b(std::span<const uint8_t> stream, VideoCodec codec, const s
                           " is not supported (this decoder decodes HEVC only)");
   const std::vector<std::span<const uint8_t>> nal_units = split_annex_b(stream);
   Status tools_status;
-  const std::vector<std::string> tools = hevc_tools_enabled(nal_units, tools_status);
+  const std::vector<std::string> tools =
+      hevc_tools_enabled(nal_units, tools_status, options.limits);
   if (!tools_status.ok())
     return fail(what, "cannot read the parameter sets: " + tools_status.error().message);
   const std::vector<std::string> missing = unsupported_tools(tools);

@@ -14,6 +14,7 @@
 #include "v3c/analyzer/patch_tracker.hpp"
 #include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/parser/vps_store.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sink.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
@@ -185,8 +186,10 @@ class BitAllocation final : public Sink {
 
   // After the parser has read a unit (its events already seen): the pictures of a video unit.
   // `vps` is the unit's active VPS where known. A video unit whose pictures cannot be told
-  // apart counts as one block of its component (with the reason in `warnings`).
-  void unit_done(const SampleStreamV3cUnit& unit, const V3cParameterSet* vps);
+  // apart counts as one block of its component (with the reason in `warnings`). The video
+  // parameter sets are read within `limits`.
+  void unit_done(const SampleStreamV3cUnit& unit, const V3cParameterSet* vps,
+                 const Limits& limits = {});
   // After the last unit: frames in output order, pending bits placed.
   void finish(uint64_t file_bytes);
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
@@ -45,7 +46,9 @@ struct VideoPicture {
 // refers to a PPS (or a PPS to an SPS) not received, a sub-bitstream whose first slice segment
 // has first_slice_segment_in_pic_flag 0, or a codec other than HEVC ("not supported"); `out` is
 // then empty. The error's bit position is relative to the start of the sub-bitstream (the unit's
-// payload; add its file position for an absolute one).
-[[nodiscard]] Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out);
+// payload; add its file position for an absolute one). Each parameter set is read within
+// `limits`.
+[[nodiscard]] Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out,
+                                    const Limits& limits = {});
 
 }  // namespace v3c::analyzer

@@ -122,6 +122,12 @@ class Visitor {
 
   // A failure at the current position, with the current path.
   Status fail(std::string message) const { return fail_at(file_bit(), std::move(message)); }
+  // The same, reported first as an error diagnostic with `code` (for a failure that tools
+  // filter on, such as a missing parameter set).
+  Status fail(const char* code, std::string message) {
+    diagnose(Severity::error, code, message);
+    return fail(std::move(message));
+  }
   Status fail_at(uint64_t bit, std::string message) const;
 
   // Mesh-codec varints written in more bytes than their value needs (meshcodec/varint.hpp).

@@ -434,9 +434,10 @@ Status atlas_frame_parameter_set_rbsp(V& v, F& f, Lookup asps_by_id) {
   TRY(v.ue("afps_atlas_sequence_parameter_set_id", f.afps_atlas_sequence_parameter_set_id));
   const AtlasSequenceParameterSet* asps = asps_by_id(f.afps_atlas_sequence_parameter_set_id);
   if (!asps)
-    return v.fail("afps_atlas_sequence_parameter_set_id " +
-                  std::to_string(f.afps_atlas_sequence_parameter_set_id) +
-                  " names no atlas sequence parameter set received before");
+    return v.fail("missing-parameter-set",
+                  "afps_atlas_sequence_parameter_set_id " +
+                      std::to_string(f.afps_atlas_sequence_parameter_set_id) +
+                      " names no atlas sequence parameter set received before");
   TRY(atlas_frame_tile_information(v, f.tiles, *asps));
   TRY(v.u(1, "afps_output_flag_present_flag", f.afps_output_flag_present_flag));
   TRY(v.ue("afps_num_ref_idx_default_active_minus1", f.afps_num_ref_idx_default_active_minus1));

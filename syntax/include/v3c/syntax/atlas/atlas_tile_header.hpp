@@ -83,15 +83,17 @@ Status atlas_tile_header(V& v, H& h, unsigned nal_unit_type, FindAsps find_asps,
   TRY(v.ue("ath_atlas_frame_parameter_set_id", h.ath_atlas_frame_parameter_set_id));
   afps_out = find_afps(h.ath_atlas_frame_parameter_set_id);
   if (!afps_out)
-    return v.fail("ath_atlas_frame_parameter_set_id " +
-                  std::to_string(h.ath_atlas_frame_parameter_set_id) +
-                  " names no atlas frame parameter set received before");
+    return v.fail("missing-parameter-set",
+                  "ath_atlas_frame_parameter_set_id " +
+                      std::to_string(h.ath_atlas_frame_parameter_set_id) +
+                      " names no atlas frame parameter set received before");
   const AtlasFrameParameterSet& afps = *afps_out;
   asps_out = find_asps(afps.afps_atlas_sequence_parameter_set_id);
   if (!asps_out)
-    return v.fail("the atlas frame parameter set names atlas sequence parameter set " +
-                  std::to_string(afps.afps_atlas_sequence_parameter_set_id) +
-                  ", which was not received");
+    return v.fail("missing-parameter-set",
+                  "the atlas frame parameter set names atlas sequence parameter set " +
+                      std::to_string(afps.afps_atlas_sequence_parameter_set_id) +
+                      ", which was not received");
   const AtlasSequenceParameterSet& asps = *asps_out;
   TRY(v.ue("ath_atlas_adaptation_parameter_set_id", h.ath_atlas_adaptation_parameter_set_id));
   const unsigned id_bits = tile_id_bits(afps);

@@ -127,23 +127,19 @@ Status base_mesh_submesh_header(V& v, H& h, unsigned nal_unit_type, FindSps find
             h.smh_no_output_of_prior_submesh_frames_flag));
   TRY(v.ue("smh_submesh_frame_parameter_set_id", h.smh_submesh_frame_parameter_set_id));
   fps_out = find_fps(h.smh_submesh_frame_parameter_set_id);
-  if (!fps_out) {
-    const std::string msg = "smh_submesh_frame_parameter_set_id " +
-                            std::to_string(h.smh_submesh_frame_parameter_set_id) +
-                            " names no base-mesh frame parameter set received before";
-    v.diagnose(Severity::error, "missing-parameter-set", msg);
-    return v.fail(msg);
-  }
+  if (!fps_out)
+    return v.fail("missing-parameter-set",
+                  "smh_submesh_frame_parameter_set_id " +
+                      std::to_string(h.smh_submesh_frame_parameter_set_id) +
+                      " names no base-mesh frame parameter set received before");
   const BaseMeshFrameParameterSet& fps = *fps_out;
   sps_out = find_sps(fps.bfps_mesh_sequence_parameter_set_id);
-  if (!sps_out) {
-    const std::string msg =
-        "the base-mesh frame parameter set names base-mesh sequence "
-        "parameter set " +
-        std::to_string(fps.bfps_mesh_sequence_parameter_set_id) + ", which was not received";
-    v.diagnose(Severity::error, "missing-parameter-set", msg);
-    return v.fail(msg);
-  }
+  if (!sps_out)
+    return v.fail("missing-parameter-set",
+                  "the base-mesh frame parameter set names base-mesh sequence "
+                  "parameter set " +
+                      std::to_string(fps.bfps_mesh_sequence_parameter_set_id) +
+                      ", which was not received");
   const BaseMeshSequenceParameterSet& sps = *sps_out;
   const BaseMeshSubmeshInformation& si = fps.submeshes;
   if (si.bmsi_signalled_submesh_id_flag || si.bmsi_num_submeshes_minus1 != 0) {

@@ -70,13 +70,11 @@ Status displ_frame_parameter_set_rbsp(V& v, F& f, FindDsps find_dsps) {
   auto scope = v.scope("displ_frame_parameter_set_rbsp", "ISO/IEC 23090-29 J.7.1.2");
   TRY(v.ue("dfps_displ_sequence_parameter_set_id", f.dfps_displ_sequence_parameter_set_id));
   const DisplSequenceParameterSet* dsps = find_dsps(f.dfps_displ_sequence_parameter_set_id);
-  if (!dsps) {
-    const std::string what = "dfps_displ_sequence_parameter_set_id " +
-                             std::to_string(f.dfps_displ_sequence_parameter_set_id) +
-                             " names no displacement sequence parameter set received before";
-    v.diagnose(Severity::error, "missing-parameter-set", what);
-    return v.fail(what);
-  }
+  if (!dsps)
+    return v.fail("missing-parameter-set",
+                  "dfps_displ_sequence_parameter_set_id " +
+                      std::to_string(f.dfps_displ_sequence_parameter_set_id) +
+                      " names no displacement sequence parameter set received before");
   TRY(v.ue("dfps_displ_frame_parameter_set_id", f.dfps_displ_frame_parameter_set_id));
   if (f.dfps_displ_frame_parameter_set_id > 63)
     return v.fail("dfps_displ_frame_parameter_set_id is " +

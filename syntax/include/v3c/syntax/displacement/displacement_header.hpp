@@ -119,23 +119,19 @@ Status displacement_header(V& v, H& h, unsigned nal_unit_type, FindDsps find_dsp
             h.dh_no_output_of_prior_displ_frames_flag));
   TRY(v.ue("dh_displ_frame_parameter_set_id", h.dh_displ_frame_parameter_set_id));
   active.dfps = find_dfps(h.dh_displ_frame_parameter_set_id);
-  if (!active.dfps) {
-    const std::string what = "dh_displ_frame_parameter_set_id " +
-                             std::to_string(h.dh_displ_frame_parameter_set_id) +
-                             " names no displacement frame parameter set received before";
-    v.diagnose(Severity::error, "missing-parameter-set", what);
-    return v.fail(what);
-  }
+  if (!active.dfps)
+    return v.fail("missing-parameter-set",
+                  "dh_displ_frame_parameter_set_id " +
+                      std::to_string(h.dh_displ_frame_parameter_set_id) +
+                      " names no displacement frame parameter set received before");
   const DisplFrameParameterSet& dfps = *active.dfps;
   active.dsps = find_dsps(dfps.dfps_displ_sequence_parameter_set_id);
-  if (!active.dsps) {
-    const std::string what =
-        "the displacement frame parameter set names displacement sequence "
-        "parameter set " +
-        std::to_string(dfps.dfps_displ_sequence_parameter_set_id) + ", which was not received";
-    v.diagnose(Severity::error, "missing-parameter-set", what);
-    return v.fail(what);
-  }
+  if (!active.dsps)
+    return v.fail("missing-parameter-set",
+                  "the displacement frame parameter set names displacement sequence "
+                  "parameter set " +
+                      std::to_string(dfps.dfps_displ_sequence_parameter_set_id) +
+                      ", which was not received");
   const DisplSequenceParameterSet& dsps = *active.dsps;
 
   const uint64_t id_bits = dfps.information.id_bits();

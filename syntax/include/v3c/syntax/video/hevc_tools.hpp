@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/status.hpp"
 
 namespace v3c {
@@ -43,7 +44,7 @@ namespace v3c {
 //   extension_data                    sps_ or pps_extension_4bits > 0 (extensions of a later
 //                                     edition, not understood here)
 std::vector<std::string> hevc_tools_enabled(std::span<const std::span<const uint8_t>> nal_units,
-                                            Status& status);
+                                            Status& status, const Limits& limits = {});
 
 // The profile of the first SPS of layer 0 among `nal_units` (same form as above).
 struct HevcProfile {
@@ -59,6 +60,7 @@ struct HevcProfile {
   unsigned bit_depth_chroma = 0;
   const char* profile_name = nullptr;  // of profile_idc, e.g. "Screen Content Coding Extensions"
 };
-HevcProfile hevc_profile(std::span<const std::span<const uint8_t>> nal_units, Status& status);
+HevcProfile hevc_profile(std::span<const std::span<const uint8_t>> nal_units, Status& status,
+                         const Limits& limits = {});
 
 }  // namespace v3c
