@@ -247,6 +247,25 @@ void BitAllocation::end() {
 void BitAllocation::element(const Element& e) {
   State& s = *s_;
   total_bits_ += e.len;
+  // The common case first: a payload element of no role in a NAL unit whose node is known. Its
+  // bits are payload bits of the unit and of the NAL unit, and go to its node.
+  if (BitNode* at = s.stack.back().node;
+      at && s.in_nal && !s.nal_header && !s.unit_header && !s.resolve_depth) {
+    detail::ElementCache::Entry& entry = s.elements(at, e.name.text);
+    if (entry.parent != at || entry.name != e.name.text) {
+      const NameTable::Info& info = s.names(e.name.text);
+      entry = {at, e.name.text, info.role,
+               info.role == Role::none ? s.children(at, info.canonical, BitNode::Kind::element)
+                                       : nullptr};
+    }
+    if (entry.role == Role::none) {
+      s.unit.split.payload_bits += e.len;
+      s.nal_split.payload_bits += e.len;
+      entry.node->count++;
+      entry.node->bits += e.len;
+      return;
+    }
+  }
   const size_t depth = s.depth() - 1;  // the depth of the scope holding the element
   const NameTable::Info& info = s.names(e.name.text);
   const char* name = info.canonical;

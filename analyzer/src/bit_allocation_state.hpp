@@ -67,6 +67,7 @@ struct BitAllocation::State {
   using TrackKey = detail::TrackKey;
   detail::NameTable names;
   detail::ChildCache children;
+  detail::ElementCache elements;
   std::vector<Scope> stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
   struct Deferred {

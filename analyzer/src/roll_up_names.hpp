@@ -137,4 +137,27 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
+// A direct-mapped cache of (structure node, element name as the event gives it) -> the
+// element's role and, for an element of no role, its roll-up node: one lookup for most element
+// events, which are payload elements of no role repeating structure after structure.
+class ElementCache {
+ public:
+  struct Entry {
+    const BitNode* parent = nullptr;
+    const char* name = nullptr;
+    Role role = Role::none;
+    BitNode* node = nullptr;  // when role is none
+  };
+  // The entry of (parent, name): a miss leaves it holding another pair, for the caller to fill.
+  Entry& operator()(const BitNode* parent, const char* name) {
+    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
+                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
+    return slots_[h >> (64 - kBits)];
+  }
+
+ private:
+  static constexpr unsigned kBits = 12;
+  std::array<Entry, size_t{1} << kBits> slots_{};
+};
+
 }  // namespace v3c::analyzer::detail

@@ -116,9 +116,10 @@ Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t
 }
 
 // The elements above take at most 158 bits (two ue(v) of at most 32 leading zeros, 7 extra
-// bits, a 16-bit POC LSB); the first 96 bytes of a payload hold at least 64 RBSP bytes, whatever
-// its emulation prevention. Only those are unescaped, not the slice data.
-constexpr size_t kSliceHeaderBytes = 96;
+// bits, a 16-bit POC LSB). An emulation_prevention_three_byte follows two zero bytes, so at most
+// one byte in three is one: the first 32 bytes of a payload hold at least 21 RBSP bytes (168
+// bits), whatever its emulation prevention. Only those are unescaped, not the slice data.
+constexpr size_t kSliceHeaderBytes = 32;
 
 // `payload_offset`: where the payload starts in the sub-bitstream.
 Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t payload_offset,
@@ -132,18 +133,58 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
   return slice_segment_header_start(r, s, nal.header.nal_unit_type, sets);
 }
 
+// An SPS is re-sent unchanged in unit after unit and at every IRAP: the last few read are kept
+// with their NAL unit's bytes (and the limits they were read within), and one that comes again
+// is copied instead of read again. (A PPS is not: how it reads depends on its SPS.)
+class SpsMemo {
+ public:
+  const HevcSps* find(std::span<const uint8_t> nal_unit, const Limits& limits) const {
+    for (const Entry& e : entries_)
+      if (e.max_count == limits.max_count && e.max_memory == limits.max_memory &&
+          std::equal(e.nal_unit.begin(), e.nal_unit.end(), nal_unit.begin(), nal_unit.end()))
+        return &e.sps;
+    return nullptr;
+  }
+  void add(std::span<const uint8_t> nal_unit, const Limits& limits, const HevcSps& sps) {
+    Entry& e = entries_.size() < kEntries ? entries_.emplace_back() : entries_[next_];
+    next_ = (next_ + 1) % kEntries;
+    e.nal_unit.assign(nal_unit.begin(), nal_unit.end());
+    e.max_count = limits.max_count;
+    e.max_memory = limits.max_memory;
+    e.sps = sps;
+  }
+
+ private:
+  static constexpr size_t kEntries = 4;
+  struct Entry {
+    std::vector<uint8_t> nal_unit;
+    uint64_t max_count = 0;
+    uint64_t max_memory = 0;
+    HevcSps sps;
+  };
+  std::vector<Entry> entries_;
+  size_t next_ = 0;
+};
+
 // An SPS or a PPS into `sets`; `header_offset`: where its NAL unit header is in the
 // sub-bitstream.
 Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, HevcParameterSets& sets,
-                          const Limits& limits) {
+                          SpsMemo& memo, const Limits& limits) {
   BitWriter head;
   Writer w(&head);
   TRY(video_nal_unit_header(w, nal.header, VideoCodec::hevc));
   std::vector<uint8_t> bytes = head.take();
   bytes.insert(bytes.end(), nal.payload.view().begin(), nal.payload.view().end());
+  const bool sps = nal.header.nal_unit_type == kHevcSpsNut;
+  if (const HevcSps* known = sps ? memo.find(bytes, limits) : nullptr) {
+    sets.sps[known->sps_seq_parameter_set_id] = *known;
+    return {};
+  }
   HevcNalUnitInfo info;
   MemoryBudget budget{limits};
-  return read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, &budget);
+  TRY(read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, &budget));
+  if (info.sps) memo.add(bytes, limits, *info.sps);
+  return {};
 }
 
 // A failure inside NAL unit `index`, its message prefixed with the unit and its type, its path
@@ -215,8 +256,9 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
 // Groups the NAL units into pictures as they come (7.4.2.4.4).
 class PictureGrouper {
  public:
-  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets, const Limits& limits)
-      : out_(out), sets_(sets), limits_(limits) {}
+  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets, SpsMemo& memo,
+                 const Limits& limits)
+      : out_(out), sets_(sets), memo_(memo), limits_(limits) {}
 
   // NAL unit `index`, whose nal_unit_length field is at `offset` in the sub-bitstream.
   Status add(const VideoNalUnit& nal, size_t index, uint64_t offset) {
@@ -228,7 +270,7 @@ class PictureGrouper {
     if (h.nuh_layer_id != 0) return {};
     const uint64_t header_offset = offset + kLengthFieldBytes;
     if (t == kHevcSpsNut || t == kHevcPpsNut)
-      TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_, limits_), index, t));
+      TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_, memo_, limits_), index, t));
     if (is_slice_segment(t)) return add_slice_segment(nal, index, header_offset + kHeaderBytes);
     if (starts_access_unit(t) && !out_.empty() && next_start_ == kNone) next_start_ = index;
     if (t == nut::EOS_NUT || t == nut::EOB_NUT) poc_.after_end_of_sequence = true;
@@ -267,6 +309,7 @@ class PictureGrouper {
 
   std::vector<VideoPicture>& out_;
   HevcParameterSets& sets_;
+  SpsMemo& memo_;
   const Limits& limits_;
   PocState poc_;
   // The first NAL unit that starts an access unit since the last VCL NAL unit, if any.
@@ -306,9 +349,10 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
                         "", 0});
   // The parameter sets take some 37 KB: made once a thread, emptied for each sub-bitstream.
   thread_local HevcParameterSets sets;
+  thread_local SpsMemo memo;  // kept from sub-bitstream to sub-bitstream
   for (auto& sps : sets.sps) sps.reset();
   for (auto& pps : sets.pps) pps.reset();
-  PictureGrouper grouper(out, sets, limits);
+  PictureGrouper grouper(out, sets, memo, limits);
   uint64_t offset = 0;
   for (size_t i = 0; i < video.nal_units.size(); ++i) {
     const VideoNalUnit& nal = video.nal_units[i];
