@@ -70,6 +70,21 @@ BitAllocation::~BitAllocation() = default;
 
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
+  // The common case first: a structure of no role in a NAL unit payload whose node is known.
+  if (BitNode* parent = s.stack.back().node; parent && s.in_nal && !s.nal_header) {
+    const detail::NodeCache::Entry& entry =
+        s.node_entry(s.scopes, parent, n.text, BitNode::Kind::structure);
+    if (entry.role == Role::none) {
+      entry.node->count++;
+      s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
+      return;
+    }
+  }
+  begin_other(n);
+}
+
+void BitAllocation::begin_other(const Name& n) {
+  State& s = *s_;
   const NameTable::Info& info = s.names(n.text);
   const Role role = info.role;
   Scope scope{info.canonical, nullptr, total_bits_, false, role};
@@ -251,13 +266,8 @@ void BitAllocation::element(const Element& e) {
   // bits are payload bits of the unit and of the NAL unit, and go to its node.
   if (BitNode* at = s.stack.back().node;
       at && s.in_nal && !s.nal_header && !s.unit_header && !s.resolve_depth) {
-    detail::ElementCache::Entry& entry = s.elements(at, e.name.text);
-    if (entry.parent != at || entry.name != e.name.text) {
-      const NameTable::Info& info = s.names(e.name.text);
-      entry = {at, e.name.text, info.role,
-               info.role == Role::none ? s.children(at, info.canonical, BitNode::Kind::element)
-                                       : nullptr};
-    }
+    const detail::NodeCache::Entry& entry =
+        s.node_entry(s.elements, at, e.name.text, BitNode::Kind::element);
     if (entry.role == Role::none) {
       s.unit.split.payload_bits += e.len;
       s.nal_split.payload_bits += e.len;
@@ -266,6 +276,11 @@ void BitAllocation::element(const Element& e) {
       return;
     }
   }
+  element_other(e);
+}
+
+void BitAllocation::element_other(const Element& e) {
+  State& s = *s_;
   const size_t depth = s.depth() - 1;  // the depth of the scope holding the element
   const NameTable::Info& info = s.names(e.name.text);
   const char* name = info.canonical;
@@ -360,13 +375,13 @@ void BitAllocation::element(const Element& e) {
     node->count++;
     s.stack[s.resolve_depth].node = node;
     for (size_t d = s.resolve_depth + 1; d < s.stack.size(); ++d) {
-      s.stack[d].node = s.stack[d - 1].node->child(s.stack[d].name, BitNode::Kind::structure);
+      s.stack[d].node = s.children(s.stack[d - 1].node, s.stack[d].name, BitNode::Kind::structure);
       s.stack[d].node->count++;
       s.stack[d].counted = true;
     }
     for (const auto& d : s.deferred) {
       BitNode* at = d.depth < s.stack.size() ? s.stack[d.depth].node : node;
-      BitNode* el = at->child(d.name, BitNode::Kind::element);
+      BitNode* el = s.children(at, d.name, BitNode::Kind::element);
       el->count++;
       el->bits += d.len;
     }

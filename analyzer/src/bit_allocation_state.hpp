@@ -67,7 +67,24 @@ struct BitAllocation::State {
   using TrackKey = detail::TrackKey;
   detail::NameTable names;
   detail::ChildCache children;
-  detail::ElementCache elements;
+  detail::NodeCache scopes;    // structures in NAL unit payloads
+  detail::NodeCache elements;  // elements in NAL unit payloads
+  // The entry of (parent, name) in `cache`, filled on a miss; `kind` of the node.
+  const detail::NodeCache::Entry& node_entry(detail::NodeCache& cache, BitNode* parent,
+                                             const char* name, BitNode::Kind kind) {
+    detail::NodeCache::Entry& entry = cache(parent, name);
+    if (entry.parent == parent && entry.name == name) [[likely]]
+      return entry;
+    return fill(entry, parent, name, kind);
+  }
+  [[gnu::noinline]] const detail::NodeCache::Entry& fill(detail::NodeCache::Entry& entry,
+                                                         BitNode* parent, const char* name,
+                                                         BitNode::Kind kind) {
+    const detail::NameTable::Info& info = names(name);
+    entry = {parent, name, info.role, info.canonical,
+             info.role == Role::none ? children(parent, info.canonical, kind) : nullptr};
+    return entry;
+  }
   std::vector<Scope> stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
   struct Deferred {

@@ -137,15 +137,17 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
-// A direct-mapped cache of (structure node, element name as the event gives it) -> the
-// element's role and, for an element of no role, its roll-up node: one lookup for most element
-// events, which are payload elements of no role repeating structure after structure.
-class ElementCache {
+// A direct-mapped cache of (structure node, scope or element name as the event gives it) -> the
+// name's role and canonical address and, for a name of no role, its roll-up node: one lookup
+// for most events, which are payload structures and elements of no role repeating structure
+// after structure. (One cache for scopes, one for elements: the nodes' kinds differ.)
+class NodeCache {
  public:
   struct Entry {
     const BitNode* parent = nullptr;
     const char* name = nullptr;
     Role role = Role::none;
+    const char* canonical = nullptr;
     BitNode* node = nullptr;  // when role is none
   };
   // The entry of (parent, name): a miss leaves it holding another pair, for the caller to fill.
@@ -156,7 +158,7 @@ class ElementCache {
   }
 
  private:
-  static constexpr unsigned kBits = 12;
+  static constexpr unsigned kBits = 11;
   std::array<Entry, size_t{1} << kBits> slots_{};
 };
 

@@ -214,6 +214,9 @@ class BitAllocation final : public Sink {
 
  private:
   void add_patch_coherence();  // finish(): the tracker's figures into frames_
+  // The events the fast paths of begin() and element() leave (bit_allocation.cpp).
+  void begin_other(const Name& n);
+  void element_other(const Element& e);
 
   struct State;
   std::unique_ptr<State> s_;
