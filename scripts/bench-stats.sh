@@ -102,6 +102,35 @@ echo "atlas of 1M patches"
 run_case "atlas of 1M mesh patches (\`${ATLAS_SOURCE#"$STREAMS_DIR"/}\`, our Writer)" "$WORK/atlas.v3c"
 rm -f "$WORK/atlas.v3c"
 
+# Instructions (callgrind), which a busy machine does not disturb: of the null-sink parse and of
+# stats over the source repeated to 8 MiB and to 16 MiB. The difference is what each further
+# 8 MiB costs, without the fixed costs of starting up; its ratio is the per-byte slowdown.
+INSN_ROWS=""
+instructions() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$STATS_BENCH" "$1" "$2" 1 2>&1 |
+    sed -n 's/^==[0-9]*== Collected : //p'
+}
+if command -v valgrind >/dev/null; then
+  for source in "$LARGEST" "$SYNTAX"; do
+    rel="${source#"$STREAMS_DIR"/}"
+    echo "instructions: $rel"
+    "$MAKE_BIG" "$source" "$WORK/a.v3c" $((8 << 20)) >/dev/null
+    "$MAKE_BIG" "$source" "$WORK/b.v3c" $((16 << 20)) >/dev/null
+    na="$(instructions "$WORK/a.v3c" null)" nb="$(instructions "$WORK/b.v3c" null)"
+    sa="$(instructions "$WORK/a.v3c" stats)" sb="$(instructions "$WORK/b.v3c" stats)"
+    mb="$(awk -v a="$(stat -c %s "$WORK/a.v3c")" -v b="$(stat -c %s "$WORK/b.v3c")" \
+      'BEGIN {printf "%.1f", (b - a) / 1e6}')"
+    rm -f "$WORK/a.v3c" "$WORK/b.v3c"
+    INSN_ROWS+="| \`$rel\` | $mb | $(awk -v a="$na" -v b="$nb" 'BEGIN {printf "%.2f", (b - a) / 1e6}') | $(awk -v a="$sa" -v b="$sb" 'BEGIN {printf "%.2f", (b - a) / 1e6}') | **$(awk -v na="$na" -v nb="$nb" -v sa="$sa" -v sb="$sb" 'BEGIN {printf "%.2f", (sb - sa) / (nb - na)}')** |
+"
+  done
+  INSN_TABLE="| source | further MB | null-sink parse (M instructions) | stats (M instructions) | ratio |
+|---|---:|---:|---:|---:|
+$INSN_ROWS"
+else
+  INSN_TABLE="(not measured: valgrind is not installed; \`apt-get install valgrind\`)"
+fi
+
 if awk -v a="$WORST" -v t="$SLOWDOWN_TARGET" 'BEGIN {exit !(a <= t)}'; then
   SPEED_VERDICT="**met**: on inputs of 10 MB and more, stats takes at most $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
 else
@@ -131,6 +160,12 @@ Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).
 |---|---:|---:|---:|---:|---:|---:|
 $ROWS
 Target, at most 20% slower than the null-sink parse: $SPEED_VERDICT
+
+The same by instructions (callgrind, which other work on the machine does not disturb): each
+source repeated to 8 MiB and to 16 MiB, and what the further 8 MiB cost, without the fixed costs
+of starting up (loading, the caches of the bit allocation).
+
+$INSN_TABLE
 
 | source | peak RSS, 1/4 GiB (MiB) | peak RSS, 1 GiB (MiB) | growth (MiB) |
 |---|---:|---:|---:|

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -104,19 +106,18 @@ Status profile_tier_level(V& v, P& p) {
   TRY(v.u(8, "ptl_profile_reconstruction_idc", p.ptl_profile_reconstruction_idc,
           names::reconstruction));
   const bool vdmc = names::is_vdmc_toolset(p.ptl_profile_toolset_idc);
-  if (!names::is_specified_codec_group(p.ptl_profile_codec_group_idc, vdmc))
+  if (!names::is_specified_codec_group(p.ptl_profile_codec_group_idc, vdmc)) {
+    const unsigned idc = p.ptl_profile_codec_group_idc;
+    const std::string parts =
+        vdmc ? fmt::format(" (video {}, non-video {})", names::vdmc_video_codec_group(idc),
+                           names::vdmc_non_video_codec_group(idc))
+             : std::string();
     v.diagnose_at_file_bit(
         after_codec_group, Severity::error, "value-range",
-        "ptl_profile_codec_group_idc " + std::to_string(p.ptl_profile_codec_group_idc) +
-            (vdmc ? " (video " +
-                        std::to_string(
-                            names::vdmc_video_codec_group(p.ptl_profile_codec_group_idc)) +
-                        ", non-video " +
-                        std::to_string(
-                            names::vdmc_non_video_codec_group(p.ptl_profile_codec_group_idc)) +
-                        ")"
-                  : std::string()) +
-            " is reserved: the video sub-bitstreams are read as HEVC");
+        fmt::format("ptl_profile_codec_group_idc {}{} is reserved: the video sub-bitstreams are "
+                    "read as HEVC",
+                    idc, parts));
+  }
   if (vdmc) {
     TRY(v.u(1, "ptl_attribute_tier_flag", p.ptl_attribute_tier_flag));
     TRY(v.u(8, "ptl_attribute_level_idc", p.ptl_attribute_level_idc));
