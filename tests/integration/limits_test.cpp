@@ -176,8 +176,8 @@ TEST(DecoderLimits, APictureOverTheTimeLimitIsNamed) {
 // ---- the video parameter sets ----
 
 // s11's attribute video: FFmpeg's trace_headers reads num_short_term_ref_pic_sets 5 in its SPS
-// (and 3 sub-layers, num_tile_columns_minus1 0), so a count limit of 4 refuses the SPS, in the
-// decoder and in the analyzer, and one of 5 passes.
+// (after 3 sub-layers), so a count limit of 4 refuses the SPS, in the decoder and in the
+// analyzer, and one of 5 passes.
 TEST(VideoParameterSetLimits, TheCountLimitAppliesToTheListsOfAnSps) {
   V3C_REQUIRE_STREAMS();
   const auto data =
