@@ -181,8 +181,7 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, HevcP
     return {};
   }
   HevcNalUnitInfo info;
-  MemoryBudget budget{limits};
-  TRY(read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, &budget));
+  TRY(read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, limits));
   if (info.sps) memo.add(bytes, limits, *info.sps);
   return {};
 }

@@ -47,12 +47,13 @@ Status write_nal_unit(const VideoNalUnitHeader& header, TrailingBits trailing,
 
 Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offset,
                           HevcParameterSets& sets, HevcNalUnitInfo& info, Sink* sink,
-                          MemoryBudget* budget) {
+                          const Limits& limits) {
   info = {};
   BitReader bits(nal_unit);
   PositionMap map{file_offset * 8, {}};
   Reader r(bits, map, sink);
-  r.set_budget(budget);
+  MemoryBudget budget{limits};
+  r.set_budget(&budget);
   auto scope = r.scope("nal_unit", "ITU-T H.265 7.3.1.1");
   if (nal_unit.size() < kHeaderBytes)
     return r.fail("an HEVC NAL unit of " + std::to_string(nal_unit.size()) +

@@ -108,8 +108,7 @@ Status for_each_parameter_set(std::span<const std::span<const uint8_t>> nal_unit
   HevcParameterSets sets;
   for (const auto& nal : nal_units) {
     HevcNalUnitInfo info;
-    MemoryBudget budget{limits};
-    TRY(read_hevc_nal_unit(nal, 0, sets, info, nullptr, &budget));
+    TRY(read_hevc_nal_unit(nal, 0, sets, info, nullptr, limits));
     if (on(info)) break;
   }
   return {};

@@ -63,8 +63,7 @@ Status check_picture_limits(std::span<const std::span<const uint8_t>> nal_units,
     const std::span<const uint8_t> nal = nal_units[k];
     if (nal.size() < 2 || ((nal[0] >> 1) & 0x3f) != kHevcSpsNut) continue;
     HevcNalUnitInfo info;
-    MemoryBudget budget{limits};
-    if (Status st = read_hevc_nal_unit(nal, 0, sets, info, nullptr, &budget); !st.ok())
+    if (Status st = read_hevc_nal_unit(nal, 0, sets, info, nullptr, limits); !st.ok())
       return Status(Error{
           fmt::format("{}: NAL unit {}: cannot read the SPS: {}", what, k, st.error().message),
           {},

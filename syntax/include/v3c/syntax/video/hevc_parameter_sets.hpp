@@ -41,11 +41,11 @@ struct HevcNalUnitInfo {
 // header, and when it is an SPS or a PPS its RBSP into `sets` (a PPS is read with the SPS its
 // pps_seq_parameter_set_id names, if received). Fails when the header or the parameter set
 // cannot be read, or when bits follow its rbsp_trailing_bits; other NAL unit types are not read
-// past the header. The lists of the set are within the limits of `budget` (by default, its own
-// with the default limits), and charged to it.
+// past the header. The lists of the set are within `limits`, the set's memory charged on its
+// own.
 Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offset,
                           HevcParameterSets& sets, HevcNalUnitInfo& info, Sink* sink = nullptr,
-                          MemoryBudget* budget = nullptr);
+                          const Limits& limits = {});
 
 // The NAL unit (header, then the RBSP with emulation prevention) of an SPS or a PPS.
 Status write_hevc_sps_nal_unit(const VideoNalUnitHeader& header, const HevcSps& sps,
