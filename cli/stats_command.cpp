@@ -76,15 +76,19 @@ int stats_command(const std::vector<std::string>& argv) {
     }
     return result.fatal.ok() && result.errors.empty() ? kOk : kInvalid;
   }
-  std::string text;
+  // Text and CSV are written as they are made; the HTML report is one document.
+  bool written = true;
+  const analyzer::TextOut put = [&](std::string_view piece) {
+    written = std::fwrite(piece.data(), 1, piece.size(), out.file()) == piece.size() && written;
+  };
   if (format == "text") {
-    text = analyzer::stats_text(allocation, input.path());
+    analyzer::stats_text(allocation, input.path(), put);
   } else if (format == "csv") {
-    text = analyzer::stats_csv(allocation);
+    analyzer::stats_csv(allocation, put);
   } else {
-    text = analyzer::html_report(analyzer::stats_json(allocation, input.path()));
+    put(analyzer::html_report(analyzer::stats_json(allocation, input.path())));
   }
-  if (std::fwrite(text.data(), 1, text.size(), out.file()) != text.size() || !out.close()) {
+  if (!written || !out.close()) {
     print_error("cannot write " + out.name());
     return kIo;
   }

@@ -5,6 +5,7 @@
 #include "bit_allocation_state.hpp"
 #include "v3c/syntax/atlas/vdmc_patches.hpp"
 #include "v3c/syntax/atlas/vpcc_patches.hpp"
+#include "v3c/syntax/v3c/names.hpp"
 
 namespace v3c::analyzer {
 
@@ -36,6 +37,11 @@ std::optional<Component> component_of(uint64_t unit_type) {
     default:
       return std::nullopt;
   }
+}
+
+std::string unit_type_name(uint64_t unit_type) {
+  const char* name = names::v3c_unit_type(unit_type);
+  return name ? name : "V3C_RSVD_" + std::to_string(unit_type);
 }
 
 uint64_t FrameStats::total() const {
@@ -93,6 +99,7 @@ void BitAllocation::begin_other(const Name& n) {
     s.in_unit = true;
     s.unit_depth = depth;
     s.unit = UnitStats{};
+    s.unit_type_name.clear();
     s.unit_track = nullptr;
     s.unit.index = n.count ? static_cast<uint64_t>(n.sub[0]) : 0;
     s.resolve_depth = depth;  // the unit type names its node
@@ -169,7 +176,7 @@ void BitAllocation::end() {
     const uint64_t nal_bits = s.nal_split.bits();
     NalTypeStats& nt = s.nal_type_stats(s.unit.type, s.nal_type_value);
     if (nt.count == 0) {
-      nt.unit_type = s.unit.type_name;
+      nt.unit_type = s.unit_type_name;
       nt.nal_unit_type = s.nal_type;
     }
     nt.count++;
@@ -239,7 +246,7 @@ void BitAllocation::end() {
   } else if (s.in_unit && depth == s.unit_depth) {
     s.in_unit = false;
     UnitTypeStats& ut = by_unit_type_[s.unit.type];
-    ut.name = s.unit.type_name;
+    ut.name = s.unit_type_name;
     ut.units++;
     ut.split.add(s.unit.split);
     units_.push_back(s.unit);
@@ -301,7 +308,8 @@ void BitAllocation::element_other(const Element& e) {
     if (s.unit_header) {
       if (role == Role::vuh_unit_type) {
         s.unit.type = static_cast<uint8_t>(e.value);
-        s.unit.type_name = e.value_name ? e.value_name : "V3C_RSVD_" + std::to_string(e.value);
+        s.unit.type_known = true;
+        s.unit_type_name = unit_type_name(e.value);
       } else if (role == Role::vuh_atlas_id) {
         s.unit.atlas_id = static_cast<uint32_t>(e.value);
       } else if (role == Role::vuh_attribute_index) {
@@ -370,7 +378,7 @@ void BitAllocation::element_other(const Element& e) {
     if (!names_it) return;
     BitNode* parent = s.stack[s.resolve_depth - 1].node;
     BitNode* node =
-        parent->child(unit_level ? s.unit.type_name : s.nal_type,
+        parent->child(unit_level ? s.unit_type_name : s.nal_type,
                       unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
     node->count++;
     s.stack[s.resolve_depth].node = node;

@@ -1,9 +1,15 @@
 // The frames, pictures, groups and tables of the bit allocation, made of what the events left
 // (bit_allocation.hpp).
 #include <algorithm>
+#include <functional>
+#include <optional>
+#include <set>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "bit_allocation_state.hpp"
+#include "v3c/analyzer/output_order.hpp"
 
 namespace v3c::analyzer {
 
@@ -64,6 +70,16 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
   t.frames_before_unit += frames_in_unit;
 }
 
+// The row of the frame at output rank `rank`, made (with its number) if new.
+FrameStats& BitAllocation::frame_row(uint64_t rank) {
+  while (frames_.size() <= rank) {
+    FrameStats f;
+    f.frame = frames_.size();
+    frames_.push_back(f);
+  }
+  return frames_[rank];
+}
+
 void BitAllocation::finish(uint64_t file_bytes) {
   State& s = *s_;
   file_bytes_ = file_bytes;
@@ -73,29 +89,32 @@ void BitAllocation::finish(uint64_t file_bytes) {
   for (auto& [key, t] : s.tracks) {
     // NAL units after the last frame count with it (none: no frame carries them).
     if (t.pending && !t.frames.empty()) t.frames.back().bits += t.pending;
-    // Output order: by coded sequence and order count (decoding order breaks ties).
-    std::vector<size_t> order(t.frames.size());
-    for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-    if (!t.video)
-      std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-        return std::tie(t.frames[a].cvs, t.frames[a].order) <
-               std::tie(t.frames[b].cvs, t.frames[b].order);
-      });
-    if (frames_.size() < order.size()) {
-      const size_t old = frames_.size();
-      frames_.resize(order.size());
-      for (size_t i = old; i < frames_.size(); ++i) frames_[i].frame = i;
-    }
     const auto c = static_cast<size_t>(t.component);
-    for (size_t rank = 0; rank < order.size(); ++rank) {
-      const CodedFrame& coded = t.frames[order[rank]];
-      frames_[rank].bits[c] += coded.bits;
-      frames_[rank].present[c] = true;
-      frames_[rank].patches += coded.patches;
-      frames_[rank].submeshes += coded.submeshes;
-      frames_[rank].intra_mesh += coded.intra;
-      frames_[rank].random_access = frames_[rank].random_access && coded.irap;
-      frame_bits += t.frames[order[rank]].bits;
+    uint64_t rank = 0;
+    auto add = [&](size_t i) {
+      const CodedFrame coded = std::as_const(t.frames)[i];
+      FrameStats& f = frame_row(rank++);
+      f.bits[c] += coded.bits;
+      f.present[c] = true;
+      f.patches += coded.patches;
+      f.submeshes += coded.submeshes;
+      f.intra_mesh += coded.intra;
+      f.random_access = f.random_access && coded.irap;
+      frame_bits += coded.bits;
+    };
+    // Output order: a video track's frames are in it; a NAL sub-bitstream's go by coded
+    // sequence and order count.
+    if (t.video) {
+      for (size_t i = 0; i < t.frames.size(); ++i) add(i);
+    } else {
+      const Track& frames = t;
+      in_output_order(
+          t.frames.size(),
+          [&](size_t i) -> std::optional<std::pair<uint32_t, int64_t>> {
+            const CodedFrame& f = frames.frames[i];
+            return std::pair{f.cvs, f.order};
+          },
+          add);
     }
   }
   non_frame_bits_ = total_bits_ - frame_bits;
@@ -105,32 +124,33 @@ void BitAllocation::finish(uint64_t file_bytes) {
 void BitAllocation::add_patch_coherence() {
   patches_.finish();
   // Each atlas's frames in output order, as the tracks above rank them.
-  std::map<uint32_t, std::vector<const PatchFrame*>> by_atlas;
-  for (const PatchFrame& f : patches_.frames()) by_atlas[f.atlas_id].push_back(&f);
-  for (auto& [atlas, list] : by_atlas) {
-    std::stable_sort(list.begin(), list.end(), [](const PatchFrame* a, const PatchFrame* b) {
-      return std::tie(a->cvs, a->order) < std::tie(b->cvs, b->order);
-    });
-    if (frames_.size() < list.size()) {
-      const size_t old = frames_.size();
-      frames_.resize(list.size());
-      for (size_t i = old; i < frames_.size(); ++i) frames_[i].frame = i;
-    }
-    for (size_t rank = 0; rank < list.size(); ++rank) {
-      const PatchFrame& p = *list[rank];
-      FrameStats& f = frames_[rank];
-      f.new_patches += p.new_patches;
-      f.carried_patches += p.carried_patches;
-      auto add = [](std::optional<uint64_t>& to, uint64_t v) { to = to.value_or(0) + v; };
-      if (p.covered_area) {
-        add(f.frame_area, p.frame_width * p.frame_height);
-        add(f.covered_area, *p.covered_area);
-      }
-      if (p.attribute_covered_area) {
-        add(f.attribute_frame_area, p.attribute_frame_width * p.attribute_frame_height);
-        add(f.attribute_covered_area, *p.attribute_covered_area);
-      }
-    }
+  const RowStore<PatchFrame>& frames = patches_.frames();
+  std::set<uint32_t> atlases;
+  for (const PatchFrame& f : frames) atlases.insert(f.atlas_id);
+  for (const uint32_t atlas : atlases) {
+    uint64_t rank = 0;
+    in_output_order(
+        frames.size(),
+        [&](size_t i) -> std::optional<std::pair<uint32_t, int64_t>> {
+          const PatchFrame& p = frames[i];
+          if (p.atlas_id != atlas) return std::nullopt;
+          return std::pair{p.cvs, p.order};
+        },
+        [&](size_t i) {
+          const PatchFrame p = frames[i];
+          FrameStats& f = frame_row(rank++);
+          f.new_patches += p.new_patches;
+          f.carried_patches += p.carried_patches;
+          auto add = [](std::optional<uint64_t>& to, uint64_t v) { to = to.value_or(0) + v; };
+          if (p.covered_area) {
+            add(f.frame_area, p.frame_width * p.frame_height);
+            add(f.covered_area, *p.covered_area);
+          }
+          if (p.attribute_covered_area) {
+            add(f.attribute_frame_area, p.attribute_frame_width * p.attribute_frame_height);
+            add(f.attribute_covered_area, *p.attribute_covered_area);
+          }
+        });
   }
   for (const std::string& w : patches_.warnings()) warnings_.push_back(w);
 }
@@ -166,18 +186,24 @@ std::vector<SubmeshStats> BitAllocation::submeshes() const {
   return out;
 }
 
-std::vector<GroupStats> BitAllocation::groups() const {
+void BitAllocation::for_each_group(const std::function<void(const GroupStats&)>& visit) const {
   // A group starts at the first frame and at every random access point.
-  std::vector<GroupStats> out;
+  std::optional<GroupStats> g;
   for (const FrameStats& f : frames_) {
-    if (out.empty() || f.random_access) {
-      out.emplace_back();
-      out.back().first_frame = f.frame;
+    if (g && f.random_access) visit(*g);
+    if (!g || f.random_access) {
+      g = GroupStats{};
+      g->first_frame = f.frame;
     }
-    GroupStats& g = out.back();
-    g.frames++;
-    for (size_t c = 0; c < kComponents; ++c) g.bits[c] += f.bits[c];
+    g->frames++;
+    for (size_t c = 0; c < kComponents; ++c) g->bits[c] += f.bits[c];
   }
+  if (g) visit(*g);
+}
+
+std::vector<GroupStats> BitAllocation::groups() const {
+  std::vector<GroupStats> out;
+  for_each_group([&](const GroupStats& g) { out.push_back(g); });
   return out;
 }
 

@@ -49,7 +49,7 @@ constexpr bool is_irap(unsigned nal_unit_type) {
 struct Track {
   Component component = Component::atlas;
   bool video = false;
-  std::vector<CodedFrame> frames;
+  RowStore<CodedFrame> frames;
   uint64_t pending = 0;             // bits of NAL units waiting for the next frame
   uint64_t frames_before_unit = 0;  // video: frames of the earlier units of this track
   uint32_t last_lsb = 0;
@@ -99,6 +99,7 @@ struct BitAllocation::State {
   bool in_unit = false;
   size_t unit_depth = 0;
   UnitStats unit;
+  std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
   bool unit_header = false;
   size_t unit_header_depth = 0;
   // The NAL unit being read.

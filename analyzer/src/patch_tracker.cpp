@@ -113,7 +113,7 @@ namespace {
 
 // The frame's cover, once all its tiles are in.
 void close_frame(PatchFrame& f, std::vector<PatchRect>& rects, std::vector<PatchRect>& attribute,
-                 bool keep, std::vector<std::string>& warnings) {
+                 PatchFrameRects* keep, std::vector<std::string>& warnings) {
   if (f.covered_area) {
     f.covered_area = union_area(rects, f.frame_width, f.frame_height);
     if (*f.covered_area == UINT64_MAX) {
@@ -129,8 +129,8 @@ void close_frame(PatchFrame& f, std::vector<PatchRect>& rects, std::vector<Patch
     if (*f.attribute_covered_area == UINT64_MAX) f.attribute_covered_area.reset();
   }
   if (keep) {
-    f.rects = rects;
-    f.attribute_rects = attribute;
+    keep->rects = rects;
+    keep->attribute_rects = attribute;
   }
   rects.clear();
   attribute.clear();
@@ -189,9 +189,7 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     // A new atlas frame: close the one before.
     const uint64_t f = a.frames.frame_of(ath, nal_type, asps);
     if (f != a.last_frame) {
-      if (a.current != SIZE_MAX)
-        close_frame(frames_[a.current], a.rects, a.attribute_rects, options_.keep_rectangles,
-                    warnings_);
+      if (a.current != SIZE_MAX) close_current(a);
       const bool restart = a.last_frame != UINT64_MAX && nal_type >= 16 && nal_type <= 25;
       if (restart) ++a.cvs;
       PatchFrame pf;
@@ -204,7 +202,8 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
       if (!vdmc || !asps.vdmc.asve_displacement_id_present_flag) pf.covered_area = 0;
       a.current = frames_.size();
       a.last_frame = f;
-      frames_.push_back(std::move(pf));
+      frames_.push_back(pf);
+      if (options_.keep_rectangles) rectangles_.emplace_back();
     }
     PatchFrame& frame = frames_[a.current];
 
@@ -239,17 +238,15 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
         frame.new_patches++;
       }
       if (lineage == UINT64_MAX) {  // new, or its reference is not known: a lineage starts
-        lineage = lineage_frames_.size();
-        lineage_frames_.push_back(0);
-        lineage_last_.push_back(UINT64_MAX);
+        lineage = lineages_.size();
+        lineages_.push_back(Lineage{});
       }
-      const uint64_t global = a.current;
-      if (lineage_last_[lineage] != global) {
-        lineage_last_[lineage] = global;
-        lineage_frames_[lineage]++;
+      Lineage& lived = lineages_[lineage];
+      if (lived.last != a.current) {
+        lived.last = a.current;
+        lived.frames++;
       }
       frame.patches++;
-      if (vdmc && !attribute_tile) frame.lod_patches[lod]++;
       // In frame samples: moved by the tile's offset, clipped to the tile.
       std::optional<PatchRect> in_frame;
       if (place.known && tile_rect && place.size_x > 0 && place.size_y > 0 && place.pos_x >= 0 &&
@@ -394,20 +391,25 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
   }
 }
 
+void PatchTracker::close_current(Atlas& a) {
+  close_frame(frames_[a.current], a.rects, a.attribute_rects,
+              options_.keep_rectangles ? &rectangles_[a.current] : nullptr, warnings_);
+}
+
 void PatchTracker::finish() {
   for (auto& [id, a] : atlases_) {
     if (a->current == SIZE_MAX) continue;
-    close_frame(frames_[a->current], a->rects, a->attribute_rects, options_.keep_rectangles,
-                warnings_);
+    close_current(*a);
     a->current = SIZE_MAX;
   }
 }
 
 Lifespans PatchTracker::lifespans() const {
   Lifespans l;
-  l.lineages = lineage_frames_.size();
+  l.lineages = lineages_.size();
   uint64_t sum = 0;
-  for (uint32_t n : lineage_frames_) {
+  for (const Lineage& lineage : lineages_) {
+    const uint32_t n = lineage.frames;
     l.histogram[n]++;
     l.longest = std::max<uint64_t>(l.longest, n);
     sum += n;

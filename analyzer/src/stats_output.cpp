@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
+#include <string_view>
 
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/v3c/names.hpp"
@@ -53,7 +55,7 @@ Json tree_json(const BitNode& n) {
 Json unit_row(const UnitStats& u) {
   Json ju;
   ju["index"] = u.index;
-  ju["type"] = u.type_name;
+  ju["type"] = u.type_known ? unit_type_name(u.type) : std::string();
   ju["atlas_id"] = optional_number(u.atlas_id);
   ju["attribute_index"] = optional_number(u.attribute_index);
   ju["map_index"] = optional_number(u.map_index);
@@ -128,6 +130,20 @@ Json picture_row(const PictureStats& p) {
   jp["nal_units"] = p.picture.nal_count;
   jp["bits"] = p.picture.bits;
   return jp;
+}
+
+Json group_row(const GroupStats& g, const std::array<bool, kComponents>& present) {
+  return {{"first_frame", g.first_frame},
+          {"frames", g.frames},
+          {"bits", g.total()},
+          {"components", components_json(g.bits, present)}};
+}
+
+// Hands the text made so far on once it is long, so that it stays short.
+void put_when_full(std::string& text, const TextOut& put) {
+  if (text.size() < (size_t{1} << 16)) return;
+  put(text);
+  text.clear();
 }
 
 std::string percent(uint64_t part, uint64_t whole) {
@@ -207,11 +223,8 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
   j["frames"] = std::move(frames);
   j["non_frame_bits"] = a.non_frame_bits();
   Json groups = Json::array();
-  for (const GroupStats& g : a.groups())
-    groups.push_back({{"first_frame", g.first_frame},
-                      {"frames", g.frames},
-                      {"bits", g.total()},
-                      {"components", components_json(g.bits, present)}});
+  if (with_rows)
+    a.for_each_group([&](const GroupStats& g) { groups.push_back(group_row(g, present)); });
   j["groups"] = std::move(groups);
   if (present[static_cast<size_t>(Component::atlas)]) j["patch_coherence"] = coherence_json(a);
   Json lods = Json::array();
@@ -271,20 +284,27 @@ bool write_stats_json(const BitAllocation& a, const std::string& file_name, std:
     if (!first) text += std::string(",") + nl;
     first = false;
     text += indent + Json(key).dump() + (compact ? ":" : ": ");
-    // The per-unit, per-frame and per-picture arrays are written row by row.
-    size_t rows = 0;
-    std::function<Json(size_t)> row;
+    // The per-unit, per-frame, per-group and per-picture arrays are written row by row.
+    using Put = std::function<void(const Json&)>;
+    std::function<void(const Put&)> rows;
     if (key == "units") {
-      rows = a.units().size();
-      row = [&](size_t i) { return unit_row(a.units()[i]); };
+      rows = [&](const Put& put) {
+        for (const UnitStats& u : a.units()) put(unit_row(u));
+      };
     } else if (key == "frames") {
-      rows = a.frames().size();
-      row = [&](size_t i) { return frame_row(a.frames()[i], present); };
+      rows = [&](const Put& put) {
+        for (const FrameStats& f : a.frames()) put(frame_row(f, present));
+      };
+    } else if (key == "groups") {
+      rows = [&](const Put& put) {
+        a.for_each_group([&](const GroupStats& g) { put(group_row(g, present)); });
+      };
     } else if (key == "pictures") {
-      rows = a.pictures().size();
-      row = [&](size_t i) { return picture_row(a.pictures()[i]); };
+      rows = [&](const Put& put) {
+        for (const PictureStats& p : a.pictures()) put(picture_row(p));
+      };
     }
-    if (!row) {
+    if (!rows) {
       std::string v = value.dump(compact ? -1 : 2);
       if (!compact)
         for (size_t at = v.find('\n'); at != std::string::npos; at = v.find('\n', at + 3))
@@ -293,28 +313,43 @@ bool write_stats_json(const BitAllocation& a, const std::string& file_name, std:
       continue;
     }
     text += "[";
-    for (size_t i = 0; i < rows; ++i) {
-      text += (i ? std::string(",") : std::string()) + nl + indent + indent + row(i).dump();
+    size_t count = 0;
+    rows([&](const Json& row) {
+      text += (count++ ? std::string(",") : std::string()) + nl + indent + indent + row.dump();
       if (text.size() > (1u << 16)) ok = flush() && ok;
-    }
-    text += rows ? std::string(nl) + indent + "]" : "]";
+    });
+    text += count ? std::string(nl) + indent + "]" : "]";
   }
   text += nl;
   text += "}\n";
   return flush() && ok;
 }
 
-std::string stats_csv(const BitAllocation& a) {
+void stats_csv(const BitAllocation& a, const TextOut& put) {
   std::string out = "frame,component,bits\n";
   const auto present = a.components_present();
-  for (const FrameStats& f : a.frames())
+  for (const FrameStats& f : a.frames()) {
     for (size_t c = 0; c < kComponents; ++c)
       if (present[c])
         out += fmt::format("{},{},{}\n", f.frame, to_string(static_cast<Component>(c)), f.bits[c]);
-  return out;
+    put_when_full(out, put);
+  }
+  put(out);
+}
+
+std::string stats_csv(const BitAllocation& a) {
+  std::string text;
+  stats_csv(a, [&](std::string_view piece) { text += piece; });
+  return text;
 }
 
 std::string stats_text(const BitAllocation& a, const std::string& file_name) {
+  std::string text;
+  stats_text(a, file_name, [&](std::string_view piece) { text += piece; });
+  return text;
+}
+
+void stats_text(const BitAllocation& a, const std::string& file_name, const TextOut& put) {
   const uint64_t total = a.total_bits();
   std::string out = fmt::format("{}: {} bytes, {} bits\n\n", file_name, a.file_bytes(), total);
   out += fmt::format("{:<10} {:>6} {:>12} {:>8} {:>10} {:>10} {:>12}\n", "unit type", "units",
@@ -362,15 +397,30 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
                            counted ? std::to_string(f.intra_mesh.vertices) : "-");
       }
       out += "\n";
+      put_when_full(out, put);
     }
   }
   out += fmt::format("\n{} frames; {} bits in no frame (stream and unit headers, VPS)\n",
                      a.frames().size(), a.non_frame_bits());
-  const auto groups = a.groups();
-  if (groups.size() > 1 || (!groups.empty() && present[static_cast<size_t>(Component::atlas)]))
-    for (const GroupStats& g : groups)
-      out += fmt::format("group of frames {}..{}: {} bits\n", g.first_frame,
-                         g.first_frame + g.frames - 1, g.total());
+  // The groups when there are several, or one of an atlas.
+  std::optional<GroupStats> first_group;
+  bool several = false;
+  auto print = [&](const GroupStats& g) {
+    out += fmt::format("group of frames {}..{}: {} bits\n", g.first_frame,
+                       g.first_frame + g.frames - 1, g.total());
+    put_when_full(out, put);
+  };
+  a.for_each_group([&](const GroupStats& g) {
+    if (!first_group) {
+      first_group = g;
+      return;
+    }
+    if (!several) print(*first_group);
+    several = true;
+    print(g);
+  });
+  if (first_group && !several && present[static_cast<size_t>(Component::atlas)])
+    print(*first_group);
   if (present[static_cast<size_t>(Component::atlas)]) {
     const Lifespans l = a.patch_tracker().lifespans();
     out += fmt::format("patch lineages: {}, mean lifespan {:.2f} frames, longest {}\n", l.lineages,
@@ -381,7 +431,7 @@ std::string stats_text(const BitAllocation& a, const std::string& file_name) {
                        l.lod >= 0 ? std::to_string(l.lod) : std::string("inherited"), l.patches,
                        l.bits);
   for (const std::string& w : a.warnings()) out += "warning: " + w + "\n";
-  return out;
+  put(out);
 }
 
 }  // namespace v3c::analyzer

@@ -178,9 +178,12 @@ TEST(PatchCoherence, VdmcPatchesAsTheReferenceDecoderDerivesThem) {
     }
     // A frame's cover is the union of its patches' rectangles (none without coded placement:
     // displacement ids).
-    for (const PatchFrame& f : tracker.frames()) {
+    ASSERT_EQ(tracker.rectangles().size(), tracker.frames().size());
+    for (size_t row = 0; row < tracker.frames().size(); ++row) {
+      const PatchFrame f = tracker.frames()[row];
       if (!f.covered_area) continue;
-      EXPECT_EQ(*f.covered_area, union_area(f.rects, f.frame_width, f.frame_height));
+      EXPECT_EQ(*f.covered_area,
+                union_area(tracker.rectangles()[row].rects, f.frame_width, f.frame_height));
       EXPECT_LE(*f.covered_area, f.frame_width * f.frame_height);
     }
   }
@@ -235,16 +238,18 @@ TEST(PatchCoherence, VpccOccupancyLiesInsideThePatches) {
       });
       ASSERT_TRUE(st.ok()) << st.describe();
     });
-    // Atlas frames in output order (the occupancy pictures' order).
-    std::vector<const PatchFrame*> frames;
-    for (const PatchFrame& f : tracker.frames()) frames.push_back(&f);
-    std::stable_sort(frames.begin(), frames.end(), [](const PatchFrame* a, const PatchFrame* b) {
-      return std::tie(a->cvs, a->order) < std::tie(b->cvs, b->order);
+    // Atlas frames in output order (the occupancy pictures' order), with their rectangles.
+    std::vector<std::pair<PatchFrame, const PatchFrameRects*>> frames;
+    for (size_t row = 0; row < tracker.frames().size(); ++row)
+      frames.emplace_back(tracker.frames()[row], &tracker.rectangles().at(row));
+    std::stable_sort(frames.begin(), frames.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.first.cvs, a.first.order) < std::tie(b.first.cvs, b.first.order);
     });
     ASSERT_EQ(frames.size(), pictures.size());
     for (size_t i = 0; i < frames.size(); ++i) {
       SCOPED_TRACE("frame " + std::to_string(i));
-      const PatchFrame& f = *frames[i];
+      const PatchFrame& f = frames[i].first;
+      const std::vector<PatchRect>& rects = frames[i].second->rects;
       const Occupancy& o = pictures[i];
       ASSERT_GT(o.width, 0u);
       const uint64_t precision = f.frame_width / o.width;  // occupancy samples per atlas sample
@@ -256,7 +261,7 @@ TEST(PatchCoherence, VpccOccupancyLiesInsideThePatches) {
           if (!o.occupied[size_t{y} * o.width + x]) continue;
           ++occupied;
           const uint64_t ax = x * precision, ay = y * precision;
-          const bool inside = std::any_of(f.rects.begin(), f.rects.end(), [&](const PatchRect& r) {
+          const bool inside = std::any_of(rects.begin(), rects.end(), [&](const PatchRect& r) {
             return ax >= r.x && ax < r.x + r.width && ay >= r.y && ay < r.y + r.height;
           });
           outside += inside ? 0 : 1;
@@ -267,7 +272,7 @@ TEST(PatchCoherence, VpccOccupancyLiesInsideThePatches) {
       // The patches' cover holds every occupied sample, and is no more than the frame.
       EXPECT_GE(*f.covered_area, occupied * precision * precision);
       EXPECT_LE(*f.covered_area, f.frame_width * f.frame_height);
-      EXPECT_EQ(*f.covered_area, union_area(f.rects, f.frame_width, f.frame_height));
+      EXPECT_EQ(*f.covered_area, union_area(rects, f.frame_width, f.frame_height));
     }
   }
 }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "v3c/analyzer/patch_tracker.hpp"
+#include "v3c/analyzer/row_store.hpp"
 #include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/parser/vps_store.hpp"
 #include "v3c/syntax/limits.hpp"
@@ -66,11 +68,13 @@ enum class Component : uint8_t {
 constexpr size_t kComponents = 8;
 const char* to_string(Component c);
 std::optional<Component> component_of(uint64_t unit_type);
+// "V3C_AVD", or "V3C_RSVD_<code>" for a reserved code.
+std::string unit_type_name(uint64_t unit_type);
 
 struct UnitStats {
   uint64_t index = 0;
-  uint8_t type = 0;
-  std::string type_name;
+  uint8_t type = 0;         // vuh_unit_type (unit_type_name)
+  bool type_known = false;  // false: the unit ends before its vuh_unit_type
   std::optional<uint32_t> atlas_id, attribute_index, map_index;
   uint64_t byte_offset = 0;
   BitSplit split;
@@ -198,22 +202,26 @@ class BitAllocation final : public Sink {
   uint64_t sample_stream_header_bits() const { return stream_header_bits_; }
   uint64_t non_frame_bits() const { return non_frame_bits_; }
   const BitNode& tree() const { return *root_; }
-  const std::vector<UnitStats>& units() const { return units_; }
+  // The rows, one per unit, frame and picture (paged: memory does not grow with the stream).
+  const RowStore<UnitStats>& units() const { return units_; }
   const std::map<uint8_t, UnitTypeStats>& by_unit_type() const { return by_unit_type_; }
   std::vector<NalTypeStats> by_nal_unit_type() const;
-  const std::vector<FrameStats>& frames() const { return frames_; }
+  const RowStore<FrameStats>& frames() const { return frames_; }
   std::array<bool, kComponents> components_present() const;
-  const std::vector<PictureStats>& pictures() const { return pictures_; }
+  const RowStore<PictureStats>& pictures() const { return pictures_; }
   std::vector<PatchModeStats> patch_modes() const;
   std::vector<TileStats> tiles() const;
   std::vector<SubmeshStats> submeshes() const;
-  std::vector<GroupStats> groups() const;
+  // The groups of frames, in order, made from the frames as they are visited (no list kept).
+  void for_each_group(const std::function<void(const GroupStats&)>& visit) const;
+  std::vector<GroupStats> groups() const;  // all of them (for_each_group keeps none)
   std::vector<LodStats> lods() const;
   const PatchTracker& patch_tracker() const { return patches_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void add_patch_coherence();  // finish(): the tracker's figures into frames_
+  FrameStats& frame_row(uint64_t rank);
   // The events the fast paths of begin() and element() leave (bit_allocation.cpp).
   void begin_other(const Name& n);
   void element_other(const Element& e);
@@ -221,10 +229,10 @@ class BitAllocation final : public Sink {
   struct State;
   std::unique_ptr<State> s_;
   std::unique_ptr<BitNode> root_;
-  std::vector<UnitStats> units_;
+  RowStore<UnitStats> units_;
   std::map<uint8_t, UnitTypeStats> by_unit_type_;  // by vuh_unit_type
-  std::vector<FrameStats> frames_;
-  std::vector<PictureStats> pictures_;
+  RowStore<FrameStats> frames_;
+  RowStore<PictureStats> pictures_;
   PatchTracker patches_;
   std::vector<std::string> warnings_;
   uint64_t total_bits_ = 0;

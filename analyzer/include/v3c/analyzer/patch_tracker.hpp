@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "v3c/analyzer/row_store.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c::analyzer {
@@ -38,8 +39,10 @@ struct PatchFrame {
   // V-DMC attribute tiles: the frame of attribute 0 and the area its patches cover.
   uint64_t attribute_frame_width = 0, attribute_frame_height = 0;
   std::optional<uint64_t> attribute_covered_area;
-  std::map<uint32_t, uint64_t> lod_patches;  // V-DMC patches by level of detail
-  // With keep_rectangles: the geometry and attribute rectangles, in frame samples.
+};
+
+// With Options::keep_rectangles: a frame's geometry and attribute rectangles, in frame samples.
+struct PatchFrameRects {
   std::vector<PatchRect> rects, attribute_rects;
 };
 
@@ -68,7 +71,7 @@ struct PatchLink {
 class PatchTracker {
  public:
   struct Options {
-    bool keep_rectangles = false;  // PatchFrame::rects (tests, reports)
+    bool keep_rectangles = false;  // rectangles() (tests)
     bool keep_links = false;       // links()
   };
   PatchTracker();
@@ -82,19 +85,27 @@ class PatchTracker {
   // After the last unit: the cover of each atlas's last frame.
   void finish();
 
-  // Atlas frames in decoding order, atlas after atlas as they came.
-  const std::vector<PatchFrame>& frames() const { return frames_; }
+  // Atlas frames in decoding order, atlas after atlas as they came (paged: memory does not grow
+  // with the stream's length).
+  const RowStore<PatchFrame>& frames() const { return frames_; }
+  // With keep_rectangles, by row of frames().
+  const std::vector<PatchFrameRects>& rectangles() const { return rectangles_; }
   Lifespans lifespans() const;
   const std::vector<PatchLink>& links() const { return links_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   struct Atlas;
+  void close_current(Atlas& a);  // the cover of a's current frame
   Options options_;
   std::map<uint32_t, std::unique_ptr<Atlas>> atlases_;
-  std::vector<PatchFrame> frames_;
-  std::vector<uint32_t> lineage_frames_;  // by lineage id: frames lived
-  std::vector<uint64_t> lineage_last_;    // by lineage id: the frames_ row it was last seen in
+  RowStore<PatchFrame> frames_;
+  std::vector<PatchFrameRects> rectangles_;
+  struct Lineage {
+    uint32_t frames = 0;         // frames lived
+    uint64_t last = UINT64_MAX;  // the frames_ row it was last seen in
+  };
+  RowStore<Lineage> lineages_;  // by lineage id
   std::vector<PatchLink> links_;
   std::vector<std::string> warnings_;
 };

@@ -7,6 +7,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "v3c/analyzer/bit_allocation.hpp"
@@ -28,16 +29,21 @@ AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const 
 
 constexpr int kStatsSchemaVersion = 1;
 
-// The whole document; without rows, "units", "frames" and "pictures" are empty arrays.
+// The whole document; without rows, "units", "frames", "groups" and "pictures" are empty
+// arrays.
 nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& file_name,
                                   bool with_rows = true);
 // The same document written as it is made, row by row (memory: one row, not the document).
 // False when writing failed.
 bool write_stats_json(const BitAllocation& a, const std::string& file_name, std::FILE* out,
                       bool compact);
+// Text as it is made, in pieces (memory: a few rows, not the text).
+using TextOut = std::function<void(std::string_view)>;
 // One row per frame and component: frame,component,bits.
+void stats_csv(const BitAllocation& a, const TextOut& out);
 std::string stats_csv(const BitAllocation& a);
 // Tables for a terminal.
+void stats_text(const BitAllocation& a, const std::string& file_name, const TextOut& out);
 std::string stats_text(const BitAllocation& a, const std::string& file_name);
 
 }  // namespace v3c::analyzer
