@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 
 #include "v3c/analyzer/bit_allocation.hpp"
 
@@ -107,7 +108,7 @@ class NameTable {
   };
   std::unordered_map<const char*, Info> by_address_;  // nodes never move: Info* stay valid
   std::unordered_map<std::string_view, const char*> by_text_;
-  static constexpr unsigned kCacheBits = 8;
+  static constexpr unsigned kCacheBits = 11;
   std::array<Slot, size_t{1} << kCacheBits> cache_{};
 };
 
@@ -137,7 +138,7 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
-// A direct-mapped cache of (structure node, scope or element name as the event gives it) -> the
+// A cache of (structure node, scope or element name as the event gives it) -> the
 // name's role and canonical address and, for a name of no role, its roll-up node: one lookup
 // for most events, which are payload structures and elements of no role repeating structure
 // after structure. (One cache for scopes, one for elements: the nodes' kinds differ.)
@@ -150,16 +151,27 @@ class NodeCache {
     const char* canonical = nullptr;
     BitNode* node = nullptr;  // when role is none
   };
-  // The entry of (parent, name): a miss leaves it holding another pair, for the caller to fill.
+  // The entry of (parent, name): a miss gives an empty entry, for the caller to fill. Two ways a
+  // set, the one used last first: the few hundred pairs of a stream's syntax would otherwise
+  // collide in pairs (a birthday bound) and miss structure after structure.
   Entry& operator()(const BitNode* parent, const char* name) {
     const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
                        (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
-    return slots_[h >> (64 - kBits)];
+    std::array<Entry, 2>& set = sets_[h >> (64 - kBits)];
+    if (set[0].parent == parent && set[0].name == name) [[likely]]
+      return set[0];
+    if (set[1].parent == parent && set[1].name == name) {
+      std::swap(set[0], set[1]);
+      return set[0];
+    }
+    set[1] = set[0];
+    set[0] = Entry{};
+    return set[0];
   }
 
  private:
-  static constexpr unsigned kBits = 11;
-  std::array<Entry, size_t{1} << kBits> slots_{};
+  static constexpr unsigned kBits = 10;
+  std::array<std::array<Entry, 2>, size_t{1} << kBits> sets_{};
 };
 
 }  // namespace v3c::analyzer::detail

@@ -133,56 +133,108 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
   return slice_segment_header_start(r, s, nal.header.nal_unit_type, sets);
 }
 
-// An SPS is re-sent unchanged in unit after unit and at every IRAP: the last few read are kept
-// with their NAL unit's bytes (and the limits they were read within), and one that comes again
-// is copied instead of read again. (A PPS is not: how it reads depends on its SPS.)
-class SpsMemo {
+// SPSs and PPSs are re-sent unchanged in unit after unit and at every IRAP: the last few read
+// are kept with their NAL unit's bytes (and the limits they were read within), and one that
+// comes again is copied instead of read again. How a PPS reads depends on its SPS, so a PPS is
+// kept with the SPS it was read with (the serial number of that SPS's entry) and taken only
+// when the same SPS is in its slot.
+class ParameterSetMemo {
  public:
-  const HevcSps* find(std::span<const uint8_t> nal_unit, const Limits& limits) const {
-    for (const Entry& e : entries_)
-      if (e.max_count == limits.max_count && e.max_memory == limits.max_memory &&
-          std::equal(e.nal_unit.begin(), e.nal_unit.end(), nal_unit.begin(), nal_unit.end()))
-        return &e.sps;
-    return nullptr;
-  }
-  void add(std::span<const uint8_t> nal_unit, const Limits& limits, const HevcSps& sps) {
-    Entry& e = entries_.size() < kEntries ? entries_.emplace_back() : entries_[next_];
-    next_ = (next_ + 1) % kEntries;
-    e.nal_unit.assign(nal_unit.begin(), nal_unit.end());
-    e.max_count = limits.max_count;
-    e.max_memory = limits.max_memory;
-    e.sps = sps;
-  }
-
- private:
-  static constexpr size_t kEntries = 4;
+  template <class Set>
   struct Entry {
     std::vector<uint8_t> nal_unit;
     uint64_t max_count = 0;
     uint64_t max_memory = 0;
-    HevcSps sps;
+    uint64_t serial = 0;      // of this entry (SPSs)
+    uint32_t sps_id = 0;      // the SPS slot it was read with (PPSs)
+    uint64_t sps_serial = 0;  //   and that SPS's serial; 0: none was there
+    Set set;
   };
-  std::vector<Entry> entries_;
-  size_t next_ = 0;
+
+  const Entry<HevcSps>* find_sps(std::span<const uint8_t> nal_unit, const Limits& limits) const {
+    return find(sps_, nal_unit, limits);
+  }
+  const Entry<HevcPps>* find_pps(std::span<const uint8_t> nal_unit, const Limits& limits,
+                                 const std::array<uint64_t, 16>& sps_serials) const {
+    const Entry<HevcPps>* e = find(pps_, nal_unit, limits);
+    return e && e->sps_serial == sps_serials[e->sps_id] ? e : nullptr;
+  }
+  const Entry<HevcSps>& add_sps(std::span<const uint8_t> nal_unit, const Limits& limits,
+                                const HevcSps& sps) {
+    Entry<HevcSps>& e = add(sps_, sps_next_, nal_unit, limits);
+    e.serial = ++serials_;
+    e.set = sps;
+    return e;
+  }
+  void add_pps(std::span<const uint8_t> nal_unit, const Limits& limits, const HevcPps& pps,
+               const std::array<uint64_t, 16>& sps_serials) {
+    Entry<HevcPps>& e = add(pps_, pps_next_, nal_unit, limits);
+    e.sps_id = pps.pps_seq_parameter_set_id & 15u;
+    e.sps_serial = sps_serials[e.sps_id];
+    e.set = pps;
+  }
+
+ private:
+  static constexpr size_t kEntries = 4;
+  template <class Set>
+  static const Entry<Set>* find(const std::vector<Entry<Set>>& entries,
+                                std::span<const uint8_t> nal_unit, const Limits& limits) {
+    for (const Entry<Set>& e : entries)
+      if (e.max_count == limits.max_count && e.max_memory == limits.max_memory &&
+          std::equal(e.nal_unit.begin(), e.nal_unit.end(), nal_unit.begin(), nal_unit.end()))
+        return &e;
+    return nullptr;
+  }
+  template <class Set>
+  static Entry<Set>& add(std::vector<Entry<Set>>& entries, size_t& next,
+                         std::span<const uint8_t> nal_unit, const Limits& limits) {
+    Entry<Set>& e = entries.size() < kEntries ? entries.emplace_back() : entries[next];
+    next = (next + 1) % kEntries;
+    e.nal_unit.assign(nal_unit.begin(), nal_unit.end());
+    e.max_count = limits.max_count;
+    e.max_memory = limits.max_memory;
+    return e;
+  }
+  std::vector<Entry<HevcSps>> sps_;
+  std::vector<Entry<HevcPps>> pps_;
+  size_t sps_next_ = 0, pps_next_ = 0;
+  uint64_t serials_ = 0;
 };
 
-// An SPS or a PPS into `sets`; `header_offset`: where its NAL unit header is in the
+// The parameter sets of one sub-bitstream, and which memo entry each SPS slot holds.
+struct ParameterSets {
+  HevcParameterSets sets;
+  std::array<uint64_t, 16> sps_serials{};  // 0: an SPS not from the memo, or none
+  std::vector<uint8_t> scratch;            // a NAL unit, header and payload
+};
+
+// An SPS or a PPS into `ps`; `header_offset`: where its NAL unit header is in the
 // sub-bitstream.
-Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, HevcParameterSets& sets,
-                          SpsMemo& memo, const Limits& limits) {
+Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, ParameterSets& ps,
+                          ParameterSetMemo& memo, const Limits& limits) {
   BitWriter head;
   Writer w(&head);
   TRY(video_nal_unit_header(w, nal.header, VideoCodec::hevc));
-  std::vector<uint8_t> bytes = head.take();
+  std::vector<uint8_t>& bytes = ps.scratch;
+  bytes.assign(head.buffer().begin(), head.buffer().end());
   bytes.insert(bytes.end(), nal.payload.view().begin(), nal.payload.view().end());
-  const bool sps = nal.header.nal_unit_type == kHevcSpsNut;
-  if (const HevcSps* known = sps ? memo.find(bytes, limits) : nullptr) {
-    sets.sps[known->sps_seq_parameter_set_id] = *known;
+  if (nal.header.nal_unit_type == kHevcSpsNut) {
+    if (const auto* known = memo.find_sps(bytes, limits)) {
+      const uint32_t id = known->set.sps_seq_parameter_set_id;
+      ps.sets.sps[id] = known->set;
+      ps.sps_serials[id] = known->serial;
+      return {};
+    }
+  } else if (const auto* known = memo.find_pps(bytes, limits, ps.sps_serials)) {
+    ps.sets.pps[known->set.pps_pic_parameter_set_id] = known->set;
     return {};
   }
   HevcNalUnitInfo info;
-  TRY(read_hevc_nal_unit(bytes, header_offset, sets, info, nullptr, limits));
-  if (info.sps) memo.add(bytes, limits, *info.sps);
+  TRY(read_hevc_nal_unit(bytes, header_offset, ps.sets, info, nullptr, limits));
+  if (info.sps)
+    ps.sps_serials[info.sps->sps_seq_parameter_set_id] =
+        memo.add_sps(bytes, limits, *info.sps).serial;
+  if (info.pps) memo.add_pps(bytes, limits, *info.pps, ps.sps_serials);
   return {};
 }
 
@@ -255,7 +307,7 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
 // Groups the NAL units into pictures as they come (7.4.2.4.4).
 class PictureGrouper {
  public:
-  PictureGrouper(std::vector<VideoPicture>& out, HevcParameterSets& sets, SpsMemo& memo,
+  PictureGrouper(std::vector<VideoPicture>& out, ParameterSets& sets, ParameterSetMemo& memo,
                  const Limits& limits)
       : out_(out), sets_(sets), memo_(memo), limits_(limits) {}
 
@@ -285,7 +337,8 @@ class PictureGrouper {
   Status add_slice_segment(const VideoNalUnit& nal, size_t index, uint64_t payload_offset) {
     const uint8_t t = nal.header.nal_unit_type;
     SliceSegmentHeaderStart sh;
-    TRY(in_nal_unit(read_slice_segment_header(nal, index, payload_offset, sets_, sh), index, t));
+    TRY(in_nal_unit(read_slice_segment_header(nal, index, payload_offset, sets_.sets, sh), index,
+                    t));
     if (!sh.first_slice_segment_in_pic_flag) {
       if (out_.empty())
         return in_nal_unit(Status(Error{"the first slice segment of the sub-bitstream has "
@@ -307,8 +360,8 @@ class PictureGrouper {
   }
 
   std::vector<VideoPicture>& out_;
-  HevcParameterSets& sets_;
-  SpsMemo& memo_;
+  ParameterSets& sets_;
+  ParameterSetMemo& memo_;
   const Limits& limits_;
   PocState poc_;
   // The first NAL unit that starts an access unit since the last VCL NAL unit, if any.
@@ -347,10 +400,11 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
                             " video sub-bitstream: not supported (only HEVC is)",
                         "", 0});
   // The parameter sets take some 37 KB: made once a thread, emptied for each sub-bitstream.
-  thread_local HevcParameterSets sets;
-  thread_local SpsMemo memo;  // kept from sub-bitstream to sub-bitstream
-  for (auto& sps : sets.sps) sps.reset();
-  for (auto& pps : sets.pps) pps.reset();
+  thread_local ParameterSets sets;
+  thread_local ParameterSetMemo memo;  // kept from sub-bitstream to sub-bitstream
+  for (auto& sps : sets.sets.sps) sps.reset();
+  for (auto& pps : sets.sets.pps) pps.reset();
+  sets.sps_serials = {};
   PictureGrouper grouper(out, sets, memo, limits);
   uint64_t offset = 0;
   for (size_t i = 0; i < video.nal_units.size(); ++i) {

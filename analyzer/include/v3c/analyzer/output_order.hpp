@@ -18,7 +18,7 @@ namespace v3c::analyzer {
 // the keys, decoding order breaking ties: a stable sort by key, in bounded memory. Frames come
 // close to their output order (a decoder's reorder depth), so a window of `window_rows` rows
 // sorts them, which a first pass checks; a stream that reorders further is sorted whole (its
-// rows' indices in memory). True when the window sorted them.
+// rows' indices in memory). True when they were in order or the window sorted them.
 template <class Key, class Emit>
 bool in_output_order(size_t n, const Key& key, const Emit& emit, size_t window_rows = 1024) {
   using Entry = std::tuple<uint32_t, int64_t, size_t>;
@@ -43,6 +43,20 @@ bool in_output_order(size_t n, const Key& key, const Emit& emit, size_t window_r
       if (!pop()) return false;
     return true;
   };
+  // Most streams (all intra, low delay) need no reordering at all.
+  bool sorted = true;
+  std::optional<std::pair<uint32_t, int64_t>> previous;
+  for (size_t i = 0; i < n && sorted; ++i) {
+    const std::optional<std::pair<uint32_t, int64_t>> k = key(i);
+    if (!k) continue;
+    sorted = !previous || !(*k < *previous);
+    previous = k;
+  }
+  if (sorted) {
+    for (size_t i = 0; i < n; ++i)
+      if (key(i)) emit(i);
+    return true;
+  }
   if (windowed(false)) {
     (void)windowed(true);
     return true;
