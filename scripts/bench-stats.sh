@@ -14,7 +14,8 @@
 # allocation (bench/stats_bench.cpp), their ratio, and the peak RSS of `v3c stats --format json`
 # (/usr/bin/time -v). The parser alone is timed twice: with no sink (it then makes no events at
 # all) and with a sink that ignores every event ("parse with a null sink", the issue's baseline).
-# Writes docs/benchmarks-stats.md.
+# Writes docs/benchmarks-stats.md; V3C_BENCH_NOTE (optional) is added to its line on the machine
+# (say, what else ran).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -154,7 +155,7 @@ parser with a sink that ignores every event (the null sink), and by the bit allo
 input); \`v3c stats FILE --format json -o /dev/null\` gives the peak RSS (\`/usr/bin/time -v\`).
 Ratio = stats time / null-sink parse time (1.00: no cost over parsing).
 
-Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).
+Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).${V3C_BENCH_NOTE:+ $V3C_BENCH_NOTE}
 
 | input | MB | parse, no sink (MB/s) | parse, null sink (MB/s) | stats (MB/s) | ratio | v3c stats peak RSS (MiB) |
 |---|---:|---:|---:|---:|---:|---:|
@@ -171,8 +172,9 @@ $INSN_TABLE
 |---|---:|---:|---:|
 $MEM_ROWS
 Target, memory independent of length: $MEM_VERDICT
-The report keeps one row per V3C unit, frame and video picture (some 100 bytes each); the
-roll-up tree, NAL unit types, patch modes, tiles and submeshes are bounded by the syntax, not the
-length.
+The rows (one per V3C unit, coded frame, video picture, frame and patch lineage) are kept in
+pages, 16 of 64 KiB a table in memory and the rest in a temporary file; the roll-up tree, NAL
+unit types, patch modes, tiles and submeshes are bounded by the syntax, not the length
+(docs/stats.md, "Memory").
 MD
 echo "wrote $OUT_MD"

@@ -65,7 +65,14 @@ using detail::Scope;
 using detail::Track;
 using detail::TrackKey;
 
-BitAllocation::BitAllocation() : s_(std::make_unique<State>()), root_(std::make_unique<BitNode>()) {
+BitAllocation::BitAllocation(RowPaging paging)
+    : s_(std::make_unique<State>()),
+      root_(std::make_unique<BitNode>()),
+      units_(paging),
+      frames_(paging),
+      pictures_(paging),
+      patches_(PatchTracker::Options{false, false, paging}) {
+  s_->paging = paging;
   root_->name = "file";
   root_->kind = BitNode::Kind::file;
   root_->count = 1;

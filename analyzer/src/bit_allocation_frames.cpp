@@ -27,8 +27,8 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
   const auto component = component_of(u.type);
   if (!component || !is_video_unit(u.type)) return;
 
-  Track& t = s.tracks[TrackKey{u.type, u.atlas_id.value_or(0), u.attribute_index.value_or(0),
-                               u.map_index.value_or(0)}];
+  Track& t = s.track_at(TrackKey{u.type, u.atlas_id.value_or(0), u.attribute_index.value_or(0),
+                                 u.map_index.value_or(0)});
   t.component = *component;
   t.video = true;
   std::vector<VideoPicture> pictures;
@@ -107,11 +107,10 @@ void BitAllocation::finish(uint64_t file_bytes) {
     if (t.video) {
       for (size_t i = 0; i < t.frames.size(); ++i) add(i);
     } else {
-      const Track& frames = t;
       in_output_order(
           t.frames.size(),
           [&](size_t i) -> std::optional<std::pair<uint32_t, int64_t>> {
-            const CodedFrame& f = frames.frames[i];
+            const CodedFrame& f = std::as_const(t.frames)[i];  // read only: the page stays clean
             return std::pair{f.cvs, f.order};
           },
           add);

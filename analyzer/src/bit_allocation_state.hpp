@@ -144,13 +144,24 @@ struct BitAllocation::State {
   // The unit's track, looked up once a unit.
   Track& track() {
     if (unit_track) return *unit_track;
-    Track& t = tracks[track_key()];
+    Track& t = track_at(track_key());
     t.component = component_of(unit.type).value_or(Component::atlas);
     t.video = is_video_unit(unit.type);
     unit_track = &t;
     return t;
   }
   Track* unit_track = nullptr;  // std::map nodes do not move
+  // The track of `key`, made (its frames paging as the rows do) if new.
+  Track& track_at(const TrackKey& key) {
+    auto it = tracks.find(key);
+    if (it == tracks.end()) {
+      Track t;
+      t.frames = RowStore<detail::CodedFrame>(paging);
+      it = tracks.emplace(key, std::move(t)).first;
+    }
+    return it->second;
+  }
+  RowPaging paging;
 
   // The NAL unit type table row of this unit type and NAL unit type, looked up once.
   NalTypeStats& nal_type_stats(uint8_t unit_type, unsigned nal_unit_type) {

@@ -106,7 +106,8 @@ struct PatchTracker::Atlas {
 };
 
 PatchTracker::PatchTracker() : PatchTracker(Options{}) {}
-PatchTracker::PatchTracker(Options options) : options_(options) {}
+PatchTracker::PatchTracker(Options options)
+    : options_(options), frames_(options.paging), lineages_(options.paging) {}
 PatchTracker::~PatchTracker() = default;
 
 namespace {

@@ -138,7 +138,7 @@ TEST(PatchCoherence, VdmcPatchesAsTheReferenceDecoderDerivesThem) {
     if (!stream || !tile_log || !fs::exists(dir.path() / "decoder.log")) continue;
     SCOPED_TRACE(stream->string());
     ++streams;
-    PatchTracker tracker(PatchTracker::Options{true, true});
+    PatchTracker tracker(PatchTracker::Options{true, true, {}});
     track(*stream, tracker);
     const auto logged = read_decoder_log(dir.path() / "decoder.log");
     const auto tiles = read_tiles(*tile_log);
@@ -216,7 +216,7 @@ TEST(PatchCoherence, VpccOccupancyLiesInsideThePatches) {
   V3C_REQUIRE_STREAMS();
   for (const char* name : {"bunny_vox9_AI_2f.vpcc", "bunny_vox9_RA_4f.vpcc"}) {
     SCOPED_TRACE(name);
-    PatchTracker tracker(PatchTracker::Options{true, false});
+    PatchTracker tracker(PatchTracker::Options{true, false, {}});
     // The occupancy pictures, each as the set of its occupied samples' rows.
     struct Occupancy {
       uint32_t width = 0, height = 0;

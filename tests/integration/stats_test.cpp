@@ -349,6 +349,29 @@ TEST(Stats, TruncatedStreamsStillAddUp) {
   }
 }
 
+// The rows page to a temporary file on long streams: with pages of one row and two of them in
+// memory, every stream gives the same document, text and CSV as with the whole tables in memory
+// (which the tests above check against the MANIFEST and the reference traces).
+TEST(Stats, PagingTheRowsChangesNothing) {
+  V3C_REQUIRE_STREAMS();
+  for (const fs::path& path : test::all_v3c_streams()) {
+    SCOPED_TRACE(path.string());
+    BitAllocation whole, paged(RowPaging{1, 2});
+    for (BitAllocation* a : {&whole, &paged}) {
+      InputFile input;
+      ASSERT_TRUE(input.open(path.string()).ok());
+      (void)analyze_stream(input, *a);
+    }
+    EXPECT_FALSE(whole.frames().spilled());
+    if (paged.frames().size() > 2) {
+      EXPECT_TRUE(paged.frames().spilled());
+    }
+    EXPECT_EQ(stats_json(paged, "s"), stats_json(whole, "s"));
+    EXPECT_EQ(stats_text(paged, "s"), stats_text(whole, "s"));
+    EXPECT_EQ(stats_csv(paged), stats_csv(whole));
+  }
+}
+
 TEST(Stats, CliFormats) {
   V3C_REQUIRE_STREAMS();
   const fs::path stream = test::streams_dir() / "vdmc/s3_ld_inter_gvd/s3_ld_inter_gvd.vdmc";

@@ -19,7 +19,7 @@ struct Row {
 };
 
 // Pages of 3 rows, 2 of them in memory: nearly every access in these tests pages.
-RowStore<Row> tiny_store() { return RowStore<Row>(3 * sizeof(Row), 2); }
+RowStore<Row> tiny_store() { return RowStore<Row>(RowPaging{3 * sizeof(Row), 2}); }
 
 TEST(RowStore, HoldsWhatAVectorHoldsUnderRandomAccess) {
   RowStore<Row> store = tiny_store();

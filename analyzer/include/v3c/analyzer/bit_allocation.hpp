@@ -179,7 +179,8 @@ struct SubmeshStats {
 
 class BitAllocation final : public Sink {
  public:
-  BitAllocation();
+  // `paging`: how the rows page (tests page often to check that paging changes nothing).
+  explicit BitAllocation(RowPaging paging = {});
   ~BitAllocation() override;
 
   void begin(const Name& n) override;

@@ -73,6 +73,7 @@ class PatchTracker {
   struct Options {
     bool keep_rectangles = false;  // rectangles() (tests)
     bool keep_links = false;       // links()
+    RowPaging paging;              // of frames() and the lineages
   };
   PatchTracker();
   explicit PatchTracker(Options options);

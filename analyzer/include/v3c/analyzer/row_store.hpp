@@ -14,18 +14,21 @@
 
 namespace v3c::analyzer {
 
+// How a store pages: the defaults keep at most 1 MiB of a store in memory; tests make pages
+// small to page often.
+struct RowPaging {
+  size_t page_bytes = size_t{1} << 16;
+  size_t resident_pages = 16;  // at least 2
+};
+
 template <class T>
 class RowStore {
   static_assert(std::is_trivially_copyable_v<T>, "rows go to a file as bytes");
 
  public:
-  static constexpr size_t kPageBytes = size_t{1} << 16;
-  static constexpr size_t kResidentPages = 16;
-
-  // `page_bytes` and `resident_pages` (at least 2) for tests; the defaults keep 1 MiB a store.
-  explicit RowStore(size_t page_bytes = kPageBytes, size_t resident_pages = kResidentPages)
-      : rows_per_page_(page_bytes / sizeof(T) ? page_bytes / sizeof(T) : 1),
-        max_resident_(resident_pages < 2 ? 2 : resident_pages) {}
+  explicit RowStore(RowPaging paging = {})
+      : rows_per_page_(paging.page_bytes / sizeof(T) ? paging.page_bytes / sizeof(T) : 1),
+        max_resident_(paging.resident_pages < 2 ? 2 : paging.resident_pages) {}
   RowStore(RowStore&&) noexcept = default;
   RowStore& operator=(RowStore&&) noexcept = default;
 
