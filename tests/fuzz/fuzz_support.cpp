@@ -17,14 +17,27 @@ constexpr uint8_t kExampleStream[] = {
 #include "example_stream.inc"
 };
 
-// Every sink the parse command can attach, with the diagnostics counted.
+// Every sink the parse command can attach, with the diagnostics counted. Making and freeing the
+// JSON tree takes three quarters of an execution, for code that does the same whatever the
+// input (names from the descriptors, numbers): the JSON sink is attached for one input in
+// eight, chosen by a hash of the input, so the other seven run some four times faster.
 struct AllSinks {
+  explicit AllSinks(std::span<const uint8_t> input) {
+    if (with_json(input)) sinks.add(&json);
+  }
   JsonSink json{true};
   StatsSink stats;
   DiagnosticCollector diags{16};
-  MultiSink sinks{{&json, &stats, &diags}};
+  MultiSink sinks{{&stats, &diags}};
   // Whether what was read shall be written back exactly.
   bool exact() const { return diags.count(Severity::error) == 0; }
+
+  static bool with_json(std::span<const uint8_t> input) {
+    uint64_t h = 0xcbf29ce484222325u ^ input.size();  // FNV-1a over the first 64 bytes
+    for (const uint8_t b : input.first(std::min<size_t>(input.size(), 64)))
+      h = (h ^ b) * 0x100000001b3u;
+    return (h >> 61) == 0;
+  }
 };
 
 // The diagnostics only: the sub-bitstream targets. The JSON and statistics sinks see the same
@@ -69,7 +82,7 @@ void rewrite_differs(const char* what, uint64_t byte, const char* why) {
 }
 
 void v3c_stream(std::span<const uint8_t> input) {
-  AllSinks s;
+  AllSinks s(input);
   StreamParser parser(input, ParseOptions{Depth::full}, &s.sinks);
   if (!parser.read_header().ok()) return;
   SampleStreamV3cUnit unit;
