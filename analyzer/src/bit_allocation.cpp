@@ -384,9 +384,8 @@ void BitAllocation::element_other(const Element& e) {
                                      : (s.nal_header && role == Role::nal_unit_type);
     if (!names_it) return;
     BitNode* parent = s.stack[s.resolve_depth - 1].node;
-    BitNode* node =
-        parent->child(unit_level ? s.unit_type_name : s.nal_type,
-                      unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
+    BitNode* node = s.type_node(parent, unit_level, unit_level ? s.unit.type : s.nal_type_value,
+                                unit_level ? s.unit_type_name : s.nal_type);
     node->count++;
     s.stack[s.resolve_depth].node = node;
     for (size_t d = s.resolve_depth + 1; d < s.stack.size(); ++d) {

@@ -85,6 +85,28 @@ struct BitAllocation::State {
              info.role == Role::none ? children(parent, info.canonical, kind) : nullptr};
     return entry;
   }
+  // The unit type or NAL unit type node of `value` under `parent`, named `name` if new. The name
+  // is the value's (from the syntax's table of the unit type `parent` is under), so a cache by
+  // (parent, level, value) spares the search by name, once a unit and once a NAL unit.
+  BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, const std::string& name) {
+    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
+                       ((uint64_t{value} * 2 + unit_level) * 0xC2B2AE3D27D4EB4Fu);
+    TypeNode& slot = type_nodes[h >> (64 - 8)];
+    if (slot.parent == parent && slot.value == value && slot.unit_level == unit_level)
+      return slot.node;
+    BitNode* node =
+        parent->child(name, unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
+    slot = TypeNode{parent, value, unit_level, node};
+    return node;
+  }
+  struct TypeNode {
+    const BitNode* parent = nullptr;
+    unsigned value = 0;
+    bool unit_level = false;
+    BitNode* node = nullptr;
+  };
+  std::array<TypeNode, 256> type_nodes{};
+
   std::vector<Scope> stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
   struct Deferred {

@@ -10,9 +10,11 @@
 
 namespace v3c::analyzer {
 
-uint64_t union_area(std::vector<PatchRect> rects, uint64_t width, uint64_t height, size_t limit) {
+uint64_t union_area(const std::vector<PatchRect>& rects, uint64_t width, uint64_t height,
+                    size_t limit) {
   // Clipped to the frame; empty ones dropped.
   std::vector<PatchRect> r;
+  r.reserve(rects.size());
   for (PatchRect p : rects) {
     if (p.x >= width || p.y >= height) continue;
     p.width = std::min(p.width, width - p.x);
@@ -20,8 +22,10 @@ uint64_t union_area(std::vector<PatchRect> rects, uint64_t width, uint64_t heigh
     if (p.width && p.height) r.push_back(p);
   }
   if (r.size() > limit) return UINT64_MAX;
+  if (r.size() <= 1) return r.empty() ? 0 : r[0].width * r[0].height;
   std::sort(r.begin(), r.end(), [](const PatchRect& a, const PatchRect& b) { return a.x < b.x; });
   std::vector<uint64_t> ys;
+  ys.reserve(2 * r.size());
   for (const PatchRect& p : r) {
     ys.push_back(p.y);
     ys.push_back(p.y + p.height);
@@ -223,6 +227,16 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
 
     TileRecord rec;
     rec.order = frame.order;
+    {
+      const TileRecord* first = ath.is_skip() ? ref_record(0) : nullptr;
+      const size_t patches = ath.is_skip() ? (first ? first->lineage.size() : 0)
+                             : vdmc        ? layer->data.vdmc.size()
+                                           : layer->data.vpcc.size();
+      rec.placements.reserve(patches);
+      rec.attribute.reserve(patches);
+      rec.lineage.reserve(patches);
+      rec.lod.reserve(patches);
+    }
     // Adds patch p of the tile: its placement, and its lineage (new, or the reference's).
     auto add_patch = [&](const VpccPatch2d& place, std::optional<Reference> ref, uint32_t lod,
                          const char* mode, const PatchRect* attribute_rect) {

@@ -113,7 +113,7 @@ class PatchTracker {
 
 // The area of the union of rectangles, clipped to width x height. Exact for up to `limit`
 // rectangles; more return nullopt-like UINT64_MAX (the caller reports it unknown).
-uint64_t union_area(std::vector<PatchRect> rects, uint64_t width, uint64_t height,
+uint64_t union_area(const std::vector<PatchRect>& rects, uint64_t width, uint64_t height,
                     size_t limit = 4096);
 
 }  // namespace v3c::analyzer
