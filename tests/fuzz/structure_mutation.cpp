@@ -9,6 +9,9 @@
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
+#include "v3c/syntax/video/hevc_parameter_sets.hpp"
+#include "v3c/syntax/video/hevc_pps.hpp"
+#include "v3c/syntax/video/hevc_sps.hpp"
 
 namespace v3c::fuzz {
 namespace {
@@ -179,6 +182,68 @@ size_t mutate_nal_sample_stream(uint8_t* data, size_t size, size_t max_size, uin
   return deliver(out, data, max_size);
 }
 
+namespace {
+
+// One element of one SPS or PPS of the sub-bitstream changed, through the HEVC parameter-set
+// syntax, and the NAL unit written again (emulation prevention included); false when the
+// sub-bitstream has no parameter set that reads, or the changed one does not write.
+bool edit_parameter_set(VideoSubBitstream& video, std::mt19937& rng) {
+  constexpr uint8_t kSps = 33, kPps = 34;
+  std::vector<size_t> sets_at;
+  for (size_t k = 0; k < video.nal_units.size(); ++k) {
+    const uint8_t t = video.nal_units[k].header.nal_unit_type;
+    if (t == kSps || t == kPps) sets_at.push_back(k);
+  }
+  if (sets_at.empty()) return false;
+  const size_t chosen = sets_at[rng() % sets_at.size()];
+  // The parameter sets in order up to the chosen one, so that a PPS has its SPS.
+  HevcParameterSets sets;
+  HevcNalUnitInfo info;
+  for (const size_t k : sets_at) {
+    const VideoNalUnit& n = video.nal_units[k];
+    BitWriter head;
+    Writer hw(&head);
+    if (!video_nal_unit_header(hw, n.header, VideoCodec::hevc).ok()) return false;
+    std::vector<uint8_t> bytes = head.take();
+    bytes.insert(bytes.end(), n.payload.view().begin(), n.payload.view().end());
+    info = {};
+    if (!read_hevc_nal_unit(bytes, 0, sets, info).ok()) {
+      if (k == chosen) return false;
+      continue;
+    }
+    if (k == chosen) break;
+  }
+  VideoNalUnit& n = video.nal_units[chosen];
+  std::vector<uint8_t> written;
+  if (info.sps) {
+    HevcSps sps = *info.sps;
+    const bool edited = apply_random_edit(static_cast<uint32_t>(rng()), [&](Edit& e) {
+      Measurer m;
+      m.set_edit(&e);
+      (void)hevc_seq_parameter_set_rbsp(m, sps, n.header.nuh_layer_id);
+    });
+    if (!edited || !write_hevc_sps_nal_unit(n.header, sps, written).ok()) return false;
+  } else if (info.pps) {
+    HevcPps pps = *info.pps;
+    const HevcSps* sps = sets.find_sps(pps.pps_seq_parameter_set_id);
+    const auto find_sps = [&](uint32_t) { return sps; };
+    const bool edited = apply_random_edit(static_cast<uint32_t>(rng()), [&](Edit& e) {
+      Measurer m;
+      m.set_edit(&e);
+      (void)hevc_pic_parameter_set_rbsp(m, pps, find_sps);
+    });
+    if (!edited || !write_hevc_pps_nal_unit(n.header, pps, sps, written).ok()) return false;
+  } else {
+    return false;
+  }
+  if (written.size() < 2) return false;
+  n.payload = Bytes(std::vector<uint8_t>(written.begin() + 2, written.end()));
+  n.nal_unit_length = static_cast<uint32_t>(written.size());
+  return true;
+}
+
+}  // namespace
+
 size_t mutate_video_sub_bitstream(uint8_t* data, size_t size, size_t max_size, uint32_t seed) {
   const std::span<const uint8_t> input(data, size);
   SampleStreamV3cUnit s;
@@ -189,6 +254,14 @@ size_t mutate_video_sub_bitstream(uint8_t* data, size_t size, size_t max_size, u
     PositionMap map;
     Reader r(bits, map);
     if (!video_sub_bitstream(r, u.video).ok()) return 0;
+  }
+  // Half the time an element inside an SPS or PPS, else one of the framing (lengths, headers).
+  std::mt19937 rng(seed);
+  if (rng() % 2 == 0 && edit_parameter_set(u.video, rng)) {
+    BitWriter out;
+    Writer w(&out);
+    if (!video_sub_bitstream(w, u.video).ok()) return 0;
+    return deliver(out, data, max_size);
   }
   const bool edited = apply_random_edit(seed, [&](Edit& e) {
     Measurer m;
