@@ -200,12 +200,6 @@ void BitAllocation::for_each_group(const std::function<void(const GroupStats&)>&
   if (g) visit(*g);
 }
 
-std::vector<GroupStats> BitAllocation::groups() const {
-  std::vector<GroupStats> out;
-  for_each_group([&](const GroupStats& g) { out.push_back(g); });
-  return out;
-}
-
 std::vector<LodStats> BitAllocation::lods() const {
   std::vector<LodStats> out;
   for (const auto& [key, v] : s_->lods) out.push_back(v);

@@ -215,7 +215,6 @@ class BitAllocation final : public Sink {
   std::vector<SubmeshStats> submeshes() const;
   // The groups of frames, in order, made from the frames as they are visited (no list kept).
   void for_each_group(const std::function<void(const GroupStats&)>& visit) const;
-  std::vector<GroupStats> groups() const;  // all of them (for_each_group keeps none)
   std::vector<LodStats> lods() const;
   const PatchTracker& patch_tracker() const { return patches_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
