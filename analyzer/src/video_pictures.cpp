@@ -6,8 +6,8 @@
 #include <span>
 #include <string>
 
+#include "v3c/parser/annexb.hpp"
 #include "v3c/syntax/bit_reader.hpp"
-#include "v3c/syntax/bit_writer.hpp"
 #include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
@@ -212,12 +212,9 @@ struct ParameterSets {
 // sub-bitstream.
 Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, ParameterSets& ps,
                           ParameterSetMemo& memo, const Limits& limits) {
-  BitWriter head;
-  Writer w(&head);
-  TRY(video_nal_unit_header(w, nal.header, VideoCodec::hevc));
   std::vector<uint8_t>& bytes = ps.scratch;
-  bytes.assign(head.buffer().begin(), head.buffer().end());
-  bytes.insert(bytes.end(), nal.payload.view().begin(), nal.payload.view().end());
+  bytes.clear();
+  TRY(append_nal_unit(nal, VideoCodec::hevc, bytes));
   if (nal.header.nal_unit_type == kHevcSpsNut) {
     if (const auto* known = memo.find_sps(bytes, limits)) {
       const uint32_t id = known->set.sps_seq_parameter_set_id;

@@ -9,14 +9,18 @@ std::vector<uint8_t> to_annex_b(const VideoSubBitstream& video) {
   out.reserve(total);
   for (const auto& n : video.nal_units) {
     out.insert(out.end(), {0, 0, 0, 1});
-    BitWriter header;
-    Writer w(&header);
-    Status st = video_nal_unit_header(w, n.header, video.codec);
-    (void)st;  // a header read from a stream always fits its fields
-    out.insert(out.end(), header.buffer().begin(), header.buffer().end());
-    out.insert(out.end(), n.payload.view().begin(), n.payload.view().end());
+    (void)append_nal_unit(n, video.codec, out);  // a header read from a stream fits its fields
   }
   return out;
+}
+
+Status append_nal_unit(const VideoNalUnit& nal, VideoCodec codec, std::vector<uint8_t>& out) {
+  BitWriter header;
+  Writer w(&header);
+  TRY(video_nal_unit_header(w, nal.header, codec));
+  out.insert(out.end(), header.buffer().begin(), header.buffer().end());
+  out.insert(out.end(), nal.payload.view().begin(), nal.payload.view().end());
+  return {};
 }
 
 }  // namespace v3c

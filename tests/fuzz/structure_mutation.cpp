@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "v3c/parser/annexb.hpp"
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
@@ -199,13 +200,10 @@ bool edit_parameter_set(VideoSubBitstream& video, std::mt19937& rng) {
   // The parameter sets in order up to the chosen one, so that a PPS has its SPS.
   HevcParameterSets sets;
   HevcNalUnitInfo info;
+  std::vector<uint8_t> bytes;
   for (const size_t k : sets_at) {
-    const VideoNalUnit& n = video.nal_units[k];
-    BitWriter head;
-    Writer hw(&head);
-    if (!video_nal_unit_header(hw, n.header, VideoCodec::hevc).ok()) return false;
-    std::vector<uint8_t> bytes = head.take();
-    bytes.insert(bytes.end(), n.payload.view().begin(), n.payload.view().end());
+    bytes.clear();
+    if (!append_nal_unit(video.nal_units[k], VideoCodec::hevc, bytes).ok()) return false;
     info = {};
     if (!read_hevc_nal_unit(bytes, 0, sets, info).ok()) {
       if (k == chosen) return false;
