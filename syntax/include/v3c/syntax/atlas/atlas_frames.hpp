@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <iterator>
 #include <map>
 #include <vector>
 
@@ -78,9 +79,11 @@ class AtlasFrameList {
   // The most recent earlier frame whose order count is `afoc` (max_lsb 0) or whose order count
   // modulo max_lsb is `afoc` (a long-term entry, identified by its LSBs).
   const Frame* find(int64_t afoc, int64_t max_lsb) const {
-    for (size_t k = decoded_.size() - 1; k-- > 0;) {
-      const int64_t a = decoded_[k].afoc;
-      if (max_lsb ? ((a % max_lsb) + max_lsb) % max_lsb == afoc : a == afoc) return &decoded_[k];
+    if (decoded_.empty()) return nullptr;
+    // From the frame before the current one back (iterators: a deque's [] divides).
+    for (auto it = std::next(decoded_.rbegin()); it != decoded_.rend(); ++it) {
+      const int64_t a = it->afoc;
+      if (max_lsb ? ((a % max_lsb) + max_lsb) % max_lsb == afoc : a == afoc) return &*it;
     }
     return nullptr;
   }
