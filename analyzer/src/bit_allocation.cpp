@@ -59,7 +59,6 @@ uint64_t GroupStats::total() const {
 using detail::CodedFrame;
 using detail::is_irap;
 using detail::NameTable;
-using detail::Part;
 using detail::Role;
 using detail::Scope;
 using detail::Track;
@@ -83,11 +82,11 @@ BitAllocation::~BitAllocation() = default;
 
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
-  // The common case first: a structure of no role in a NAL unit payload whose node is known.
-  if (BitNode* parent = s.stack.back().node; parent && s.in_nal && !s.nal_header) {
+  // The common case first: a structure of no role in a NAL unit whose node is known.
+  if (BitNode* parent = s.stack.back().node; parent && s.in_typed_nal) {
     const detail::NodeCache::Entry& entry =
         s.node_entry(s.scopes, parent, n.text, BitNode::Kind::structure);
-    if (entry.role == Role::none) {
+    if (entry.node) {
       entry.node->count++;
       s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
       return;
@@ -114,7 +113,8 @@ void BitAllocation::begin_other(const Name& n) {
     s.in_nal = true;
     s.nal_depth = depth;
     s.nal_split = {};
-    s.nal_type.clear();
+    s.nal_type_known = false;
+    s.nal_type_name = nullptr;
     s.nal_type_value = 0;
     s.nal_epb = s.nal_trailing = 0;
     s.nal_frame.reset();
@@ -144,9 +144,23 @@ void BitAllocation::begin_other(const Name& n) {
     if (role == Role::patch_information_data) s.patch_lod = -1;
   }
   s.stack.push_back(scope);
+  s.refresh_nal();
 }
 
 void BitAllocation::end() {
+  State& s = *s_;
+  // The common case first: a structure of no role, whose end changes nothing but its bits (the
+  // units, NAL units, their headers and patches have roles).
+  if (const Scope& top = s.stack.back();
+      top.role == Role::none && s.stack.size() > 1 && s.resolve_depth != s.depth() - 1) {
+    if (top.node) top.node->bits += total_bits_ - top.start_bits;
+    s.stack.pop_back();
+    return;
+  }
+  end_other();
+}
+
+void BitAllocation::end_other() {
   State& s = *s_;
   if (s.stack.size() <= 1) return;
   if (s.resolve_depth == s.depth() - 1) {
@@ -184,7 +198,7 @@ void BitAllocation::end() {
     NalTypeStats& nt = s.nal_type_stats(s.unit.type, s.nal_type_value);
     if (nt.count == 0) {
       nt.unit_type = s.unit_type_name;
-      nt.nal_unit_type = s.nal_type;
+      nt.nal_unit_type = s.nal_type_known ? s.nal_type_text() : std::string();
     }
     nt.count++;
     nt.split.add(s.nal_split);
@@ -271,90 +285,86 @@ void BitAllocation::end() {
       l.bits += bits;
     }
   }
+  s.refresh_nal();
 }
 
 void BitAllocation::element(const Element& e) {
   State& s = *s_;
   total_bits_ += e.len;
-  // The common case first: a payload element of no role in a NAL unit whose node is known. Its
-  // bits are payload bits of the unit and of the NAL unit, and go to its node.
-  if (BitNode* at = s.stack.back().node;
-      at && s.in_nal && !s.nal_header && !s.unit_header && !s.resolve_depth) {
-    const detail::NodeCache::Entry& entry =
-        s.node_entry(s.elements, at, e.name.text, BitNode::Kind::element);
-    if (entry.role == Role::none) {
-      s.unit.split.payload_bits += e.len;
-      s.nal_split.payload_bits += e.len;
-      entry.node->count++;
-      entry.node->bits += e.len;
-      return;
-    }
+  // The common case first: an element of no role in a NAL unit whose node is known. Its bits
+  // are payload bits of the unit, header or payload bits of the NAL unit, and go to its node.
+  if (const BitNode* at = s.stack.back().node; at && s.in_typed_nal) {
+    const detail::NodeCache::Entry* entry = s.elements.find(at, e.name.text);
+    if (!entry) [[unlikely]]
+      return element_new(e);
+    if (entry->node) return s.count_plain(entry->node, e.len);
   }
   element_other(e);
 }
 
-void BitAllocation::element_other(const Element& e) {
+void BitAllocation::element_new(const Element& e) {
   State& s = *s_;
-  const size_t depth = s.depth() - 1;  // the depth of the scope holding the element
-  const NameTable::Info& info = s.names(e.name.text);
-  const char* name = info.canonical;
-  const Role role = info.role;
+  const detail::NodeCache::Entry& entry =
+      s.node_entry(s.elements, s.stack.back().node, e.name.text, BitNode::Kind::element);
+  if (entry.node) return s.count_plain(entry.node, e.len);
+  element_other(e);
+}
 
-  // Which part of its unit and NAL unit the element is.
-  if (!s.in_unit) {
-    s.stream_header_bits += e.len;
-  } else {
-    Part unit_part = Part::payload;
-    if (depth == s.unit_depth && role == Role::ssvu_v3c_unit_size)
-      unit_part = Part::size_field;
-    else if (s.unit_header)
-      unit_part = Part::header;
-    if (unit_part == Part::size_field) s.unit.split.size_field_bits += e.len;
-    if (unit_part == Part::header) s.unit.split.header_bits += e.len;
-    if (unit_part == Part::payload) s.unit.split.payload_bits += e.len;
-    if (s.unit_header) {
-      if (role == Role::vuh_unit_type) {
-        s.unit.type = static_cast<uint8_t>(e.value);
-        s.unit.type_known = true;
-        s.unit_type_name = unit_type_name(e.value);
-      } else if (role == Role::vuh_atlas_id) {
-        s.unit.atlas_id = static_cast<uint32_t>(e.value);
-      } else if (role == Role::vuh_attribute_index) {
-        s.unit.attribute_index = static_cast<uint32_t>(e.value);
-      } else if (role == Role::vuh_map_index) {
-        s.unit.map_index = static_cast<uint32_t>(e.value);
-      }
-    }
-    if (s.in_nal) {
-      if (depth == s.nal_depth && role == Role::nal_size)
-        s.nal_split.size_field_bits += e.len;
-      else if (s.nal_header)
-        s.nal_split.header_bits += e.len;
-      else
-        s.nal_split.payload_bits += e.len;
-      if (s.nal_header && role == Role::nal_unit_type) {
+void BitAllocation::element_role(const Element& e, detail::Role role) {
+  State& s = *s_;
+  // What the element of a role tells, where it tells it: the unit header, the NAL unit (its
+  // header, its counts, the tile or submesh it is of) and the patches.
+  switch (role) {
+    case Role::vuh_unit_type:
+      if (!s.unit_header) break;
+      s.unit.type = static_cast<uint8_t>(e.value);
+      s.unit.type_known = true;
+      s.unit_type_name = unit_type_name(e.value);
+      break;
+    case Role::vuh_atlas_id:
+      if (s.unit_header) s.unit.atlas_id = static_cast<uint32_t>(e.value);
+      break;
+    case Role::vuh_attribute_index:
+      if (s.unit_header) s.unit.attribute_index = static_cast<uint32_t>(e.value);
+      break;
+    case Role::vuh_map_index:
+      if (s.unit_header) s.unit.map_index = static_cast<uint32_t>(e.value);
+      break;
+    case Role::nal_unit_type:
+      if (s.in_nal && s.nal_header) {
         s.nal_type_value = static_cast<unsigned>(e.value);
-        s.nal_type = e.value_name ? e.value_name : "NAL_TYPE_" + std::to_string(e.value);
-      } else if (role == Role::emulation_prevention_three_byte) {
-        s.nal_epb += e.len;
-      } else if (role == Role::trailing_bit) {
-        s.nal_trailing += e.len;
-      } else if (role == Role::frm_order_cnt_lsb) {
-        s.nal_lsb = {e.value, static_cast<uint8_t>(e.len)};
-      } else if (role == Role::ath_id) {
-        s.nal_tile = e.value;
-      } else if (role == Role::ath_type) {
-        s.ath_type = e.value;
-      } else if (role == Role::mesh_triangle_count) {
-        s.nal_intra_mesh = MeshCounts{1, e.value, 0};
-      } else if (role == Role::mesh_position_count && s.nal_intra_mesh) {
-        s.nal_intra_mesh->vertices += e.value;
+        s.nal_type_known = true;
+        s.nal_type_name = e.value_name;
       }
-    }
-    if (role == Role::lod_idx) s.patch_lod = static_cast<int64_t>(e.value);
-    if (role == Role::asps_vdmc_extension_present_flag)
+      break;
+    case Role::emulation_prevention_three_byte:
+      if (s.in_nal) s.nal_epb += e.len;
+      break;
+    case Role::trailing_bit:
+      if (s.in_nal) s.nal_trailing += e.len;
+      break;
+    case Role::frm_order_cnt_lsb:
+      if (s.in_nal) s.nal_lsb = {e.value, static_cast<uint8_t>(e.len)};
+      break;
+    case Role::ath_id:
+      if (s.in_nal) s.nal_tile = e.value;
+      break;
+    case Role::ath_type:
+      if (s.in_nal) s.ath_type = e.value;
+      break;
+    case Role::mesh_triangle_count:
+      if (s.in_nal) s.nal_intra_mesh = MeshCounts{1, e.value, 0};
+      break;
+    case Role::mesh_position_count:
+      if (s.in_nal && s.nal_intra_mesh) s.nal_intra_mesh->vertices += e.value;
+      break;
+    case Role::lod_idx:
+      s.patch_lod = static_cast<int64_t>(e.value);
+      break;
+    case Role::asps_vdmc_extension_present_flag:
       s.vdmc_atlas[s.unit.atlas_id.value_or(0)] = e.value != 0;
-    if (role == Role::atdu_patch_mode) {
+      break;
+    case Role::atdu_patch_mode: {
       const uint32_t atlas = s.unit.atlas_id.value_or(0);
       const unsigned mode = static_cast<unsigned>(e.value);
       if (mode != 14) s.nal_patches++;  // 14: the end of the tile's patches
@@ -373,9 +383,40 @@ void BitAllocation::element_other(const Element& e) {
       }
       s.patch_mode->count++;
       s.patch_mode->bits += e.len;
+      break;
     }
+    default:
+      break;
   }
+}
 
+void BitAllocation::element_other(const Element& e) {
+  State& s = *s_;
+  const size_t depth = s.depth() - 1;  // the depth of the scope holding the element
+  const NameTable::Info& info = s.names(e.name.text);
+  const char* name = info.canonical;
+  const Role role = info.role;
+
+  // Which part of its unit and NAL unit the element is.
+  if (!s.in_unit) {
+    s.stream_header_bits += e.len;
+  } else {
+    if (depth == s.unit_depth && role == Role::ssvu_v3c_unit_size)
+      s.unit.split.size_field_bits += e.len;
+    else if (s.unit_header)
+      s.unit.split.header_bits += e.len;
+    else
+      s.unit.split.payload_bits += e.len;
+    if (s.in_nal) {
+      if (depth == s.nal_depth && role == Role::nal_size)
+        s.nal_split.size_field_bits += e.len;
+      else if (s.nal_header)
+        s.nal_split.header_bits += e.len;
+      else
+        s.nal_split.payload_bits += e.len;
+    }
+    if (role != Role::none) element_role(e, role);
+  }
   // The roll-up.
   if (s.resolve_depth) {
     s.deferred.push_back({depth, name, e.len});
@@ -384,8 +425,10 @@ void BitAllocation::element_other(const Element& e) {
                                      : (s.nal_header && role == Role::nal_unit_type);
     if (!names_it) return;
     BitNode* parent = s.stack[s.resolve_depth - 1].node;
-    BitNode* node = s.type_node(parent, unit_level, unit_level ? s.unit.type : s.nal_type_value,
-                                unit_level ? s.unit_type_name : s.nal_type);
+    BitNode* node =
+        unit_level
+            ? s.type_node(parent, true, s.unit.type, [&] { return s.unit_type_name; })
+            : s.type_node(parent, false, s.nal_type_value, [&] { return s.nal_type_text(); });
     node->count++;
     s.stack[s.resolve_depth].node = node;
     for (size_t d = s.resolve_depth + 1; d < s.stack.size(); ++d) {
@@ -401,6 +444,7 @@ void BitAllocation::element_other(const Element& e) {
     }
     s.deferred.clear();
     s.resolve_depth = 0;
+    s.refresh_nal();
     return;
   }
   BitNode* at = s.stack.back().node;

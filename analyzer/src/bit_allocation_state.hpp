@@ -17,9 +17,6 @@
 namespace v3c::analyzer {
 namespace detail {
 
-// Where an element's bits count in its unit and NAL unit.
-enum class Part : uint8_t { none, size_field, header, payload };
-
 struct Scope {
   const char* name = "";    // canonical (NameTable)
   BitNode* node = nullptr;  // null while the unit or NAL unit type is not known yet
@@ -81,21 +78,23 @@ struct BitAllocation::State {
                                                          BitNode* parent, const char* name,
                                                          BitNode::Kind kind) {
     const detail::NameTable::Info& info = names(name);
-    entry = {parent, name, info.role, info.canonical,
-             info.role == Role::none ? children(parent, info.canonical, kind) : nullptr};
+    entry = {parent, name,
+             info.role == Role::none ? children(parent, info.canonical, kind) : nullptr,
+             info.canonical};
     return entry;
   }
-  // The unit type or NAL unit type node of `value` under `parent`, named `name` if new. The name
-  // is the value's (from the syntax's table of the unit type `parent` is under), so a cache by
-  // (parent, level, value) spares the search by name, once a unit and once a NAL unit.
-  BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, const std::string& name) {
+  // The unit type or NAL unit type node of `value` under `parent`, named make_name() if new. The
+  // name is the value's (from the syntax's table of the unit type `parent` is under), so a cache
+  // by (parent, level, value) spares the search by name, once a unit and once a NAL unit.
+  template <class MakeName>
+  BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, MakeName&& make_name) {
     const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
                        ((uint64_t{value} * 2 + unit_level) * 0xC2B2AE3D27D4EB4Fu);
     TypeNode& slot = type_nodes[h >> (64 - 8)];
     if (slot.parent == parent && slot.value == value && slot.unit_level == unit_level)
       return slot.node;
-    BitNode* node =
-        parent->child(name, unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
+    BitNode* node = parent->child(
+        make_name(), unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
     slot = TypeNode{parent, value, unit_level, node};
     return node;
   }
@@ -124,14 +123,35 @@ struct BitAllocation::State {
   std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
   bool unit_header = false;
   size_t unit_header_depth = 0;
+  // In a NAL unit whose type is known (the events' fast paths), and the part of the NAL unit the
+  // elements are in (header or payload). Set again by refresh_nal() wherever one of
+  // in_nal, nal_header, unit_header or resolve_depth changes.
+  bool in_typed_nal = false;
+  uint64_t* nal_part = nullptr;
+  void refresh_nal() {
+    in_typed_nal = in_nal && !unit_header && resolve_depth == 0;
+    nal_part = nal_header ? &nal_split.header_bits : &nal_split.payload_bits;
+  }
+  // An element of no role in a NAL unit, `node` its roll-up node: payload bits of the unit.
+  void count_plain(BitNode* node, uint64_t len) {
+    unit.split.payload_bits += len;
+    *nal_part += len;
+    node->count++;
+    node->bits += len;
+  }
+
   // The NAL unit being read.
   bool in_nal = false;
   size_t nal_depth = 0;
   bool nal_header = false;
   size_t nal_header_depth = 0;
   BitSplit nal_split;
-  std::string nal_type;
+  bool nal_type_known = false;
   unsigned nal_type_value = 0;
+  const char* nal_type_name = nullptr;  // the value's name in the syntax's table, if it has one
+  std::string nal_type_text() const {
+    return nal_type_name ? nal_type_name : "NAL_TYPE_" + std::to_string(nal_type_value);
+  }
   uint64_t nal_epb = 0;
   uint64_t nal_trailing = 0;
   std::optional<uint64_t> nal_frame;

@@ -138,8 +138,8 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
-// A cache of (structure node, scope or element name as the event gives it) -> the
-// name's role and canonical address and, for a name of no role, its roll-up node: one lookup
+// A cache of (structure node, scope or element name as the event gives it) -> the name's
+// canonical address and, for a name of no role, its roll-up node: one lookup, in one cache line,
 // for most events, which are payload structures and elements of no role repeating structure
 // after structure. (One cache for scopes, one for elements: the nodes' kinds differ.)
 class NodeCache {
@@ -147,31 +147,41 @@ class NodeCache {
   struct Entry {
     const BitNode* parent = nullptr;
     const char* name = nullptr;
-    Role role = Role::none;
+    BitNode* node = nullptr;  // for a name of no role; null for the others
     const char* canonical = nullptr;
-    BitNode* node = nullptr;  // when role is none
   };
-  // The entry of (parent, name): a miss gives an empty entry, for the caller to fill. Two ways a
-  // set, the one used last first: the few hundred pairs of a stream's syntax would otherwise
-  // collide in pairs (a birthday bound) and miss structure after structure.
-  Entry& operator()(const BitNode* parent, const char* name) {
-    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
-                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
-    std::array<Entry, 2>& set = sets_[h >> (64 - kBits)];
+  static_assert(sizeof(Entry) == 32, "two entries a cache line");
+  struct alignas(64) Set : std::array<Entry, 2> {};  // one cache line
+  // The entry of (parent, name), or null. Two ways a set, the one used last first: the few
+  // hundred pairs of a stream's syntax would otherwise collide in pairs (a birthday bound) and
+  // miss structure after structure.
+  const Entry* find(const BitNode* parent, const char* name) {
+    Set& set = set_of(parent, name);
     if (set[0].parent == parent && set[0].name == name) [[likely]]
-      return set[0];
+      return &set[0];
     if (set[1].parent == parent && set[1].name == name) {
       std::swap(set[0], set[1]);
-      return set[0];
+      return &set[0];
     }
+    return nullptr;
+  }
+  // The entry of (parent, name): a miss gives an empty entry, for the caller to fill.
+  Entry& operator()(const BitNode* parent, const char* name) {
+    if (find(parent, name)) return set_of(parent, name)[0];
+    Set& set = set_of(parent, name);
     set[1] = set[0];
     set[0] = Entry{};
     return set[0];
   }
 
  private:
+  Set& set_of(const BitNode* parent, const char* name) {
+    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
+                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
+    return sets_[h >> (64 - kBits)];
+  }
   static constexpr unsigned kBits = 10;
-  std::array<std::array<Entry, 2>, size_t{1} << kBits> sets_{};
+  std::array<Set, size_t{1} << kBits> sets_{};
 };
 
 }  // namespace v3c::analyzer::detail

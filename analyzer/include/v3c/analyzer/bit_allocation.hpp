@@ -22,6 +22,10 @@
 
 namespace v3c::analyzer {
 
+namespace detail {
+enum class Role : uint8_t;  // the names the bit allocation looks at (roll_up_names.hpp)
+}  // namespace detail
+
 // One node of the roll-up: a unit type, NAL unit type, structure or element.
 struct BitNode {
   enum class Kind : uint8_t { file, unit_type, nal_unit_type, structure, element };
@@ -222,9 +226,12 @@ class BitAllocation final : public Sink {
  private:
   void add_patch_coherence();  // finish(): the tracker's figures into frames_
   FrameStats& frame_row(uint64_t rank);
-  // The events the fast paths of begin() and element() leave (bit_allocation.cpp).
+  // The events the fast paths of begin(), end() and element() leave (bit_allocation.cpp).
   void begin_other(const Name& n);
+  void end_other();
+  void element_new(const Element& e);  // a payload element whose cache entry is not filled yet
   void element_other(const Element& e);
+  void element_role(const Element& e, detail::Role role);  // what an element of a role tells
 
   struct State;
   std::unique_ptr<State> s_;
