@@ -1,7 +1,11 @@
-// v3c_stats_bench FILE parse|null|stats RUNS: reads a V3C sample stream at full depth RUNS
+// v3c_stats_bench FILE parse|null|stats|pair RUNS: reads a V3C sample stream at full depth RUNS
 // times, with no sink (parse: the parser alone, which then skips making events), with a sink
 // that ignores every event (null), or into the bit allocation (stats: what `v3c stats` computes,
 // without writing a report), and prints the best time as key=value lines (scripts/bench-stats.sh).
+// pair: RUNS pairs of a null run and a stats run, one after the other, so that both of a pair
+// meet the same load on the machine; prints the best of each and the median of the pairs'
+// ratios (stats time / null time).
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdint>
@@ -9,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include "v3c/analyzer/stats_output.hpp"
 #include "v3c/parser/input_file.hpp"
@@ -36,6 +41,27 @@ bool stats(v3c::InputFile& input) {
   return result.fatal.ok() && result.errors.empty() && allocation.total_bits() == 8 * input.size();
 }
 
+// One run of `mode` over the file: seconds, or a negative number when it failed (message given).
+double run_once(const char* path, std::string_view mode, uint64_t& bytes) {
+  v3c::InputFile input;
+  if (!input.open(path).ok()) {
+    std::fprintf(stderr, "v3c_stats_bench: cannot open %s\n", path);
+    return -1;
+  }
+  bytes = input.size();
+  const auto t0 = std::chrono::steady_clock::now();
+  NullSink null_sink;
+  const bool ok = mode == "parse"  ? parse_only(input, nullptr)
+                  : mode == "null" ? parse_only(input, &null_sink)
+                                   : stats(input);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!ok) {
+    std::fprintf(stderr, "v3c_stats_bench: %s did not parse completely\n", path);
+    return -1;
+  }
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,29 +72,33 @@ int main(int argc, char** argv) {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), runs);
     if (ec != std::errc{} || ptr != text.data() + text.size()) runs = 0;
   }
-  if (runs == 0 || (mode != "parse" && mode != "null" && mode != "stats")) {
-    std::fputs("Usage: v3c_stats_bench FILE parse|null|stats RUNS\n", stderr);
+  if (runs == 0 || (mode != "parse" && mode != "null" && mode != "stats" && mode != "pair")) {
+    std::fputs("Usage: v3c_stats_bench FILE parse|null|stats|pair RUNS\n", stderr);
     return 1;
   }
-  double best = 0;
   uint64_t bytes = 0;
+  if (mode == "pair") {
+    double best_null = 0, best_stats = 0;
+    std::vector<double> ratios;
+    for (uint64_t run = 0; run < runs; ++run) {
+      const double n = run_once(argv[1], "null", bytes);
+      const double s = n < 0 ? n : run_once(argv[1], "stats", bytes);
+      if (s < 0) return 3;
+      if (run == 0 || n < best_null) best_null = n;
+      if (run == 0 || s < best_stats) best_stats = s;
+      ratios.push_back(s / n);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    const size_t m = ratios.size() / 2;
+    const double median = ratios.size() % 2 ? ratios[m] : (ratios[m - 1] + ratios[m]) / 2;
+    std::printf("bytes=%llu\nnull_seconds=%.6f\nstats_seconds=%.6f\nmedian_ratio=%.4f\n",
+                static_cast<unsigned long long>(bytes), best_null, best_stats, median);
+    return 0;
+  }
+  double best = 0;
   for (uint64_t run = 0; run < runs; ++run) {
-    v3c::InputFile input;
-    if (!input.open(argv[1]).ok()) {
-      std::fprintf(stderr, "v3c_stats_bench: cannot open %s\n", argv[1]);
-      return 2;
-    }
-    bytes = input.size();
-    const auto t0 = std::chrono::steady_clock::now();
-    NullSink null_sink;
-    const bool ok = mode == "parse"  ? parse_only(input, nullptr)
-                    : mode == "null" ? parse_only(input, &null_sink)
-                                     : stats(input);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!ok) {
-      std::fprintf(stderr, "v3c_stats_bench: %s did not parse completely\n", argv[1]);
-      return 3;
-    }
+    const double s = run_once(argv[1], mode, bytes);
+    if (s < 0) return 3;
     if (run == 0 || s < best) best = s;
   }
   std::printf("bytes=%llu\nseconds=%.6f\nmb_per_second=%.2f\n",

@@ -14,6 +14,9 @@
 # allocation (bench/stats_bench.cpp), their ratio, and the peak RSS of `v3c stats --format json`
 # (/usr/bin/time -v). The parser alone is timed twice: with no sink (it then makes no events at
 # all) and with a sink that ignores every event ("parse with a null sink", the issue's baseline).
+# The null-sink parse and the stats are timed in $V3C_BENCH_PAIRS (default 9) pairs, one run of
+# each after the other; the ratio is the median of the pairs' ratios, so that a load on the
+# machine that comes and goes meets both runs of a pair alike.
 # Writes docs/benchmarks-stats.md; V3C_BENCH_NOTE (optional) is added to its line on the machine
 # (say, what else ran).
 set -euo pipefail
@@ -22,6 +25,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="${1:-$ROOT/build-bench}"
 STREAMS_DIR="${V3C_STREAMS_DIR:-$ROOT/../shared/streams}"
 RUNS="${V3C_BENCH_RUNS:-3}"
+PAIRS="${V3C_BENCH_PAIRS:-9}"
 BIG_BYTES=$((1 << 30))
 SMALL_BYTES=$((BIG_BYTES / 4))
 SLOWDOWN_TARGET=1.20  # stats time / null-sink parse time
@@ -54,26 +58,35 @@ trap 'rm -rf "$WORK"' EXIT
 
 ROWS=""
 WORST=""
+WORST_STRESS=""
 MEM_ROWS=""
 MEM_OK=1
 
-# run_case LABEL FILE: null-sink parse and stats times, their ratio, and v3c stats' peak RSS.
+# run_case LABEL FILE [stress]: null-sink parse and stats times, their ratio, and v3c stats' peak
+# RSS. The verdict of the issue's target is over the largest stream; a third argument marks one
+# of the stress inputs (most syntax per byte, most patches), which get a verdict of their own.
 run_case() {
-  local label="$1" file="$2" bytes parse_s null_s stats_s ratio rss
+  local label="$1" file="$2" stress="${3:-}" bytes parse_s null_s stats_s ratio rss
   bytes="$(stat -c %s "$file")"
   parse_s="$("$STATS_BENCH" "$file" parse "$RUNS" | sed -n 's/^seconds=//p')"
-  null_s="$("$STATS_BENCH" "$file" null "$RUNS" | sed -n 's/^seconds=//p')"
-  stats_s="$("$STATS_BENCH" "$file" stats "$RUNS" | sed -n 's/^seconds=//p')"
-  ratio="$(awk -v a="$stats_s" -v b="$null_s" 'BEGIN {printf "%.2f", a / b}')"
+  "$STATS_BENCH" "$file" pair "$PAIRS" >"$WORK/pair.txt" || die "v3c_stats_bench failed on $file"
+  null_s="$(sed -n 's/^null_seconds=//p' "$WORK/pair.txt")"
+  stats_s="$(sed -n 's/^stats_seconds=//p' "$WORK/pair.txt")"
+  ratio="$(awk -v r="$(sed -n 's/^median_ratio=//p' "$WORK/pair.txt")" 'BEGIN {printf "%.2f", r}')"
   /usr/bin/time -v -o "$WORK/time.txt" "$V3C" stats "$file" --format json -o /dev/null ||
     die "v3c stats failed on $file"
   rss="$(sed -n 's/^[[:space:]]*Maximum resident set size (kbytes): //p' "$WORK/time.txt")"
   LAST_RSS="$rss"
   # The verdict is over inputs of 10 MB and more: on a file of a few hundred kB the fixed cost
   # of setting up (a millisecond or so) is most of the time.
-  if ((bytes >= 10000000)) &&
-    { [[ -z "$WORST" ]] || awk -v a="$ratio" -v b="$WORST" 'BEGIN {exit !(a > b)}'; }; then
-    WORST="$ratio"
+  if ((bytes >= 10000000)); then
+    if [[ -z "$stress" ]]; then
+      if [[ -z "$WORST" ]] || awk -v a="$ratio" -v b="$WORST" 'BEGIN {exit !(a > b)}'; then
+        WORST="$ratio"
+      fi
+    elif [[ -z "$WORST_STRESS" ]] || awk -v a="$ratio" -v b="$WORST_STRESS" 'BEGIN {exit !(a > b)}'; then
+      WORST_STRESS="$ratio"
+    fi
   fi
   ROWS+="| $label | $(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}') | $(awk -v b="$bytes" -v s="$parse_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$null_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$stats_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | **$ratio** | $(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}') |
 "
@@ -81,14 +94,16 @@ run_case() {
 
 for source in "$LARGEST" "$SYNTAX"; do
   rel="${source#"$STREAMS_DIR"/}"
+  stress=""
+  [[ "$source" == "$LARGEST" ]] || stress=stress
   echo "source: $rel"
-  run_case "\`$rel\`" "$source"
+  run_case "\`$rel\`" "$source" $stress
   "$MAKE_BIG" "$source" "$WORK/small.v3c" "$SMALL_BYTES" >/dev/null
-  run_case "\`$rel\` repeated to 1/4 GiB" "$WORK/small.v3c"
+  run_case "\`$rel\` repeated to 1/4 GiB" "$WORK/small.v3c" $stress
   small_rss="$LAST_RSS"
   rm -f "$WORK/small.v3c"
   "$MAKE_BIG" "$source" "$WORK/big.v3c" "$BIG_BYTES" >/dev/null
-  run_case "\`$rel\` repeated to 1 GiB" "$WORK/big.v3c"
+  run_case "\`$rel\` repeated to 1 GiB" "$WORK/big.v3c" $stress
   big_rss="$LAST_RSS"
   rm -f "$WORK/big.v3c"
   growth="$(awk -v a="$big_rss" -v b="$small_rss" 'BEGIN {printf "%.1f", (a - b) / 1024}')"
@@ -100,7 +115,7 @@ done
 
 echo "atlas of 1M patches"
 "$ATLAS_BENCH" make "$ATLAS_SOURCE" "$WORK/atlas.v3c" 1000000 >/dev/null
-run_case "atlas of 1M mesh patches (\`${ATLAS_SOURCE#"$STREAMS_DIR"/}\`, our Writer)" "$WORK/atlas.v3c"
+run_case "atlas of 1M mesh patches (\`${ATLAS_SOURCE#"$STREAMS_DIR"/}\`, our Writer)" "$WORK/atlas.v3c" stress
 rm -f "$WORK/atlas.v3c"
 
 # Instructions (callgrind), which a busy machine does not disturb: of the null-sink parse and of
@@ -133,9 +148,14 @@ else
 fi
 
 if awk -v a="$WORST" -v t="$SLOWDOWN_TARGET" 'BEGIN {exit !(a <= t)}'; then
-  SPEED_VERDICT="**met**: on inputs of 10 MB and more, stats takes at most $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
+  SPEED_VERDICT="**met**: on the largest stream repeated to 1/4 and 1 GiB, stats takes at most $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
 else
-  SPEED_VERDICT="**MISSED**: on inputs of 10 MB and more, stats takes up to $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
+  SPEED_VERDICT="**MISSED**: on the largest stream repeated to 1/4 and 1 GiB, stats takes up to $WORST times the null-sink parse (target <= $SLOWDOWN_TARGET)."
+fi
+if awk -v a="$WORST_STRESS" -v t="$SLOWDOWN_TARGET" 'BEGIN {exit !(a <= t)}'; then
+  SPEED_VERDICT+=" The stress inputs (s3 repeated, the atlas of 1M patches) are within it too: at most $WORST_STRESS."
+else
+  SPEED_VERDICT+=" The stress inputs (s3 repeated, the atlas of 1M patches) are not: up to $WORST_STRESS."
 fi
 if ((MEM_OK)); then
   MEM_VERDICT="**met**: the peak RSS of a 4x longer stream stays within 25% + 4 MiB."
@@ -151,9 +171,11 @@ Generated by \`bash scripts/bench-stats.sh [BUILD_DIR]\`; rerun it to refresh th
 
 Each input is read at full depth by the parser with no sink (it then makes no events), by the
 parser with a sink that ignores every event (the null sink), and by the bit allocation of
-\`v3c stats\` (bench/stats_bench.cpp, in one process, the best of $RUNS runs each; MB/s of
-input); \`v3c stats FILE --format json -o /dev/null\` gives the peak RSS (\`/usr/bin/time -v\`).
-Ratio = stats time / null-sink parse time (1.00: no cost over parsing).
+\`v3c stats\` (bench/stats_bench.cpp, in one process; MB/s of input, the best of $RUNS runs
+without a sink and of $PAIRS pairs of a null-sink run and a stats run, one after the other);
+\`v3c stats FILE --format json -o /dev/null\` gives the peak RSS (\`/usr/bin/time -v\`).
+Ratio = stats time / null-sink parse time, the median over the pairs (1.00: no cost over
+parsing).
 
 Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).${V3C_BENCH_NOTE:+ $V3C_BENCH_NOTE}
 
