@@ -235,11 +235,12 @@ void BitAllocation::end_other() {
           t.frames.resize(f + 1);
           t.frames[f] = frame;
         }
-        t.frames[f].bits += t.pending + nal_bits;
-        t.frames[f].patches += s.nal_patches;
-        t.frames[f].irap = t.frames[f].irap && is_irap(s.nal_type_value);
-        if (s.nal_submesh) t.frames[f].submeshes++;
-        if (s.nal_intra_mesh) t.frames[f].intra += *s.nal_intra_mesh;
+        CodedFrame& cf = t.frames[f];  // one row: one page lookup
+        cf.bits += t.pending + nal_bits;
+        cf.patches += s.nal_patches;
+        cf.irap = cf.irap && is_irap(s.nal_type_value);
+        if (s.nal_submesh) cf.submeshes++;
+        if (s.nal_intra_mesh) cf.intra += *s.nal_intra_mesh;
         t.pending = 0;
       } else {
         t.pending += nal_bits;
