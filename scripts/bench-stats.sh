@@ -62,6 +62,11 @@ WORST_STRESS=""
 MEM_ROWS=""
 MEM_OK=1
 
+# worse RATIO WORST: the larger of the two (WORST may be empty).
+worse() {
+  if [[ -z "$2" ]] || awk -v a="$1" -v b="$2" 'BEGIN {exit !(a > b)}'; then echo "$1"; else echo "$2"; fi
+}
+
 # run_case LABEL FILE [stress]: null-sink parse and stats times, their ratio, and v3c stats' peak
 # RSS. The verdict of the issue's target is over the largest stream; a third argument marks one
 # of the stress inputs (most syntax per byte, most patches), which get a verdict of their own.
@@ -81,11 +86,9 @@ run_case() {
   # of setting up (a millisecond or so) is most of the time.
   if ((bytes >= 10000000)); then
     if [[ -z "$stress" ]]; then
-      if [[ -z "$WORST" ]] || awk -v a="$ratio" -v b="$WORST" 'BEGIN {exit !(a > b)}'; then
-        WORST="$ratio"
-      fi
-    elif [[ -z "$WORST_STRESS" ]] || awk -v a="$ratio" -v b="$WORST_STRESS" 'BEGIN {exit !(a > b)}'; then
-      WORST_STRESS="$ratio"
+      WORST="$(worse "$ratio" "$WORST")"
+    else
+      WORST_STRESS="$(worse "$ratio" "$WORST_STRESS")"
     fi
   fi
   ROWS+="| $label | $(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}') | $(awk -v b="$bytes" -v s="$parse_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$null_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$stats_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | **$ratio** | $(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}') |

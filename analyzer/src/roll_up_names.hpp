@@ -155,7 +155,7 @@ class NodeCache {
   // The entry of (parent, name), or null. Two ways a set, the one used last first: the few
   // hundred pairs of a stream's syntax would otherwise collide in pairs (a birthday bound) and
   // miss structure after structure.
-  const Entry* find(const BitNode* parent, const char* name) {
+  Entry* find(const BitNode* parent, const char* name) {
     Set& set = set_of(parent, name);
     if (set[0].parent == parent && set[0].name == name) [[likely]]
       return &set[0];
@@ -167,7 +167,7 @@ class NodeCache {
   }
   // The entry of (parent, name): a miss gives an empty entry, for the caller to fill.
   Entry& operator()(const BitNode* parent, const char* name) {
-    if (find(parent, name)) return set_of(parent, name)[0];
+    if (Entry* hit = find(parent, name)) return *hit;
     Set& set = set_of(parent, name);
     set[1] = set[0];
     set[0] = Entry{};
