@@ -1,6 +1,8 @@
 // Emulation prevention: extraction with a position map, and insertion, per H.265 7.4.2.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "v3c/syntax/rbsp.hpp"
 
 namespace v3c {
@@ -60,6 +62,52 @@ TEST(Rbsp, InsertionIsTheInverseOfExtraction) {
 TEST(Rbsp, AppendsEmulationPreventionAfterTrailingZeros) {
   const std::vector<uint8_t> rbsp{0x80, 0x00, 0x00};
   EXPECT_EQ(insert_emulation_prevention(rbsp), (std::vector<uint8_t>{0x80, 0x00, 0x00, 0x03}));
+}
+
+// The extraction as H.265 7.3.1.1 writes it, one byte at a time, and the check of
+// lacks_emulation_prevention as its definition says it: the fast scans must agree with both.
+struct ByteByByte {
+  std::vector<uint8_t> rbsp;
+  std::vector<uint64_t> removed_before, misplaced;
+  bool forbidden = false;  // 0x000000, 0x000001 or 0x000002
+};
+ByteByByte byte_by_byte(const std::vector<uint8_t>& payload) {
+  ByteByByte out;
+  for (size_t i = 0; i < payload.size(); ++i) {
+    if (i + 2 < payload.size() && payload[i] == 0 && payload[i + 1] == 0 && payload[i + 2] <= 2)
+      out.forbidden = true;
+    if (i + 2 < payload.size() && payload[i] == 0 && payload[i + 1] == 0 && payload[i + 2] == 3) {
+      out.rbsp.push_back(0);
+      out.rbsp.push_back(0);
+      out.removed_before.push_back(out.rbsp.size());
+      if (i + 3 < payload.size() && payload[i + 3] > 3) out.misplaced.push_back(i + 2);
+      i += 2;  // the 0x03 is skipped
+    } else {
+      out.rbsp.push_back(payload[i]);
+    }
+  }
+  return out;
+}
+
+TEST(Rbsp, FastScansAgreeWithTheByteByByteProcess) {
+  std::mt19937 random(20261221);
+  for (int round = 0; round < 20000; ++round) {
+    // 0x00 in 1/16 to 8/16 of the bytes, 0x01..0x03 in 3/16: every pattern, near every edge.
+    std::vector<uint8_t> payload(random() % 40);
+    const unsigned zero_share = 1 + round % 8;
+    for (uint8_t& b : payload) {
+      const unsigned r = random() % 16;
+      b = r < zero_share       ? 0
+          : r < zero_share + 3 ? static_cast<uint8_t>(r - zero_share + 1)
+                               : static_cast<uint8_t>(random());
+    }
+    const ByteByByte want = byte_by_byte(payload);
+    const Rbsp got = extract_rbsp(payload, 0);
+    ASSERT_EQ(got.bytes, want.rbsp) << "round " << round;
+    ASSERT_EQ(got.map.removed_before, want.removed_before) << "round " << round;
+    ASSERT_EQ(got.misplaced, want.misplaced) << "round " << round;
+    ASSERT_EQ(lacks_emulation_prevention(payload), want.forbidden) << "round " << round;
+  }
 }
 
 }  // namespace
