@@ -9,7 +9,9 @@
 # The corpora, logs and findings are kept in V3C_FUZZ_WORK (default ./fuzz-long-work), so that
 # a later run resumes from the corpus the earlier ones grew. Every run adds its lines to
 # WORK/ledger.tsv; at the end the script prints, per target, the runs of the ledger summed: the
-# executions, the seconds, the commits they ran on and whether every one ended ok.
+# executions, the seconds, the commits they ran on and whether every one ended ok. A run
+# stopped by SIGINT (pkill -INT -f _fuzzer) is kept with the executions it made, as "stopped":
+# it found nothing, and counts as ok.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ]; then
@@ -31,7 +33,7 @@ if [ -f "$ledger" ]; then
   awk -F'\t' '
     { t = $3; if (!(t in runs)) order[++n] = t
       runs[t]++; execs[t] += $4; secs[t] += $5
-      if ($6 != "ok") bad[t] = bad[t] (bad[t] ? ", " : "") $6
+      if ($6 != "ok" && $6 != "stopped") bad[t] = bad[t] (bad[t] ? ", " : "") $6
       if (index(" " commits[t] " ", " " $2 " ") == 0) commits[t] = commits[t] (commits[t] ? " " : "") $2 }
     END {
       print "| target | runs | execs | seconds | commits | result |"

@@ -16,9 +16,11 @@
 #   V3C_FUZZ_FLAGS="..."  more libFuzzer flags, as words (scripts/fuzz-long.sh: -entropic=0)
 #   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
 #                         v3c_fuzz_seed_extract does, CI takes the one of its test build)
-# Prints, per target, the executions and a summary table (markdown). A crash, leak, timeout or
-# out-of-memory input stays in WORK/artifacts/<target>/; the script says where to add it as a
-# regression (tests/fuzz/regressions/<target>/). Exits 1 when any target found something.
+# Prints, per target, the executions and a summary table (markdown). A target stopped by SIGINT
+# (pkill -INT -f _fuzzer) ends with its executions so far and the result "stopped". A crash,
+# leak, timeout or out-of-memory input stays in WORK/artifacts/<target>/; the script says where
+# to add it as a regression (tests/fuzz/regressions/<target>/). Exits 1 when any target found
+# something.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 2 ]; then
@@ -99,9 +101,14 @@ for t in "${targets[@]}"; do
   took=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }')
   rate=$(awk -v n="${execs:-0}" -v s="$took" 'BEGIN { printf "%.0f", (s > 0 ? n / s : 0) }')
   result=ok
-  if [ "$rc" != 0 ]; then
+  finding=$(grep -o -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error|rewrite differs|out-of-memory|timeout' "$log" || true)
+  if [ "$rc" != 0 ] && [ -z "$finding" ] && grep -q 'libFuzzer: run interrupted' "$log"; then
+    # Stopped by SIGINT (pkill -INT -f _fuzzer): libFuzzer printed its final stats, and what
+    # ran until then found nothing.
+    result=stopped
+  elif [ "$rc" != 0 ]; then
     found=1
-    result=$(grep -o -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error|rewrite differs|out-of-memory|timeout' "$log" || echo "exit $rc")
+    result=${finding:-exit $rc}
     echo "   FOUND ($result); the log: $log"
     for a in "$artifacts"/*; do
       [ -f "$a" ] || continue
