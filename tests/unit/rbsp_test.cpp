@@ -91,7 +91,7 @@ ByteByByte byte_by_byte(const std::vector<uint8_t>& payload) {
 
 TEST(Rbsp, FastScansAgreeWithTheByteByByteProcess) {
   std::mt19937 random(20261221);
-  for (int round = 0; round < 20000; ++round) {
+  for (unsigned round = 0; round < 20000; ++round) {
     // 0x00 in 1/16 to 8/16 of the bytes, 0x01..0x03 in 3/16: every pattern, near every edge.
     std::vector<uint8_t> payload(random() % 40);
     const unsigned zero_share = 1 + round % 8;
