@@ -1,6 +1,8 @@
 #include "v3c/syntax/sinks/json_sink.hpp"
 
 #include <cstddef>
+#include <string>
+#include <utility>
 
 namespace v3c {
 
@@ -47,15 +49,49 @@ Json& member(Json::object_t& parent, size_t& hint, const char* key) {
 }  // namespace
 
 Json& JsonSink::slot(const Name& n) {
+  ++events_;
   Open& open = stack_.back();
   Json* cur = &member(open.object->get_ref<Json::object_t&>(), open.hint, n.text);
-  for (uint8_t i = 0; i < n.count; ++i) {
-    if (!cur->is_array()) *cur = Json::array();
-    const size_t idx = n.sub[i] < 0 ? 0 : static_cast<size_t>(n.sub[i]);
-    while (cur->size() <= idx) cur->push_back(nullptr);
-    cur = &(*cur)[idx];
-  }
+  for (uint8_t i = 0; i < n.count; ++i) cur = &entry(*cur, n.sub[i]);
   return *cur;
+}
+
+Json& JsonSink::entry(Json& container, int64_t subscript) {
+  const int64_t sub = subscript < 0 ? 0 : subscript;
+  if (container.is_object()) {
+    auto& object = container.get_ref<Json::object_t&>();
+    if (sparse_.count(&object)) return sparse_entry(object, sub);
+  }
+  if (!container.is_array()) container = Json::array();
+  auto& array = container.get_ref<Json::array_t&>();
+  const auto idx = static_cast<size_t>(sub);
+  if (idx < array.size()) return array[idx];
+  const uint64_t pad = idx - array.size();
+  if (pad <= kPaddingBase + kPaddingPerEvent * events_ - padded_) {
+    padded_ += pad;
+    array.resize(idx + 1);
+    return array[idx];
+  }
+  // Too far past the end: the entries so far become members keyed by their index.
+  Json::array_t entries = std::move(array);
+  container = Json::object();
+  auto& object = container.get_ref<Json::object_t&>();
+  sparse_[&object];
+  for (size_t k = 0; k < entries.size(); ++k)
+    if (!entries[k].is_null())
+      sparse_entry(object, static_cast<int64_t>(k)) = std::move(entries[k]);
+  return sparse_entry(object, sub);
+}
+
+Json& JsonSink::sparse_entry(Json::object_t& object, int64_t sub) {
+  auto& places = sparse_[&object];
+  auto& members = static_cast<Json::object_t::Container&>(object);
+  const auto [it, added] = places.try_emplace(sub, members.size());
+  if (added || it->second >= members.size()) {
+    it->second = members.size();
+    members.emplace_back(std::to_string(sub), nullptr);
+  }
+  return members[it->second].second;
 }
 
 void JsonSink::begin(const Name& n) {
@@ -73,7 +109,11 @@ void JsonSink::end() {
   if (stack_.size() > 1) stack_.pop_back();
 }
 
-void JsonSink::element(const Element& e) { slot(e.name) = element_json(e); }
+void JsonSink::element(const Element& e) {
+  Json& s = slot(e.name);
+  if (s.is_object()) sparse_.erase(&s.get_ref<Json::object_t&>());  // a container no more
+  s = element_json(e);
+}
 
 void JsonSink::attribute(std::string_view key, uint64_t value) {
   (*stack_.back().object)[std::string(key)] = value;
@@ -88,6 +128,8 @@ Json JsonSink::take() {
   root_ = Json::object();
   stack_.assign(1, Open{&root_});
   depth_ = 0;
+  events_ = padded_ = 0;
+  sparse_.clear();
   return out;
 }
 

@@ -60,6 +60,65 @@ TEST(JsonSink, PlacesSubscriptedEntriesAtTheirIndex) {
   EXPECT_EQ(l.at("inner")[2].at("value")[2].at("bit"), 5 + 4 + 8 + 4);
 }
 
+// Subscripts read from the stream (tile ids, patch indices): one that an array would need
+// billions of nulls to reach makes the array an object keyed by the subscripts, and the document
+// stays in proportion to its events (docs/json-schema.md). Found by fuzzing v3c_stream: a
+// decoded_atlas_tile_hash of tile id 2056373991 (regressions/v3c_stream/daih_tile_id_of_2e9).
+struct Tiles {
+  std::vector<uint32_t> ids;
+};
+
+template <class V, class S>
+Status tiles(V& v, S& s) {
+  auto scope = v.scope("tiles_structure");
+  for (size_t k = 0; k < s.ids.size(); ++k) {
+    auto tile = v.scope(Name("tile", s.ids[k]));
+    uint8_t value = static_cast<uint8_t>(k);
+    TRY(v.u(8, "tile_value", value));
+  }
+  return {};
+}
+
+TEST(JsonSink, MakesAnArrayAStreamIdWouldPadTooFarAnObject) {
+  Tiles s{{0, 3, 2056373991u, 5}};
+  JsonSink json;
+  Measurer m(&json);
+  ASSERT_TRUE(tiles(m, s).ok());
+  const Json& t = json.root().at("tiles_structure").at("tile");
+  ASSERT_TRUE(t.is_object());
+  // The entries so far keep their index as their key; absent ones (the nulls) are gone.
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t.at("0").at("tile_value").at("value"), 0);
+  EXPECT_EQ(t.at("3").at("tile_value").at("value"), 1);
+  EXPECT_EQ(t.at("2056373991").at("tile_value").at("value"), 2);
+  EXPECT_EQ(t.at("5").at("tile_value").at("value"), 3);
+  EXPECT_EQ(t.at("5").at("tile_value").at("bit"), 3 * 8);
+}
+
+TEST(JsonSink, PadsWithinABudgetInProportionToTheEvents) {
+  // Ids 1000 apart: some 66 of them fit the budget (65536 nulls, and 8 more an event), then
+  // the array becomes an object.
+  Tiles s;
+  for (uint32_t k = 0; k < 5000; ++k) s.ids.push_back(1000 * k);
+  JsonSink json;
+  Measurer m(&json);
+  ASSERT_TRUE(tiles(m, s).ok());
+  const Json& t = json.root().at("tiles_structure").at("tile");
+  ASSERT_TRUE(t.is_object());
+  EXPECT_EQ(t.size(), 5000u);
+  EXPECT_EQ(t.at("4999000").at("tile_value").at("value"), 4999 % 256);
+  // And close ids stay an array, nulls where an index is absent.
+  JsonSink near;
+  Measurer n(&near);
+  Tiles close{{0, 100, 7}};
+  ASSERT_TRUE(tiles(n, close).ok());
+  const Json& c = near.root().at("tiles_structure").at("tile");
+  ASSERT_TRUE(c.is_array());
+  EXPECT_EQ(c.size(), 101u);
+  EXPECT_TRUE(c[50].is_null());
+  EXPECT_EQ(c[7].at("tile_value").at("value"), 2);
+}
+
 TEST(JsonSink, FlattensTheTopScopeForStreaming) {
   Loop s{0, {}, {}};
   JsonSink json(true);

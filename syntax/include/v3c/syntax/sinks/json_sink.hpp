@@ -1,8 +1,14 @@
 // Builds a JSON tree (nlohmann ordered_json, spec order kept) from events. An element or
 // structure with subscripts s1..sn lands at parent[name][s1]...[sn]; missing indices are null.
+// Subscripts can be values read from the stream (a tile id, a patch index): an array that one
+// of them would pad with more nulls than the document's budget allows (65536, and 8 for each
+// event so far) becomes an object keyed by the subscripts in decimal, so that the document stays
+// in proportion to the events (docs/json-schema.md).
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
+#include <unordered_map>
 #include <vector>
 
 #include "v3c/syntax/sink.hpp"
@@ -38,6 +44,16 @@ class JsonSink final : public Sink {
     size_t hint = 0;
   };
   Json& slot(const Name& n);
+  // The entry of `sub` in `container`, an array or, once sparse, an object.
+  Json& entry(Json& container, int64_t sub);
+  Json& sparse_entry(Json::object_t& object, int64_t sub);
+  static constexpr uint64_t kPaddingBase = uint64_t{1} << 16;
+  static constexpr uint64_t kPaddingPerEvent = 8;
+  uint64_t events_ = 0;  // slots looked up since the last take()
+  uint64_t padded_ = 0;  // nulls added to arrays since the last take()
+  // The arrays made sparse, by their object's address (which moving the Json that holds it
+  // keeps): the place of each subscript's member.
+  std::unordered_map<const Json::object_t*, std::unordered_map<int64_t, size_t>> sparse_;
   bool flatten_top_;
   unsigned depth_ = 0;
   Json root_ = Json::object();
