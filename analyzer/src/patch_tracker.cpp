@@ -158,7 +158,9 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
   Atlas& a = *slot;
 
   for (const NalUnit& n : unit.nal_stream.nal_units) {
-    if (!n.rbsp_parsed) continue;
+    // A NAL unit whose RBSP failed to parse holds its structure only up to the failure, values
+    // out of range included (a parameter set's field the check stopped at): it is left out.
+    if (!n.rbsp_parsed || !n.status.ok()) continue;
     const unsigned nal_type = n.header.nal_unit_type;
     if (const auto* sps = std::get_if<AtlasSequenceParameterSet>(&n.atlas)) {
       if (sps->asps_atlas_sequence_parameter_set_id < a.asps.size())

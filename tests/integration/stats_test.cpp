@@ -412,5 +412,20 @@ TEST(Stats, CliFormats) {
   fs::remove_all(dir);
 }
 
+// A NAL unit whose RBSP failed to parse keeps its structure up to the failure: here an ASPS
+// whose asps_log2_max_atlas_frame_order_cnt_lsb_minus4 is 120 (the check allows 0..12). The
+// patch tracker took it and shifted by 124 bits (undefined; UBSan stops this test on it). Found
+// by running the stats of the v3c_stream fuzz corpus under ASan and UBSan, 2026-12-21.
+TEST(Stats, NalUnitsThatFailedToParseAreNotTracked) {
+  const fs::path input =
+      fs::path(V3C_SOURCE_DIR) / "tests/fuzz/regressions/v3c_stream/asps_afoc_lsb_bits_124";
+  Analyzed a = analyze(input);
+  // The input is a fuzzed stream: units fail, and the last one runs past the end of the file.
+  EXPECT_FALSE(a.result.errors.empty());
+  ASSERT_FALSE(a.result.fatal.ok());
+  EXPECT_NE(a.result.fatal.describe().find("runs past the end"), std::string::npos);
+  EXPECT_EQ(a.json["total_bits"].get<uint64_t>(), a.allocation->total_bits());
+}
+
 }  // namespace
 }  // namespace v3c::analyzer
