@@ -60,7 +60,8 @@ Json& JsonSink::entry(Json& container, int64_t subscript) {
   const int64_t sub = subscript < 0 ? 0 : subscript;
   if (container.is_object()) {
     auto& object = container.get_ref<Json::object_t&>();
-    if (sparse_.count(&object)) return sparse_entry(object, sub);
+    if (const auto it = sparse_.find(&object); it != sparse_.end())
+      return sparse_entry(object, it->second, sub);
   }
   if (!container.is_array()) container = Json::array();
   auto& array = container.get_ref<Json::array_t&>();
@@ -76,15 +77,15 @@ Json& JsonSink::entry(Json& container, int64_t subscript) {
   Json::array_t entries = std::move(array);
   container = Json::object();
   auto& object = container.get_ref<Json::object_t&>();
-  sparse_[&object];
+  auto& places = sparse_[&object];
   for (size_t k = 0; k < entries.size(); ++k)
     if (!entries[k].is_null())
-      sparse_entry(object, static_cast<int64_t>(k)) = std::move(entries[k]);
-  return sparse_entry(object, sub);
+      sparse_entry(object, places, static_cast<int64_t>(k)) = std::move(entries[k]);
+  return sparse_entry(object, places, sub);
 }
 
-Json& JsonSink::sparse_entry(Json::object_t& object, int64_t sub) {
-  auto& places = sparse_[&object];
+Json& JsonSink::sparse_entry(Json::object_t& object, std::unordered_map<int64_t, size_t>& places,
+                             int64_t sub) {
   auto& members = static_cast<Json::object_t::Container&>(object);
   const auto [it, added] = places.try_emplace(sub, members.size());
   if (added || it->second >= members.size()) {
@@ -111,7 +112,8 @@ void JsonSink::end() {
 
 void JsonSink::element(const Element& e) {
   Json& s = slot(e.name);
-  if (s.is_object()) sparse_.erase(&s.get_ref<Json::object_t&>());  // a container no more
+  if (!sparse_.empty() && s.is_object())
+    sparse_.erase(&s.get_ref<Json::object_t&>());  // a container no more
   s = element_json(e);
 }
 

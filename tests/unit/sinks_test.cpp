@@ -79,12 +79,16 @@ Status tiles(V& v, S& s) {
   return {};
 }
 
-TEST(JsonSink, MakesAnArrayAStreamIdWouldPadTooFarAnObject) {
-  Tiles s{{0, 3, 2056373991u, 5}};
+// The JSON of `tile` from the events of tiles(s).
+Json tile_json(const Tiles& s) {
   JsonSink json;
   Measurer m(&json);
-  ASSERT_TRUE(tiles(m, s).ok());
-  const Json& t = json.root().at("tiles_structure").at("tile");
+  EXPECT_TRUE(tiles(m, s).ok());
+  return json.root().at("tiles_structure").at("tile");
+}
+
+TEST(JsonSink, MakesAnArrayAStreamIdWouldPadTooFarAnObject) {
+  const Json t = tile_json({{0, 3, 2056373991u, 5}});
   ASSERT_TRUE(t.is_object());
   // The entries so far keep their index as their key; absent ones (the nulls) are gone.
   ASSERT_EQ(t.size(), 4u);
@@ -100,19 +104,12 @@ TEST(JsonSink, PadsWithinABudgetInProportionToTheEvents) {
   // the array becomes an object.
   Tiles s;
   for (uint32_t k = 0; k < 5000; ++k) s.ids.push_back(1000 * k);
-  JsonSink json;
-  Measurer m(&json);
-  ASSERT_TRUE(tiles(m, s).ok());
-  const Json& t = json.root().at("tiles_structure").at("tile");
+  const Json t = tile_json(s);
   ASSERT_TRUE(t.is_object());
   EXPECT_EQ(t.size(), 5000u);
   EXPECT_EQ(t.at("4999000").at("tile_value").at("value"), 4999 % 256);
   // And close ids stay an array, nulls where an index is absent.
-  JsonSink near;
-  Measurer n(&near);
-  Tiles close{{0, 100, 7}};
-  ASSERT_TRUE(tiles(n, close).ok());
-  const Json& c = near.root().at("tiles_structure").at("tile");
+  const Json c = tile_json({{0, 100, 7}});
   ASSERT_TRUE(c.is_array());
   EXPECT_EQ(c.size(), 101u);
   EXPECT_TRUE(c[50].is_null());

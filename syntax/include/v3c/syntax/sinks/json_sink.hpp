@@ -46,7 +46,9 @@ class JsonSink final : public Sink {
   Json& slot(const Name& n);
   // The entry of `sub` in `container`, an array or, once sparse, an object.
   Json& entry(Json& container, int64_t sub);
-  Json& sparse_entry(Json::object_t& object, int64_t sub);
+  // `places`: the object's entry in sparse_.
+  Json& sparse_entry(Json::object_t& object, std::unordered_map<int64_t, size_t>& places,
+                     int64_t sub);
   static constexpr uint64_t kPaddingBase = uint64_t{1} << 16;
   static constexpr uint64_t kPaddingPerEvent = 8;
   uint64_t events_ = 0;  // slots looked up since the last take()
