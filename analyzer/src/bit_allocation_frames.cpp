@@ -86,7 +86,8 @@ void BitAllocation::finish(uint64_t file_bytes) {
   root_->bits = total_bits_;
   stream_header_bits_ = s.stream_header_bits;
   uint64_t frame_bits = 0;
-  for (auto& [key, t] : s.tracks) {
+  for (auto& entry : s.tracks) {
+    auto& t = entry.second;  // not a structured binding: clang 14 cannot capture one
     // NAL units after the last frame count with it (none: no frame carries them).
     if (t.pending && !t.frames.empty()) t.frames.back().bits += t.pending;
     const auto c = static_cast<size_t>(t.component);

@@ -152,10 +152,10 @@ std::string percent(uint64_t part, uint64_t whole) {
 
 }  // namespace
 
-AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits,
-                             const std::function<void(uint64_t)>& progress) {
+AnalyzeResult analyze_stream(std::span<const uint8_t> data, BitAllocation& allocation,
+                             const Limits& limits, const std::function<void(uint64_t)>& progress) {
   AnalyzeResult result;
-  StreamParser parser(input.data(), ParseOptions{Depth::full, limits}, &allocation);
+  StreamParser parser(data, ParseOptions{Depth::full, limits}, &allocation);
   result.fatal = parser.read_header();
   if (result.fatal.ok()) {
     SampleStreamV3cUnit unit;
@@ -167,12 +167,19 @@ AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const 
                                             parser.unit_offset(), unit.payload_status.describe()));
       allocation.unit_done(unit, parser.vps_store().get(unit.unit.header.vuh_v3c_parameter_set_id),
                            limits);
-      input.release_before(parser.position());
       if (progress) progress(parser.position());
     }
   }
-  allocation.finish(input.size());
+  allocation.finish(data.size());
   return result;
+}
+
+AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits,
+                             const std::function<void(uint64_t)>& progress) {
+  return analyze_stream(input.data(), allocation, limits, [&](uint64_t position) {
+    input.release_before(position);
+    if (progress) progress(position);
+  });
 }
 
 nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& file_name,

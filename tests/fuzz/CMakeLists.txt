@@ -5,7 +5,9 @@
 set(V3C_FUZZ_SYNTAX_TARGETS v3c_stream atlas_data common_atlas_data base_mesh_data
   displacement_data edgebreaker draco)
 set(V3C_FUZZ_VIDEO_TARGETS video_unit decoder)
-set(V3C_FUZZ_TARGETS ${V3C_FUZZ_SYNTAX_TARGETS} ${V3C_FUZZ_VIDEO_TARGETS})
+set(V3C_FUZZ_ANALYZER_TARGETS stats)
+set(V3C_FUZZ_TARGETS ${V3C_FUZZ_SYNTAX_TARGETS} ${V3C_FUZZ_VIDEO_TARGETS}
+  ${V3C_FUZZ_ANALYZER_TARGETS})
 
 # The bundled example stream as a C array: the VPS the single-unit targets take as context.
 set(example ${PROJECT_SOURCE_DIR}/streams/example/example.v3c)
@@ -26,6 +28,9 @@ function(v3c_fuzz_target name)
   if(name IN_LIST V3C_FUZZ_VIDEO_TARGETS)
     list(APPEND libs v3c::decoder)
   endif()
+  if(name IN_LIST V3C_FUZZ_ANALYZER_TARGETS)
+    list(APPEND libs v3c::analyzer)
+  endif()
   if(V3C_BUILD_TESTS)
     add_executable(${name}_replay ${name}.cpp fuzz_main.cpp)
     target_link_libraries(${name}_replay PRIVATE ${libs})
@@ -33,6 +38,9 @@ function(v3c_fuzz_target name)
     set(inputs ${CMAKE_CURRENT_BINARY_DIR}/seeds/${name})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+    endif()
+    if(name STREQUAL "stats")  # it reads what v3c_stream reads: that target's regressions too
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/v3c_stream)
     endif()
     add_test(NAME fuzz_${name} COMMAND ${name}_replay --mutate 20 ${inputs})
     set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 300

@@ -23,7 +23,7 @@ constexpr uint8_t kExampleStream[] = {
 // eight, chosen by a hash of the input, so the other seven run some four times faster.
 struct AllSinks {
   explicit AllSinks(std::span<const uint8_t> input) {
-    if (with_json(input)) sinks.add(&json);
+    if (one_in_eight(input)) sinks.add(&json);
   }
   JsonSink json{true};
   StatsSink stats;
@@ -31,13 +31,6 @@ struct AllSinks {
   MultiSink sinks{{&stats, &diags}};
   // Whether what was read shall be written back exactly.
   bool exact() const { return diags.count(Severity::error) == 0; }
-
-  static bool with_json(std::span<const uint8_t> input) {
-    uint64_t h = 0xcbf29ce484222325u ^ input.size();  // FNV-1a over the first 64 bytes
-    for (const uint8_t b : input.first(std::min<size_t>(input.size(), 64)))
-      h = (h ^ b) * 0x100000001b3u;
-    return (h >> 61) == 0;
-  }
 };
 
 // The diagnostics only: the sub-bitstream targets. The JSON and statistics sinks see the same
@@ -59,6 +52,13 @@ void check_rewrite(const char* what, const BitWriter& bits, std::span<const uint
 }  // namespace
 
 std::span<const uint8_t> example_stream() { return kExampleStream; }
+
+bool one_in_eight(std::span<const uint8_t> input) {
+  uint64_t h = 0xcbf29ce484222325u ^ input.size();  // FNV-1a over the first 64 bytes
+  for (const uint8_t b : input.first(std::min<size_t>(input.size(), 64)))
+    h = (h ^ b) * 0x100000001b3u;
+  return (h >> 61) == 0;
+}
 
 const V3cParameterSet& example_vps() {
   static const V3cParameterSet vps = [] {

@@ -14,6 +14,10 @@ namespace v3c::fuzz {
 std::span<const uint8_t> example_stream();
 const V3cParameterSet& example_vps();
 
+// True for one input in eight, by a hash of its size and first 64 bytes: where a target runs
+// costly code that does the same whatever the input (making a JSON tree, an HTML report).
+bool one_in_eight(std::span<const uint8_t> input);
+
 // A V3C sample stream through the Reader with every sink attached; each unit that parses with
 // no error diagnostic is written back through the Writer and must give its bytes back.
 void v3c_stream(std::span<const uint8_t> input);

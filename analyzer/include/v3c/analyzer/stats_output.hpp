@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,8 +23,12 @@ struct AnalyzeResult {
   std::vector<std::string> errors;  // units whose payload failed to parse, with where and why
 };
 
-// Parses the whole file (full depth, within `limits`) into `allocation`, releasing parsed pages
-// as it goes. `progress` (may be empty) gets the byte position after each unit.
+// Parses the whole stream (full depth, within `limits`) into `allocation`. `progress` (may be
+// empty) gets the byte position after each unit.
+AnalyzeResult analyze_stream(std::span<const uint8_t> data, BitAllocation& allocation,
+                             const Limits& limits = {},
+                             const std::function<void(uint64_t)>& progress = {});
+// The same of a mapped file, releasing the parsed pages as it goes.
 AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits = {},
                              const std::function<void(uint64_t)>& progress = {});
 
