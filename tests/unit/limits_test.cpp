@@ -43,6 +43,23 @@ std::vector<uint8_t> many_nal_units(uint64_t count) {
   return s;
 }
 
+// A V3C sample stream of one atlas unit whose NAL sample stream (1-byte size fields) holds
+// `count` access unit delimiters of their 2-byte header alone, then the bytes of `tail`.
+std::vector<uint8_t> many_atlas_nal_units(uint64_t count, const std::vector<uint8_t>& tail) {
+  std::vector<uint8_t> s;
+  s.push_back(0x60);  // ssvh_unit_size_precision_bytes_minus1 = 3
+  put32(s, 4 + 1 + 3 * count + tail.size());
+  put32(s, uint64_t{V3C_AD} << 27);  // vuh_unit_type, then zero ids and reserved bits
+  s.push_back(0x00);                 // ssnh_unit_size_precision_bytes_minus1 = 0
+  for (uint64_t i = 0; i < count; ++i) {
+    s.push_back(2);     // ssnu_nal_unit_size
+    s.push_back(0x44);  // nal_unit_type 34 (NAL_AUD)
+    s.push_back(0x01);  // nal_temporal_id_plus1 1
+  }
+  s.insert(s.end(), tail.begin(), tail.end());
+  return s;
+}
+
 // Parses every unit; the first failure (framing or payload), or ok.
 Status parse_all(std::span<const uint8_t> data, const Limits& limits) {
   StreamParser parser(data, ParseOptions{.depth = Depth::full, .limits = limits});
@@ -148,6 +165,51 @@ TEST(ReaderLimits, AppendChargesEachBufferAndStopsAtTheCountLimit) {
   ASSERT_FALSE(st.ok());
   EXPECT_PRED2(contains, st.error().message, "entries count 6 exceeds the limit of 5 entries");
   EXPECT_EQ(v.size(), 5u);
+}
+
+TEST(ReaderLimits, ReserveChargesOnceWithinTheLimitsAndIsSkippedPastThem) {
+  Fixture f;
+  f.budget.limits.max_count = 8;
+  f.budget.limits.max_memory = 50;
+  f.reader.set_budget(&f.budget);
+  std::vector<uint32_t> v;
+  f.reader.reserve(v, 6);
+  EXPECT_EQ(v.capacity(), 6u);
+  EXPECT_EQ(f.budget.used, 24u);
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(f.reader.append(v, "entries").ok());
+  EXPECT_EQ(f.budget.used, 24u);  // no growth, no further charge
+  std::vector<uint32_t> over_count, over_memory;
+  f.reader.reserve(over_count, 9);
+  f.reader.reserve(over_memory, 8);  // 32 bytes more would make 56
+  EXPECT_EQ(over_count.capacity(), 0u);
+  EXPECT_EQ(over_memory.capacity(), 0u);
+  EXPECT_EQ(f.budget.used, 24u);
+  // Past a limit, append() still fails where the limit is reached: growing to 4 entries.
+  Status st;
+  while (st.ok() && over_memory.size() < 8) st = f.reader.append(over_memory, "entries");
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(over_memory.size(), 2u);
+  EXPECT_PRED2(contains, st.error().message, "over the limit of 50 bytes");
+}
+
+TEST(StreamLimits, TheNalUnitsOfAUnitAreAllocatedOnce) {
+  // The list is as long as the size fields say, the last NAL unit included when it runs past
+  // the end of the unit (it is appended, then fails).
+  for (const bool cut : {false, true}) {
+    SCOPED_TRACE(cut ? "the last NAL unit cut" : "whole");
+    const auto data = many_atlas_nal_units(
+        1000, cut ? std::vector<uint8_t>{9, 0x44, 0x01} : std::vector<uint8_t>{});
+    StreamParser parser(data, ParseOptions{.depth = Depth::nal});
+    ASSERT_TRUE(parser.read_header().ok());
+    SampleStreamV3cUnit unit;
+    Status st;
+    ASSERT_TRUE(parser.next(unit, st));
+    ASSERT_TRUE(st.ok()) << st.describe();
+    EXPECT_EQ(unit.payload_status.ok(), !cut);
+    const auto& nal_units = unit.unit.nal_stream.nal_units;
+    EXPECT_EQ(nal_units.size(), cut ? 1001u : 1000u);
+    EXPECT_EQ(nal_units.capacity(), nal_units.size());
+  }
 }
 
 TEST(ReaderLimits, ANestedReaderSharesItsParentsBudget) {

@@ -334,6 +334,18 @@ class Reader final : public Visitor {
     vec.emplace_back();
     return {};
   }
+  // Allocates at once a list that append() then fills, when its length is known beforehand
+  // (counted from the size fields ahead), so that no entry moves. Within the count and memory
+  // limits only: past them, append() grows the list and fails where a limit is reached.
+  template <class Vec>
+  void reserve(Vec& vec, uint64_t count) {
+    const Limits& l = limits();
+    if (count > l.max_count || count <= vec.capacity()) return;
+    const uint64_t bytes = count * sizeof(typename Vec::value_type);
+    if (bytes > l.max_memory - std::min(budget_->used, l.max_memory)) return;
+    budget_->used += bytes;
+    vec.reserve(static_cast<size_t>(count));
+  }
 
   // Checks a count read from the stream against Limits::max_count.
   Status check_count(uint64_t count, const char* what) const {

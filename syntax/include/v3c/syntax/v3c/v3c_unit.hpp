@@ -227,6 +227,19 @@ Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names
   return v.leave(r);
 }
 
+// How many NAL units nal_sub_bitstream() appends from here, by their size fields alone (at most
+// `cap`): a unit of thousands of tiny NAL units then allocates its list once.
+inline uint64_t count_sample_stream_nal_units(BitReader bits, unsigned size_bytes, uint64_t cap) {
+  uint64_t count = 0;
+  while (count < cap && bits.bits_left() >= 8 * (size_bytes + 2u)) {
+    ++count;
+    const uint64_t size = bits.read(8 * size_bytes);
+    if (size > bits.bits_left() / 8) break;  // the last one: it runs past the unit
+    bits.seek(bits.position() + 8 * size);
+  }
+  return count;
+}
+
 // The payload of V3C_AD, V3C_CAD, V3C_BMD and V3C_ADD units (ISO/IEC 23090-5 D.2).
 template <class V, class S>
 Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstreamSets* sets) {
@@ -240,6 +253,8 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
   if constexpr (V::reading) {
     // A failure inside a NAL unit does not end the unit: the next size field is read. The first
     // failure is the unit's; the later ones are reported as they come.
+    v.reserve(s.nal_units,
+              count_sample_stream_nal_units(v.bits(), size_bytes, v.limits().max_count));
     Status first_failure;
     const auto failed = [&](Status st) {
       if (first_failure.ok()) {
