@@ -312,11 +312,12 @@ bool write_stats_json(const BitAllocation& a, const std::string& file_name, std:
       };
     }
     if (!rows) {
-      std::string v = value.dump(compact ? -1 : 2);
-      if (!compact)
-        for (size_t at = v.find('\n'); at != std::string::npos; at = v.find('\n', at + 3))
-          v.insert(at + 1, "  ");
-      text += v;
+      // Indented by one level more, in one pass (inserting at each line break was quadratic
+      // in the size of the value: the tree of a 64 KB fuzzed stream dumps to 0.4 MB).
+      for (const char c : value.dump(compact ? -1 : 2)) {
+        text += c;
+        if (c == '\n') text += indent;
+      }
       continue;
     }
     text += "[";

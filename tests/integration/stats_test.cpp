@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "support/streams.hpp"
@@ -390,6 +391,21 @@ TEST(Stats, CliFormats) {
       Analyzed in_memory = analyze(stream);
       in_memory.json["file"] = stream.string();
       EXPECT_EQ(j, in_memory.json);
+      // Pretty: two spaces a level, one level deeper after a line that opens an object or an
+      // array, one less on a line that closes one, the same otherwise.
+      std::istringstream lines(text);
+      std::string line, previous;
+      size_t depth = 0;
+      while (std::getline(lines, line)) {
+        const size_t spaces = line.find_first_not_of(' ');
+        const bool opens = !previous.empty() && (previous.back() == '{' || previous.back() == '[');
+        const bool closes =
+            spaces != std::string::npos && (line[spaces] == '}' || line[spaces] == ']');
+        if (!previous.empty()) depth = opens ? depth + 2 : closes ? depth - 2 : depth;
+        ASSERT_EQ(spaces, depth) << "after: " << previous << "\nthis: " << line;
+        previous = line;
+      }
+      EXPECT_EQ(depth, 0u);
       const std::string compact_command = command + " --compact";
       ASSERT_EQ(std::system(compact_command.c_str()), 0);
       std::ifstream compact_in(out);
