@@ -1,8 +1,7 @@
 // stats: a whole V3C sample stream through the bit allocation of `v3c stats`, then (for one
-// input in eight) its JSON, text, CSV and HTML forms. Whatever the input, the bits
-// must add up as on the real streams (tests/integration/stats_test.cpp): no more than the file
-// has, every node of the roll-up the sum of its children, the frames and the bits outside them
-// the total.
+// input in eight) its JSON, text, CSV and HTML forms. Whatever the input, the bits must add up
+// as on the real streams (tests/integration/stats_test.cpp): no more than the file has, every
+// node of the roll-up the sum of its children, the frames and the bits outside them the total.
 #include <cstdio>
 #include <cstdlib>
 
@@ -50,8 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   BitAllocation allocation;
   (void)v3c::analyzer::analyze_stream(input, allocation);
   check(allocation, size);
-  // The documents take half an execution for code that does much the same whatever the input
-  // (names, numbers, tables): they are made for one input in eight.
+  // The documents run code that does much the same whatever the input (names, numbers,
+  // tables): they are made for one input in eight, as the JSON sink of v3c_stream is attached.
   if (!v3c::fuzz::one_in_eight(input)) return 0;
   static std::FILE* const null_file = std::fopen("/dev/null", "w");
   if (null_file) (void)v3c::analyzer::write_stats_json(allocation, "fuzz.v3c", null_file, false);

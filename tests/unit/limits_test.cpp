@@ -184,7 +184,8 @@ TEST(ReaderLimits, ReserveChargesOnceWithinTheLimitsAndIsSkippedPastThem) {
   EXPECT_EQ(over_count.capacity(), 0u);
   EXPECT_EQ(over_memory.capacity(), 0u);
   EXPECT_EQ(f.budget.used, 24u);
-  // Past a limit, append() still fails where the limit is reached: growing to 4 entries.
+  // Past a limit, append() grows the list and fails where the limit is reached: the third
+  // entry, whose buffer of 4 would take the charge to 52 bytes.
   Status st;
   while (st.ok() && over_memory.size() < 8) st = f.reader.append(over_memory, "entries");
   ASSERT_FALSE(st.ok());

@@ -251,10 +251,10 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
   const NameFn type_names = nal_unit_type_names(unit_type);
   const unsigned size_bytes = s.header.size_bytes();
   if constexpr (V::reading) {
-    // A failure inside a NAL unit does not end the unit: the next size field is read. The first
-    // failure is the unit's; the later ones are reported as they come.
     v.reserve(s.nal_units,
               count_sample_stream_nal_units(v.bits(), size_bytes, v.limits().max_count));
+    // A failure inside a NAL unit does not end the unit: the next size field is read. The first
+    // failure is the unit's; the later ones are reported as they come.
     Status first_failure;
     const auto failed = [&](Status st) {
       if (first_failure.ok()) {
