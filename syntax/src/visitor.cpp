@@ -60,7 +60,7 @@ void Reader::diagnose_at(uint64_t pos, Severity s, const char* code, std::string
 
 Status Reader::charge(uint64_t bytes, const char* what) {
   const Limits& l = limits();
-  if (bytes > l.max_memory - std::min(budget_->used, l.max_memory))
+  if (!fits_memory(bytes))
     return fail(
         fmt::format("{}: {} more would take the memory held for this stream to {} bytes, "
                     "over the limit of {} (raise it with {})",

@@ -339,10 +339,9 @@ class Reader final : public Visitor {
   // limits only: past them, append() grows the list and fails where a limit is reached.
   template <class Vec>
   void reserve(Vec& vec, uint64_t count) {
-    const Limits& l = limits();
-    if (count > l.max_count || count <= vec.capacity()) return;
+    if (count > limits().max_count || count <= vec.capacity()) return;
     const uint64_t bytes = count * sizeof(typename Vec::value_type);
-    if (bytes > l.max_memory - std::min(budget_->used, l.max_memory)) return;
+    if (!fits_memory(bytes)) return;
     budget_->used += bytes;
     vec.reserve(static_cast<size_t>(count));
   }
@@ -379,6 +378,11 @@ class Reader final : public Visitor {
   uint64_t file_bit() const override { return map_.file_bit(br_.position()); }
 
  private:
+  // Whether `bytes` more stay within Limits::max_memory (charge() and reserve()).
+  bool fits_memory(uint64_t bytes) const {
+    const Limits& l = limits();
+    return bytes <= l.max_memory - std::min(budget_->used, l.max_memory);
+  }
   template <class T>
   Status read_plain(unsigned n, const Name& name, T& field, Desc d) {
     const uint64_t start = br_.position();
