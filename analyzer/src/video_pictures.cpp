@@ -1,6 +1,7 @@
 #include "v3c/analyzer/video_pictures.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <numeric>
 #include <optional>
 #include <span>
@@ -134,65 +135,71 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
 }
 
 // SPSs and PPSs are re-sent unchanged in unit after unit and at every IRAP: the last few read
-// are kept with their NAL unit's bytes (and the limits they were read within), and one that
-// comes again is copied instead of read again. How a PPS reads depends on its SPS, so a PPS is
-// kept with the SPS it was read with (the serial number of that SPS's entry) and taken only
-// when the same SPS is in its slot.
+// are kept with their NAL unit (header and payload bytes, and the limits they were read within),
+// and one that comes again is taken instead of read again. How a PPS reads depends on its SPS,
+// so a PPS is kept with the SPS it was read with (the serial number of that SPS's entry) and
+// taken only when the same SPS is in its slot.
 class ParameterSetMemo {
  public:
   template <class Set>
   struct Entry {
-    std::vector<uint8_t> nal_unit;
+    VideoNalUnitHeader header;
+    std::vector<uint8_t> payload;
     uint64_t max_count = 0;
     uint64_t max_memory = 0;
-    uint64_t serial = 0;      // of this entry (SPSs)
+    uint64_t serial = 0;      // of this entry
     uint32_t sps_id = 0;      // the SPS slot it was read with (PPSs)
     uint64_t sps_serial = 0;  //   and that SPS's serial; 0: none was there
     Set set;
   };
 
-  const Entry<HevcSps>* find_sps(std::span<const uint8_t> nal_unit, const Limits& limits) const {
-    return find(sps_, nal_unit, limits);
+  const Entry<HevcSps>* find_sps(const VideoNalUnit& nal, const Limits& limits) const {
+    return find(sps_, nal, limits);
   }
-  const Entry<HevcPps>* find_pps(std::span<const uint8_t> nal_unit, const Limits& limits,
-                                 const std::array<uint64_t, 16>& sps_serials) const {
-    const Entry<HevcPps>* e = find(pps_, nal_unit, limits);
-    return e && e->sps_serial == sps_serials[e->sps_id] ? e : nullptr;
+  // `sps_serial(id)`: the serial of the SPS in slot `id` now (0: none).
+  template <class SpsSerial>
+  const Entry<HevcPps>* find_pps(const VideoNalUnit& nal, const Limits& limits,
+                                 SpsSerial&& sps_serial) const {
+    const Entry<HevcPps>* e = find(pps_, nal, limits);
+    return e && e->sps_serial == sps_serial(e->sps_id) ? e : nullptr;
   }
-  const Entry<HevcSps>& add_sps(std::span<const uint8_t> nal_unit, const Limits& limits,
-                                const HevcSps& sps) {
-    Entry<HevcSps>& e = add(sps_, sps_next_, nal_unit, limits);
-    e.serial = ++serials_;
+  const Entry<HevcSps>& add_sps(const VideoNalUnit& nal, const Limits& limits, const HevcSps& sps) {
+    Entry<HevcSps>& e = add(sps_, sps_next_, nal, limits);
     e.set = sps;
     return e;
   }
-  void add_pps(std::span<const uint8_t> nal_unit, const Limits& limits, const HevcPps& pps,
-               const std::array<uint64_t, 16>& sps_serials) {
-    Entry<HevcPps>& e = add(pps_, pps_next_, nal_unit, limits);
+  const Entry<HevcPps>& add_pps(const VideoNalUnit& nal, const Limits& limits, const HevcPps& pps,
+                                uint64_t sps_serial) {
+    Entry<HevcPps>& e = add(pps_, pps_next_, nal, limits);
     e.sps_id = pps.pps_seq_parameter_set_id & 15u;
-    e.sps_serial = sps_serials[e.sps_id];
+    e.sps_serial = sps_serial;
     e.set = pps;
+    return e;
   }
 
  private:
   static constexpr size_t kEntries = 4;
   template <class Set>
-  static const Entry<Set>* find(const std::vector<Entry<Set>>& entries,
-                                std::span<const uint8_t> nal_unit, const Limits& limits) {
+  static const Entry<Set>* find(const std::vector<Entry<Set>>& entries, const VideoNalUnit& nal,
+                                const Limits& limits) {
+    const std::span<const uint8_t> payload = nal.payload.view();
     for (const Entry<Set>& e : entries)
       if (e.max_count == limits.max_count && e.max_memory == limits.max_memory &&
-          std::equal(e.nal_unit.begin(), e.nal_unit.end(), nal_unit.begin(), nal_unit.end()))
+          e.header == nal.header &&
+          std::equal(e.payload.begin(), e.payload.end(), payload.begin(), payload.end()))
         return &e;
     return nullptr;
   }
   template <class Set>
-  static Entry<Set>& add(std::vector<Entry<Set>>& entries, size_t& next,
-                         std::span<const uint8_t> nal_unit, const Limits& limits) {
+  Entry<Set>& add(std::vector<Entry<Set>>& entries, size_t& next, const VideoNalUnit& nal,
+                  const Limits& limits) {
     Entry<Set>& e = entries.size() < kEntries ? entries.emplace_back() : entries[next];
     next = (next + 1) % kEntries;
-    e.nal_unit.assign(nal_unit.begin(), nal_unit.end());
+    e.header = nal.header;
+    e.payload.assign(nal.payload.view().begin(), nal.payload.view().end());
     e.max_count = limits.max_count;
     e.max_memory = limits.max_memory;
+    e.serial = ++serials_;
     return e;
   }
   std::vector<Entry<HevcSps>> sps_;
@@ -201,37 +208,82 @@ class ParameterSetMemo {
   uint64_t serials_ = 0;
 };
 
-// The parameter sets of one sub-bitstream, and which memo entry each SPS slot holds.
+// The parameter sets of one sub-bitstream. The slots keep their sets from one sub-bitstream to
+// the next, so that a set re-sent unchanged is not copied again: `received` tells the slots of
+// this sub-bitstream, and drop_stale() empties the others before anything reads the slots.
 struct ParameterSets {
   HevcParameterSets sets;
-  std::array<uint64_t, 16> sps_serials{};  // 0: an SPS not from the memo, or none
-  std::vector<uint8_t> scratch;            // a NAL unit, header and payload
+  std::array<uint64_t, 16> sps_serials{};  // the memo entry whose set a slot holds; 0: none
+  std::array<uint64_t, 64> pps_serials{};
+  std::bitset<16> sps_received;
+  std::bitset<64> pps_received;
+  bool stale = false;            // slots not received may hold sets of an earlier sub-bitstream
+  std::vector<uint8_t> scratch;  // a NAL unit, header and payload
+
+  void start() {
+    sps_received.reset();
+    pps_received.reset();
+    stale = true;
+  }
+  void drop_stale() {
+    if (!stale) return;
+    for (size_t i = 0; i < sets.sps.size(); ++i)
+      if (!sps_received[i]) {
+        sets.sps[i].reset();
+        sps_serials[i] = 0;
+      }
+    for (size_t i = 0; i < sets.pps.size(); ++i)
+      if (!pps_received[i]) {
+        sets.pps[i].reset();
+        pps_serials[i] = 0;
+      }
+    stale = false;
+  }
+  // The serial of the SPS of this sub-bitstream in slot `id` (0: none).
+  uint64_t sps_serial(uint32_t id) const { return sps_received[id] ? sps_serials[id] : 0; }
 };
 
 // An SPS or a PPS into `ps`; `header_offset`: where its NAL unit header is in the
 // sub-bitstream.
 Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, ParameterSets& ps,
                           ParameterSetMemo& memo, const Limits& limits) {
+  if (nal.header.nal_unit_type == kHevcSpsNut) {
+    if (const auto* known = memo.find_sps(nal, limits)) {
+      const uint32_t id = known->set.sps_seq_parameter_set_id;
+      if (ps.sps_serials[id] != known->serial || !ps.sets.sps[id]) {
+        ps.sets.sps[id] = known->set;
+        ps.sps_serials[id] = known->serial;
+      }
+      ps.sps_received[id] = true;
+      return {};
+    }
+  } else if (const auto* known =
+                 memo.find_pps(nal, limits, [&](uint32_t id) { return ps.sps_serial(id); })) {
+    const uint32_t id = known->set.pps_pic_parameter_set_id;
+    if (ps.pps_serials[id] != known->serial || !ps.sets.pps[id]) {
+      ps.sets.pps[id] = known->set;
+      ps.pps_serials[id] = known->serial;
+    }
+    ps.pps_received[id] = true;
+    return {};
+  }
+  ps.drop_stale();
   std::vector<uint8_t>& bytes = ps.scratch;
   bytes.clear();
   TRY(append_nal_unit(nal, VideoCodec::hevc, bytes));
-  if (nal.header.nal_unit_type == kHevcSpsNut) {
-    if (const auto* known = memo.find_sps(bytes, limits)) {
-      const uint32_t id = known->set.sps_seq_parameter_set_id;
-      ps.sets.sps[id] = known->set;
-      ps.sps_serials[id] = known->serial;
-      return {};
-    }
-  } else if (const auto* known = memo.find_pps(bytes, limits, ps.sps_serials)) {
-    ps.sets.pps[known->set.pps_pic_parameter_set_id] = known->set;
-    return {};
-  }
   HevcNalUnitInfo info;
   TRY(read_hevc_nal_unit(bytes, header_offset, ps.sets, info, nullptr, limits));
-  if (info.sps)
-    ps.sps_serials[info.sps->sps_seq_parameter_set_id] =
-        memo.add_sps(bytes, limits, *info.sps).serial;
-  if (info.pps) memo.add_pps(bytes, limits, *info.pps, ps.sps_serials);
+  if (info.sps) {
+    const uint32_t id = info.sps->sps_seq_parameter_set_id;
+    ps.sps_serials[id] = memo.add_sps(nal, limits, *info.sps).serial;
+    ps.sps_received[id] = true;
+  }
+  if (info.pps) {
+    const uint32_t id = info.pps->pps_pic_parameter_set_id;
+    const uint64_t sps_serial = ps.sps_serial(info.pps->pps_seq_parameter_set_id & 15u);
+    ps.pps_serials[id] = memo.add_pps(nal, limits, *info.pps, sps_serial).serial;
+    ps.pps_received[id] = true;
+  }
   return {};
 }
 
@@ -334,6 +386,7 @@ class PictureGrouper {
   Status add_slice_segment(const VideoNalUnit& nal, size_t index, uint64_t payload_offset) {
     const uint8_t t = nal.header.nal_unit_type;
     SliceSegmentHeaderStart sh;
+    sets_.drop_stale();
     TRY(in_nal_unit(read_slice_segment_header(nal, index, payload_offset, sets_.sets, sh), index,
                     t));
     if (!sh.first_slice_segment_in_pic_flag) {
@@ -396,12 +449,10 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
     return Status(Error{std::string("video pictures of a ") + to_string(video.codec) +
                             " video sub-bitstream: not supported (only HEVC is)",
                         "", 0});
-  // The parameter sets take some 37 KB: made once a thread, emptied for each sub-bitstream.
+  // The parameter sets take some 37 KB: made once a thread, started again for each sub-bitstream.
   thread_local ParameterSets sets;
   thread_local ParameterSetMemo memo;  // kept from sub-bitstream to sub-bitstream
-  for (auto& sps : sets.sets.sps) sps.reset();
-  for (auto& pps : sets.sets.pps) pps.reset();
-  sets.sps_serials = {};
+  sets.start();
   PictureGrouper grouper(out, sets, memo, limits);
   uint64_t offset = 0;
   for (size_t i = 0; i < video.nal_units.size(); ++i) {

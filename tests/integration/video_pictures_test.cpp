@@ -357,6 +357,43 @@ TEST(VideoPictures, MissingParameterSetsFailWithTheNalUnit) {
   }
 }
 
+// The parameter sets of one sub-bitstream are not those of another, though the sets seen before
+// are kept to be taken again when re-sent unchanged: a sub-bitstream that lacks them fails, one
+// that sends them again reads as the first did.
+TEST(VideoPictures, ParameterSetsAreThoseOfTheSubBitstream) {
+  const VideoSubBitstream full =
+      stream({sps_nal(), pps_nal(), slice_nal({.type = IDR_W_RADL}), slice_nal({.poc_lsb = 1})});
+  const std::vector<VideoPicture> first = pictures_of(full);
+  ASSERT_EQ(first.size(), 2u);
+  {  // No SPS and no PPS: those of `full` are not this sub-bitstream's.
+    std::vector<VideoPicture> out;
+    const Status st = video_pictures(stream({slice_nal({.type = IDR_N_LP})}), out);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("has not been received"), std::string::npos) << st.describe();
+  }
+  {  // The same PPS again, but not its SPS.
+    std::vector<VideoPicture> out;
+    const Status st = video_pictures(stream({pps_nal(), slice_nal({.type = IDR_N_LP})}), out);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("SPS 0"), std::string::npos) << st.describe();
+  }
+  {  // The SPS again, not the PPS.
+    std::vector<VideoPicture> out;
+    const Status st = video_pictures(stream({sps_nal(), slice_nal({.type = IDR_N_LP})}), out);
+    ASSERT_FALSE(st.ok());
+    EXPECT_NE(st.error().message.find("PPS"), std::string::npos) << st.describe();
+  }
+  // Both again: the pictures of the first time.
+  const std::vector<VideoPicture> again = pictures_of(full);
+  ASSERT_EQ(again.size(), first.size());
+  for (size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(again[i].poc, first[i].poc);
+    EXPECT_EQ(again[i].output_index, first[i].output_index);
+    EXPECT_EQ(again[i].nal_count, first[i].nal_count);
+    EXPECT_EQ(again[i].bits, first[i].bits);
+  }
+}
+
 TEST(VideoPictures, UnreadableInputFails) {
   std::vector<VideoPicture> out;
   {  // A slice segment header cut after slice_pic_parameter_set_id's leading zeros.

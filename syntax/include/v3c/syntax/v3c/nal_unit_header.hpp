@@ -50,6 +50,7 @@ struct VideoNalUnitHeader {
   uint8_t nuh_reserved_zero_bit = 0;  // VVC
   uint8_t nuh_layer_id = 0;           // HEVC, VVC
   uint8_t nuh_temporal_id_plus1 = 1;  // HEVC, VVC
+  bool operator==(const VideoNalUnitHeader&) const = default;
 };
 
 // ITU-T H.264 7.3.1, H.265 7.3.1.2, H.266 7.3.1.2.
