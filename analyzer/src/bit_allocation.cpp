@@ -82,10 +82,9 @@ BitAllocation::~BitAllocation() = default;
 
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
-  // The common case first: a structure of no role in a NAL unit whose node is known.
-  if (BitNode* parent = s.stack.back().node; parent && s.in_typed_nal) {
-    const detail::NodeCache::Entry& entry =
-        s.node_entry(s.scopes, parent, n.text, BitNode::Kind::structure);
+  // The common case first: a structure of no role in a unit's payload whose node is known.
+  if (BitNode* parent = s.stack.back().node; parent && s.in_known_payload) {
+    const detail::ScopeEntry& entry = s.scope_entry(parent, n.text);
     if (entry.node) {
       entry.node->count++;
       s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
@@ -144,7 +143,7 @@ void BitAllocation::begin_other(const Name& n) {
     if (role == Role::patch_information_data) s.patch_lod = -1;
   }
   s.stack.push_back(scope);
-  s.refresh_nal();
+  s.refresh();
 }
 
 void BitAllocation::end() {
@@ -286,29 +285,31 @@ void BitAllocation::end_other() {
       l.bits += bits;
     }
   }
-  s.refresh_nal();
+  s.refresh();
 }
 
 void BitAllocation::element(const Element& e) {
   State& s = *s_;
   total_bits_ += e.len;
-  // The common case first: an element of no role in a NAL unit whose node is known. Its bits
-  // are payload bits of the unit, header or payload bits of the NAL unit, and go to its node.
-  if (const BitNode* at = s.stack.back().node; at && s.in_typed_nal) {
-    const detail::NodeCache::Entry* entry = s.elements.find(at, e.name.text);
+  // The common case first: an element in a unit's payload whose node is known. Its bits are
+  // payload bits of the unit, header or payload bits of its NAL unit if in one, and go to its
+  // node; an element of a role then tells what it tells.
+  if (const BitNode* at = s.stack.back().node; at && s.in_known_payload) {
+    const detail::ElementEntry* entry = s.elements.find(at, e.name.text);
     if (!entry) [[unlikely]]
       return element_new(e);
-    if (entry->node) return s.count_plain(entry->node, e.len);
+    s.count_plain(entry->node, e.len);
+    if (entry->role != Role::none) element_role(e, entry->role);
+    return;
   }
   element_other(e);
 }
 
 void BitAllocation::element_new(const Element& e) {
   State& s = *s_;
-  const detail::NodeCache::Entry& entry =
-      s.node_entry(s.elements, s.stack.back().node, e.name.text, BitNode::Kind::element);
-  if (entry.node) return s.count_plain(entry.node, e.len);
-  element_other(e);
+  const detail::ElementEntry& entry = s.element_entry(s.stack.back().node, e.name.text);
+  s.count_plain(entry.node, e.len);
+  if (entry.role != Role::none) element_role(e, entry.role);
 }
 
 void BitAllocation::element_role(const Element& e, detail::Role role) {
@@ -445,7 +446,7 @@ void BitAllocation::element_other(const Element& e) {
     }
     s.deferred.clear();
     s.resolve_depth = 0;
-    s.refresh_nal();
+    s.refresh();
     return;
   }
   BitNode* at = s.stack.back().node;

@@ -64,23 +64,34 @@ struct BitAllocation::State {
   using TrackKey = detail::TrackKey;
   detail::NameTable names;
   detail::ChildCache children;
-  detail::NodeCache scopes;    // structures in NAL unit payloads
-  detail::NodeCache elements;  // elements in NAL unit payloads
-  // The entry of (parent, name) in `cache`, filled on a miss; `kind` of the node.
-  const detail::NodeCache::Entry& node_entry(detail::NodeCache& cache, BitNode* parent,
-                                             const char* name, BitNode::Kind kind) {
-    detail::NodeCache::Entry& entry = cache(parent, name);
+  detail::NodeCache<detail::ScopeEntry> scopes;      // structures in unit payloads
+  detail::NodeCache<detail::ElementEntry> elements;  // elements in unit payloads
+  // The entry of (parent, name), filled on a miss.
+  const detail::ScopeEntry& scope_entry(BitNode* parent, const char* name) {
+    detail::ScopeEntry& entry = scopes(parent, name);
     if (entry.parent == parent && entry.name == name) [[likely]]
       return entry;
-    return fill(entry, parent, name, kind);
+    return fill(entry, parent, name);
   }
-  [[gnu::noinline]] const detail::NodeCache::Entry& fill(detail::NodeCache::Entry& entry,
-                                                         BitNode* parent, const char* name,
-                                                         BitNode::Kind kind) {
+  const detail::ElementEntry& element_entry(BitNode* parent, const char* name) {
+    detail::ElementEntry& entry = elements(parent, name);
+    if (entry.parent == parent && entry.name == name) [[likely]]
+      return entry;
+    return fill(entry, parent, name);
+  }
+  [[gnu::noinline]] const detail::ScopeEntry& fill(detail::ScopeEntry& entry, BitNode* parent,
+                                                   const char* name) {
     const detail::NameTable::Info& info = names(name);
     entry = {parent, name,
-             info.role == Role::none ? children(parent, info.canonical, kind) : nullptr,
+             info.role == Role::none ? children(parent, info.canonical, BitNode::Kind::structure)
+                                     : nullptr,
              info.canonical};
+    return entry;
+  }
+  [[gnu::noinline]] const detail::ElementEntry& fill(detail::ElementEntry& entry, BitNode* parent,
+                                                     const char* name) {
+    const detail::NameTable::Info& info = names(name);
+    entry = {parent, name, children(parent, info.canonical, BitNode::Kind::element), info.role};
     return entry;
   }
   // The unit type or NAL unit type node of `value` under `parent`, named make_name() if new. The
@@ -123,16 +134,19 @@ struct BitAllocation::State {
   std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
   bool unit_header = false;
   size_t unit_header_depth = 0;
-  // In a NAL unit whose type is known (the events' fast paths), and the part of the NAL unit the
-  // elements are in (header or payload). Set again by refresh_nal() wherever one of
+  // In a unit's payload whose node is known: in a NAL unit whose type is known, or outside NAL
+  // units (the events' fast paths). And the part of the NAL unit the elements are in: its header
+  // or payload, or `no_nal` outside NAL units. Set again by refresh() wherever one of in_unit,
   // in_nal, nal_header, unit_header or resolve_depth changes.
-  bool in_typed_nal = false;
+  bool in_known_payload = false;
   uint64_t* nal_part = nullptr;
-  void refresh_nal() {
-    in_typed_nal = in_nal && !unit_header && resolve_depth == 0;
-    nal_part = nal_header ? &nal_split.header_bits : &nal_split.payload_bits;
+  uint64_t no_nal = 0;
+  void refresh() {
+    in_known_payload = in_unit && !unit_header && resolve_depth == 0;
+    nal_part = !in_nal ? &no_nal : nal_header ? &nal_split.header_bits : &nal_split.payload_bits;
   }
-  // An element of no role in a NAL unit, `node` its roll-up node: payload bits of the unit.
+  // An element in a unit's payload whose node is known, `node` its roll-up node: payload bits of
+  // the unit, and header or payload bits of its NAL unit if in one.
   void count_plain(BitNode* node, uint64_t len) {
     unit.split.payload_bits += len;
     *nal_part += len;

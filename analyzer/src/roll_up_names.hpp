@@ -138,18 +138,28 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
-// A cache of (structure node, scope or element name as the event gives it) -> the name's
-// canonical address and, for a name of no role, its roll-up node: one lookup, in one cache line,
-// for most events, which are payload structures and elements of no role repeating structure
-// after structure. (One cache for scopes, one for elements: the nodes' kinds differ.)
+// The entries of the node caches. A scope's: its name's canonical address (the scope's name),
+// and for a name of no role its roll-up node (null for the others: they take the slow path).
+struct ScopeEntry {
+  const BitNode* parent = nullptr;
+  const char* name = nullptr;
+  BitNode* node = nullptr;
+  const char* canonical = nullptr;
+};
+// An element's: its roll-up node and its name's role.
+struct ElementEntry {
+  const BitNode* parent = nullptr;
+  const char* name = nullptr;
+  BitNode* node = nullptr;
+  Role role = Role::none;
+};
+
+// A cache of (structure node, scope or element name as the event gives it) -> what the events
+// need of the pair: one lookup, in one cache line, for most events, which are payload structures
+// and elements repeating structure after structure.
+template <class Entry>
 class NodeCache {
  public:
-  struct Entry {
-    const BitNode* parent = nullptr;
-    const char* name = nullptr;
-    BitNode* node = nullptr;  // for a name of no role; null for the others
-    const char* canonical = nullptr;
-  };
   static_assert(sizeof(Entry) == 32, "two entries a cache line");
   struct alignas(64) Set : std::array<Entry, 2> {};  // one cache line
   // The entry of (parent, name), or null. Two ways a set, the one used last first: the few
