@@ -35,6 +35,12 @@ class RowStore {
   bool empty() const { return size_ == 0; }
   // Whether pages went to the temporary file (tests).
   bool spilled() const { return file_ != nullptr; }
+  // The bytes of rows in memory (tests).
+  size_t bytes_in_memory() const {
+    size_t n = 0;
+    for (const Page& p : pages_) n += p.rows ? p.capacity * sizeof(T) : 0;
+    return n;
+  }
 
   void push_back(const T& row) {
     resize(size_ + 1);
@@ -47,7 +53,7 @@ class RowStore {
       if (page == pages_.size()) pages_.emplace_back();
       const size_t in_page = size_ % rows_per_page_;
       const size_t fill = std::min(n - size_, rows_per_page_ - in_page);
-      T* rows = load(page);
+      T* rows = load(page, in_page + fill);
       for (size_t i = 0; i < fill; ++i) rows[in_page + i] = T{};
       pages_[page].dirty = true;
       size_ += fill;
@@ -99,6 +105,7 @@ class RowStore {
  private:
   struct Page {
     std::unique_ptr<T[]> rows;  // null while out
+    size_t capacity = 0;        // rows allocated: the last page grows to its full size
     bool on_file = false;       // a copy of the page is in the file
     bool dirty = false;         // the rows in memory differ from that copy
     uint64_t used = 0;          // when last used
@@ -107,19 +114,40 @@ class RowStore {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
 
-  T* load(size_t page) const {
+  // The rows of `page` in memory, at least `need` of them. The first page, until put out, is
+  // allocated as it fills, so that a short stream's tables cost what they hold.
+  T* load(size_t page, size_t need = 0) const {
     Page& p = pages_[page];
     p.used = ++clock_;
-    if (p.rows) return p.rows.get();
-    if (resident_.size() >= max_resident_ && !spill_failed_) put_out_least_recent();
-    p.rows = std::make_unique<T[]>(rows_per_page_);
-    if (p.on_file && !read_page(page, p.rows.get())) {
-      // The file lost the page (it cannot: it is ours): rows read as T{}, and stay in memory.
-      for (size_t i = 0; i < rows_per_page_; ++i) p.rows[i] = T{};
-      spill_failed_ = true;
+    if (p.rows && p.capacity >= need) return p.rows.get();
+    if (!p.rows && resident_.size() >= max_resident_ && !spill_failed_) put_out_least_recent();
+    if (!p.rows) resident_.push_back(page);
+    if (p.on_file && !p.rows) {
+      p.rows = std::make_unique<T[]>(rows_per_page_);
+      p.capacity = rows_per_page_;
+      if (!read_page(page, p.rows.get())) {
+        // The file lost the page (it cannot: it is ours): rows read as T{}, and stay in memory.
+        for (size_t i = 0; i < rows_per_page_; ++i) p.rows[i] = T{};
+        spill_failed_ = true;
+      }
+      return p.rows.get();
     }
-    resident_.push_back(page);
+    grow(p, need);
     return p.rows.get();
+  }
+  // Page `p` in memory with room for `need` rows. The first page grows by doubling, from 1 KiB
+  // of rows; the others, of a store already that long, are allocated whole.
+  void grow(Page& p, size_t need) const {
+    size_t capacity = &p != &pages_.front() ? rows_per_page_
+                      : p.capacity          ? p.capacity
+                                            : std::max<size_t>(1, 1024 / sizeof(T));
+    while (capacity < need) capacity *= 2;
+    capacity = std::min(std::max(capacity, need), rows_per_page_);
+    if (p.rows && capacity <= p.capacity) return;
+    auto rows = std::make_unique<T[]>(capacity);
+    if (p.rows) std::copy(p.rows.get(), p.rows.get() + p.capacity, rows.get());
+    p.rows = std::move(rows);
+    p.capacity = capacity;
   }
 
   void put_out_least_recent() const {
@@ -129,6 +157,7 @@ class RowStore {
     const size_t page = resident_[oldest];
     Page& p = pages_[page];
     if (p.dirty || !p.on_file) {
+      grow(p, rows_per_page_);  // the file holds whole pages
       if (!write_page(page, p.rows.get())) {
         spill_failed_ = true;  // no temporary file: every page stays in memory from now on
         return;
@@ -137,6 +166,7 @@ class RowStore {
       p.dirty = false;
     }
     p.rows.reset();
+    p.capacity = 0;
     resident_[oldest] = resident_.back();
     resident_.pop_back();
   }
