@@ -65,7 +65,9 @@ using detail::Track;
 using detail::TrackKey;
 
 BitAllocation::BitAllocation(RowPaging paging)
-    : s_(std::make_unique<State>()),
+    // Default-initialized: every member has its initializer, and value-initializing would zero
+    // the State's 300 KiB of caches once more before them.
+    : s_(std::make_unique_for_overwrite<State>()),
       root_(std::make_unique<BitNode>()),
       units_(paging),
       frames_(paging),
@@ -193,7 +195,8 @@ void BitAllocation::end_other() {
 
   if (s.in_nal && depth == s.nal_depth) {
     s.in_nal = false;
-    const uint64_t nal_bits = s.nal_split.bits();
+    s.nal_split.payload_bits = bits - s.nal_split.size_field_bits - s.nal_split.header_bits;
+    const uint64_t nal_bits = bits;
     NalTypeStats& nt = s.nal_type_stats(s.unit.type, s.nal_type_value);
     if (nt.count == 0) {
       nt.unit_type = s.unit_type_name;
@@ -262,10 +265,13 @@ void BitAllocation::end_other() {
     }
   } else if (s.in_nal && s.nal_header && depth == s.nal_header_depth) {
     s.nal_header = false;
+    s.nal_split.header_bits += bits;
   } else if (s.in_unit && s.unit_header && depth == s.unit_header_depth) {
     s.unit_header = false;
+    s.unit.split.header_bits += bits;
   } else if (s.in_unit && depth == s.unit_depth) {
     s.in_unit = false;
+    s.unit.split.payload_bits = bits - s.unit.split.size_field_bits - s.unit.split.header_bits;
     UnitTypeStats& ut = by_unit_type_[s.unit.type];
     ut.name = s.unit_type_name;
     ut.units++;
@@ -399,24 +405,15 @@ void BitAllocation::element_other(const Element& e) {
   const char* name = info.canonical;
   const Role role = info.role;
 
-  // Which part of its unit and NAL unit the element is.
+  // The size fields of its unit and NAL unit (their headers and payloads are counted at their
+  // ends).
   if (!s.in_unit) {
     s.stream_header_bits += e.len;
   } else {
     if (depth == s.unit_depth && role == Role::ssvu_v3c_unit_size)
       s.unit.split.size_field_bits += e.len;
-    else if (s.unit_header)
-      s.unit.split.header_bits += e.len;
-    else
-      s.unit.split.payload_bits += e.len;
-    if (s.in_nal) {
-      if (depth == s.nal_depth && role == Role::nal_size)
-        s.nal_split.size_field_bits += e.len;
-      else if (s.nal_header)
-        s.nal_split.header_bits += e.len;
-      else
-        s.nal_split.payload_bits += e.len;
-    }
+    if (s.in_nal && depth == s.nal_depth && role == Role::nal_size)
+      s.nal_split.size_field_bits += e.len;
     if (role != Role::none) element_role(e, role);
   }
   // The roll-up.

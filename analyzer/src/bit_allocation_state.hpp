@@ -135,21 +135,13 @@ struct BitAllocation::State {
   bool unit_header = false;
   size_t unit_header_depth = 0;
   // In a unit's payload whose node is known: in a NAL unit whose type is known, or outside NAL
-  // units (the events' fast paths). And the part of the NAL unit the elements are in: its header
-  // or payload, or `no_nal` outside NAL units. Set again by refresh() wherever one of in_unit,
-  // in_nal, nal_header, unit_header or resolve_depth changes.
+  // units (the events' fast paths). Set again by refresh() wherever one of in_unit,
+  // unit_header or resolve_depth changes. The header bits of units and NAL units are their
+  // header scopes' bits, and their payload bits what is left of their bits at their end: an
+  // element on a fast path only counts in its node.
   bool in_known_payload = false;
-  uint64_t* nal_part = nullptr;
-  uint64_t no_nal = 0;
-  void refresh() {
-    in_known_payload = in_unit && !unit_header && resolve_depth == 0;
-    nal_part = !in_nal ? &no_nal : nal_header ? &nal_split.header_bits : &nal_split.payload_bits;
-  }
-  // An element in a unit's payload whose node is known, `node` its roll-up node: payload bits of
-  // the unit, and header or payload bits of its NAL unit if in one.
+  void refresh() { in_known_payload = in_unit && !unit_header && resolve_depth == 0; }
   void count_plain(BitNode* node, uint64_t len) {
-    unit.split.payload_bits += len;
-    *nal_part += len;
     node->count++;
     node->bits += len;
   }
