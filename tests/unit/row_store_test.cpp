@@ -21,8 +21,8 @@ struct Row {
 // Pages of 3 rows, 2 of them in memory: nearly every access in these tests pages.
 RowStore<Row> tiny_store() { return RowStore<Row>(RowPaging{3 * sizeof(Row), 2}); }
 
-// 20000 random pushes, reads, writes, growths and cuts, checked against a vector.
-void check_against_vector(RowStore<Row> store) {
+TEST(RowStore, HoldsWhatAVectorHoldsUnderRandomAccess) {
+  RowStore<Row> store = tiny_store();
   std::vector<Row> want;
   std::mt19937_64 random(7);
   for (int step = 0; step < 20000; ++step) {
@@ -59,23 +59,6 @@ void check_against_vector(RowStore<Row> store) {
   size_t i = 0;
   for (const Row& row : store) EXPECT_EQ(row, want[i++]) << "row " << i - 1;
   EXPECT_EQ(i, want.size());
-}
-
-TEST(RowStore, HoldsWhatAVectorHoldsUnderRandomAccess) { check_against_vector(tiny_store()); }
-
-// Pages of 600 rows, which grow in memory as they fill (from 1 KiB of rows): pages are put out
-// and read back half full and full.
-TEST(RowStore, HoldsWhatAVectorHoldsWithPagesThatGrow) {
-  check_against_vector(RowStore<Row>(RowPaging{600 * sizeof(Row), 2}));
-}
-
-TEST(RowStore, AShortStoreHoldsLittleMemory) {
-  RowStore<Row> store;  // pages of 64 KiB
-  for (uint64_t i = 0; i < 10; ++i) store.push_back(Row{i, 0, false});
-  EXPECT_LE(store.bytes_in_memory(), 1024u);
-  for (uint64_t i = 10; i < 5000; ++i) store.push_back(Row{i, 0, false});
-  EXPECT_LE(store.bytes_in_memory(), 2 * 5000 * sizeof(Row));
-  EXPECT_EQ(store[4321].a, 4321u);
 }
 
 TEST(RowStore, AReferenceSurvivesOneAccessToAnotherPage) {

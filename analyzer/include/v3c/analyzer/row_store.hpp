@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <memory>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -23,6 +25,7 @@ struct RowPaging {
 template <class T>
 class RowStore {
   static_assert(std::is_trivially_copyable_v<T>, "rows go to a file as bytes");
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "pages come from operator new");
 
  public:
   explicit RowStore(RowPaging paging = {})
@@ -35,12 +38,6 @@ class RowStore {
   bool empty() const { return size_ == 0; }
   // Whether pages went to the temporary file (tests).
   bool spilled() const { return file_ != nullptr; }
-  // The bytes of rows in memory (tests).
-  size_t bytes_in_memory() const {
-    size_t n = 0;
-    for (const Page& p : pages_) n += p.rows ? p.capacity * sizeof(T) : 0;
-    return n;
-  }
 
   void push_back(const T& row) {
     resize(size_ + 1);
@@ -53,11 +50,12 @@ class RowStore {
       if (page == pages_.size()) pages_.emplace_back();
       const size_t in_page = size_ % rows_per_page_;
       const size_t fill = std::min(n - size_, rows_per_page_ - in_page);
-      T* rows = load(page, in_page + fill);
-      for (size_t i = 0; i < fill; ++i) rows[in_page + i] = T{};
+      T* rows = load(page);
+      for (size_t i = 0; i < fill; ++i) new (rows + in_page + i) T{};
       pages_[page].dirty = true;
       size_ += fill;
     }
+    made_ = std::max(made_, size_);
     if (n < size_) size_ = n;
   }
 
@@ -103,51 +101,34 @@ class RowStore {
   const_iterator end() const { return {this, size_}; }
 
  private:
+  // A page's memory is not initialized when allocated: a row is made when the store grows to
+  // it (or read from the file), so that a short stream's tables touch only the memory they use.
+  struct FreeRows {
+    void operator()(T* rows) const { ::operator delete(rows); }
+  };
   struct Page {
-    std::unique_ptr<T[]> rows;  // null while out
-    size_t capacity = 0;        // rows allocated: the last page grows to its full size
-    bool on_file = false;       // a copy of the page is in the file
-    bool dirty = false;         // the rows in memory differ from that copy
-    uint64_t used = 0;          // when last used
+    std::unique_ptr<T, FreeRows> rows;  // null while out
+    bool on_file = false;               // a copy of the page is in the file
+    bool dirty = false;                 // the rows in memory differ from that copy
+    uint64_t used = 0;                  // when last used
   };
   struct CloseFile {
     void operator()(std::FILE* f) const { std::fclose(f); }
   };
 
-  // The rows of `page` in memory, at least `need` of them. The first page, until put out, is
-  // allocated as it fills, so that a short stream's tables cost what they hold.
-  T* load(size_t page, size_t need = 0) const {
+  T* load(size_t page) const {
     Page& p = pages_[page];
     p.used = ++clock_;
-    if (p.rows && p.capacity >= need) return p.rows.get();
-    if (!p.rows && resident_.size() >= max_resident_ && !spill_failed_) put_out_least_recent();
-    if (!p.rows) resident_.push_back(page);
-    if (p.on_file && !p.rows) {
-      p.rows = std::make_unique<T[]>(rows_per_page_);
-      p.capacity = rows_per_page_;
-      if (!read_page(page, p.rows.get())) {
-        // The file lost the page (it cannot: it is ours): rows read as T{}, and stay in memory.
-        for (size_t i = 0; i < rows_per_page_; ++i) p.rows[i] = T{};
-        spill_failed_ = true;
-      }
-      return p.rows.get();
+    if (p.rows) return p.rows.get();
+    if (resident_.size() >= max_resident_ && !spill_failed_) put_out_least_recent();
+    p.rows.reset(static_cast<T*>(::operator new(rows_per_page_ * sizeof(T))));
+    if (p.on_file && !read_page(page, p.rows.get())) {
+      // The file lost the page (it cannot: it is ours): rows read as T{}, and stay in memory.
+      for (size_t i = 0; i < rows_per_page_; ++i) new (p.rows.get() + i) T{};
+      spill_failed_ = true;
     }
-    grow(p, need);
+    resident_.push_back(page);
     return p.rows.get();
-  }
-  // Page `p` in memory with room for `need` rows. The first page grows by doubling, from 1 KiB
-  // of rows; the others, of a store already that long, are allocated whole.
-  void grow(Page& p, size_t need) const {
-    size_t capacity = &p != &pages_.front() ? rows_per_page_
-                      : p.capacity          ? p.capacity
-                                            : std::max<size_t>(1, 1024 / sizeof(T));
-    while (capacity < need) capacity *= 2;
-    capacity = std::min(std::max(capacity, need), rows_per_page_);
-    if (p.rows && capacity <= p.capacity) return;
-    auto rows = std::make_unique<T[]>(capacity);
-    if (p.rows) std::copy(p.rows.get(), p.rows.get() + p.capacity, rows.get());
-    p.rows = std::move(rows);
-    p.capacity = capacity;
   }
 
   void put_out_least_recent() const {
@@ -157,7 +138,10 @@ class RowStore {
     const size_t page = resident_[oldest];
     Page& p = pages_[page];
     if (p.dirty || !p.on_file) {
-      grow(p, rows_per_page_);  // the file holds whole pages
+      // Rows the store never grew to were never made: their bytes go to the file as zeros.
+      const size_t first = page * rows_per_page_;
+      const size_t made = made_ > first ? std::min(made_ - first, rows_per_page_) : 0;
+      std::memset(static_cast<void*>(p.rows.get() + made), 0, (rows_per_page_ - made) * sizeof(T));
       if (!write_page(page, p.rows.get())) {
         spill_failed_ = true;  // no temporary file: every page stays in memory from now on
         return;
@@ -166,7 +150,6 @@ class RowStore {
       p.dirty = false;
     }
     p.rows.reset();
-    p.capacity = 0;
     resident_[oldest] = resident_.back();
     resident_.pop_back();
   }
@@ -188,6 +171,7 @@ class RowStore {
   size_t rows_per_page_;
   size_t max_resident_;
   size_t size_ = 0;
+  size_t made_ = 0;  // rows below it were made (the most the store ever held)
   mutable std::vector<Page> pages_;
   mutable std::vector<size_t> resident_;  // pages in memory
   mutable std::unique_ptr<std::FILE, CloseFile> file_;
