@@ -84,8 +84,8 @@ BitAllocation::~BitAllocation() = default;
 
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
-  // The common case first: a structure of no role in a unit's payload whose node is known.
-  if (BitNode* parent = s.stack.back().node; parent && s.in_known_payload) {
+  // The common case first: a structure of no role in a unit whose node is known.
+  if (BitNode* parent = s.stack.back().node; parent && s.in_known_unit) {
     const detail::ScopeEntry& entry = s.scope_entry(parent, n.text);
     if (entry.node) {
       entry.node->count++;
@@ -297,10 +297,10 @@ void BitAllocation::end_other() {
 void BitAllocation::element(const Element& e) {
   State& s = *s_;
   total_bits_ += e.len;
-  // The common case first: an element in a unit's payload whose node is known. Its bits are
-  // payload bits of the unit, header or payload bits of its NAL unit if in one, and go to its
-  // node; an element of a role then tells what it tells.
-  if (const BitNode* at = s.stack.back().node; at && s.in_known_payload) {
+  // The common case first: an element in a unit whose node is known (its unit's and NAL unit's
+  // header and payload bits are counted at their ends). Its bits go to its node; an element of
+  // a role then tells what it tells.
+  if (const BitNode* at = s.stack.back().node; at && s.in_known_unit) {
     const detail::ElementEntry* entry = s.elements.find(at, e.name.text);
     if (!entry) [[unlikely]]
       return element_new(e);

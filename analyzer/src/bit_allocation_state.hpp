@@ -64,8 +64,8 @@ struct BitAllocation::State {
   using TrackKey = detail::TrackKey;
   detail::NameTable names;
   detail::ChildCache children;
-  detail::NodeCache<detail::ScopeEntry> scopes;      // structures in unit payloads
-  detail::NodeCache<detail::ElementEntry> elements;  // elements in unit payloads
+  detail::NodeCache<detail::ScopeEntry> scopes;      // structures in units
+  detail::NodeCache<detail::ElementEntry> elements;  // elements in units
   // The entry of (parent, name), filled on a miss.
   const detail::ScopeEntry& scope_entry(BitNode* parent, const char* name) {
     detail::ScopeEntry& entry = scopes(parent, name);
@@ -134,13 +134,12 @@ struct BitAllocation::State {
   std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
   bool unit_header = false;
   size_t unit_header_depth = 0;
-  // In a unit's payload whose node is known: in a NAL unit whose type is known, or outside NAL
-  // units (the events' fast paths). Set again by refresh() wherever one of in_unit,
-  // unit_header or resolve_depth changes. The header bits of units and NAL units are their
-  // header scopes' bits, and their payload bits what is left of their bits at their end: an
-  // element on a fast path only counts in its node.
-  bool in_known_payload = false;
-  void refresh() { in_known_payload = in_unit && !unit_header && resolve_depth == 0; }
+  // In a unit whose node is known, in a NAL unit whose type is known or outside NAL units (the
+  // events' fast paths). Set again by refresh() wherever in_unit or resolve_depth changes. The
+  // header bits of units and NAL units are their header scopes' bits, and their payload bits
+  // what is left of their bits at their end: an element on a fast path only counts in its node.
+  bool in_known_unit = false;
+  void refresh() { in_known_unit = in_unit && resolve_depth == 0; }
   void count_plain(BitNode* node, uint64_t len) {
     node->count++;
     node->bits += len;
