@@ -136,9 +136,9 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
 
 // SPSs and PPSs are re-sent unchanged in unit after unit and at every IRAP: the last few read
 // are kept with their NAL unit (header and payload bytes, and the limits they were read within),
-// and one that comes again is taken instead of read again. How a PPS reads depends on its SPS,
-// so a PPS is kept with the SPS it was read with (the serial number of that SPS's entry) and
-// taken only when the same SPS is in its slot.
+// and one that comes again is taken instead of read again. A PPS reads the same whether or not
+// its SPS was received (7.3.2.3.1: only the constraints checked against the SPS, diagnostics
+// that go to no sink here, depend on it), so a PPS is kept without its SPS.
 class ParameterSetMemo {
  public:
   template <class Set>
@@ -147,32 +147,23 @@ class ParameterSetMemo {
     std::vector<uint8_t> payload;
     uint64_t max_count = 0;
     uint64_t max_memory = 0;
-    uint64_t serial = 0;      // of this entry
-    uint32_t sps_id = 0;      // the SPS slot it was read with (PPSs)
-    uint64_t sps_serial = 0;  //   and that SPS's serial; 0: none was there
+    uint64_t serial = 0;  // of this entry
     Set set;
   };
 
   const Entry<HevcSps>* find_sps(const VideoNalUnit& nal, const Limits& limits) const {
     return find(sps_, nal, limits);
   }
-  // `sps_serial(id)`: the serial of the SPS in slot `id` now (0: none).
-  template <class SpsSerial>
-  const Entry<HevcPps>* find_pps(const VideoNalUnit& nal, const Limits& limits,
-                                 SpsSerial&& sps_serial) const {
-    const Entry<HevcPps>* e = find(pps_, nal, limits);
-    return e && e->sps_serial == sps_serial(e->sps_id) ? e : nullptr;
+  const Entry<HevcPps>* find_pps(const VideoNalUnit& nal, const Limits& limits) const {
+    return find(pps_, nal, limits);
   }
   const Entry<HevcSps>& add_sps(const VideoNalUnit& nal, const Limits& limits, const HevcSps& sps) {
     Entry<HevcSps>& e = add(sps_, sps_next_, nal, limits);
     e.set = sps;
     return e;
   }
-  const Entry<HevcPps>& add_pps(const VideoNalUnit& nal, const Limits& limits, const HevcPps& pps,
-                                uint64_t sps_serial) {
+  const Entry<HevcPps>& add_pps(const VideoNalUnit& nal, const Limits& limits, const HevcPps& pps) {
     Entry<HevcPps>& e = add(pps_, pps_next_, nal, limits);
-    e.sps_id = pps.pps_seq_parameter_set_id & 15u;
-    e.sps_serial = sps_serial;
     e.set = pps;
     return e;
   }
@@ -239,8 +230,6 @@ struct ParameterSets {
       }
     stale = false;
   }
-  // The serial of the SPS of this sub-bitstream in slot `id` (0: none).
-  uint64_t sps_serial(uint32_t id) const { return sps_received[id] ? sps_serials[id] : 0; }
 };
 
 // An SPS or a PPS into `ps`; `header_offset`: where its NAL unit header is in the
@@ -257,8 +246,7 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, Param
       ps.sps_received[id] = true;
       return {};
     }
-  } else if (const auto* known =
-                 memo.find_pps(nal, limits, [&](uint32_t id) { return ps.sps_serial(id); })) {
+  } else if (const auto* known = memo.find_pps(nal, limits)) {
     const uint32_t id = known->set.pps_pic_parameter_set_id;
     if (ps.pps_serials[id] != known->serial || !ps.sets.pps[id]) {
       ps.sets.pps[id] = known->set;
@@ -280,8 +268,7 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, Param
   }
   if (info.pps) {
     const uint32_t id = info.pps->pps_pic_parameter_set_id;
-    const uint64_t sps_serial = ps.sps_serial(info.pps->pps_seq_parameter_set_id & 15u);
-    ps.pps_serials[id] = memo.add_pps(nal, limits, *info.pps, sps_serial).serial;
+    ps.pps_serials[id] = memo.add_pps(nal, limits, *info.pps).serial;
     ps.pps_received[id] = true;
   }
   return {};

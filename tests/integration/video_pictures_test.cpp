@@ -394,6 +394,29 @@ TEST(VideoPictures, ParameterSetsAreThoseOfTheSubBitstream) {
   }
 }
 
+// A PPS may come before its SPS: it reads the same without it (the SPS only checks it), and
+// taken again from the sets seen before it gives the pictures it gave when read.
+TEST(VideoPictures, APpsBeforeItsSpsReadsAsAfterIt) {
+  const VideoSubBitstream after =
+      stream({sps_nal(), pps_nal(), slice_nal({.type = IDR_W_RADL}), slice_nal({.poc_lsb = 1})});
+  const VideoSubBitstream before =
+      stream({pps_nal(), sps_nal(), slice_nal({.type = IDR_W_RADL}), slice_nal({.poc_lsb = 1})});
+  const std::vector<VideoPicture> want = pictures_of(after);
+  ASSERT_EQ(want.size(), 2u);
+  for (int pass = 0; pass < 2; ++pass) {  // read, then taken again
+    for (const VideoSubBitstream* v : {&before, &after}) {
+      const std::vector<VideoPicture> got = pictures_of(*v);
+      ASSERT_EQ(got.size(), want.size()) << "pass " << pass;
+      for (size_t i = 0; i < want.size(); ++i) {
+        EXPECT_EQ(got[i].poc, want[i].poc) << "pass " << pass << ", picture " << i;
+        EXPECT_EQ(got[i].output_index, want[i].output_index);
+        EXPECT_EQ(got[i].nal_count, want[i].nal_count);
+        EXPECT_EQ(got[i].bits, want[i].bits);
+      }
+    }
+  }
+}
+
 TEST(VideoPictures, UnreadableInputFails) {
   std::vector<VideoPicture> out;
   {  // A slice segment header cut after slice_pic_parameter_set_id's leading zeros.
