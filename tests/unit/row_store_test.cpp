@@ -42,7 +42,8 @@ TEST(RowStore, HoldsWhatAVectorHoldsUnderRandomAccess) {
       case 2:
         if (!want.empty()) {
           const size_t i = (r >> 8) % want.size();
-          ASSERT_EQ(store[i], want[i]) << "row " << i << " at step " << step;
+          const RowStore<Row>& view = store;  // reads that do not mark the page dirty
+          ASSERT_EQ(view[i], want[i]) << "row " << i << " at step " << step;
         }
         break;
       default: {

@@ -62,11 +62,24 @@ class RowStore {
   // A row, paged in if it was out. The reference stays valid through one access to another
   // row of this store (the page just used is never the one put out), not through two.
   T& operator[](size_t i) {
-    T* rows = load(i / rows_per_page_);
-    pages_[i / rows_per_page_].dirty = true;
-    return rows[i % rows_per_page_];
+    const size_t page = i / rows_per_page_;
+    if (page != hot_ || !hot_dirty_) {
+      hot_rows_ = load(page);
+      pages_[page].dirty = true;
+      hot_ = page;
+      hot_dirty_ = true;
+    }
+    return hot_rows_[i % rows_per_page_];
   }
-  const T& operator[](size_t i) const { return load(i / rows_per_page_)[i % rows_per_page_]; }
+  const T& operator[](size_t i) const {
+    const size_t page = i / rows_per_page_;
+    if (page != hot_) {
+      hot_rows_ = load(page);
+      hot_ = page;
+      hot_dirty_ = false;
+    }
+    return hot_rows_[i % rows_per_page_];
+  }
   T& back() { return (*this)[size_ - 1]; }
   const T& back() const { return (*this)[size_ - 1]; }
 
@@ -136,6 +149,7 @@ class RowStore {
     for (size_t k = 1; k < resident_.size(); ++k)
       if (pages_[resident_[k]].used < pages_[resident_[oldest]].used) oldest = k;
     const size_t page = resident_[oldest];
+    if (page == hot_) hot_ = SIZE_MAX;
     Page& p = pages_[page];
     if (p.dirty || !p.on_file) {
       // Rows the store never grew to were never made: their bytes go to the file as zeros.
@@ -176,6 +190,11 @@ class RowStore {
   mutable std::vector<size_t> resident_;  // pages in memory
   mutable std::unique_ptr<std::FILE, CloseFile> file_;
   mutable uint64_t clock_ = 0;
+  // The page the last row access was in, taken again without load() (rows run page by page):
+  // its rows, and whether it was marked dirty since it was loaded.
+  mutable size_t hot_ = SIZE_MAX;
+  mutable T* hot_rows_ = nullptr;
+  mutable bool hot_dirty_ = false;
   mutable bool spill_failed_ = false;
 };
 
