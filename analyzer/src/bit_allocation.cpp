@@ -85,11 +85,12 @@ BitAllocation::~BitAllocation() = default;
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
   // The common case first: a structure of no role in a unit whose node is known.
-  if (BitNode* parent = s.stack.back().node; parent && s.in_known_unit) {
+  if (BitNode* parent = s.fast_node) {
     const detail::ScopeEntry& entry = s.scope_entry(parent, n.text);
     if (entry.node) {
       entry.node->count++;
       s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
+      s.fast_node = entry.node;
       return;
     }
   }
@@ -156,6 +157,7 @@ void BitAllocation::end() {
       top.role == Role::none && s.stack.size() > 1 && s.resolve_depth != s.depth() - 1) {
     if (top.node) top.node->bits += total_bits_ - top.start_bits;
     s.stack.pop_back();
+    if (s.fast_node) s.fast_node = s.stack.back().node;  // still in the same unit
     return;
   }
   end_other();
@@ -300,7 +302,7 @@ void BitAllocation::element(const Element& e) {
   // The common case first: an element in a unit whose node is known (its unit's and NAL unit's
   // header and payload bits are counted at their ends). Its bits go to its node; an element of
   // a role then tells what it tells.
-  if (const BitNode* at = s.stack.back().node; at && s.in_known_unit) {
+  if (const BitNode* at = s.fast_node) {
     const detail::ElementEntry* entry = s.elements.find(at, e.name.text);
     if (!entry) [[unlikely]]
       return element_new(e);

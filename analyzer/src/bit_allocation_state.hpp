@@ -134,12 +134,14 @@ struct BitAllocation::State {
   std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
   bool unit_header = false;
   size_t unit_header_depth = 0;
-  // In a unit whose node is known, in a NAL unit whose type is known or outside NAL units (the
-  // events' fast paths). Set again by refresh() wherever in_unit or resolve_depth changes. The
-  // header bits of units and NAL units are their header scopes' bits, and their payload bits
-  // what is left of their bits at their end: an element on a fast path only counts in its node.
-  bool in_known_unit = false;
-  void refresh() { in_known_unit = in_unit && resolve_depth == 0; }
+  // The node of the innermost scope when the events' fast paths apply, else null: in a unit
+  // whose node is known, in a NAL unit whose type is known or outside NAL units. Set again by
+  // refresh() wherever in_unit or resolve_depth changes, and by the fast paths as they push and
+  // pop. The header bits of units and NAL units are their header scopes' bits, and their
+  // payload bits what is left of their bits at their end: an element on a fast path only
+  // counts in its node.
+  BitNode* fast_node = nullptr;
+  void refresh() { fast_node = in_unit && resolve_depth == 0 ? stack.back().node : nullptr; }
   void count_plain(BitNode* node, uint64_t len) {
     node->count++;
     node->bits += len;

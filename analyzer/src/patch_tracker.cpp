@@ -72,9 +72,12 @@ struct TileMap {
   std::vector<TileLayout::Rect> rects;
   std::unordered_map<uint32_t, size_t> index;
 
-  void build(const TileLayout& t, uint64_t width, uint64_t height) {
+  void clear() {
     rects.clear();
     index.clear();
+  }
+  void build(const TileLayout& t, uint64_t width, uint64_t height) {
+    clear();
     if (t.tile_count() > kMaxTilesTracked) return;
     rects = t.tile_rects(width, height);
     for (size_t i = 0; i < t.tile_id.size() && i < rects.size(); ++i) index[t.tile_id[i]] = i;
@@ -169,9 +172,13 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     }
     if (const auto* fps = std::get_if<AtlasFrameParameterSet>(&n.atlas)) {
       if (fps->afps_atlas_frame_parameter_set_id >= a.afps.size()) continue;
-      FrameParameters p;
+      // Made again in place: an AFPS re-sent unit after unit reuses the memory of the last.
+      std::optional<FrameParameters>& slot_p = a.afps[fps->afps_atlas_frame_parameter_set_id];
+      FrameParameters& p = slot_p ? *slot_p : slot_p.emplace();
       p.afps = *fps;
       p.asps_id = fps->afps_atlas_sequence_parameter_set_id;
+      p.geometry.clear();
+      p.attribute.clear();
       if (p.asps_id < a.asps.size() && a.asps[p.asps_id]) {
         const AtlasSequenceParameterSet& s = *a.asps[p.asps_id];
         p.geometry.build(fps->tiles, s.asps_frame_width, s.asps_frame_height);
@@ -179,7 +186,6 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
           p.attribute.build(fps->vdmc.attribute_tiles[0], s.vdmc.asve_attribute_frame_width[0],
                             s.vdmc.asve_attribute_frame_height[0]);
       }
-      a.afps[fps->afps_atlas_frame_parameter_set_id] = std::move(p);
       continue;
     }
     const auto* layer = std::get_if<AtlasTileLayer>(&n.atlas);

@@ -190,7 +190,7 @@ class NodeCache {
                        (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
     return sets_[h >> (64 - kBits)];
   }
-  static constexpr unsigned kBits = 10;
+  static constexpr unsigned kBits = 11;
   std::array<Set, size_t{1} << kBits> sets_{};
 };
 
