@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "v3c/analyzer/patch_tracker.hpp"
@@ -30,18 +31,21 @@ enum class Role : uint8_t;  // the names the bit allocation looks at (roll_up_na
 struct BitNode {
   enum class Kind : uint8_t { file, unit_type, nal_unit_type, structure, element };
   std::string name;
-  const char* key = nullptr;  // the name as the events give it (compared first, by address)
+  const char* key = nullptr;  // the canonical name it was made by, if any (compared by address)
   Kind kind = Kind::structure;
   uint64_t count = 0;
   uint64_t bits = 0;
   std::vector<std::unique_ptr<BitNode>> children;
   size_t next_hint = 0;  // where the next child looked up is likely to be (syntax repeats)
 
-  // The child of that name and kind, made if new. `static_name` must outlive the tree (the
-  // events' names do): it is compared by address first.
-  BitNode* child(const char* static_name, Kind child_kind);
+  // The child of that name and kind, made if new. `canonical_name` must outlive the tree and be
+  // the one address of its text (the roll-up's name table gives it): children made by it are
+  // compared by address alone. The other names children by text (the unit and NAL unit types).
+  BitNode* child(const char* canonical_name, Kind child_kind);
   BitNode* child(const std::string& name, Kind child_kind);
-  void merge(const BitNode& other);  // adds other's counts and bits, children by name
+
+ private:
+  BitNode* add_child(std::string_view child_name, const char* child_key, Kind child_kind);
 };
 const char* to_string(BitNode::Kind k);
 
