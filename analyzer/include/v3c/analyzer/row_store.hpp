@@ -53,6 +53,9 @@ class RowStore {
       T* rows = load(page);
       for (size_t i = 0; i < fill; ++i) new (rows + in_page + i) T{};
       pages_[page].dirty = true;
+      hot_ = page;  // the page of the last access, always: it has the latest use stamp
+      hot_rows_ = rows;
+      hot_dirty_ = true;
       size_ += fill;
     }
     made_ = std::max(made_, size_);
@@ -149,7 +152,7 @@ class RowStore {
     for (size_t k = 1; k < resident_.size(); ++k)
       if (pages_[resident_[k]].used < pages_[resident_[oldest]].used) oldest = k;
     const size_t page = resident_[oldest];
-    if (page == hot_) hot_ = SIZE_MAX;
+    if (page == hot_) hot_ = SIZE_MAX;  // cannot be (it has the latest stamp), kept safe
     Page& p = pages_[page];
     if (p.dirty || !p.on_file) {
       // Rows the store never grew to were never made: their bytes go to the file as zeros.
