@@ -66,7 +66,7 @@ using detail::TrackKey;
 
 BitAllocation::BitAllocation(RowPaging paging)
     // Default-initialized: every member has its initializer, and value-initializing would zero
-    // the State's 300 KiB of caches once more before them.
+    // the State's 440 KiB of caches once more before them.
     : s_(std::make_unique_for_overwrite<State>()),
       root_(std::make_unique<BitNode>()),
       units_(paging),
