@@ -40,7 +40,7 @@ bool parse_count(std::string_view text, uint64_t& value) {
 }
 
 size_t patches_of(const v3c::NalUnit& n) {
-  const auto* l = std::get_if<v3c::AtlasTileLayer>(&n.atlas);
+  const auto* l = std::get_if<v3c::AtlasTileLayer>(&n.structure);
   return l ? l->data.patch_count() : 0;
 }
 
@@ -81,10 +81,10 @@ int make(const std::string& source_path, const std::string& out_path, uint64_t m
   std::vector<v3c::NalUnit> tile_layers;
   for (const auto& n : atlas->unit.nal_stream.nal_units) {
     if (!n.rbsp_parsed) continue;
-    if (std::holds_alternative<v3c::AtlasTileLayer>(n.atlas))
+    if (std::holds_alternative<v3c::AtlasTileLayer>(n.structure))
       tile_layers.push_back(n);
-    else if (std::holds_alternative<v3c::AtlasSequenceParameterSet>(n.atlas) ||
-             std::holds_alternative<v3c::AtlasFrameParameterSet>(n.atlas))
+    else if (std::holds_alternative<v3c::AtlasSequenceParameterSet>(n.structure) ||
+             std::holds_alternative<v3c::AtlasFrameParameterSet>(n.structure))
       parameter_sets.push_back(n);
   }
   size_t patches_per_round = 0;

@@ -165,12 +165,12 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     // out of range included (a parameter set's field the check stopped at): it is left out.
     if (!n.rbsp_parsed || !n.status.ok()) continue;
     const unsigned nal_type = n.header.nal_unit_type;
-    if (const auto* sps = std::get_if<AtlasSequenceParameterSet>(&n.atlas)) {
+    if (const auto* sps = std::get_if<AtlasSequenceParameterSet>(&n.structure)) {
       if (sps->asps_atlas_sequence_parameter_set_id < a.asps.size())
         a.asps[sps->asps_atlas_sequence_parameter_set_id] = *sps;
       continue;
     }
-    if (const auto* fps = std::get_if<AtlasFrameParameterSet>(&n.atlas)) {
+    if (const auto* fps = std::get_if<AtlasFrameParameterSet>(&n.structure)) {
       if (fps->afps_atlas_frame_parameter_set_id >= a.afps.size()) continue;
       // Made again in place: an AFPS re-sent unit after unit reuses the memory of the last.
       std::optional<FrameParameters>& slot_p = a.afps[fps->afps_atlas_frame_parameter_set_id];
@@ -188,7 +188,7 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
       }
       continue;
     }
-    const auto* layer = std::get_if<AtlasTileLayer>(&n.atlas);
+    const auto* layer = std::get_if<AtlasTileLayer>(&n.structure);
     if (!layer) continue;
     const AtlasTileHeader& ath = layer->header;
     if (ath.ath_atlas_frame_parameter_set_id >= a.afps.size() ||

@@ -95,13 +95,13 @@ void mesh_seeds(Seeds& seeds, const std::string& stem, const NalSampleStream& s)
   for (size_t k = 0; k < s.nal_units.size(); ++k) {
     const NalUnit& n = s.nal_units[k];
     if (!n.rbsp_parsed) continue;
-    if (const auto* sps = std::get_if<BaseMeshSequenceParameterSet>(&n.base_mesh)) {
+    if (const auto* sps = std::get_if<BaseMeshSequenceParameterSet>(&n.structure)) {
       codec_of_sps[sps->bmsps_sequence_parameter_set_id & 15] = sps->bmsps_intra_mesh_codec_id;
-    } else if (const auto* fps = std::get_if<BaseMeshFrameParameterSet>(&n.base_mesh)) {
+    } else if (const auto* fps = std::get_if<BaseMeshFrameParameterSet>(&n.structure)) {
       // bfps_mesh_frame_parameter_set_id is 0..63.
       sps_of_fps[fps->bfps_mesh_frame_parameter_set_id & 63] =
           static_cast<int>(fps->bfps_mesh_sequence_parameter_set_id & 15);
-    } else if (const auto* layer = std::get_if<BaseMeshSubmeshLayer>(&n.base_mesh)) {
+    } else if (const auto* layer = std::get_if<BaseMeshSubmeshLayer>(&n.structure)) {
       if (layer->header.smh_type != I_BASEMESH) continue;
       const int sps_id = sps_of_fps[layer->header.smh_submesh_frame_parameter_set_id & 63];
       const int codec = sps_id < 0 ? -1 : codec_of_sps[static_cast<size_t>(sps_id)];

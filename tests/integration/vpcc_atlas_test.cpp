@@ -175,15 +175,15 @@ TEST_P(VpccAtlas, FramesSizesAndPatchesAgreeWithTheManifest) {
   size_t frames = 0;
   for (const NalUnit& n : units[1].unit.nal_stream.nal_units) {
     if (!n.rbsp_parsed) continue;
-    if (const auto* a = std::get_if<AtlasSequenceParameterSet>(&n.atlas)) {
+    if (const auto* a = std::get_if<AtlasSequenceParameterSet>(&n.structure)) {
       asps_by_id[a->asps_atlas_sequence_parameter_set_id] = *a;
       continue;
     }
-    if (const auto* f = std::get_if<AtlasFrameParameterSet>(&n.atlas)) {
+    if (const auto* f = std::get_if<AtlasFrameParameterSet>(&n.structure)) {
       afps_by_id[f->afps_atlas_frame_parameter_set_id] = *f;
       continue;
     }
-    const auto* layer = std::get_if<AtlasTileLayer>(&n.atlas);
+    const auto* layer = std::get_if<AtlasTileLayer>(&n.structure);
     if (!layer) continue;
     SCOPED_TRACE("atlas frame " + std::to_string(frames));
     ++frames;

@@ -130,11 +130,11 @@ AtlasFrameParameterSet vdmc_afps() {
   return f;
 }
 
-NalUnit parsed_nal(uint8_t type, AtlasRbsp rbsp) {
+NalUnit parsed_nal(uint8_t type, NalUnitRbsp rbsp) {
   NalUnit n;
   n.header.nal_unit_type = type;
   n.rbsp_parsed = true;
-  n.atlas = std::move(rbsp);
+  n.structure = std::move(rbsp);
   return n;
 }
 
@@ -207,16 +207,16 @@ TEST(AtlasRoundTrip, VdmcParameterSetsAndATileHeader) {
   u.nal_stream.nal_units.push_back(parsed_nal(41, EmptyRbsp{}));
   const auto back = round_trip_unit(u);
   ASSERT_EQ(back.unit.nal_stream.nal_units.size(), 6u);
-  const auto& a = std::get<AtlasSequenceParameterSet>(back.unit.nal_stream.nal_units[0].atlas);
+  const auto& a = std::get<AtlasSequenceParameterSet>(back.unit.nal_stream.nal_units[0].structure);
   EXPECT_EQ(a.vdmc.asve_projection_texcoord_upscale_factor_minus1, (uint64_t{1} << 40) - 1);
   EXPECT_EQ(a.vdmc.quantization.vqp_bit_depth_offset, -3);
-  const auto& f = std::get<AtlasFrameParameterSet>(back.unit.nal_stream.nal_units[1].atlas);
+  const auto& f = std::get<AtlasFrameParameterSet>(back.unit.nal_stream.nal_units[1].structure);
   EXPECT_EQ(f.vdmc.afmi_submesh_id[63], 255u);
   EXPECT_EQ(f.tiles.tile_id[1], 31u);
-  const auto& t = std::get<AtlasTileLayer>(back.unit.nal_stream.nal_units[2].atlas);
+  const auto& t = std::get<AtlasTileLayer>(back.unit.nal_stream.nal_units[2].structure);
   EXPECT_EQ(t.header.ath_id, 33u);
   EXPECT_EQ(t.header.ath_additional_afoc_lsb_val[0], 31u);
-  EXPECT_EQ(std::get<FillerData>(back.unit.nal_stream.nal_units[4].atlas).ff_bytes, 5u);
+  EXPECT_EQ(std::get<FillerData>(back.unit.nal_stream.nal_units[4].structure).ff_bytes, 5u);
 }
 
 TEST(AtlasRoundTrip, EmulationPreventionIsRemovedAndReported) {
@@ -232,7 +232,7 @@ TEST(AtlasRoundTrip, EmulationPreventionIsRemovedAndReported) {
   const auto back = round_trip_unit(u, &stats);
   ASSERT_TRUE(stats.elements().count("nal_units.emulation_prevention_three_byte"));
   EXPECT_GE(stats.elements().at("nal_units.emulation_prevention_three_byte").count, 1u);
-  EXPECT_EQ(std::get<AtlasSequenceParameterSet>(back.unit.nal_stream.nal_units[0].atlas)
+  EXPECT_EQ(std::get<AtlasSequenceParameterSet>(back.unit.nal_stream.nal_units[0].structure)
                 .asps_max_dec_atlas_frame_buffering_minus1,
             1u << 30);
 }
@@ -247,8 +247,8 @@ TEST(AtlasRoundTrip, TileOfAMissingFrameParameterSetIsAnError) {
   BitWriter bw;
   Writer w(&bw);
   ParameterSetStore sets;
-  EXPECT_TRUE(atlas_rbsp(w, u.nal_stream.nal_units[0].atlas, 36, sets[0].atlas).ok());
-  const Status st = atlas_rbsp(w, u.nal_stream.nal_units[1].atlas, 1, sets[0].atlas);
+  EXPECT_TRUE(atlas_rbsp(w, u.nal_stream.nal_units[0].structure, 36, sets[0].atlas).ok());
+  const Status st = atlas_rbsp(w, u.nal_stream.nal_units[1].structure, 1, sets[0].atlas);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message.find("names no atlas frame parameter set"), std::string::npos);
 }

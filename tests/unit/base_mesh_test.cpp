@@ -224,12 +224,12 @@ BaseMeshSeiRbsp prefix_sei() {
   return s;
 }
 
-NalUnit parsed_nal(uint8_t type, BaseMeshRbsp rbsp) {
+NalUnit parsed_nal(uint8_t type, NalUnitRbsp rbsp) {
   NalUnit n;
   n.header.nal_unit_type = type;
   n.header.nal_temporal_id_plus1 = 1;
   n.rbsp_parsed = true;
-  n.base_mesh = std::move(rbsp);
+  n.structure = std::move(rbsp);
   return n;
 }
 
@@ -310,7 +310,7 @@ V3cUnit bmd_unit() {
 
 template <class T>
 const T& rbsp_of(const SampleStreamV3cUnit& s, size_t k) {
-  return std::get<T>(s.unit.nal_stream.nal_units.at(k).base_mesh);
+  return std::get<T>(s.unit.nal_stream.nal_units.at(k).structure);
 }
 
 TEST(BaseMeshRoundTrip, EveryStructureWithEdgeValues) {

@@ -495,12 +495,11 @@ AddUnit check_add_unit(const std::string& name) {
       EXPECT_TRUE(n.rbsp_parsed);
       const unsigned type = n.header.nal_unit_type;
       found.nal_unit_types.push_back(type);
-      if (const auto* l = std::get_if<DisplacementLayer>(&n.displacement))
-        found.layers.push_back(*l);
+      if (const auto* l = std::get_if<DisplacementLayer>(&n.structure)) found.layers.push_back(*l);
       BitWriter bw;
       Writer w(&bw);
       w.set_trailing_bits(n.trailing_bits);
-      const Status ws = displacement_rbsp(w, n.displacement, type, sets);
+      const Status ws = displacement_rbsp(w, n.structure, type, sets);
       EXPECT_TRUE(ws.ok()) << ws.describe();
       EXPECT_TRUE(bw.take() == n.rbsp)
           << name << ": NAL unit type " << type << " rewrites differently";

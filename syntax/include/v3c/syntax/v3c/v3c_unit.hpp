@@ -27,15 +27,23 @@ enum class Depth : uint8_t {
   full,   // everything the project can parse
 };
 
+// The parsed RBSP of a NAL unit of any of the NAL sub-bitstreams: the structures of the atlas
+// (AtlasRbsp), base-mesh (BaseMeshRbsp) and AC-displacement (DisplacementRbsp) ones, which
+// share AccessUnitDelimiter, FillerData and EmptyRbsp; the unit type tells which syntax it is.
+using NalUnitRbsp =
+    std::variant<std::monostate, AtlasSequenceParameterSet, AtlasFrameParameterSet, AtlasTileLayer,
+                 AccessUnitDelimiter, FillerData, EmptyRbsp, SeiRbsp, AtlasAdaptationParameterSet,
+                 BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet, BaseMeshSubmeshLayer,
+                 BaseMeshSeiRbsp, DisplSequenceParameterSet, DisplFrameParameterSet,
+                 DisplacementLayer>;
+
 struct NalUnit {
   uint64_t ssnu_nal_unit_size = 0;
   NalUnitHeader header;
-  bool rbsp_parsed = false;       // the RBSP was parsed (into the member of its unit type)
-  Bytes payload;                  // the bytes after the header, emulation prevention included
-  std::vector<uint8_t> rbsp;      // reading: the RBSP the parsed structures point into
-  AtlasRbsp atlas;                // V3C_AD units
-  BaseMeshRbsp base_mesh;         // V3C_BMD units
-  DisplacementRbsp displacement;  // V3C_ADD units
+  bool rbsp_parsed = false;   // the RBSP was parsed (into `structure`)
+  Bytes payload;              // the bytes after the header, emulation prevention included
+  std::vector<uint8_t> rbsp;  // reading: the RBSP the parsed structures point into
+  NalUnitRbsp structure;      // V3C_AD, V3C_BMD and V3C_ADD units
   TrailingBits trailing_bits = TrailingBits::normal;  // as found in the input
   // False when the payload was written without emulation prevention (as the V-DMC test model
   // writes its NAL sub-bitstreams): its RBSP is the payload itself, read and written as is.
@@ -178,11 +186,11 @@ Status sub_bitstream_rbsp(V& v, N& n, uint64_t unit_type, SubBitstreamSets& sets
   const unsigned type = n.header.nal_unit_type;
   switch (unit_type) {
     case V3C_AD:
-      return atlas_rbsp(v, n.atlas, type, sets.atlas);
+      return atlas_rbsp(v, n.structure, type, sets.atlas);
     case V3C_BMD:
-      return base_mesh_rbsp(v, n.base_mesh, type, sets.base_mesh);
+      return base_mesh_rbsp(v, n.structure, type, sets.base_mesh);
     case V3C_ADD:
-      return displacement_rbsp(v, n.displacement, type, sets.displacement);
+      return displacement_rbsp(v, n.structure, type, sets.displacement);
     default:
       return v.fail("internal: no RBSP syntax for this unit type");
   }
