@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <optional>
-#include <unordered_map>
 #include <variant>
 
 #include "v3c/syntax/atlas/atlas_frames.hpp"
@@ -56,13 +55,16 @@ uint64_t union_area(const std::vector<PatchRect>& rects, uint64_t width, uint64_
 
 namespace {
 
-// What a tile leaves for the patches of later frames.
+// What a tile leaves for the patches of later frames, by patch index.
 struct TileRecord {
+  struct Carried {
+    PatchRect attribute;  // V-DMC attribute tiles
+    uint64_t lineage = 0;
+    uint32_t lod = 0;
+  };
   int64_t order = 0;                    // of its frame
-  std::vector<VpccPatch2d> placements;  // by patch index, geometry (both V-PCC and V-DMC)
-  std::vector<PatchRect> attribute;     // V-DMC attribute tiles
-  std::vector<uint64_t> lineage;
-  std::vector<uint32_t> lod;
+  std::vector<VpccPatch2d> placements;  // geometry (both V-PCC and V-DMC)
+  std::vector<Carried> carried;
 };
 
 constexpr size_t kMaxTilesTracked = 1u << 16;
@@ -70,7 +72,7 @@ constexpr size_t kMaxTilesTracked = 1u << 16;
 // Tile rectangles and the index of each tile id, of one tile layout.
 struct TileMap {
   std::vector<TileLayout::Rect> rects;
-  std::unordered_map<uint32_t, size_t> index;
+  std::vector<std::pair<uint32_t, size_t>> index;  // (tile id, rectangle), sorted by id
 
   void clear() {
     rects.clear();
@@ -80,19 +82,43 @@ struct TileMap {
     clear();
     if (t.tile_count() > kMaxTilesTracked) return;
     rects = t.tile_rects(width, height);
-    for (size_t i = 0; i < t.tile_id.size() && i < rects.size(); ++i) index[t.tile_id[i]] = i;
+    for (size_t i = 0; i < t.tile_id.size() && i < rects.size(); ++i)
+      index.emplace_back(t.tile_id[i], i);
+    std::sort(index.begin(), index.end());  // ties by rectangle: the last is the tile's last
   }
+  // A tile id given twice (the parser reports it) names its last tile.
   const TileLayout::Rect* find(uint32_t id) const {
-    const auto it = index.find(id);
-    return it == index.end() ? nullptr : &rects[it->second];
+    auto it = std::upper_bound(index.begin(), index.end(), id,
+                               [](uint32_t v, const auto& entry) { return v < entry.first; });
+    if (it == index.begin() || (--it)->first != id) return nullptr;
+    return &rects[it->second];
+  }
+};
+
+// The NAL unit a parameter set was read from. A set re-sent unit after unit (the same payload,
+// read with the same emulation prevention) reads the same, and is not copied again.
+struct SetSource {
+  std::vector<uint8_t> payload;
+  bool emulation_prevention = true;
+
+  bool same(const NalUnit& n) const {
+    const std::span<const uint8_t> p = n.payload.view();
+    return n.emulation_prevention == emulation_prevention &&
+           std::equal(payload.begin(), payload.end(), p.begin(), p.end());
+  }
+  void assign(const NalUnit& n) {
+    payload.assign(n.payload.view().begin(), n.payload.view().end());
+    emulation_prevention = n.emulation_prevention;
   }
 };
 
 struct FrameParameters {
   AtlasFrameParameterSet afps;
+  SetSource source;
   TileMap geometry;   // over the ASPS's frame, when it was known
   TileMap attribute;  // V-DMC attribute tiles of attribute 0
   uint32_t asps_id = UINT32_MAX;
+  uint64_t asps_serial = 0;  // of the ASPS slot when the AFPS was read: an AFPS reads by its ASPS
 };
 
 bool is_attribute_tile(uint32_t t) {
@@ -103,12 +129,16 @@ bool is_attribute_tile(uint32_t t) {
 
 struct PatchTracker::Atlas {
   std::array<std::optional<AtlasSequenceParameterSet>, 16> asps;
+  std::array<SetSource, 16> asps_source;
+  std::array<uint64_t, 16> asps_serial{};  // a new one each time a different ASPS fills the slot
+  uint64_t serials = 0;
   std::array<std::optional<FrameParameters>, 64> afps;
   AtlasFrameList<TileRecord> frames;
   uint64_t last_frame = UINT64_MAX;  // decode index of the current frame
   size_t current = SIZE_MAX;         // its row in frames_
   uint32_t cvs = 0;
   std::vector<PatchRect> rects, attribute_rects;  // of the current frame
+  std::vector<const TileRecord*> refs;            // of the current tile
   bool area_unknown = false;
 };
 
@@ -166,17 +196,26 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     if (!n.rbsp_parsed || !n.status.ok()) continue;
     const unsigned nal_type = n.header.nal_unit_type;
     if (const auto* sps = std::get_if<AtlasSequenceParameterSet>(&n.structure)) {
-      if (sps->asps_atlas_sequence_parameter_set_id < a.asps.size())
-        a.asps[sps->asps_atlas_sequence_parameter_set_id] = *sps;
+      const uint32_t id = sps->asps_atlas_sequence_parameter_set_id;
+      if (id >= a.asps.size() || (a.asps[id] && a.asps_source[id].same(n))) continue;
+      a.asps[id] = *sps;
+      a.asps_source[id].assign(n);
+      a.asps_serial[id] = ++a.serials;
       continue;
     }
     if (const auto* fps = std::get_if<AtlasFrameParameterSet>(&n.structure)) {
       if (fps->afps_atlas_frame_parameter_set_id >= a.afps.size()) continue;
-      // Made again in place: an AFPS re-sent unit after unit reuses the memory of the last.
+      // Made again in place: an AFPS re-sent unit after unit reuses the memory of the last, and
+      // one re-sent unchanged under the same ASPS is kept as it is.
       std::optional<FrameParameters>& slot_p = a.afps[fps->afps_atlas_frame_parameter_set_id];
+      const uint32_t asps_id = fps->afps_atlas_sequence_parameter_set_id;
+      const uint64_t asps_serial = asps_id < a.asps.size() ? a.asps_serial[asps_id] : 0;
+      if (slot_p && slot_p->asps_serial == asps_serial && slot_p->source.same(n)) continue;
       FrameParameters& p = slot_p ? *slot_p : slot_p.emplace();
       p.afps = *fps;
-      p.asps_id = fps->afps_atlas_sequence_parameter_set_id;
+      p.source.assign(n);
+      p.asps_id = asps_id;
+      p.asps_serial = asps_serial;
       p.geometry.clear();
       p.attribute.clear();
       if (p.asps_id < a.asps.size() && a.asps[p.asps_id]) {
@@ -228,22 +267,27 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
       frame.attribute_frame_height = asps.vdmc.asve_attribute_frame_height[0];
       if (!frame.attribute_covered_area) frame.attribute_covered_area = 0;
     }
-    const std::vector<const TileRecord*> refs = a.frames.references(ath, asps);
+    // The co-located tiles of the reference frames, found when the tile first needs them (the
+    // tiles of intra frames never do).
+    bool refs_found = false;
+    auto refs = [&]() -> const std::vector<const TileRecord*>& {
+      if (!refs_found) a.frames.references(ath, asps, a.refs);
+      refs_found = true;
+      return a.refs;
+    };
     auto ref_record = [&](unsigned ref_index) -> const TileRecord* {
-      return ref_index < refs.size() ? refs[ref_index] : nullptr;
+      return ref_index < refs().size() ? a.refs[ref_index] : nullptr;
     };
 
     TileRecord rec;
     rec.order = frame.order;
     {
       const TileRecord* first = ath.is_skip() ? ref_record(0) : nullptr;
-      const size_t patches = ath.is_skip() ? (first ? first->lineage.size() : 0)
+      const size_t patches = ath.is_skip() ? (first ? first->carried.size() : 0)
                              : vdmc        ? layer->data.vdmc.size()
                                            : layer->data.vpcc.size();
       rec.placements.reserve(patches);
-      rec.attribute.reserve(patches);
-      rec.lineage.reserve(patches);
-      rec.lod.reserve(patches);
+      rec.carried.reserve(patches);
     }
     // Adds patch p of the tile: its placement, and its lineage (new, or the reference's).
     auto add_patch = [&](const VpccPatch2d& place, std::optional<Reference> ref, uint32_t lod,
@@ -252,8 +296,8 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
       int64_t ref_order = -1;
       if (ref) {
         const TileRecord* r = ref_record(ref->ref_index);
-        if (r && ref->patch >= 0 && static_cast<uint64_t>(ref->patch) < r->lineage.size()) {
-          lineage = r->lineage[static_cast<size_t>(ref->patch)];
+        if (r && ref->patch >= 0 && static_cast<uint64_t>(ref->patch) < r->carried.size()) {
+          lineage = r->carried[static_cast<size_t>(ref->patch)].lineage;
           ref_order = r->order;
         }
         frame.carried_patches++;
@@ -295,15 +339,13 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
         }
       }
       rec.placements.push_back(place);
-      rec.attribute.push_back(attribute_rect ? *attribute_rect : PatchRect{});
-      rec.lineage.push_back(lineage);
-      rec.lod.push_back(lod);
+      rec.carried.push_back({attribute_rect ? *attribute_rect : PatchRect{}, lineage, lod});
       if (options_.keep_links) {
         PatchLink link;
         link.atlas_id = atlas_id;
         link.decode_index = f;
         link.tile_id = ath.ath_id;
-        link.patch_index = rec.lineage.size() - 1;
+        link.patch_index = rec.carried.size() - 1;
         link.mode = mode;
         link.ref_order = ref_order;
         link.ref_patch = ref ? ref->patch : -1;
@@ -316,17 +358,16 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     if (ath.is_skip()) {
       // A skip tile repeats the patches of its first reference frame's co-located tile.
       if (const TileRecord* r = ref_record(0)) {
-        for (size_t p = 0; p < r->lineage.size(); ++p)
-          add_patch(r->placements[p], Reference{0, static_cast<int64_t>(p)}, r->lod[p], "SKIP_TILE",
-                    attribute_tile ? &r->attribute[p] : nullptr);
+        for (size_t p = 0; p < r->carried.size(); ++p)
+          add_patch(r->placements[p], Reference{0, static_cast<int64_t>(p)}, r->carried[p].lod,
+                    "SKIP_TILE", attribute_tile ? &r->carried[p].attribute : nullptr);
       }
     } else if (!vdmc) {
       const AtlasTileContext ctx{asps, fp.afps, ath, nal_type};
       VpccTileState state;
       state.record = false;
-      std::vector<const std::vector<VpccPatch2d>*> placements;
-      for (const TileRecord* r : refs) placements.push_back(r ? &r->placements : nullptr);
-      state.references = std::move(placements);
+      if (ath.ath_type != I_TILE)  // the patches of an intra tile predict from none
+        for (const TileRecord* r : refs()) state.references.push_back(r ? &r->placements : nullptr);
       const auto& modes = layer->data.atdu_patch_mode;
       for (size_t p = 0; p < layer->data.vpcc.size(); ++p) {
         const VpccPatch& patch = layer->data.vpcc[p];
@@ -361,8 +402,8 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
         const TileRecord* r = ref_record(ref_index);
         if (!r || patch < 0 || static_cast<uint64_t>(patch) >= r->placements.size()) return;
         place = r->placements[static_cast<size_t>(patch)];
-        lod = r->lod[static_cast<size_t>(patch)];
-        attr = r->attribute[static_cast<size_t>(patch)];
+        lod = r->carried[static_cast<size_t>(patch)].lod;
+        attr = r->carried[static_cast<size_t>(patch)].attribute;
       };
       for (size_t p = 0; p < layer->data.vdmc.size(); ++p) {
         const VdmcPatch& patch = layer->data.vdmc[p];

@@ -332,6 +332,68 @@ TEST(PatchCoherence, StatsFramesGroupsAndLevelsOfDetailAddUp) {
   }
 }
 
+// A parsed atlas NAL unit; `payload` stands for its bytes, by which the tracker tells a
+// parameter set re-sent unchanged.
+NalUnit parsed_nal(unsigned nal_unit_type, NalUnitRbsp structure, std::vector<uint8_t> payload) {
+  NalUnit n;
+  n.header.nal_unit_type = static_cast<uint8_t>(nal_unit_type);
+  n.rbsp_parsed = true;
+  n.payload = Bytes(std::move(payload));
+  n.structure = std::move(structure);
+  return n;
+}
+
+// An AFPS re-sent byte for byte is kept as it was only while its ASPS slot holds the set it was
+// read under: the tile it lays out over the frame of a new ASPS is that frame's. The tracker
+// keeps its tile layouts; a link's rectangle is clipped to its tile.
+TEST(PatchCoherence, AnAfpsReSentUnderANewAspsLaysItsTilesOverTheNewFrame) {
+  auto asps = [](uint32_t size) {
+    AtlasSequenceParameterSet a;
+    a.asps_frame_width = a.asps_frame_height = size;
+    return a;
+  };
+  AtlasFrameParameterSet afps;
+  afps.tiles.tile_id = {0};
+  // A 32x32 patch at the origin of the frame's only tile.
+  auto tile = [](uint32_t lsb) {
+    AtlasTileLayer l;
+    l.header.ath_type = I_TILE;
+    l.header.ath_atlas_frm_order_cnt_lsb = lsb;
+    PatchDataUnit pdu;
+    pdu.pdu_2d_size_x_minus1 = pdu.pdu_2d_size_y_minus1 = 31;
+    l.data.vpcc = {pdu};
+    l.data.atdu_patch_mode = {VpccPatchMode::I_INTRA, VpccPatchMode::I_END};
+    return l;
+  };
+  const std::vector<uint8_t> big_bytes{1, 64}, small_bytes{1, 16}, afps_bytes{2};
+  // The ASPS of each unit: 64x64, 16x16, the 16x16 one re-sent, 64x64 again.
+  const std::vector<std::pair<uint32_t, std::vector<uint8_t>>> units{
+      {64, big_bytes}, {16, small_bytes}, {16, small_bytes}, {64, big_bytes}};
+  PatchTracker tracker(PatchTracker::Options{false, true, {}});
+  for (size_t i = 0; i < units.size(); ++i) {
+    SampleStreamV3cUnit ssu;
+    ssu.unit.header.vuh_unit_type = V3C_AD;
+    auto& nal_units = ssu.unit.nal_stream.nal_units;
+    nal_units.push_back(parsed_nal(36, asps(units[i].first), units[i].second));
+    nal_units.push_back(parsed_nal(37, afps, afps_bytes));
+    nal_units.push_back(parsed_nal(1, tile(static_cast<uint32_t>(i)), {3}));
+    tracker.add_unit(ssu);
+  }
+  tracker.finish();
+  const std::vector<PatchLink>& links = tracker.links();
+  ASSERT_EQ(links.size(), units.size());
+  for (size_t i = 0; i < units.size(); ++i) {
+    SCOPED_TRACE("unit " + std::to_string(i));
+    EXPECT_EQ(links[i].decode_index, i);
+    ASSERT_TRUE(links[i].rect);
+    const uint64_t side = std::min<uint64_t>(32, units[i].first);
+    EXPECT_EQ(links[i].rect->width, side);
+    EXPECT_EQ(links[i].rect->height, side);
+    EXPECT_EQ(tracker.frames()[i].frame_width, units[i].first);
+    EXPECT_EQ(tracker.frames()[i].covered_area, side * side);
+  }
+}
+
 TEST(PatchCoherence, UnionAreaOfOverlappingAndClippedRectangles) {
   // Two 10x10 squares overlapping in a 5x5 corner, and one reaching past a 20x20 frame.
   EXPECT_EQ(union_area({{0, 0, 10, 10}, {5, 5, 10, 10}}, 100, 100), 175u);

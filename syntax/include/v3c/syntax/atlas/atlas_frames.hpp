@@ -39,9 +39,16 @@ class AtlasFrameList {
   // list, by reference index; nullptr where that frame or tile is not known.
   std::vector<const Tile*> references(const AtlasTileHeader& ath,
                                       const AtlasSequenceParameterSet& asps) const {
-    const RefListStruct& list = ath.active_ref_list(asps);
     std::vector<const Tile*> out;
-    if (decoded_.empty()) return out;
+    references(ath, asps, out);
+    return out;
+  }
+  // The same into `out`, whose memory a caller reading tile after tile keeps.
+  void references(const AtlasTileHeader& ath, const AtlasSequenceParameterSet& asps,
+                  std::vector<const Tile*>& out) const {
+    out.clear();
+    const RefListStruct& list = ath.active_ref_list(asps);
+    if (decoded_.empty()) return;
     const int64_t current = decoded_.back().afoc;
     const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
     int64_t previous = current;
@@ -62,7 +69,6 @@ class AtlasFrameList {
       }
       out.push_back(tile);
     }
-    return out;
   }
 
   // Keeps what a tile of the current frame leaves for later frames.
