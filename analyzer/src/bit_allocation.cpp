@@ -84,17 +84,30 @@ BitAllocation::~BitAllocation() = default;
 
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
-  // The common case first: a structure of no role in a unit whose node is known.
-  if (BitNode* parent = s.fast_node) {
-    const detail::ScopeEntry& entry = s.scope_entry(parent, n.text);
-    if (entry.node) {
-      entry.node->count++;
-      s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
-      s.fast_node = entry.node;
-      return;
+  // The common case first: a structure of no role in a unit whose node is known, its cache
+  // entry filled, and room on the stack. It calls nothing, so that it saves no registers.
+  if (const BitNode* parent = s.fast_node) {
+    if (const detail::ScopeEntry* entry = s.scopes.find(parent, n.text)) [[likely]] {
+      if (!entry->node) return begin_other(n);  // a scope of a role
+      if (s.stack.has_room()) [[likely]] {
+        entry->node->count++;
+        s.stack.push_unchecked(Scope{entry->canonical, entry->node, total_bits_, true, Role::none});
+        s.fast_node = entry->node;
+        return;
+      }
     }
+    return begin_new(n);
   }
   begin_other(n);
+}
+
+[[gnu::noinline]] void BitAllocation::begin_new(const Name& n) {
+  State& s = *s_;
+  const detail::ScopeEntry& entry = s.scope_entry(s.fast_node, n.text);
+  if (!entry.node) return begin_other(n);
+  entry.node->count++;
+  s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
+  s.fast_node = entry.node;
 }
 
 void BitAllocation::begin_other(const Name& n) {
@@ -107,7 +120,7 @@ void BitAllocation::begin_other(const Name& n) {
     s.in_unit = true;
     s.unit_depth = depth;
     s.unit = UnitStats{};
-    s.unit_type_name.clear();
+    s.unit_type_name = &State::kNoName;
     s.unit_track = nullptr;
     s.unit.index = n.count ? static_cast<uint64_t>(n.sub[0]) : 0;
     s.resolve_depth = depth;  // the unit type names its node
@@ -201,7 +214,7 @@ void BitAllocation::end_other() {
     const uint64_t nal_bits = bits;
     NalTypeStats& nt = s.nal_type_stats(s.unit.type, s.nal_type_value);
     if (nt.count == 0) {
-      nt.unit_type = s.unit_type_name;
+      nt.unit_type = *s.unit_type_name;
       nt.nal_unit_type = s.nal_type_known ? s.nal_type_text() : std::string();
     }
     nt.count++;
@@ -275,7 +288,7 @@ void BitAllocation::end_other() {
     s.in_unit = false;
     s.unit.split.payload_bits = bits - s.unit.split.size_field_bits - s.unit.split.header_bits;
     UnitTypeStats& ut = by_unit_type_[s.unit.type];
-    ut.name = s.unit_type_name;
+    ut.name = *s.unit_type_name;
     ut.units++;
     ut.split.add(s.unit.split);
     units_.push_back(s.unit);
@@ -285,7 +298,7 @@ void BitAllocation::end_other() {
     const uint32_t atlas = s.unit.atlas_id.value_or(0);
     const bool attribute_tile =
         s.ath_type == P_TILE_ATTR || s.ath_type == I_TILE_ATTR || s.ath_type == SKIP_TILE_ATTR;
-    if (s.vdmc_atlas[atlas] && !attribute_tile) {
+    if (s.vdmc_atlas[atlas & 63] && !attribute_tile) {
       LodStats& l = s.lods[{atlas, s.patch_lod}];
       l.atlas_id = atlas;
       l.lod = s.patch_lod;
@@ -326,10 +339,7 @@ void BitAllocation::element_role(const Element& e, detail::Role role) {
   // header, its counts, the tile or submesh it is of) and the patches.
   switch (role) {
     case Role::vuh_unit_type:
-      if (!s.unit_header) break;
-      s.unit.type = static_cast<uint8_t>(e.value);
-      s.unit.type_known = true;
-      s.unit_type_name = unit_type_name(e.value);
+      element_unit_type(e);
       break;
     case Role::vuh_atlas_id:
       if (s.unit_header) s.unit.atlas_id = static_cast<uint32_t>(e.value);
@@ -372,32 +382,44 @@ void BitAllocation::element_role(const Element& e, detail::Role role) {
       s.patch_lod = static_cast<int64_t>(e.value);
       break;
     case Role::asps_vdmc_extension_present_flag:
-      s.vdmc_atlas[s.unit.atlas_id.value_or(0)] = e.value != 0;
+      s.vdmc_atlas[s.unit.atlas_id.value_or(0) & 63] = e.value != 0;
       break;
-    case Role::atdu_patch_mode: {
-      const uint32_t atlas = s.unit.atlas_id.value_or(0);
-      const unsigned mode = static_cast<unsigned>(e.value);
-      if (mode != 14) s.nal_patches++;  // 14: the end of the tile's patches
-      // Patches of a tile mostly share their mode: the row is looked up when it changes.
-      const std::tuple<uint32_t, uint64_t, unsigned> key{atlas, s.ath_type, mode};
-      if (!s.patch_mode || key != s.patch_mode_key) {
-        const char* mode_name = s.vdmc_atlas[atlas]
-                                    ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
-                                    : vpcc_patch_mode_name(s.ath_type, mode);
-        const std::string mode_text = mode_name ? mode_name : "mode_" + std::to_string(mode);
-        PatchModeStats& m = s.modes[{atlas, mode_text}];
-        m.atlas_id = atlas;
-        m.mode = mode_text;
-        s.patch_mode = &m;
-        s.patch_mode_key = key;
-      }
-      s.patch_mode->count++;
-      s.patch_mode->bits += e.len;
+    case Role::atdu_patch_mode:
+      element_patch_mode(e);
       break;
-    }
     default:
       break;
   }
+}
+
+[[gnu::noinline]] void BitAllocation::element_unit_type(const Element& e) {
+  State& s = *s_;
+  if (!s.unit_header) return;
+  s.unit.type = static_cast<uint8_t>(e.value);
+  s.unit.type_known = true;
+  s.unit_type_name = &s.unit_type_text(e.value);
+}
+
+[[gnu::noinline]] void BitAllocation::element_patch_mode(const Element& e) {
+  State& s = *s_;
+  const uint32_t atlas = s.unit.atlas_id.value_or(0);
+  const unsigned mode = static_cast<unsigned>(e.value);
+  if (mode != 14) s.nal_patches++;  // 14: the end of the tile's patches
+  // Patches of a tile mostly share their mode: the row is looked up when it changes.
+  const std::tuple<uint32_t, uint64_t, unsigned> key{atlas, s.ath_type, mode};
+  if (!s.patch_mode || key != s.patch_mode_key) {
+    const char* mode_name = s.vdmc_atlas[atlas & 63]
+                                ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
+                                : vpcc_patch_mode_name(s.ath_type, mode);
+    const std::string mode_text = mode_name ? mode_name : "mode_" + std::to_string(mode);
+    PatchModeStats& m = s.modes[{atlas, mode_text}];
+    m.atlas_id = atlas;
+    m.mode = mode_text;
+    s.patch_mode = &m;
+    s.patch_mode_key = key;
+  }
+  s.patch_mode->count++;
+  s.patch_mode->bits += e.len;
 }
 
 void BitAllocation::element_other(const Element& e) {
@@ -416,7 +438,8 @@ void BitAllocation::element_other(const Element& e) {
       s.unit.split.size_field_bits += e.len;
     if (s.in_nal && depth == s.nal_depth && role == Role::nal_size)
       s.nal_split.size_field_bits += e.len;
-    if (role != Role::none) element_role(e, role);
+    if (role != Role::none && role != Role::ssvu_v3c_unit_size && role != Role::nal_size)
+      element_role(e, role);
   }
   // The roll-up.
   if (s.resolve_depth) {
@@ -428,7 +451,7 @@ void BitAllocation::element_other(const Element& e) {
     BitNode* parent = s.stack[s.resolve_depth - 1].node;
     BitNode* node =
         unit_level
-            ? s.type_node(parent, true, s.unit.type, [&] { return s.unit_type_name; })
+            ? s.type_node(parent, true, s.unit.type, [&] { return *s.unit_type_name; })
             : s.type_node(parent, false, s.nal_type_value, [&] { return s.nal_type_text(); });
     node->count++;
     s.stack[s.resolve_depth].node = node;

@@ -31,7 +31,7 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
                                  u.map_index.value_or(0)});
   t.component = *component;
   t.video = true;
-  std::vector<VideoPicture> pictures;
+  std::vector<VideoPicture>& pictures = s.pictures;  // its memory kept from unit to unit
   const Status st = video_pictures(ssu.unit.video, pictures, limits);
   uint64_t per_frame = 1;
   if (vps && u.type != V3C_OVD && u.type != V3C_PVD) {

@@ -2,9 +2,12 @@
 // bit_allocation_frames.cpp for the frames, pictures and tables made of them).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -13,6 +16,7 @@
 
 #include "roll_up_names.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
+#include "v3c/analyzer/video_pictures.hpp"
 
 namespace v3c::analyzer {
 namespace detail {
@@ -23,6 +27,37 @@ struct Scope {
   uint64_t start_bits = 0;  // total_bits when the scope opened
   bool counted = false;
   Role role = Role::none;
+};
+
+// The open scopes, the innermost last: a vector whose growing is a call of its own, out of the
+// way of push_unchecked(), which the fast path of begin() takes when there is room.
+class ScopeStack {
+ public:
+  size_t size() const { return static_cast<size_t>(end_ - data_.get()); }
+  bool has_room() const { return end_ != capacity_end_; }
+  Scope& back() { return end_[-1]; }
+  const Scope& back() const { return end_[-1]; }
+  Scope& operator[](size_t i) { return data_[i]; }
+  void pop_back() { --end_; }
+  void push_unchecked(const Scope& s) { *end_++ = s; }
+  void push_back(const Scope& s) {
+    if (!has_room()) grow();
+    push_unchecked(s);
+  }
+
+ private:
+  [[gnu::noinline]] void grow() {
+    const size_t size = this->size();
+    const size_t capacity = size ? 2 * size : 64;
+    auto data = std::make_unique<Scope[]>(capacity);
+    std::copy(data_.get(), end_, data.get());
+    data_ = std::move(data);
+    end_ = data_.get() + size;
+    capacity_end_ = data_.get() + capacity;
+  }
+  std::unique_ptr<Scope[]> data_;
+  Scope* end_ = nullptr;
+  Scope* capacity_end_ = nullptr;
 };
 
 // A frame of a NAL sub-bitstream, in decoding order.
@@ -101,7 +136,7 @@ struct BitAllocation::State {
   BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, MakeName&& make_name) {
     const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
                        ((uint64_t{value} * 2 + unit_level) * 0xC2B2AE3D27D4EB4Fu);
-    TypeNode& slot = type_nodes[h >> (64 - 8)];
+    TypeNode& slot = type_nodes[h >> (64 - kTypeNodeBits)];
     if (slot.parent == parent && slot.value == value && slot.unit_level == unit_level)
       return slot.node;
     BitNode* node = parent->child(
@@ -115,9 +150,10 @@ struct BitAllocation::State {
     bool unit_level = false;
     BitNode* node = nullptr;
   };
-  std::array<TypeNode, 256> type_nodes{};
+  static constexpr unsigned kTypeNodeBits = 8;
+  std::array<TypeNode, size_t{1} << kTypeNodeBits> type_nodes{};
 
-  std::vector<Scope> stack;
+  detail::ScopeStack stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
   struct Deferred {
     size_t depth;
@@ -131,7 +167,17 @@ struct BitAllocation::State {
   bool in_unit = false;
   size_t unit_depth = 0;
   UnitStats unit;
-  std::string unit_type_name;  // of `unit`, once its vuh_unit_type is read
+  const std::string* unit_type_name = &kNoName;  // of `unit`, once its vuh_unit_type is read
+  inline static const std::string kNoName;
+  // The name of a unit type, made when first met (vuh_unit_type is u(5)).
+  const std::string& unit_type_text(uint64_t type) {
+    if (type >= unit_type_names.size()) return other_unit_type = analyzer::unit_type_name(type);
+    std::string& name = unit_type_names[type];
+    if (name.empty()) name = analyzer::unit_type_name(type);
+    return name;
+  }
+  std::array<std::string, 32> unit_type_names;
+  std::string other_unit_type;
   bool unit_header = false;
   size_t unit_header_depth = 0;
   // The node of the innermost scope when the events' fast paths apply, else null: in a unit
@@ -172,8 +218,8 @@ struct BitAllocation::State {
   // Patches: the mode of the patch being read.
   PatchModeStats* patch_mode = nullptr;  // of the patch being read (a node of `modes`)
   std::tuple<uint32_t, uint64_t, unsigned> patch_mode_key;  // its atlas, ath_type and mode
-  std::map<uint32_t, bool> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id
-  int64_t patch_lod = -1;               // of the patch being read; -1: none coded
+  std::bitset<64> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id (vuh_atlas_id: u(6))
+  int64_t patch_lod = -1;      // of the patch being read; -1: none coded
   std::map<std::pair<uint32_t, int64_t>, LodStats> lods;
 
   std::map<std::pair<uint8_t, unsigned>, NalTypeStats> nal_types;  // by unit and NAL unit type
@@ -211,6 +257,7 @@ struct BitAllocation::State {
     return it->second;
   }
   RowPaging paging;
+  std::vector<VideoPicture> pictures;  // of the video unit being counted
 
   // The NAL unit type table row of this unit type and NAL unit type, looked up once.
   NalTypeStats& nal_type_stats(uint8_t unit_type, unsigned nal_unit_type) {

@@ -90,7 +90,18 @@ class NameTable {
     // A direct-mapped cache in front of the map: a structure's few dozen names stay in it.
     const uint64_t hash = uint64_t{reinterpret_cast<uintptr_t>(name)} * 0x9E3779B97F4A7C15u;
     Slot& slot = cache_[hash >> (64 - kCacheBits)];
-    if (slot.name == name) return *slot.info;
+    if (slot.name == name) [[likely]]
+      return *slot.info;
+    return miss(slot, name);
+  }
+
+ private:
+  struct Slot {
+    const char* name = nullptr;
+    const Info* info = nullptr;
+  };
+  // Out of line, so that the callers of the lookup above do not make room for the maps'.
+  [[gnu::noinline]] const Info& miss(Slot& slot, const char* name) {
     auto it = by_address_.find(name);
     if (it == by_address_.end()) {
       const std::string_view text(name);
@@ -100,12 +111,6 @@ class NameTable {
     slot = Slot{name, &it->second};
     return it->second;
   }
-
- private:
-  struct Slot {
-    const char* name = nullptr;
-    const Info* info = nullptr;
-  };
   std::unordered_map<const char*, Info> by_address_;  // nodes never move: Info* stay valid
   std::unordered_map<std::string_view, const char*> by_text_;
   static constexpr unsigned kCacheBits = 11;

@@ -122,12 +122,12 @@ Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t
 // bits), whatever its emulation prevention. Only those are unescaped, not the slice data.
 constexpr size_t kSliceHeaderBytes = 32;
 
-// `payload_offset`: where the payload starts in the sub-bitstream.
+// `payload_offset`: where the payload starts in the sub-bitstream; `rbsp`: memory to reuse.
 Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t payload_offset,
-                                 const HevcParameterSets& sets, SliceSegmentHeaderStart& s) {
+                                 const HevcParameterSets& sets, SliceSegmentHeaderStart& s,
+                                 Rbsp& rbsp) {
   const std::span<const uint8_t> payload = nal.payload.view();
-  const Rbsp rbsp =
-      extract_rbsp(payload.first(std::min(payload.size(), kSliceHeaderBytes)), payload_offset);
+  extract_rbsp(payload.first(std::min(payload.size(), kSliceHeaderBytes)), payload_offset, rbsp);
   BitReader bits(rbsp.bytes);
   Reader r(bits, rbsp.map);
   auto scope = r.scope(Name("nal_units", index));
@@ -208,8 +208,13 @@ struct ParameterSets {
   std::array<uint64_t, 64> pps_serials{};
   std::bitset<16> sps_received;
   std::bitset<64> pps_received;
+  // The slots that may hold a set: those received since the last drop_stale(), and all of them
+  // after a set is read (a read may fill a slot, or leave it half filled when it fails).
+  std::bitset<16> sps_held;
+  std::bitset<64> pps_held;
   bool stale = false;            // slots not received may hold sets of an earlier sub-bitstream
   std::vector<uint8_t> scratch;  // a NAL unit, header and payload
+  Rbsp slice_rbsp;               // the start of a slice segment's payload
 
   void start() {
     sps_received.reset();
@@ -218,16 +223,22 @@ struct ParameterSets {
   }
   void drop_stale() {
     if (!stale) return;
-    for (size_t i = 0; i < sets.sps.size(); ++i)
-      if (!sps_received[i]) {
-        sets.sps[i].reset();
-        sps_serials[i] = 0;
-      }
-    for (size_t i = 0; i < sets.pps.size(); ++i)
-      if (!pps_received[i]) {
-        sets.pps[i].reset();
-        pps_serials[i] = 0;
-      }
+    const std::bitset<16> sps_drop = sps_held & ~sps_received;
+    const std::bitset<64> pps_drop = pps_held & ~pps_received;
+    if (sps_drop.any())
+      for (size_t i = 0; i < sets.sps.size(); ++i)
+        if (sps_drop[i]) {
+          sets.sps[i].reset();
+          sps_serials[i] = 0;
+        }
+    if (pps_drop.any())
+      for (size_t i = 0; i < sets.pps.size(); ++i)
+        if (pps_drop[i]) {
+          sets.pps[i].reset();
+          pps_serials[i] = 0;
+        }
+    sps_held = sps_received;
+    pps_held = pps_received;
     stale = false;
   }
 };
@@ -244,6 +255,7 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, Param
         ps.sps_serials[id] = known->serial;
       }
       ps.sps_received[id] = true;
+      ps.sps_held[id] = true;
       return {};
     }
   } else if (const auto* known = memo.find_pps(nal, limits)) {
@@ -253,6 +265,7 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, Param
       ps.pps_serials[id] = known->serial;
     }
     ps.pps_received[id] = true;
+    ps.pps_held[id] = true;
     return {};
   }
   ps.drop_stale();
@@ -260,6 +273,8 @@ Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, Param
   bytes.clear();
   TRY(append_nal_unit(nal, VideoCodec::hevc, bytes));
   HevcNalUnitInfo info;
+  ps.sps_held.set();
+  ps.pps_held.set();
   TRY(read_hevc_nal_unit(bytes, header_offset, ps.sets, info, nullptr, limits));
   if (info.sps) {
     const uint32_t id = info.sps->sps_seq_parameter_set_id;
@@ -374,8 +389,9 @@ class PictureGrouper {
     const uint8_t t = nal.header.nal_unit_type;
     SliceSegmentHeaderStart sh;
     sets_.drop_stale();
-    TRY(in_nal_unit(read_slice_segment_header(nal, index, payload_offset, sets_.sets, sh), index,
-                    t));
+    TRY(in_nal_unit(
+        read_slice_segment_header(nal, index, payload_offset, sets_.sets, sh, sets_.slice_rbsp),
+        index, t));
     if (!sh.first_slice_segment_in_pic_flag) {
       if (out_.empty())
         return in_nal_unit(Status(Error{"the first slice segment of the sub-bitstream has "
@@ -417,13 +433,18 @@ void count_bits(const VideoSubBitstream& video, std::vector<VideoPicture>& pictu
 // output_index: the rank by (cvs, poc), ties (which a conforming stream does not have) in
 // decoding order.
 void rank_output_order(std::vector<VideoPicture>& pictures) {
+  auto before = [](const VideoPicture& x, const VideoPicture& y) {
+    return x.cvs != y.cvs ? x.cvs < y.cvs : x.poc < y.poc;
+  };
+  // Pictures decoded in output order (intra, low delay) rank as they come.
+  if (std::is_sorted(pictures.begin(), pictures.end(), before)) {
+    for (size_t k = 0; k < pictures.size(); ++k) pictures[k].output_index = k;
+    return;
+  }
   std::vector<size_t> order(pictures.size());
   std::iota(order.begin(), order.end(), size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    const VideoPicture& x = pictures[a];
-    const VideoPicture& y = pictures[b];
-    return x.cvs != y.cvs ? x.cvs < y.cvs : x.poc < y.poc;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return before(pictures[a], pictures[b]); });
   for (size_t k = 0; k < order.size(); ++k) pictures[order[k]].output_index = k;
 }
 

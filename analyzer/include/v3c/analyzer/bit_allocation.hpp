@@ -231,11 +231,15 @@ class BitAllocation final : public Sink {
   void add_patch_coherence();  // finish(): the tracker's figures into frames_
   FrameStats& frame_row(uint64_t rank);
   // The events the fast paths of begin(), end() and element() leave (bit_allocation.cpp).
+  void begin_new(const Name& n);  // a structure in a unit whose cache entry is not filled yet
   void begin_other(const Name& n);
   void end_other();
   void element_new(const Element& e);  // a payload element whose cache entry is not filled yet
   void element_other(const Element& e);
   void element_role(const Element& e, detail::Role role);  // what an element of a role tells
+  // The roles that look up rows or names, out of element_role()'s way.
+  void element_unit_type(const Element& e);
+  void element_patch_mode(const Element& e);
 
   struct State;
   std::unique_ptr<State> s_;

@@ -20,6 +20,8 @@ struct Rbsp {
 // Removes every emulation_prevention_three_byte (0x03 after 0x00 0x00) from a NAL unit payload
 // that starts at file byte `file_offset`, keeping where each one stood, as a decoder does.
 Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset);
+// The same into `out`, whose memory a caller extracting payload after payload keeps.
+void extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset, Rbsp& out);
 
 // The reverse: inserts 0x03 wherever 0x00 0x00 is followed by a byte <= 0x03, and after a
 // payload that would end in 0x00 0x00 (H.265 7.4.2: the last byte of a NAL unit is never 0x00).
