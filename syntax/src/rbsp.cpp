@@ -4,16 +4,12 @@
 
 namespace v3c {
 
-Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset) {
-  Rbsp out;
-  extract_rbsp(payload, file_offset, out);
-  return out;
-}
+namespace {
 
-void extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset, Rbsp& out) {
+// Into an `out` whose vectors are empty.
+[[gnu::always_inline]] inline void extract_into(std::span<const uint8_t> payload,
+                                                uint64_t file_offset, Rbsp& out) {
   out.map.base_bit = file_offset * 8;
-  out.map.removed_before.clear();
-  out.misplaced.clear();
   out.bytes.resize(payload.size());
   const uint8_t* const src = payload.data();
   const size_t size = payload.size();
@@ -40,6 +36,20 @@ void extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset, Rbsp& 
   if (size > kept) std::memcpy(dst + n, src + kept, size - kept);
   n += size - kept;
   out.bytes.resize(n);
+}
+
+}  // namespace
+
+Rbsp extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset) {
+  Rbsp out;
+  extract_into(payload, file_offset, out);
+  return out;
+}
+
+void extract_rbsp(std::span<const uint8_t> payload, uint64_t file_offset, Rbsp& out) {
+  out.map.removed_before.clear();
+  out.misplaced.clear();
+  extract_into(payload, file_offset, out);
 }
 
 std::vector<uint8_t> insert_emulation_prevention(std::span<const uint8_t> rbsp) {

@@ -36,14 +36,8 @@ class AtlasFrameList {
   int64_t current_order() const { return decoded_.empty() ? 0 : decoded_.back().afoc; }
 
   // What the co-located tile (same ath_id) kept in each frame of the tile's reference atlas frame
-  // list, by reference index; nullptr where that frame or tile is not known.
-  std::vector<const Tile*> references(const AtlasTileHeader& ath,
-                                      const AtlasSequenceParameterSet& asps) const {
-    std::vector<const Tile*> out;
-    references(ath, asps, out);
-    return out;
-  }
-  // The same into `out`, whose memory a caller reading tile after tile keeps.
+  // list, by reference index; nullptr where that frame or tile is not known. Into `out`, whose
+  // memory a caller reading tile after tile keeps.
   void references(const AtlasTileHeader& ath, const AtlasSequenceParameterSet& asps,
                   std::vector<const Tile*>& out) const {
     out.clear();

@@ -86,7 +86,7 @@ Status atlas_tile_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindAsps find_a
   const AtlasTileContext ctx{*asps, *afps, l.header, nal_unit_type};
   VpccTileState state;
   const bool vpcc = !asps->asps_vdmc_extension_present_flag;
-  if (vpcc) state.references = frames.references(l.header, *asps);
+  if (vpcc) frames.references(l.header, *asps, state.references);
   TRY(atlas_tile_data_unit(v, l.data, ctx, state));
   if (vpcc) {
     // A skip tile repeats the patches of its first reference frame.
