@@ -136,7 +136,7 @@ struct BitAllocation::State {
   BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, MakeName&& make_name) {
     const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
                        ((uint64_t{value} * 2 + unit_level) * 0xC2B2AE3D27D4EB4Fu);
-    TypeNode& slot = type_nodes[h >> (64 - kTypeNodeBits)];
+    TypeNode& slot = type_nodes[h >> (64 - 8)];
     if (slot.parent == parent && slot.value == value && slot.unit_level == unit_level)
       return slot.node;
     BitNode* node = parent->child(
@@ -150,8 +150,7 @@ struct BitAllocation::State {
     bool unit_level = false;
     BitNode* node = nullptr;
   };
-  static constexpr unsigned kTypeNodeBits = 8;
-  std::array<TypeNode, size_t{1} << kTypeNodeBits> type_nodes{};
+  std::array<TypeNode, 256> type_nodes{};
 
   detail::ScopeStack stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <optional>
+#include <span>
+#include <utility>
 #include <variant>
 
 #include "v3c/syntax/atlas/atlas_frames.hpp"
