@@ -10,8 +10,8 @@
 # a later run resumes from the corpus the earlier ones grew. Every run adds its lines to
 # WORK/ledger.tsv; at the end the script prints, per target, the runs of the ledger summed: the
 # executions, the seconds, the commits they ran on and whether every one ended ok. A run
-# stopped by SIGINT (pkill -INT -f _fuzzer) is kept with the executions it made, as "stopped":
-# it found nothing, and counts as ok.
+# stopped by SIGINT (pkill -INT -f '_fuzzer -') is kept with the executions it made, as
+# "stopped": it found nothing, and counts as ok.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 if [ $# -lt 1 ]; then

@@ -17,7 +17,7 @@
 #   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
 #                         v3c_fuzz_seed_extract does, CI takes the one of its test build)
 # Prints, per target, the executions and a summary table (markdown). A target stopped by SIGINT
-# (pkill -INT -f _fuzzer) ends with its executions so far and the result "stopped". A crash,
+# (pkill -INT -f '_fuzzer -') ends with its executions so far and the result "stopped". A crash,
 # leak, timeout or out-of-memory input stays in WORK/artifacts/<target>/; the script says where
 # to add it as a regression (tests/fuzz/regressions/<target>/). Exits 1 when any target found
 # something.
@@ -103,7 +103,7 @@ for t in "${targets[@]}"; do
   result=ok
   finding=$(grep -o -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error|rewrite differs|out-of-memory|timeout' "$log" || true)
   if [ "$rc" != 0 ] && [ -z "$finding" ] && grep -q 'libFuzzer: run interrupted' "$log"; then
-    # Stopped by SIGINT (pkill -INT -f _fuzzer): libFuzzer printed its final stats, and what
+    # Stopped by SIGINT (pkill -INT -f '_fuzzer -'): libFuzzer printed its final stats, and what
     # ran until then found nothing.
     result=stopped
   elif [ "$rc" != 0 ]; then
