@@ -91,6 +91,7 @@ ByteByByte byte_by_byte(const std::vector<uint8_t>& payload) {
 
 TEST(Rbsp, FastScansAgreeWithTheByteByByteProcess) {
   std::mt19937 random(20261221);
+  Rbsp reused;  // the out-parameter version, its memory kept from round to round
   for (unsigned round = 0; round < 20000; ++round) {
     // 0x00 in 1/16 to 8/16 of the bytes, 0x01..0x03 in 3/16: every pattern, near every edge.
     std::vector<uint8_t> payload(random() % 40);
@@ -107,6 +108,11 @@ TEST(Rbsp, FastScansAgreeWithTheByteByByteProcess) {
     ASSERT_EQ(got.map.removed_before, want.removed_before) << "round " << round;
     ASSERT_EQ(got.misplaced, want.misplaced) << "round " << round;
     ASSERT_EQ(lacks_emulation_prevention(payload), want.forbidden) << "round " << round;
+    extract_rbsp(payload, round, reused);
+    ASSERT_EQ(reused.bytes, want.rbsp) << "round " << round;
+    ASSERT_EQ(reused.map.removed_before, want.removed_before) << "round " << round;
+    ASSERT_EQ(reused.misplaced, want.misplaced) << "round " << round;
+    ASSERT_EQ(reused.map.base_bit, 8 * uint64_t{round}) << "round " << round;
   }
 }
 
