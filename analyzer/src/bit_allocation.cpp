@@ -77,44 +77,56 @@ BitAllocation::BitAllocation(RowPaging paging)
   root_->name = "file";
   root_->kind = BitNode::Kind::file;
   root_->count = 1;
-  s_->stack.push_back(Scope{"", root_.get(), 0, true, Role::none});
+  s_->stack.push_back(Scope{"", root_.get(), 0, Role::file});  // ends take the slow path
+  last_element_ = s_->elements.start();
 }
 
 BitAllocation::~BitAllocation() = default;
 
+void BitAllocation::refresh() {
+  const State& s = *s_;
+  fast_node_ = s.in_unit && s.resolve_depth == 0 ? s.stack.back().node : nullptr;
+}
+
 void BitAllocation::begin(const Name& n) {
   State& s = *s_;
-  // The common case first: a structure of no role in a unit whose node is known, its cache
-  // entry filled, and room on the stack. It calls nothing, so that it saves no registers.
-  if (const BitNode* parent = s.fast_node) {
-    if (const detail::ScopeEntry* entry = s.scopes.find(parent, n.text)) [[likely]] {
-      if (!entry->node) return begin_other(n);  // a scope of a role
-      if (s.stack.has_room()) [[likely]] {
-        entry->node->count++;
-        s.stack.push_unchecked(Scope{entry->canonical, entry->node, total_bits_, true, Role::none});
-        s.fast_node = entry->node;
-        return;
-      }
-    }
-    return begin_new(n);
+  // The common case first: a structure of no role in a unit whose node is known, the one that
+  // came after the last structure the last time, and room on the stack. It calls nothing, so
+  // that it saves no registers. The prediction's parent is never null, so it fails where the
+  // fast paths do not apply (no fast node).
+  detail::PairLink* p = s.last_scope->next;
+  if (p->matches(fast_node_, n.text) && p->node && s.stack.has_room()) [[likely]] {
+    p->node->count++;
+    s.stack.push_unchecked(Scope{p->node->key, p->node, total_bits_, Role::none});
+    fast_node_ = p->node;
+    s.last_scope = p;
+    return;
   }
-  begin_other(n);
+  if (!fast_node_) return begin_other(n);
+  begin_new(n);
 }
 
 [[gnu::noinline]] void BitAllocation::begin_new(const Name& n) {
   State& s = *s_;
-  const detail::ScopeEntry& entry = s.scope_entry(s.fast_node, n.text);
-  if (!entry.node) return begin_other(n);
-  entry.node->count++;
-  s.stack.push_back(Scope{entry.canonical, entry.node, total_bits_, true, Role::none});
-  s.fast_node = entry.node;
+  // The prediction missed, or it is a scope of a role, or the stack is full.
+  detail::PairLink* link = s.last_scope->next;
+  if (!link->matches(fast_node_, n.text)) {
+    link = s.last_scope->other;
+    if (!link->matches(fast_node_, n.text)) link = &s.scope_link(fast_node_, n.text);
+    s.last_scope->learn(link);
+  }
+  s.last_scope = link;
+  if (!link->node) return begin_other(n);  // a scope of a role
+  link->node->count++;
+  s.stack.push_back(Scope{link->node->key, link->node, total_bits_, Role::none});
+  fast_node_ = link->node;
 }
 
 void BitAllocation::begin_other(const Name& n) {
   State& s = *s_;
   const NameTable::Info& info = s.names(n.text);
   const Role role = info.role;
-  Scope scope{info.canonical, nullptr, total_bits_, false, role};
+  Scope scope{info.canonical, nullptr, total_bits_, role};
   const size_t depth = s.depth();  // the new scope's depth
   if (depth == 1 && role == Role::units) {
     s.in_unit = true;
@@ -145,7 +157,6 @@ void BitAllocation::begin_other(const Name& n) {
     if (parent) {
       scope.node = s.children(parent, info.canonical, BitNode::Kind::structure);
       scope.node->count++;
-      scope.counted = true;
     }
     if (s.in_unit && !s.in_nal && depth == s.unit_depth + 1 && role == Role::v3c_unit_header) {
       s.unit_header = true;
@@ -159,18 +170,18 @@ void BitAllocation::begin_other(const Name& n) {
     if (role == Role::patch_information_data) s.patch_lod = -1;
   }
   s.stack.push_back(scope);
-  s.refresh();
+  refresh();
 }
 
 void BitAllocation::end() {
   State& s = *s_;
   // The common case first: a structure of no role, whose end changes nothing but its bits (the
-  // units, NAL units, their headers and patches have roles).
-  if (const Scope& top = s.stack.back();
-      top.role == Role::none && s.stack.size() > 1 && s.resolve_depth != s.depth() - 1) {
+  // stream, the units and NAL units, which wait for their types, their headers and patches
+  // have roles).
+  if (const Scope& top = s.stack.back(); top.role == Role::none) {
     if (top.node) top.node->bits += total_bits_ - top.start_bits;
     s.stack.pop_back();
-    if (s.fast_node) s.fast_node = s.stack.back().node;  // still in the same unit
+    if (fast_node_) fast_node_ = s.stack.back().node;  // still in the same unit
     return;
   }
   end_other();
@@ -306,31 +317,33 @@ void BitAllocation::end_other() {
       l.bits += bits;
     }
   }
-  s.refresh();
+  refresh();
 }
 
 void BitAllocation::element(const Element& e) {
-  State& s = *s_;
   total_bits_ += e.len;
-  // The common case first: an element in a unit whose node is known (its unit's and NAL unit's
-  // header and payload bits are counted at their ends). Its bits go to its node; an element of
-  // a role then tells what it tells.
-  if (const BitNode* at = s.fast_node) {
-    const detail::ElementEntry* entry = s.elements.find(at, e.name.text);
-    if (!entry) [[unlikely]]
-      return element_new(e);
-    s.count_plain(entry->node, e.len);
-    if (entry->role != Role::none) element_role(e, entry->role);
+  // The common case first: in a unit whose node is known, the element that came after the last
+  // element the last time (its unit's and NAL unit's header and payload bits are counted at
+  // their ends). Its bits go to its node; an element of a role then tells what it tells.
+  detail::PairLink* p = last_element_->next;
+  if (p->matches(fast_node_, e.name.text)) [[likely]] {
+    last_element_ = p;
+    p->add(e.len);
+    if (p->role != Role::none) element_role(e, p->role);
     return;
   }
-  element_other(e);
+  if (!fast_node_) return element_other(e);
+  element_new(e);
 }
 
-void BitAllocation::element_new(const Element& e) {
+[[gnu::noinline]] void BitAllocation::element_new(const Element& e) {
   State& s = *s_;
-  const detail::ElementEntry& entry = s.element_entry(s.stack.back().node, e.name.text);
-  s.count_plain(entry.node, e.len);
-  if (entry.role != Role::none) element_role(e, entry.role);
+  detail::PairLink* link = last_element_->other;
+  if (!link->matches(fast_node_, e.name.text)) link = &s.element_link(fast_node_, e.name.text);
+  last_element_->learn(link);
+  last_element_ = link;
+  link->add(e.len);
+  if (link->role != Role::none) element_role(e, link->role);
 }
 
 void BitAllocation::element_role(const Element& e, detail::Role role) {
@@ -458,7 +471,6 @@ void BitAllocation::element_other(const Element& e) {
     for (size_t d = s.resolve_depth + 1; d < s.stack.size(); ++d) {
       s.stack[d].node = s.children(s.stack[d - 1].node, s.stack[d].name, BitNode::Kind::structure);
       s.stack[d].node->count++;
-      s.stack[d].counted = true;
     }
     for (const auto& d : s.deferred) {
       BitNode* at = d.depth < s.stack.size() ? s.stack[d.depth].node : node;
@@ -468,7 +480,7 @@ void BitAllocation::element_other(const Element& e) {
     }
     s.deferred.clear();
     s.resolve_depth = 0;
-    s.refresh();
+    refresh();
     return;
   }
   BitNode* at = s.stack.back().node;

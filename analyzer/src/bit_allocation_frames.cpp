@@ -82,6 +82,7 @@ FrameStats& BitAllocation::frame_row(uint64_t rank) {
 
 void BitAllocation::finish(uint64_t file_bytes) {
   State& s = *s_;
+  s.elements.flush();  // the counts the events' fast paths kept in the links
   file_bytes_ = file_bytes;
   root_->bits = total_bits_;
   stream_header_bits_ = s.stream_header_bits;

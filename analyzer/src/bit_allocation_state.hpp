@@ -25,7 +25,6 @@ struct Scope {
   const char* name = "";    // canonical (NameTable)
   BitNode* node = nullptr;  // null while the unit or NAL unit type is not known yet
   uint64_t start_bits = 0;  // total_bits when the scope opened
-  bool counted = false;
   Role role = Role::none;
 };
 
@@ -99,35 +98,27 @@ struct BitAllocation::State {
   using TrackKey = detail::TrackKey;
   detail::NameTable names;
   detail::ChildCache children;
-  detail::NodeCache<detail::ScopeEntry> scopes;      // structures in units
-  detail::NodeCache<detail::ElementEntry> elements;  // elements in units
-  // The entry of (parent, name), filled on a miss.
-  const detail::ScopeEntry& scope_entry(BitNode* parent, const char* name) {
-    detail::ScopeEntry& entry = scopes(parent, name);
-    if (entry.parent == parent && entry.name == name) [[likely]]
-      return entry;
-    return fill(entry, parent, name);
+  detail::PairTable scopes;    // structures in units
+  detail::PairTable elements;  // elements in units
+  // The link of the last scope on the events' fast paths: its next link is the prediction
+  // (the last element's is BitAllocation::last_element_).
+  detail::PairLink* last_scope = scopes.start();
+  // The link of (parent, name), made on a miss. A scope of a role has no node (the slow path
+  // finds it); a scope's node's key is its name's canonical address.
+  detail::PairLink& scope_link(BitNode* parent, const char* name) {
+    return scopes(parent, name, [&](detail::PairLink& link) {
+      const detail::NameTable::Info& info = names(name);
+      link.role = info.role;
+      if (info.role == Role::none)
+        link.node = children(parent, info.canonical, BitNode::Kind::structure);
+    });
   }
-  const detail::ElementEntry& element_entry(BitNode* parent, const char* name) {
-    detail::ElementEntry& entry = elements(parent, name);
-    if (entry.parent == parent && entry.name == name) [[likely]]
-      return entry;
-    return fill(entry, parent, name);
-  }
-  [[gnu::noinline]] const detail::ScopeEntry& fill(detail::ScopeEntry& entry, BitNode* parent,
-                                                   const char* name) {
-    const detail::NameTable::Info& info = names(name);
-    entry = {parent, name,
-             info.role == Role::none ? children(parent, info.canonical, BitNode::Kind::structure)
-                                     : nullptr,
-             info.canonical};
-    return entry;
-  }
-  [[gnu::noinline]] const detail::ElementEntry& fill(detail::ElementEntry& entry, BitNode* parent,
-                                                     const char* name) {
-    const detail::NameTable::Info& info = names(name);
-    entry = {parent, name, children(parent, info.canonical, BitNode::Kind::element), info.role};
-    return entry;
+  detail::PairLink& element_link(BitNode* parent, const char* name) {
+    return elements(parent, name, [&](detail::PairLink& link) {
+      const detail::NameTable::Info& info = names(name);
+      link.role = info.role;
+      link.node = children(parent, info.canonical, BitNode::Kind::element);
+    });
   }
   // The unit type or NAL unit type node of `value` under `parent`, named make_name() if new. The
   // name is the value's (from the syntax's table of the unit type `parent` is under), so a cache
@@ -179,18 +170,6 @@ struct BitAllocation::State {
   std::string other_unit_type;
   bool unit_header = false;
   size_t unit_header_depth = 0;
-  // The node of the innermost scope when the events' fast paths apply, else null: in a unit
-  // whose node is known, in a NAL unit whose type is known or outside NAL units. Set again by
-  // refresh() wherever in_unit or resolve_depth changes, and by the fast paths as they push and
-  // pop. The header bits of units and NAL units are their header scopes' bits, and their
-  // payload bits what is left of their bits at their end: an element on a fast path only
-  // counts in its node.
-  BitNode* fast_node = nullptr;
-  void refresh() { fast_node = in_unit && resolve_depth == 0 ? stack.back().node : nullptr; }
-  void count_plain(BitNode* node, uint64_t len) {
-    node->count++;
-    node->bits += len;
-  }
 
   // The NAL unit being read.
   bool in_nal = false;

@@ -4,9 +4,11 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <string_view>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "v3c/analyzer/bit_allocation.hpp"
 
@@ -15,6 +17,7 @@ namespace v3c::analyzer::detail {
 // The scope and element names the analysis looks at.
 enum class Role : uint8_t {
   none,
+  file,  // the scope of the whole stream, around the units (no name has it)
   units,
   nal_units,
   v3c_unit_header,
@@ -143,60 +146,97 @@ class ChildCache {
   std::array<Slot, size_t{1} << kBits> slots_{};
 };
 
-// The entries of the node caches. A scope's: its name's canonical address (the scope's name),
-// and for a name of no role its roll-up node (null for the others: they take the slow path).
-struct ScopeEntry {
+// One (structure node, event name) pair the events met, at an address that never changes:
+// what the fast paths of the events need of it, and the two pairs of the same kind (scope or
+// element) that came after it the last times, which the events predict and check. Events
+// repeat structure after structure, so the prediction mostly holds and spares the index; the
+// second guess covers an element repeated a number of times and then followed by another.
+// An element's count and bits gather here, in the one cache line the fast path touches, and
+// go to its node at the end (PairTable::flush).
+struct alignas(64) PairLink {
   const BitNode* parent = nullptr;
-  const char* name = nullptr;
-  BitNode* node = nullptr;
-  const char* canonical = nullptr;
-};
-// An element's: its roll-up node and its name's role.
-struct ElementEntry {
-  const BitNode* parent = nullptr;
-  const char* name = nullptr;
-  BitNode* node = nullptr;
-  Role role = Role::none;
+  const char* name = nullptr;  // as the event gives it
+  PairLink* next = nullptr;    // never null: a table's start link when nothing came yet
+  uint64_t count = 0;
+  uint64_t bits = 0;
+  Role role = Role::none;     // its name's role
+  BitNode* node = nullptr;    // its roll-up node; null for a scope of a role
+  PairLink* other = nullptr;  // the guess before `next`; never null either
+  bool matches(const BitNode* p, const char* n) const { return parent == p && name == n; }
+  void add(uint64_t len) {  // an element of the pair
+    count++;
+    bits += len;
+  }
+  // `after` came after this link: the latest first.
+  void learn(PairLink* after) {
+    if (after == next) return;
+    other = next;
+    next = after;
+  }
 };
 
-// A cache of (structure node, scope or element name as the event gives it) -> what the events
-// need of the pair: one lookup, in one cache line, for most events, which are payload structures
-// and elements repeating structure after structure.
-template <class Entry>
-class NodeCache {
+// The pairs of one kind, found by (parent, name) in an open-addressed index when the prediction
+// fails. The pairs are bounded by the roll-up tree, which the syntax bounds: a few hundred a
+// stream, so the index stays small and nothing is evicted.
+class PairTable {
  public:
-  static_assert(sizeof(Entry) == 32, "two entries a cache line");
-  struct alignas(64) Set : std::array<Entry, 2> {};  // one cache line
-  // The entry of (parent, name), or null. Two ways a set, the one used last first: the few
-  // hundred pairs of a stream's syntax would otherwise collide in pairs (a birthday bound) and
-  // miss structure after structure.
-  Entry* find(const BitNode* parent, const char* name) {
-    Set& set = set_of(parent, name);
-    if (set[0].parent == parent && set[0].name == name) [[likely]]
-      return &set[0];
-    if (set[1].parent == parent && set[1].name == name) {
-      std::swap(set[0], set[1]);
-      return &set[0];
-    }
-    return nullptr;
+  PairTable() {
+    start_.parent = &kNoParent;  // matches no node: a prediction of the start link always fails
+    start_.next = start_.other = &start_;
   }
-  // The entry of (parent, name): a miss gives an empty entry, for the caller to fill.
-  Entry& operator()(const BitNode* parent, const char* name) {
-    if (Entry* hit = find(parent, name)) return *hit;
-    Set& set = set_of(parent, name);
-    set[1] = set[0];
-    set[0] = Entry{};
-    return set[0];
+  PairTable(const PairTable&) = delete;
+  PairTable& operator=(const PairTable&) = delete;
+
+  // The link before the first event: its prediction fails.
+  PairLink* start() { return &start_; }
+  // The counts and bits gathered in the links into their nodes.
+  void flush() {
+    for (PairLink& link : links_) {
+      if (!link.node) continue;
+      link.node->count += link.count;
+      link.node->bits += link.bits;
+      link.count = link.bits = 0;
+    }
+  }
+  // The link of (parent, name), made by fill(link) if new (parent, name and next set).
+  template <class Fill>
+  PairLink& operator()(const BitNode* parent, const char* name, Fill&& fill) {
+    size_t i = slot_of(parent, name);
+    for (;; i = (i + 1) & (slots_.size() - 1)) {
+      PairLink* link = slots_[i];
+      if (!link) break;
+      if (link->parent == parent && link->name == name) return *link;
+    }
+    PairLink& link = links_.emplace_back();
+    link.parent = parent;
+    link.name = name;
+    link.next = link.other = &start_;
+    fill(link);
+    slots_[i] = &link;
+    if (2 * links_.size() > slots_.size()) grow();
+    return link;
   }
 
  private:
-  Set& set_of(const BitNode* parent, const char* name) {
+  size_t slot_of(const BitNode* parent, const char* name) const {
     const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
                        (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
-    return sets_[h >> (64 - kBits)];
+    return static_cast<size_t>(h >> 32) & (slots_.size() - 1);
   }
-  static constexpr unsigned kBits = 11;
-  std::array<Set, size_t{1} << kBits> sets_{};
+  [[gnu::noinline]] void grow() {
+    std::vector<PairLink*> old(2 * slots_.size(), nullptr);
+    old.swap(slots_);
+    for (PairLink* link : old) {
+      if (!link) continue;
+      size_t i = slot_of(link->parent, link->name);
+      while (slots_[i]) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = link;
+    }
+  }
+  inline static const BitNode kNoParent{};
+  PairLink start_;
+  std::deque<PairLink> links_;
+  std::vector<PairLink*> slots_ = std::vector<PairLink*>(512, nullptr);
 };
 
 }  // namespace v3c::analyzer::detail

@@ -25,6 +25,7 @@ namespace v3c::analyzer {
 
 namespace detail {
 enum class Role : uint8_t;  // the names the bit allocation looks at (roll_up_names.hpp)
+struct PairLink;            // a (structure node, event name) pair the events met (there too)
 }  // namespace detail
 
 // One node of the roll-up: a unit type, NAL unit type, structure or element.
@@ -210,7 +211,7 @@ class BitAllocation final : public Sink {
   uint64_t file_bytes() const { return file_bytes_; }
   uint64_t sample_stream_header_bits() const { return stream_header_bits_; }
   uint64_t non_frame_bits() const { return non_frame_bits_; }
-  const BitNode& tree() const { return *root_; }
+  const BitNode& tree() const { return *root_; }  // complete after finish()
   // The rows, one per unit, frame and picture (paged: memory does not grow with the stream).
   const RowStore<UnitStats>& units() const { return units_; }
   const std::map<uint8_t, UnitTypeStats>& by_unit_type() const { return by_unit_type_; }
@@ -231,18 +232,29 @@ class BitAllocation final : public Sink {
   void add_patch_coherence();  // finish(): the tracker's figures into frames_
   FrameStats& frame_row(uint64_t rank);
   // The events the fast paths of begin(), end() and element() leave (bit_allocation.cpp).
-  void begin_new(const Name& n);  // a structure in a unit whose cache entry is not filled yet
+  void begin_new(const Name& n);  // a structure the prediction missed
   void begin_other(const Name& n);
   void end_other();
-  void element_new(const Element& e);  // a payload element whose cache entry is not filled yet
+  void element_new(const Element& e);  // an element the prediction missed
   void element_other(const Element& e);
   void element_role(const Element& e, detail::Role role);  // what an element of a role tells
   // The roles that look up rows or names, out of element_role()'s way.
   void element_unit_type(const Element& e);
   void element_patch_mode(const Element& e);
 
+  void refresh();  // fast_node_ again, after in_unit or resolve_depth changed
+
   struct State;
   std::unique_ptr<State> s_;
+  // What element()'s fast path reads, here rather than in State, one load nearer. fast_node_:
+  // the node of the innermost scope where the events' fast paths apply, else null: in a unit
+  // whose node is known, in a NAL unit whose type is known or outside NAL units. Set again by
+  // refresh() and by the fast paths as they push and pop. The header bits of units and NAL
+  // units are their header scopes' bits, and their payload bits what is left of their bits at
+  // their end: an element on a fast path only counts in its link. last_element_: the link of
+  // the last element on the fast paths, whose next link is the prediction.
+  BitNode* fast_node_ = nullptr;
+  detail::PairLink* last_element_ = nullptr;
   std::unique_ptr<BitNode> root_;
   RowStore<UnitStats> units_;
   std::map<uint8_t, UnitTypeStats> by_unit_type_;  // by vuh_unit_type
