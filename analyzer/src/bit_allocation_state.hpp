@@ -121,27 +121,26 @@ struct BitAllocation::State {
     });
   }
   // The unit type or NAL unit type node of `value` under `parent`, named make_name() if new. The
-  // name is the value's (from the syntax's table of the unit type `parent` is under), so a cache
+  // name is the value's (from the syntax's table of the unit type `parent` is under), so an index
   // by (parent, level, value) spares the search by name, once a unit and once a NAL unit.
   template <class MakeName>
   BitNode* type_node(BitNode* parent, bool unit_level, unsigned value, MakeName&& make_name) {
-    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
-                       ((uint64_t{value} * 2 + unit_level) * 0xC2B2AE3D27D4EB4Fu);
-    TypeNode& slot = type_nodes[h >> (64 - 8)];
-    if (slot.parent == parent && slot.value == value && slot.unit_level == unit_level)
-      return slot.node;
-    BitNode* node = parent->child(
-        make_name(), unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
-    slot = TypeNode{parent, value, unit_level, node};
-    return node;
+    return type_nodes(TypeKey{parent, value, unit_level}, [&] {
+      return parent->child(make_name(),
+                           unit_level ? BitNode::Kind::unit_type : BitNode::Kind::nal_unit_type);
+    });
   }
-  struct TypeNode {
+  struct TypeKey {
     const BitNode* parent = nullptr;
     unsigned value = 0;
     bool unit_level = false;
-    BitNode* node = nullptr;
+    uint64_t hash() const {
+      return detail::mix_hash(reinterpret_cast<uintptr_t>(parent),
+                              uint64_t{value} * 2 + unit_level);
+    }
+    bool operator==(const TypeKey&) const = default;
   };
-  std::array<TypeNode, 256> type_nodes{};
+  detail::FlatIndex<TypeKey, BitNode*> type_nodes;
 
   detail::ScopeStack stack;
   // Events seen before the unit or NAL unit type that names their node: replayed then.
@@ -195,7 +194,20 @@ struct BitAllocation::State {
   uint64_t ath_type = 0;
   // Patches: the mode of the patch being read.
   PatchModeStats* patch_mode = nullptr;  // of the patch being read (a node of `modes`)
-  std::tuple<uint32_t, uint64_t, unsigned> patch_mode_key;  // its atlas, ath_type and mode
+  // What names a patch's mode: its atlas, its atdu_patch_mode, whether the atlas is V-DMC's and
+  // its tile's ath_type.
+  struct PatchModeKey {
+    uint32_t atlas = 0;
+    unsigned mode = 0;
+    bool vdmc = false;
+    uint64_t ath_type = 0;
+    uint64_t hash() const {
+      return detail::mix_hash(uint64_t{atlas} << 33 | uint64_t{mode} << 1 | vdmc, ath_type);
+    }
+    bool operator==(const PatchModeKey&) const = default;
+  };
+  PatchModeKey patch_mode_key;                                       // of patch_mode
+  detail::FlatIndex<PatchModeKey, PatchModeStats*> patch_mode_rows;  // the rows of `modes`
   std::bitset<64> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id (vuh_atlas_id: u(6))
   int64_t patch_lod = -1;      // of the patch being read; -1: none coded
   std::map<std::pair<uint32_t, int64_t>, LodStats> lods;

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "flat_index.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
 
 namespace v3c::analyzer::detail {
@@ -120,30 +121,26 @@ class NameTable {
   std::array<Slot, size_t{1} << kCacheBits> cache_{};
 };
 
-// A direct-mapped cache of (parent, canonical name, kind) -> child in front of
-// BitNode::child: one multiply and compare for the lookups that repeat element after element.
+// (parent, canonical name, kind) -> child, in front of BitNode::child: one hash and compare
+// for the lookups of the slow paths.
 class ChildCache {
  public:
   BitNode* operator()(BitNode* parent, const char* name, BitNode::Kind kind) {
-    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
-                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu) ^
-                       static_cast<uint64_t>(kind);
-    Slot& slot = slots_[h >> (64 - kBits)];
-    if (slot.parent == parent && slot.name == name && slot.kind == kind) return slot.child;
-    BitNode* c = parent->child(name, kind);
-    slot = Slot{parent, name, kind, c};
-    return c;
+    return index_(Key{parent, name, kind}, [&] { return parent->child(name, kind); });
   }
 
  private:
-  struct Slot {
-    BitNode* parent = nullptr;
+  struct Key {
+    const BitNode* parent = nullptr;
     const char* name = nullptr;
     BitNode::Kind kind = BitNode::Kind::file;
-    BitNode* child = nullptr;
+    uint64_t hash() const {
+      return mix_hash(reinterpret_cast<uintptr_t>(parent),
+                      reinterpret_cast<uintptr_t>(name) * 8 + static_cast<uint64_t>(kind));
+    }
+    bool operator==(const Key&) const = default;
   };
-  static constexpr unsigned kBits = 12;
-  std::array<Slot, size_t{1} << kBits> slots_{};
+  FlatIndex<Key, BitNode*> index_;
 };
 
 // One (structure node, event name) pair the events met, at an address that never changes:
@@ -175,9 +172,7 @@ struct alignas(64) PairLink {
   }
 };
 
-// The pairs of one kind, found by (parent, name) in an open-addressed index when the prediction
-// fails. The pairs are bounded by the roll-up tree, which the syntax bounds: a few hundred a
-// stream, so the index stays small and nothing is evicted.
+// The pairs of one kind, found by (parent, name) in a FlatIndex when the prediction fails.
 class PairTable {
  public:
   PairTable() {
@@ -201,42 +196,29 @@ class PairTable {
   // The link of (parent, name), made by fill(link) if new (parent, name and next set).
   template <class Fill>
   PairLink& operator()(const BitNode* parent, const char* name, Fill&& fill) {
-    size_t i = slot_of(parent, name);
-    for (;; i = (i + 1) & (slots_.size() - 1)) {
-      PairLink* link = slots_[i];
-      if (!link) break;
-      if (link->parent == parent && link->name == name) return *link;
-    }
-    PairLink& link = links_.emplace_back();
-    link.parent = parent;
-    link.name = name;
-    link.next = link.other = &start_;
-    fill(link);
-    slots_[i] = &link;
-    if (2 * links_.size() > slots_.size()) grow();
-    return link;
+    return *index_(Key{parent, name}, [&] {
+      PairLink& link = links_.emplace_back();
+      link.parent = parent;
+      link.name = name;
+      link.next = link.other = &start_;
+      fill(link);
+      return &link;
+    });
   }
 
  private:
-  size_t slot_of(const BitNode* parent, const char* name) const {
-    const uint64_t h = (uint64_t{reinterpret_cast<uintptr_t>(parent)} * 0x9E3779B97F4A7C15u) ^
-                       (uint64_t{reinterpret_cast<uintptr_t>(name)} * 0xC2B2AE3D27D4EB4Fu);
-    return static_cast<size_t>(h >> 32) & (slots_.size() - 1);
-  }
-  [[gnu::noinline]] void grow() {
-    std::vector<PairLink*> old(2 * slots_.size(), nullptr);
-    old.swap(slots_);
-    for (PairLink* link : old) {
-      if (!link) continue;
-      size_t i = slot_of(link->parent, link->name);
-      while (slots_[i]) i = (i + 1) & (slots_.size() - 1);
-      slots_[i] = link;
+  struct Key {
+    const BitNode* parent = nullptr;
+    const char* name = nullptr;
+    uint64_t hash() const {
+      return mix_hash(reinterpret_cast<uintptr_t>(parent), reinterpret_cast<uintptr_t>(name));
     }
-  }
+    bool operator==(const Key&) const = default;
+  };
   inline static const BitNode kNoParent{};
   PairLink start_;
   std::deque<PairLink> links_;
-  std::vector<PairLink*> slots_ = std::vector<PairLink*>(512, nullptr);
+  FlatIndex<Key, PairLink*> index_;
 };
 
 }  // namespace v3c::analyzer::detail
