@@ -103,21 +103,22 @@ struct BitAllocation::State {
   // The link of the last scope on the events' fast paths: its next link is the prediction
   // (the last element's is BitAllocation::last_element_).
   detail::PairLink* last_scope = scopes.start();
-  // The link of (parent, name), made on a miss. A scope of a role has no node (the slow path
-  // finds it); a scope's node's key is its name's canonical address.
+  // The link of (parent, name), made on a miss: its node looked for among the parent's children
+  // once (the link is the cache). A scope of a role has no node (the slow path finds it); a
+  // scope's node's key is its name's canonical address.
   detail::PairLink& scope_link(BitNode* parent, const char* name) {
     return scopes(parent, name, [&](detail::PairLink& link) {
       const detail::NameTable::Info& info = names(name);
       link.role = info.role;
       if (info.role == Role::none)
-        link.node = children(parent, info.canonical, BitNode::Kind::structure);
+        link.node = parent->child(info.canonical, BitNode::Kind::structure);
     });
   }
   detail::PairLink& element_link(BitNode* parent, const char* name) {
     return elements(parent, name, [&](detail::PairLink& link) {
       const detail::NameTable::Info& info = names(name);
       link.role = info.role;
-      link.node = children(parent, info.canonical, BitNode::Kind::element);
+      link.node = parent->child(info.canonical, BitNode::Kind::element);
     });
   }
   // The unit type or NAL unit type node of `value` under `parent`, named make_name() if new. The
