@@ -7,8 +7,6 @@
 #include <deque>
 #include <string_view>
 #include <unordered_map>
-#include <utility>
-#include <vector>
 
 #include "flat_index.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
