@@ -418,22 +418,17 @@ void BitAllocation::element_role(const Element& e, detail::Role role) {
   const uint32_t atlas = s.unit.atlas_id.value_or(0);
   const unsigned mode = static_cast<unsigned>(e.value);
   if (mode != 14) s.nal_patches++;  // 14: the end of the tile's patches
-  // Patches of a tile mostly share their mode: the row is looked up when it changes, by the
-  // values that name the mode.
+  // The row, by the values that name the mode.
   const bool vdmc = s.vdmc_atlas[atlas & 63];
-  const State::PatchModeKey key{atlas, mode, vdmc, s.ath_type};
-  if (!s.patch_mode || !(key == s.patch_mode_key)) {
-    s.patch_mode = s.patch_mode_rows(key, [&] {
-      const char* mode_name = vdmc ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
-                                   : vpcc_patch_mode_name(s.ath_type, mode);
-      const std::string mode_text = mode_name ? mode_name : "mode_" + std::to_string(mode);
-      PatchModeStats& m = s.modes[{atlas, mode_text}];
-      m.atlas_id = atlas;
-      m.mode = mode_text;
-      return &m;
-    });
-    s.patch_mode_key = key;
-  }
+  s.patch_mode = s.patch_mode_rows(State::PatchModeKey{atlas, mode, vdmc, s.ath_type}, [&] {
+    const char* mode_name = vdmc ? vdmc_patch_mode_name(static_cast<unsigned>(s.ath_type), mode)
+                                 : vpcc_patch_mode_name(s.ath_type, mode);
+    const std::string mode_text = mode_name ? mode_name : "mode_" + std::to_string(mode);
+    PatchModeStats& m = s.modes[{atlas, mode_text}];
+    m.atlas_id = atlas;
+    m.mode = mode_text;
+    return &m;
+  });
   s.patch_mode->count++;
   s.patch_mode->bits += e.len;
 }

@@ -207,7 +207,6 @@ struct BitAllocation::State {
     }
     bool operator==(const PatchModeKey&) const = default;
   };
-  PatchModeKey patch_mode_key;                                       // of patch_mode
   detail::FlatIndex<PatchModeKey, PatchModeStats*> patch_mode_rows;  // the rows of `modes`
   std::bitset<64> vdmc_atlas;  // asps_vdmc_extension_present_flag by atlas id (vuh_atlas_id: u(6))
   int64_t patch_lod = -1;      // of the patch being read; -1: none coded
