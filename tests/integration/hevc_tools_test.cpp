@@ -147,9 +147,10 @@ bool has(const std::vector<std::string>& v, const std::string& s) {
 TEST(HevcTools, EveryParameterSetParsesExactlyAndRewritesByteForByte) {
   V3C_REQUIRE_STREAMS();
   const auto subs = all_hevc_sub_bitstreams();
-  // MANIFEST: the 13 V-DMC streams have 21 video units (GVD and AVD, but no GVD in s2, s4, s5,
-  // one PVD in s8, no AVD in s13), the two V-PCC streams 3 each; and girlshy.h265.
-  EXPECT_EQ(subs.size(), 21u + 6u + 1u);
+  // MANIFEST: s1-s13 have 21 video units (GVD and AVD, but no GVD in s2, s4, s5, one PVD in s8,
+  // no AVD in s13), s14-s20 GVD and AVD each (their v3c traces), the two V-PCC streams 3 each;
+  // and girlshy.h265.
+  EXPECT_EQ(subs.size(), 21u + 14u + 6u + 1u);
   for (const auto& s : subs) {
     HevcParameterSets sets;
     size_t n_sps = 0, n_pps = 0;

@@ -187,7 +187,7 @@ TEST(PatchCoherence, VdmcPatchesAsTheReferenceDecoderDerivesThem) {
       EXPECT_LE(*f.covered_area, f.frame_width * f.frame_height);
     }
   }
-  EXPECT_EQ(streams, 13u);
+  EXPECT_EQ(streams, 20u);    // s1-s20
   EXPECT_GT(predicted, 10u);  // s3, s5 and s11 carry patches forward
   EXPECT_GT(placed, 50u);
 }

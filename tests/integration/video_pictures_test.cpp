@@ -638,10 +638,12 @@ TEST(VideoPicturesStreams, CountsAndBitsMatchTheManifestAndPictureLogs) {
         const LogSection* section = find_section(log, u.header);
         ASSERT_NE(section, nullptr) << "no picture log section for this unit";
         EXPECT_EQ(u.pictures.size(), section->pictures.size());
+        // The MANIFEST gives the unit sizes of s1-s13 (its first V-DMC table), not of s14-s20.
         const auto size = vdmc_sizes.find({path.stem().string(), type});
-        ASSERT_NE(size, vdmc_sizes.end());
-        EXPECT_EQ(u.size, size->second) << "the MANIFEST's unit size";
-        ++vdmc_units;
+        if (size != vdmc_sizes.end()) {
+          EXPECT_EQ(u.size, size->second) << "the MANIFEST's unit size";
+          ++vdmc_units;
+        }
       }
       // output_index is a permutation.
       std::vector<bool> seen(u.pictures.size());
@@ -655,8 +657,9 @@ TEST(VideoPicturesStreams, CountsAndBitsMatchTheManifestAndPictureLogs) {
       pictures += u.pictures.size();
     }
   }
-  // 6 V-PCC; 21 V-DMC: 8 streams with GVD and AVD, s2, s4 and s5 AVD only, s8 PVD, s13 GVD.
-  EXPECT_EQ(units, 27u);
+  // 6 V-PCC; 21 V-DMC in s1-s13 (8 streams with GVD and AVD, s2, s4 and s5 AVD only, s8 PVD,
+  // s13 GVD), checked against the MANIFEST's sizes; 14 in s14-s20 (GVD and AVD each).
+  EXPECT_EQ(units, 27u + 14u);
   EXPECT_EQ(vdmc_units, 21u);
   RecordProperty("pictures", std::to_string(pictures));
 }
@@ -794,7 +797,7 @@ TEST(VideoPicturesStreams, OutputOrderAndTypesMatchFfprobe) {
       ++units;
     }
   }
-  EXPECT_EQ(units, 27u);
+  EXPECT_EQ(units, 27u + 14u);  // as in CountsAndBitsMatchTheManifestAndPictureLogs
   EXPECT_TRUE(reordered) << "the random-access streams reorder pictures";
 }
 
@@ -861,7 +864,7 @@ TEST(VideoPicturesStreams, NonVclUnitsBetweenPicturesAndTwoSequencesMatchFfprobe
       ++units;
     }
   }
-  EXPECT_EQ(units, 27u);
+  EXPECT_EQ(units, 27u + 14u);  // as in CountsAndBitsMatchTheManifestAndPictureLogs
 }
 
 // The NAL units of an Annex-B byte stream, each from its header on (trailing zero bytes

@@ -199,7 +199,9 @@ TEST(Video, VdmcUnitsMatchPictureLog) {
       pictures += d.pictures.size();
     }
   }
-  EXPECT_EQ(units, 20u);  // 12 streams: 8 with GVD + AVD, s2 and s5 AVD only, s8 PVD, s13 GVD
+  // s1-s13 but s4: 8 streams with GVD + AVD, s2 and s5 AVD only, s8 PVD, s13 GVD; s14-s20 each
+  // GVD + AVD (their v3c traces).
+  EXPECT_EQ(units, 20u + 14u);
   RecordProperty("pictures", std::to_string(pictures));
 }
 

@@ -367,7 +367,13 @@ TEST(MebStreams, EveryIntraSubmeshPayloadParsesExactly) {
       EXPECT_LT(packets, bytes.size());
       EXPECT_EQ(write(r.payload, kMeshCodecMpegEdgebreaker, bytes.size()), bytes);
       if (all_intra) {
-        EXPECT_EQ(m.header.mesh_attribute_count, logged[k].attributes);
+        // The log's NumAttributes is whether the decoded submesh has texture coordinates
+        // (VMCDecoder::getBasemeshLog of the test model: texCoordCount() > 0), not the count.
+        const bool texcoords = std::any_of(m.header.attributes.begin(), m.header.attributes.end(),
+                                           [](const MeshAttributeHeader& a) {
+                                             return a.mesh_attribute_type == MEB_ATTR_TEXCOORD;
+                                           });
+        EXPECT_EQ(texcoords ? 1u : 0u, logged[k].attributes);
         const uint64_t positions = uint64_t{m.position.mesh_position_start_count} +
                                    m.position.mesh_position_fine_residuals_count +
                                    m.position.mesh_position_coarse_residuals_count;
@@ -384,7 +390,7 @@ TEST(MebStreams, EveryIntraSubmeshPayloadParsesExactly) {
       ++payloads;
     }
   }
-  EXPECT_EQ(streams, 12u);
+  EXPECT_EQ(streams, 19u);  // MANIFEST: s1-s20, of which s7 alone codes its base mesh with Draco
   EXPECT_GT(against_log, 30u);
   std::cout << "[ MEB      ] " << payloads << " intra submesh payloads in " << streams
             << " streams, " << against_log << " checked against the basemesh logs\n";
