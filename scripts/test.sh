@@ -14,7 +14,7 @@ streams=${V3C_STREAMS_DIR:-$root/../shared/streams}
 if [ -f "$streams/MANIFEST.md" ]; then
   echo "== external streams: $streams"
 else
-  echo "== external streams NOT FOUND at $streams: the conformance tests will be skipped"
+  echo "== external streams NOT FOUND at $streams: the stream tests will be skipped"
 fi
 
 # -O1 without debug information: CI has 30 minutes on 2 cores, and the template-heavy test files

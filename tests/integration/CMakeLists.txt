@@ -1,17 +1,83 @@
-# Tests on the external streams (../shared/streams): label "conformance".
-v3c_add_test(stream_test conformance stream_test.cpp)
-v3c_add_test(manifest_test conformance manifest_test.cpp)
-v3c_add_test(truncation_test conformance truncation_test.cpp)
-v3c_add_test(cli_test conformance cli_test.cpp)
+# Tests of whole commands and of the real streams (../shared/streams, V3C_STREAMS_DIR), label
+# "streams": a test that needs the streams skips itself, saying so, when they are absent.
+
+# Every stream parses and rewrites byte for byte; the MANIFEST's values; truncations.
+v3c_add_test(stream_test streams stream_test.cpp)
+v3c_add_test(manifest_test streams manifest_test.cpp)
+v3c_add_test(truncation_test streams truncation_test.cpp)
+
+# The command line: exit codes and outputs.
+v3c_add_test(cli_test streams cli_test.cpp)
 add_dependencies(cli_test v3c_cli)
-include(${CMAKE_CURRENT_SOURCE_DIR}/tm_trace.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/vpcc_atlas.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/video.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/sub_bitstreams.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/stats.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/video_pictures.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/diff.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/html_report.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/patch_coherence.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/malformed.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/limits.cmake OPTIONAL)
+
+# Our element events against the bitstream traces of the V-DMC test model v14: sample-stream
+# level, every V3C unit header, the whole VPS, and the atlas, base-mesh and AC-displacement
+# sub-bitstreams.
+v3c_add_test(tm_trace_test streams
+  tm_trace_test.cpp
+  tm_trace_sub_bitstreams.cpp
+  tm_trace_atlas.cpp
+  tm_trace_base_mesh.cpp
+  tm_trace_displacement.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/tm_trace.cpp)
+
+# The V-PCC streams' atlas data against the MANIFEST.
+v3c_add_test(vpcc_atlas_conformance_test streams vpcc_atlas_test.cpp)
+add_dependencies(vpcc_atlas_conformance_test v3c_cli)
+
+# The video sub-bitstreams decoded with libavcodec against the MANIFEST's MD5s and the V-DMC
+# reference decoder's picture logs.
+v3c_add_test(video_test streams video_test.cpp)
+target_link_libraries(video_test PRIVATE v3c::decoder)
+add_dependencies(video_test v3c_cli)
+
+# The HEVC parameter sets of the real streams' video units: parsing, rewriting, profiles and the
+# coding tools they enable.
+v3c_add_test(hevc_tools_test streams hevc_tools_test.cpp)
+
+# v3c stats: bit allocation totals, per-unit and per-frame bits against the MANIFEST and the
+# reference decoder's syntax traces.
+v3c_add_test(stats_test streams stats_test.cpp)
+target_link_libraries(stats_test PRIVATE v3c::analyzer)
+add_dependencies(stats_test v3c_cli)
+
+# HEVC NAL units grouped into pictures: hand-made NAL sequences, every video unit of the streams
+# against the MANIFEST and the V-DMC picture logs, and FFmpeg's ffprobe.
+v3c_add_test(video_pictures_test streams video_pictures_test.cpp)
+target_link_libraries(video_pictures_test PRIVATE v3c::analyzer)
+
+# v3c diff: self diffs, real pairs, one-bit flips and truncations.
+v3c_add_test(diff_test streams diff_test.cpp)
+target_link_libraries(diff_test PRIVATE v3c::analyzer)
+add_dependencies(diff_test v3c_cli)
+
+# The self-contained HTML report of `v3c stats --format html`: the page's structure and escaping,
+# and, in headless Chromium (scripts/install-deps.sh), the charts and tables its script draws and
+# the proof that the page makes no network request.
+v3c_add_test(html_report_test streams html_report_test.cpp)
+target_link_libraries(html_report_test PRIVATE v3c::analyzer nlohmann_json::nlohmann_json)
+add_dependencies(html_report_test v3c_cli)
+
+# Patch coherence: reference patches and placements against the V-DMC reference decoder's log,
+# V-PCC patch covers against the decoded occupancy video.
+v3c_add_test(patch_coherence_test streams patch_coherence_test.cpp)
+target_link_libraries(patch_coherence_test PRIVATE v3c::analyzer v3c::decoder)
+
+# The malformed-stream corpus: real streams with one declared corruption each, applied at test
+# time, and the exact outcome of v3c parse (and stats, decode --video) on each. The cases are
+# data, in tests/malformed/cases.json; see docs/malformed.md.
+v3c_add_test(malformed_test streams malformed_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/malformed/layout.cpp ${PROJECT_SOURCE_DIR}/tests/malformed/corrupt.cpp)
+target_include_directories(malformed_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(malformed_test PRIVATE
+  V3C_MALFORMED_CASES="${PROJECT_SOURCE_DIR}/tests/malformed/cases.json")
+add_dependencies(malformed_test v3c_cli)
+# A new case is a new test: the executable (and so the list of tests) follows the table.
+set_source_files_properties(malformed_test.cpp PROPERTIES
+  OBJECT_DEPENDS ${PROJECT_SOURCE_DIR}/tests/malformed/cases.json)
+
+# Resource limits end to end: real streams under the defaults, lowered limits, a crafted SPS, the
+# CLI options and its peak memory on a crafted hostile stream.
+v3c_add_test(limits_integration_test streams limits_test.cpp)
+target_link_libraries(limits_integration_test PRIVATE v3c::decoder v3c::analyzer)
+add_dependencies(limits_integration_test v3c_cli)
