@@ -5,7 +5,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "command_line.hpp"
@@ -34,7 +33,8 @@ v3c parse.
 
 Options:
   --video            decode the video sub-bitstreams (required: the only decoding so far)
-  -o, --output DIR   the directory to write to (created if needed; required)
+  -o, --output DIR   the directory to write to (required; created when the first file
+                     is written)
   --hashes FILE      write the MD5 of each plane of each picture as JSON:
                      {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]}, ...]}
   --frames N         decode only the first N pictures of each video unit
@@ -67,32 +67,46 @@ std::string unit_stem(uint64_t index, const V3cUnitHeader& h) {
   return s;
 }
 
+// The output directory, made when the first file goes into it: an input that yields nothing
+// leaves no directory behind.
+struct OutputDir {
+  fs::path path;
+  bool made = false;
+
+  bool ensure() {
+    if (made) return true;
+    std::error_code ec;
+    fs::create_directories(path, ec);
+    made = !ec && fs::is_directory(path);
+    return made;
+  }
+};
+
 struct UnitWriter {
-  fs::path dir;
+  OutputDir* dir = nullptr;
+  const InputFile* input = nullptr;
   std::string stem;
   bool png = false;
   bool progress = false;
   uint64_t unit_index = 0;
   nlohmann::ordered_json* hashes = nullptr;
-  std::FILE* yuv = nullptr;
-  fs::path yuv_path;
+  Output yuv;
+  bool yuv_open = false;
   Status error;
 
-  ~UnitWriter() {
-    if (yuv) std::fclose(yuv);
-  }
-
   bool picture(const video::Picture& p) {
-    if (!yuv) {
-      yuv_path = dir / fmt::format("{}_{}x{}_{}.yuv", stem, p.width(), p.height(),
-                                   video::raw_format_name(p));
-      yuv = std::fopen(yuv_path.c_str(), "wb");
-      if (!yuv) return io_error(yuv_path);
+    if (!yuv_open) {
+      if (!dir->ensure()) return io_error("cannot create the directory " + dir->path.string());
+      const fs::path path = dir->path / fmt::format("{}_{}x{}_{}.yuv", stem, p.width(), p.height(),
+                                                    video::raw_format_name(p));
+      if (yuv.open(path.string(), true, {input}) != kOk)
+        return io_error("cannot write " + path.string());
+      yuv_open = true;
     }
     for (const video::Plane& plane : p.planes) {
       for (uint32_t y = 0; y < plane.height; ++y)
-        if (std::fwrite(plane.row(y), 1, plane.row_bytes(), yuv) != plane.row_bytes())
-          return io_error(yuv_path);
+        if (std::fwrite(plane.row(y), 1, plane.row_bytes(), yuv.file()) != plane.row_bytes())
+          return io_error("cannot write " + yuv.name());
     }
     if (hashes) {
       (*hashes)["pictures"].push_back(nlohmann::ordered_json{
@@ -102,22 +116,43 @@ struct UnitWriter {
       video::RgbImage rgb;
       error = video::yuv_to_rgb_bt709(p, rgb);
       if (!error.ok()) return false;
-      error = video::write_png((dir / fmt::format("{}_{:04}.png", stem, p.index)).string(), rgb);
+      error = write_png_file(dir->path / fmt::format("{}_{:04}.png", stem, p.index), rgb);
       if (!error.ok()) return false;
     }
     if (progress) fmt::print(stderr, "\rv3c: unit {}: {} pictures", unit_index, p.index + 1);
     return true;
   }
 
-  bool io_error(const fs::path& path) {
-    error = Status(Error{"cannot write " + path.string(), {}, 0});
+  // A PNG goes to a temporary name (ending in .png: the writer picks the format by it) and is
+  // renamed into place once whole.
+  Status write_png_file(const fs::path& path, const video::RgbImage& rgb) const {
+    if (auto same = same_file_as_input(path, {input})) return Status(Error{*same, {}, 0});
+    const fs::path temporary =
+        path.parent_path() / fmt::format(".{}.v3c-{}.png", path.filename().string(), ::getpid());
+    Status st = video::write_png(temporary.string(), rgb);
+    std::error_code ec;
+    if (st.ok()) fs::rename(temporary, path, ec);
+    if (!st.ok() || ec) {
+      fs::remove(temporary, ec);
+      return st.ok() ? Status(Error{"cannot write " + path.string(), {}, 0}) : st;
+    }
+    return {};
+  }
+
+  bool io_error(const std::string& message) {
+    error = Status(Error{message, {}, 0});
     return false;
   }
 
-  bool close() {
-    const bool ok = !yuv || std::fclose(yuv) == 0;
-    yuv = nullptr;
-    return ok;
+  // Keeps the pictures decoded (a unit that fails part way keeps those before the failure),
+  // unless writing them failed.
+  bool finish() {
+    if (!yuv_open) return true;
+    if (!error.ok()) {
+      yuv.discard();
+      return true;
+    }
+    return yuv.commit();
   }
 };
 
@@ -149,12 +184,16 @@ int decode_command(const std::vector<std::string>& argv) {
 
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
-  const fs::path dir = *args.value("--output");
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    print_error("cannot create the directory " + dir.string());
+  OutputDir dir{*args.value("--output")};
+  if (std::error_code ec; fs::exists(dir.path, ec) && !fs::is_directory(dir.path, ec)) {
+    print_error(dir.path.string() + " exists and is not a directory");
     return kIo;
+  }
+  if (auto path = args.value("--hashes")) {
+    if (auto same = same_file_as_input(*path, {&input})) {
+      print_error(*same);
+      return kUsage;
+    }
   }
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
@@ -176,7 +215,8 @@ int decode_command(const std::vector<std::string>& argv) {
       continue;
     }
     UnitWriter writer;
-    writer.dir = dir;
+    writer.dir = &dir;
+    writer.input = &input;
     writer.stem = unit_stem(index, h);
     writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png");
     writer.progress = progress;
@@ -185,8 +225,7 @@ int decode_command(const std::vector<std::string>& argv) {
     Status st = video::decode_unit(
         unit.unit, [&](const video::Picture& p) { return writer.picture(p); }, options);
     if (progress) fmt::print(stderr, "\n");
-    if (!writer.close() && writer.error.ok())
-      writer.error = Status(Error{"cannot write " + writer.yuv_path.string(), {}, 0});
+    if (!writer.finish()) writer.error = Status(Error{"cannot write " + writer.yuv.name(), {}, 0});
     if (!writer.error.ok()) {
       print_error(where + ": " + writer.error.error().message);
       code = kIo;
@@ -202,9 +241,9 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   if (auto path = args.value("--hashes")) {
     Output out;
-    if (!out.open(path, false)) return kIo;
+    if (const int e = out.open(path, false, {&input}); e != kOk) return e;
     fmt::print(out.file(), "{}\n", hashes.dump(2));
-    if (!out.close()) return kIo;
+    if (!out.commit()) return kIo;
   }
   if (code != kOk) return code;
   return failed > 0 ? kInvalid : kOk;

@@ -69,7 +69,7 @@ int diff_command(const std::vector<std::string>& argv) {
   InputFile a, b;
   if (!open_input(args.positional()[0], a) || !open_input(args.positional()[1], b)) return kIo;
   Output out;
-  if (!out.open(args.value("--output"), false)) return kIo;
+  if (const int e = out.open(args.value("--output"), false, {&a, &b}); e != kOk) return e;
 
   analyzer::DiffOptions options;
   if (!read_limits(args, options.limits)) return kUsage;
@@ -88,7 +88,7 @@ int diff_command(const std::vector<std::string>& argv) {
   } else {
     fmt::print(out.file(), "{}", analyzer::diff_text(result, inputs));
   }
-  if (!out.close()) return kIo;
+  if (!out.commit()) return kIo;
   if (!status.ok()) return kInvalid;
   return result.identical() ? kOk : kDiffer;
 }

@@ -70,7 +70,7 @@ int extract_command(const std::vector<std::string>& argv) {
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
-  if (!out.open(args.value("--output"), true)) return kIo;
+  if (const int e = out.open(args.value("--output"), true, {&input}); e != kOk) return e;
 
   StreamParser parser(input.data(), ParseOptions{Depth::nal});
   Status fatal = parser.read_header();
@@ -98,11 +98,12 @@ int extract_command(const std::vector<std::string>& argv) {
     print_error(fatal);
     code = kInvalid;
   }
-  if (!out.close()) return kIo;
-  if (matched == 0 && code == kOk) {
-    print_error("no " + *args.value("--unit") + " unit matches");
+  if (matched == 0) {
+    if (code == kOk) print_error("no " + *args.value("--unit") + " unit matches");
+    if (out.deferred()) print_error(out.name() + " is not written");
     return kInvalid;
   }
+  if (!out.commit()) return kIo;
   return code;
 }
 

@@ -1,11 +1,14 @@
 // v3c: bitstream conformance and analysis for V3C (ISO/IEC 23090-5) and V-DMC (ISO/IEC 23090-29).
 #include <fmt/format.h>
 
+#include <new>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "output.hpp"
 
 namespace {
 
@@ -42,12 +45,28 @@ int main(int argc, char** argv) {
   }
   const std::string command = args[0];
   args.erase(args.begin());
-  if (command == "parse") return v3c::cli::parse_command(args);
-  if (command == "rewrite") return v3c::cli::rewrite_command(args);
-  if (command == "extract") return v3c::cli::extract_command(args);
-  if (command == "decode") return v3c::cli::decode_command(args);
-  if (command == "stats") return v3c::cli::stats_command(args);
-  if (command == "diff") return v3c::cli::diff_command(args);
-  fmt::print(stderr, "v3c: error: unknown command '{}' (see v3c --help)\n", command);
-  return v3c::cli::kUsage;
+  const auto run = [&]() -> int (*)(const std::vector<std::string>&) {
+    if (command == "parse") return v3c::cli::parse_command;
+    if (command == "rewrite") return v3c::cli::rewrite_command;
+    if (command == "extract") return v3c::cli::extract_command;
+    if (command == "decode") return v3c::cli::decode_command;
+    if (command == "stats") return v3c::cli::stats_command;
+    if (command == "diff") return v3c::cli::diff_command;
+    return nullptr;
+  }();
+  if (!run) {
+    fmt::print(stderr, "v3c: error: unknown command '{}' (see v3c --help)\n", command);
+    return v3c::cli::kUsage;
+  }
+  // The writers print with fmt, which throws when a write fails (a full disk, /dev/full); the
+  // output's temporary file is gone by the time this catches it.
+  try {
+    return run(args);
+  } catch (const std::system_error& e) {
+    v3c::cli::print_error(
+        fmt::format("writing {} failed: {}", v3c::cli::Output::last_opened(), e.what()));
+  } catch (const std::bad_alloc&) {
+    v3c::cli::print_error("out of memory (see --max-memory)");
+  }
+  return v3c::cli::kIo;
 }

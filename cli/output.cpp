@@ -1,35 +1,158 @@
 #include "output.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
+#include "args.hpp"
+
 namespace v3c::cli {
+namespace {
 
-Output::~Output() { close(); }
+namespace fs = std::filesystem;
 
-bool Output::open(const std::optional<std::string>& path, bool binary) {
-  if (!path || *path == "-") {
-    file_ = stdout;
-    owned_ = false;
-    name_ = "standard output";
-    return true;
-  }
-  name_ = *path;
-  file_ = std::fopen(path->c_str(), binary ? "wb" : "w");
-  owned_ = file_ != nullptr;
-  if (!file_) print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
-  return file_ != nullptr;
+std::string& last_opened_name() {
+  static std::string name = "standard output";
+  return name;
 }
 
-bool Output::close() {
+std::optional<std::string> same_as_input(const struct stat& st, const std::string& what,
+                                         std::initializer_list<const InputFile*> inputs) {
+  if (!S_ISREG(st.st_mode)) return std::nullopt;
+  const FileId id{static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)};
+  for (const InputFile* input : inputs) {
+    if (input && input->id() == id)
+      return fmt::format("{} is the input file {}: refusing to write over an input", what,
+                         input->path());
+  }
+  return std::nullopt;
+}
+
+// The permissions a file created now gets: 0666 less the process's umask.
+mode_t new_file_mode() {
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return 0666 & ~mask;
+}
+
+}  // namespace
+
+std::optional<std::string> same_file_as_input(const fs::path& path,
+                                              std::initializer_list<const InputFile*> inputs) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return same_as_input(st, "the output " + path.string(), inputs);
+}
+
+const std::string& Output::last_opened() { return last_opened_name(); }
+
+Output::~Output() { discard(); }
+
+int Output::open(const std::optional<std::string>& path, bool binary,
+                 std::initializer_list<const InputFile*> inputs) {
+  if (!path || *path == "-") {
+    name_ = "standard output";
+    last_opened_name() = name_;
+    struct stat st {};
+    if (::fstat(STDOUT_FILENO, &st) == 0) {
+      if (auto same = same_as_input(st, name_, inputs)) {
+        print_error(*same);
+        return kUsage;
+      }
+    }
+    file_ = stdout;
+    owned_ = false;
+    return kOk;
+  }
+  name_ = *path;
+  last_opened_name() = name_;
+  struct stat st {};
+  const bool exists = ::stat(path->c_str(), &st) == 0;
+  if (exists) {
+    if (auto same = same_as_input(st, "the output " + *path, inputs)) {
+      print_error(*same);
+      return kUsage;
+    }
+    if (S_ISDIR(st.st_mode)) {
+      print_error(fmt::format("cannot write {}: it is a directory", *path));
+      return kIo;
+    }
+  }
+  if (exists && !S_ISREG(st.st_mode)) {  // a device or a pipe: no rename onto it
+    file_ = std::fopen(path->c_str(), binary ? "wb" : "w");
+    if (!file_) {
+      print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
+      return kIo;
+    }
+    owned_ = true;
+    return kOk;
+  }
+  // A symlink is followed: the file it names is replaced, the link stays.
+  target_ = *path;
+  if (exists) {
+    if (char* real = ::realpath(path->c_str(), nullptr)) {
+      target_ = real;
+      std::free(real);
+    }
+  }
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  std::string pattern = (parent / ("." + target_.filename().string() + ".v3c-XXXXXX")).string();
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) {
+    print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
+    return kIo;
+  }
+  temporary_ = pattern;
+  // mkstemp makes the file 0600: give it the old file's permissions, or a new file's.
+  (void)::fchmod(fd, exists ? (st.st_mode & 07777) : new_file_mode());
+  file_ = ::fdopen(fd, binary ? "wb" : "w");
+  if (!file_) {
+    print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
+    ::close(fd);
+    discard();
+    return kIo;
+  }
+  owned_ = true;
+  return kOk;
+}
+
+bool Output::commit() {
   if (!file_) return true;
+  errno = 0;
   bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-  if (owned_) ok = std::fclose(file_) == 0 && ok;
+  int err = ok ? 0 : errno;
+  if (owned_ && std::fclose(file_) != 0) {
+    if (ok) err = errno;
+    ok = false;
+  }
   file_ = nullptr;
-  if (!ok) print_error(fmt::format("writing {} failed: {}", name_, std::strerror(errno)));
-  return ok;
+  if (ok && !temporary_.empty()) {
+    ok = std::rename(temporary_.c_str(), target_.c_str()) == 0;
+    if (!ok) err = errno;
+  }
+  if (!ok) {
+    print_error(fmt::format("writing {} failed: {}", name_,
+                            err ? std::strerror(err) : "a write did not complete"));
+    discard();
+    return false;
+  }
+  temporary_.clear();
+  return true;
+}
+
+void Output::discard() {
+  if (file_ && owned_) std::fclose(file_);
+  file_ = nullptr;
+  if (!temporary_.empty()) {
+    std::error_code ec;
+    fs::remove(temporary_, ec);
+    temporary_.clear();
+  }
 }
 
 void print_error(const std::string& message) { fmt::print(stderr, "v3c: error: {}\n", message); }

@@ -2,32 +2,56 @@
 #pragma once
 
 #include <cstdio>
+#include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <string>
 
+#include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
 #include "v3c/syntax/status.hpp"
 
 namespace v3c::cli {
 
-// stdout, or the file named by -o. Closed (and checked) by close().
+// Standard output, or the file named by -o. A regular file is written to a temporary file in
+// its directory and renamed into place by commit(), so a command that fails (or is killed)
+// leaves an existing file as it was and no partial one; devices and pipes are written directly.
+// An output that is one of the command's inputs (same device and inode: links and symlinks
+// count) is refused before anything is touched.
 class Output {
  public:
   Output() = default;
   Output(const Output&) = delete;
   Output& operator=(const Output&) = delete;
-  ~Output();
-  bool open(const std::optional<std::string>& path, bool binary);
+  ~Output();  // discards what was not committed
+
+  // kOk, or (the error printed) kUsage for an output that is an input, kIo when it cannot be
+  // created. "-" and no path are standard output.
+  [[nodiscard]] int open(const std::optional<std::string>& path, bool binary,
+                         std::initializer_list<const InputFile*> inputs);
   std::FILE* file() const { return file_; }
-  // Flushes and closes; false when anything failed to be written.
-  bool close();
+  // Flushes, closes and renames into place; false (printed) when anything failed to be written.
+  [[nodiscard]] bool commit();
+  // Drops the temporary file: an existing file of that name is left untouched.
+  void discard();
   const std::string& name() const { return name_; }
+  // Whether nothing reaches the destination before commit() (a regular file).
+  bool deferred() const { return !temporary_.empty(); }
+
+  // The name of the output opened last: where a write error thrown by a writer (fmt::print
+  // throws std::system_error) happened.
+  static const std::string& last_opened();
 
  private:
   std::FILE* file_ = nullptr;
   bool owned_ = false;
   std::string name_;
+  std::filesystem::path target_, temporary_;  // temporary_ is empty for direct writes
 };
+
+// Whether `path` (an existing file, through any link) is one of `inputs`; the message says so.
+std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
+                                              std::initializer_list<const InputFile*> inputs);
 
 void print_error(const std::string& message);
 void print_error(const Status& status);

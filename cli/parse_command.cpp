@@ -130,7 +130,7 @@ int parse_command(const std::vector<std::string>& argv) {
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
-  if (!out.open(args.value("--output"), false)) return kIo;
+  if (const int e = out.open(args.value("--output"), false, {&input}); e != kOk) return e;
 
   std::unique_ptr<ParseOutput> output;
   if (selecting) {
@@ -181,7 +181,7 @@ int parse_command(const std::vector<std::string>& argv) {
     print_error(fatal);
   }
   output->finish(summary, diags);
-  if (!out.close()) return kIo;
+  if (!out.commit()) return kIo;
 
   const size_t errors = diags.count(Severity::error);
   if (!fatal.ok() || summary.unit_errors > 0) return kInvalid;

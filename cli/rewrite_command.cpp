@@ -14,7 +14,8 @@ namespace {
 constexpr const char* kHelp = R"(Usage: v3c rewrite FILE -o OUT
 
 Parses a V3C sample stream and writes it back through the syntax writer. For every valid
-stream OUT is byte-identical to FILE: a check of the parser and writer on real data.
+stream OUT is byte-identical to FILE: a check of the parser and writer on real data. OUT is
+written only when the whole stream was rewritten; it may not be FILE.
 
 Options:
   -o, --output OUT   the file to write (required)
@@ -41,14 +42,13 @@ int rewrite_command(const std::vector<std::string>& argv) {
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
-  if (!out.open(args.value("--output"), true)) return kIo;
+  if (const int e = out.open(args.value("--output"), true, {&input}); e != kOk) return e;
 
   StreamParser parser(input.data(), ParseOptions{Depth::full});
   StreamWriter writer(out.file());
   Status st = parser.read_header();
   if (st.ok()) st = writer.write_header(parser.header());
   SampleStreamV3cUnit unit;
-  int code = kOk;
   while (st.ok() && parser.next(unit, st)) {
     if (!st.ok()) break;
     if (!unit.payload_status.ok()) {
@@ -59,11 +59,13 @@ int rewrite_command(const std::vector<std::string>& argv) {
     input.release_before(parser.position());
   }
   if (!st.ok()) {
+    // A partial rewrite looks like a stream cut short: nothing is written.
     print_error(st);
-    code = kInvalid;
+    if (out.deferred()) print_error(out.name() + " is not written");
+    return kInvalid;
   }
-  if (!out.close()) return kIo;
-  return code;
+  if (!out.commit()) return kIo;
+  return kOk;
 }
 
 }  // namespace v3c::cli

@@ -53,7 +53,7 @@ int stats_command(const std::vector<std::string>& argv) {
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
-  if (!out.open(args.value("--output"), false)) return kIo;
+  if (const int e = out.open(args.value("--output"), false, {&input}); e != kOk) return e;
 
   Limits limits;
   if (!read_limits(args, limits)) return kUsage;
@@ -70,7 +70,7 @@ int stats_command(const std::vector<std::string>& argv) {
 
   if (format == "json") {
     if (!analyzer::write_stats_json(allocation, input.path(), out.file(), args.has("--compact")) ||
-        !out.close()) {
+        !out.commit()) {
       print_error("cannot write " + out.name());
       return kIo;
     }
@@ -88,7 +88,7 @@ int stats_command(const std::vector<std::string>& argv) {
   } else {
     put(analyzer::html_report(analyzer::stats_json(allocation, input.path())));
   }
-  if (!written || !out.close()) {
+  if (!written || !out.commit()) {
     print_error("cannot write " + out.name());
     return kIo;
   }

@@ -20,6 +20,7 @@ InputFile& InputFile::operator=(InputFile&& o) noexcept {
     data_ = std::exchange(o.data_, nullptr);
     size_ = std::exchange(o.size_, 0);
     released_ = std::exchange(o.released_, 0);
+    id_ = o.id_;
   }
   return *this;
 }
@@ -43,6 +44,7 @@ Status InputFile::open(const std::string& path) {
     return Status(Error{path + " is not a regular file", "", 0});
   }
   size_ = static_cast<uint64_t>(st.st_size);
+  id_ = {static_cast<uint64_t>(st.st_dev), static_cast<uint64_t>(st.st_ino)};
   if (size_ > 0) {
     void* p = mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
     if (p == MAP_FAILED) {

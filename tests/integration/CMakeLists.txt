@@ -6,9 +6,11 @@ v3c_add_test(stream_test streams stream_test.cpp)
 v3c_add_test(manifest_test streams manifest_test.cpp)
 v3c_add_test(truncation_test streams truncation_test.cpp)
 
-# The command line: exit codes and outputs.
+# The command line: exit codes and outputs, and that no command loses a user's file.
 v3c_add_test(cli_test streams cli_test.cpp)
 add_dependencies(cli_test v3c_cli)
+v3c_add_test(data_safety_test streams data_safety_test.cpp)
+add_dependencies(data_safety_test v3c_cli)
 
 # Our element events against the bitstream traces of the V-DMC test model v14: sample-stream
 # level, every V3C unit header, the whole VPS, and the atlas, base-mesh and AC-displacement

@@ -10,6 +10,13 @@
 
 namespace v3c {
 
+// A file's identity: two paths (through links or symlinks) name one file when these are equal.
+struct FileId {
+  uint64_t device = 0;
+  uint64_t inode = 0;
+  bool operator==(const FileId&) const = default;
+};
+
 class InputFile {
  public:
   InputFile() = default;
@@ -24,12 +31,14 @@ class InputFile {
   std::span<const uint8_t> data() const { return {data_, size_}; }
   uint64_t size() const { return size_; }
   const std::string& path() const { return path_; }
+  const FileId& id() const { return id_; }
   // Drops the pages wholly before byte `offset` from memory; they are read again if touched.
   void release_before(uint64_t offset);
 
  private:
   void close();
   std::string path_;
+  FileId id_;
   const uint8_t* data_ = nullptr;
   uint64_t size_ = 0;
   uint64_t released_ = 0;
