@@ -8,6 +8,7 @@ Args::Args(std::vector<std::string> argv, std::set<std::string> with_value,
     std::string a = argv[i];
     if (a == "-o") a = "--output";
     if (a == "-h") a = "--help";
+    if (a == "-v") a = "--verbose";
     if (a.size() < 2 || a[0] != '-' || a == "-") {
       positional_.push_back(a);
       continue;

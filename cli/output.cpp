@@ -159,6 +159,21 @@ void print_error(const std::string& message) { fmt::print(stderr, "v3c: error: {
 
 void print_error(const Status& status) { print_error(status.describe()); }
 
+void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max) {
+  size_t printed = 0;
+  for (const Diagnostic& d : diags.kept()) {
+    if (d.severity != Severity::error && !verbose) continue;
+    if (printed == max) break;
+    fmt::print(stderr, "v3c: {}: byte {} bit {}{}: {} [{}]\n", to_string(d.severity), d.bit / 8,
+               d.bit % 8, d.path.empty() ? "" : " in " + d.path, d.message, d.code);
+    ++printed;
+  }
+  const size_t all = verbose ? diags.total() : diags.count(Severity::error);
+  if (all > printed)
+    fmt::print(stderr, "v3c: ... and {} more {}\n", all - printed,
+               verbose ? "diagnostics" : "error diagnostics");
+}
+
 Json error_json(const Error& e) {
   Json j = Json::object();
   j["message"] = e.message;

@@ -9,6 +9,7 @@
 
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
+#include "v3c/syntax/sinks/stats_sink.hpp"
 #include "v3c/syntax/status.hpp"
 
 namespace v3c::cli {
@@ -54,6 +55,9 @@ std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
                                               std::initializer_list<const InputFile*> inputs);
 
 void print_error(const std::string& message);
+// The diagnostics on standard error: the errors (and with `verbose` the warnings and infos), at
+// most `max` of them, then a line with the count of the rest.
+void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max = 20);
 void print_error(const Status& status);
 Json error_json(const Error& e);
 

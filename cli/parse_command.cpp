@@ -40,6 +40,8 @@ Options:
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
                              headers (nal), or expand everything parsed (full, default)
   --strict                   exit with 3 when any diagnostic of severity error is raised
+  -v, --verbose              print the warnings (and infos) on standard error too, not only
+                             the errors
   --compact                  JSON: one line per unit instead of indented output (no effect
                              with --select)
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
@@ -94,7 +96,7 @@ int parse_command(const std::vector<std::string>& argv) {
       {.name = "parse",
        .help = kHelp,
        .with_value = with_limit_options({"--format", "--output", "--depth", "--select"}),
-       .switches = {"--strict", "--compact", "--values-only"},
+       .switches = {"--strict", "--compact", "--values-only", "--verbose"},
        .inputs = 1,
        .required = {},
        .usage = "one input file"},
@@ -182,12 +184,13 @@ int parse_command(const std::vector<std::string>& argv) {
   }
   output->finish(summary, diags);
   if (!out.commit()) return kIo;
+  print_diagnostics(diags, args.has("--verbose"));
 
   const size_t errors = diags.count(Severity::error);
   if (!fatal.ok() || summary.unit_errors > 0) return kInvalid;
   if (args.has("--strict") && errors > 0) {
-    print_error(fmt::format("{} diagnostic{} of severity error (--strict)", errors,
-                            errors == 1 ? "" : "s"));
+    print_error(fmt::format("the stream is not valid: {} diagnostic{} of severity error (--strict)",
+                            errors, errors == 1 ? "" : "s"));
     return kInvalid;
   }
   return kOk;

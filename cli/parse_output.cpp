@@ -32,6 +32,7 @@ Json summary_json(const ParseSummary& s, const DiagnosticCollector& diags) {
   j["errors"] = diags.count(Severity::error);
   j["warnings"] = diags.count(Severity::warning);
   j["infos"] = diags.count(Severity::info);
+  j["diagnostics_not_listed"] = diags.not_kept();
   j["complete"] = s.fatal == nullptr && s.unit_errors == 0;
   return j;
 }
@@ -132,8 +133,8 @@ class JsonOutput final : public ParseOutput {
 
 class NdjsonOutput final : public ParseOutput {
  public:
-  explicit NdjsonOutput(std::FILE* out) : out_(out), sink_(out) {}
-  Sink* sink() override { return &sink_; }
+  explicit NdjsonOutput(std::FILE* out) : out_(out), sink_(out), capped_(sink_) {}
+  Sink* sink() override { return &capped_; }
   void begin(const ParseSummary& s) override {
     Json j = Json::object();
     j["schema_version"] = kSchemaVersion;
@@ -155,12 +156,13 @@ class NdjsonOutput final : public ParseOutput {
  private:
   std::FILE* out_;
   NdjsonSink sink_;
+  DiagnosticCapSink capped_;
 };
 
 class TextOutput final : public ParseOutput {
  public:
-  explicit TextOutput(std::FILE* out) : out_(out), sink_(out) {}
-  Sink* sink() override { return &sink_; }
+  explicit TextOutput(std::FILE* out) : out_(out), sink_(out), capped_(sink_) {}
+  Sink* sink() override { return &capped_; }
   void begin(const ParseSummary& s) override {
     fmt::print(out_, "# {} ({} bytes)\n#   byte.bit   len  element = value  descriptor\n",
                s.file_name, s.file_size);
@@ -177,14 +179,23 @@ class TextOutput final : public ParseOutput {
     if (s.fatal)
       fmt::print(out_, "!! error at byte {} bit {} in {}: {}\n", s.fatal->bit / 8, s.fatal->bit % 8,
                  s.fatal->path, s.fatal->message);
-    fmt::print(out_, "# {} units, {} errors, {} warnings\n", s.units,
+    fmt::print(out_, "# {} units, {} errors, {} warnings", s.units,
                diags.count(Severity::error) + s.unit_errors + (s.fatal ? 1 : 0),
                diags.count(Severity::warning));
+    if (diags.not_kept() > 0) {
+      std::string codes;
+      for (const auto& [code, n] : diags.over_cap())
+        codes += fmt::format("{}{} {}", codes.empty() ? "" : ", ", n, code);
+      fmt::print(out_, "; {} diagnostics not listed (only the first {} of each code; in all: {})",
+                 diags.not_kept(), kDiagnosticsListedPerCode, codes);
+    }
+    fmt::print(out_, "\n");
   }
 
  private:
   std::FILE* out_;
   TraceSink sink_;
+  DiagnosticCapSink capped_;
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 add_library(v3c_parser
   src/annexb.cpp
+  src/component_presence.cpp
   src/input_file.cpp
   src/stream_parser.cpp
   src/stream_writer.cpp)

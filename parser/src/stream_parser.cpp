@@ -23,7 +23,10 @@ Status StreamParser::read_header() {
 
 bool StreamParser::next(SampleStreamV3cUnit& unit, Status& status) {
   status = {};
-  if (bits_.bits_left() == 0) return false;
+  if (bits_.bits_left() == 0) {
+    if (!ended_) end_of_stream();
+    return false;
+  }
   // The buffer of NAL units is kept from unit to unit, empty. Made again for every unit, its
   // growth moved every NAL unit again and again, and, depending on what else the heap held, the
   // allocator gave the freed buffer back to the system and took it again page by page (the
@@ -43,10 +46,32 @@ bool StreamParser::next(SampleStreamV3cUnit& unit, Status& status) {
   }
   status = sample_stream_v3c_unit(reader_, unit, header_, context_);
   if (!status.ok()) return true;
+  if (unit.ssvu_v3c_unit_size >= 4) presence_.saw(unit.unit.header);
+  failed_in_a_row_ = unit.payload_status.ok() ? 0 : failed_in_a_row_ + 1;
+  if (failed_in_a_row_ == kMaxFailedUnitsInARow) {
+    status =
+        Status(Error{fmt::format("{} V3C units in a row failed: this is not a V3C sample stream "
+                                 "from byte {} on, and the rest of the file is not read",
+                                 kMaxFailedUnitsInARow, failed_from_),
+                     fmt::format("units[{}]", index_), bits_.position()});
+    return true;
+  }
+  if (failed_in_a_row_ == 1) failed_from_ = offset_ - size_bytes;
   if (unit.payload_status.ok() && !unit.unit.opaque_payload &&
       unit.unit.header.vuh_unit_type == V3C_VPS)
     vps_.put(unit.unit.vps);
   return true;
+}
+
+void StreamParser::end_of_stream() {
+  ended_ = true;
+  if (!presence_.saw_any_unit()) {
+    reader_.diagnose(Severity::error, "no-v3c-unit",
+                     "the sample stream has no V3C unit: a V3C bitstream has at least its VPS");
+    return;
+  }
+  for (std::string& m : presence_.missing(vps_))
+    reader_.diagnose(Severity::error, "component-missing", std::move(m));
 }
 
 }  // namespace v3c

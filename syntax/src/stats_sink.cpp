@@ -36,8 +36,15 @@ void StatsSink::element(const Element& e) {
   total_bits_ += e.len;
 }
 
+std::map<std::string, size_t> DiagnosticCap::over_cap() const {
+  std::map<std::string, size_t> out;
+  for (const auto& [code, n] : seen_)
+    if (n > per_code_) out.emplace(code, n);
+  return out;
+}
+
 void DiagnosticCollector::diagnostic(const Diagnostic& d) {
-  if (all_.size() < keep_) all_.push_back(d);
+  if (cap_.admit(d)) all_.push_back(d);
   counts_[static_cast<size_t>(d.severity)]++;
 }
 

@@ -11,6 +11,9 @@ v3c_add_test(cli_test streams cli_test.cpp)
 add_dependencies(cli_test v3c_cli)
 v3c_add_test(data_safety_test streams data_safety_test.cpp)
 add_dependencies(data_safety_test v3c_cli)
+# Verdicts: errors on standard error, --strict, whole-stream checks, bounded reports.
+v3c_add_test(verdicts_test streams verdicts_test.cpp)
+add_dependencies(verdicts_test v3c_cli)
 
 # Our element events against the bitstream traces of the V-DMC test model v14: sample-stream
 # level, every V3C unit header, the whole VPS, and the atlas, base-mesh and AC-displacement

@@ -104,7 +104,9 @@ void swap_blocks(std::vector<uint8_t>& d, uint64_t a0, uint64_t a1, uint64_t b0,
 
 uint64_t resolve_bit(const Json& a, const StreamLayout& l) {
   uint64_t base = 0;
-  if (a.contains("unit")) {
+  if (a.value("end_of_file", false)) {
+    base = l.file_size;
+  } else if (a.contains("unit")) {
     const UnitLayout& u = unit_at(l, a);
     const std::string field = a.value("field", "header");
     if (a.contains("nal")) {

@@ -42,6 +42,7 @@ void walk_nals(std::span<const uint8_t> data, UnitLayout& u) {
 
 StreamLayout layout_of(std::span<const uint8_t> data) {
   StreamLayout s;
+  s.file_size = data.size();
   if (data.empty()) return s;
   s.size_bytes = (data[0] >> 5) + 1u;  // ssvh_unit_size_precision_bytes_minus1
   uint64_t pos = 1;

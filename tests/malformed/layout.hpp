@@ -28,6 +28,7 @@ struct UnitLayout {
 struct StreamLayout {
   unsigned size_bytes = 0;  // ssvu size precision
   std::vector<UnitLayout> units;
+  uint64_t file_size = 0;
 };
 
 StreamLayout layout_of(std::span<const uint8_t> data);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "v3c/parser/component_presence.hpp"
 #include "v3c/parser/vps_store.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
@@ -31,9 +32,14 @@ class StreamParser {
   const SampleStreamV3cHeader& header() const { return header_; }
 
   // Reads the next unit into `unit` (opening the scope units[index] for the sink). Returns false
-  // at the end of the file. A framing failure (a unit past the end of the file) fails `status`
-  // and ends the stream; a failure inside a unit is in unit.payload_status and parsing goes on.
+  // at the end of the file, after the checks of the whole stream (a diagnostic for a stream of
+  // no unit, and for each component a VPS announces that no unit carries). A framing failure (a
+  // unit past the end of the file) fails `status` and ends the stream; a failure inside a unit is
+  // in unit.payload_status and parsing goes on, unless it is the kMaxFailedUnitsInARow-th unit in a
+  // row to fail: then the framing is taken as lost (garbage, zeros: every byte a unit of its own)
+  // and `status` fails too, ending the stream.
   bool next(SampleStreamV3cUnit& unit, Status& status);
+  static constexpr unsigned kMaxFailedUnitsInARow = 8;
 
   uint64_t unit_index() const { return index_; }    // index of the unit last read
   uint64_t unit_offset() const { return offset_; }  // byte offset of its v3c_unit_header
@@ -41,6 +47,8 @@ class StreamParser {
   const VpsStore& vps_store() const { return vps_; }
 
  private:
+  void end_of_stream();
+
   std::span<const uint8_t> file_;
   ParseOptions options_;
   MemoryBudget budget_;
@@ -54,6 +62,10 @@ class StreamParser {
   uint64_t index_ = 0;
   uint64_t next_index_ = 0;
   uint64_t offset_ = 0;
+  ComponentPresence presence_;
+  bool ended_ = false;
+  unsigned failed_in_a_row_ = 0;
+  uint64_t failed_from_ = 0;  // byte offset of the first unit of the failing run
 };
 
 }  // namespace v3c

@@ -15,6 +15,7 @@ class VpsStore {
   const V3cParameterSet* get(unsigned id) const {
     return id < sets_.size() && sets_[id] ? &*sets_[id] : nullptr;
   }
+  static constexpr unsigned kIds = 16;
 
  private:
   std::array<std::optional<V3cParameterSet>, 16> sets_;

@@ -75,19 +75,64 @@ class StatsSink final : public Sink {
   uint64_t total_bits_ = 0;
 };
 
-// Keeps the diagnostics (the first `keep` of them) and counts all of them by severity.
+// How many diagnostics of one code a report lists: a stream that repeats one fault a million
+// times gives a report of bounded size, with the count of the rest.
+inline constexpr size_t kDiagnosticsListedPerCode = 100;
+
+// Counts the diagnostics of each code, admitting the first `per_code` of each.
+class DiagnosticCap {
+ public:
+  explicit DiagnosticCap(size_t per_code) : per_code_(per_code) {}
+  bool admit(const Diagnostic& d) {
+    if (++seen_[d.code] <= per_code_) return true;
+    ++not_admitted_;
+    return false;
+  }
+  size_t not_admitted() const { return not_admitted_; }
+  // Per code, how many there were, of those not all admitted.
+  std::map<std::string, size_t> over_cap() const;
+
+ private:
+  size_t per_code_;
+  std::map<std::string, size_t> seen_;
+  size_t not_admitted_ = 0;
+};
+
+// Keeps the diagnostics (the first `per_code` of each code) and counts all of them by severity.
 class DiagnosticCollector final : public Sink {
  public:
-  explicit DiagnosticCollector(size_t keep = 10000) : keep_(keep) {}
+  explicit DiagnosticCollector(size_t per_code = kDiagnosticsListedPerCode) : cap_(per_code) {}
   void diagnostic(const Diagnostic& d) override;
   const std::vector<Diagnostic>& kept() const { return all_; }
   size_t count(Severity s) const { return counts_[static_cast<size_t>(s)]; }
   size_t total() const { return counts_[0] + counts_[1] + counts_[2]; }
+  size_t not_kept() const { return cap_.not_admitted(); }
+  std::map<std::string, size_t> over_cap() const { return cap_.over_cap(); }
 
  private:
-  size_t keep_;
+  DiagnosticCap cap_;
   std::vector<Diagnostic> all_;
   size_t counts_[3] = {0, 0, 0};
+};
+
+// Passes every event on to `inner`, and of the diagnostics the first `per_code` of each code:
+// for the outputs that print diagnostics as they come (NDJSON, the text trace).
+class DiagnosticCapSink final : public Sink {
+ public:
+  DiagnosticCapSink(Sink& inner, size_t per_code = kDiagnosticsListedPerCode)
+      : inner_(inner), cap_(per_code) {}
+  void begin(const Name& n) override { inner_.begin(n); }
+  void end() override { inner_.end(); }
+  void element(const Element& e) override { inner_.element(e); }
+  void diagnostic(const Diagnostic& d) override {
+    if (cap_.admit(d)) inner_.diagnostic(d);
+  }
+  void attribute(std::string_view k, uint64_t v) override { inner_.attribute(k, v); }
+  void attribute(std::string_view k, std::string_view v) override { inner_.attribute(k, v); }
+
+ private:
+  Sink& inner_;
+  DiagnosticCap cap_;
 };
 
 }  // namespace v3c
