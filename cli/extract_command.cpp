@@ -100,7 +100,7 @@ int extract_command(const std::vector<std::string>& argv) {
   }
   if (matched == 0) {
     if (code == kOk) print_error("no " + *args.value("--unit") + " unit matches");
-    if (out.deferred()) print_error(out.name() + " is not written");
+    if (out.deferred()) print_note(out.name() + " is not written");
     return kInvalid;
   }
   if (!out.commit()) return kIo;

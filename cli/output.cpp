@@ -159,6 +159,8 @@ void print_error(const std::string& message) { fmt::print(stderr, "v3c: error: {
 
 void print_error(const Status& status) { print_error(status.describe()); }
 
+void print_note(const std::string& message) { fmt::print(stderr, "v3c: note: {}\n", message); }
+
 void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max) {
   size_t printed = 0;
   for (const Diagnostic& d : diags.kept()) {

@@ -55,6 +55,7 @@ std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
                                               std::initializer_list<const InputFile*> inputs);
 
 void print_error(const std::string& message);
+void print_note(const std::string& message);  // "v3c: note: ..."
 // The diagnostics on standard error: the errors (and with `verbose` the warnings and infos), at
 // most `max` of them, then a line with the count of the rest.
 void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max = 20);

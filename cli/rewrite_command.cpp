@@ -61,7 +61,7 @@ int rewrite_command(const std::vector<std::string>& argv) {
   if (!st.ok()) {
     // A partial rewrite looks like a stream cut short: nothing is written.
     print_error(st);
-    if (out.deferred()) print_error(out.name() + " is not written");
+    if (out.deferred()) print_note(out.name() + " is not written");
     return kInvalid;
   }
   if (!out.commit()) return kIo;

@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+#include <string>
+#include <string_view>
+
 namespace v3c {
 
 StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, Sink* sink)
@@ -16,8 +20,35 @@ StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, 
   context_.parameter_sets = &parameter_sets_;
 }
 
+namespace {
+
+bool starts_with(std::span<const uint8_t> data, size_t at, std::string_view bytes) {
+  if (data.size() < at + bytes.size()) return false;
+  for (size_t i = 0; i < bytes.size(); ++i)
+    if (data[at + i] != static_cast<uint8_t>(bytes[i])) return false;
+  return true;
+}
+
+// What a file that is no V3C sample stream is, when its first bytes say so. Any first byte is a
+// sample_stream_v3c_header, so without this such a file parses as units of garbage.
+std::optional<std::string> foreign_format(std::span<const uint8_t> data) {
+  using namespace std::string_view_literals;
+  if (starts_with(data, 0, "\0\0\0\1"sv) || starts_with(data, 0, "\0\0\1"sv))
+    return "this is an Annex-B byte stream (start codes), such as a raw HEVC stream, not a V3C "
+           "sample stream; an HEVC decoder reads it as it is";
+  if (starts_with(data, 0, "DRACO"))
+    return "this is a Draco file, not a V3C sample stream; draco_decoder decodes it";
+  if (starts_with(data, 4, "ftyp"))
+    return "this is an ISOBMFF (MP4) file, not a V3C sample stream: V3C carried in ISOBMFF "
+           "(ISO/IEC 23090-10) is not read; take the V3C bitstream out of it first";
+  return std::nullopt;
+}
+
+}  // namespace
+
 Status StreamParser::read_header() {
   if (file_.empty()) return Status(Error{"the file is empty: no sample_stream_v3c_header", "", 0});
+  if (auto what = foreign_format(file_)) return Status(Error{*what, "", 0});
   return sample_stream_v3c_header(reader_, header_);
 }
 

@@ -122,6 +122,28 @@ TEST_F(Verdicts, ZerosAndNoiseGiveBoundedReports) {
   EXPECT_NE(j.at("error").at("message").get<std::string>().find("in a row"), std::string::npos);
 }
 
+TEST_F(Verdicts, AFileOfAnotherFormatGetsOneErrorNamingIt) {
+  V3C_REQUIRE_STREAMS();
+  // An ISOBMFF file begins with the size and type of its ftyp box.
+  const fs::path mp4 =
+      write_copy("clip.mp4", {0, 0, 0, 0x18, 'f', 't', 'y', 'p', 'i', 's', 'o', 'm',
+                              0, 0, 2, 0,    'i', 's', 'o', 'm', 'm', 'p', '4', '1'});
+  const std::vector<std::pair<fs::path, std::string>> cases = {
+      {test::streams_dir() / "hevc" / "girlshy.h265", "Annex-B byte stream"},
+      {test::streams_dir() / "draco" / "car.drc", "Draco file"},
+      {mp4, "ISOBMFF"},
+  };
+  for (const auto& [file, what] : cases) {
+    for (const std::string& command :
+         std::vector<std::string>{"parse", "stats", "rewrite -o " + (dir_ / "x").string()}) {
+      const RunResult r = run(command + " " + file.string());
+      EXPECT_EQ(r.code, 3) << command << " " << file;
+      EXPECT_EQ(count_of(r.err, "error:"), 1u) << command << " " << file << "\n" << r.err;
+      EXPECT_NE(r.err.find(what), std::string::npos) << command << " " << file << "\n" << r.err;
+    }
+  }
+}
+
 TEST_F(Verdicts, ADiagnosticRepeatedIsListedAHundredTimesAndCounted) {
   V3C_REQUIRE_STREAMS();
   // The V-PCC stream with its VPS and AD units 150 times, then its video units: 150 ASPSs
