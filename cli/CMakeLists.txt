@@ -1,5 +1,6 @@
 add_executable(v3c_cli
   args.cpp
+  check_command.cpp
   command_line.cpp
   decode_command.cpp
   diff_command.cpp

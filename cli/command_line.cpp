@@ -23,7 +23,8 @@ std::optional<Args> read_command_line(const std::vector<std::string>& argv, cons
     exit = kOk;
     return std::nullopt;
   }
-  bool complete = args.positional().size() == spec.inputs;
+  bool complete =
+      spec.inputs == 0 ? !args.positional().empty() : args.positional().size() == spec.inputs;
   for (const std::string& option : spec.required) complete = complete && args.has(option);
   if (!complete) {
     print_error(fmt::format("{} takes {} (see v3c {} --help)", spec.name, spec.usage, spec.name));

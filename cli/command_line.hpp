@@ -18,7 +18,7 @@ struct CommandSpec {
   const char* help;                      // printed by --help
   std::set<std::string> with_value;      // options taking a value ("-o" is "--output")
   std::set<std::string> switches;        // options without one ("--help" is implied)
-  size_t inputs = 1;                     // positional arguments
+  size_t inputs = 1;                     // positional arguments (0: one or more)
   std::vector<std::string> required;     // options that must be given, e.g. "--output"
   const char* usage = "one input file";  // what the command takes, for usage errors
 };

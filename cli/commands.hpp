@@ -13,5 +13,6 @@ int extract_command(const std::vector<std::string>& args);
 int decode_command(const std::vector<std::string>& args);
 int stats_command(const std::vector<std::string>& args);
 int diff_command(const std::vector<std::string>& args);
+int check_command(const std::vector<std::string>& args);
 
 }  // namespace v3c::cli

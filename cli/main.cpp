@@ -25,8 +25,9 @@ Commands:
   stats FILE      where the bits go: per unit, NAL unit, structure, element, frame and picture,
                   as JSON, CSV, a text table or an HTML report
   diff A B        two streams element by element, with the bit cost delta of each structure
+  check FILE...   is each stream valid? one verdict line a file, with its first errors
 
-Run 'v3c <command> --help' for the options of a command.
+Run 'v3c <command> --help' (or 'v3c help <command>') for the options of a command.
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream; diff: 4 the streams
 differ.
 )";
@@ -35,6 +36,7 @@ differ.
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 2 && args[0] == "help") args = {args[1], "--help"};  // v3c help CMD
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     fmt::print(args.empty() ? stderr : stdout, "{}", kHelp);
     return args.empty() ? v3c::cli::kUsage : v3c::cli::kOk;
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
     if (command == "decode") return v3c::cli::decode_command;
     if (command == "stats") return v3c::cli::stats_command;
     if (command == "diff") return v3c::cli::diff_command;
+    if (command == "check") return v3c::cli::check_command;
     return nullptr;
   }();
   if (!run) {

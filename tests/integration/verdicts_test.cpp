@@ -144,6 +144,34 @@ TEST_F(Verdicts, AFileOfAnotherFormatGetsOneErrorNamingIt) {
   }
 }
 
+TEST_F(Verdicts, CheckGivesOneVerdictAFile) {
+  V3C_REQUIRE_STREAMS();
+  const std::string s1 = vdmc("s1_ai_gvd").string();
+  const RunResult valid = run("check " + s1);
+  EXPECT_EQ(valid.code, 0) << valid.err;
+  EXPECT_EQ(valid.out, s1 + ": valid (5 units, 1 warning)\n");  // MANIFEST: s1 has 5 units
+
+  const fs::path one = write_copy("one.v3c", {0x40});
+  const fs::path absent = dir_ / "absent.v3c";
+  const RunResult mixed = run("check " + s1 + " " + vpcc_ai().string() + " " + one.string());
+  EXPECT_EQ(mixed.code, 3);
+  EXPECT_NE(mixed.out.find(vpcc_ai().string() + ": not valid: 1 error"), std::string::npos)
+      << mixed.out;
+  EXPECT_NE(mixed.out.find("[rbsp-trailing-bits-missing]"), std::string::npos);
+  EXPECT_NE(mixed.out.find("[no-v3c-unit]"), std::string::npos);
+  EXPECT_EQ(run("check " + s1 + " " + absent.string()).code, 2);
+
+  const RunResult json = run("check --format json " + s1 + " " + vpcc_ai().string());
+  EXPECT_EQ(json.code, 3);
+  const Json j = Json::parse(json.out);
+  ASSERT_EQ(j.at("files").size(), 2u);
+  EXPECT_EQ(j.at("files")[0].at("valid"), true);
+  EXPECT_EQ(j.at("files")[0].at("units"), 5);
+  EXPECT_EQ(j.at("files")[1].at("valid"), false);
+  EXPECT_EQ(j.at("files")[1].at("first_errors")[0].at("code"), "rbsp-trailing-bits-missing");
+  EXPECT_EQ(run("help check").out, run("check --help").out);
+}
+
 TEST_F(Verdicts, ADiagnosticRepeatedIsListedAHundredTimesAndCounted) {
   V3C_REQUIRE_STREAMS();
   // The V-PCC stream with its VPS and AD units 150 times, then its video units: 150 ASPSs
