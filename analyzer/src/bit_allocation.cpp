@@ -505,4 +505,18 @@ void BitAllocation::attribute(std::string_view key, std::string_view value) {
   if (s.in_nal && key == "submesh_type") s.nal_submesh_type = std::string(value);
 }
 
+void BitAllocation::diagnostic(const Diagnostic& d) {
+  switch (d.severity) {
+    case Severity::error:
+      ++outcome_.errors;
+      break;
+    case Severity::warning:
+      ++outcome_.warnings;
+      break;
+    case Severity::info:
+      ++outcome_.infos;
+      break;
+  }
+}
+
 }  // namespace v3c::analyzer

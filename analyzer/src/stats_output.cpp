@@ -162,6 +162,7 @@ AnalyzeResult analyze_stream(std::span<const uint8_t> data, BitAllocation& alloc
     while (parser.next(unit, result.fatal)) {
       ++result.units;
       if (!result.fatal.ok()) break;
+      if (!unit.payload_status.ok()) allocation.unit_failed(false);
       if (!unit.payload_status.ok())
         result.errors.push_back(fmt::format("unit {} at byte {}: {}", parser.unit_index(),
                                             parser.unit_offset(), unit.payload_status.describe()));
@@ -170,6 +171,7 @@ AnalyzeResult analyze_stream(std::span<const uint8_t> data, BitAllocation& alloc
       if (progress) progress(parser.position());
     }
   }
+  if (!result.fatal.ok()) allocation.unit_failed(true);
   allocation.finish(data.size());
   return result;
 }
@@ -192,6 +194,12 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
   j["unparsed_bits"] =
       8 * a.file_bytes() > a.total_bits() ? 8 * a.file_bytes() - a.total_bits() : 0;
   j["sample_stream_header_bits"] = a.sample_stream_header_bits();
+  const ParseOutcome& parse = a.parse_outcome();
+  j["parse"] = {{"complete", parse.complete},
+                {"failed_units", parse.failed_units},
+                {"errors", parse.errors},
+                {"warnings", parse.warnings},
+                {"infos", parse.infos}};
   Json by_type = Json::object();
   for (const auto& [code, v] : a.by_unit_type())
     by_type[v.name] = split_json(v.units, "units", v.split);

@@ -172,6 +172,21 @@ TEST_F(Verdicts, CheckGivesOneVerdictAFile) {
   EXPECT_EQ(run("help check").out, run("check --help").out);
 }
 
+TEST_F(Verdicts, StatsSaysWhetherTheParseWasCompleteAndWhatItSaw) {
+  V3C_REQUIRE_STREAMS();
+  const Json whole = Json::parse(run("stats --format json " + vpcc_ai().string()).out);
+  EXPECT_EQ(whole.at("parse").at("complete"), true);
+  EXPECT_EQ(whole.at("parse").at("errors"), 1);  // the ASPS without trailing bits (MANIFEST)
+  auto data = test::read_file(vdmc("s1_ai_gvd"));
+  data.resize(20000);  // inside the AVD unit
+  const fs::path cut = write_copy("cut.vdmc", data);
+  const RunResult r = run("stats --format json " + cut.string());
+  EXPECT_EQ(r.code, 3);
+  const Json j = Json::parse(r.out);
+  EXPECT_EQ(j.at("parse").at("complete"), false);
+  EXPECT_EQ(j.at("parse").at("warnings"), 1);  // s1's base mesh without emulation prevention
+}
+
 TEST_F(Verdicts, ADiagnosticRepeatedIsListedAHundredTimesAndCounted) {
   V3C_REQUIRE_STREAMS();
   // The V-PCC stream with its VPS and AD units 150 times, then its video units: 150 ASPSs

@@ -186,6 +186,15 @@ struct SubmeshStats {
   std::map<std::string, uint64_t> types;  // "I", "P", "SKIP"
 };
 
+// How the parse went: whether every unit parsed to its end, and the diagnostics by severity.
+struct ParseOutcome {
+  bool complete = true;       // no framing failure and no unit failed
+  uint64_t failed_units = 0;  // units whose payload failed
+  uint64_t errors = 0;        // diagnostics of severity error
+  uint64_t warnings = 0;
+  uint64_t infos = 0;
+};
+
 class BitAllocation final : public Sink {
  public:
   // `paging`: how the rows page (tests page often to check that paging changes nothing).
@@ -197,6 +206,7 @@ class BitAllocation final : public Sink {
   void element(const Element& e) override;
   void attribute(std::string_view key, uint64_t value) override;
   void attribute(std::string_view key, std::string_view value) override;
+  void diagnostic(const Diagnostic& d) override;
 
   // After the parser has read a unit (its events already seen): the pictures of a video unit.
   // `vps` is the unit's active VPS where known. A video unit whose pictures cannot be told
@@ -209,6 +219,12 @@ class BitAllocation final : public Sink {
 
   uint64_t total_bits() const { return total_bits_; }
   uint64_t file_bytes() const { return file_bytes_; }
+  const ParseOutcome& parse_outcome() const { return outcome_; }
+  // A unit failed (`fatal`: the failure ended the stream).
+  void unit_failed(bool fatal) {
+    outcome_.complete = false;
+    outcome_.failed_units += fatal ? 0 : 1;
+  }
   uint64_t sample_stream_header_bits() const { return stream_header_bits_; }
   uint64_t non_frame_bits() const { return non_frame_bits_; }
   const BitNode& tree() const { return *root_; }  // complete after finish()
@@ -264,6 +280,7 @@ class BitAllocation final : public Sink {
   std::vector<std::string> warnings_;
   uint64_t total_bits_ = 0;
   uint64_t file_bytes_ = 0;
+  ParseOutcome outcome_;
   uint64_t stream_header_bits_ = 0;
   uint64_t non_frame_bits_ = 0;
 };
