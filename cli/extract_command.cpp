@@ -1,6 +1,7 @@
 // v3c extract: one video sub-bitstream of a V3C sample stream as an Annex-B byte stream.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <optional>
 
 #include "command_line.hpp"
@@ -21,7 +22,7 @@ unit behind a start code), ready for any HEVC decoder. All matching units are co
 stream order.
 
 Options:
-  --unit avd|gvd|ovd|pvd  attribute, geometry, occupancy or packed video (required)
+  --unit avd|gvd|ovd|pvd  attribute, geometry, occupancy or packed video (required; any case)
   --atlas N               only units of atlas N (vuh_atlas_id)
   --attribute N           only attribute units of attribute N (vuh_attribute_index)
   --map N                 only units of map N (vuh_map_index)
@@ -31,7 +32,8 @@ Options:
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream or no matching unit.
 )";
 
-std::optional<uint8_t> unit_type_of(const std::string& name) {
+std::optional<uint8_t> unit_type_of(std::string name) {
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (name == "ovd") return V3C_OVD;
   if (name == "gvd") return V3C_GVD;
   if (name == "avd") return V3C_AVD;

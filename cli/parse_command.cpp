@@ -42,8 +42,8 @@ Options:
   --strict                   exit with 3 when any diagnostic of severity error is raised
   -v, --verbose              print the warnings (and infos) on standard error too, not only
                              the errors
-  --compact                  JSON: one line per unit instead of indented output (no effect
-                             with --select)
+  --compact                  JSON: one line per unit instead of indented output (not with
+                             --select)
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream (a limit exceeded
@@ -111,6 +111,10 @@ int parse_command(const std::vector<std::string>& argv) {
   }
   std::vector<analyzer::SelectPattern> patterns;
   if (!read_patterns(args.values("--select"), patterns)) return kUsage;
+  if (args.has("--compact") && (selecting || format != "json")) {
+    print_error("--compact goes with --format json (without --select)");
+    return kUsage;
+  }
   if (args.has("--values-only") && (!selecting || format != "text")) {
     print_error("--values-only goes with --select and --format text");
     return kUsage;

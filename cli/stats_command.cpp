@@ -50,6 +50,10 @@ int stats_command(const std::vector<std::string>& argv) {
     print_error("unknown format '" + format + "': use text, json, csv or html");
     return kUsage;
   }
+  if (args.has("--compact") && format != "json") {
+    print_error("--compact goes with --format json");
+    return kUsage;
+  }
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;

@@ -38,6 +38,29 @@ TEST_F(Cli, UsageErrorsExitWith1) {
   EXPECT_EQ(run("--help").code, 0);
 }
 
+TEST_F(Cli, OptionsThatDoNotGoTogetherAreUsageErrors) {
+  const std::string example = (fs::path(V3C_SOURCE_DIR) / "streams/example/example.v3c").string();
+  EXPECT_EQ(run("parse --compact --format text " + example).code, 1);
+  EXPECT_EQ(run("parse --compact --format ndjson " + example).code, 1);
+  EXPECT_EQ(run("parse --compact --select '**' " + example).code, 1);
+  EXPECT_EQ(run("stats --compact --format csv " + example).code, 1);
+  EXPECT_EQ(run("parse --compact " + example + " -o " + (dir_ / "c.json").string()).code, 0);
+}
+
+TEST_F(Cli, UnitNamesTakeAnyCaseAndHelpTakesACommand) {
+  const std::string example = (fs::path(V3C_SOURCE_DIR) / "streams/example/example.v3c").string();
+  const RunResult upper = run("extract " + example + " --unit AVD -o " + (dir_ / "a").string());
+  EXPECT_EQ(upper.code, 0) << upper.err;
+  const RunResult lower = run("extract " + example + " --unit avd -o " + (dir_ / "b").string());
+  EXPECT_EQ(lower.code, 0) << lower.err;
+  EXPECT_EQ(slurp(dir_ / "a"), slurp(dir_ / "b"));
+  EXPECT_EQ(run("help stats").out, run("stats --help").out);
+  const RunResult version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.out.find("libavcodec "), std::string::npos) << version.out;
+  EXPECT_NE(version.out.find("OpenImageIO "), std::string::npos) << version.out;
+}
+
 TEST_F(Cli, MissingFileExitsWith2) {
   const RunResult r = run("parse " + (dir_ / "absent.vdmc").string());
   EXPECT_EQ(r.code, 2);

@@ -51,7 +51,9 @@ bool read_rgb(const char* path, uint32_t* width, uint32_t* height, std::vector<u
   return true;
 }
 
-constexpr ImageModule kModule{kImageModuleVersion, write_png, read_rgb};
+int library_version() { return OIIO::openimageio_version(); }
+
+constexpr ImageModule kModule{kImageModuleVersion, write_png, read_rgb, library_version};
 
 }  // namespace
 }  // namespace v3c::image

@@ -18,9 +18,11 @@ struct ImageModule {
   // Any image OpenImageIO reads, as 8-bit RGB (alpha dropped).
   bool (*read_rgb)(const char* path, uint32_t* width, uint32_t* height, std::vector<uint8_t>* rgb,
                    std::string* error);
+  // The version of the OpenImageIO the module runs with, e.g. 20404 for 2.4.4.
+  int (*library_version)();
 };
 
-constexpr uint32_t kImageModuleVersion = 1;
+constexpr uint32_t kImageModuleVersion = 2;
 constexpr const char* kImageModuleEntry = "v3c_image_module";
 
 }  // namespace v3c::image

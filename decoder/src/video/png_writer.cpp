@@ -72,6 +72,14 @@ const Loaded& load_module() {
 
 }  // namespace
 
+std::string image_library_version() {
+  const Loaded& loaded = load_module();
+  if (!loaded.module) return loaded.error;
+  const int v = loaded.module->library_version();
+  return "OpenImageIO " + std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
+         std::to_string(v % 100);
+}
+
 Status write_png(const std::string& path, const RgbImage& image) {
   const Loaded& loaded = load_module();
   if (!loaded.module) return fail(path, loaded.error);

@@ -13,5 +13,7 @@ Status write_png(const std::string& path, const RgbImage& image);
 Status read_rgb(const std::string& path, RgbImage& image);
 // PSNR in dB over all samples of two images of one size (infinity when identical).
 double psnr(const RgbImage& a, const RgbImage& b);
+// "OpenImageIO 2.4.4", loading the image module; the reason when it cannot be loaded.
+std::string image_library_version();
 
 }  // namespace v3c::video
