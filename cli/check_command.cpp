@@ -55,15 +55,16 @@ Finding finding_of(const Error& e, const char* code) {
   return {"error", code, e.message, e.path, e.bit};
 }
 
-Verdict check_file(const std::string& path, const Limits& limits, bool verbose, size_t max) {
+// `opened`: how opening `input` went.
+Verdict check_file(const std::string& path, InputFile& input, const Status& opened,
+                   const Limits& limits, bool verbose, size_t max) {
   Verdict v;
-  v.name = path;
-  InputFile input;
-  if (Status st = input.open(path); !st.ok()) {
+  v.name = opened.ok() ? input.path() : path;  // "standard input" for "-"
+  if (!opened.ok()) {
     v.readable = false;
     v.complete = false;
     v.errors = 1;
-    v.listed.push_back(finding_of(st.error(), "io"));
+    v.listed.push_back(finding_of(opened.error(), "io"));
     return v;
   }
   v.size = input.size();
@@ -169,9 +170,10 @@ int check_command(const std::vector<std::string>& argv) {
   if (!number_option(args, "--max-errors", 0, 1000000, max_errors)) return kUsage;
   Limits limits;
   if (!read_limits(args, limits)) return kUsage;
-  // The output may not be one of the inputs: open them all first.
+  // The output may not be one of the inputs: open them all first (mapping costs no memory).
   std::vector<InputFile> inputs(args.positional().size());
-  for (size_t i = 0; i < inputs.size(); ++i) (void)inputs[i].open(args.positional()[i]);
+  std::vector<Status> opened;
+  for (size_t i = 0; i < inputs.size(); ++i) opened.push_back(inputs[i].open(args.positional()[i]));
   Output out;
   if (auto path = args.value("--output")) {
     for (const InputFile& input : inputs) {
@@ -182,12 +184,13 @@ int check_command(const std::vector<std::string>& argv) {
     }
   }
   if (const int e = out.open(args.value("--output"), false, {}); e != kOk) return e;
-  inputs.clear();
 
   Json files = Json::array();
   bool unreadable = false, invalid = false;
-  for (const std::string& path : args.positional()) {
-    const Verdict v = check_file(path, limits, args.has("--verbose"), *max_errors);
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const Verdict v = check_file(args.positional()[i], inputs[i], opened[i], limits,
+                                 args.has("--verbose"), *max_errors);
+    inputs[i] = InputFile();  // unmapped once checked
     unreadable |= !v.readable;
     invalid |= v.errors > 0;
     if (format == "text") {

@@ -29,7 +29,9 @@ Commands:
   diff A B        two streams element by element, with the bit cost delta of each structure
   check FILE...   is each stream valid? one verdict line a file, with its first errors
 
-Run 'v3c <command> --help' (or 'v3c help <command>') for the options of a command.
+Run 'v3c <command> --help' (or 'v3c help <command>') for the options of a command. An input
+FILE of - is standard input; -o - is standard output. No command writes over one of its
+inputs, and a file it writes appears only once it is whole.
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream; diff: 4 the streams
 differ.
 )";

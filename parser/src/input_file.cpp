@@ -21,6 +21,7 @@ InputFile& InputFile::operator=(InputFile&& o) noexcept {
     size_ = std::exchange(o.size_, 0);
     released_ = std::exchange(o.released_, 0);
     id_ = o.id_;
+    buffer_ = std::move(o.buffer_);
   }
   return *this;
 }
@@ -28,18 +29,50 @@ InputFile& InputFile::operator=(InputFile&& o) noexcept {
 InputFile::~InputFile() { close(); }
 
 void InputFile::close() {
-  if (data_ && size_) munmap(const_cast<uint8_t*>(data_), size_);
+  if (data_ && size_ && buffer_.empty()) munmap(const_cast<uint8_t*>(data_), size_);
+  buffer_.clear();
   data_ = nullptr;
   size_ = 0;
+}
+
+Status InputFile::read_pipe(int fd) {
+  uint8_t chunk[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n == 0) break;
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return Status(Error{"cannot read " + path_ + ": " + std::strerror(errno), "", 0});
+    }
+    if (buffer_.size() + static_cast<size_t>(n) > kMaxStandardInput)
+      return Status(Error{path_ + " is longer than " + std::to_string(kMaxStandardInput >> 30) +
+                              " GiB: give the stream as a file",
+                          "", 0});
+    buffer_.insert(buffer_.end(), chunk, chunk + n);
+  }
+  data_ = buffer_.data();
+  size_ = buffer_.size();
+  return {};
 }
 
 Status InputFile::open(const std::string& path) {
   close();
   path_ = path;
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Status(Error{"cannot open " + path + ": " + std::strerror(errno), "", 0});
+  const bool standard_input = path == "-";
+  if (standard_input) path_ = "standard input";
+  const int fd = standard_input ? ::dup(STDIN_FILENO) : ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Status(Error{"cannot open " + path_ + ": " + std::strerror(errno), "", 0});
   struct stat st {};
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+  if (fstat(fd, &st) != 0) {
+    ::close(fd);
+    return Status(Error{"cannot open " + path_ + ": " + std::strerror(errno), "", 0});
+  }
+  if (standard_input && !S_ISREG(st.st_mode)) {
+    Status read = read_pipe(fd);
+    ::close(fd);
+    return read;
+  }
+  if (!S_ISREG(st.st_mode)) {
     ::close(fd);
     return Status(Error{path + " is not a regular file", "", 0});
   }
@@ -61,6 +94,7 @@ Status InputFile::open(const std::string& path) {
 }
 
 void InputFile::release_before(uint64_t offset) {
+  if (!buffer_.empty()) return;
   const auto page = static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
   const uint64_t end = (offset / page) * page;
   if (!data_ || end <= released_ + 64 * page) return;  // release in chunks, not page by page

@@ -61,6 +61,24 @@ TEST_F(Cli, UnitNamesTakeAnyCaseAndHelpTakesACommand) {
   EXPECT_NE(version.out.find("OpenImageIO "), std::string::npos) << version.out;
 }
 
+TEST_F(Cli, ADashReadsStandardInputFromAPipeOrAFile) {
+  const std::string example = (fs::path(V3C_SOURCE_DIR) / "streams/example/example.v3c").string();
+  const std::string piped =
+      "cat " + example + " | " + V3C_CLI_PATH + " check - > " + (dir_ / "piped").string();
+  const int status = std::system(piped.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0) << piped;
+  EXPECT_NE(slurp(dir_ / "piped").find("standard input: valid"), std::string::npos);
+  const RunResult redirected = run("check - < " + example);
+  EXPECT_EQ(redirected.code, 0) << redirected.err;
+  const fs::path out = dir_ / "rw.v3c";
+  const RunResult rw = run("rewrite - -o " + out.string() + " < " + example);
+  ASSERT_EQ(rw.code, 0) << rw.err;
+  EXPECT_EQ(slurp(out), slurp(example));
+  const RunResult json = run("parse - < " + example);
+  ASSERT_EQ(json.code, 0) << json.err;
+  EXPECT_EQ(Json::parse(json.out).at("file").at("name"), "standard input");
+}
+
 TEST_F(Cli, MissingFileExitsWith2) {
   const RunResult r = run("parse " + (dir_ / "absent.vdmc").string());
   EXPECT_EQ(r.code, 2);

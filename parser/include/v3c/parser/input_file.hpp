@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "v3c/syntax/status.hpp"
 
@@ -26,8 +27,10 @@ class InputFile {
   InputFile& operator=(InputFile&& o) noexcept;
   ~InputFile();
 
-  // Opens and maps `path`. An empty file maps to an empty span.
+  // Opens and maps `path`. An empty file maps to an empty span. "-" is standard input: mapped
+  // when it is a regular file, else read into memory (at most kMaxStandardInput bytes).
   [[nodiscard]] Status open(const std::string& path);
+  static constexpr uint64_t kMaxStandardInput = uint64_t{16} << 30;
   std::span<const uint8_t> data() const { return {data_, size_}; }
   uint64_t size() const { return size_; }
   const std::string& path() const { return path_; }
@@ -37,8 +40,10 @@ class InputFile {
 
  private:
   void close();
+  Status read_pipe(int fd);
   std::string path_;
   FileId id_;
+  std::vector<uint8_t> buffer_;  // standard input read from a pipe
   const uint8_t* data_ = nullptr;
   uint64_t size_ = 0;
   uint64_t released_ = 0;
