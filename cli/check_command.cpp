@@ -23,14 +23,14 @@ framing or unit failure and no diagnostic of severity error (docs/diagnostics.md
 file, with its first errors below it.
 
 Options:
-  --format text|json        output format (default text). json: {"schema_version": 1,
-                            "files": [{"file": {"name", "size"}, "valid", "complete",
-                            "units", "errors", "warnings", "first_errors": [{"severity",
-                            "code", "message", "path", "byte", "bit"}]}]}
-  --max-errors N            errors listed per file (default 3)
-  -v, --verbose             list warnings too (in first_errors as well)
-  -o, --output OUT          write to OUT instead of standard output
-)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                this help
+  --format text|json         output format (default text). json: {"schema_version": 1,
+                             "files": [{"file": {"name", "size"}, "valid", "complete",
+                             "units", "errors", "warnings", "first_errors": [{"severity",
+                             "code", "message", "path", "byte", "bit"}]}]}
+  --max-errors N             errors listed per file (default 3)
+  -v, --verbose              list warnings too (in first_errors as well)
+  -o, --output OUT           write to OUT instead of standard output
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 every file valid, 1 usage, 2 a file could not be read, 3 a file is not valid.
 )";

@@ -32,14 +32,16 @@ as the V-DMC test model converts its texture). U is the index of the unit in the
 v3c parse.
 
 Options:
-  --video            decode the video sub-bitstreams (required: the only decoding so far)
-  -o, --output DIR   the directory to write to (required; created when the first file
-                     is written)
-  --hashes FILE      write the MD5 of each plane of each picture as JSON:
-                     {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]}, ...]}
-  --frames N         decode only the first N pictures of each video unit
-  --no-png           do not write PNG files
-)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help         this help
+  --video                    decode the video sub-bitstreams (required: the only decoding so
+                             far)
+  -o, --output DIR           the directory to write to (required; created when the first
+                             file is written)
+  --hashes FILE              write the MD5 of each plane of each picture as JSON:
+                             {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]},
+                             ...]}
+  --frames N                 decode only the first N pictures of each video unit
+  --no-png                   do not write PNG files
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode or exceeded a
 limit (the other units are still decoded).

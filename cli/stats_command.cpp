@@ -19,11 +19,12 @@ and element, per frame (by component: atlas, base mesh, displacement, each video
 picture, patch mode, tile and submesh. The totals add up to the file size exactly.
 
 Options:
-  --format text|json|csv|html  text tables (default), the JSON document (docs/stats.md), tidy
-                               CSV (frame,component,bits), or a self-contained HTML report
-  -o, --output OUT             write to OUT instead of standard output
-  --compact                    JSON: on one line
-)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                   this help
+  --format text|json|csv|html
+                             text tables (default), the JSON document (docs/stats.md), tidy
+                             CSV (frame,component,bits), or a self-contained HTML report
+  -o, --output OUT           write to OUT instead of standard output
+  --compact                  JSON: on one line
+)" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream (what was parsed is
 still reported).

@@ -5,6 +5,9 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
 
 #include "support/cli.hpp"
 #include "support/streams.hpp"
@@ -77,6 +80,24 @@ TEST_F(Cli, ADashReadsStandardInputFromAPipeOrAFile) {
   const RunResult json = run("parse - < " + example);
   ASSERT_EQ(json.code, 0) << json.err;
   EXPECT_EQ(Json::parse(json.out).at("file").at("name"), "standard input");
+}
+
+// In each command's --help, every option's description starts in one column, and no line is
+// wider than 100 characters.
+TEST_F(Cli, HelpOptionsAreAligned) {
+  const std::regex option(R"(^  -\S*(?: \S+)*?  +\S)");
+  for (const char* command : {"parse", "rewrite", "extract", "decode", "stats", "diff", "check"}) {
+    const RunResult r = run(std::string(command) + " --help");
+    ASSERT_EQ(r.code, 0) << command;
+    std::istringstream in(r.out);
+    std::set<size_t> columns;
+    for (std::string line; std::getline(in, line);) {
+      EXPECT_LE(line.size(), 100u) << command << ": " << line;
+      std::smatch m;
+      if (std::regex_search(line, m, option)) columns.insert(static_cast<size_t>(m.length(0)) - 1);
+    }
+    EXPECT_EQ(columns.size(), 1u) << command;
+  }
 }
 
 TEST_F(Cli, MissingFileExitsWith2) {
