@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
+#include "v3c/decoder/video/access_unit.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
@@ -200,18 +201,38 @@ int decode_command(const std::vector<std::string>& argv) {
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
 
-  StreamParser parser(input.data(), ParseOptions{.depth = Depth::nal, .limits = options.limits});
+  StreamParser parser(
+      input.data(),
+      ParseOptions{.depth = Depth::nal, .limits = options.limits, .salvage_cut_unit = true});
   Status fatal = parser.read_header();
   SampleStreamV3cUnit unit;
   int code = kOk;
   size_t failed = 0;
   while (fatal.ok() && parser.next(unit, fatal)) {
-    if (!fatal.ok()) break;
+    // A video unit the end of the file cuts: its whole access units but the last are decoded
+    // (the last may miss slices: nothing tells it whole).
+    const bool cut = !fatal.ok() && unit.cut_by_end_of_file;
+    if (!fatal.ok() && !cut) break;
     const V3cUnitHeader& h = unit.unit.header;
     if (!is_video_unit(h.vuh_unit_type)) continue;
     const uint64_t index = parser.unit_index();
     const std::string where = fmt::format("unit {} at byte {}", index, parser.unit_offset());
-    if (!unit.payload_status.ok()) {
+    if (cut) {
+      auto& nals = unit.unit.video.nal_units;
+      const size_t whole = nals.size();
+      nals.resize(video::last_access_unit_start(unit.unit.video));
+      print_error(fmt::format("{} is cut by the end of the file ({} of its {} bytes are there): "
+                              "the access units of its first {} NAL units are decoded, the last "
+                              "access unit and what follows it are lost",
+                              where, unit.present_bytes, unit.ssvu_v3c_unit_size, nals.size()) +
+                  (whole > nals.size()
+                       ? fmt::format(" (and {} whole NAL unit{} with it)", whole - nals.size(),
+                                     whole - nals.size() == 1 ? "" : "s")
+                       : ""));
+      fatal = {};  // reported
+      ++failed;
+      if (nals.empty()) break;
+    } else if (!unit.payload_status.ok()) {
       print_error(where + ": " + unit.payload_status.describe());
       ++failed;
       continue;

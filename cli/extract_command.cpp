@@ -74,18 +74,33 @@ int extract_command(const std::vector<std::string>& argv) {
   Output out;
   if (const int e = out.open(args.value("--output"), true, {&input}); e != kOk) return e;
 
-  StreamParser parser(input.data(), ParseOptions{Depth::nal});
+  StreamParser parser(input.data(),
+                      ParseOptions{.depth = Depth::nal, .limits = {}, .salvage_cut_unit = true});
   Status fatal = parser.read_header();
   SampleStreamV3cUnit unit;
   size_t matched = 0;
   int code = kOk;
   while (fatal.ok() && parser.next(unit, fatal)) {
-    if (!fatal.ok()) break;
+    // A unit the end of the file cuts: its whole NAL units are written, the rest is named.
+    const bool cut = !fatal.ok() && unit.cut_by_end_of_file;
+    if (!fatal.ok() && !cut) break;
     const V3cUnitHeader& h = unit.unit.header;
     if (h.vuh_unit_type != *type || (atlas && h.vuh_atlas_id != *atlas) ||
         (attribute && h.vuh_attribute_index != *attribute) || (map && h.vuh_map_index != *map))
       continue;
-    if (!unit.payload_status.ok()) {
+    if (cut) {
+      uint64_t kept = 4;  // the unit header
+      for (const VideoNalUnit& n : unit.unit.video.nal_units) kept += 4 + n.nal_unit_length;
+      print_error(fmt::format(
+          "unit {} at byte {} is cut by the end of the file ({} of its {} "
+          "bytes are there): its {} whole NAL units are written, its last "
+          "{} bytes are lost",
+          parser.unit_index(), parser.unit_offset(), unit.present_bytes, unit.ssvu_v3c_unit_size,
+          unit.unit.video.nal_units.size(), unit.ssvu_v3c_unit_size - kept));
+      fatal = {};  // reported
+      code = kInvalid;
+      if (unit.unit.video.nal_units.empty()) break;
+    } else if (!unit.payload_status.ok()) {
       print_error(fmt::format("unit {} at byte {}: {}", parser.unit_index(), parser.unit_offset(),
                               unit.payload_status.describe()));
       code = kInvalid;

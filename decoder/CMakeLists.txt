@@ -13,6 +13,7 @@ set_target_properties(v3c_image PROPERTIES PREFIX "" OUTPUT_NAME v3c_image
 target_link_libraries(v3c_image PRIVATE PkgConfig::V3C_OIIO v3c::warnings v3c::options)
 
 add_library(v3c_decoder
+  src/video/access_unit.cpp
   src/video/annexb_split.cpp
   src/video/hevc_tool_support.cpp
   src/video/picture.cpp

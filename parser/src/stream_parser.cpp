@@ -16,6 +16,7 @@ StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, 
       reader_(bits_, map_, sink) {
   reader_.set_budget(&budget_);
   context_.depth = options_.depth;
+  context_.salvage_cut_unit = options_.salvage_cut_unit;
   context_.vps_by_id = [this](unsigned id) { return vps_.get(id); };
   context_.parameter_sets = &parameter_sets_;
 }

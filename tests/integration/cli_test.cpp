@@ -100,6 +100,78 @@ TEST_F(Cli, HelpOptionsAreAligned) {
   }
 }
 
+// s11 cut two thirds into its attribute video unit (its last): extract writes the whole NAL
+// units before the cut, decode decodes the access units before the last one that the cut may
+// have left incomplete, and both say what was lost.
+TEST_F(Cli, ACutVideoUnitKeepsWhatSurvivesOfIt) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s11 = test::streams_dir() / "vdmc" / "s11_ra_inter_gvd" / "s11_ra_inter_gvd.vdmc";
+  const auto data = test::read_file(s11);
+  // The units' framing, walked here: a 1-byte header, then sizes of its precision.
+  const unsigned size_bytes = (data[0] >> 5) + 1u;
+  std::vector<size_t> starts;  // of each unit's header
+  for (size_t at = 1; at + size_bytes <= data.size();) {
+    uint64_t size = 0;
+    for (unsigned i = 0; i < size_bytes; ++i) size = size << 8 | data[at + i];
+    starts.push_back(at + size_bytes);
+    at += size_bytes + size;
+  }
+  ASSERT_EQ(starts.size(), 5u);  // MANIFEST: VPS AD BMD GVD AVD
+  const size_t avd = starts[4];
+  const size_t cut_at = avd + (data.size() - avd) * 2 / 3;
+  // The whole NAL units (4-byte lengths) of the AVD payload before the cut.
+  size_t whole = 0, whole_end = avd + 4;
+  for (size_t at = avd + 4; at + 4 <= cut_at;) {
+    const size_t length = size_t{data[at]} << 24 | size_t{data[at + 1]} << 16 |
+                          size_t{data[at + 2]} << 8 | data[at + 3];
+    if (at + 4 + length > cut_at) break;
+    ++whole;
+    at += 4 + length;
+    whole_end = at;
+  }
+  ASSERT_GT(whole, 2u);
+  const fs::path cut =
+      write_copy("cut.vdmc", {data.begin(), data.begin() + static_cast<ptrdiff_t>(cut_at)});
+
+  const fs::path full_hevc = dir_ / "full.hevc", cut_hevc = dir_ / "cut.hevc";
+  ASSERT_EQ(run("extract " + s11.string() + " --unit avd -o " + full_hevc.string()).code, 0);
+  const RunResult ex = run("extract " + cut.string() + " --unit avd -o " + cut_hevc.string());
+  EXPECT_EQ(ex.code, 3);
+  EXPECT_NE(ex.err.find("its " + std::to_string(whole) + " whole NAL units are written"),
+            std::string::npos)
+      << ex.err;
+  const std::string full_bytes = slurp(full_hevc), cut_bytes = slurp(cut_hevc);
+  // Each NAL unit behind a 4-byte start code, as in the whole stream's extraction.
+  EXPECT_EQ(cut_bytes.size(), whole_end - (avd + 4));
+  EXPECT_EQ(full_bytes.compare(0, cut_bytes.size(), cut_bytes), 0);
+
+  const RunResult full =
+      run("decode " + s11.string() + " --video --no-png -o " + (dir_ / "full").string() +
+          " --hashes " + (dir_ / "full.json").string());
+  ASSERT_EQ(full.code, 0) << full.err;
+  const RunResult part =
+      run("decode " + cut.string() + " --video --no-png -o " + (dir_ / "part").string() +
+          " --hashes " + (dir_ / "part.json").string());
+  EXPECT_EQ(part.code, 3);
+  EXPECT_NE(part.err.find("cut by the end of the file"), std::string::npos) << part.err;
+  const auto planes = [](const Json& j, uint64_t unit) {
+    std::vector<Json> out;
+    for (const Json& p : j.at("pictures"))
+      if (p.at("unit") == unit) out.push_back(p.at("planes"));
+    return out;
+  };
+  const Json a = Json::parse(slurp(dir_ / "full.json")), b = Json::parse(slurp(dir_ / "part.json"));
+  EXPECT_EQ(planes(b, 3), planes(a, 3));  // the geometry video, whole
+  const auto all = planes(a, 4), some = planes(b, 4);
+  EXPECT_GT(some.size(), 0u);
+  EXPECT_LT(some.size(), all.size());
+  // In output order, the pictures decoded are some of the whole stream's, in the same order.
+  size_t k = 0;
+  for (const Json& p : all)
+    if (k < some.size() && p == some[k]) ++k;
+  EXPECT_EQ(k, some.size());
+}
+
 TEST_F(Cli, MissingFileExitsWith2) {
   const RunResult r = run("parse " + (dir_ / "absent.vdmc").string());
   EXPECT_EQ(r.code, 2);

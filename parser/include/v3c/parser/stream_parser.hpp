@@ -17,6 +17,8 @@ struct ParseOptions {
   Depth depth = Depth::full;
   // Limits::max_memory is charged per unit: the parser holds one unit at a time.
   Limits limits = {};
+  // A last unit cut by the end of the file is read as far as it goes (UnitContext).
+  bool salvage_cut_unit = false;
 };
 
 class StreamParser {

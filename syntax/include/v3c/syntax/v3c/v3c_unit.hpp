@@ -89,6 +89,11 @@ struct SampleStreamV3cUnit {
   uint64_t ssvu_v3c_unit_size = 0;
   V3cUnit unit;
   Status payload_status;  // reading: a failure inside the unit; the framing went on past it
+  // Reading with UnitContext::salvage_cut_unit: the file ends inside this unit, whose bytes up
+  // to the end were read as its payload (what is whole in `unit`, the failure in
+  // payload_status); the bytes present of its ssvu_v3c_unit_size.
+  bool cut_by_end_of_file = false;
+  uint64_t present_bytes = 0;
 };
 
 // What a unit's payload needs to know from outside it.
@@ -100,6 +105,9 @@ struct UnitContext {
   // displacement units update it, reading and writing alike. Without it (nullptr) their RBSPs
   // are not parsed.
   ParameterSetStore* parameter_sets = nullptr;
+  // Reading: a unit that the end of the file cuts is still read as far as it goes (its framing
+  // failure is returned all the same), for the commands that keep what survives of it.
+  bool salvage_cut_unit = false;
 };
 
 NameFn nal_unit_type_names(uint64_t v3c_unit_type);
@@ -386,7 +394,24 @@ template <class V, class S>
 Status sample_stream_v3c_unit(V& v, S& s, const SampleStreamV3cHeader& h, const UnitContext& ctx) {
   TRY(v.u(8 * h.size_bytes(), "ssvu_v3c_unit_size", s.ssvu_v3c_unit_size));
   Range r;
-  TRY(v.enter(s.ssvu_v3c_unit_size, "the V3C unit", r));
+  const Status framing = v.enter(s.ssvu_v3c_unit_size, "the V3C unit", r);
+  if constexpr (V::reading) {
+    if (!framing.ok() && ctx.salvage_cut_unit && v.bits_left() >= 32) {
+      s.cut_by_end_of_file = true;
+      s.present_bytes = v.bits_left() / 8;
+      TRY(v.enter(s.present_bytes, "the V3C unit", r));
+      const Status st = v3c_unit(v, s.unit, s.present_bytes, ctx);
+      v.abandon(r);
+      // The video NAL unit the end of the file cuts is not kept.
+      auto& nals = s.unit.video.nal_units;
+      if (!nals.empty() && nals.back().payload.size() + nal_header_bytes(s.unit.video.codec) !=
+                               nals.back().nal_unit_length)
+        nals.pop_back();
+      s.payload_status = st.ok() ? framing : st;
+      return framing;
+    }
+  }
+  TRY(framing);
   if (s.ssvu_v3c_unit_size < 4) {
     Status st = v.fail("a V3C unit of " + std::to_string(s.ssvu_v3c_unit_size) +
                        " bytes has no room for its 4-byte header");
