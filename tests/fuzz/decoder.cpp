@@ -1,8 +1,10 @@
-// decoder: what `v3c decode --video` does, in process: the stream read to NAL unit depth, each
-// video unit decoded with libavcodec, every picture hashed (planes and the whole YUV), and
+// decoder: what `v3c decode --video` does, in process: the stream read to NAL unit depth (a
+// last unit cut by the end of the input read as far as it goes), each video unit decoded with
+// libavcodec, every picture hashed (planes and the whole YUV), and
 // attribute pictures of up to 256x256 converted to RGB as for PNG output (no file is written).
 #include "fuzz_main.hpp"
 #include "structure_mutation.hpp"
+#include "v3c/decoder/video/access_unit.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/decoder/video/yuv_to_rgb.hpp"
@@ -12,14 +14,18 @@ namespace v3c::fuzz {
 namespace {
 
 void decode(std::span<const uint8_t> input) {
-  StreamParser parser(input, ParseOptions{Depth::nal});
+  StreamParser parser(input,
+                      ParseOptions{.depth = Depth::nal, .limits = {}, .salvage_cut_unit = true});
   if (!parser.read_header().ok()) return;
   SampleStreamV3cUnit unit;
   Status fatal;
   while (parser.next(unit, fatal)) {
-    if (!fatal.ok()) break;
+    // As decode does with a unit the end of the file cuts: its access units but the last.
+    const bool cut = !fatal.ok() && unit.cut_by_end_of_file;
+    if (!fatal.ok() && !cut) break;
     const V3cUnitHeader& h = unit.unit.header;
-    if (!is_video_unit(h.vuh_unit_type) || !unit.payload_status.ok()) continue;
+    if (!is_video_unit(h.vuh_unit_type) || (!cut && !unit.payload_status.ok())) continue;
+    if (cut) unit.unit.video.nal_units.resize(video::last_access_unit_start(unit.unit.video));
     const bool attribute = h.vuh_unit_type == V3C_AVD;
     video::YuvMd5 yuv;
     (void)video::decode_unit(unit.unit, [&](const video::Picture& p) {
