@@ -28,9 +28,12 @@ Options:
                              union, in stream order). PATH is segments joined by '.': a name
                              (any subscripts), a name with subscripts such as nal_units[2] or
                              vps_frame_width[*] (exactly those), '*' (any one segment) or '**'
-                             (any number of segments). Examples:
+                             (any number of segments); a name alone is that name anywhere. A
+                             PATH that matches nothing is named on standard error (with
+                             --strict, exit 3). Examples:
                                units[*].v3c_unit_header.vuh_unit_type
                                units[1].**.ath_type
+                               pdu_2d_size_x_minus1
                              Output: text lines PATH = VALUE (NAME), a bytes payload as
                              N bytes; json: {"schema_version":1,"matches":[{"path",
                              "value","name" (named values only),"descriptor","bit","len"}]};
@@ -39,7 +42,8 @@ Options:
   -o, --output OUT           write to OUT instead of standard output
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
                              headers (nal), or expand everything parsed (full, default)
-  --strict                   exit with 3 when any diagnostic of severity error is raised
+  --strict                   exit with 3 when any diagnostic of severity error is raised (or
+                             a --select PATH matches nothing)
   -v, --verbose              print the warnings (and infos) on standard error too, not only
                              the errors
   --compact                  JSON: one line per unit instead of indented output (not with
@@ -74,6 +78,13 @@ class SelectOutput final : public ParseOutput {
   void header_done() override {}
   void unit_done(const Error*) override {}
   void finish(const ParseSummary&, const DiagnosticCollector&) override { writer_->finish(); }
+  // The patterns that matched no element.
+  std::vector<std::string> unmatched() const {
+    std::vector<std::string> out;
+    for (size_t k = 0; k < sink_.patterns().size(); ++k)
+      if (sink_.matches_of(k) == 0) out.push_back(sink_.patterns()[k].text);
+    return out;
+  }
 
  private:
   std::unique_ptr<analyzer::MatchWriter> writer_;
@@ -139,9 +150,12 @@ int parse_command(const std::vector<std::string>& argv) {
   if (const int e = out.open(args.value("--output"), false, {&input}); e != kOk) return e;
 
   std::unique_ptr<ParseOutput> output;
+  SelectOutput* select = nullptr;
   if (selecting) {
-    output = std::make_unique<SelectOutput>(
+    auto s = std::make_unique<SelectOutput>(
         std::move(patterns), make_match_writer(format, out.file(), args.has("--values-only")));
+    select = s.get();
+    output = std::move(s);
   } else if (format == "json") {
     output = make_json_output(out.file(), args.has("--compact"), options.limits.max_memory);
   } else if (format == "ndjson") {
@@ -189,6 +203,10 @@ int parse_command(const std::vector<std::string>& argv) {
   output->finish(summary, diags);
   if (!out.commit()) return kIo;
   print_diagnostics(diags, args.has("--verbose"));
+  const std::vector<std::string> unmatched =
+      select ? select->unmatched() : std::vector<std::string>{};
+  for (const std::string& p : unmatched)
+    print_note(fmt::format("--select '{}' matches no element", p));
 
   const size_t errors = diags.count(Severity::error);
   if (!fatal.ok() || summary.unit_errors > 0) return kInvalid;
@@ -197,6 +215,7 @@ int parse_command(const std::vector<std::string>& argv) {
                             errors, errors == 1 ? "" : "s"));
     return kInvalid;
   }
+  if (args.has("--strict") && !unmatched.empty()) return kInvalid;
   return kOk;
 }
 

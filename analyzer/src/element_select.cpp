@@ -30,10 +30,17 @@ class PatternParser {
       SelectSegment s;
       TRY(segment(s));
       out.segments.push_back(std::move(s));
-      if (at_end()) return {};
+      if (at_end()) break;
       if (peek() != '.') return unexpected("'.' or '['");
       ++pos_;
     }
+    // A bare name is that name anywhere.
+    if (out.segments.size() == 1 && out.segments[0].kind == SelectSegment::Kind::name) {
+      SelectSegment anywhere;
+      anywhere.kind = SelectSegment::Kind::any_many;
+      out.segments.insert(out.segments.begin(), std::move(anywhere));
+    }
+    return {};
   }
 
  private:
@@ -146,6 +153,8 @@ SelectSink::SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out)
     accepting_.push_back(std::move(accepting));
   }
   frame_start_.push_back(0);
+  pattern_matches_.assign(patterns_.size(), 0);
+  counted_at_.assign(patterns_.size(), 0);
   for (size_t p = 0; p < patterns_.size(); ++p) add_state({static_cast<uint32_t>(p), 0});
 }
 
@@ -199,14 +208,19 @@ void SelectSink::end() {
 
 void SelectSink::element(const Element& e) {
   if (dead_depth_ > 0) return;
+  bool written = false;
+  ++elements_;
   for (size_t i = frame_start_.back(); i < states_.size(); ++i) {
     const State& s = states_[i];
     if (!segment_matches(segment(s), e.name)) continue;
     const State next = advance(s);
-    if (accepting_[next.pattern][next.index]) {
-      write_match(e);
-      return;
+    if (!accepting_[next.pattern][next.index]) continue;
+    if (counted_at_[next.pattern] != elements_) {  // once per pattern and element
+      counted_at_[next.pattern] = elements_;
+      pattern_matches_[next.pattern]++;
     }
+    if (!written) write_match(e);
+    written = true;
   }
 }
 

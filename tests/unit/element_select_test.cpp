@@ -64,10 +64,14 @@ TEST(ElementSelectPattern, ParsesNamesSubscriptsAndWildcards) {
 }
 
 TEST(ElementSelectPattern, AcceptsTheInt32Range) {
-  EXPECT_EQ(pattern("a[2147483647]").segments[0].sub[0].value, 2147483647);
-  EXPECT_EQ(pattern("a[-2147483648]").segments[0].sub[0].value, -2147483647 - 1);
+  // A name alone is that name anywhere: ** in front of it.
+  EXPECT_EQ(pattern("a[2147483647]").segments[1].sub[0].value, 2147483647);
+  EXPECT_EQ(pattern("a[-2147483648]").segments[1].sub[0].value, -2147483647 - 1);
   EXPECT_EQ(pattern("**").segments.size(), 1u);
-  EXPECT_EQ(pattern("x").segments.size(), 1u);
+  ASSERT_EQ(pattern("x").segments.size(), 2u);
+  EXPECT_EQ(pattern("x").segments[0].kind, SelectSegment::Kind::any_many);
+  EXPECT_EQ(pattern("x.y").segments.size(), 2u);
+  EXPECT_EQ(pattern("*").segments.size(), 1u);
 }
 
 struct Malformed {
@@ -573,6 +577,20 @@ TEST_F(ElementSelectCli, VdmcTileTypesOneAFrame) {
   EXPECT_EQ(named[0],
             "units[1].nal_units[2].atlas_tile_layer_rbsp.atlas_tile_header.ath_type = 1 "
             "(I_TILE)");
+  // A name alone is that name anywhere.
+  EXPECT_EQ(select(vdmc("s1_ai_gvd"), "--select ath_type"), named);
+}
+
+TEST_F(ElementSelectCli, APathThatMatchesNothingIsNamed) {
+  V3C_REQUIRE_STREAMS();
+  const std::string s1 = vdmc("s1_ai_gvd").string();
+  const RunResult r = run("parse " + s1 + " --select ath_type --select no_such_element");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("--select 'no_such_element' matches no element"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("'ath_type'"), std::string::npos) << r.err;
+  EXPECT_EQ(run("parse " + s1 + " --select no_such_element --strict").code, 3);
+  EXPECT_EQ(run("parse " + s1 + " --select ath_type --strict").code, 0);
 }
 
 TEST_F(ElementSelectCli, DepthLimitsWhatCanMatch) {

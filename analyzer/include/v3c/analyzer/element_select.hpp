@@ -7,7 +7,8 @@
 //   name[1][*]    that name with exactly these subscripts; [*] is any one subscript
 //   *             any one segment
 //   **            any number of segments, none included
-// The whole path must match: units[*].v3c_unit_header.vuh_unit_type, **.nal_unit_type.
+// The whole path must match: units[*].v3c_unit_header.vuh_unit_type, **.nal_unit_type. A pattern
+// of one name alone is that name anywhere: ath_type is **.ath_type.
 #pragma once
 
 #include <array>
@@ -73,6 +74,9 @@ class SelectSink final : public Sink {
   void element(const Element& e) override;
 
   uint64_t matches() const { return matches_; }
+  // The elements pattern k matched (each written once, however many patterns match it).
+  uint64_t matches_of(size_t k) const { return pattern_matches_[k]; }
+  const std::vector<SelectPattern>& patterns() const { return patterns_; }
 
  private:
   // A pattern with `index` of its segments matched so far.
@@ -99,6 +103,9 @@ class SelectSink final : public Sink {
   size_t dead_depth_ = 0;     // scopes open below the last frame with live states
   std::string path_;
   uint64_t matches_ = 0;
+  std::vector<uint64_t> pattern_matches_;
+  std::vector<uint64_t> counted_at_;  // per pattern, the serial of the element last counted
+  uint64_t elements_ = 0;
 };
 
 // "PATH = VALUE (NAME)" a line, or with `values_only` "VALUE"; b(8) payloads give their size,
