@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -579,6 +580,28 @@ TEST_F(ElementSelectCli, VdmcTileTypesOneAFrame) {
             "(I_TILE)");
   // A name alone is that name anywhere.
   EXPECT_EQ(select(vdmc("s1_ai_gvd"), "--select ath_type"), named);
+}
+
+// Enumerated values carry their names (../shared/reference/V3C-TABLES.md): the patch modes by
+// their tile's type, and SEI payload types.
+TEST_F(ElementSelectCli, PatchModesAndSeiPayloadTypesAreNamed) {
+  V3C_REQUIRE_STREAMS();
+  std::set<std::string> intra;
+  for (const std::string& line : select(vpcc("bunny_vox9_AI_2f.vpcc"), "--select atdu_patch_mode"))
+    intra.insert(line.substr(line.find(" = ")));
+  EXPECT_EQ(intra, (std::set<std::string>{" = 0 (I_INTRA)", " = 14 (I_END)"}));
+  // s3's P tiles carry merge and inter patches (MANIFEST); each P-tile mode is a P_ name.
+  std::set<std::string> modes;
+  for (const std::string& line : select(vdmc("s3_ld_inter_gvd"), "--select atdu_patch_mode"))
+    modes.insert(line.substr(line.find(" = ")));
+  EXPECT_TRUE(modes.count(" = 0 (I_INTRA)")) << ::testing::PrintToString(modes);
+  EXPECT_TRUE(modes.count(" = 14 (P_END)"));
+  for (const std::string& m : modes) EXPECT_NE(m.find('('), std::string::npos) << m;
+  // s14's zippering SEI: payloadType 192, vdmc_registered.
+  const auto sei = select(vdmc("s14_ai_zippering"), "--select payloadType");
+  ASSERT_FALSE(sei.empty());
+  for (const std::string& line : sei)
+    EXPECT_NE(line.find(" = 192 (vdmc_registered)"), std::string::npos) << line;
 }
 
 TEST_F(ElementSelectCli, APathThatMatchesNothingIsNamed) {

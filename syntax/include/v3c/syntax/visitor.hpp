@@ -186,7 +186,7 @@ class Visitor {
     sink_->element(e);
   }
 
-  void emit_inferred(const Name& name, uint64_t value, bool is_signed) {
+  void emit_inferred(const Name& name, uint64_t value, bool is_signed, NameFn names = nullptr) {
     if (!sink_) return;
     Element e;
     e.name = name;
@@ -195,6 +195,7 @@ class Visitor {
     e.value = value;
     e.is_signed = is_signed;
     e.inferred = true;
+    e.value_name = names ? names(value) : nullptr;
     sink_->element(e);
   }
 
@@ -292,9 +293,10 @@ class Reader final : public Visitor {
   Status bytes(const Name& name, Bytes& field, uint64_t count);
 
   template <class T, class U>
-  Status infer(const Name& name, T& field, U value) {
+  Status infer(const Name& name, T& field, U value, NameFn names = nullptr) {
     field = static_cast<T>(value);
-    emit_inferred(name, detail::as_u64(field), std::is_signed_v<T> && !std::is_same_v<T, bool>);
+    emit_inferred(name, detail::as_u64(field), std::is_signed_v<T> && !std::is_same_v<T, bool>,
+                  names);
     return {};
   }
 
@@ -499,7 +501,7 @@ class Writer : public Visitor {
   }
 
   template <class T, class U>
-  Status infer(const Name& name, T&& field, U value) {
+  Status infer(const Name& name, T&& field, U value, NameFn names = nullptr) {
     using F = std::remove_cvref_t<T>;
     if constexpr (editable<T>) {
       if (edit_ && edit_->done()) field = static_cast<F>(value);
@@ -508,7 +510,8 @@ class Writer : public Visitor {
       return fail(to_string(name) + " is inferred to be " +
                   std::to_string(detail::as_u64(static_cast<F>(value))) +
                   " but the structure holds " + std::to_string(detail::as_u64(field)));
-    emit_inferred(name, detail::as_u64(field), std::is_signed_v<F> && !std::is_same_v<F, bool>);
+    emit_inferred(name, detail::as_u64(field), std::is_signed_v<F> && !std::is_same_v<F, bool>,
+                  names);
     return {};
   }
 

@@ -28,6 +28,34 @@ struct AtlasTileLayer {
   AtlasTileDataUnit data;
 };
 
+namespace detail {
+template <bool Vdmc, unsigned TileType>
+const char* patch_mode_name_in(uint64_t mode) {
+  if constexpr (Vdmc)
+    return mode > 14 ? nullptr : vdmc_patch_mode_name(TileType, static_cast<unsigned>(mode));
+  return vpcc_patch_mode_name(TileType, mode);
+}
+}  // namespace detail
+
+// The names of atdu_patch_mode in a tile of type `ath_type` (they depend on it, and on whether
+// the atlas is V-DMC's).
+inline NameFn patch_mode_names(bool vdmc, uint32_t ath_type) {
+  switch (ath_type) {
+    case I_TILE:
+      return vdmc ? detail::patch_mode_name_in<true, I_TILE>
+                  : detail::patch_mode_name_in<false, I_TILE>;
+    case P_TILE:
+      return vdmc ? detail::patch_mode_name_in<true, P_TILE>
+                  : detail::patch_mode_name_in<false, P_TILE>;
+    case I_TILE_ATTR:
+      return vdmc ? detail::patch_mode_name_in<true, I_TILE_ATTR> : nullptr;
+    case P_TILE_ATTR:
+      return vdmc ? detail::patch_mode_name_in<true, P_TILE_ATTR> : nullptr;
+    default:
+      return nullptr;
+  }
+}
+
 // `vpcc_state` holds the placements of the reference frames' co-located tiles and receives those
 // of this tile's V-PCC patches.
 template <class V, class D>
@@ -45,7 +73,7 @@ Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx, VpccTileSta
   if constexpr (V::reading) {
     for (size_t p = 0;; ++p) {
       uint32_t mode = 0;
-      TRY(v.ue(Name("atdu_patch_mode", p), mode));
+      TRY(v.ue(Name("atdu_patch_mode", p), mode, patch_mode_names(vdmc, ctx.ath.ath_type)));
       d.atdu_patch_mode.push_back(mode);
       if (mode == kPatchModeEnd) break;
       if (vdmc) {
@@ -59,7 +87,8 @@ Status atlas_tile_data_unit(V& v, D& d, const AtlasTileContext& ctx, VpccTileSta
     if (d.atdu_patch_mode.empty() || d.atdu_patch_mode.back() != kPatchModeEnd)
       return v.fail("atlas_tile_data_unit: the patch modes do not end with the end mode");
     for (size_t p = 0; p < d.atdu_patch_mode.size(); ++p) {
-      TRY(v.ue(Name("atdu_patch_mode", p), d.atdu_patch_mode[p]));
+      TRY(v.ue(Name("atdu_patch_mode", p), d.atdu_patch_mode[p],
+               patch_mode_names(vdmc, ctx.ath.ath_type)));
       if (d.atdu_patch_mode[p] == kPatchModeEnd) break;
       if ((vdmc ? d.vdmc.size() : d.vpcc.size()) <= p) return v.fail("a patch has no data");
       TRY(patch(p));

@@ -193,7 +193,7 @@ Status base_mesh_sei_message(V& v, M& m, bool prefix, size_t index) {
   uint64_t type = 0;
   uint64_t size = 0;
   TRY(sei_detail::ff_coded(v, "sm_payload_type_byte", m.sm_payload_type_byte, type));
-  TRY(v.infer("payloadType", m.payloadType, type));
+  TRY(v.infer("payloadType", m.payloadType, type, names::base_mesh_sei_payload_type));
   TRY(sei_detail::ff_coded(v, "sm_payload_size_byte", m.sm_payload_size_byte, size));
   TRY(v.infer("payloadSize", m.payloadSize, size));
   const char* name = names::base_mesh_sei_payload_type(type);

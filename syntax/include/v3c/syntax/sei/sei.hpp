@@ -222,7 +222,7 @@ Status sei_message(V& v, M& m, const SeiContext& ctx, size_t index = 0) {
   uint64_t type = 0;
   uint64_t size = 0;
   TRY(sei_detail::ff_coded(v, "sm_payload_type_byte", m.sm_payload_type_byte, type));
-  TRY(v.infer("payloadType", m.payloadType, type));
+  TRY(v.infer("payloadType", m.payloadType, type, names::sei_payload_type));
   TRY(sei_detail::ff_coded(v, "sm_payload_size_byte", m.sm_payload_size_byte, size));
   TRY(v.infer("payloadSize", m.payloadSize, size));
   const char* name = names::sei_payload_type(type);
