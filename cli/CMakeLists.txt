@@ -4,6 +4,7 @@ add_executable(v3c_cli
   command_line.cpp
   decode_command.cpp
   diff_command.cpp
+  json_text.cpp
   limit_options.cpp
   extract_command.cpp
   main.cpp

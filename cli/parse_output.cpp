@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "capped_sink.hpp"
+#include "json_text.hpp"
 #include "output.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
@@ -44,30 +45,10 @@ Json file_json(const ParseSummary& s) {
   return j;
 }
 
-// Writes `j` as a value nested `indent` spaces deep in the document.
-void write_nested(std::FILE* out, const Json& j, bool compact, size_t indent) {
-  if (compact) {
-    fmt::print(out, "{}", j.dump());
-    return;
-  }
-  const std::string s = j.dump(2);
-  const std::string pad(indent, ' ');
-  std::string indented;
-  indented.reserve(s.size() + s.size() / 4);
-  size_t start = 0;
-  for (size_t nl = s.find('\n'); nl != std::string::npos; nl = s.find('\n', start)) {
-    indented.append(s, start, nl + 1 - start);
-    indented += pad;
-    start = nl + 1;
-  }
-  indented.append(s, start, std::string::npos);
-  fmt::print(out, "{}", indented);
-}
-
 class JsonOutput final : public ParseOutput {
  public:
   JsonOutput(std::FILE* out, bool compact, uint64_t max_memory)
-      : out_(out),
+      : text_(out),
         compact_(compact),
         max_memory_(max_memory),
         units_(true),
@@ -76,16 +57,16 @@ class JsonOutput final : public ParseOutput {
   }
   Sink* sink() override { return &sinks_; }
   void begin(const ParseSummary& s) override {
-    fmt::print(out_, "{{\n  \"schema_version\": {},\n  \"file\": {}", kSchemaVersion,
-               file_json(s).dump());
+    text_.raw(fmt::format("{{\n  \"schema_version\": {},\n  \"file\": {}", kSchemaVersion,
+                          file_json(s).dump()));
   }
   void header_done() override {
     const Json h = header_.take();
     for (const auto& [k, v] : h.items()) {
-      fmt::print(out_, ",\n  \"{}\": ", k);
-      write_nested(out_, v, compact_, 2);
+      text_.raw(fmt::format(",\n  \"{}\": ", k));
+      text_.write(v, compact_, 2);
     }
-    fmt::print(out_, ",\n  \"units\": [");
+    text_.raw(",\n  \"units\": [");
     sinks_ = MultiSink({&capped_});
     units_open_ = true;
   }
@@ -100,27 +81,28 @@ class JsonOutput final : public ParseOutput {
     capped_.reset();
     Json u = units_.take();
     if (error) u["error"] = error_json(*error);
-    fmt::print(out_, "{}\n    ", first_unit_ ? "" : ",");
+    text_.raw(first_unit_ ? "\n    " : ",\n    ");
     first_unit_ = false;
-    write_nested(out_, u, compact_, 4);
+    text_.write(u, compact_, 4);
   }
   void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
     if (!units_open_) header_done();  // the header failed: keep the document whole
-    fmt::print(out_, "{}],\n  \"summary\": {}", first_unit_ ? "" : "\n  ",
-               summary_json(s, diags).dump());
+    text_.raw(fmt::format("{}],\n  \"summary\": {}", first_unit_ ? "" : "\n  ",
+                          summary_json(s, diags).dump()));
     Json d = Json::array();
     for (const auto& x : diags.kept()) d.push_back(diagnostic_json(x));
-    fmt::print(out_, ",\n  \"diagnostics\": ");
-    write_nested(out_, d, compact_, 2);
+    text_.raw(",\n  \"diagnostics\": ");
+    text_.write(d, compact_, 2);
     if (s.fatal) {
-      fmt::print(out_, ",\n  \"error\": ");
-      write_nested(out_, error_json(*s.fatal), compact_, 2);
+      text_.raw(",\n  \"error\": ");
+      text_.write(error_json(*s.fatal), compact_, 2);
     }
-    fmt::print(out_, "\n}}\n");
+    text_.raw("\n}\n");
+    text_.flush();
   }
 
  private:
-  std::FILE* out_;
+  JsonTextWriter text_;
   bool compact_;
   bool first_unit_ = true;
   bool units_open_ = false;
