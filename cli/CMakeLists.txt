@@ -11,8 +11,10 @@ add_executable(v3c_cli
   output.cpp
   parse_command.cpp
   parse_output.cpp
+  png_queue.cpp
   rewrite_command.cpp
   stats_command.cpp)
 set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
 target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
-target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::analyzer v3c::decoder v3c::warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::analyzer v3c::decoder Threads::Threads v3c::warnings)

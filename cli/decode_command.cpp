@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
+#include "png_queue.hpp"
 #include "v3c/decoder/video/access_unit.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
@@ -42,6 +43,9 @@ Options:
                              ...]}
   --frames N                 decode only the first N pictures of each video unit
   --no-png                   do not write PNG files
+  --png-level N              zlib compression of the PNG files, 0 (none) to 9 (smallest;
+                             slowest); default 1, the fastest that compresses. They are
+                             written on every core while decoding goes on
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode or exceeded a
@@ -89,7 +93,12 @@ struct UnitWriter {
   OutputDir* dir = nullptr;
   const InputFile* input = nullptr;
   std::string stem;
-  bool png = false;
+  PngQueue* png = nullptr;  // attribute video: one PNG a picture
+  // Maps whose pictures alternate in this video sub-bitstream (vps_map_count_minus1 + 1 where
+  // the maps are not streams of their own): picture k is frame k / maps of map k % maps.
+  unsigned interleaved_maps = 1;
+  std::string png_stem;   // the stem without its map
+  unsigned map_base = 0;  // vuh_map_index
   bool progress = false;
   uint64_t unit_index = 0;
   nlohmann::ordered_json* hashes = nullptr;
@@ -119,27 +128,14 @@ struct UnitWriter {
       video::RgbImage rgb;
       error = video::yuv_to_rgb_bt709(p, rgb);
       if (!error.ok()) return false;
-      error = write_png_file(dir->path / fmt::format("{}_{:04}.png", stem, p.index), rgb);
-      if (!error.ok()) return false;
+      const fs::path path = dir->path / fmt::format("{}_map{}_{:04}.png", png_stem,
+                                                    map_base + p.index % interleaved_maps,
+                                                    p.index / interleaved_maps);
+      if (auto same = same_file_as_input(path, {input})) return io_error(*same);
+      png->push(path, std::move(rgb));
     }
     if (progress) fmt::print(stderr, "\rv3c: unit {}: {} pictures", unit_index, p.index + 1);
     return true;
-  }
-
-  // A PNG goes to a temporary name (ending in .png: the writer picks the format by it) and is
-  // renamed into place once whole.
-  Status write_png_file(const fs::path& path, const video::RgbImage& rgb) const {
-    if (auto same = same_file_as_input(path, {input})) return Status(Error{*same, {}, 0});
-    const fs::path temporary =
-        path.parent_path() / fmt::format(".{}.v3c-{}.png", path.filename().string(), ::getpid());
-    Status st = video::write_png(temporary.string(), rgb);
-    std::error_code ec;
-    if (st.ok()) fs::rename(temporary, path, ec);
-    if (!st.ok() || ec) {
-      fs::remove(temporary, ec);
-      return st.ok() ? Status(Error{"cannot write " + path.string(), {}, 0}) : st;
-    }
-    return {};
   }
 
   bool io_error(const std::string& message) {
@@ -163,16 +159,16 @@ struct UnitWriter {
 
 int decode_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line =
-      read_command_line(argv,
-                        {.name = "decode",
-                         .help = kHelp,
-                         .with_value = with_limit_options({"--output", "--hashes", "--frames"}),
-                         .switches = {"--video", "--no-png"},
-                         .inputs = 1,
-                         .required = {"--output"},
-                         .usage = "one input file and -o DIR"},
-                        exit);
+  const auto command_line = read_command_line(
+      argv,
+      {.name = "decode",
+       .help = kHelp,
+       .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level"}),
+       .switches = {"--video", "--no-png"},
+       .inputs = 1,
+       .required = {"--output"},
+       .usage = "one input file and -o DIR"},
+      exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   if (!args.has("--video")) {
@@ -184,6 +180,8 @@ int decode_command(const std::vector<std::string>& argv) {
   if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
   options.max_pictures = frames.value_or(0);
   if (!read_limits(args, options.limits)) return kUsage;
+  std::optional<uint64_t> png_level = video::kPngFastest;
+  if (!number_option(args, "--png-level", 0, 9, png_level)) return kUsage;
 
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
@@ -200,6 +198,7 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
+  PngQueue pngs(0, static_cast<int>(*png_level));
 
   StreamParser parser(
       input.data(),
@@ -241,7 +240,15 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.dir = &dir;
     writer.input = &input;
     writer.stem = unit_stem(index, h);
-    writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png");
+    writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png") ? &pngs : nullptr;
+    writer.png_stem =
+        fmt::format("unit{:03}_avd_atlas{}_attr{}", index, h.vuh_atlas_id, h.vuh_attribute_index);
+    writer.map_base = h.vuh_map_index;
+    if (const V3cParameterSet* vps = parser.vps_store().get(h.vuh_v3c_parameter_set_id)) {
+      const VpsAtlas* atlas = vps->find_atlas(h.vuh_atlas_id);
+      if (atlas && !atlas->vps_multiple_map_streams_present_flag)
+        writer.interleaved_maps = atlas->vps_map_count_minus1 + 1u;
+    }
     writer.progress = progress;
     writer.unit_index = index;
     writer.hashes = args.has("--hashes") ? &hashes : nullptr;
@@ -261,6 +268,10 @@ int decode_command(const std::vector<std::string>& argv) {
   if (!fatal.ok()) {
     print_error(fatal);
     ++failed;
+  }
+  if (Status st = pngs.finish(); !st.ok()) {
+    print_error(st);
+    code = kIo;
   }
   if (auto path = args.value("--hashes")) {
     Output out;

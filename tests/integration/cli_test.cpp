@@ -172,6 +172,27 @@ TEST_F(Cli, ACutVideoUnitKeepsWhatSurvivesOfIt) {
   EXPECT_EQ(k, some.size());
 }
 
+// MANIFEST: bunny_vox9_RA_4f has 4 frames and 2 maps, not coded as streams of their own
+// (vps_multiple_map_streams_present_flag 0): its attribute video's 8 pictures alternate the
+// maps, and each PNG is named by its map and frame.
+TEST_F(Cli, PngsOfInterleavedMapsAreNamedByMapAndFrame) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path ra = test::streams_dir() / "vpcc" / "bunny_vox9_RA_4f.vpcc";
+  const RunResult r = run("decode " + ra.string() + " --video -o " + (dir_ / "d").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::set<std::string> pngs;
+  for (const auto& e : fs::directory_iterator(dir_ / "d"))
+    if (e.path().extension() == ".png") pngs.insert(e.path().filename().string());
+  std::set<std::string> expected;
+  for (int map = 0; map < 2; ++map)
+    for (int frame = 0; frame < 4; ++frame)
+      expected.insert("unit004_avd_atlas0_attr0_map" + std::to_string(map) + "_000" +
+                      std::to_string(frame) + ".png");
+  EXPECT_EQ(pngs, expected);
+  EXPECT_EQ(
+      run("decode " + ra.string() + " --video --png-level 10 -o " + (dir_ / "e").string()).code, 1);
+}
+
 TEST_F(Cli, MissingFileExitsWith2) {
   const RunResult r = run("parse " + (dir_ / "absent.vdmc").string());
   EXPECT_EQ(r.code, 2);

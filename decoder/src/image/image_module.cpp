@@ -6,15 +6,16 @@
 namespace v3c::image {
 namespace {
 
-bool write_png(const char* path, uint32_t width, uint32_t height, const uint8_t* rgb,
+bool write_png(const char* path, uint32_t width, uint32_t height, const uint8_t* rgb, int level,
                std::string* error) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out) {
     *error = "cannot create a PNG writer: " + OIIO::geterror();
     return false;
   }
-  const OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3,
-                             OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3,
+                       OIIO::TypeDesc::UINT8);
+  spec.attribute("png:compressionLevel", level);
   if (!out->open(path, spec)) {
     *error = "cannot open: " + out->geterror();
     return false;

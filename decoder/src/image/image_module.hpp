@@ -12,9 +12,10 @@ namespace v3c::image {
 
 struct ImageModule {
   uint32_t version;
-  // An 8-bit RGB image, rows top to bottom, as PNG. False with `error` set on failure.
+  // An 8-bit RGB image, rows top to bottom, as PNG with zlib's compression `level` (0..9).
+  // False with `error` set on failure.
   bool (*write_png)(const char* path, uint32_t width, uint32_t height, const uint8_t* rgb,
-                    std::string* error);
+                    int level, std::string* error);
   // Any image OpenImageIO reads, as 8-bit RGB (alpha dropped).
   bool (*read_rgb)(const char* path, uint32_t* width, uint32_t* height, std::vector<uint8_t>* rgb,
                    std::string* error);
@@ -22,7 +23,7 @@ struct ImageModule {
   int (*library_version)();
 };
 
-constexpr uint32_t kImageModuleVersion = 2;
+constexpr uint32_t kImageModuleVersion = 3;
 constexpr const char* kImageModuleEntry = "v3c_image_module";
 
 }  // namespace v3c::image

@@ -80,14 +80,15 @@ std::string image_library_version() {
          std::to_string(v % 100);
 }
 
-Status write_png(const std::string& path, const RgbImage& image) {
+Status write_png(const std::string& path, const RgbImage& image, int level) {
   const Loaded& loaded = load_module();
   if (!loaded.module) return fail(path, loaded.error);
   if (image.pixels.size() != size_t{image.width} * image.height * 3)
     return fail(path, "the image has not width x height x 3 samples");
   std::string error;
+  if (level < 0 || level > 9) return fail(path, "a PNG compression level is 0 to 9");
   if (!loaded.module->write_png(path.c_str(), image.width, image.height, image.pixels.data(),
-                                &error))
+                                level, &error))
     return fail(path, error);
   return {};
 }

@@ -8,7 +8,10 @@
 
 namespace v3c::video {
 
-Status write_png(const std::string& path, const RgbImage& image);
+// zlib's compression levels: 1 is the fastest that compresses, 9 the smallest files.
+inline constexpr int kPngFastest = 1;
+inline constexpr int kPngSmallest = 9;
+Status write_png(const std::string& path, const RgbImage& image, int level = 6);
 // Reads any image OpenImageIO knows as 8-bit RGB (alpha dropped).
 Status read_rgb(const std::string& path, RgbImage& image);
 // PSNR in dB over all samples of two images of one size (infinity when identical).
