@@ -161,11 +161,9 @@ int check_command(const std::vector<std::string>& argv) {
                         exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  const std::string format = args.value("--format").value_or("text");
-  if (format != "text" && format != "json") {
-    print_error("unknown format '" + format + "': use text or json");
-    return kUsage;
-  }
+  const auto chosen = format_option(args, {"text", "json"});
+  if (!chosen) return kUsage;
+  const std::string& format = *chosen;
   std::optional<uint64_t> max_errors = 3;
   if (!number_option(args, "--max-errors", 0, 1000000, max_errors)) return kUsage;
   Limits limits;

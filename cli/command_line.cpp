@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 
 #include "output.hpp"
@@ -39,6 +40,16 @@ bool open_input(const std::string& path, InputFile& input) {
     return false;
   }
   return true;
+}
+
+std::optional<std::string> format_option(const Args& args, std::vector<std::string> allowed) {
+  const std::string format = args.value("--format").value_or(allowed.front());
+  if (std::find(allowed.begin(), allowed.end(), format) != allowed.end()) return format;
+  std::string list;
+  for (size_t i = 0; i < allowed.size(); ++i)
+    list += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
+  print_error("unknown format '" + format + "': use " + list);
+  return std::nullopt;
 }
 
 bool number_option(const Args& args, const std::string& name, uint64_t min, uint64_t max,

@@ -31,6 +31,9 @@ std::optional<Args> read_command_line(const std::vector<std::string>& argv, cons
 // Opens (maps) an input file; false, with the error printed, when it cannot.
 bool open_input(const std::string& path, InputFile& input);
 
+// --format: one of `allowed` (the first is the default), or nullopt (printed) for another.
+std::optional<std::string> format_option(const Args& args, std::vector<std::string> allowed);
+
 // A decimal option in [min, max]; false, with the error printed, when it is not one. `out` is
 // left alone when the option is absent.
 bool number_option(const Args& args, const std::string& name, uint64_t min, uint64_t max,

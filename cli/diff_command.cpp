@@ -58,11 +58,9 @@ int diff_command(const std::vector<std::string>& argv) {
       exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  const std::string format = args.value("--format").value_or("text");
-  if (format != "text" && format != "json") {
-    print_error("unknown format '" + format + "': use text or json");
-    return kUsage;
-  }
+  const auto chosen = format_option(args, {"text", "json"});
+  if (!chosen) return kUsage;
+  const std::string& format = *chosen;
   std::optional<uint64_t> max_differences = 20;
   if (!number_option(args, "--max-differences", 0, UINT64_MAX, max_differences)) return kUsage;
 

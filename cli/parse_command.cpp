@@ -115,11 +115,11 @@ int parse_command(const std::vector<std::string>& argv) {
   if (!command_line) return exit;
   const Args& args = *command_line;
   const bool selecting = args.has("--select");
-  const std::string format = args.value("--format").value_or(selecting ? "text" : "json");
-  if (format != "json" && format != "ndjson" && format != "text") {
-    print_error("unknown format '" + format + "': use json, ndjson or text");
-    return kUsage;
-  }
+  const auto chosen =
+      format_option(args, selecting ? std::vector<std::string>{"text", "json", "ndjson"}
+                                    : std::vector<std::string>{"json", "ndjson", "text"});
+  if (!chosen) return kUsage;
+  const std::string& format = *chosen;
   std::vector<analyzer::SelectPattern> patterns;
   if (!read_patterns(args.values("--select"), patterns)) return kUsage;
   if (args.has("--compact") && (selecting || format != "json")) {

@@ -46,11 +46,9 @@ int stats_command(const std::vector<std::string>& argv) {
                         exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  const std::string format = args.value("--format").value_or("text");
-  if (format != "text" && format != "json" && format != "csv" && format != "html") {
-    print_error("unknown format '" + format + "': use text, json, csv or html");
-    return kUsage;
-  }
+  const auto chosen = format_option(args, {"text", "json", "csv", "html"});
+  if (!chosen) return kUsage;
+  const std::string& format = *chosen;
   if (args.has("--compact") && format != "json") {
     print_error("--compact goes with --format json");
     return kUsage;
