@@ -200,13 +200,16 @@ class StreamSide {
     return st;
   }
   // Reads the next unit; false at the end of the stream. `failure` is a framing failure or a
-  // failure inside the unit.
+  // failure inside the unit. units() counts the units the framing delimits: one whose framing
+  // failed (cut by the end of the file) is no unit of the stream.
   bool next(Status& failure) {
     recorder_.clear();
     if (!parser_.next(unit_, failure)) return false;
-    if (failure.ok()) failure = unit_.payload_status;
+    if (failure.ok()) {
+      failure = unit_.payload_status;
+      ++units_;
+    }
     recorder_.finish();
-    ++units_;
     return true;
   }
 
@@ -403,6 +406,17 @@ Status first_failure(const DiffResult& r) {
   return Status(std::move(e));
 }
 
+// The units a stream's framing delimits, counted at the depth of unit headers (fast).
+uint64_t framed_units(std::span<const uint8_t> file, const Limits& limits) {
+  StreamParser parser(file, ParseOptions{Depth::units, limits});
+  if (!parser.read_header().ok()) return 0;
+  SampleStreamV3cUnit unit;
+  Status framing;
+  uint64_t n = 0;
+  while (parser.next(unit, framing) && framing.ok()) ++n;
+  return n;
+}
+
 // Reads the next unit of a stream that has not ended; false when it has.
 bool advance(StreamSide& s, bool& ended, Status& failure) {
   if (ended) return false;
@@ -446,6 +460,11 @@ Status diff_streams(std::span<const uint8_t> a, std::span<const uint8_t> b,
     if (options.consumed) options.consumed(sa.position(), sb.position());
   }
   count_structures(sa, sb, result);
+  // A failure ends the comparison; each stream's own unit count still covers all of it.
+  if (!result.complete()) {
+    result.units_a = framed_units(a, options.limits);
+    result.units_b = framed_units(b, options.limits);
+  }
   return first_failure(result);
 }
 

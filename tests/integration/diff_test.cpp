@@ -474,6 +474,11 @@ TEST_F(diff_cli, UnparsableStreamExitsWith3AndStillReports) {
   EXPECT_EQ(j.at("units_compared"), 3);
   // Units 0 and 1 compared equal before the failure in unit 2.
   EXPECT_EQ(j.at("first_difference").at("unit"), 2);
+  // MANIFEST: s13 has 4 units; the cut one is no unit of B.
+  EXPECT_EQ(j.at("a").at("units"), 4);
+  EXPECT_EQ(j.at("b").at("units"), 2);
+  EXPECT_NE(text.out.find("(" + std::to_string(cut) + " bytes, 2 units)"), std::string::npos)
+      << text.out;
 }
 
 }  // namespace
