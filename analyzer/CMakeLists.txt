@@ -8,6 +8,7 @@ add_library(v3c_analyzer
   src/html_report.cpp
   src/patch_tracker.cpp
   src/stats_output.cpp
+  src/stats_tables.cpp
   src/stream_diff.cpp
   src/video_pictures.cpp)
 add_library(v3c::analyzer ALIAS v3c_analyzer)

@@ -2,6 +2,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "limit_options.hpp"
@@ -22,6 +25,10 @@ Options:
   --format text|json|csv|html
                              text tables (default), the JSON document (docs/stats.md), tidy
                              CSV (frame,component,bits), or a self-contained HTML report
+  --table NAME               text or CSV: only the table NAME, one of frame_components (the
+                             CSV's default), by_unit_type, units, by_nal_unit_type, tree,
+                             frames, groups, lods, pictures, patch_modes, tiles, submeshes
+  --csv-dir DIR              write every table as DIR/NAME.csv (instead of -o)
   -o, --output OUT           write to OUT instead of standard output
   --compact                  JSON: on one line
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
@@ -34,16 +41,16 @@ still reported).
 
 int stats_command(const std::vector<std::string>& argv) {
   int exit = kOk;
-  const auto command_line =
-      read_command_line(argv,
-                        {.name = "stats",
-                         .help = kHelp,
-                         .with_value = with_limit_options({"--format", "--output"}),
-                         .switches = {"--compact"},
-                         .inputs = 1,
-                         .required = {},
-                         .usage = "one input file"},
-                        exit);
+  const auto command_line = read_command_line(
+      argv,
+      {.name = "stats",
+       .help = kHelp,
+       .with_value = with_limit_options({"--format", "--output", "--table", "--csv-dir"}),
+       .switches = {"--compact"},
+       .inputs = 1,
+       .required = {},
+       .usage = "one input file"},
+      exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
   const auto chosen = format_option(args, {"text", "json", "csv", "html"});
@@ -53,10 +60,28 @@ int stats_command(const std::vector<std::string>& argv) {
     print_error("--compact goes with --format json");
     return kUsage;
   }
+  const auto& tables = analyzer::stats_table_names();
+  const auto table = args.value("--table");
+  if (table) {
+    if (format != "text" && format != "csv") {
+      print_error("--table goes with --format text or csv");
+      return kUsage;
+    }
+    if (std::find(tables.begin(), tables.end(), *table) == tables.end()) {
+      print_error("unknown table '" + *table + "' (see v3c stats --help)");
+      return kUsage;
+    }
+  }
+  const auto csv_dir = args.value("--csv-dir");
+  if (csv_dir && (table || args.has("--output") || args.has("--format"))) {
+    print_error("--csv-dir writes every table as CSV: it goes without --table, -o and --format");
+    return kUsage;
+  }
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
-  if (const int e = out.open(args.value("--output"), false, {&input}); e != kOk) return e;
+  if (!csv_dir)
+    if (const int e = out.open(args.value("--output"), false, {&input}); e != kOk) return e;
 
   Limits limits;
   if (!read_limits(args, limits)) return kUsage;
@@ -71,6 +96,21 @@ int stats_command(const std::vector<std::string>& argv) {
   for (const std::string& e : result.errors) print_error(e);
   if (!result.fatal.ok()) print_error(result.fatal);
 
+  const int verdict = result.fatal.ok() && result.errors.empty() ? kOk : kInvalid;
+  if (csv_dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(*csv_dir, ec);
+    for (const std::string& name : tables) {
+      Output file;
+      const std::string path = (std::filesystem::path(*csv_dir) / (name + ".csv")).string();
+      if (const int e = file.open(path, false, {&input}); e != kOk) return e;
+      (void)analyzer::stats_csv_table(allocation, name, [&](std::string_view piece) {
+        (void)std::fwrite(piece.data(), 1, piece.size(), file.file());
+      });
+      if (!file.commit()) return kIo;
+    }
+    return verdict;
+  }
   if (format == "json") {
     if (!analyzer::write_stats_json(allocation, input.path(), out.file(), args.has("--compact")) ||
         !out.commit()) {
@@ -84,8 +124,17 @@ int stats_command(const std::vector<std::string>& argv) {
   const analyzer::TextOut put = [&](std::string_view piece) {
     written = std::fwrite(piece.data(), 1, piece.size(), out.file()) == piece.size() && written;
   };
-  if (format == "text") {
+  if (table && format == "text") {
+    (void)analyzer::stats_text_table(allocation, *table, put);
+  } else if (table) {
+    (void)analyzer::stats_csv_table(allocation, *table, put);
+  } else if (format == "text") {
     analyzer::stats_text(allocation, input.path(), put);
+    // The tables the summary above does not show.
+    for (const char* name : {"lods", "patch_modes", "tiles", "submeshes", "pictures"}) {
+      put("\n");
+      (void)analyzer::stats_text_table(allocation, name, put);
+    }
   } else if (format == "csv") {
     analyzer::stats_csv(allocation, put);
   } else {

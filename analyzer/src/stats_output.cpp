@@ -341,6 +341,66 @@ bool write_stats_json(const BitAllocation& a, const std::string& file_name, std:
   return flush() && ok;
 }
 
+const std::vector<std::string>& stats_table_names() {
+  static const std::vector<std::string> names = {
+      "frame_components", "by_unit_type", "units",    "by_nal_unit_type", "tree",  "frames",
+      "groups",           "lods",         "pictures", "patch_modes",      "tiles", "submeshes"};
+  return names;
+}
+
+namespace {
+
+void tree_rows(const Json& node, const std::string& parent,
+               const std::function<void(const Json&)>& put) {
+  const std::string path = parent.empty() ? node.at("name").get<std::string>()
+                                          : parent + "/" + node.at("name").get<std::string>();
+  put(Json{{"path", path},
+           {"kind", node.at("kind")},
+           {"count", node.at("count")},
+           {"bits", node.at("bits")}});
+  if (node.contains("children"))
+    for (const Json& child : node.at("children")) tree_rows(child, path, put);
+}
+
+}  // namespace
+
+bool stats_rows(const BitAllocation& a, std::string_view table,
+                const std::function<void(const Json&)>& put) {
+  const auto present = a.components_present();
+  if (table == "units") {
+    for (const UnitStats& u : a.units()) put(unit_row(u));
+  } else if (table == "frames") {
+    for (const FrameStats& f : a.frames()) put(frame_row(f, present));
+  } else if (table == "groups") {
+    a.for_each_group([&](const GroupStats& g) { put(group_row(g, present)); });
+  } else if (table == "pictures") {
+    for (const PictureStats& p : a.pictures()) put(picture_row(p));
+  } else if (table == "frame_components") {
+    for (const FrameStats& f : a.frames())
+      for (size_t c = 0; c < kComponents; ++c)
+        if (present[c])
+          put(Json{{"frame", f.frame},
+                   {"component", to_string(static_cast<Component>(c))},
+                   {"bits", f.bits[c]}});
+  } else {
+    const auto& names = stats_table_names();
+    if (std::find(names.begin(), names.end(), table) == names.end()) return false;
+    const Json head = stats_json(a, std::string(), false);
+    if (table == "tree") {
+      tree_rows(head.at("tree"), "", put);
+    } else if (table == "by_unit_type") {
+      for (const auto& [type, v] : head.at("by_unit_type").items()) {
+        Json row{{"unit_type", type}};
+        for (const auto& [k, x] : v.items()) row[k] = x;
+        put(row);
+      }
+    } else {
+      for (const Json& row : head.at(std::string(table))) put(row);
+    }
+  }
+  return true;
+}
+
 void stats_csv(const BitAllocation& a, const TextOut& put) {
   std::string out = "frame,component,bits\n";
   const auto present = a.components_present();

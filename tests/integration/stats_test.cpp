@@ -428,6 +428,70 @@ TEST(Stats, CliFormats) {
   fs::remove_all(dir);
 }
 
+// Every table of the JSON document as CSV (--csv-dir, --table) and in the text: as many rows as
+// the JSON has, and bits that add up to the file's size.
+TEST(Stats, EveryTableAsCsvAndText) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path stream =
+      test::streams_dir() / "vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc";
+  const fs::path dir =
+      fs::temp_directory_path() / ("v3c_stats_tables_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string cli = std::string(V3C_CLI_PATH) + " stats " + stream.string();
+  ASSERT_EQ(std::system((cli + " --csv-dir " + dir.string()).c_str()), 0);
+  const Json j = analyze(stream).json;
+  const auto read_csv = [&](const std::string& table) {
+    std::ifstream in(dir / (table + ".csv"));
+    std::vector<std::vector<std::string>> rows;
+    for (std::string line; std::getline(in, line);) {
+      std::vector<std::string> fields;
+      std::istringstream cells(line);
+      for (std::string f; std::getline(cells, f, ',');) fields.push_back(f);
+      rows.push_back(fields);
+    }
+    return rows;
+  };
+  const auto column_sum = [](const std::vector<std::vector<std::string>>& rows,
+                             const std::string& name) {
+    const auto& header = rows.at(0);
+    const size_t k =
+        static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+    uint64_t sum = 0;
+    for (size_t r = 1; r < rows.size(); ++r) sum += std::stoull(rows[r].at(k));
+    return sum;
+  };
+  for (const char* table : {"units", "by_nal_unit_type", "frames", "groups", "lods", "pictures",
+                            "patch_modes", "tiles", "submeshes"}) {
+    EXPECT_EQ(read_csv(table).size(), 1 + j.at(table).size()) << table;
+  }
+  const uint64_t file_bits = 8 * fs::file_size(stream);
+  const uint64_t header_bits = j.at("sample_stream_header_bits");
+  EXPECT_EQ(read_csv("by_unit_type").size(), 1 + j.at("by_unit_type").size());
+  EXPECT_EQ(column_sum(read_csv("by_unit_type"), "bits") + header_bits, file_bits);
+  EXPECT_EQ(column_sum(read_csv("units"), "bits") + header_bits, file_bits);
+  EXPECT_EQ(
+      column_sum(read_csv("frame_components"), "bits") + j.at("non_frame_bits").get<uint64_t>(),
+      file_bits);
+  const auto tree = read_csv("tree");
+  EXPECT_EQ(tree.at(1).at(0), "file");
+  EXPECT_EQ(std::stoull(tree.at(1).at(3)), file_bits);
+  // --table gives one of them; the text has every table the JSON has.
+  const std::string tiles = cli + " --format csv --table tiles -o " + (dir / "t.csv").string();
+  ASSERT_EQ(std::system(tiles.c_str()), 0);
+  std::ifstream t(dir / "t.csv"), c(dir / "tiles.csv");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(t), {}),
+            std::string(std::istreambuf_iterator<char>(c), {}));
+  const std::string text_command = cli + " -o " + (dir / "s.txt").string();
+  ASSERT_EQ(std::system(text_command.c_str()), 0);
+  std::ifstream in(dir / "s.txt");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* table :
+       {"\nlods\n", "\npatch_modes\n", "\ntiles\n", "\nsubmeshes\n", "\npictures\n"})
+    EXPECT_NE(text.find(table), std::string::npos) << table;
+  EXPECT_NE(std::system((cli + " --table nope --format csv > /dev/null 2>&1").c_str()), 0);
+  fs::remove_all(dir);
+}
+
 // A NAL unit whose RBSP failed to parse keeps its structure up to the failure: here an ASPS
 // whose asps_log2_max_atlas_frame_order_cnt_lsb_minus4 is 120 (the check allows 0..12). The
 // patch tracker took it and shifted by 124 bits (undefined; UBSan stops this test on it). Found

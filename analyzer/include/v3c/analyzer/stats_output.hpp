@@ -47,6 +47,19 @@ using TextOut = std::function<void(std::string_view)>;
 // One row per frame and component: frame,component,bits.
 void stats_csv(const BitAllocation& a, const TextOut& out);
 std::string stats_csv(const BitAllocation& a);
+// The tables of the JSON document by name, row by row: units, frames, groups and pictures as
+// they are written (memory: one row), the others from the document. "frame_components" is the
+// CSV's default (frame, component, bits); "tree" is the roll-up, one row per node with its
+// path. False for a name that is none of stats_table_names().
+const std::vector<std::string>& stats_table_names();
+bool stats_rows(const BitAllocation& a, std::string_view table,
+                const std::function<void(const nlohmann::ordered_json&)>& put);
+// One table as CSV: a header row of the columns (nested members as parent.member), then a row
+// per row of the table. False for an unknown table.
+bool stats_csv_table(const BitAllocation& a, std::string_view table, const TextOut& out);
+// One table as aligned text, under its name.
+bool stats_text_table(const BitAllocation& a, std::string_view table, const TextOut& out);
+
 // Tables for a terminal.
 void stats_text(const BitAllocation& a, const std::string& file_name, const TextOut& out);
 std::string stats_text(const BitAllocation& a, const std::string& file_name);
