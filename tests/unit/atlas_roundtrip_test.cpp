@@ -2,6 +2,8 @@
 // NAL units of a V3C_AD unit (emulation prevention and parameter-set activation included).
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 
 #include "v3c/parser/stream_writer.hpp"
@@ -130,56 +132,14 @@ AtlasFrameParameterSet vdmc_afps() {
   return f;
 }
 
-NalUnit parsed_nal(uint8_t type, NalUnitRbsp rbsp) {
-  NalUnit n;
-  n.header.nal_unit_type = type;
-  n.rbsp_parsed = true;
-  n.structure = std::move(rbsp);
-  return n;
-}
+using test::parsed_nal;
 
-// Writes the unit (sizes measured), reads it back, writes the copy: same bytes.
+// Writes the unit (sizes measured), reads it back, writes the copy: same bytes; `stats` gets
+// the first Writer's events.
 SampleStreamV3cUnit round_trip_unit(V3cUnit u, StatsSink* stats = nullptr) {
-  SampleStreamV3cHeader h;
-  h.ssvh_unit_size_precision_bytes_minus1 = 3;
-  static std::deque<std::vector<uint8_t>> keep;
-  ParameterSetStore write_sets;
-  UnitContext write_ctx;
-  write_ctx.parameter_sets = &write_sets;
-  SampleStreamV3cUnit s;
-  s.unit = std::move(u);
-  {
-    ParameterSetStore size_sets;
-    const Status fs = finalize_sizes(s, &size_sets);
-    EXPECT_TRUE(fs.ok()) << fs.describe();
-  }
-  BitWriter bw;
-  Writer w(&bw, 0, stats);
-  const Status ws = sample_stream_v3c_unit(w, s, h, write_ctx);
-  EXPECT_TRUE(ws.ok()) << ws.describe();
-  const auto& bytes = keep.emplace_back(bw.take());
-
-  BitReader br(bytes);
-  PositionMap map;
-  DiagnosticCollector diags;
-  Reader r(br, map, &diags);
-  ParameterSetStore read_sets;
-  UnitContext read_ctx;
-  read_ctx.parameter_sets = &read_sets;
-  SampleStreamV3cUnit back;
-  EXPECT_TRUE(sample_stream_v3c_unit(r, back, h, read_ctx).ok());
-  EXPECT_TRUE(back.payload_status.ok()) << back.payload_status.describe();
-  EXPECT_EQ(br.bits_left(), 0u);
-  for (const auto& d : diags.kept()) ADD_FAILURE() << d.code << " " << d.path << ": " << d.message;
-
-  ParameterSetStore again_sets;
-  UnitContext again_ctx;
-  again_ctx.parameter_sets = &again_sets;
-  BitWriter bw2;
-  Writer w2(&bw2);
-  EXPECT_TRUE(sample_stream_v3c_unit(w2, back, h, again_ctx).ok());
-  EXPECT_EQ(bw2.buffer(), bytes);
-  return back;
+  test::UnitRoundTrip how;
+  how.write_sink = stats;
+  return test::round_trip_unit(std::move(u), how);
 }
 
 TEST(AtlasRoundTrip, VdmcParameterSetsAndATileHeader) {

@@ -2,6 +2,8 @@
 // optional part through Writer, Reader and Writer again in a V3C_BMD unit, and bad input.
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 #include <string>
 #include <utility>
@@ -224,14 +226,7 @@ BaseMeshSeiRbsp prefix_sei() {
   return s;
 }
 
-NalUnit parsed_nal(uint8_t type, NalUnitRbsp rbsp) {
-  NalUnit n;
-  n.header.nal_unit_type = type;
-  n.header.nal_temporal_id_plus1 = 1;
-  n.rbsp_parsed = true;
-  n.structure = std::move(rbsp);
-  return n;
-}
+using test::parsed_nal;
 
 // Records the attributes visitors emit, in order, as "key=value".
 class AttributeRecorder final : public Sink {
@@ -247,56 +242,15 @@ class AttributeRecorder final : public Sink {
   std::vector<Diagnostic> diags;
 };
 
-// Writes the unit (sizes measured), reads it back, writes the copy: same bytes.
+// Writes the unit (sizes measured), reads it back, writes the copy: same bytes. Findings inside
+// the mesh-codec payload belong to its own tests, and the time code is kept as bytes by design.
 SampleStreamV3cUnit round_trip_unit(V3cUnit u, AttributeRecorder* rec = nullptr) {
-  SampleStreamV3cHeader h;
-  h.ssvh_unit_size_precision_bytes_minus1 = 3;
-  static std::deque<std::vector<uint8_t>> keep;
-  SampleStreamV3cUnit s;
-  s.unit = std::move(u);
-  {
-    ParameterSetStore size_sets;
-    const Status fs = finalize_sizes(s, &size_sets);
-    EXPECT_TRUE(fs.ok()) << fs.describe();
-  }
-  ParameterSetStore write_sets;
-  UnitContext write_ctx;
-  write_ctx.parameter_sets = &write_sets;
-  BitWriter bw;
-  Writer w(&bw);
-  const Status ws = sample_stream_v3c_unit(w, s, h, write_ctx);
-  EXPECT_TRUE(ws.ok()) << ws.describe();
-  const auto& bytes = keep.emplace_back(bw.take());
-
-  BitReader br(bytes);
-  PositionMap map;
-  AttributeRecorder local;
-  AttributeRecorder& r_sink = rec ? *rec : local;
-  Reader r(br, map, &r_sink);
-  ParameterSetStore read_sets;
-  UnitContext read_ctx;
-  read_ctx.parameter_sets = &read_sets;
-  SampleStreamV3cUnit back;
-  EXPECT_TRUE(sample_stream_v3c_unit(r, back, h, read_ctx).ok());
-  EXPECT_TRUE(back.payload_status.ok()) << back.payload_status.describe();
-  EXPECT_EQ(br.bits_left(), 0u);
-  for (const auto& d : r_sink.diags) {
-    // Findings inside the mesh-codec payload belong to its own tests; the time code is kept as
-    // bytes by design.
-    if (d.path.find("base_mesh_submesh_data_unit_intra") != std::string::npos) continue;
-    if (d.code == "sei-payload-not-parsed") continue;
-    ADD_FAILURE() << d.code << " " << d.path << ": " << d.message;
-  }
-
-  ParameterSetStore again_sets;
-  UnitContext again_ctx;
-  again_ctx.parameter_sets = &again_sets;
-  BitWriter bw2;
-  Writer w2(&bw2);
-  const Status ws2 = sample_stream_v3c_unit(w2, back, h, again_ctx);
-  EXPECT_TRUE(ws2.ok()) << ws2.describe();
-  EXPECT_EQ(bw2.buffer(), bytes);
-  return back;
+  return test::round_trip_unit(std::move(u),
+                               {.read_sink = rec, .expected = [](const Diagnostic& d) {
+                                  return d.path.find("base_mesh_submesh_data_unit_intra") !=
+                                             std::string::npos ||
+                                         d.code == "sei-payload-not-parsed";
+                                }});
 }
 
 V3cUnit bmd_unit() {

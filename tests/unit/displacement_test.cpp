@@ -3,6 +3,8 @@
 // included, the Measurer agreeing), parameter-set activation by id, and bad input.
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 #include <map>
 #include <string>
@@ -47,11 +49,7 @@ std::vector<uint8_t> write(const Unit& u, DisplacementParameterSets& sets, Sink*
   return bw.take();
 }
 
-// A structure read keeps views into its buffer: the buffers live as long as the test program.
-std::vector<uint8_t>& keep(std::vector<uint8_t> bytes) {
-  static std::deque<std::vector<uint8_t>> buffers;
-  return buffers.emplace_back(std::move(bytes));
-}
+using test::keep;
 
 Status read(const std::vector<uint8_t>& bytes, unsigned type, DisplacementRbsp& out,
             DisplacementParameterSets& sets, Sink* sink = nullptr) {

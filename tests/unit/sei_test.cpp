@@ -5,6 +5,8 @@
 // diagnostics; and the SEI NAL units of the external streams, rewritten byte for byte.
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 #include <iostream>
 #include <limits>
@@ -49,12 +51,7 @@ std::vector<uint8_t> write(const SeiRbsp& s, const SeiContext& ctx) {
   return bw.take();
 }
 
-// The buffers read back: a structure read keeps views into them (its Bytes), so they live as
-// long as the test program.
-const std::vector<uint8_t>& keep(std::vector<uint8_t> bytes) {
-  static std::deque<std::vector<uint8_t>> buffers;
-  return buffers.emplace_back(std::move(bytes));
-}
+using test::keep;
 
 struct ReadBack {
   SeiRbsp rbsp;

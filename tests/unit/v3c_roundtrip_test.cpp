@@ -2,6 +2,8 @@
 // of every field included, and the Measurer agrees with the Writer.
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 
 #include "v3c/parser/stream_writer.hpp"
@@ -11,41 +13,9 @@
 namespace v3c {
 namespace {
 
-template <class S, class D>
-std::vector<uint8_t> write(const S& s, D desc) {
-  BitWriter bw;
-  Writer w(&bw);
-  const Status st = desc(w, s);
-  EXPECT_TRUE(st.ok()) << st.describe();
-  Measurer m;
-  EXPECT_TRUE(desc(m, s).ok());
-  EXPECT_EQ(m.bits(), bw.position());
-  return bw.take();
-}
-
-// The buffers read back: a structure read keeps views into them (its Bytes), so they live as
-// long as the test program.
-std::vector<uint8_t>& keep(std::vector<uint8_t> bytes) {
-  static std::deque<std::vector<uint8_t>> buffers;
-  return buffers.emplace_back(std::move(bytes));
-}
-
-// Writes s, reads it back with no diagnostic of severity error, writes the copy: same bytes.
-template <class S, class D>
-S round_trip(const S& s, D desc) {
-  const auto& bytes = keep(write(s, desc));
-  BitReader br(bytes);
-  PositionMap map;
-  DiagnosticCollector diags;
-  Reader r(br, map, &diags);
-  S back;
-  const Status st = desc(r, back);
-  EXPECT_TRUE(st.ok()) << st.describe();
-  EXPECT_EQ(br.bits_left(), 0u);
-  EXPECT_EQ(diags.count(Severity::error), 0u);
-  EXPECT_EQ(write(back, desc), bytes);
-  return back;
-}
+using test::keep;
+using test::round_trip;
+using test::write;
 
 SampleStreamV3cUnit unit_of(const V3cUnit& u) {
   SampleStreamV3cUnit s;

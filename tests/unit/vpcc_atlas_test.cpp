@@ -4,6 +4,8 @@
 // tiles; and the failures of a truncated patch and of a reserved patch mode, at their place.
 #include <gtest/gtest.h>
 
+#include "support/round_trip.hpp"
+
 #include <deque>
 #include <limits>
 #include <string>
@@ -18,48 +20,15 @@ namespace {
 constexpr uint32_t kMaxUe = 0xFFFFFFFEu;  // the largest ue(v) the Writer codes
 constexpr int32_t kMaxSe = std::numeric_limits<int32_t>::max();
 
-template <class S, class D>
-std::vector<uint8_t> write(const S& s, D desc) {
-  BitWriter bw;
-  Writer w(&bw);
-  const Status st = desc(w, s);
-  EXPECT_TRUE(st.ok()) << st.describe();
-  Measurer m;
-  EXPECT_TRUE(desc(m, s).ok());
-  EXPECT_EQ(m.bits(), bw.position());
-  return bw.take();
-}
+using test::keep;
+using test::read_failure;
+using test::write;
 
-// A structure read keeps no views into its buffer here, but keep the buffers alive anyway.
-std::vector<uint8_t>& keep(std::vector<uint8_t> bytes) {
-  static std::deque<std::vector<uint8_t>> buffers;
-  return buffers.emplace_back(std::move(bytes));
-}
-
-// Writes s, reads it back into `back` with no error diagnostic, writes that again: same bytes.
+// Writes s, reads it back into `back`, writes that again: same bytes (a structure may end
+// mid-byte: up to 7 bits of padding are left unread).
 template <class S, class D>
 S round_trip(const S& s, D desc, S back = S{}) {
-  const auto& bytes = keep(write(s, desc));
-  BitReader br(bytes);
-  PositionMap map;
-  DiagnosticCollector diags;
-  Reader r(br, map, &diags);
-  const Status st = desc(r, back);
-  EXPECT_TRUE(st.ok()) << st.describe();
-  EXPECT_LT(br.bits_left(), 8u);  // at most the padding of a structure that ends mid-byte
-  EXPECT_EQ(diags.count(Severity::error), 0u);
-  EXPECT_EQ(write(back, desc), bytes);
-  return back;
-}
-
-// Reads bytes that shall fail; returns the failure.
-template <class S, class D>
-Status read_failure(const std::vector<uint8_t>& bytes, D desc) {
-  BitReader br(bytes);
-  PositionMap map;
-  Reader r(br, map);
-  S back;
-  return desc(r, back);
+  return test::round_trip(s, desc, std::move(back), 7);
 }
 
 struct Recorder final : Sink {
