@@ -12,6 +12,18 @@ add_library(v3c_analyzer
   src/stream_diff.cpp
   src/video_pictures.cpp)
 add_library(v3c::analyzer ALIAS v3c_analyzer)
+# The HTML report's stylesheet and script, compiled in from their own files.
+set(V3C_REPORT_ASSETS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp
+    "-DNAMES=kCss\;kJs" "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css\;${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.js"
+    -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  DEPENDS ${V3C_REPORT_ASSETS} ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  COMMENT "Embedding the HTML report's CSS and JavaScript")
+target_sources(v3c_analyzer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/report_assets.hpp)
+target_include_directories(v3c_analyzer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_target_properties(v3c_analyzer PROPERTIES EXPORT_NAME analyzer OUTPUT_NAME v3c_analyzer)
 target_include_directories(v3c_analyzer PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
