@@ -103,6 +103,17 @@ int Output::open(const std::optional<std::string>& path, bool binary,
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::string pattern = (parent / ("." + target_.filename().string() + ".v3c-XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
+  if (fd < 0 && exists && (errno == EACCES || errno == EROFS) &&
+      ::access(path->c_str(), W_OK) == 0) {
+    // A writable file in a directory we may not write to: written in place, as it must be.
+    file_ = std::fopen(path->c_str(), binary ? "wb" : "w");
+    if (!file_) {
+      print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
+      return kIo;
+    }
+    owned_ = true;
+    return kOk;
+  }
   if (fd < 0) {
     print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
     return kIo;

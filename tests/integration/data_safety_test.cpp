@@ -8,6 +8,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -176,6 +177,29 @@ TEST_F(DataSafety, AnOutputReplacedKeepsItsPermissionsAndItsLinks) {
   const mode_t mask = ::umask(0);
   ::umask(mask);
   EXPECT_EQ(st.st_mode & 07777, 0666u & ~mask);
+}
+
+// A writable file in a directory the user may not write to cannot be replaced by a rename: it is
+// written in place. Run as the user nobody, for whom the permissions hold (root passes them).
+TEST_F(DataSafety, AWritableFileInAReadOnlyDirectoryIsWrittenInPlace) {
+  if (::geteuid() != 0 || std::system("command -v su > /dev/null && id nobody > /dev/null") != 0)
+    GTEST_SKIP() << "needs root and su to run as nobody";
+  const fs::path ro = dir_ / "ro";
+  fs::create_directories(ro);
+  const fs::path target = ro / "out.json";
+  { std::ofstream(target) << "old"; }
+  fs::permissions(target, fs::perms::all & ~fs::perms::others_exec & ~fs::perms::group_exec &
+                              ~fs::perms::owner_exec);
+  fs::permissions(ro, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                          fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(dir_, fs::perms::others_exec, fs::perm_options::add);
+  const fs::path example_copy = dir_ / "in.v3c";
+  fs::copy_file(example(), example_copy);
+  fs::permissions(example_copy, fs::perms::others_read, fs::perm_options::add);
+  const std::string cmd = "su nobody -s /bin/sh -c '" + std::string(V3C_CLI_PATH) + " rewrite " +
+                          example_copy.string() + " -o " + target.string() + "'";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << cmd;
+  EXPECT_EQ(slurp(target), slurp(example()));
 }
 
 TEST_F(DataSafety, AWriteErrorIsAnInputOutputErrorNamingTheFile) {
