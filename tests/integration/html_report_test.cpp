@@ -900,6 +900,23 @@ TEST_F(html_report_browser, RealStream) {
     EXPECT_EQ(table_rows(dom, id), want) << id;
   }
   EXPECT_EQ(table_rows(dom, "lifespans"), rows(d["patch_coherence"]["lifespans"]));
+
+  // One colour per component in every chart: a unit type's treemap box has the colour of its
+  // component's bars.
+  std::set<std::string> bar_fills, unit_type_fills;
+  for (const auto& rect : tags(dom, "rect"))
+    if (has_class(rect, "bar-seg")) bar_fills.insert(rect.at("fill"));
+  for (const auto& rect : tags(treemap, "rect"))
+    if (rect.count("data-kind") && rect.at("data-kind") == "unit_type" && rect.count("fill"))
+      unit_type_fills.insert(rect.at("fill"));
+  EXPECT_EQ(bar_fills.size(), 4u);  // atlas, base mesh, geometry and attribute video
+  for (const std::string& fill : bar_fills) EXPECT_TRUE(unit_type_fills.count(fill)) << fill;
+  // Occupancy as a percentage (s3's patches cover their frames: 1.0 in the JSON), and long
+  // column names that may break after an underscore.
+  const std::string frames = element(dom, "<table id=\"table-frames\"", "</table>");
+  EXPECT_EQ(d["frames"][0]["occupancy"], 1.0);
+  EXPECT_NE(frames.find("<td class=\"num\">100.0%</td>"), std::string::npos);
+  EXPECT_NE(frames.find("carried_<wbr>patches"), std::string::npos);
 }
 
 }  // namespace

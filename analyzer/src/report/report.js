@@ -84,6 +84,17 @@
   var PALETTE = new Map([['atlas', '#4e79a7'], ['common_atlas', '#76b7b2'], ['base_mesh', '#f28e2b'],
     ['displacement', '#edc948'], ['occupancy_video', '#59a14f'], ['geometry_video', '#e15759'],
     ['attribute_video', '#b07aa1'], ['packed_video', '#9c755f']]);
+  var UNIT_COMPONENT = {V3C_AD: 'atlas', V3C_CAD: 'common_atlas', V3C_BMD: 'base_mesh',
+    V3C_ADD: 'displacement', V3C_OVD: 'occupancy_video', V3C_GVD: 'geometry_video',
+    V3C_AVD: 'attribute_video', V3C_PVD: 'packed_video'};
+  function hueOf(hex) {
+    var r = parseInt(hex.slice(1, 3), 16) / 255, g = parseInt(hex.slice(3, 5), 16) / 255,
+      b = parseInt(hex.slice(5, 7), 16) / 255;
+    var max = Math.max(r, g, b), min = Math.min(r, g, b), d = max - min;
+    if (d === 0) return 0;
+    var hue = max === r ? (g - b) / d + (g < b ? 6 : 0) : max === g ? (b - r) / d + 2 : (r - g) / d + 4;
+    return hue * 60;
+  }
   var EXTRA = ['#ff9da7', '#bab0ac', '#86bcb6', '#d37295', '#a0cbe8', '#8cd17d', '#499894'];
 
   function componentList() {
@@ -222,11 +233,17 @@
     svg.setAttribute('viewBox', '0 0 ' + W + ' ' + H);
     var crumbs = doc.getElementById('treemap-path');
     var root = prepTree(data.tree, null);
-    root.children.forEach(function (c, i) { setHue(c, (205 + i * 137.508) % 360); });
+    /* A unit type's boxes take the colour of its component in the bar chart. */
+    root.children.forEach(function (c, i) {
+      var fill = PALETTE.get(UNIT_COMPONENT[c.name]);
+      c.fill = fill;
+      setHue(c, fill ? hueOf(fill) : (205 + i * 137.508) % 360);
+    });
     var current = root;
 
     function zoom(n) { if (n && n !== current) { current = n; render(); } }
     function color(n, rel) {
+      if (rel === 1 && n.fill) return n.fill;
       return 'hsl(' + r2(n.hue) + ', 52%, ' + Math.min(93, 60 + 8 * (rel - 1)) + '%)';
     }
     function label(n, x, y, w, hh, header) {
@@ -352,7 +369,8 @@
         if (isNum(v)) any = true;
         return v === null || v === undefined || isNum(v);
       });
-      return {key: k, label: columnLabel(k), numeric: numeric && any};
+      return {key: k, label: columnLabel(k), numeric: numeric && any,
+        fraction: /(^|\.)(texture_)?occupancy$/.test(k)};
     });
     var bi = keys.indexOf('bits');
     if (bi >= 0 && cols[bi].numeric && total > 0) {
@@ -374,7 +392,12 @@
     var state = {col: -1, desc: false, limit: LIMIT};
     var ths = cols.map(function (c, ci) {
       var th = h('th', {scope: 'col', tabindex: 0, 'aria-sort': 'none', 'data-col': c.share ? '%' : c.key,
-        title: 'click to sort' + (c.key && c.key !== c.label ? ' (' + c.key + ')' : '')}, c.label);
+        title: 'click to sort' + (c.key && c.key !== c.label ? ' (' + c.key + ')' : '')});
+      /* A long name may break after its underscores and dots, so that wide tables fit. */
+      c.label.split(/(?<=[_.])/).forEach(function (part, k) {
+        if (k > 0) th.appendChild(doc.createElement('wbr'));
+        th.appendChild(doc.createTextNode(part));
+      });
       if (c.numeric) th.className = 'num';
       th.addEventListener('click', function () { sortBy(ci); });
       th.addEventListener('keydown', function (ev) {
@@ -405,7 +428,8 @@
         var tr = doc.createElement('tr'), vals = recs[i].vals;
         for (var ci = 0; ci < cols.length; ci++) {
           var v = vals[ci], td = doc.createElement('td');
-          td.textContent = cols[ci].share ? (isNum(v) ? pct(v, 100) : '') : isNum(v) ? group(v) : str(v);
+          td.textContent = cols[ci].share ? (isNum(v) ? pct(v, 100) : '') :
+            cols[ci].fraction ? (isNum(v) ? pct(v, 1) : '') : isNum(v) ? group(v) : str(v);
           if (cols[ci].numeric) td.className = 'num';
           tr.appendChild(td);
         }
