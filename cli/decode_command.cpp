@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,7 @@ struct UnitWriter {
   unsigned map_base = 0;  // vuh_map_index
   bool progress = false;
   uint64_t unit_index = 0;
+  uint64_t pictures = 0, pngs = 0;
   nlohmann::ordered_json* hashes = nullptr;
   Output yuv;
   bool yuv_open = false;
@@ -133,7 +135,9 @@ struct UnitWriter {
                                                     p.index / interleaved_maps);
       if (auto same = same_file_as_input(path, {input})) return io_error(*same);
       png->push(path, std::move(rgb));
+      ++pngs;
     }
+    ++pictures;
     if (progress) fmt::print(stderr, "\rv3c: unit {}: {} pictures", unit_index, p.index + 1);
     return true;
   }
@@ -198,6 +202,8 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  uint64_t video_units = 0, pictures = 0, png_files = 0;
   PngQueue pngs(0, static_cast<int>(*png_level));
 
   StreamParser parser(
@@ -254,6 +260,9 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.hashes = args.has("--hashes") ? &hashes : nullptr;
     Status st = video::decode_unit(
         unit.unit, [&](const video::Picture& p) { return writer.picture(p); }, options);
+    ++video_units;
+    pictures += writer.pictures;
+    png_files += writer.pngs;
     if (progress) fmt::print(stderr, "\n");
     if (!writer.finish()) writer.error = Status(Error{"cannot write " + writer.yuv.name(), {}, 0});
     if (!writer.error.ok()) {
@@ -279,6 +288,12 @@ int decode_command(const std::vector<std::string>& argv) {
     fmt::print(out.file(), "{}\n", hashes.dump(2));
     if (!out.commit()) return kIo;
   }
+  // One line of summary where no progress was shown (standard error is not a terminal).
+  if (!progress)
+    fmt::print(stderr, "v3c: decoded {} pictures of {} video units ({} PNG files) in {:.2f} s{}\n",
+               pictures, video_units, png_files,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               failed ? fmt::format(", {} failed", failed) : "");
   if (code != kOk) return code;
   return failed > 0 ? kInvalid : kOk;
 }
