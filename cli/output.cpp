@@ -53,6 +53,16 @@ const std::string& Output::last_opened() { return last_opened_name(); }
 
 Output::~Output() { discard(); }
 
+int Output::open_in_place(const std::string& path, bool binary) {
+  file_ = std::fopen(path.c_str(), binary ? "wb" : "w");
+  if (!file_) {
+    print_error(fmt::format("cannot write {}: {}", path, std::strerror(errno)));
+    return kIo;
+  }
+  owned_ = true;
+  return kOk;
+}
+
 int Output::open(const std::optional<std::string>& path, bool binary,
                  std::initializer_list<const InputFile*> inputs) {
   if (!path || *path == "-") {
@@ -83,15 +93,7 @@ int Output::open(const std::optional<std::string>& path, bool binary,
       return kIo;
     }
   }
-  if (exists && !S_ISREG(st.st_mode)) {  // a device or a pipe: no rename onto it
-    file_ = std::fopen(path->c_str(), binary ? "wb" : "w");
-    if (!file_) {
-      print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
-      return kIo;
-    }
-    owned_ = true;
-    return kOk;
-  }
+  if (exists && !S_ISREG(st.st_mode)) return open_in_place(*path, binary);  // a device, a pipe
   // A symlink is followed: the file it names is replaced, the link stays.
   target_ = *path;
   if (exists) {
@@ -103,17 +105,9 @@ int Output::open(const std::optional<std::string>& path, bool binary,
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   std::string pattern = (parent / ("." + target_.filename().string() + ".v3c-XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
-  if (fd < 0 && exists && (errno == EACCES || errno == EROFS) &&
-      ::access(path->c_str(), W_OK) == 0) {
-    // A writable file in a directory we may not write to: written in place, as it must be.
-    file_ = std::fopen(path->c_str(), binary ? "wb" : "w");
-    if (!file_) {
-      print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
-      return kIo;
-    }
-    owned_ = true;
-    return kOk;
-  }
+  // A writable file in a directory we may not write to: written in place, as it must be.
+  if (fd < 0 && exists && (errno == EACCES || errno == EROFS) && ::access(path->c_str(), W_OK) == 0)
+    return open_in_place(*path, binary);
   if (fd < 0) {
     print_error(fmt::format("cannot write {}: {}", *path, std::strerror(errno)));
     return kIo;

@@ -44,6 +44,7 @@ class Output {
   static const std::string& last_opened();
 
  private:
+  int open_in_place(const std::string& path, bool binary);  // no temporary file
   std::FILE* file_ = nullptr;
   bool owned_ = false;
   std::string name_;
