@@ -13,8 +13,7 @@ bool write_png(const char* path, uint32_t width, uint32_t height, const uint8_t*
     *error = "cannot create a PNG writer: " + OIIO::geterror();
     return false;
   }
-  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3,
-                       OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", level);
   if (!out->open(path, spec)) {
     *error = "cannot open: " + out->geterror();

@@ -87,8 +87,8 @@ Status write_png(const std::string& path, const RgbImage& image, int level) {
     return fail(path, "the image has not width x height x 3 samples");
   std::string error;
   if (level < 0 || level > 9) return fail(path, "a PNG compression level is 0 to 9");
-  if (!loaded.module->write_png(path.c_str(), image.width, image.height, image.pixels.data(),
-                                level, &error))
+  if (!loaded.module->write_png(path.c_str(), image.width, image.height, image.pixels.data(), level,
+                                &error))
     return fail(path, error);
   return {};
 }
