@@ -33,6 +33,15 @@ Json split_json(uint64_t count_value, const char* count_key, const BitSplit& s) 
   return j;
 }
 
+// A node's children largest first, so that the roll-up reads top-down.
+std::vector<const BitNode*> sorted_children(const BitNode& n) {
+  std::vector<const BitNode*> sorted;
+  for (const auto& c : n.children) sorted.push_back(c.get());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const BitNode* a, const BitNode* b) { return a->bits > b->bits; });
+  return sorted;
+}
+
 Json tree_json(const BitNode& n) {
   Json j;
   j["name"] = n.name;
@@ -40,13 +49,8 @@ Json tree_json(const BitNode& n) {
   j["count"] = n.count;
   j["bits"] = n.bits;
   if (!n.children.empty()) {
-    std::vector<const BitNode*> sorted;
-    for (const auto& c : n.children) sorted.push_back(c.get());
-    // Largest first, so the roll-up reads top-down.
-    std::stable_sort(sorted.begin(), sorted.end(),
-                     [](const BitNode* a, const BitNode* b) { return a->bits > b->bits; });
     Json children = Json::array();
-    for (const BitNode* c : sorted) children.push_back(tree_json(*c));
+    for (const BitNode* c : sorted_children(n)) children.push_back(tree_json(*c));
     j["children"] = std::move(children);
   }
   return j;
@@ -139,6 +143,53 @@ Json group_row(const GroupStats& g, const std::array<bool, kComponents>& present
           {"components", components_json(g.bits, present)}};
 }
 
+Json nal_row(const NalTypeStats& n) {
+  Json jn;
+  jn["unit_type"] = n.unit_type;
+  jn["nal_unit_type"] = n.nal_unit_type;
+  jn["count"] = n.count;
+  jn["bits"] = n.split.bits();
+  jn["size_field_bits"] = n.split.size_field_bits;
+  jn["header_bits"] = n.split.header_bits;
+  jn["payload_bits"] = n.split.payload_bits;
+  jn["emulation_prevention_bits"] = n.emulation_prevention_bits;
+  jn["trailing_bits"] = n.trailing_bits;
+  return jn;
+}
+
+Json lod_row(const LodStats& l) {
+  return {{"atlas_id", l.atlas_id},
+          {"lod", l.lod >= 0 ? Json(l.lod) : Json("inherited")},
+          {"patches", l.patches},
+          {"bits", l.bits}};
+}
+
+Json patch_mode_row(const PatchModeStats& m) {
+  return {{"atlas_id", m.atlas_id}, {"mode", m.mode}, {"count", m.count}, {"bits", m.bits}};
+}
+
+Json tile_row(const TileStats& t) {
+  return {{"atlas_id", t.atlas_id}, {"tile_id", t.tile_id}, {"frames", t.layers}, {"bits", t.bits}};
+}
+
+Json submesh_row(const SubmeshStats& s) {
+  Json types = {{"I", 0}, {"P", 0}, {"SKIP", 0}};
+  for (const auto& [t, n] : s.types) types[t] = n;
+  return {{"atlas_id", s.atlas_id},
+          {"submesh_id", s.submesh_id},
+          {"layers", s.layers},
+          {"bits", s.bits},
+          {"types", std::move(types)}};
+}
+
+// The roll-up as rows, one a node with its path, in the order of the JSON tree.
+void tree_rows(const BitNode& n, const std::string& parent,
+               const std::function<void(const Json&)>& put) {
+  const std::string path = parent.empty() ? n.name : parent + "/" + n.name;
+  put(Json{{"path", path}, {"kind", to_string(n.kind)}, {"count", n.count}, {"bits", n.bits}});
+  for (const BitNode* c : sorted_children(n)) tree_rows(*c, path, put);
+}
+
 // Hands the text made so far on once it is long, so that it stays short.
 void put_when_full(std::string& text, const TextOut& put) {
   if (text.size() < (size_t{1} << 16)) return;
@@ -211,19 +262,7 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
   j["units"] = std::move(units);
 
   Json nals = Json::array();
-  for (const NalTypeStats& n : a.by_nal_unit_type()) {
-    Json jn;
-    jn["unit_type"] = n.unit_type;
-    jn["nal_unit_type"] = n.nal_unit_type;
-    jn["count"] = n.count;
-    jn["bits"] = n.split.bits();
-    jn["size_field_bits"] = n.split.size_field_bits;
-    jn["header_bits"] = n.split.header_bits;
-    jn["payload_bits"] = n.split.payload_bits;
-    jn["emulation_prevention_bits"] = n.emulation_prevention_bits;
-    jn["trailing_bits"] = n.trailing_bits;
-    nals.push_back(std::move(jn));
-  }
+  for (const NalTypeStats& n : a.by_nal_unit_type()) nals.push_back(nal_row(n));
   j["by_nal_unit_type"] = std::move(nals);
   j["tree"] = tree_json(a.tree());
 
@@ -243,11 +282,7 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
   j["groups"] = std::move(groups);
   if (present[static_cast<size_t>(Component::atlas)]) j["patch_coherence"] = coherence_json(a);
   Json lods = Json::array();
-  for (const LodStats& l : a.lods())
-    lods.push_back({{"atlas_id", l.atlas_id},
-                    {"lod", l.lod >= 0 ? Json(l.lod) : Json("inherited")},
-                    {"patches", l.patches},
-                    {"bits", l.bits}});
+  for (const LodStats& l : a.lods()) lods.push_back(lod_row(l));
   j["lods"] = std::move(lods);
 
   Json pictures = Json::array();
@@ -256,25 +291,13 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
   j["pictures"] = std::move(pictures);
 
   Json modes = Json::array();
-  for (const PatchModeStats& m : a.patch_modes())
-    modes.push_back(
-        {{"atlas_id", m.atlas_id}, {"mode", m.mode}, {"count", m.count}, {"bits", m.bits}});
+  for (const PatchModeStats& m : a.patch_modes()) modes.push_back(patch_mode_row(m));
   j["patch_modes"] = std::move(modes);
   Json tiles = Json::array();
-  for (const TileStats& t : a.tiles())
-    tiles.push_back(
-        {{"atlas_id", t.atlas_id}, {"tile_id", t.tile_id}, {"frames", t.layers}, {"bits", t.bits}});
+  for (const TileStats& t : a.tiles()) tiles.push_back(tile_row(t));
   j["tiles"] = std::move(tiles);
   Json submeshes = Json::array();
-  for (const SubmeshStats& s : a.submeshes()) {
-    Json types = {{"I", 0}, {"P", 0}, {"SKIP", 0}};
-    for (const auto& [t, n] : s.types) types[t] = n;
-    submeshes.push_back({{"atlas_id", s.atlas_id},
-                         {"submesh_id", s.submesh_id},
-                         {"layers", s.layers},
-                         {"bits", s.bits},
-                         {"types", std::move(types)}});
-  }
+  for (const SubmeshStats& s : a.submeshes()) submeshes.push_back(submesh_row(s));
   j["submeshes"] = std::move(submeshes);
   if (!a.warnings().empty()) j["warnings"] = a.warnings();
   return j;
@@ -348,22 +371,6 @@ const std::vector<std::string>& stats_table_names() {
   return names;
 }
 
-namespace {
-
-void tree_rows(const Json& node, const std::string& parent,
-               const std::function<void(const Json&)>& put) {
-  const std::string path = parent.empty() ? node.at("name").get<std::string>()
-                                          : parent + "/" + node.at("name").get<std::string>();
-  put(Json{{"path", path},
-           {"kind", node.at("kind")},
-           {"count", node.at("count")},
-           {"bits", node.at("bits")}});
-  if (node.contains("children"))
-    for (const Json& child : node.at("children")) tree_rows(child, path, put);
-}
-
-}  // namespace
-
 bool stats_rows(const BitAllocation& a, std::string_view table,
                 const std::function<void(const Json&)>& put) {
   const auto present = a.components_present();
@@ -382,35 +389,37 @@ bool stats_rows(const BitAllocation& a, std::string_view table,
           put(Json{{"frame", f.frame},
                    {"component", to_string(static_cast<Component>(c))},
                    {"bits", f.bits[c]}});
-  } else {
-    const auto& names = stats_table_names();
-    if (std::find(names.begin(), names.end(), table) == names.end()) return false;
-    const Json head = stats_json(a, std::string(), false);
-    if (table == "tree") {
-      tree_rows(head.at("tree"), "", put);
-    } else if (table == "by_unit_type") {
-      for (const auto& [type, v] : head.at("by_unit_type").items()) {
-        Json row{{"unit_type", type}};
-        for (const auto& [k, x] : v.items()) row[k] = x;
-        put(row);
-      }
-    } else {
-      for (const Json& row : head.at(std::string(table))) put(row);
+  } else if (table == "tree") {
+    tree_rows(a.tree(), "", put);
+  } else if (table == "by_unit_type") {
+    for (const auto& [code, v] : a.by_unit_type()) {
+      Json row{{"unit_type", v.name}};
+      const Json split = split_json(v.units, "units", v.split);
+      for (const auto& [k, x] : split.items()) row[k] = x;
+      put(row);
     }
+  } else if (table == "by_nal_unit_type") {
+    for (const NalTypeStats& n : a.by_nal_unit_type()) put(nal_row(n));
+  } else if (table == "lods") {
+    for (const LodStats& l : a.lods()) put(lod_row(l));
+  } else if (table == "patch_modes") {
+    for (const PatchModeStats& m : a.patch_modes()) put(patch_mode_row(m));
+  } else if (table == "tiles") {
+    for (const TileStats& t : a.tiles()) put(tile_row(t));
+  } else if (table == "submeshes") {
+    for (const SubmeshStats& s : a.submeshes()) put(submesh_row(s));
+  } else {
+    return false;
   }
   return true;
 }
 
 void stats_csv(const BitAllocation& a, const TextOut& put) {
-  std::string out = "frame,component,bits\n";
-  const auto present = a.components_present();
-  for (const FrameStats& f : a.frames()) {
-    for (size_t c = 0; c < kComponents; ++c)
-      if (present[c])
-        out += fmt::format("{},{},{}\n", f.frame, to_string(static_cast<Component>(c)), f.bits[c]);
-    put_when_full(out, put);
+  if (a.frames().empty()) {
+    put("frame,component,bits\n");  // the columns still named when there is no row
+    return;
   }
-  put(out);
+  (void)stats_csv_table(a, "frame_components", put);
 }
 
 std::string stats_csv(const BitAllocation& a) {
