@@ -121,8 +121,7 @@ void write_text(std::FILE* out, const Verdict& v) {
                plural(v.warnings, "warning"), v.complete ? "" : " (not parsed to its end)");
   }
   for (const Finding& f : v.listed)
-    fmt::print(out, "  {}: byte {} bit {}{}: {} [{}]\n", f.severity, f.bit / 8, f.bit % 8,
-               f.path.empty() ? "" : " in " + f.path, f.message, f.code);
+    fmt::print(out, "  {}\n", finding_line(f.severity, f.code, f.message, f.path, f.bit));
 }
 
 Json verdict_json(const Verdict& v) {

@@ -34,6 +34,11 @@ std::optional<Args> read_command_line(const std::vector<std::string>& argv, cons
   return args;
 }
 
+std::string cut_unit(const std::string& where, const SampleStreamV3cUnit& unit) {
+  return fmt::format("{} is cut by the end of the file ({} of its {} bytes are there)", where,
+                     unit.present_bytes, unit.ssvu_v3c_unit_size);
+}
+
 bool open_input(const std::string& path, InputFile& input) {
   if (Status st = input.open(path); !st.ok()) {
     print_error(st.error().message);

@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "v3c/parser/input_file.hpp"
+#include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c::cli {
 
@@ -27,6 +28,10 @@ struct CommandSpec {
 // kUsage after a usage error (printed).
 std::optional<Args> read_command_line(const std::vector<std::string>& argv, const CommandSpec& spec,
                                       int& exit);
+
+// "WHERE is cut by the end of the file (P of its S bytes are there)": the start of what extract
+// and decode say of a unit the parser read as far as it goes (cut_by_end_of_file).
+std::string cut_unit(const std::string& where, const SampleStreamV3cUnit& unit);
 
 // Opens (maps) an input file; false, with the error printed, when it cannot.
 bool open_input(const std::string& path, InputFile& input);

@@ -66,11 +66,12 @@ const char* type_name(uint8_t t) {
   }
 }
 
-std::string unit_stem(uint64_t index, const V3cUnitHeader& h) {
+// `with_map`: the unit's vuh_map_index too (the PNGs name each picture's own map instead).
+std::string unit_stem(uint64_t index, const V3cUnitHeader& h, bool with_map = true) {
   std::string s =
       fmt::format("unit{:03}_{}_atlas{}", index, type_name(h.vuh_unit_type), h.vuh_atlas_id);
   if (h.vuh_unit_type == V3C_AVD) s += fmt::format("_attr{}", h.vuh_attribute_index);
-  if (h.vuh_unit_type == V3C_AVD || h.vuh_unit_type == V3C_GVD)
+  if (with_map && (h.vuh_unit_type == V3C_AVD || h.vuh_unit_type == V3C_GVD))
     s += fmt::format("_map{}", h.vuh_map_index);
   return s;
 }
@@ -226,10 +227,10 @@ int decode_command(const std::vector<std::string>& argv) {
       auto& nals = unit.unit.video.nal_units;
       const size_t whole = nals.size();
       nals.resize(video::last_access_unit_start(unit.unit.video));
-      print_error(fmt::format("{} is cut by the end of the file ({} of its {} bytes are there): "
-                              "the access units of its first {} NAL units are decoded, the last "
-                              "access unit and what follows it are lost",
-                              where, unit.present_bytes, unit.ssvu_v3c_unit_size, nals.size()) +
+      print_error(cut_unit(where, unit) +
+                  fmt::format(": the access units of its first {} NAL units are decoded, the "
+                              "last access unit and what follows it are lost",
+                              nals.size()) +
                   (whole > nals.size()
                        ? fmt::format(" (and {} whole NAL unit{} with it)", whole - nals.size(),
                                      whole - nals.size() == 1 ? "" : "s")
@@ -247,8 +248,7 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.input = &input;
     writer.stem = unit_stem(index, h);
     writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png") ? &pngs : nullptr;
-    writer.png_stem =
-        fmt::format("unit{:03}_avd_atlas{}_attr{}", index, h.vuh_atlas_id, h.vuh_attribute_index);
+    writer.png_stem = unit_stem(index, h, false);
     writer.map_base = h.vuh_map_index;
     if (const V3cParameterSet* vps = parser.vps_store().get(h.vuh_v3c_parameter_set_id)) {
       const VpsAtlas* atlas = vps->find_atlas(h.vuh_atlas_id);

@@ -91,12 +91,11 @@ int extract_command(const std::vector<std::string>& argv) {
     if (cut) {
       uint64_t kept = 4;  // the unit header
       for (const VideoNalUnit& n : unit.unit.video.nal_units) kept += 4 + n.nal_unit_length;
-      print_error(fmt::format(
-          "unit {} at byte {} is cut by the end of the file ({} of its {} "
-          "bytes are there): its {} whole NAL units are written, its last "
-          "{} bytes are lost",
-          parser.unit_index(), parser.unit_offset(), unit.present_bytes, unit.ssvu_v3c_unit_size,
-          unit.unit.video.nal_units.size(), unit.ssvu_v3c_unit_size - kept));
+      print_error(
+          cut_unit(fmt::format("unit {} at byte {}", parser.unit_index(), parser.unit_offset()),
+                   unit) +
+          fmt::format(": its {} whole NAL units are written, its last {} bytes are lost",
+                      unit.unit.video.nal_units.size(), unit.ssvu_v3c_unit_size - kept));
       fatal = {};  // reported
       code = kInvalid;
       if (unit.unit.video.nal_units.empty()) break;

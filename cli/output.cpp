@@ -166,13 +166,19 @@ void print_error(const Status& status) { print_error(status.describe()); }
 
 void print_note(const std::string& message) { fmt::print(stderr, "v3c: note: {}\n", message); }
 
+std::string finding_line(std::string_view severity, std::string_view code, std::string_view message,
+                         std::string_view path, uint64_t bit) {
+  return fmt::format("{}: byte {} bit {}{}{}: {} [{}]", severity, bit / 8, bit % 8,
+                     path.empty() ? "" : " in ", path, message, code);
+}
+
 void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max) {
   size_t printed = 0;
   for (const Diagnostic& d : diags.kept()) {
     if (d.severity != Severity::error && !verbose) continue;
     if (printed == max) break;
-    fmt::print(stderr, "v3c: {}: byte {} bit {}{}: {} [{}]\n", to_string(d.severity), d.bit / 8,
-               d.bit % 8, d.path.empty() ? "" : " in " + d.path, d.message, d.code);
+    fmt::print(stderr, "v3c: {}\n",
+               finding_line(to_string(d.severity), d.code, d.message, d.path, d.bit));
     ++printed;
   }
   const size_t all = verbose ? diags.total() : diags.count(Severity::error);

@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
@@ -57,6 +58,10 @@ std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
 
 void print_error(const std::string& message);
 void print_note(const std::string& message);  // "v3c: note: ..."
+// "error: byte B bit b in PATH: MESSAGE [CODE]" (no " in PATH" for an empty path): how a
+// diagnostic or failure is printed on a line of its own.
+std::string finding_line(std::string_view severity, std::string_view code, std::string_view message,
+                         std::string_view path, uint64_t bit);
 // The diagnostics on standard error: the errors (and with `verbose` the warnings and infos), at
 // most `max` of them, then a line with the count of the rest.
 void print_diagnostics(const DiagnosticCollector& diags, bool verbose, size_t max = 20);
