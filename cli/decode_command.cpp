@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "command_line.hpp"
 #include "commands.hpp"
@@ -205,7 +206,8 @@ int decode_command(const std::vector<std::string>& argv) {
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   uint64_t video_units = 0, pictures = 0, png_files = 0;
-  PngQueue pngs(0, static_cast<int>(*png_level));
+  std::optional<PngQueue> pngs;  // its threads only when PNGs are written
+  if (!args.has("--no-png")) pngs.emplace(0, static_cast<int>(*png_level));
 
   StreamParser parser(
       input.data(),
@@ -247,7 +249,7 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.dir = &dir;
     writer.input = &input;
     writer.stem = unit_stem(index, h);
-    writer.png = h.vuh_unit_type == V3C_AVD && !args.has("--no-png") ? &pngs : nullptr;
+    writer.png = h.vuh_unit_type == V3C_AVD && pngs ? &*pngs : nullptr;
     writer.png_stem = unit_stem(index, h, false);
     writer.map_base = h.vuh_map_index;
     if (const V3cParameterSet* vps = parser.vps_store().get(h.vuh_v3c_parameter_set_id)) {
@@ -278,7 +280,7 @@ int decode_command(const std::vector<std::string>& argv) {
     print_error(fatal);
     ++failed;
   }
-  if (Status st = pngs.finish(); !st.ok()) {
+  if (Status st = pngs ? pngs->finish() : Status(); !st.ok()) {
     print_error(st);
     code = kIo;
   }

@@ -1,6 +1,7 @@
 // The stats tables as CSV and aligned text, from their rows (stats_rows).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,9 +52,16 @@ bool table_lines(const BitAllocation& a, std::string_view table, Line line) {
       line(columns, true);
     }
     std::vector<std::string> values(columns.size());
-    for (const auto& [column, v] : cells)
-      for (size_t i = 0; i < columns.size(); ++i)
-        if (columns[i] == column) values[i] = cell(*v);
+    for (size_t k = 0; k < cells.size(); ++k) {
+      const auto& [column, v] = cells[k];
+      // The rows of a table mostly have the first row's members in its order.
+      if (k < columns.size() && columns[k] == column) {
+        values[k] = cell(*v);
+        continue;
+      }
+      const auto at = std::find(columns.begin(), columns.end(), column);
+      if (at != columns.end()) values[static_cast<size_t>(at - columns.begin())] = cell(*v);
+    }
     line(values, false);
   });
 }
