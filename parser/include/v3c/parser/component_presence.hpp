@@ -1,7 +1,8 @@
-// Whether a whole stream carries every component its VPSs announce (ISO/IEC 23090-5 8.4.1 and
-// Annex C: a V3C bitstream of an atlas has its atlas sub-bitstream and one video sub-bitstream
-// per component the VPS says is present; ISO/IEC 23090-29 adds the base-mesh sub-bitstream of
-// each atlas and the AC-displacement one where vps_ext_ac_displacement_present_flag is set).
+// Whether a whole stream carries every component its VPSs announce (the VPS semantics of
+// ISO/IEC 23090-5: an atlas has its atlas sub-bitstream and one video sub-bitstream per
+// component whose vps_*_video_present_flag is set; ISO/IEC 23090-29 adds the base-mesh
+// sub-bitstream of each atlas, and the AC-displacement one where
+// vps_ext_ac_displacement_present_flag is set).
 #pragma once
 
 #include <cstdint>

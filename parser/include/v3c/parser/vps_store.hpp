@@ -11,14 +11,15 @@ namespace v3c {
 
 class VpsStore {
  public:
-  void put(const V3cParameterSet& vps) { sets_[vps.vps_v3c_parameter_set_id & 15] = vps; }
+  static constexpr unsigned kIds = 16;  // vps_v3c_parameter_set_id is u(4)
+
+  void put(const V3cParameterSet& vps) { sets_[vps.vps_v3c_parameter_set_id % kIds] = vps; }
   const V3cParameterSet* get(unsigned id) const {
     return id < sets_.size() && sets_[id] ? &*sets_[id] : nullptr;
   }
-  static constexpr unsigned kIds = 16;
 
  private:
-  std::array<std::optional<V3cParameterSet>, 16> sets_;
+  std::array<std::optional<V3cParameterSet>, kIds> sets_;
 };
 
 }  // namespace v3c
