@@ -189,6 +189,10 @@ TEST_F(Cli, PngsOfInterleavedMapsAreNamedByMapAndFrame) {
       expected.insert("unit004_avd_atlas0_attr0_map" + std::to_string(map) + "_000" +
                       std::to_string(frame) + ".png");
   EXPECT_EQ(pngs, expected);
+  // Standard error is no terminal here: a line of summary. MANIFEST: 4 + 8 + 8 pictures.
+  EXPECT_NE(r.err.find("v3c: decoded 20 pictures of 3 video units (8 PNG files) in "),
+            std::string::npos)
+      << r.err;
   EXPECT_EQ(
       run("decode " + ra.string() + " --video --png-level 10 -o " + (dir_ / "e").string()).code, 1);
 }

@@ -3,6 +3,7 @@
 // and displacement sub-bitstreams equal what the V-DMC reference decoder's syntax trace gives.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -489,6 +490,12 @@ TEST(Stats, EveryTableAsCsvAndText) {
        {"\nlods\n", "\npatch_modes\n", "\ntiles\n", "\nsubmeshes\n", "\npictures\n"})
     EXPECT_NE(text.find(table), std::string::npos) << table;
   EXPECT_NE(std::system((cli + " --table nope --format csv > /dev/null 2>&1").c_str()), 0);
+  // --csv-dir writes every table: with --table, -o or --format it is a usage error (exit 1).
+  for (const char* other : {" --table tiles", " -o x.csv", " --format csv"}) {
+    const std::string both = cli + " --csv-dir " + (dir / "d2").string() + other + " 2> /dev/null";
+    EXPECT_EQ(WEXITSTATUS(std::system(both.c_str())), 1) << other;
+  }
+  EXPECT_FALSE(fs::exists(dir / "d2"));
   fs::remove_all(dir);
 }
 
