@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "v3c/syntax/atlas/atlas_frames.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 
 namespace v3c::analyzer {
 
@@ -244,7 +245,7 @@ void PatchTracker::add_unit(const SampleStreamV3cUnit& ssu) {
     const uint64_t f = a.frames.frame_of(ath, nal_type, asps);
     if (f != a.last_frame) {
       if (a.current != SIZE_MAX) close_current(a);
-      const bool restart = a.last_frame != UINT64_MAX && nal_type >= 16 && nal_type <= 25;
+      const bool restart = a.last_frame != UINT64_MAX && restarts_order_count(nal_type);
       if (restart) ++a.cvs;
       PatchFrame pf;
       pf.atlas_id = atlas_id;

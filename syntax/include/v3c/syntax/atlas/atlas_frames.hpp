@@ -14,6 +14,7 @@
 #include "v3c/syntax/atlas/asps.hpp"
 #include "v3c/syntax/atlas/atlas_tile_header.hpp"
 #include "v3c/syntax/atlas/vpcc_patches.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 
 namespace v3c {
 
@@ -90,8 +91,8 @@ class AtlasFrameList {
 
   void start_frame(uint32_t lsb, unsigned nal_unit_type, const AtlasSequenceParameterSet& asps) {
     const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
-    // BLA, GBLA, IDR and GIDR atlas frames (16..25) start the count again.
-    const bool restart = frames_ == 0 || (nal_unit_type >= 16 && nal_unit_type <= 25);
+    // BLA, GBLA, IDR and GIDR atlas frames start the count again.
+    const bool restart = frames_ == 0 || restarts_order_count(nal_unit_type);
     int64_t msb = 0;
     if (!restart) {
       const int64_t l = lsb;

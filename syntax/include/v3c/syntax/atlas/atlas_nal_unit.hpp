@@ -13,6 +13,7 @@
 #include "v3c/syntax/atlas/asps.hpp"
 #include "v3c/syntax/atlas/atlas_tile_layer.hpp"
 #include "v3c/syntax/sei/sei.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -43,7 +44,7 @@ struct AtlasParameterSets {
   }
 };
 
-constexpr bool is_atlas_tile_layer(unsigned t) { return t <= 11 || (t >= 16 && t <= 27); }
+constexpr bool is_atlas_tile_layer(unsigned t) { return is_coded_frame_nal_unit(t); }
 
 // Whether this version parses the RBSP of an atlas NAL unit type; the others stay bytes.
 constexpr bool is_parsed_atlas_nal_unit(unsigned t) {

@@ -10,6 +10,7 @@
 #include "v3c/syntax/atlas/asps.hpp"
 #include "v3c/syntax/atlas/common.hpp"
 #include "v3c/syntax/atlas/ref_list_struct.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -77,7 +78,7 @@ Status atlas_tile_header(V& v, H& h, unsigned nal_unit_type, FindAsps find_asps,
                          const AtlasSequenceParameterSet*& asps_out,
                          const AtlasFrameParameterSet*& afps_out) {
   auto scope = v.scope("atlas_tile_header", "ISO/IEC 23090-5 8.3.6.11");
-  if (nal_unit_type >= 16 && nal_unit_type <= 29)
+  if (is_irap_nal_unit(nal_unit_type))
     TRY(v.u(1, "ath_no_output_of_prior_atlas_frames_flag",
             h.ath_no_output_of_prior_atlas_frames_flag));
   TRY(v.ue("ath_atlas_frame_parameter_set_id", h.ath_atlas_frame_parameter_set_id));
