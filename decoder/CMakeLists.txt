@@ -1,6 +1,7 @@
-# v3c::decoder: decoding of the V3C video sub-bitstreams with FFmpeg's libavcodec, picture
-# hashes, and the test model's YUV to RGB conversion with PNG output. PNG goes through the image
-# module v3c_image.so (OpenImageIO), which the decoder loads only when it writes or reads one.
+# v3c::decoder: the V-DMC atlas decoding process and its conformance logs; decoding of the V3C
+# video sub-bitstreams with FFmpeg's libavcodec, picture hashes, and the test model's YUV to RGB
+# conversion with PNG output. PNG goes through the image module v3c_image.so (OpenImageIO), which
+# the decoder loads only when it writes or reads one.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(V3C_AV REQUIRED IMPORTED_TARGET libavcodec libavutil)
 # OpenImageIO through pkg-config: Debian 12's CMake package config of libopenimageio-dev names
@@ -13,6 +14,11 @@ set_target_properties(v3c_image PROPERTIES PREFIX "" OUTPUT_NAME v3c_image
 target_link_libraries(v3c_image PRIVATE PkgConfig::V3C_OIIO v3c::warnings v3c::options)
 
 add_library(v3c_decoder
+  src/atlas/texture_projection.cpp
+  src/atlas/vdmc_atlas_decoder.cpp
+  src/atlas/vdmc_parameters.cpp
+  src/logs/atlas_logs.cpp
+  src/md5.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp
   src/video/hevc_tool_support.cpp

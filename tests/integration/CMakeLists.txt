@@ -86,3 +86,8 @@ set_source_files_properties(malformed_test.cpp PROPERTIES
 v3c_add_test(limits_integration_test streams limits_test.cpp)
 target_link_libraries(limits_integration_test PRIVATE v3c::decoder v3c::analyzer)
 add_dependencies(limits_integration_test v3c_cli)
+
+# The V-DMC atlas decoding process: the tile logs we write from our decoded atlas frames against
+# the reference decoder's, on every V-DMC stream.
+v3c_add_test(atlas_decoding_test streams atlas_decoding_test.cpp)
+target_link_libraries(atlas_decoding_test PRIVATE v3c::decoder)

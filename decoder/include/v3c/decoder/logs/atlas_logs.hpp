@@ -1,0 +1,24 @@
+// The reference decoder's conformance logs of the atlas (V-DMC test model v14,
+// *_conformance_dec_tile_log.txt and *_atlas_log.txt): per atlas frame, per tile its type, area,
+// patch count and the MD5 of its decoded patches in the model's byte layout (docs/hashes.md).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "v3c/decoder/atlas/vdmc_atlas_decoder.hpp"
+
+namespace v3c::decoder {
+
+// The bytes the model hashes for one patch of a geometry tile, or (attribute >= 0) of an
+// attribute tile of that attribute (its atlasMeshpatchCommonByteString).
+void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& patch, int attribute,
+                        const AtlasSequenceParameterSet& asps, const AtlasFrameParameterSet& afps);
+
+// The lines of the tile log for one frame: "AtlasFrameIndex = N", then one line per tile with
+// patches, by tile index. The frame's parameter sets come from `decoder`.
+std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
+                                        const VdmcAtlasDecoder& decoder);
+
+}  // namespace v3c::decoder

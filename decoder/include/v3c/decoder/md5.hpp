@@ -1,0 +1,27 @@
+// MD5 over bytes (through libavutil), as the conformance logs print it: 32 lowercase hex digits.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+
+namespace v3c::decoder {
+
+class Md5 {
+ public:
+  Md5();
+  ~Md5();
+  Md5(const Md5&) = delete;
+  Md5& operator=(const Md5&) = delete;
+  void add(std::span<const uint8_t> bytes);
+  std::string hex();  // finishes the hash
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+std::string md5_hex(std::span<const uint8_t> bytes);
+
+}  // namespace v3c::decoder

@@ -1,0 +1,128 @@
+#include "texture_projection.hpp"
+
+#include <cmath>
+
+namespace v3c::decoder {
+namespace {
+
+void start(uint64_t upscale_minus1, uint8_t downscale, uint32_t count_minus1,
+           TextureProjection& out) {
+  out.present = true;
+  out.frame_upscale = static_cast<int64_t>(model_u40(upscale_minus1) + 1);
+  out.frame_downscale = downscale;
+  out.frame_scale = static_cast<double>(out.frame_upscale) / std::pow(2, downscale);
+  out.subpatches.assign(uint64_t{count_minus1} + 1, ProjectionSubpatch{});
+}
+
+void raw(const SubpatchRawInformation& sri, const AtlasSequenceParameterSet& asps,
+         ProjectionSubpatch& s) {
+  s.projection_id = raw_projection_id(asps);
+  s.num_raw_uv_minus1 = sri.sri_num_raw_uv_minus1;
+  const double bits = asps.vdmc.asve_projection_raw_texcoord_bit_depth_minus1 + 1;
+  const double iscale = 1.0 / (std::pow(2.0, bits) - 1.0);
+  s.u.clear();
+  s.v.clear();
+  for (size_t i = 0; i < sri.sri_u_coord.size() && i < sri.sri_v_coord.size(); ++i) {
+    s.u.push_back(static_cast<float>(sri.sri_u_coord[i] * iscale));
+    s.v.push_back(static_cast<float>(sri.sri_v_coord[i] * iscale));
+  }
+}
+
+// A projected sub-patch; its sizes are differences to the previous projected one's, if any.
+void projected(const SubpatchInformation& si, const ProjectionSubpatch* previous,
+               ProjectionSubpatch& s) {
+  s.projection_id = si.si_projection_id;
+  s.orientation_id = si.si_orientation_id;
+  s.pos_x = si.si_2d_pos_x;
+  s.pos_y = si.si_2d_pos_y;
+  s.bias_x = si.si_2d_pos_bias_x;
+  s.bias_y = si.si_2d_pos_bias_y;
+  int64_t size_x = si.si_2d_size_x_minus1, size_y = si.si_2d_size_y_minus1;
+  if (previous) {
+    size_x += static_cast<int64_t>(previous->size_x_minus1);
+    size_y += static_cast<int64_t>(previous->size_y_minus1);
+  }
+  s.size_x_minus1 = static_cast<uint64_t>(size_x);
+  s.size_y_minus1 = static_cast<uint64_t>(size_y);
+  s.scale_present = si.si_scale_present_flag;
+  if (s.scale_present) s.subpatch_scale = si.si_subpatch_scale;
+}
+
+template <class T>
+T at(const std::vector<T>& v, size_t i) {
+  return i < v.size() ? v[i] : T{};
+}
+
+}  // namespace
+
+void decode_texture_projection(const TextureProjectionInformation& tpi,
+                               const AtlasSequenceParameterSet& asps, TextureProjection& out) {
+  start(tpi.tpi_frame_upscale_minus1, tpi.tpi_frame_downscale, tpi.tpi_subpatch_count_minus1, out);
+  size_t previous = 0;  // the model starts from sub-patch 0 whatever it is
+  for (size_t idx = 0; idx < out.subpatches.size(); ++idx) {
+    ProjectionSubpatch& s = out.subpatches[idx];
+    s.face_id = static_cast<int32_t>(at(tpi.tpi_face_id2subpatch_idx, idx));
+    if (tpi.tpi_subpatch_raw_enable_flag && at(tpi.tpi_subpatch_raw_present_flag, idx)) {
+      raw(at(tpi.subpatch_raw, idx), asps, s);
+    } else {
+      projected(at(tpi.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
+      previous = idx;
+    }
+  }
+}
+
+void decode_texture_projection_inter(const TextureProjectionInterInformation& tpii,
+                                     const AtlasSequenceParameterSet& asps,
+                                     const TextureProjection& reference, TextureProjection& out) {
+  start(tpii.tpii_frame_upscale_minus1, tpii.tpii_frame_downscale, tpii.tpii_subpatch_count_minus1,
+        out);
+  size_t previous = 0;
+  for (size_t idx = 0; idx < out.subpatches.size(); ++idx) {
+    ProjectionSubpatch& s = out.subpatches[idx];
+    s.face_id = static_cast<int32_t>(at(tpii.tpii_face_id2subpatch_idx, idx));
+    if (tpii.tpii_subpatch_inter_enable_flag && at(tpii.tpii_update_flag, idx)) {
+      const SubpatchInterInformation d = at(tpii.subpatch_inter, idx);
+      const int64_t from = static_cast<int64_t>(idx) + d.sii_subpatch_idx_diff;
+      const ProjectionSubpatch r =
+          from >= 0 ? at(reference.subpatches, static_cast<size_t>(from)) : ProjectionSubpatch{};
+      auto add = [](uint64_t base, int32_t delta) {
+        return static_cast<uint64_t>(static_cast<int64_t>(base) + delta);
+      };
+      s.projection_id = r.projection_id;
+      s.orientation_id = r.orientation_id;
+      s.pos_x = add(r.pos_x, d.sii_2d_pos_x_delta);
+      s.pos_y = add(r.pos_y, d.sii_2d_pos_y_delta);
+      s.bias_x = add(r.bias_x, d.sii_2d_pos_bias_x_delta);
+      s.bias_y = add(r.bias_y, d.sii_2d_pos_bias_y_delta);
+      s.size_x_minus1 = add(r.size_x_minus1, d.sii_2d_size_x_delta);
+      s.size_y_minus1 = add(r.size_y_minus1, d.sii_2d_size_y_delta);
+      s.scale_present = r.scale_present;
+      if (s.scale_present) s.subpatch_scale = r.subpatch_scale;
+    } else if (tpii.tpii_subpatch_raw_enable_flag && at(tpii.tpii_subpatch_raw_present_flag, idx)) {
+      raw(at(tpii.subpatch_raw, idx), asps, s);
+    } else {
+      projected(at(tpii.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
+      previous = idx;
+    }
+  }
+}
+
+void decode_texture_projection_merge(const TextureProjectionMergeInformation& tpmi,
+                                     TextureProjection& out) {
+  if (!tpmi.tpmi_subpatch_merge_present_flag) return;
+  for (const SubpatchMergeInformation& m : tpmi.subpatch_merge) {
+    if (m.smi_subpatch_idx >= out.subpatches.size()) continue;
+    ProjectionSubpatch& s = out.subpatches[m.smi_subpatch_idx];
+    auto add = [](uint64_t& v, int32_t delta) {
+      v = static_cast<uint64_t>(static_cast<int64_t>(v) + delta);
+    };
+    add(s.pos_x, m.smi_2d_pos_x_delta);
+    add(s.pos_y, m.smi_2d_pos_y_delta);
+    add(s.bias_x, m.smi_2d_pos_bias_x_delta);
+    add(s.bias_y, m.smi_2d_pos_bias_y_delta);
+    add(s.size_x_minus1, m.smi_2d_size_x_delta);
+    add(s.size_y_minus1, m.smi_2d_size_y_delta);
+  }
+}
+
+}  // namespace v3c::decoder

@@ -1,0 +1,504 @@
+#include "v3c/decoder/atlas/vdmc_atlas_decoder.hpp"
+
+#include <algorithm>
+#include <string>
+#include <variant>
+
+#include "texture_projection.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
+#include "vdmc_parameters.hpp"
+
+namespace v3c::decoder {
+namespace {
+
+// Frames kept for reference: the largest decoded atlas frame buffer.
+constexpr size_t kReferenceFrames = 16;
+
+Status fail(const std::string& message) { return Status(Error{message, "atlas decoding", 0}); }
+
+template <class T>
+T at(const std::vector<T>& v, size_t i) {
+  return i < v.size() ? v[i] : T{};
+}
+
+uint32_t add(uint32_t base, int64_t delta) {
+  return static_cast<uint32_t>(static_cast<int64_t>(base) + delta);
+}
+
+// What one tile's patches read: its parameter sets and its reference frames' co-located tiles.
+struct TileContext {
+  const AtlasSequenceParameterSet& asps;
+  const AtlasFrameParameterSet& afps;
+  const AtlasTileHeader& ath;
+  const DisplacementQuantization& asps_quantization;
+  const DisplacementQuantization& afps_quantization;
+  std::vector<const DecodedTile*> references;  // by reference index, nullptr where unknown
+  PatchArea tile_area;
+  uint32_t block = 1;             // patch packing block size
+  uint32_t size_x_quantizer = 1;  // of attribute patch sizes
+  int64_t predictor = 0;          // the patch index the next predicted patch counts from
+};
+
+// The lifting offsets of an inter or merge patch: the reference patch's plus the coded deltas
+// (the reference's first iteration's for every iteration when the patch has more iterations).
+void predict_lifting_offsets(const MeshPatch& ref, const std::vector<LiftingOffsetDelta>& deltas,
+                             unsigned iterations, LiftingParameters& out) {
+  const unsigned ref_iterations =
+      static_cast<unsigned>(std::max(0, ref.subdivision_iteration_count));
+  out.offset_numerator.assign(iterations, 0);
+  out.offset_denominator_minus1.assign(iterations, 0);
+  out.offset.assign(iterations, 0);
+  for (unsigned i = 0; i < iterations; ++i) {
+    const unsigned from = iterations > ref_iterations ? 0 : i;
+    const bool known = ref_iterations != 0;  // a reference without iterations predicts 0
+    const int32_t num = known ? at(ref.lifting.offset_numerator, from) : 0;
+    const int32_t den = known ? at(ref.lifting.offset_denominator_minus1, from) : 0;
+    const LiftingOffsetDelta d = at(deltas, i);
+    out.offset_numerator[i] = num + d.lifting_offset_delta_values_numerator;
+    out.offset_denominator_minus1[i] = den + d.lifting_offset_delta_values_denominator;
+    const int32_t divisor = out.offset_denominator_minus1[i] + 1;
+    out.offset[i] =
+        divisor != 0 ? static_cast<double>(out.offset_numerator[i]) / static_cast<double>(divisor)
+                     : 0;
+  }
+}
+
+void predict_directional_lifting(const MeshPatch& ref, const DirectionalLiftingDelta& d,
+                                 LiftingParameters& out) {
+  out.directional = true;
+  out.mean_numerator = ref.lifting.mean_numerator + d.directional_lifting_delta_mean_num;
+  out.mean_denominator = ref.lifting.mean_denominator + d.directional_lifting_delta_mean_deno;
+  out.std_numerator = ref.lifting.std_numerator + d.directional_lifting_delta_std_num;
+  out.std_denominator = ref.lifting.std_denominator + d.directional_lifting_delta_std_deno;
+  out.mean = out.mean_denominator != 0 ? static_cast<double>(out.mean_numerator) /
+                                             static_cast<double>(out.mean_denominator)
+                                       : 0;
+  out.std_deviation = out.std_denominator != 0 ? static_cast<double>(out.std_numerator) /
+                                                     static_cast<double>(out.std_denominator)
+                                               : 0;
+}
+
+// The weights of a patch that codes no lifting transform parameters: the AFPS's where it codes
+// them, else the ASPS's.
+void inherited_lifting_weights(const TileContext& c, LiftingParameters& out) {
+  const AfpsVdmcExtension& afve = c.afps.vdmc;
+  if (afve.afve_transform_parameters_present_flag)
+    derive_lifting_weights(afve.lifting, afve.afve_subdivision_iteration_count, out);
+  else
+    derive_lifting_weights(c.asps.vdmc.lifting, c.asps.vdmc.asve_subdivision_iteration_count, out);
+}
+
+void copy_iq_offsets(const std::vector<VdmcIqOffset>& coded, unsigned lods, unsigned components,
+                     MeshPatch& p) {
+  p.inverse_quantization_offsets.assign(lods, {});
+  size_t x = 0;
+  for (unsigned i = 0; i < lods; ++i)
+    for (unsigned j = 0; j < components && j < 3; ++j)
+      for (unsigned k = 0; k < 3; ++k, ++x) {
+        const VdmcIqOffset o = at(coded, x);
+        // The model holds them in 8 bits.
+        p.inverse_quantization_offsets[i][j][k] = {
+            static_cast<int8_t>(o.iq_offset_sign), static_cast<int8_t>(o.iq_offset_first_precision),
+            static_cast<int8_t>(o.iq_offset_second_precision)};
+      }
+}
+
+// I_INTRA and P_INTRA patches of geometry tiles.
+MeshPatch intra_patch(const MeshPatchDataUnit& m, const TileContext& c) {
+  const AspsVdmcExtension& asve = c.asps.vdmc;
+  const AfpsVdmcExtension& afve = c.afps.vdmc;
+  MeshPatch p;
+  p.attribute.assign(asve.attribute_nominal_frame_size_count(), PatchArea{});
+  p.submesh_id = m.mdu_submesh_id;
+  p.displacement_id = m.mdu_displacement_id;
+  p.lod_idx = asve.asve_lod_patches_enable_flag ? m.mdu_lod_idx : 0;
+  if (!asve.asve_displacement_id_present_flag)
+    p.geometry = {m.mdu_geometry_2d_pos_x * c.block, m.mdu_geometry_2d_pos_y * c.block,
+                  (m.mdu_geometry_2d_size_x_minus1 + 1) * c.block,
+                  (m.mdu_geometry_2d_size_y_minus1 + 1) * c.block};
+  if (p.lod_idx == 0) {
+    const unsigned count = m.mdu_subdivision_iteration_count;
+    p.subdivision_iteration_count = static_cast<int32_t>(count);
+    for (unsigned it = 0; it < count; ++it)
+      p.subdivision_method.push_back(m.mdu_subdivision_method_present_flag
+                                         ? m.mdu_subdivision_method[it]
+                                         : afps_subdivision_method(c.afps, c.asps, it));
+    if (asve.asve_edge_based_subdivision_flag && count != 0)
+      p.subdivision_min_edge_length = m.mdu_edge_based_subdivision_flag
+                                          ? m.mdu_subdivision_min_edge_length
+                                          : afps_subdivision_min_edge_length(c.afps, c.asps);
+    p.displacement_coordinate_system = m.mdu_displacement_coordinate_system;
+    p.transform_method = m.mdu_transform_method;
+    if (p.transform_method > 0) {
+      LiftingParameters& l = p.lifting;
+      if (m.mdu_lifting_offset_present_flag) {
+        for (const MduLiftingOffset& o : m.lifting_offsets) {
+          l.offset_numerator.push_back(o.mdu_lifting_offset_values_numerator);
+          l.offset_denominator_minus1.push_back(
+              static_cast<int32_t>(o.mdu_lifting_offset_values_denominator_minus1));
+          l.offset.push_back(
+              static_cast<double>(o.mdu_lifting_offset_values_numerator) /
+              static_cast<double>(o.mdu_lifting_offset_values_denominator_minus1 + 1));
+        }
+      }
+      const VdmcLiftingTransformParameters& ltp =
+          m.mdu_transform_parameters_present_flag && m.lifting ? *m.lifting.get()
+                                                               : afps_lifting(c.afps, c.asps);
+      if (asve.asve_directional_lifting_present_flag) {
+        l.directional = true;
+        const double deno = ltp.vltp_directional_lifting_scale_denominator_minus1 + 1.0;
+        l.directional_scale[0] = ltp.vltp_directional_lifting_scale1 / deno;
+        l.directional_scale[1] =
+            l.directional_scale[0] + ltp.vltp_directional_lifting_delta_scale2 / deno;
+        l.directional_scale[2] =
+            l.directional_scale[1] + ltp.vltp_directional_lifting_delta_scale3 / deno;
+        l.mean_numerator = m.mdu_directional_lifting_mean_num;
+        l.mean_denominator = static_cast<int32_t>(m.mdu_directional_lifting_mean_deno_minus1 + 1);
+        l.std_numerator = static_cast<int32_t>(m.mdu_directional_lifting_std_num);
+        l.std_denominator = static_cast<int32_t>(m.mdu_directional_lifting_std_deno_minus1 + 1);
+        l.mean = static_cast<double>(l.mean_numerator) / static_cast<double>(l.mean_denominator);
+        l.std_deviation =
+            static_cast<double>(l.std_numerator) / static_cast<double>(l.std_denominator);
+      }
+      if (m.mdu_transform_parameters_present_flag && m.lifting)
+        derive_lifting_weights(*m.lifting.get(), count, l);
+      else
+        inherited_lifting_weights(c, l);
+    }
+    // The quantization parameters of the patch, else of the AFPS, else of the ASPS.
+    p.inverse_quantization_skip = !m.mdu_quantization_present_flag &&
+                                  !afve.afve_quantization_parameters_present_flag &&
+                                  !asve.asve_quantization_parameters_present_flag;
+    if (m.mdu_quantization_present_flag && m.quantization)
+      p.quantization =
+          derive_quantization(*m.quantization.get(), 2, count + 1, true, c.asps,
+                              &c.afps_quantization, afve.afve_subdivision_iteration_count + 1u);
+    else
+      p.quantization = afve.afve_quantization_parameters_present_flag ? c.afps_quantization
+                                                                      : c.asps_quantization;
+    if (asve.asve_inverse_quantization_offset_present_flag &&
+        m.mdu_inverse_quantization_offset_enable_flag) {
+      p.inverse_quantization_offset = true;
+      copy_iq_offsets(m.iq_offsets, count + 1, asve.displacement_components(), p);
+    }
+  }
+  // The model takes one level per LoD patch, whatever the displacement ids.
+  const size_t levels = asve.asve_lod_patches_enable_flag
+                            ? 1
+                            : static_cast<size_t>(p.subdivision_iteration_count) + 1;
+  for (size_t i = 0; i < levels; ++i) {
+    const MduBlock b = at(m.blocks, i);
+    p.block_count.push_back(b.mdu_block_count);
+    p.last_pos_in_block.push_back(b.mdu_last_pos_in_block);
+  }
+  if (p.lod_idx == 0 && asve.asve_projection_texcoord_enable_flag) {
+    const int submesh = afve.submesh_index(p.submesh_id);
+    if (submesh >= 0 &&
+        at(afve.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)) &&
+        m.texture_projection)
+      decode_texture_projection(*m.texture_projection.get(), c.asps, p.projection);
+  }
+  return p;
+}
+
+// Intra patches of attribute tiles: their area in each attribute frame.
+MeshPatch attribute_patch(const MeshPatchDataUnit& m, const TileContext& c) {
+  const AspsVdmcExtension& asve = c.asps.vdmc;
+  MeshPatch p;
+  p.submesh_id = m.mdu_submesh_id;
+  p.attribute.assign(asve.attribute_nominal_frame_size_count(), PatchArea{});
+  for (size_t a = 0; a < p.attribute.size(); ++a) {
+    if (at(asve.asve_attribute_subtexture_enabled_flag, a)) {
+      // The model scales both sizes by the X quantizer.
+      p.attribute[a] = {m.mdu_attributes_2d_pos_x * c.block, m.mdu_attributes_2d_pos_y * c.block,
+                        (m.mdu_attributes_2d_size_x_minus1 + 1) * c.size_x_quantizer,
+                        (m.mdu_attributes_2d_size_y_minus1 + 1) * c.size_x_quantizer};
+    } else {
+      p.attribute[a] = {0, 0, c.tile_area.width, c.tile_area.height};
+    }
+  }
+  return p;
+}
+
+MeshPatch inter_patch(const InterMeshPatchDataUnit& m, const MeshPatch& ref, const TileContext& c) {
+  const AspsVdmcExtension& asve = c.asps.vdmc;
+  MeshPatch p = ref;
+  if (!asve.asve_displacement_id_present_flag) {
+    const int64_t b = c.block;
+    p.geometry = {add(ref.geometry.x, m.imdu_2d_delta_pos_x * b),
+                  add(ref.geometry.y, m.imdu_2d_delta_pos_y * b),
+                  add(ref.geometry.width, m.imdu_2d_delta_size_x * b),
+                  add(ref.geometry.height, m.imdu_2d_delta_size_y * b)};
+  }
+  if (m.imdu_lod_idx == 0) {
+    // Subdivision, coordinate system and transform method are the reference patch's.
+    const unsigned count = m.imdu_subdivision_iteration_count;
+    if (p.transform_method > 0) {
+      LiftingParameters& l = p.lifting;
+      if (asve.asve_lifting_offset_present_flag && m.imdu_lifting_offset_present_flag)
+        predict_lifting_offsets(ref, m.lifting_offsets, count, l);
+      if (asve.asve_directional_lifting_present_flag)
+        predict_directional_lifting(ref, m.directional_lifting, l);
+      if (m.imdu_transform_method == VDMC_TRANSFORM_LINEAR_LIFTING &&
+          (m.imdu_transform_method_present_flag || m.imdu_transform_parameters_present_flag ||
+           m.imdu_subdivision_iteration_count_present_flag)) {
+        derive_lifting_weights(m.lifting ? *m.lifting.get() : VdmcLiftingTransformParameters{},
+                               count, l);
+      } else {
+        inherited_lifting_weights(c, l);
+      }
+    }
+    p.inverse_quantization_offset = asve.asve_inverse_quantization_offset_present_flag &&
+                                    m.imdu_inverse_quantization_offset_enable_flag;
+    if (p.inverse_quantization_offset)
+      copy_iq_offsets(m.iq_offsets, count + 1, asve.displacement_components(), p);
+  }
+  const size_t levels = asve.asve_lod_patches_enable_flag
+                            ? 1
+                            : static_cast<size_t>(p.subdivision_iteration_count) + 1;
+  p.block_count.resize(levels, 0);
+  p.last_pos_in_block.resize(levels, 0);
+  for (size_t i = 0; i < levels; ++i) {
+    const ImduBlock d = at(m.blocks, i);
+    p.block_count[i] = add(at(ref.block_count, i), d.imdu_delta_block_count);
+    p.last_pos_in_block[i] = add(at(ref.last_pos_in_block, i), d.imdu_delta_last_pos_in_block);
+  }
+  if (asve.asve_projection_texcoord_enable_flag && m.imdu_lod_idx == 0 &&
+      m.imdu_texture_projection_present_flag && m.texture_projection)
+    decode_texture_projection_inter(*m.texture_projection.get(), c.asps, ref.projection,
+                                    p.projection);
+  return p;
+}
+
+MeshPatch merge_patch(const MergeMeshPatchDataUnit& m, const MeshPatch& ref, const TileContext& c) {
+  const AspsVdmcExtension& asve = c.asps.vdmc;
+  MeshPatch p = ref;
+  const unsigned count = m.mmdu_subdivision_iteration_count;
+  if (p.transform_method > 0) {
+    if (asve.asve_lifting_offset_present_flag && m.mmdu_lifting_offset_present_flag)
+      predict_lifting_offsets(ref, m.lifting_offsets, count, p.lifting);
+    if (asve.asve_directional_lifting_present_flag)
+      predict_directional_lifting(ref, m.directional_lifting, p.lifting);
+    if (asve.asve_projection_texcoord_enable_flag && m.mmdu_texture_projection_present_flag &&
+        m.texture_projection)
+      decode_texture_projection_merge(*m.texture_projection.get(), p.projection);
+  }
+  p.inverse_quantization_offset = asve.asve_inverse_quantization_offset_present_flag &&
+                                  m.mmdu_inverse_quantization_offset_enable_flag;
+  if (p.inverse_quantization_offset)
+    copy_iq_offsets(m.iq_offsets, count + 1, asve.displacement_components(), p);
+  return p;
+}
+
+bool is_attribute_tile(uint32_t type) {
+  return type == I_TILE_ATTR || type == P_TILE_ATTR || type == SKIP_TILE_ATTR;
+}
+
+}  // namespace
+
+const AtlasSequenceParameterSet* VdmcAtlasDecoder::asps(uint32_t id) const {
+  return id < asps_.size() && asps_[id] ? &*asps_[id] : nullptr;
+}
+const AtlasFrameParameterSet* VdmcAtlasDecoder::afps(uint32_t id) const {
+  return id < afps_.size() && afps_[id] ? &*afps_[id] : nullptr;
+}
+
+Status VdmcAtlasDecoder::decode(const NalUnit& nal) {
+  if (!nal.rbsp_parsed || !nal.status.ok()) return {};
+  if (const auto* s = std::get_if<AtlasSequenceParameterSet>(&nal.structure)) {
+    const uint32_t id = s->asps_atlas_sequence_parameter_set_id;
+    if (id >= asps_.size()) return fail("ASPS id " + std::to_string(id) + " is beyond 15");
+    asps_[id] = *s;
+    const AspsVdmcExtension& asve = s->vdmc;
+    asps_quantization_[id] =
+        asve.asve_quantization_parameters_present_flag
+            ? derive_quantization(asve.quantization, 0, asve.asve_subdivision_iteration_count + 1u,
+                                  true, *s, nullptr, 0)
+            : DisplacementQuantization{};
+    return {};
+  }
+  if (const auto* f = std::get_if<AtlasFrameParameterSet>(&nal.structure)) {
+    const uint32_t id = f->afps_atlas_frame_parameter_set_id;
+    if (id >= afps_.size()) return fail("AFPS id " + std::to_string(id) + " is beyond 63");
+    afps_[id] = *f;
+    const AtlasSequenceParameterSet* s = asps(f->afps_atlas_sequence_parameter_set_id);
+    afps_quantization_[id] = {};
+    if (s && s->vdmc.asve_quantization_parameters_present_flag) {
+      const AfpsVdmcExtension& afve = f->vdmc;
+      afps_quantization_[id] = derive_quantization(
+          afps_quantization(*f, *s), 1, afve.afve_subdivision_iteration_count + 1u,
+          afve.afve_quantization_parameters_present_flag, *s,
+          &asps_quantization_[f->afps_atlas_sequence_parameter_set_id],
+          s->vdmc.asve_subdivision_iteration_count + 1u);
+    }
+    return {};
+  }
+  if (const auto* layer = std::get_if<AtlasTileLayer>(&nal.structure))
+    return decode_tile(*layer, nal.header.nal_unit_type);
+  return {};
+}
+
+Status VdmcAtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_type) {
+  const AtlasTileHeader& ath = layer.header;
+  const AtlasFrameParameterSet* f = afps(ath.ath_atlas_frame_parameter_set_id);
+  const AtlasSequenceParameterSet* s = f ? asps(f->afps_atlas_sequence_parameter_set_id) : nullptr;
+  if (!f || !s)
+    return fail("tile " + std::to_string(ath.ath_id) + ": its AFPS " +
+                std::to_string(ath.ath_atlas_frame_parameter_set_id) + " or its ASPS is missing");
+
+  // The frame: the order count from the LSBs (8.2.3.1), and the frame index over the stream.
+  const uint32_t lsb = ath.ath_atlas_frm_order_cnt_lsb;
+  if (!current_ || lsb != last_lsb_) {
+    if (current_) finish_frame();
+    const int64_t max_lsb = int64_t{1} << s->afoc_lsb_bits();
+    int64_t msb = 0;
+    if (frames_ > 0 && !restarts_order_count(nal_unit_type)) {
+      const int64_t l = lsb, prev = last_lsb_;
+      msb = last_msb_;
+      if (l < prev && prev - l >= max_lsb / 2) msb += max_lsb;
+      if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
+    }
+    // A new sequence of frame indices where the ASPS changes (as in the model) or the order count
+    // starts again below the last frame's (an intra frame whose count goes on stays in it).
+    const bool new_asps = frames_ > 0 && f->afps_atlas_sequence_parameter_set_id != last_asps_;
+    if (frames_ > 0 && (new_asps || msb + lsb <= last_order_)) {
+      sequence_base_ += sequence_frames_;
+      sequence_frames_ = 0;
+    }
+    last_asps_ = f->afps_atlas_sequence_parameter_set_id;
+    last_order_ = msb + lsb;
+    last_msb_ = msb;
+    last_lsb_ = lsb;
+    DecodedAtlasFrame frame;
+    frame.atlas_id = atlas_id_;
+    frame.decode_index = frames_++;
+    frame.order = msb + lsb;
+    frame.frame_index = sequence_base_ + static_cast<uint64_t>(std::max<int64_t>(0, frame.order));
+    frame.asps_id = f->afps_atlas_sequence_parameter_set_id;
+    frame.afps_id = ath.ath_atlas_frame_parameter_set_id;
+    sequence_frames_ = std::max<uint64_t>(sequence_frames_, frame.frame_index - sequence_base_ + 1);
+    current_ = std::move(frame);
+  }
+  DecodedAtlasFrame& frame = *current_;
+
+  DecodedTile tile;
+  tile.tile_id = ath.ath_id;
+  tile.type = ath.ath_type;
+  tile.afps_id = ath.ath_atlas_frame_parameter_set_id;
+  const bool attribute = is_attribute_tile(ath.ath_type);
+  const TileLayout* layout = &f->tiles;
+  uint64_t width = s->asps_frame_width, height = s->asps_frame_height;
+  uint32_t index_offset = 0;
+  if (attribute) {
+    if (f->vdmc.attribute_tiles.empty() || s->vdmc.asve_attribute_frame_width.empty())
+      return fail("attribute tile " + std::to_string(ath.ath_id) + ": no attribute tile layout");
+    layout = &f->vdmc.attribute_tiles[0];
+    width = s->vdmc.asve_attribute_frame_width[0];
+    height = s->vdmc.asve_attribute_frame_height[0];
+    index_offset = f->tiles.tile_count();
+  }
+  const auto id = std::find(layout->tile_id.begin(), layout->tile_id.end(), ath.ath_id);
+  if (id == layout->tile_id.end())
+    return fail("tile id " + std::to_string(ath.ath_id) + " is not in the AFPS's tile layout");
+  const auto in_layout = static_cast<size_t>(id - layout->tile_id.begin());
+  tile.index = index_offset + static_cast<uint32_t>(in_layout);
+  const auto rects = layout->tile_rects(width, height);
+  if (in_layout < rects.size()) {
+    const TileLayout::Rect& r = rects[in_layout];
+    tile.area = {static_cast<uint32_t>(r.x), static_cast<uint32_t>(r.y),
+                 static_cast<uint32_t>(r.width), static_cast<uint32_t>(r.height)};
+  }
+
+  const uint32_t block = uint32_t{1} << s->asps_log2_patch_packing_block_size;
+  TileContext c{*s,
+                *f,
+                ath,
+                asps_quantization_[frame.asps_id],
+                afps_quantization_[tile.afps_id],
+                {},
+                tile.area,
+                block,
+                s->asps_patch_size_quantizer_present_flag
+                    ? uint32_t{1} << ath.ath_patch_size_x_info_quantizer
+                    : block};
+  // The reference atlas frame list (8.2.3.2): short-term entries step back from the current
+  // frame index, long-term entries name a frame by its order count's LSBs.
+  const RefListStruct& list = ath.active_ref_list(*s);
+  int64_t previous = static_cast<int64_t>(frame.frame_index);
+  const int64_t max_lsb = int64_t{1} << s->afoc_lsb_bits();
+  for (uint32_t i = 0; i < list.num_ref_entries && i < list.st_ref_atlas_frame_flag.size(); ++i) {
+    const DecodedAtlasFrame* rf = nullptr;
+    if (list.st_ref_atlas_frame_flag[i]) {
+      previous -= (list.straf_entry_sign_flag[i] ? 1 : -1) * int64_t{list.abs_delta_afoc_st[i]};
+      for (const DecodedAtlasFrame& r : references_)
+        if (static_cast<int64_t>(r.frame_index) == previous) rf = &r;
+    } else {
+      for (const DecodedAtlasFrame& r : references_)
+        if (((r.order % max_lsb) + max_lsb) % max_lsb == int64_t{at(list.afoc_lsb_lt, i)}) rf = &r;
+    }
+    const DecodedTile* t = nullptr;
+    if (rf)
+      for (const DecodedTile& rt : rf->tiles)
+        if (rt.index == tile.index) t = &rt;
+    c.references.push_back(t);
+  }
+
+  Status status;
+  auto reference = [&](unsigned ref_index, int64_t patch, const char* kind) -> const MeshPatch* {
+    const DecodedTile* t = ref_index < c.references.size() ? c.references[ref_index] : nullptr;
+    if (!t || patch < 0 || static_cast<uint64_t>(patch) >= t->patches.size()) {
+      if (status.ok())
+        status = fail("tile " + std::to_string(ath.ath_id) + " of atlas frame " +
+                      std::to_string(frame.frame_index) + ": a " + kind +
+                      " patch names reference patch " + std::to_string(patch) +
+                      " of reference index " + std::to_string(ref_index) + ", which is not known");
+      return nullptr;
+    }
+    return &t->patches[static_cast<size_t>(patch)];
+  };
+
+  if (ath.is_skip()) {
+    // A skip tile repeats its first reference frame's co-located tile.
+    if (const DecodedTile* t = c.references.empty() ? nullptr : c.references[0])
+      tile.patches = t->patches;
+    else
+      status = fail("skip tile " + std::to_string(ath.ath_id) + " has no reference tile");
+  }
+  for (const VdmcPatch& patch : layer.data.vdmc) {
+    if (const auto* m = std::get_if<MeshPatchDataUnit>(&patch)) {
+      tile.patches.push_back(attribute ? attribute_patch(*m, c) : intra_patch(*m, c));
+    } else if (const auto* i = std::get_if<InterMeshPatchDataUnit>(&patch)) {
+      const int64_t index = c.predictor + i->imdu_patch_index;
+      c.predictor = index + 1;
+      const MeshPatch* r = reference(i->imdu_ref_index, index, "inter");
+      tile.patches.push_back(r ? inter_patch(*i, *r, c) : MeshPatch{});
+    } else if (const auto* g = std::get_if<MergeMeshPatchDataUnit>(&patch)) {
+      const MeshPatch* r = reference(g->mmdu_ref_index, c.predictor++, "merge");
+      tile.patches.push_back(r ? merge_patch(*g, *r, c) : MeshPatch{});
+    } else if (std::holds_alternative<SkipMeshPatchDataUnit>(patch)) {
+      const MeshPatch* r = reference(0, c.predictor++, "skip");
+      tile.patches.push_back(r ? *r : MeshPatch{});
+    }
+  }
+  frame.tiles.push_back(std::move(tile));
+  return status;
+}
+
+void VdmcAtlasDecoder::finish_frame() {
+  if (!current_) return;
+  references_.push_back(*current_);
+  if (references_.size() > kReferenceFrames) references_.pop_front();
+  done_.push_back(std::move(*current_));
+  current_.reset();
+}
+
+void VdmcAtlasDecoder::flush() { finish_frame(); }
+
+std::optional<DecodedAtlasFrame> VdmcAtlasDecoder::pop_frame() {
+  if (done_.empty()) return std::nullopt;
+  DecodedAtlasFrame f = std::move(done_.front());
+  done_.pop_front();
+  return f;
+}
+
+}  // namespace v3c::decoder

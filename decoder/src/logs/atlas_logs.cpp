@@ -1,0 +1,199 @@
+#include "v3c/decoder/logs/atlas_logs.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "../atlas/texture_projection.hpp"
+#include "v3c/decoder/md5.hpp"
+
+namespace v3c::decoder {
+namespace {
+
+// Little-endian, `bytes` low bytes of v.
+void put(std::vector<uint8_t>& out, uint64_t v, unsigned bytes) {
+  for (unsigned i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+}
+
+template <class T>
+T at(const std::vector<T>& v, size_t i) {
+  return i < v.size() ? v[i] : T{};
+}
+
+uint32_t float_bits(double d) {
+  const float f = static_cast<float>(d);
+  uint32_t b = 0;
+  std::memcpy(&b, &f, sizeof b);
+  return b;
+}
+
+void put_area(std::vector<uint8_t>& out, const PatchArea& a) {
+  put(out, a.x, 2);
+  put(out, a.y, 2);
+  put(out, a.width, 2);
+  put(out, a.height, 2);
+}
+
+void put_projection(std::vector<uint8_t>& out, const TextureProjection& t,
+                    const AtlasSequenceParameterSet& asps) {
+  const AspsVdmcExtension& asve = asps.vdmc;
+  put(out, t.subpatches.size(), 2);
+  const uint32_t raw_id = raw_projection_id(asps);
+  for (const ProjectionSubpatch& s : t.subpatches) {
+    put(out, static_cast<uint32_t>(s.face_id), 2);
+    if (s.projection_id == raw_id) {
+      put(out, s.num_raw_uv_minus1 + 1u, 2);
+      for (size_t i = 0; i < s.u.size() && i < s.v.size(); ++i) {
+        // The model multiplies by the bit depth minus 1, in float.
+        const float bits = asve.asve_projection_raw_texcoord_bit_depth_minus1;
+        put(out, static_cast<uint32_t>(static_cast<int32_t>(s.u[i] * bits)), 2);
+        put(out, static_cast<uint32_t>(static_cast<int32_t>(s.v[i] * bits)), 2);
+      }
+      continue;
+    }
+    put(out, 0, 2);  // no raw coordinates
+    put(out, s.projection_id, 1);
+    put(out, s.orientation_id, 1);
+    put(out, s.pos_x, 2);
+    put(out, s.pos_y, 2);
+    put(out, s.size_x_minus1 + 1, 2);
+    put(out, s.size_y_minus1 + 1, 2);
+    if (asve.asve_projection_texcoord_bbox_bias_enable_flag) {
+      put(out, s.bias_x, 2);
+      put(out, s.bias_y, 2);
+    }
+    float scale = 1.0f;
+    if (s.scale_present) {
+      scale = static_cast<float>(t.frame_scale);
+      const double up =
+          static_cast<double>(model_u40(asve.asve_projection_texcoord_upscale_factor_minus1) + 1);
+      const double down = std::pow(2, asve.asve_projection_texcoord_log2_downscale_factor);
+      const auto patch_scale = static_cast<float>(up / down);
+      for (uint32_t i = 0; i < s.subpatch_scale; ++i) scale *= patch_scale;
+    }
+    put(out, static_cast<uint32_t>(scale), 4);
+  }
+}
+
+}  // namespace
+
+void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attribute,
+                        const AtlasSequenceParameterSet& asps, const AtlasFrameParameterSet& afps) {
+  const AspsVdmcExtension& asve = asps.vdmc;
+  put(out, p.submesh_id, 2);
+  if (attribute >= 0) {
+    put_area(out, at(p.attribute, static_cast<size_t>(attribute)));
+    return;
+  }
+  if (asve.asve_displacement_id_present_flag)
+    put(out, p.displacement_id, 2);
+  else
+    put_area(out, p.geometry);
+  put(out, p.lod_idx, 1);
+  const auto iterations = static_cast<size_t>(std::max(0, p.subdivision_iteration_count));
+  const unsigned components = asve.displacement_components();
+  if (p.lod_idx == 0) {
+    put(out, iterations, 1);
+    for (size_t i = 0; i < iterations; ++i)
+      put(out, static_cast<uint32_t>(at(p.subdivision_method, i)), 1);
+    put(out, static_cast<uint32_t>(p.subdivision_min_edge_length), 2);
+    put(out, p.inverse_quantization_skip, 1);
+    if (!p.inverse_quantization_skip) {
+      const DisplacementQuantization& q = p.quantization;
+      put(out, q.lod_quantization, 1);
+      put(out, static_cast<uint32_t>(q.bit_depth_offset), 2);
+      for (unsigned k = 0; k < components && k < 3; ++k) {
+        for (size_t i = 0; i <= iterations; ++i) {
+          const std::array<double, 3> qp = at(q.lod_qp, i);
+          put(out, static_cast<uint32_t>(qp[k]), 1);
+        }
+        put(out, q.log2_lod_inverse_scale[k], 1);
+      }
+      put(out, q.direct_quantization, 1);
+      put(out, p.inverse_quantization_offset, 1);
+      if (p.inverse_quantization_offset)
+        for (size_t i = 0; i <= iterations; ++i) {
+          const auto level = at(p.inverse_quantization_offsets, i);
+          for (unsigned j = 0; j < components && j < 3; ++j)
+            for (unsigned k = 0; k < 3; ++k)
+              for (int8_t v : level[j][k]) put(out, static_cast<uint8_t>(v), 1);
+        }
+    }
+    put(out, p.displacement_coordinate_system, 1);
+    put(out, p.transform_method, 1);
+    if (p.transform_method == VDMC_TRANSFORM_LINEAR_LIFTING) {
+      const LiftingParameters& l = p.lifting;
+      if (asve.asve_lifting_offset_present_flag)
+        for (size_t i = 0; i < iterations; ++i) {
+          put(out, static_cast<uint32_t>(at(l.offset_numerator, i)), 1);
+          put(out, static_cast<uint32_t>(at(l.offset_denominator_minus1, i)), 1);
+        }
+      if (asve.asve_directional_lifting_present_flag) {
+        put(out, static_cast<uint32_t>(l.mean_numerator), 1);
+        put(out, static_cast<uint32_t>(l.mean_denominator), 1);
+        put(out, static_cast<uint32_t>(l.std_numerator), 1);
+        put(out, static_cast<uint32_t>(l.std_denominator), 1);
+      }
+      put(out, l.skip_update, 1);
+      put(out, l.valence_update_weight, 1);
+      for (size_t i = 0; i < iterations; ++i) {
+        put(out, float_bits(at(l.update_weight, i)), 4);
+        put(out, float_bits(at(l.prediction_weight, i)), 4);
+      }
+    }
+  }
+  const size_t levels = !asve.asve_lod_patches_enable_flag || asve.asve_displacement_id_present_flag
+                            ? iterations + 1
+                            : 1;
+  for (size_t i = 0; i < levels; ++i) {
+    put(out, at(p.block_count, i), 4);
+    put(out, at(p.last_pos_in_block, i), 3);  // the model drops the top byte
+  }
+  const int submesh = afps.vdmc.submesh_index(p.submesh_id);
+  if (p.lod_idx == 0 && submesh >= 0 &&
+      at(afps.vdmc.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)))
+    put_projection(out, p.projection, asps);
+}
+
+std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
+                                        const VdmcAtlasDecoder& decoder) {
+  std::vector<std::string> lines{fmt::format("AtlasFrameIndex = {}", frame.frame_index)};
+  std::vector<const DecodedTile*> tiles;
+  for (const DecodedTile& t : frame.tiles)
+    // The model decodes no patches into skip tiles, and logs only tiles with patches.
+    if (!t.patches.empty() && t.type != SKIP_TILE && t.type != SKIP_TILE_ATTR) tiles.push_back(&t);
+  std::stable_sort(tiles.begin(), tiles.end(),
+                   [](const DecodedTile* a, const DecodedTile* b) { return a->index < b->index; });
+  for (const DecodedTile* t : tiles) {
+    const AtlasFrameParameterSet* afps = decoder.afps(t->afps_id);
+    const AtlasSequenceParameterSet* asps =
+        afps ? decoder.asps(afps->afps_atlas_sequence_parameter_set_id) : nullptr;
+    if (!afps || !asps) continue;
+    const bool attribute = t->type == I_TILE_ATTR || t->type == P_TILE_ATTR;
+    int attribute_index = -1;
+    if (attribute) {
+      attribute_index = 0;
+      const auto& layouts = afps->vdmc.attribute_tiles;
+      for (size_t i = 0; i < layouts.size(); ++i)  // the last attribute that has the tile
+        if (std::find(layouts[i].tile_id.begin(), layouts[i].tile_id.end(), t->tile_id) !=
+            layouts[i].tile_id.end())
+          attribute_index = static_cast<int>(i);
+    }
+    std::vector<uint8_t> bytes;
+    for (const MeshPatch& p : t->patches) {
+      bytes.push_back(static_cast<uint8_t>(t->type));  // before every patch
+      append_patch_bytes(bytes, p, attribute_index, *asps, *afps);
+    }
+    lines.push_back(fmt::format(
+        "TileID = {: d}, AtlasFrameOrderCntVal = {}, TileType = {}, TileOffsetX = {}, "
+        "TileOffsetY = {}, TileWidth = {}, TileHeight = {}, TileTotalMeshpatches = {: d}, "
+        "TILEMD5 = {}",
+        int64_t{t->tile_id}, frame.frame_index, t->type, t->area.x, t->area.y, t->area.width,
+        t->area.height, static_cast<int64_t>(t->patches.size()), md5_hex(bytes)));
+  }
+  return lines;
+}
+
+}  // namespace v3c::decoder
