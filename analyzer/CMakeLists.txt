@@ -28,4 +28,4 @@ set_target_properties(v3c_analyzer PROPERTIES EXPORT_NAME analyzer OUTPUT_NAME v
 target_include_directories(v3c_analyzer PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(v3c_analyzer PUBLIC v3c::parser nlohmann_json::nlohmann_json PRIVATE fmt::fmt v3c::warnings)
+target_link_libraries(v3c_analyzer PUBLIC v3c::decoder nlohmann_json::nlohmann_json PRIVATE fmt::fmt v3c::warnings)

@@ -15,7 +15,7 @@ target_link_libraries(v3c_image PRIVATE PkgConfig::V3C_OIIO v3c::warnings v3c::o
 
 add_library(v3c_decoder
   src/atlas/texture_projection.cpp
-  src/atlas/vdmc_atlas_decoder.cpp
+  src/atlas/atlas_decoder.cpp
   src/atlas/vdmc_parameters.cpp
   src/logs/atlas_logs.cpp
   src/md5.cpp

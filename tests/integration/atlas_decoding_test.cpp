@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "support/streams.hpp"
-#include "v3c/decoder/atlas/vdmc_atlas_decoder.hpp"
+#include "v3c/decoder/atlas/atlas_decoder.hpp"
 #include "v3c/decoder/logs/atlas_logs.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/parser/stream_parser.hpp"
@@ -46,7 +46,7 @@ fs::path log_of(const fs::path& stream, const std::string& kind) {
 }
 
 // Every atlas frame of the stream's atlas 0, by frame index.
-std::vector<DecodedAtlasFrame> decode_atlas(const fs::path& path, VdmcAtlasDecoder& decoder) {
+std::vector<DecodedAtlasFrame> decode_atlas(const fs::path& path, AtlasDecoder& decoder) {
   InputFile input;
   EXPECT_TRUE(input.open(path.string()).ok());
   StreamParser parser(input.data(), ParseOptions{Depth::full});
@@ -60,11 +60,11 @@ std::vector<DecodedAtlasFrame> decode_atlas(const fs::path& path, VdmcAtlasDecod
     for (const NalUnit& n : unit.unit.nal_stream.nal_units) {
       const Status s = decoder.decode(n);
       EXPECT_TRUE(s.ok()) << path.filename() << ": " << s.describe();
-      while (auto f = decoder.pop_frame()) frames.push_back(std::move(*f));
+      while (auto f = decoder.pop_frame()) frames.push_back(*f);
     }
   }
   decoder.flush();
-  while (auto f = decoder.pop_frame()) frames.push_back(std::move(*f));
+  while (auto f = decoder.pop_frame()) frames.push_back(*f);
   std::stable_sort(frames.begin(), frames.end(),
                    [](const auto& a, const auto& b) { return a.frame_index < b.frame_index; });
   return frames;
@@ -78,11 +78,10 @@ TEST(AtlasDecoding, TileLogsMatchTheReferenceDecoder) {
     const fs::path log = log_of(path, "tile_log");
     if (log.empty()) continue;
     SCOPED_TRACE(path.filename().string());
-    VdmcAtlasDecoder decoder;
+    AtlasDecoder decoder;
     std::vector<std::string> ours;
     for (const DecodedAtlasFrame& f : decode_atlas(path, decoder))
-      for (const std::string& line : tile_log_lines(f, decoder))
-        ours.push_back(without_spaces(line));
+      for (const std::string& line : tile_log_lines(f)) ours.push_back(without_spaces(line));
     const std::vector<std::string> expected = read_log(log);
     ASSERT_FALSE(expected.empty());
     for (size_t i = 0; i < std::max(ours.size(), expected.size()); ++i) {

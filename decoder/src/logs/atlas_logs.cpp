@@ -157,19 +157,19 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
     put_projection(out, p.projection, asps);
 }
 
-std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
-                                        const VdmcAtlasDecoder& decoder) {
+std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame) {
   std::vector<std::string> lines{fmt::format("AtlasFrameIndex = {}", frame.frame_index)};
   std::vector<const DecodedTile*> tiles;
   for (const DecodedTile& t : frame.tiles)
     // The model decodes no patches into skip tiles, and logs only tiles with patches.
-    if (!t.patches.empty() && t.type != SKIP_TILE && t.type != SKIP_TILE_ATTR) tiles.push_back(&t);
+    if (!t.patches.empty() && t.index != DecodedTile::kUnknownTile && t.type != SKIP_TILE &&
+        t.type != SKIP_TILE_ATTR)
+      tiles.push_back(&t);
   std::stable_sort(tiles.begin(), tiles.end(),
                    [](const DecodedTile* a, const DecodedTile* b) { return a->index < b->index; });
   for (const DecodedTile* t : tiles) {
-    const AtlasFrameParameterSet* afps = decoder.afps(t->afps_id);
-    const AtlasSequenceParameterSet* asps =
-        afps ? decoder.asps(afps->afps_atlas_sequence_parameter_set_id) : nullptr;
+    const AtlasFrameParameterSet* afps = t->afps.get();
+    const AtlasSequenceParameterSet* asps = frame.asps.get();
     if (!afps || !asps) continue;
     const bool attribute = t->type == I_TILE_ATTR || t->type == P_TILE_ATTR;
     int attribute_index = -1;
@@ -181,6 +181,7 @@ std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
             layouts[i].tile_id.end())
           attribute_index = static_cast<int>(i);
     }
+    const PatchArea area = t->area.value_or(PatchArea{0, 0, 0, 0});
     std::vector<uint8_t> bytes;
     for (const MeshPatch& p : t->patches) {
       bytes.push_back(static_cast<uint8_t>(t->type));  // before every patch
@@ -190,8 +191,8 @@ std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
         "TileID = {: d}, AtlasFrameOrderCntVal = {}, TileType = {}, TileOffsetX = {}, "
         "TileOffsetY = {}, TileWidth = {}, TileHeight = {}, TileTotalMeshpatches = {: d}, "
         "TILEMD5 = {}",
-        int64_t{t->tile_id}, frame.frame_index, t->type, t->area.x, t->area.y, t->area.width,
-        t->area.height, static_cast<int64_t>(t->patches.size()), md5_hex(bytes)));
+        int64_t{t->tile_id}, frame.frame_index, t->type, area.x, area.y, area.width, area.height,
+        static_cast<int64_t>(t->patches.size()), md5_hex(bytes)));
   }
   return lines;
 }

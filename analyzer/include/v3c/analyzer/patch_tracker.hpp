@@ -2,8 +2,8 @@
 // coded new (intra, raw, EOM) and carried forward from a reference frame (inter, merge, skip),
 // and the share of the frame their rectangles cover; per patch lineage, how many frames it
 // lives. A patch coded new starts a lineage; a predicted patch continues its reference patch's.
-// The reference patch and the placement of a predicted patch follow the atlas decoding process
-// (ISO/IEC 23090-5 9.2.7 for V-PCC; for V-DMC, the test model v14's atlas decoder).
+// The reference patch and the placement of a predicted patch are the atlas decoding process's
+// (decoder::AtlasDecoder: ISO/IEC 23090-5 9.2.7 for V-PCC; for V-DMC, the test model v14's).
 #pragma once
 
 #include <cstdint>
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "v3c/analyzer/row_store.hpp"
+#include "v3c/decoder/atlas/atlas_decoder.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c::analyzer {
@@ -81,7 +82,8 @@ class PatchTracker {
   PatchTracker(const PatchTracker&) = delete;
   PatchTracker& operator=(const PatchTracker&) = delete;
 
-  // Every parsed unit, in stream order; units other than atlas units are ignored.
+  // Every parsed unit, in stream order; units other than atlas units are ignored. A frame is
+  // added when the first tile of the next one comes, or at finish().
   void add_unit(const SampleStreamV3cUnit& unit);
   // After the last unit: the cover of each atlas's last frame.
   void finish();
@@ -97,7 +99,7 @@ class PatchTracker {
 
  private:
   struct Atlas;
-  void close_current(Atlas& a);  // the cover of a's current frame
+  void add_frame(Atlas& a, const decoder::DecodedAtlasFrame& frame);
   Options options_;
   std::map<uint32_t, std::unique_ptr<Atlas>> atlases_;
   RowStore<PatchFrame> frames_;

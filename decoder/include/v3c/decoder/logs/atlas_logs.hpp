@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "v3c/decoder/atlas/vdmc_atlas_decoder.hpp"
+#include "v3c/decoder/atlas/atlas_decoder.hpp"
 
 namespace v3c::decoder {
 
@@ -17,8 +17,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& patch, int a
                         const AtlasSequenceParameterSet& asps, const AtlasFrameParameterSet& afps);
 
 // The lines of the tile log for one frame: "AtlasFrameIndex = N", then one line per tile with
-// patches, by tile index. The frame's parameter sets come from `decoder`.
-std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame,
-                                        const VdmcAtlasDecoder& decoder);
+// patches, by tile index.
+std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame);
 
 }  // namespace v3c::decoder

@@ -1,4 +1,4 @@
-#include "v3c/decoder/atlas/vdmc_atlas_decoder.hpp"
+#include "v3c/decoder/atlas/atlas_decoder.hpp"
 
 #include <algorithm>
 #include <string>
@@ -33,6 +33,8 @@ struct TileContext {
   const DisplacementQuantization& asps_quantization;
   const DisplacementQuantization& afps_quantization;
   std::vector<const DecodedTile*> references;  // by reference index, nullptr where unknown
+  std::vector<int64_t> reference_orders;       // their frames' order counts, -1 where unknown
+  std::vector<uint64_t> reference_decode_indices;
   PatchArea tile_area;
   uint32_t block = 1;             // patch packing block size
   uint32_t size_x_quantizer = 1;  // of attribute patch sizes
@@ -296,19 +298,20 @@ bool is_attribute_tile(uint32_t type) {
 
 }  // namespace
 
-const AtlasSequenceParameterSet* VdmcAtlasDecoder::asps(uint32_t id) const {
-  return id < asps_.size() && asps_[id] ? &*asps_[id] : nullptr;
+const AtlasSequenceParameterSet* AtlasDecoder::asps(uint32_t id) const {
+  return id < asps_.size() ? asps_[id].get() : nullptr;
 }
-const AtlasFrameParameterSet* VdmcAtlasDecoder::afps(uint32_t id) const {
-  return id < afps_.size() && afps_[id] ? &*afps_[id] : nullptr;
+const AtlasFrameParameterSet* AtlasDecoder::afps(uint32_t id) const {
+  return id < afps_.size() ? afps_[id].get() : nullptr;
 }
 
-Status VdmcAtlasDecoder::decode(const NalUnit& nal) {
+Status AtlasDecoder::decode(const NalUnit& nal) {
   if (!nal.rbsp_parsed || !nal.status.ok()) return {};
   if (const auto* s = std::get_if<AtlasSequenceParameterSet>(&nal.structure)) {
     const uint32_t id = s->asps_atlas_sequence_parameter_set_id;
     if (id >= asps_.size()) return fail("ASPS id " + std::to_string(id) + " is beyond 15");
-    asps_[id] = *s;
+    asps_[id] = std::make_shared<const AtlasSequenceParameterSet>(*s);
+    for (auto& l : layouts_) l.reset();
     const AspsVdmcExtension& asve = s->vdmc;
     asps_quantization_[id] =
         asve.asve_quantization_parameters_present_flag
@@ -320,7 +323,8 @@ Status VdmcAtlasDecoder::decode(const NalUnit& nal) {
   if (const auto* f = std::get_if<AtlasFrameParameterSet>(&nal.structure)) {
     const uint32_t id = f->afps_atlas_frame_parameter_set_id;
     if (id >= afps_.size()) return fail("AFPS id " + std::to_string(id) + " is beyond 63");
-    afps_[id] = *f;
+    afps_[id] = std::make_shared<const AtlasFrameParameterSet>(*f);
+    layouts_[id].reset();
     const AtlasSequenceParameterSet* s = asps(f->afps_atlas_sequence_parameter_set_id);
     afps_quantization_[id] = {};
     if (s && s->vdmc.asve_quantization_parameters_present_flag) {
@@ -338,13 +342,51 @@ Status VdmcAtlasDecoder::decode(const NalUnit& nal) {
   return {};
 }
 
-Status VdmcAtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_type) {
+const AtlasDecoder::TileLayouts& AtlasDecoder::layouts(uint32_t afps_id,
+                                                       const AtlasFrameParameterSet& afps,
+                                                       const AtlasSequenceParameterSet& asps) {
+  std::optional<TileLayouts>& slot = layouts_[afps_id];
+  if (slot) return *slot;
+  TileLayouts& l = slot.emplace();
+  // More tiles than this are not placed (their patches still count).
+  constexpr uint64_t kMaxTiles = uint64_t{1} << 16;
+  auto build = [](const TileLayout& t, uint64_t width, uint64_t height,
+                  std::vector<TileLayout::Rect>& rects,
+                  std::vector<std::pair<uint32_t, size_t>>& ids) {
+    if (t.tile_count() > kMaxTiles) return;
+    rects = t.tile_rects(width, height);
+    for (size_t i = 0; i < t.tile_id.size() && i < rects.size(); ++i)
+      ids.emplace_back(t.tile_id[i], i);
+    std::stable_sort(ids.begin(), ids.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  };
+  build(afps.tiles, asps.asps_frame_width, asps.asps_frame_height, l.geometry, l.geometry_ids);
+  if (!afps.vdmc.attribute_tiles.empty() && !asps.vdmc.asve_attribute_frame_width.empty())
+    build(afps.vdmc.attribute_tiles[0], asps.vdmc.asve_attribute_frame_width[0],
+          asps.vdmc.asve_attribute_frame_height[0], l.attribute, l.attribute_ids);
+  return l;
+}
+
+namespace {
+
+// The index of tile `id` in a layout (a tile id given twice names its last tile), or SIZE_MAX.
+size_t find_tile(const std::vector<std::pair<uint32_t, size_t>>& ids, uint32_t id) {
+  auto it = std::upper_bound(ids.begin(), ids.end(), id,
+                             [](uint32_t v, const auto& entry) { return v < entry.first; });
+  if (it == ids.begin() || (--it)->first != id) return SIZE_MAX;
+  return it->second;
+}
+
+}  // namespace
+
+Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_type) {
   const AtlasTileHeader& ath = layer.header;
   const AtlasFrameParameterSet* f = afps(ath.ath_atlas_frame_parameter_set_id);
   const AtlasSequenceParameterSet* s = f ? asps(f->afps_atlas_sequence_parameter_set_id) : nullptr;
   if (!f || !s)
     return fail("tile " + std::to_string(ath.ath_id) + ": its AFPS " +
                 std::to_string(ath.ath_atlas_frame_parameter_set_id) + " or its ASPS is missing");
+  const bool vdmc = s->asps_vdmc_extension_present_flag;
 
   // The frame: the order count from the LSBs (8.2.3.1), and the frame index over the stream.
   const uint32_t lsb = ath.ath_atlas_frm_order_cnt_lsb;
@@ -369,45 +411,43 @@ Status VdmcAtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_u
     last_order_ = msb + lsb;
     last_msb_ = msb;
     last_lsb_ = lsb;
-    DecodedAtlasFrame frame;
-    frame.atlas_id = atlas_id_;
-    frame.decode_index = frames_++;
-    frame.order = msb + lsb;
-    frame.frame_index = sequence_base_ + static_cast<uint64_t>(std::max<int64_t>(0, frame.order));
-    frame.asps_id = f->afps_atlas_sequence_parameter_set_id;
-    frame.afps_id = ath.ath_atlas_frame_parameter_set_id;
-    sequence_frames_ = std::max<uint64_t>(sequence_frames_, frame.frame_index - sequence_base_ + 1);
+    auto frame = std::make_shared<DecodedAtlasFrame>();
+    frame->atlas_id = atlas_id_;
+    frame->decode_index = frames_++;
+    frame->order = msb + lsb;
+    frame->frame_index = sequence_base_ + static_cast<uint64_t>(std::max<int64_t>(0, frame->order));
+    frame->nal_unit_type = nal_unit_type;
+    frame->asps_id = f->afps_atlas_sequence_parameter_set_id;
+    frame->afps_id = ath.ath_atlas_frame_parameter_set_id;
+    frame->asps = asps_[frame->asps_id];
+    frame->afps = afps_[frame->afps_id];
+    sequence_frames_ =
+        std::max<uint64_t>(sequence_frames_, frame->frame_index - sequence_base_ + 1);
     current_ = std::move(frame);
   }
   DecodedAtlasFrame& frame = *current_;
+  Status status;
 
   DecodedTile tile;
   tile.tile_id = ath.ath_id;
   tile.type = ath.ath_type;
   tile.afps_id = ath.ath_atlas_frame_parameter_set_id;
-  const bool attribute = is_attribute_tile(ath.ath_type);
-  const TileLayout* layout = &f->tiles;
-  uint64_t width = s->asps_frame_width, height = s->asps_frame_height;
-  uint32_t index_offset = 0;
-  if (attribute) {
-    if (f->vdmc.attribute_tiles.empty() || s->vdmc.asve_attribute_frame_width.empty())
-      return fail("attribute tile " + std::to_string(ath.ath_id) + ": no attribute tile layout");
-    layout = &f->vdmc.attribute_tiles[0];
-    width = s->vdmc.asve_attribute_frame_width[0];
-    height = s->vdmc.asve_attribute_frame_height[0];
-    index_offset = f->tiles.tile_count();
+  tile.afps = afps_[tile.afps_id];
+  tile.attribute = vdmc && is_attribute_tile(ath.ath_type);
+  const TileLayouts& l = layouts(tile.afps_id, *f, *s);
+  const size_t in_layout = find_tile(tile.attribute ? l.attribute_ids : l.geometry_ids, ath.ath_id);
+  if (in_layout == SIZE_MAX) {
+    tile.index = DecodedTile::kUnknownTile;
+    status = fail("tile id " + std::to_string(ath.ath_id) + " is not in the AFPS's tile layout");
+  } else {
+    tile.index = static_cast<uint32_t>(in_layout + (tile.attribute ? f->tiles.tile_count() : 0));
+    const TileLayout::Rect& r = (tile.attribute ? l.attribute : l.geometry)[in_layout];
+    tile.area = PatchArea{static_cast<uint32_t>(r.x), static_cast<uint32_t>(r.y),
+                          static_cast<uint32_t>(r.width), static_cast<uint32_t>(r.height)};
   }
-  const auto id = std::find(layout->tile_id.begin(), layout->tile_id.end(), ath.ath_id);
-  if (id == layout->tile_id.end())
-    return fail("tile id " + std::to_string(ath.ath_id) + " is not in the AFPS's tile layout");
-  const auto in_layout = static_cast<size_t>(id - layout->tile_id.begin());
-  tile.index = index_offset + static_cast<uint32_t>(in_layout);
-  const auto rects = layout->tile_rects(width, height);
-  if (in_layout < rects.size()) {
-    const TileLayout::Rect& r = rects[in_layout];
-    tile.area = {static_cast<uint32_t>(r.x), static_cast<uint32_t>(r.y),
-                 static_cast<uint32_t>(r.width), static_cast<uint32_t>(r.height)};
-  }
+  tile.patch_modes.assign(
+      layer.data.atdu_patch_mode.begin(),
+      layer.data.atdu_patch_mode.begin() + static_cast<std::ptrdiff_t>(layer.data.patch_count()));
 
   const uint32_t block = uint32_t{1} << s->asps_log2_patch_packing_block_size;
   TileContext c{*s,
@@ -416,13 +456,16 @@ Status VdmcAtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_u
                 asps_quantization_[frame.asps_id],
                 afps_quantization_[tile.afps_id],
                 {},
-                tile.area,
+                {},
+                {},
+                tile.area.value_or(PatchArea{0, 0, 0, 0}),
                 block,
                 s->asps_patch_size_quantizer_present_flag
                     ? uint32_t{1} << ath.ath_patch_size_x_info_quantizer
                     : block};
   // The reference atlas frame list (8.2.3.2): short-term entries step back from the current
-  // frame index, long-term entries name a frame by its order count's LSBs.
+  // frame index, long-term entries name a frame by its order count's LSBs. The co-located tile:
+  // the same tile id (the last one of that id).
   const RefListStruct& list = ath.active_ref_list(*s);
   int64_t previous = static_cast<int64_t>(frame.frame_index);
   const int64_t max_lsb = int64_t{1} << s->afoc_lsb_bits();
@@ -430,73 +473,112 @@ Status VdmcAtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_u
     const DecodedAtlasFrame* rf = nullptr;
     if (list.st_ref_atlas_frame_flag[i]) {
       previous -= (list.straf_entry_sign_flag[i] ? 1 : -1) * int64_t{list.abs_delta_afoc_st[i]};
-      for (const DecodedAtlasFrame& r : references_)
-        if (static_cast<int64_t>(r.frame_index) == previous) rf = &r;
+      for (const auto& r : references_)
+        if (static_cast<int64_t>(r->frame_index) == previous) rf = r.get();
     } else {
-      for (const DecodedAtlasFrame& r : references_)
-        if (((r.order % max_lsb) + max_lsb) % max_lsb == int64_t{at(list.afoc_lsb_lt, i)}) rf = &r;
+      for (const auto& r : references_)
+        if (((r->order % max_lsb) + max_lsb) % max_lsb == int64_t{at(list.afoc_lsb_lt, i)})
+          rf = r.get();
     }
     const DecodedTile* t = nullptr;
     if (rf)
-      for (const DecodedTile& rt : rf->tiles)
-        if (rt.index == tile.index) t = &rt;
+      for (auto it = rf->tiles.rbegin(); it != rf->tiles.rend() && !t; ++it)
+        if (it->tile_id == tile.tile_id) t = &*it;
     c.references.push_back(t);
+    c.reference_orders.push_back(rf ? rf->order : -1);
+    c.reference_decode_indices.push_back(rf ? rf->decode_index : 0);
   }
-
-  Status status;
-  auto reference = [&](unsigned ref_index, int64_t patch, const char* kind) -> const MeshPatch* {
+  // The origin of a predicted patch, and the reference patch when it is known.
+  auto origin = [&](unsigned ref_index, int64_t patch) {
+    PatchOrigin o{static_cast<int32_t>(ref_index), patch, -1};
     const DecodedTile* t = ref_index < c.references.size() ? c.references[ref_index] : nullptr;
-    if (!t || patch < 0 || static_cast<uint64_t>(patch) >= t->patches.size()) {
-      if (status.ok())
-        status = fail("tile " + std::to_string(ath.ath_id) + " of atlas frame " +
-                      std::to_string(frame.frame_index) + ": a " + kind +
-                      " patch names reference patch " + std::to_string(patch) +
-                      " of reference index " + std::to_string(ref_index) + ", which is not known");
-      return nullptr;
+    if (t && patch >= 0 && static_cast<uint64_t>(patch) < t->patch_count()) {
+      o.ref_order = c.reference_orders[ref_index];
+      o.ref_decode_index = c.reference_decode_indices[ref_index];
     }
-    return &t->patches[static_cast<size_t>(patch)];
+    tile.origins.push_back(o);
+    return t && o.ref_order >= 0 ? t : nullptr;
+  };
+  auto unknown = [&](const char* kind, const PatchOrigin& o) {
+    if (status.ok())
+      status = fail("tile " + std::to_string(ath.ath_id) + " of atlas frame " +
+                    std::to_string(frame.frame_index) + ": a " + kind + " patch names patch " +
+                    std::to_string(o.ref_patch) + " of reference index " +
+                    std::to_string(o.ref_index) + ", which is not known");
   };
 
   if (ath.is_skip()) {
     // A skip tile repeats its first reference frame's co-located tile.
-    if (const DecodedTile* t = c.references.empty() ? nullptr : c.references[0])
+    const DecodedTile* t = c.references.empty() ? nullptr : c.references[0];
+    if (!t) status = fail("skip tile " + std::to_string(ath.ath_id) + " has no reference tile");
+    for (size_t p = 0; t && p < t->patch_count(); ++p) (void)origin(0, static_cast<int64_t>(p));
+    if (t) {
       tile.patches = t->patches;
-    else
-      status = fail("skip tile " + std::to_string(ath.ath_id) + " has no reference tile");
-  }
-  for (const VdmcPatch& patch : layer.data.vdmc) {
-    if (const auto* m = std::get_if<MeshPatchDataUnit>(&patch)) {
-      tile.patches.push_back(attribute ? attribute_patch(*m, c) : intra_patch(*m, c));
-    } else if (const auto* i = std::get_if<InterMeshPatchDataUnit>(&patch)) {
-      const int64_t index = c.predictor + i->imdu_patch_index;
-      c.predictor = index + 1;
-      const MeshPatch* r = reference(i->imdu_ref_index, index, "inter");
-      tile.patches.push_back(r ? inter_patch(*i, *r, c) : MeshPatch{});
-    } else if (const auto* g = std::get_if<MergeMeshPatchDataUnit>(&patch)) {
-      const MeshPatch* r = reference(g->mmdu_ref_index, c.predictor++, "merge");
-      tile.patches.push_back(r ? merge_patch(*g, *r, c) : MeshPatch{});
-    } else if (std::holds_alternative<SkipMeshPatchDataUnit>(patch)) {
-      const MeshPatch* r = reference(0, c.predictor++, "skip");
-      tile.patches.push_back(r ? *r : MeshPatch{});
+      tile.vpcc_patches = t->vpcc_patches;
+    }
+  } else if (!vdmc) {
+    VpccTileState state;
+    if (ath.ath_type != I_TILE)  // the patches of an intra tile predict from none
+      for (const DecodedTile* t : c.references)
+        state.references.push_back(t ? &t->vpcc_patches : nullptr);
+    const AtlasTileContext ctx{*s, *f, ath, nal_unit_type};
+    for (size_t p = 0; p < layer.data.vpcc.size(); ++p) {
+      const VpccPatch& patch = layer.data.vpcc[p];
+      if (const auto* i = std::get_if<InterPatchDataUnit>(&patch))
+        (void)origin(i->ipdu_ref_index, state.pred_patch_idx + i->ipdu_patch_index);
+      else if (const auto* m = std::get_if<MergePatchDataUnit>(&patch))
+        (void)origin(m->mpdu_ref_index, static_cast<int64_t>(p));
+      else if (std::holds_alternative<SkipPatchDataUnit>(patch))
+        (void)origin(0, static_cast<int64_t>(p));
+      else
+        tile.origins.push_back({});
+      (void)vpcc_derive_patch_2d(state, patch, static_cast<unsigned>(p), ctx);
+    }
+    tile.vpcc_patches = std::move(state.patches);
+  } else {
+    auto predicted = [&](unsigned ref_index, int64_t index, const char* kind) -> const MeshPatch* {
+      const DecodedTile* t = origin(ref_index, index);
+      if (!t) unknown(kind, tile.origins.back());
+      return t ? &t->patches[static_cast<size_t>(index)] : nullptr;
+    };
+    for (const VdmcPatch& patch : layer.data.vdmc) {
+      if (const auto* m = std::get_if<MeshPatchDataUnit>(&patch)) {
+        tile.origins.push_back({});
+        tile.patches.push_back(tile.attribute ? attribute_patch(*m, c) : intra_patch(*m, c));
+      } else if (const auto* i = std::get_if<InterMeshPatchDataUnit>(&patch)) {
+        const int64_t index = c.predictor + i->imdu_patch_index;
+        c.predictor = index + 1;
+        const MeshPatch* r = predicted(i->imdu_ref_index, index, "inter");
+        tile.patches.push_back(r ? inter_patch(*i, *r, c) : MeshPatch{});
+      } else if (const auto* g = std::get_if<MergeMeshPatchDataUnit>(&patch)) {
+        const MeshPatch* r = predicted(g->mmdu_ref_index, c.predictor++, "merge");
+        tile.patches.push_back(r ? merge_patch(*g, *r, c) : MeshPatch{});
+      } else if (std::holds_alternative<SkipMeshPatchDataUnit>(patch)) {
+        const MeshPatch* r = predicted(0, c.predictor++, "skip");
+        tile.patches.push_back(r ? *r : MeshPatch{});
+      } else {
+        tile.origins.push_back({});
+        tile.patches.emplace_back();
+      }
     }
   }
   frame.tiles.push_back(std::move(tile));
   return status;
 }
 
-void VdmcAtlasDecoder::finish_frame() {
+void AtlasDecoder::finish_frame() {
   if (!current_) return;
-  references_.push_back(*current_);
+  std::shared_ptr<const DecodedAtlasFrame> done = std::move(current_);
+  references_.push_back(done);
   if (references_.size() > kReferenceFrames) references_.pop_front();
-  done_.push_back(std::move(*current_));
-  current_.reset();
+  done_.push_back(std::move(done));
 }
 
-void VdmcAtlasDecoder::flush() { finish_frame(); }
+void AtlasDecoder::flush() { finish_frame(); }
 
-std::optional<DecodedAtlasFrame> VdmcAtlasDecoder::pop_frame() {
-  if (done_.empty()) return std::nullopt;
-  DecodedAtlasFrame f = std::move(done_.front());
+std::shared_ptr<const DecodedAtlasFrame> AtlasDecoder::pop_frame() {
+  if (done_.empty()) return nullptr;
+  std::shared_ptr<const DecodedAtlasFrame> f = std::move(done_.front());
   done_.pop_front();
   return f;
 }
