@@ -128,7 +128,7 @@ const char* mode_name(bool vdmc, const decoder::DecodedTile& t, size_t p) {
 }  // namespace
 
 struct PatchTracker::Atlas {
-  explicit Atlas(uint32_t id) : decoder(id) {}
+  explicit Atlas(uint32_t id) : decoder(id, {.placement_only = true}) {}
   decoder::AtlasDecoder decoder;
   std::deque<KeptFrame> kept;
   uint32_t cvs = 0;

@@ -38,6 +38,7 @@ struct TileContext {
   PatchArea tile_area;
   uint32_t block = 1;             // patch packing block size
   uint32_t size_x_quantizer = 1;  // of attribute patch sizes
+  bool placement_only = false;    // AtlasDecoder::Options
   int64_t predictor = 0;          // the patch index the next predicted patch counts from
 };
 
@@ -110,7 +111,6 @@ MeshPatch intra_patch(const MeshPatchDataUnit& m, const TileContext& c) {
   const AspsVdmcExtension& asve = c.asps.vdmc;
   const AfpsVdmcExtension& afve = c.afps.vdmc;
   MeshPatch p;
-  p.attribute.assign(asve.attribute_nominal_frame_size_count(), PatchArea{});
   p.submesh_id = m.mdu_submesh_id;
   p.displacement_id = m.mdu_displacement_id;
   p.lod_idx = asve.asve_lod_patches_enable_flag ? m.mdu_lod_idx : 0;
@@ -118,6 +118,8 @@ MeshPatch intra_patch(const MeshPatchDataUnit& m, const TileContext& c) {
     p.geometry = {m.mdu_geometry_2d_pos_x * c.block, m.mdu_geometry_2d_pos_y * c.block,
                   (m.mdu_geometry_2d_size_x_minus1 + 1) * c.block,
                   (m.mdu_geometry_2d_size_y_minus1 + 1) * c.block};
+  if (c.placement_only) return p;
+  p.attribute.assign(asve.attribute_nominal_frame_size_count(), PatchArea{});
   if (p.lod_idx == 0) {
     const unsigned count = m.mdu_subdivision_iteration_count;
     p.subdivision_iteration_count = static_cast<int32_t>(count);
@@ -232,6 +234,7 @@ MeshPatch inter_patch(const InterMeshPatchDataUnit& m, const MeshPatch& ref, con
                   add(ref.geometry.width, m.imdu_2d_delta_size_x * b),
                   add(ref.geometry.height, m.imdu_2d_delta_size_y * b)};
   }
+  if (c.placement_only) return p;
   if (m.imdu_lod_idx == 0) {
     // Subdivision, coordinate system and transform method are the reference patch's.
     const unsigned count = m.imdu_subdivision_iteration_count;
@@ -275,6 +278,7 @@ MeshPatch inter_patch(const InterMeshPatchDataUnit& m, const MeshPatch& ref, con
 MeshPatch merge_patch(const MergeMeshPatchDataUnit& m, const MeshPatch& ref, const TileContext& c) {
   const AspsVdmcExtension& asve = c.asps.vdmc;
   MeshPatch p = ref;
+  if (c.placement_only) return p;
   const unsigned count = m.mmdu_subdivision_iteration_count;
   if (p.transform_method > 0) {
     if (asve.asve_lifting_offset_present_flag && m.mmdu_lifting_offset_present_flag)
@@ -445,6 +449,8 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
     tile.area = PatchArea{static_cast<uint32_t>(r.x), static_cast<uint32_t>(r.y),
                           static_cast<uint32_t>(r.width), static_cast<uint32_t>(r.height)};
   }
+  tile.origins.reserve(layer.data.patch_count());
+  if (vdmc) tile.patches.reserve(layer.data.patch_count());
   tile.patch_modes.assign(
       layer.data.atdu_patch_mode.begin(),
       layer.data.atdu_patch_mode.begin() + static_cast<std::ptrdiff_t>(layer.data.patch_count()));
@@ -462,7 +468,8 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
                 block,
                 s->asps_patch_size_quantizer_present_flag
                     ? uint32_t{1} << ath.ath_patch_size_x_info_quantizer
-                    : block};
+                    : block,
+                options_.placement_only};
   // The reference atlas frame list (8.2.3.2): short-term entries step back from the current
   // frame index, long-term entries name a frame by its order count's LSBs. The co-located tile:
   // the same tile id (the last one of that id).

@@ -68,7 +68,13 @@ struct DecodedAtlasFrame {
 
 class AtlasDecoder {
  public:
-  explicit AtlasDecoder(uint32_t atlas_id = 0) : atlas_id_(atlas_id) {}
+  struct Options {
+    // Only what places the patches (the patch tracker of `stats`): mesh patches get their
+    // submesh id, displacement id, LoD index and areas, none of the reconstruction parameters.
+    bool placement_only = false;
+  };
+  explicit AtlasDecoder(uint32_t atlas_id = 0) : AtlasDecoder(atlas_id, Options{}) {}
+  AtlasDecoder(uint32_t atlas_id, Options options) : atlas_id_(atlas_id), options_(options) {}
   AtlasDecoder(const AtlasDecoder&) = delete;
   AtlasDecoder& operator=(const AtlasDecoder&) = delete;
 
@@ -91,6 +97,7 @@ class AtlasDecoder {
   void finish_frame();
 
   uint32_t atlas_id_;
+  Options options_;
   std::array<std::shared_ptr<const AtlasSequenceParameterSet>, 16> asps_;
   std::array<std::shared_ptr<const AtlasFrameParameterSet>, 64> afps_;
   // The quantization parameters of each set, derived when it arrives.
