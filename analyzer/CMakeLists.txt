@@ -9,8 +9,7 @@ add_library(v3c_analyzer
   src/patch_tracker.cpp
   src/stats_output.cpp
   src/stats_tables.cpp
-  src/stream_diff.cpp
-  src/video_pictures.cpp)
+  src/stream_diff.cpp)
 add_library(v3c::analyzer ALIAS v3c_analyzer)
 # The HTML report's stylesheet and script, compiled in from their own files.
 set(V3C_REPORT_ASSETS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css

@@ -27,6 +27,7 @@ add_library(v3c_decoder
   src/video/picture_limits.cpp
   src/video/png_writer.cpp
   src/video/video_decoder.cpp
+  src/video/video_pictures.cpp
   src/video/yuv_to_rgb.cpp)
 add_library(v3c::decoder ALIAS v3c_decoder)
 set_target_properties(v3c_decoder PROPERTIES EXPORT_NAME decoder OUTPUT_NAME v3c_decoder)

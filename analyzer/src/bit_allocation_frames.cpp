@@ -31,8 +31,8 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
                                  u.map_index.value_or(0)});
   t.component = *component;
   t.video = true;
-  std::vector<VideoPicture>& pictures = s.pictures;  // its memory kept from unit to unit
-  const Status st = video_pictures(ssu.unit.video, pictures, limits);
+  std::vector<video::VideoPicture>& pictures = s.pictures;  // its memory kept from unit to unit
+  const Status st = video::video_pictures(ssu.unit.video, pictures, limits);
   uint64_t per_frame = 1;
   if (vps && u.type != V3C_OVD && u.type != V3C_PVD) {
     if (const VpsAtlas* a = vps->find_atlas(u.atlas_id.value_or(0));
@@ -50,7 +50,7 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
     return;
   }
   uint64_t frames_in_unit = 0;
-  for (const VideoPicture& p : pictures) {
+  for (const video::VideoPicture& p : pictures) {
     const uint64_t frame = t.frames_before_unit + p.output_index / per_frame;
     if (frame >= t.frames.size()) t.frames.resize(frame + 1);
     t.frames[frame].order = static_cast<int64_t>(frame);

@@ -16,7 +16,7 @@
 
 #include "roll_up_names.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
-#include "v3c/analyzer/video_pictures.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
 
 namespace v3c::analyzer {
 namespace detail {
@@ -247,7 +247,7 @@ struct BitAllocation::State {
     return it->second;
   }
   RowPaging paging;
-  std::vector<VideoPicture> pictures;  // of the video unit being counted
+  std::vector<video::VideoPicture> pictures;  // of the video unit being counted
 
   // The NAL unit type table row of this unit type and NAL unit type, looked up once.
   NalTypeStats& nal_type_stats(uint8_t unit_type, unsigned nal_unit_type) {

@@ -49,7 +49,7 @@ add_dependencies(stats_test v3c_cli)
 # HEVC NAL units grouped into pictures: hand-made NAL sequences, every video unit of the streams
 # against the MANIFEST and the V-DMC picture logs, and FFmpeg's ffprobe.
 v3c_add_test(video_pictures_test streams video_pictures_test.cpp)
-target_link_libraries(video_pictures_test PRIVATE v3c::analyzer)
+target_link_libraries(video_pictures_test PRIVATE v3c::decoder)
 
 # v3c diff: self diffs, real pairs, one-bit flips and truncations.
 v3c_add_test(diff_test streams diff_test.cpp)

@@ -13,10 +13,10 @@
 
 #include "support/cli.hpp"
 #include "support/streams.hpp"
-#include "v3c/analyzer/video_pictures.hpp"
 #include "v3c/decoder/video/annexb_split.hpp"
 #include "v3c/decoder/video/picture_limits.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
 #include "v3c/parser/annexb.hpp"
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
@@ -199,11 +199,11 @@ TEST(VideoParameterSetLimits, TheCountLimitAppliesToTheListsOfAnSps) {
   EXPECT_FALSE(video::check_picture_limits(nal_units, four, "s11").ok());
   EXPECT_TRUE(video::check_picture_limits(nal_units, five, "s11").ok());
 
-  std::vector<analyzer::VideoPicture> grouped;
-  const Status analyzed = analyzer::video_pictures(video, grouped, four);
+  std::vector<video::VideoPicture> grouped;
+  const Status analyzed = video::video_pictures(video, grouped, four);
   ASSERT_FALSE(analyzed.ok());
   EXPECT_PRED2(contains, analyzed.error().message, refused);
-  ASSERT_TRUE(analyzer::video_pictures(video, grouped, five).ok());
+  ASSERT_TRUE(video::video_pictures(video, grouped, five).ok());
   EXPECT_EQ(grouped.size(), 9u);  // the MANIFEST's 9 frames
 }
 

@@ -26,7 +26,7 @@
 #include "support/cli.hpp"
 #include "support/picture_log.hpp"
 #include "support/streams.hpp"
-#include "v3c/analyzer/video_pictures.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
 #include "v3c/parser/annexb.hpp"
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/bit_writer.hpp"
@@ -37,8 +37,8 @@ namespace v3c {
 namespace {
 
 namespace fs = std::filesystem;
-using analyzer::video_pictures;
-using analyzer::VideoPicture;
+using video::video_pictures;
+using video::VideoPicture;
 
 // ---------------------------------------------------------------- hand-made NAL sequences
 

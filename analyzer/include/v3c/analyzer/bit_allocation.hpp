@@ -15,7 +15,7 @@
 
 #include "v3c/analyzer/patch_tracker.hpp"
 #include "v3c/analyzer/row_store.hpp"
-#include "v3c/analyzer/video_pictures.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
 #include "v3c/parser/vps_store.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/sink.hpp"
@@ -160,7 +160,7 @@ struct PictureStats {
   uint64_t unit = 0;
   uint8_t unit_type = 0;
   std::optional<uint32_t> atlas_id, attribute_index, map_index;
-  VideoPicture picture;
+  video::VideoPicture picture;
   uint64_t frame = 0;
 };
 

@@ -1,6 +1,6 @@
 // The pictures of an HEVC video sub-bitstream: its NAL units grouped into access units
-// (ITU-T H.265 7.4.2.4.4), each with its picture order count (8.3.1), its coded video sequence
-// and its bits, for the bit-allocation analyzer.
+// (ITU-T H.265 7.4.2.4.4), each with its picture order count (8.3.1), its coded video sequence,
+// its output order and its bits.
 #pragma once
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
-namespace v3c::analyzer {
+namespace v3c::video {
 
 struct VideoPicture {
   uint64_t decode_index = 0;  // decoding order within the sub-bitstream
@@ -51,4 +51,4 @@ struct VideoPicture {
 [[nodiscard]] Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>& out,
                                     const Limits& limits = {});
 
-}  // namespace v3c::analyzer
+}  // namespace v3c::video

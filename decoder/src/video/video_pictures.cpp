@@ -1,4 +1,4 @@
-#include "v3c/analyzer/video_pictures.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
 
 #include <algorithm>
 #include <bitset>
@@ -14,7 +14,7 @@
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
 #include "v3c/syntax/visitor.hpp"
 
-namespace v3c::analyzer {
+namespace v3c::video {
 
 namespace {
 
@@ -478,4 +478,4 @@ Status video_pictures(const VideoSubBitstream& video, std::vector<VideoPicture>&
   return {};
 }
 
-}  // namespace v3c::analyzer
+}  // namespace v3c::video
