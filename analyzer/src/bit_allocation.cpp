@@ -5,6 +5,7 @@
 #include "bit_allocation_state.hpp"
 #include "v3c/syntax/atlas/vdmc_patches.hpp"
 #include "v3c/syntax/atlas/vpcc_patches.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/v3c/names.hpp"
 
 namespace v3c::analyzer {
@@ -240,9 +241,12 @@ void BitAllocation::end_other() {
         const uint64_t f = *s.nal_frame;
         if (f >= t.frames.size()) {
           CodedFrame frame;
-          // BLA, GBLA, IDR and GIDR (16..25) restart the order count (a new coded sequence).
+          // BLA, GBLA, IDR and GIDR (BLA and IDR in the mesh sub-bitstreams) restart the order
+          // count: a new coded sequence.
+          const bool mesh = s.unit.type == V3C_BMD || s.unit.type == V3C_ADD;
           const bool restart =
-              t.frames.empty() || (s.nal_type_value >= 16 && s.nal_type_value <= 25);
+              t.frames.empty() || (mesh ? mesh_restarts_order_count(s.nal_type_value)
+                                        : restarts_order_count(s.nal_type_value));
           frame.cvs = t.frames.empty() ? 0 : t.frames.back().cvs + (restart ? 1 : 0);
           if (s.nal_lsb) {
             const auto [lsb, width] = *s.nal_lsb;

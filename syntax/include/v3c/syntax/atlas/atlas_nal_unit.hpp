@@ -48,7 +48,7 @@ constexpr bool is_atlas_tile_layer(unsigned t) { return is_coded_frame_nal_unit(
 
 // Whether this version parses the RBSP of an atlas NAL unit type; the others stay bytes.
 constexpr bool is_parsed_atlas_nal_unit(unsigned t) {
-  return is_atlas_tile_layer(t) || (t >= 36 && t <= 47);
+  return is_atlas_tile_layer(t) || (t >= NAL_ASPS && t <= NAL_AAPS);  // the non-ACL types
 }
 
 template <class V, class R>

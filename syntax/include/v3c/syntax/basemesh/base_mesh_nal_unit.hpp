@@ -13,6 +13,7 @@
 #include "v3c/syntax/basemesh/base_mesh_sei.hpp"
 #include "v3c/syntax/basemesh/base_mesh_sequence_parameter_set.hpp"
 #include "v3c/syntax/basemesh/base_mesh_submesh_layer.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -45,7 +46,7 @@ struct BaseMeshParameterSets {
 };
 
 // TRAIL_N .. SKIP_R, BLA_W_LP .. CRA: the submesh layers.
-constexpr bool is_base_mesh_submesh_layer(unsigned t) { return t <= 11 || (t >= 16 && t <= 21); }
+constexpr bool is_base_mesh_submesh_layer(unsigned t) { return is_mesh_coded_frame_nal_unit(t); }
 
 // Whether this version parses the RBSP of a base-mesh NAL unit type; the others stay bytes.
 constexpr bool is_parsed_base_mesh_nal_unit(unsigned t) {

@@ -13,6 +13,7 @@
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -122,7 +123,7 @@ Status base_mesh_submesh_header(V& v, H& h, unsigned nal_unit_type, FindSps find
                                 FindFps find_fps, const BaseMeshSequenceParameterSet*& sps_out,
                                 const BaseMeshFrameParameterSet*& fps_out) {
   auto scope = v.scope("base_mesh_submesh_header", "ISO/IEC 23090-29 Annex H");
-  if (nal_unit_type >= 16 && nal_unit_type <= 29)
+  if (is_irap_nal_unit(nal_unit_type))
     TRY(v.u(1, "smh_no_output_of_prior_submesh_frames_flag",
             h.smh_no_output_of_prior_submesh_frames_flag));
   TRY(v.ue("smh_submesh_frame_parameter_set_id", h.smh_submesh_frame_parameter_set_id));

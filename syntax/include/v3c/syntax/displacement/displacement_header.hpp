@@ -12,6 +12,7 @@
 #include "v3c/syntax/displacement/displ_quantization_parameters.hpp"
 #include "v3c/syntax/displacement/displ_ref_list_struct.hpp"
 #include "v3c/syntax/displacement/dsps.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -114,7 +115,7 @@ template <class V, class H, class FindDsps, class FindDfps>
 Status displacement_header(V& v, H& h, unsigned nal_unit_type, FindDsps find_dsps,
                            FindDfps find_dfps, DisplacementActiveSets& active) {
   auto scope = v.scope("displacement_header", "ISO/IEC 23090-29 J.7.1.2");
-  if (nal_unit_type >= 16 && nal_unit_type <= 29)
+  if (is_irap_nal_unit(nal_unit_type))
     TRY(v.u(1, "dh_no_output_of_prior_displ_frames_flag",
             h.dh_no_output_of_prior_displ_frames_flag));
   TRY(v.ue("dh_displ_frame_parameter_set_id", h.dh_displ_frame_parameter_set_id));

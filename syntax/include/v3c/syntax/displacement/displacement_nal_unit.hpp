@@ -11,6 +11,7 @@
 #include "v3c/syntax/displacement/dfps.hpp"
 #include "v3c/syntax/displacement/displacement_layer.hpp"
 #include "v3c/syntax/displacement/dsps.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -39,7 +40,7 @@ constexpr unsigned kDisplNalDfps = 31;
 
 // The NAL unit types carrying a displacement_layer_rbsp: the VCL types (TRAIL_N .. SKIP_R and
 // BLA_W_LP .. CRA).
-constexpr bool is_displacement_layer(unsigned t) { return t <= 11 || (t >= 16 && t <= 21); }
+constexpr bool is_displacement_layer(unsigned t) { return is_mesh_coded_frame_nal_unit(t); }
 
 // Whether this version parses the RBSP of a displacement NAL unit type; the others (AUD, SEI,
 // reserved and unspecified types) stay bytes.

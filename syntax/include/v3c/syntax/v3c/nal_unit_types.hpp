@@ -1,6 +1,6 @@
-// The NAL unit types of the atlas, base-mesh and displacement sub-bitstreams (ISO/IEC 23090-5
-// Table 4, which ISO/IEC 23090-29 follows for its sub-bitstreams) and the classes the decoding
-// processes test them by.
+// The NAL unit types of the atlas sub-bitstream (ISO/IEC 23090-5 Table 4) and of the base-mesh
+// and AC-displacement sub-bitstreams (ISO/IEC 23090-29, one table for both), and the classes the
+// decoding processes test them by.
 #pragma once
 
 namespace v3c {
@@ -23,6 +23,7 @@ enum AtlasNalUnitType : unsigned {
   NAL_RSV_IRAP_ACL_29 = 29,
   NAL_ASPS = 36,
   NAL_AFPS = 37,
+  NAL_AAPS = 47,
 };
 
 // Intra random access point coded frames, reserved IRAP types included (16..29).
@@ -35,5 +36,27 @@ constexpr bool restarts_order_count(unsigned t) { return t >= NAL_BLA_W_LP && t 
 constexpr bool is_coded_frame_nal_unit(unsigned t) {
   return t < NAL_RSV_ACL_N12 || (t >= NAL_BLA_W_LP && t <= NAL_GCRA);
 }
+
+// Base-mesh and AC-displacement NAL unit types (30 and 31 are the family's SPS and FPS).
+enum MeshNalUnitType : unsigned {
+  MESH_NAL_TRAIL_N = 0,
+  MESH_NAL_SKIP_R = 11,
+  MESH_NAL_BLA_W_LP = 16,
+  MESH_NAL_IDR_N_LP = 20,
+  MESH_NAL_CRA = 21,
+  MESH_NAL_SPS = 30,
+  MESH_NAL_FPS = 31,
+};
+
+// BLA and IDR frames of the mesh sub-bitstreams: the frame order count starts again.
+constexpr bool mesh_restarts_order_count(unsigned t) {
+  return t >= MESH_NAL_BLA_W_LP && t <= MESH_NAL_IDR_N_LP;
+}
+// Coded frames of the mesh sub-bitstreams (submesh layers, displacement layers).
+constexpr bool is_mesh_coded_frame_nal_unit(unsigned t) {
+  return t <= MESH_NAL_SKIP_R || (t >= MESH_NAL_BLA_W_LP && t <= MESH_NAL_CRA);
+}
+// The headers of both families read their no-output-of-prior-frames flag for types 16..29 (the
+// IRAP range, reserved types included): is_irap_nal_unit.
 
 }  // namespace v3c
