@@ -31,7 +31,7 @@ build=$(cd "$1" && pwd)
 seconds=$2
 shift 2
 all_targets=(v3c_stream atlas_data common_atlas_data base_mesh_data displacement_data
-  edgebreaker draco video_unit decoder stats)
+  edgebreaker draco video_unit decoder stats frames)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 streams=${V3C_STREAMS_DIR:-$root/../shared/streams}
@@ -51,7 +51,7 @@ mkdir -p "$work"
 # Longest input libFuzzer makes (and seeds are cut to): whole streams and video units need more.
 max_len() {
   case $1 in
-    v3c_stream | decoder | video_unit | stats) echo 65536 ;;
+    v3c_stream | decoder | video_unit | stats | frames) echo 65536 ;;
     *) echo 16384 ;;
   esac
 }

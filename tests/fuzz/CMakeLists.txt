@@ -4,7 +4,7 @@
 # test run, with structure-aware mutations of them.
 set(V3C_FUZZ_SYNTAX_TARGETS v3c_stream atlas_data common_atlas_data base_mesh_data
   displacement_data edgebreaker draco)
-set(V3C_FUZZ_VIDEO_TARGETS video_unit decoder)
+set(V3C_FUZZ_VIDEO_TARGETS video_unit decoder frames)
 set(V3C_FUZZ_ANALYZER_TARGETS stats)
 set(V3C_FUZZ_TARGETS ${V3C_FUZZ_SYNTAX_TARGETS} ${V3C_FUZZ_VIDEO_TARGETS}
   ${V3C_FUZZ_ANALYZER_TARGETS})
@@ -39,7 +39,7 @@ function(v3c_fuzz_target name)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
     endif()
-    if(name STREQUAL "stats")  # it reads what v3c_stream reads: that target's regressions too
+    if(name STREQUAL "stats" OR name STREQUAL "frames")  # what v3c_stream reads: its regressions too
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/v3c_stream)
     endif()
     add_test(NAME fuzz_${name} COMMAND ${name}_replay --mutate 20 ${inputs})

@@ -4,11 +4,11 @@
 //
 // writes OUT_DIR/<target>/<file stem>_<part>: from a V3C sample stream (any other extension)
 // the stream itself when small, and a copy written through the Writer with each video unit
-// cut to its first picture (v3c_stream, stats, decoder); the payload of each AD, CAD, BMD and ADD
-// unit (atlas_data, ...) and a copy with its first NAL units only; each video unit's payload
-// (video_unit), whole when small and cut to its first picture; the mesh-codec payload of each
-// intra submesh, written through the Writer (edgebreaker, draco). A .drc file is a draco seed, an
-// Annex-B .h265 / .265 / .hevc file gives a video_unit seed.
+// cut to its first picture (v3c_stream, stats, frames, decoder); the payload of each AD, CAD, BMD
+// and ADD unit (atlas_data, ...) and a copy with its first NAL units only; each video unit's
+// payload (video_unit), whole when small and cut to its first picture; the mesh-codec payload of
+// each intra submesh, written through the Writer (edgebreaker, draco). A .drc file is a draco seed,
+// an Annex-B .h265 / .265 / .hevc file gives a video_unit seed.
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -165,7 +165,7 @@ void unit_seeds(Seeds& seeds, const std::string& stem, SampleStreamV3cUnit& s,
 void stream_seeds(Seeds& seeds, const fs::path& path, std::span<const uint8_t> file) {
   const std::string stem = path.stem().string();
   if (file.size() <= kWholeStreamBytes)
-    for (const char* t : {"v3c_stream", "stats"}) seeds.put(t, stem + ".v3c", file);
+    for (const char* t : {"v3c_stream", "stats", "frames"}) seeds.put(t, stem + ".v3c", file);
   StreamParser parser(file, ParseOptions{Depth::full});
   if (!parser.read_header().ok()) return;
   std::deque<SampleStreamV3cUnit> units;
@@ -199,7 +199,8 @@ void stream_seeds(Seeds& seeds, const fs::path& path, std::span<const uint8_t> f
     if (!sample_stream_v3c_unit(w, s, again.header(), ctx).ok()) return;
   }
   const std::vector<uint8_t> cut = bits.take();
-  for (const char* t : {"v3c_stream", "stats", "decoder"}) seeds.put(t, stem + "_first.v3c", cut);
+  for (const char* t : {"v3c_stream", "stats", "decoder", "frames"})
+    seeds.put(t, stem + "_first.v3c", cut);
 }
 
 // An Annex-B stream as the payload of a video unit: NAL units with 4-byte lengths.
@@ -279,7 +280,7 @@ int main(int argc, char** argv) {
   // A folder for every target, seeds or none, for the replay tests.
   for (const char* t :
        {"v3c_stream", "atlas_data", "common_atlas_data", "base_mesh_data", "displacement_data",
-        "edgebreaker", "draco", "video_unit", "decoder", "stats"})
+        "edgebreaker", "draco", "video_unit", "decoder", "stats", "frames"})
     std::filesystem::create_directories(seeds.out / t);
   v3c::fuzz::built_in_seeds(seeds);
   for (int i = 2; i < argc; ++i) {

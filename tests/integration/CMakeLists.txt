@@ -91,3 +91,8 @@ add_dependencies(limits_integration_test v3c_cli)
 # the reference decoder's, on every V-DMC stream.
 v3c_add_test(atlas_decoding_test streams atlas_decoding_test.cpp)
 target_link_libraries(atlas_decoding_test PRIVATE v3c::decoder)
+
+# Frame assembly: frames in output order with their atlas frame, base-mesh submeshes, patches
+# and pictures against the reference decoder's logs and the V-PCC MANIFEST.
+v3c_add_test(frame_assembly_test streams frame_assembly_test.cpp)
+target_link_libraries(frame_assembly_test PRIVATE v3c::decoder)

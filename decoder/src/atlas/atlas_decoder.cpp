@@ -392,41 +392,22 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
                 std::to_string(ath.ath_atlas_frame_parameter_set_id) + " or its ASPS is missing");
   const bool vdmc = s->asps_vdmc_extension_present_flag;
 
-  // The frame: the order count from the LSBs (8.2.3.1), and the frame index over the stream.
+  // The frame: its order count and index over the stream.
   const uint32_t lsb = ath.ath_atlas_frm_order_cnt_lsb;
-  if (!current_ || lsb != last_lsb_) {
+  if (!current_ || order_.starts_frame(lsb)) {
     if (current_) finish_frame();
-    const int64_t max_lsb = int64_t{1} << s->afoc_lsb_bits();
-    int64_t msb = 0;
-    if (frames_ > 0 && !restarts_order_count(nal_unit_type)) {
-      const int64_t l = lsb, prev = last_lsb_;
-      msb = last_msb_;
-      if (l < prev && prev - l >= max_lsb / 2) msb += max_lsb;
-      if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
-    }
-    // A new sequence of frame indices where the ASPS changes (as in the model) or the order count
-    // starts again below the last frame's (an intra frame whose count goes on stays in it).
-    const bool new_asps = frames_ > 0 && f->afps_atlas_sequence_parameter_set_id != last_asps_;
-    if (frames_ > 0 && (new_asps || msb + lsb <= last_order_)) {
-      sequence_base_ += sequence_frames_;
-      sequence_frames_ = 0;
-    }
-    last_asps_ = f->afps_atlas_sequence_parameter_set_id;
-    last_order_ = msb + lsb;
-    last_msb_ = msb;
-    last_lsb_ = lsb;
+    const FrameOrder o = order_.start(lsb, s->afoc_lsb_bits(), restarts_order_count(nal_unit_type),
+                                      f->afps_atlas_sequence_parameter_set_id);
     auto frame = std::make_shared<DecodedAtlasFrame>();
     frame->atlas_id = atlas_id_;
-    frame->decode_index = frames_++;
-    frame->order = msb + lsb;
-    frame->frame_index = sequence_base_ + static_cast<uint64_t>(std::max<int64_t>(0, frame->order));
+    frame->decode_index = o.decode_index;
+    frame->order = o.order;
+    frame->frame_index = o.frame_index;
     frame->nal_unit_type = nal_unit_type;
     frame->asps_id = f->afps_atlas_sequence_parameter_set_id;
     frame->afps_id = ath.ath_atlas_frame_parameter_set_id;
     frame->asps = asps_[frame->asps_id];
     frame->afps = afps_[frame->afps_id];
-    sequence_frames_ =
-        std::max<uint64_t>(sequence_frames_, frame->frame_index - sequence_base_ + 1);
     current_ = std::move(frame);
   }
   DecodedAtlasFrame& frame = *current_;

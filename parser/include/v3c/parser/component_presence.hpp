@@ -16,6 +16,23 @@
 
 namespace v3c {
 
+// A sub-bitstream a VPS announces for one of its atlases: the unit type, with the attribute and
+// map index for video; `what` and `flag` say it in words and name the VPS element that announces
+// it.
+struct AnnouncedComponent {
+  uint8_t atlas_id = 0;
+  uint8_t unit_type = 0;
+  uint8_t attribute_index = 0;
+  uint8_t map_index = 0;
+  const char* what = "";
+  const char* flag = "";
+};
+
+// Every component of every atlas of the VPS, atlas by atlas: the atlas sub-bitstream, the video
+// sub-bitstreams (one per map where the maps are streams of their own), the packed video, the
+// base mesh and the AC displacements.
+std::vector<AnnouncedComponent> announced_components(const V3cParameterSet& vps);
+
 class ComponentPresence {
  public:
   // A unit whose header was read (its payload may still have failed: it is there, broken).

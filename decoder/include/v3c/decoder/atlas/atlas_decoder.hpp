@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "v3c/decoder/atlas/mesh_patch.hpp"
+#include "v3c/decoder/frame_order.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
@@ -115,13 +116,7 @@ class AtlasDecoder {
   std::shared_ptr<DecodedAtlasFrame> current_;
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> references_;
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> done_;
-  uint64_t frames_ = 0;
-  uint32_t last_lsb_ = 0;
-  int64_t last_msb_ = 0;
-  int64_t last_order_ = 0;
-  uint32_t last_asps_ = 0;
-  uint64_t sequence_base_ = 0;    // frame index of the current sequence's order count 0
-  uint64_t sequence_frames_ = 0;  // frames the current sequence spans (largest order count + 1)
+  FrameOrderCounter order_;
 };
 
 }  // namespace v3c::decoder

@@ -1,0 +1,111 @@
+// Frame assembly: the units of a V3C stream in, for each atlas its frames in output order out,
+// each with what belongs to it across the sub-bitstreams: the decoded atlas frame (tiles and
+// patches), the base-mesh frame's submesh layers, the displacement frame's layers and, of every
+// video sub-bitstream, its picture(s).
+//
+// Components are matched by output order, as V3C composes them: the k-th atlas frame in output
+// order goes with the k-th base-mesh and displacement frames in output order and the k-th
+// picture of each video sub-bitstream (the pictures k * maps .. k * maps + maps - 1 of a
+// geometry or attribute video that carries its maps in one stream, one a map). Frames leave
+// when every component the atlas's VPS announces (and every one the stream carries) has given
+// its part, or at the end of the stream; what is missing or left over is a diagnostic.
+//
+// Memory: the units a frame in flight refers to, and reorder buffers of the largest decoded
+// frame buffer; a stream of any length streams through.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "v3c/decoder/atlas/atlas_decoder.hpp"
+#include "v3c/decoder/video/video_pictures.hpp"
+#include "v3c/syntax/limits.hpp"
+#include "v3c/syntax/v3c/v3c_unit.hpp"
+
+namespace v3c::decoder {
+
+// A unit of the stream, kept alive for as long as a frame refers to it.
+using UnitRef = std::shared_ptr<const SampleStreamV3cUnit>;
+
+// A video sub-bitstream of an atlas.
+struct VideoComponent {
+  uint8_t unit_type = 0;  // V3C_OVD, V3C_GVD, V3C_AVD, V3C_PVD
+  uint8_t attribute_index = 0;
+  uint8_t map_index = 0;
+  bool auxiliary = false;
+  auto operator<=>(const VideoComponent&) const = default;
+};
+std::string describe(const VideoComponent& c);
+
+// A NAL unit of a base-mesh or displacement frame: a submesh layer or a displacement layer.
+struct FrameLayer {
+  UnitRef unit;
+  size_t nal_index = 0;
+  uint32_t id = 0;    // smh_id (the submesh id) or dh_displ_id
+  uint32_t type = 0;  // smh_type or dh_type
+  const NalUnit& nal() const { return unit->unit.nal_stream.nal_units[nal_index]; }
+};
+
+// A base-mesh or displacement frame.
+struct MeshFrame {
+  int64_t order = 0;  // its frame order count
+  uint64_t frame_index = 0;
+  std::vector<FrameLayer> layers;  // in decoding order
+};
+
+struct FramePicture {
+  VideoComponent component;
+  uint8_t map_index = 0;  // of the frame's maps, where the video interleaves them
+  UnitRef unit;
+  video::VideoPicture picture;  // its place in the unit: decode_index, output_index, POC, NAL units
+};
+
+struct AssembledFrame {
+  uint32_t atlas_id = 0;
+  uint64_t output_index = 0;  // its position among the atlas's frames in output order
+  std::shared_ptr<const DecodedAtlasFrame> atlas;  // nullptr where the atlas has no frame here
+  std::optional<MeshFrame> base_mesh;
+  std::optional<MeshFrame> displacement;
+  std::vector<FramePicture> pictures;  // by component, then map
+};
+
+class FrameAssembler {
+ public:
+  struct Options {
+    AtlasDecoder::Options atlas;  // placement_only for analysis
+    Limits limits;                // of the video parameter sets read to group pictures
+  };
+  FrameAssembler() : FrameAssembler(Options{}) {}
+  explicit FrameAssembler(Options options);
+  ~FrameAssembler();
+  FrameAssembler(const FrameAssembler&) = delete;
+  FrameAssembler& operator=(const FrameAssembler&) = delete;
+
+  // Every unit in stream order, with the VPS it refers to (nullptr when the stream has none).
+  void add(UnitRef unit, const V3cParameterSet* vps);
+  // The end of the stream: every frame still held is released, with a diagnostic for each
+  // component that is missing from it.
+  void finish();
+  // The next frame, if any: frames of one atlas leave in output order.
+  std::optional<AssembledFrame> pop();
+
+  // What did not fit: a component missing from a frame or left over, a layer or picture that could
+  // not be placed, an atlas frame that could not be decoded.
+  const std::vector<std::string>& diagnostics() const { return diagnostics_; }
+
+ private:
+  struct Atlas;
+  Atlas& atlas(uint32_t id);
+  void release(Atlas& a, bool at_end);
+  Options options_;
+  std::map<uint32_t, std::unique_ptr<Atlas>> atlases_;
+  std::deque<AssembledFrame> ready_;
+  std::vector<std::string> diagnostics_;
+};
+
+}  // namespace v3c::decoder
