@@ -38,13 +38,6 @@ std::vector<std::string> read_log(const fs::path& path) {
   return lines;
 }
 
-fs::path log_of(const fs::path& stream, const std::string& kind) {
-  for (const auto& e : fs::directory_iterator(stream.parent_path()))
-    if (e.path().filename().string().ends_with("_conformance_dec_" + kind + ".txt"))
-      return e.path();
-  return {};
-}
-
 // Every atlas frame of the stream's atlas 0, by frame index.
 std::vector<DecodedAtlasFrame> decode_atlas(const fs::path& path, AtlasDecoder& decoder) {
   InputFile input;
@@ -75,7 +68,7 @@ TEST(AtlasDecoding, TileLogsMatchTheReferenceDecoder) {
   size_t streams = 0, tiles = 0;
   for (const fs::path& path : test::all_v3c_streams()) {
     if (path.extension() != ".vdmc") continue;
-    const fs::path log = log_of(path, "tile_log");
+    const fs::path log = test::conformance_log(path, "tile_log");
     if (log.empty()) continue;
     SCOPED_TRACE(path.filename().string());
     AtlasDecoder decoder;

@@ -53,13 +53,6 @@ Assembled assemble(const fs::path& path,
   return out;
 }
 
-fs::path log_of(const fs::path& stream, const std::string& kind) {
-  for (const auto& e : fs::directory_iterator(stream.parent_path()))
-    if (e.path().filename().string().ends_with("_conformance_dec_" + kind + ".txt"))
-      return e.path();
-  return {};
-}
-
 // Every match of `re` in the log, line by line: its groups as numbers.
 std::vector<std::vector<uint64_t>> matches(const fs::path& log, const std::regex& re) {
   std::vector<std::vector<uint64_t>> out;
@@ -97,7 +90,7 @@ TEST(FrameAssembly, VdmcFramesMatchTheReferenceDecoderLogs) {
 
     // Output order: the reconstructed frames the model writes, in its order.
     const auto rec =
-        matches(log_of(path, "rec_mframe_log"),
+        matches(test::conformance_log(path, "rec_mframe_log"),
                 std::regex(R"(AtlasFrameIndex = (\d+), MeshFrameOrderCntVal = (\d+))"));
     ASSERT_EQ(a.frames.size(), rec.size());
     for (size_t k = 0; k < rec.size(); ++k) {
@@ -111,7 +104,7 @@ TEST(FrameAssembly, VdmcFramesMatchTheReferenceDecoderLogs) {
     // The base-mesh frame of each: its submeshes.
     std::vector<std::vector<uint64_t>> submeshes;  // by output frame: the ids
     {
-      std::ifstream in(log_of(path, "basemesh_log"));
+      std::ifstream in(test::conformance_log(path, "basemesh_log"));
       const std::regex frame_re(R"(IdxOutOrderCntVal = (\d+), NumSubmeshes = (\d+))");
       const std::regex submesh_re(R"(SubmeshID = (\d+),)");
       std::smatch m;
@@ -139,7 +132,7 @@ TEST(FrameAssembly, VdmcFramesMatchTheReferenceDecoderLogs) {
     }
 
     // The patches of every tile the model logs.
-    for (const auto& t : matches(log_of(path, "tile_log"),
+    for (const auto& t : matches(test::conformance_log(path, "tile_log"),
                                  std::regex(R"(TileID =\s*(\d+), AtlasFrameOrderCntVal = (\d+), )"
                                             R"(.*TileTotalMeshpatches =\s*(\d+))"))) {
       const auto f = std::find_if(a.frames.begin(), a.frames.end(), [&](const AssembledFrame& x) {

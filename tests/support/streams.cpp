@@ -35,3 +35,15 @@ std::vector<uint8_t> read_file(const std::filesystem::path& p) {
 }
 
 }  // namespace v3c::test
+
+namespace v3c::test {
+
+std::filesystem::path conformance_log(const std::filesystem::path& stream,
+                                      const std::string& kind) {
+  const std::string suffix = "_conformance_dec_" + kind + ".txt";
+  for (const auto& e : std::filesystem::directory_iterator(stream.parent_path()))
+    if (e.path().filename().string().ends_with(suffix)) return e.path();
+  return {};
+}
+
+}  // namespace v3c::test

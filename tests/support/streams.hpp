@@ -15,6 +15,9 @@ bool streams_available();
 // Every V3C sample stream in the directory: vpcc/*.vpcc and vdmc/*/*.vdmc, sorted.
 std::vector<std::filesystem::path> all_v3c_streams();
 std::vector<uint8_t> read_file(const std::filesystem::path& p);
+// The reference decoder's conformance log of this kind ("tile_log", "basemesh_log", ...) next to
+// a V-DMC stream (<stream>_GOF_0_conformance_dec_<kind>.txt), or an empty path.
+std::filesystem::path conformance_log(const std::filesystem::path& stream, const std::string& kind);
 
 }  // namespace v3c::test
 
