@@ -1,7 +1,7 @@
 // frames: a whole V3C sample stream through frame assembly (the atlas decoding process, base-mesh
-// and displacement frames, video pictures), and for one input in eight the tile logs of its
-// frames. Whatever the input: frames of an atlas leave in output order, numbered 0, 1, 2, ...,
-// each with its atlas frame, and no picture is given to two frames.
+// and displacement frames, video pictures), and for one input in eight the tile and atlas logs
+// of its frames. Whatever the input: frames of an atlas leave in output order, numbered 0, 1, 2,
+// ..., each with its atlas frame, and no picture is given to two frames.
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -39,7 +39,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const auto& p : f->pictures)
         if (!pictures.emplace(p.unit.get(), p.picture.decode_index).second)
           fail("a picture given to two frames");
-      if (logs) (void)v3c::decoder::tile_log_lines(*f->atlas);
+      if (!logs) continue;
+      (void)v3c::decoder::tile_log_lines(*f->atlas);
+      if (const v3c::V3cParameterSet* vps = parser.vps_store().get(0))
+        (void)v3c::decoder::atlas_log_lines(*f->atlas, *vps);
     }
   };
   v3c::Status st;

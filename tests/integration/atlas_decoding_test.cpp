@@ -1,7 +1,8 @@
 // The V-DMC atlas decoding process against the reference decoder: on every V-DMC stream, the
-// tile log we write from our decoded atlas frames (tile types, areas, patch counts and the MD5 of
-// every tile's decoded patches in the model's byte layout) equals the model's
-// *_conformance_dec_tile_log.txt line for line, spaces aside (as the model's checker compares).
+// tile and atlas logs we write from our decoded atlas frames (tile types, areas, sizes, counts
+// and the MD5 of the decoded patches in the model's byte layout) equal the model's
+// *_conformance_dec_tile_log.txt and *_atlas_log.txt line for line, spaces aside (as the model's
+// checker compares).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,57 +39,76 @@ std::vector<std::string> read_log(const fs::path& path) {
   return lines;
 }
 
-// Every atlas frame of the stream's atlas 0, by frame index.
-std::vector<DecodedAtlasFrame> decode_atlas(const fs::path& path, AtlasDecoder& decoder) {
+// Every atlas frame of the stream's atlas 0, by frame index, and the stream's VPS.
+struct Decoded {
+  std::vector<DecodedAtlasFrame> frames;
+  V3cParameterSet vps;
+};
+
+Decoded decode_atlas(const fs::path& path) {
   InputFile input;
   EXPECT_TRUE(input.open(path.string()).ok());
   StreamParser parser(input.data(), ParseOptions{Depth::full});
   EXPECT_TRUE(parser.read_header().ok());
   SampleStreamV3cUnit unit;
   Status st;
-  std::vector<DecodedAtlasFrame> frames;
+  AtlasDecoder decoder;
+  Decoded out;
   while (parser.next(unit, st)) {
     EXPECT_TRUE(unit.payload_status.ok()) << unit.payload_status.describe();
+    if (unit.unit.header.vuh_unit_type == V3C_VPS) out.vps = unit.unit.vps;
     if (unit.unit.header.vuh_unit_type != V3C_AD || unit.unit.header.vuh_atlas_id != 0) continue;
     for (const NalUnit& n : unit.unit.nal_stream.nal_units) {
       const Status s = decoder.decode(n);
       EXPECT_TRUE(s.ok()) << path.filename() << ": " << s.describe();
-      while (auto f = decoder.pop_frame()) frames.push_back(*f);
+      while (auto f = decoder.pop_frame()) out.frames.push_back(*f);
     }
   }
   decoder.flush();
-  while (auto f = decoder.pop_frame()) frames.push_back(*f);
-  std::stable_sort(frames.begin(), frames.end(),
+  while (auto f = decoder.pop_frame()) out.frames.push_back(*f);
+  std::stable_sort(out.frames.begin(), out.frames.end(),
                    [](const auto& a, const auto& b) { return a.frame_index < b.frame_index; });
-  return frames;
+  return out;
 }
 
-TEST(AtlasDecoding, TileLogsMatchTheReferenceDecoder) {
+// Our lines of a log against the model's, stopping at the first difference; the lines compared.
+size_t compare(const std::vector<std::string>& ours, const fs::path& log) {
+  const std::vector<std::string> expected = read_log(log);
+  EXPECT_FALSE(expected.empty());
+  for (size_t i = 0; i < std::max(ours.size(), expected.size()); ++i) {
+    if (i >= ours.size()) {
+      ADD_FAILURE() << "missing line " << expected[i];
+      break;
+    }
+    if (i >= expected.size()) {
+      ADD_FAILURE() << "extra line " << ours[i];
+      break;
+    }
+    EXPECT_EQ(ours[i], expected[i]) << "line " << i + 2 << " of " << log.filename();
+    if (ours[i] != expected[i]) break;
+  }
+  return expected.size();
+}
+
+TEST(AtlasDecoding, TileAndAtlasLogsMatchTheReferenceDecoder) {
   V3C_REQUIRE_STREAMS();
-  size_t streams = 0, tiles = 0;
+  size_t streams = 0, lines = 0;
   for (const fs::path& path : test::all_v3c_streams()) {
     if (path.extension() != ".vdmc") continue;
-    const fs::path log = test::conformance_log(path, "tile_log");
-    if (log.empty()) continue;
     SCOPED_TRACE(path.filename().string());
-    AtlasDecoder decoder;
-    std::vector<std::string> ours;
-    for (const DecodedAtlasFrame& f : decode_atlas(path, decoder))
-      for (const std::string& line : tile_log_lines(f)) ours.push_back(without_spaces(line));
-    const std::vector<std::string> expected = read_log(log);
-    ASSERT_FALSE(expected.empty());
-    for (size_t i = 0; i < std::max(ours.size(), expected.size()); ++i) {
-      ASSERT_LT(i, ours.size()) << "missing line " << expected[i];
-      ASSERT_LT(i, expected.size()) << "extra line " << ours[i];
-      EXPECT_EQ(ours[i], expected[i]) << "line " << i + 2 << " of " << log.filename();
-      if (ours[i] != expected[i]) break;
+    const Decoded d = decode_atlas(path);
+    std::vector<std::string> tile, atlas;
+    for (const DecodedAtlasFrame& f : d.frames) {
+      for (const std::string& line : tile_log_lines(f)) tile.push_back(without_spaces(line));
+      for (const std::string& line : atlas_log_lines(f, d.vps))
+        atlas.push_back(without_spaces(line));
     }
-    tiles += static_cast<size_t>(std::count_if(
-        expected.begin(), expected.end(), [](const auto& l) { return l.starts_with("TileID"); }));
+    lines += compare(tile, test::conformance_log(path, "tile_log"));
+    lines += compare(atlas, test::conformance_log(path, "atlas_log"));
     ++streams;
   }
-  EXPECT_EQ(streams, 20u) << "V-DMC streams with a tile log";
-  EXPECT_GT(tiles, 60u);
+  EXPECT_EQ(streams, 20u) << "V-DMC streams";
+  EXPECT_GT(lines, 200u);
 }
 
 }  // namespace

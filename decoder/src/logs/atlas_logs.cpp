@@ -157,30 +157,95 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
     put_projection(out, p.projection, asps);
 }
 
+namespace {
+
+// The attribute whose tile layout has the tile (the last one, as the model searches).
+int attribute_of_tile(const AtlasFrameParameterSet& afps, uint32_t tile_id) {
+  int attribute = 0;
+  const auto& layouts = afps.vdmc.attribute_tiles;
+  for (size_t i = 0; i < layouts.size(); ++i)
+    if (std::find(layouts[i].tile_id.begin(), layouts[i].tile_id.end(), tile_id) !=
+        layouts[i].tile_id.end())
+      attribute = static_cast<int>(i);
+  return attribute;
+}
+
+bool logged(const DecodedTile& t) {
+  // The model decodes no patches into skip tiles; its logs hash only the tiles it decoded.
+  return !t.patches.empty() && t.type != SKIP_TILE && t.type != SKIP_TILE_ATTR;
+}
+
+}  // namespace
+
+std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
+                                         const V3cParameterSet& vps) {
+  std::vector<std::string> lines{fmt::format("AtlasFrameIndex = {}", frame.frame_index)};
+  const AtlasSequenceParameterSet* asps = frame.asps.get();
+  const AtlasFrameParameterSet* afps = frame.afps.get();
+  if (!asps || !afps) return lines;
+  // The atlas in the VPS, and its V-DMC and packed-video extensions.
+  size_t k = 0;
+  while (k < vps.atlases.size() && vps.atlases[k].vps_atlas_id != frame.atlas_id) ++k;
+  if (k == vps.atlases.size()) return lines;
+  const VpsAtlas& a = vps.atlases[k];
+  const VpsExtension* packed = vps.find_extension(VPS_EXT_PACKED);
+  const VpsExtension* vdmc = vps.find_extension(VPS_EXT_VDMC);
+  const VdmcAtlasExtension* ext =
+      vdmc && k < vdmc->vdmc.atlases.size() ? &vdmc->vdmc.atlases[k] : nullptr;
+  unsigned attributes = 0;
+  if (a.vps_attribute_video_present_flag)
+    attributes = a.attribute.ai_attribute_count;
+  else if (packed && k < packed->packed.vps_packed_video_present_flag.size() &&
+           packed->packed.vps_packed_video_present_flag[k] && k < packed->packed.packing.size())
+    attributes = packed->packed.packing[k].pin_attribute_count;
+  uint64_t width_max = 0, height_max = 0;
+  if (ext) {
+    const size_t sizes = ext->vps_ext_consistent_attribute_frame_flag
+                             ? ext->vps_ext_attribute_frame_width.size()
+                             : attributes;
+    for (size_t i = 0; i < sizes && i < ext->vps_ext_attribute_frame_width.size(); ++i) {
+      width_max = std::max<uint64_t>(width_max, ext->vps_ext_attribute_frame_width[i]);
+      height_max = std::max<uint64_t>(height_max, ext->vps_ext_attribute_frame_height[i]);
+    }
+  }
+  uint64_t attribute_tiles_max = 0;
+  for (const TileLayout& t : afps->vdmc.attribute_tiles)
+    attribute_tiles_max = std::max<uint64_t>(attribute_tiles_max, t.tile_count());
+  std::vector<uint8_t> bytes;
+  uint64_t patches = 0;
+  for (const DecodedTile& t : frame.tiles) {
+    if (!logged(t) || !t.afps) continue;
+    patches += t.patches.size();
+    const int attribute = t.attribute ? attribute_of_tile(*t.afps, t.tile_id) : -1;
+    for (const MeshPatch& p : t.patches) append_patch_bytes(bytes, p, attribute, *asps, *t.afps);
+  }
+  lines.push_back(fmt::format(
+      "AtlasFrameOrderCntVal = {}, AtlasID = {: d}, AtlasFrameWidth = {}, AtlasFrameHeight = {}, "
+      "ASPSFrameSize = {}, AttributeCount = {: d}, AttributeFrameWidthMax = {}, "
+      "AttributeFrameHeightMax = {}, AttributeFrameSizeMax = {}, BasemeshAttributeCount = {: d}, "
+      "NumGeometryTilesAtlasFrame = {: d}, NumAttributeTilesAtlasFrameMax = {: d}, "
+      "NumSubmeshes = {: d}, AtlasTotalMeshpatches = {: d}, ATLASMD5 = {}",
+      frame.frame_index, int64_t{frame.atlas_id}, asps->asps_frame_width, asps->asps_frame_height,
+      uint64_t{asps->asps_frame_width} * asps->asps_frame_height, int64_t{attributes}, width_max,
+      height_max, width_max * height_max, int64_t{ext ? ext->vps_ext_mesh_data_attribute_count : 0},
+      static_cast<int64_t>(afps->tiles.tile_count()), static_cast<int64_t>(attribute_tiles_max),
+      int64_t{afps->vdmc.afmi_num_submeshes_in_atlas_frame_minus1} + 1,
+      static_cast<int64_t>(patches), md5_hex(bytes)));
+  return lines;
+}
+
 std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame) {
   std::vector<std::string> lines{fmt::format("AtlasFrameIndex = {}", frame.frame_index)};
   std::vector<const DecodedTile*> tiles;
   for (const DecodedTile& t : frame.tiles)
-    // The model decodes no patches into skip tiles, and logs only tiles with patches.
-    if (!t.patches.empty() && t.index != DecodedTile::kUnknownTile && t.type != SKIP_TILE &&
-        t.type != SKIP_TILE_ATTR)
-      tiles.push_back(&t);
+    if (logged(t) && t.index != DecodedTile::kUnknownTile) tiles.push_back(&t);
   std::stable_sort(tiles.begin(), tiles.end(),
                    [](const DecodedTile* a, const DecodedTile* b) { return a->index < b->index; });
   for (const DecodedTile* t : tiles) {
     const AtlasFrameParameterSet* afps = t->afps.get();
     const AtlasSequenceParameterSet* asps = frame.asps.get();
     if (!afps || !asps) continue;
-    const bool attribute = t->type == I_TILE_ATTR || t->type == P_TILE_ATTR;
-    int attribute_index = -1;
-    if (attribute) {
-      attribute_index = 0;
-      const auto& layouts = afps->vdmc.attribute_tiles;
-      for (size_t i = 0; i < layouts.size(); ++i)  // the last attribute that has the tile
-        if (std::find(layouts[i].tile_id.begin(), layouts[i].tile_id.end(), t->tile_id) !=
-            layouts[i].tile_id.end())
-          attribute_index = static_cast<int>(i);
-    }
+    const int attribute_index = t->attribute ? attribute_of_tile(*afps, t->tile_id) : -1;
     const PatchArea area = t->area.value_or(PatchArea{0, 0, 0, 0});
     std::vector<uint8_t> bytes;
     for (const MeshPatch& p : t->patches) {

@@ -20,4 +20,9 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& patch, int a
 // patches, by tile index.
 std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame);
 
+// The lines of the atlas log for one frame: "AtlasFrameIndex = N", then the frame's sizes and
+// counts (from its ASPS, AFPS and the VPS) and the MD5 of all its patches in tile layer order.
+std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
+                                         const V3cParameterSet& vps);
+
 }  // namespace v3c::decoder
