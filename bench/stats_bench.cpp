@@ -1,10 +1,12 @@
-// v3c_stats_bench FILE parse|null|stats|pair RUNS: reads a V3C sample stream at full depth RUNS
-// times, with no sink (parse: the parser alone, which then skips making events), with a sink
-// that ignores every event (null), or into the bit allocation (stats: what `v3c stats` computes,
-// without writing a report), and prints the best time as key=value lines (scripts/bench-stats.sh).
-// pair: RUNS pairs of a null run and a stats run, one after the other, so that both of a pair
-// meet the same load on the machine; prints the best of each and the median of the pairs'
-// ratios (stats time / null time).
+// v3c_stats_bench FILE parse|null|stats|frames|frames-full|pair RUNS: reads a V3C sample stream at
+// full depth RUNS times, with no sink (parse: the parser alone, which then skips making events),
+// with a sink that ignores every event (null), into the bit allocation (stats: what `v3c stats`
+// computes, without writing a report), or with a null sink into frame assembly (frames: the atlas
+// frames with their patches placed, base-mesh and displacement frames, video pictures, every frame
+// taken; frames-full: with every patch's reconstruction parameters too), and prints the best time
+// as key=value lines (scripts/bench-stats.sh). pair: RUNS pairs of a null run and a stats run, one
+// after the other, so that both of a pair meet the same load on the machine; prints the best of
+// each and the median of the pairs' ratios (stats time / null time).
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "v3c/analyzer/stats_output.hpp"
+#include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/parser/stream_parser.hpp"
 
@@ -35,6 +38,25 @@ bool parse_only(v3c::InputFile& input, v3c::Sink* sink) {
   return st.ok();
 }
 
+// The units are kept while frames refer to them: the file stays mapped.
+bool frames(v3c::InputFile& input, v3c::Sink* sink, bool placement_only) {
+  v3c::StreamParser parser(input.data(), v3c::ParseOptions{v3c::Depth::full}, sink);
+  v3c::Status st = parser.read_header();
+  v3c::decoder::FrameAssembler::Options options;
+  options.atlas.placement_only = placement_only;
+  v3c::decoder::FrameAssembler assembler(options);
+  uint64_t taken = 0;
+  for (auto unit = std::make_shared<v3c::SampleStreamV3cUnit>(); st.ok() && parser.next(*unit, st);
+       unit = std::make_shared<v3c::SampleStreamV3cUnit>()) {
+    if (!unit->payload_status.ok()) return false;
+    assembler.add(unit, parser.vps_store().get(unit->unit.header.vuh_v3c_parameter_set_id));
+    while (assembler.pop()) ++taken;
+  }
+  assembler.finish();
+  while (assembler.pop()) ++taken;
+  return st.ok() && taken > 0 && assembler.diagnostics().empty();
+}
+
 bool stats(v3c::InputFile& input) {
   v3c::analyzer::BitAllocation allocation;
   const auto result = v3c::analyzer::analyze_stream(input, allocation);
@@ -51,9 +73,11 @@ double run_once(const char* path, std::string_view mode, uint64_t& bytes) {
   bytes = input.size();
   const auto t0 = std::chrono::steady_clock::now();
   NullSink null_sink;
-  const bool ok = mode == "parse"  ? parse_only(input, nullptr)
-                  : mode == "null" ? parse_only(input, &null_sink)
-                                   : stats(input);
+  const bool ok = mode == "parse"         ? parse_only(input, nullptr)
+                  : mode == "null"        ? parse_only(input, &null_sink)
+                  : mode == "frames"      ? frames(input, &null_sink, true)
+                  : mode == "frames-full" ? frames(input, &null_sink, false)
+                                          : stats(input);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!ok) {
     std::fprintf(stderr, "v3c_stats_bench: %s did not parse completely\n", path);
@@ -72,8 +96,10 @@ int main(int argc, char** argv) {
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), runs);
     if (ec != std::errc{} || ptr != text.data() + text.size()) runs = 0;
   }
-  if (runs == 0 || (mode != "parse" && mode != "null" && mode != "stats" && mode != "pair")) {
-    std::fputs("Usage: v3c_stats_bench FILE parse|null|stats|pair RUNS\n", stderr);
+  if (runs == 0 || (mode != "parse" && mode != "null" && mode != "stats" && mode != "frames" &&
+                    mode != "frames-full" && mode != "pair")) {
+    std::fputs("Usage: v3c_stats_bench FILE parse|null|stats|frames|frames-full|pair RUNS\n",
+               stderr);
     return 1;
   }
   uint64_t bytes = 0;

@@ -71,9 +71,10 @@ worse() {
 # RSS. The verdict of the issue's target is over the largest stream; a third argument marks one
 # of the stress inputs (most syntax per byte, most patches), which get a verdict of their own.
 run_case() {
-  local label="$1" file="$2" stress="${3:-}" bytes parse_s null_s stats_s ratio rss
+  local label="$1" file="$2" stress="${3:-}" bytes parse_s null_s stats_s ratio rss frames_s
   bytes="$(stat -c %s "$file")"
   parse_s="$("$STATS_BENCH" "$file" parse "$RUNS" | sed -n 's/^seconds=//p')"
+  frames_s="$("$STATS_BENCH" "$file" frames "$RUNS" | sed -n 's/^seconds=//p')"
   "$STATS_BENCH" "$file" pair "$PAIRS" >"$WORK/pair.txt" || die "v3c_stats_bench failed on $file"
   null_s="$(sed -n 's/^null_seconds=//p' "$WORK/pair.txt")"
   stats_s="$(sed -n 's/^stats_seconds=//p' "$WORK/pair.txt")"
@@ -91,7 +92,7 @@ run_case() {
       WORST_STRESS="$(worse "$ratio" "$WORST_STRESS")"
     fi
   fi
-  ROWS+="| $label | $(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}') | $(awk -v b="$bytes" -v s="$parse_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$null_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$stats_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | **$ratio** | $(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}') |
+  ROWS+="| $label | $(awk -v b="$bytes" 'BEGIN {printf "%.1f", b / 1e6}') | $(awk -v b="$bytes" -v s="$parse_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$null_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v b="$bytes" -v s="$stats_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | **$ratio** | $(awk -v b="$bytes" -v s="$frames_s" 'BEGIN {printf "%.0f", b / s / 1e6}') | $(awk -v f="$frames_s" -v n="$null_s" 'BEGIN {printf "%.2f", f / n}') | $(awk -v k="$rss" 'BEGIN {printf "%.1f", k / 1024}') |
 "
 }
 
@@ -178,12 +179,14 @@ parser with a sink that ignores every event (the null sink), and by the bit allo
 without a sink and of $PAIRS pairs of a null-sink run and a stats run, one after the other);
 \`v3c stats FILE --format json -o /dev/null\` gives the peak RSS (\`/usr/bin/time -v\`).
 Ratio = stats time / null-sink parse time, the median over the pairs (1.00: no cost over
-parsing).
+parsing). Frame assembly: the null-sink parse into \`decoder::FrameAssembler\` (patches placed,
+every frame taken; the best of $RUNS runs); frames ratio = its time / the best null-sink time
+(target: at most 1.05).
 
 Machine: $CPU_MODEL, $(nproc) cores; $(date -u +%Y-%m-%d).${V3C_BENCH_NOTE:+ $V3C_BENCH_NOTE}
 
-| input | MB | parse, no sink (MB/s) | parse, null sink (MB/s) | stats (MB/s) | ratio | v3c stats peak RSS (MiB) |
-|---|---:|---:|---:|---:|---:|---:|
+| input | MB | parse, no sink (MB/s) | parse, null sink (MB/s) | stats (MB/s) | ratio | frame assembly (MB/s) | frames ratio | v3c stats peak RSS (MiB) |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|
 $ROWS
 Target, at most 20% slower than the null-sink parse: $SPEED_VERDICT
 

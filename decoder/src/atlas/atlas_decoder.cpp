@@ -510,6 +510,7 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
       for (const DecodedTile* t : c.references)
         state.references.push_back(t ? &t->vpcc_patches : nullptr);
     const AtlasTileContext ctx{*s, *f, ath, nal_unit_type};
+    state.patches.reserve(layer.data.vpcc.size());
     for (size_t p = 0; p < layer.data.vpcc.size(); ++p) {
       const VpccPatch& patch = layer.data.vpcc[p];
       if (const auto* i = std::get_if<InterPatchDataUnit>(&patch))
