@@ -2,6 +2,7 @@ add_executable(v3c_cli
   args.cpp
   check_command.cpp
   command_line.cpp
+  decode_atlas.cpp
   decode_command.cpp
   diff_command.cpp
   json_text.cpp

@@ -1,5 +1,6 @@
 // v3c decode --video: the video sub-bitstreams decoded to raw YUV (and attribute video to PNG),
-// with the per-picture plane hashes.
+// with the per-picture plane hashes; --atlas: the atlas decoding process, written as the
+// reference decoder's atlas conformance logs (decode_atlas.cpp).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "decode_atlas.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "png_queue.hpp"
@@ -27,17 +29,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c decode FILE --video -o DIR [options]
+constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--atlas -o DIR [options]
 
-Decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a V3C
-sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
+--video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
+V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
 its pictures in output order; attribute video also gives one PNG a picture (BT.709 YUV to RGB
 as the V-DMC test model converts its texture). U is the index of the unit in the file, as in
 v3c parse.
 
+--atlas runs the atlas decoding process (reference frames, patch prediction, the parameters
+each patch inherits) and writes what the V-DMC reference decoder logs of it:
+DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt and ..._tile_log.txt, line for line the model's
+(compare them with diff -w), <stem> the input's name without its extension.
+
 Options:
-  --video                    decode the video sub-bitstreams (required: the only decoding so
-                             far)
+  --video                    decode the video sub-bitstreams
+  --atlas                    decode the atlas sub-bitstreams to the atlas and tile logs
   -o, --output DIR           the directory to write to (required; created when the first
                              file is written)
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
@@ -170,15 +177,15 @@ int decode_command(const std::vector<std::string>& argv) {
       {.name = "decode",
        .help = kHelp,
        .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level"}),
-       .switches = {"--video", "--no-png"},
+       .switches = {"--video", "--atlas", "--no-png"},
        .inputs = 1,
        .required = {"--output"},
        .usage = "one input file and -o DIR"},
       exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  if (!args.has("--video")) {
-    print_error("decode needs --video: only the video sub-bitstreams are decoded so far");
+  if (!args.has("--video") && !args.has("--atlas")) {
+    print_error("decode needs --video or --atlas: what to decode (meshes are not decoded yet)");
     return kUsage;
   }
   video::DecodeOptions options;
@@ -195,6 +202,12 @@ int decode_command(const std::vector<std::string>& argv) {
   if (std::error_code ec; fs::exists(dir.path, ec) && !fs::is_directory(dir.path, ec)) {
     print_error(dir.path.string() + " exists and is not a directory");
     return kIo;
+  }
+  int atlas_code = kOk;
+  if (args.has("--atlas")) {
+    atlas_code = write_atlas_logs(input, dir.path, fs::path(args.positional()[0]).stem().string(),
+                                  options.limits);
+    if (!args.has("--video") || atlas_code == kIo) return atlas_code;
   }
   if (auto path = args.value("--hashes")) {
     if (auto same = same_file_as_input(*path, {&input})) {
@@ -297,7 +310,7 @@ int decode_command(const std::vector<std::string>& argv) {
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                failed ? fmt::format(", {} failed", failed) : "");
   if (code != kOk) return code;
-  return failed > 0 ? kInvalid : kOk;
+  return failed > 0 ? kInvalid : atlas_code;
 }
 
 }  // namespace v3c::cli

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -326,6 +327,33 @@ TEST_F(Cli, RewriteIsByteExactAndOutputFlagWorks) {
   const fs::path json = dir_ / "out.json";
   ASSERT_EQ(run("parse " + s13().string() + " -o " + json.string()).code, 0);
   EXPECT_TRUE(Json::accept(slurp(json)));
+}
+
+std::string without_whitespace(std::string s) {
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }),
+          s.end());
+  return s;
+}
+
+// decode --atlas on an inter-coded stream: the two logs are the reference decoder's, spaces
+// aside (what diff -w compares); without --video or --atlas, decode says what it needs.
+TEST_F(Cli, DecodeAtlasWritesTheReferenceDecodersAtlasLogs) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
+  const fs::path out = dir_ / "logs";
+  const test::RunResult r = run("decode " + s3.string() + " --atlas -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* kind : {"atlas_log", "tile_log"}) {
+    const fs::path ours =
+        out / (std::string("s3_ld_inter_gvd_GOF_0_conformance_dec_") + kind + ".txt");
+    const fs::path theirs = test::conformance_log(s3, kind);
+    ASSERT_TRUE(fs::exists(ours)) << ours;
+    EXPECT_EQ(without_whitespace(test::slurp(ours)), without_whitespace(test::slurp(theirs)))
+        << kind;
+  }
+  const test::RunResult none = run("decode " + s3.string() + " -o " + out.string());
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(none.err.find("--video or --atlas"), std::string::npos) << none.err;
 }
 
 }  // namespace
