@@ -25,6 +25,10 @@ uint32_t add(uint32_t base, int64_t delta) {
   return static_cast<uint32_t>(static_cast<int64_t>(base) + delta);
 }
 
+// A 32-bit sum of coded values, wrapping as the model's int32_t arithmetic does on its platform
+// (hostile values must not overflow here).
+int32_t wrapped_sum(int32_t a, int32_t b) { return static_cast<int32_t>(int64_t{a} + b); }
+
 // What one tile's patches read: its parameter sets and its reference frames' co-located tiles.
 struct TileContext {
   const AtlasSequenceParameterSet& asps;
@@ -57,9 +61,9 @@ void predict_lifting_offsets(const MeshPatch& ref, const std::vector<LiftingOffs
     const int32_t num = known ? at(ref.lifting.offset_numerator, from) : 0;
     const int32_t den = known ? at(ref.lifting.offset_denominator_minus1, from) : 0;
     const LiftingOffsetDelta d = at(deltas, i);
-    out.offset_numerator[i] = num + d.lifting_offset_delta_values_numerator;
-    out.offset_denominator_minus1[i] = den + d.lifting_offset_delta_values_denominator;
-    const int32_t divisor = out.offset_denominator_minus1[i] + 1;
+    out.offset_numerator[i] = wrapped_sum(num, d.lifting_offset_delta_values_numerator);
+    out.offset_denominator_minus1[i] = wrapped_sum(den, d.lifting_offset_delta_values_denominator);
+    const int64_t divisor = int64_t{out.offset_denominator_minus1[i]} + 1;
     out.offset[i] =
         divisor != 0 ? static_cast<double>(out.offset_numerator[i]) / static_cast<double>(divisor)
                      : 0;
@@ -69,10 +73,13 @@ void predict_lifting_offsets(const MeshPatch& ref, const std::vector<LiftingOffs
 void predict_directional_lifting(const MeshPatch& ref, const DirectionalLiftingDelta& d,
                                  LiftingParameters& out) {
   out.directional = true;
-  out.mean_numerator = ref.lifting.mean_numerator + d.directional_lifting_delta_mean_num;
-  out.mean_denominator = ref.lifting.mean_denominator + d.directional_lifting_delta_mean_deno;
-  out.std_numerator = ref.lifting.std_numerator + d.directional_lifting_delta_std_num;
-  out.std_denominator = ref.lifting.std_denominator + d.directional_lifting_delta_std_deno;
+  out.mean_numerator =
+      wrapped_sum(ref.lifting.mean_numerator, d.directional_lifting_delta_mean_num);
+  out.mean_denominator =
+      wrapped_sum(ref.lifting.mean_denominator, d.directional_lifting_delta_mean_deno);
+  out.std_numerator = wrapped_sum(ref.lifting.std_numerator, d.directional_lifting_delta_std_num);
+  out.std_denominator =
+      wrapped_sum(ref.lifting.std_denominator, d.directional_lifting_delta_std_deno);
   out.mean = out.mean_denominator != 0 ? static_cast<double>(out.mean_numerator) /
                                              static_cast<double>(out.mean_denominator)
                                        : 0;

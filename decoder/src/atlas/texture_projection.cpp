@@ -5,6 +5,9 @@
 namespace v3c::decoder {
 namespace {
 
+// base + delta, wrapping (what the model's size_t and uint64_t arithmetic does).
+uint64_t offset(uint64_t base, int64_t delta) { return base + static_cast<uint64_t>(delta); }
+
 void start(uint64_t upscale_minus1, uint8_t downscale, uint32_t count_minus1,
            TextureProjection& out) {
   out.present = true;
@@ -37,13 +40,8 @@ void projected(const SubpatchInformation& si, const ProjectionSubpatch* previous
   s.pos_y = si.si_2d_pos_y;
   s.bias_x = si.si_2d_pos_bias_x;
   s.bias_y = si.si_2d_pos_bias_y;
-  int64_t size_x = si.si_2d_size_x_minus1, size_y = si.si_2d_size_y_minus1;
-  if (previous) {
-    size_x += static_cast<int64_t>(previous->size_x_minus1);
-    size_y += static_cast<int64_t>(previous->size_y_minus1);
-  }
-  s.size_x_minus1 = static_cast<uint64_t>(size_x);
-  s.size_y_minus1 = static_cast<uint64_t>(size_y);
+  s.size_x_minus1 = offset(previous ? previous->size_x_minus1 : 0, si.si_2d_size_x_minus1);
+  s.size_y_minus1 = offset(previous ? previous->size_y_minus1 : 0, si.si_2d_size_y_minus1);
   s.scale_present = si.si_scale_present_flag;
   if (s.scale_present) s.subpatch_scale = si.si_subpatch_scale;
 }
@@ -85,17 +83,14 @@ void decode_texture_projection_inter(const TextureProjectionInterInformation& tp
       const int64_t from = static_cast<int64_t>(idx) + d.sii_subpatch_idx_diff;
       const ProjectionSubpatch r =
           from >= 0 ? at(reference.subpatches, static_cast<size_t>(from)) : ProjectionSubpatch{};
-      auto add = [](uint64_t base, int32_t delta) {
-        return static_cast<uint64_t>(static_cast<int64_t>(base) + delta);
-      };
       s.projection_id = r.projection_id;
       s.orientation_id = r.orientation_id;
-      s.pos_x = add(r.pos_x, d.sii_2d_pos_x_delta);
-      s.pos_y = add(r.pos_y, d.sii_2d_pos_y_delta);
-      s.bias_x = add(r.bias_x, d.sii_2d_pos_bias_x_delta);
-      s.bias_y = add(r.bias_y, d.sii_2d_pos_bias_y_delta);
-      s.size_x_minus1 = add(r.size_x_minus1, d.sii_2d_size_x_delta);
-      s.size_y_minus1 = add(r.size_y_minus1, d.sii_2d_size_y_delta);
+      s.pos_x = offset(r.pos_x, d.sii_2d_pos_x_delta);
+      s.pos_y = offset(r.pos_y, d.sii_2d_pos_y_delta);
+      s.bias_x = offset(r.bias_x, d.sii_2d_pos_bias_x_delta);
+      s.bias_y = offset(r.bias_y, d.sii_2d_pos_bias_y_delta);
+      s.size_x_minus1 = offset(r.size_x_minus1, d.sii_2d_size_x_delta);
+      s.size_y_minus1 = offset(r.size_y_minus1, d.sii_2d_size_y_delta);
       s.scale_present = r.scale_present;
       if (s.scale_present) s.subpatch_scale = r.subpatch_scale;
     } else if (tpii.tpii_subpatch_raw_enable_flag && at(tpii.tpii_subpatch_raw_present_flag, idx)) {
@@ -113,15 +108,12 @@ void decode_texture_projection_merge(const TextureProjectionMergeInformation& tp
   for (const SubpatchMergeInformation& m : tpmi.subpatch_merge) {
     if (m.smi_subpatch_idx >= out.subpatches.size()) continue;
     ProjectionSubpatch& s = out.subpatches[m.smi_subpatch_idx];
-    auto add = [](uint64_t& v, int32_t delta) {
-      v = static_cast<uint64_t>(static_cast<int64_t>(v) + delta);
-    };
-    add(s.pos_x, m.smi_2d_pos_x_delta);
-    add(s.pos_y, m.smi_2d_pos_y_delta);
-    add(s.bias_x, m.smi_2d_pos_bias_x_delta);
-    add(s.bias_y, m.smi_2d_pos_bias_y_delta);
-    add(s.size_x_minus1, m.smi_2d_size_x_delta);
-    add(s.size_y_minus1, m.smi_2d_size_y_delta);
+    s.pos_x = offset(s.pos_x, m.smi_2d_pos_x_delta);
+    s.pos_y = offset(s.pos_y, m.smi_2d_pos_y_delta);
+    s.bias_x = offset(s.bias_x, m.smi_2d_pos_bias_x_delta);
+    s.bias_y = offset(s.bias_y, m.smi_2d_pos_bias_y_delta);
+    s.size_x_minus1 = offset(s.size_x_minus1, m.smi_2d_size_x_delta);
+    s.size_y_minus1 = offset(s.size_y_minus1, m.smi_2d_size_y_delta);
   }
 }
 

@@ -31,14 +31,14 @@ DisplacementQuantization derive_quantization(const VdmcQuantizationParameters& q
       int delta = 0;
       if (coded && l < q.vqp_lod_delta_quantization_parameter_value.size() &&
           k < q.vqp_lod_delta_quantization_parameter_value[l].size()) {
-        const int value = static_cast<int>(q.vqp_lod_delta_quantization_parameter_value[l][k]);
+        const int64_t value = q.vqp_lod_delta_quantization_parameter_value[l][k];
         const bool negative = q.vqp_lod_delta_quantization_parameter_sign[l][k] != 0;
         // The model keeps the delta in 8 bits.
         delta = static_cast<int8_t>(negative ? -value : value);
       }
       double base = 49;
       if (qp_index == 0) {
-        base = asve.asve_displacement_reference_qp_minus49 + 49;
+        base = static_cast<double>(int64_t{asve.asve_displacement_reference_qp_minus49} + 49);
       } else if (reference && !reference->lod_qp.empty()) {
         // Beyond the levels of the set above, its level 0.
         const unsigned from = lod_count <= reference_lods ? l : 0;
@@ -47,7 +47,7 @@ DisplacementQuantization derive_quantization(const VdmcQuantizationParameters& q
       d.lod_qp[l][k] = base + delta;
     }
   }
-  const int bit_depth = asps.asps_geometry_3d_bit_depth_minus1 + 1;
+  const int64_t bit_depth = asps.asps_geometry_3d_bit_depth_minus1 + 1;
   for (unsigned l = 0; l < lod_count; ++l) {
     for (unsigned k = 0; k < components; ++k) {
       const double qp = d.lod_qp[l][k];
@@ -55,7 +55,9 @@ DisplacementQuantization derive_quantization(const VdmcQuantizationParameters& q
       d.inverse_scale[l][k] =
           d.direct_quantization
               ? 1.0 / std::max(1.0, std::min(qp, 100.0))
-              : std::pow(0.5, (16 + q.vqp_bit_depth_offset - bit_depth) + (4 - qp) / 6.0);
+              : std::pow(0.5,
+                         static_cast<double>(16 + int64_t{q.vqp_bit_depth_offset} - bit_depth) +
+                             (4 - qp) / 6.0);
     }
   }
   if (!d.lod_quantization) {

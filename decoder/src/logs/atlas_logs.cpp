@@ -22,6 +22,13 @@ T at(const std::vector<T>& v, size_t i) {
   return i < v.size() ? v[i] : T{};
 }
 
+// A floating-point value to 32 bits as the model's (uint32_t) cast gives it on x86-64 (through a
+// 64-bit integer); 0 where even that is out of range, which the model leaves undefined.
+uint32_t model_uint32(double d) {
+  if (!(d > -9.2e18 && d < 9.2e18)) return 0;
+  return static_cast<uint32_t>(static_cast<int64_t>(d));
+}
+
 uint32_t float_bits(double d) {
   const float f = static_cast<float>(d);
   uint32_t b = 0;
@@ -48,8 +55,8 @@ void put_projection(std::vector<uint8_t>& out, const TextureProjection& t,
       for (size_t i = 0; i < s.u.size() && i < s.v.size(); ++i) {
         // The model multiplies by the bit depth minus 1, in float.
         const float bits = asve.asve_projection_raw_texcoord_bit_depth_minus1;
-        put(out, static_cast<uint32_t>(static_cast<int32_t>(s.u[i] * bits)), 2);
-        put(out, static_cast<uint32_t>(static_cast<int32_t>(s.v[i] * bits)), 2);
+        put(out, model_uint32(s.u[i] * bits), 2);
+        put(out, model_uint32(s.v[i] * bits), 2);
       }
       continue;
     }
@@ -73,7 +80,7 @@ void put_projection(std::vector<uint8_t>& out, const TextureProjection& t,
       const auto patch_scale = static_cast<float>(up / down);
       for (uint32_t i = 0; i < s.subpatch_scale; ++i) scale *= patch_scale;
     }
-    put(out, static_cast<uint32_t>(scale), 4);
+    put(out, model_uint32(scale), 4);
   }
 }
 
@@ -107,7 +114,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
       for (unsigned k = 0; k < components && k < 3; ++k) {
         for (size_t i = 0; i <= iterations; ++i) {
           const std::array<double, 3> qp = at(q.lod_qp, i);
-          put(out, static_cast<uint32_t>(qp[k]), 1);
+          put(out, model_uint32(qp[k]), 1);
         }
         put(out, q.log2_lod_inverse_scale[k], 1);
       }
