@@ -216,5 +216,47 @@ TEST(FrameAssembly, AMissingOrExtraComponentIsNamed) {
                                       std::to_string(frames) + " frame(s)");
 }
 
+// A long stream one of whose components never comes does not hold all its frames: s1 forty
+// times over (its units in their order, round after round), without its geometry video.
+TEST(FrameAssembly, FramesWaitingForAMissingComponentAreBounded) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  InputFile input;
+  ASSERT_TRUE(input.open(s1.string()).ok());
+  StreamParser parser(input.data(), ParseOptions{Depth::full});
+  ASSERT_TRUE(parser.read_header().ok());
+  std::vector<UnitRef> units;
+  Status st;
+  for (auto unit = std::make_shared<SampleStreamV3cUnit>(); parser.next(*unit, st);
+       unit = std::make_shared<SampleStreamV3cUnit>())
+    if (unit->unit.header.vuh_unit_type != V3C_GVD) units.push_back(unit);
+  const V3cParameterSet* vps = parser.vps_store().get(0);
+  ASSERT_TRUE(vps);
+  FrameAssembler assembler;
+  std::vector<AssembledFrame> frames;
+  for (int round = 0; round < 40; ++round)
+    for (const UnitRef& u : units) {
+      if (round > 0 && u->unit.header.vuh_unit_type == V3C_VPS) continue;
+      assembler.add(u, vps);
+      while (auto f = assembler.pop()) frames.push_back(std::move(*f));
+    }
+  const size_t before_finish = frames.size();
+  assembler.finish();
+  while (auto f = assembler.pop()) frames.push_back(std::move(*f));
+  const size_t per_round = assemble(s1).frames.size();
+  ASSERT_EQ(frames.size(), 40 * per_round);
+  // At most 64 frames wait, behind a reorder buffer of 16 and the frame being decoded.
+  EXPECT_GE(before_finish, frames.size() - 64 - 16 - 1) << "frames held to the end";
+  for (size_t k = 0; k < frames.size(); ++k) {
+    EXPECT_EQ(frames[k].output_index, k);
+    EXPECT_TRUE(frames[k].base_mesh) << "frame " << k;
+    EXPECT_EQ(pictures_of(frames[k], V3C_AVD, 0, 0), 1u) << "frame " << k;
+  }
+  ASSERT_EQ(assembler.diagnostics().size(), 1u) << assembler.diagnostics()[1];
+  EXPECT_EQ(assembler.diagnostics()[0], "atlas 0: " + std::to_string(frames.size()) +
+                                            " frame(s) from frame 0 on have no picture of V3C_GVD "
+                                            "map 0");
+}
+
 }  // namespace
 }  // namespace v3c::decoder

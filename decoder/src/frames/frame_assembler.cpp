@@ -26,6 +26,8 @@ namespace {
 // Frames of a sub-bitstream come in decoding order; they leave in output order (by frame
 // index) once more than a decoded frame buffer's worth is held, or at the end.
 constexpr size_t kReorderDepth = 16;
+// Atlas frames held for a component that has not given its part of them yet.
+constexpr size_t kMaxWaiting = 4 * kReorderDepth;
 
 template <class T>
 struct Reordered {
@@ -206,7 +208,8 @@ void FrameAssembler::release(Atlas& a, bool at_end) {
     bool complete = (!a.base_mesh.expected || !a.base_mesh.frames.ready.empty()) &&
                     (!a.displacement.expected || !a.displacement.frames.ready.empty());
     for (const auto& [c, v] : a.videos) complete = complete && v.ready.size() >= v.maps;
-    if (!complete && !at_end) return;
+    // A component that lags further behind than this is taken as missing: memory stays bounded.
+    if (!complete && !at_end && a.frames.ready.size() <= kMaxWaiting) return;
     AssembledFrame f;
     f.atlas_id = a.atlas_id;
     f.output_index = a.emitted;

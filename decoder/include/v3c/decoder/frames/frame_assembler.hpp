@@ -8,10 +8,12 @@
 // picture of each video sub-bitstream (the pictures k * maps .. k * maps + maps - 1 of a
 // geometry or attribute video that carries its maps in one stream, one a map). Frames leave
 // when every component the atlas's VPS announces (and every one the stream carries) has given
-// its part, or at the end of the stream; what is missing or left over is a diagnostic.
+// its part, or at the end of the stream; what is missing or left over is a diagnostic. A
+// base-mesh or displacement unit ends its last frame (a frame does not span units).
 //
-// Memory: the units a frame in flight refers to, and reorder buffers of the largest decoded
-// frame buffer; a stream of any length streams through.
+// Memory: the units a frame in flight refers to, reorder buffers of the largest decoded frame
+// buffer, and at most 64 atlas frames waiting for a lagging component (past that, the component
+// is taken as missing from the oldest); a stream of any length streams through.
 #pragma once
 
 #include <cstdint>
