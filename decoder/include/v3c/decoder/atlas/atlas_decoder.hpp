@@ -1,6 +1,6 @@
 // The atlas decoding process: atlas NAL units in, decoded atlas frames out, each with its tiles
-// and their patches. Patches of P tiles predict from the co-located tile (same tile index) of the
-// frames of the tile's reference atlas frame list.
+// and their patches. Patches of P tiles predict from the co-located tile (the tile of the same
+// tile id) of the frames of the tile's reference atlas frame list.
 //
 // V-DMC atlases (ISO/IEC 23090-29) give mesh patches (mesh_patch.hpp): what a patch does not code
 // comes from the reference patch, the AFPS and the ASPS, in the test model v14's order
