@@ -240,7 +240,10 @@ void FrameAssembler::release(Atlas& a, bool at_end) {
 }
 
 void FrameAssembler::finish() {
-  for (auto& [id, a] : atlases_) {
+  for (auto& entry : atlases_) {
+    // No structured binding: the lambda below uses the atlas (clang before 16 cannot capture one).
+    const uint32_t id = entry.first;
+    Atlas* a = entry.second.get();
     a->decoder.flush();
     while (auto f = a->decoder.pop_frame()) a->frames.pending.push_back(std::move(f));
     a->base_mesh.close();
