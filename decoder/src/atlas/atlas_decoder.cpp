@@ -4,6 +4,7 @@
 #include <string>
 #include <variant>
 
+#include "../element_at.hpp"
 #include "texture_projection.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "vdmc_parameters.hpp"
@@ -15,11 +16,6 @@ namespace {
 constexpr size_t kReferenceFrames = 16;
 
 Status fail(const std::string& message) { return Status(Error{message, "atlas decoding", 0}); }
-
-template <class T>
-T at(const std::vector<T>& v, size_t i) {
-  return i < v.size() ? v[i] : T{};
-}
 
 uint32_t add(uint32_t base, int64_t delta) {
   return static_cast<uint32_t>(static_cast<int64_t>(base) + delta);
@@ -58,9 +54,9 @@ void predict_lifting_offsets(const MeshPatch& ref, const std::vector<LiftingOffs
   for (unsigned i = 0; i < iterations; ++i) {
     const unsigned from = iterations > ref_iterations ? 0 : i;
     const bool known = ref_iterations != 0;  // a reference without iterations predicts 0
-    const int32_t num = known ? at(ref.lifting.offset_numerator, from) : 0;
-    const int32_t den = known ? at(ref.lifting.offset_denominator_minus1, from) : 0;
-    const LiftingOffsetDelta d = at(deltas, i);
+    const int32_t num = known ? element_at(ref.lifting.offset_numerator, from) : 0;
+    const int32_t den = known ? element_at(ref.lifting.offset_denominator_minus1, from) : 0;
+    const LiftingOffsetDelta d = element_at(deltas, i);
     out.offset_numerator[i] = wrapped_sum(num, d.lifting_offset_delta_values_numerator);
     out.offset_denominator_minus1[i] = wrapped_sum(den, d.lifting_offset_delta_values_denominator);
     const int64_t divisor = int64_t{out.offset_denominator_minus1[i]} + 1;
@@ -105,7 +101,7 @@ void copy_iq_offsets(const std::vector<VdmcIqOffset>& coded, unsigned lods, unsi
   for (unsigned i = 0; i < lods; ++i)
     for (unsigned j = 0; j < components && j < 3; ++j)
       for (unsigned k = 0; k < 3; ++k, ++x) {
-        const VdmcIqOffset o = at(coded, x);
+        const VdmcIqOffset o = element_at(coded, x);
         // The model holds them in 8 bits.
         p.inverse_quantization_offsets[i][j][k] = {
             static_cast<int8_t>(o.iq_offset_sign), static_cast<int8_t>(o.iq_offset_first_precision),
@@ -198,14 +194,14 @@ MeshPatch intra_patch(const MeshPatchDataUnit& m, const TileContext& c) {
                             ? 1
                             : static_cast<size_t>(p.subdivision_iteration_count) + 1;
   for (size_t i = 0; i < levels; ++i) {
-    const MduBlock b = at(m.blocks, i);
+    const MduBlock b = element_at(m.blocks, i);
     p.block_count.push_back(b.mdu_block_count);
     p.last_pos_in_block.push_back(b.mdu_last_pos_in_block);
   }
   if (p.lod_idx == 0 && asve.asve_projection_texcoord_enable_flag) {
     const int submesh = afve.submesh_index(p.submesh_id);
     if (submesh >= 0 &&
-        at(afve.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)) &&
+        element_at(afve.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)) &&
         m.texture_projection)
       decode_texture_projection(*m.texture_projection.get(), c.asps, p.projection);
   }
@@ -219,7 +215,7 @@ MeshPatch attribute_patch(const MeshPatchDataUnit& m, const TileContext& c) {
   p.submesh_id = m.mdu_submesh_id;
   p.attribute.assign(asve.attribute_nominal_frame_size_count(), PatchArea{});
   for (size_t a = 0; a < p.attribute.size(); ++a) {
-    if (at(asve.asve_attribute_subtexture_enabled_flag, a)) {
+    if (element_at(asve.asve_attribute_subtexture_enabled_flag, a)) {
       // The model scales both sizes by the X quantizer.
       p.attribute[a] = {m.mdu_attributes_2d_pos_x * c.block, m.mdu_attributes_2d_pos_y * c.block,
                         (m.mdu_attributes_2d_size_x_minus1 + 1) * c.size_x_quantizer,
@@ -271,9 +267,10 @@ MeshPatch inter_patch(const InterMeshPatchDataUnit& m, const MeshPatch& ref, con
   p.block_count.resize(levels, 0);
   p.last_pos_in_block.resize(levels, 0);
   for (size_t i = 0; i < levels; ++i) {
-    const ImduBlock d = at(m.blocks, i);
-    p.block_count[i] = add(at(ref.block_count, i), d.imdu_delta_block_count);
-    p.last_pos_in_block[i] = add(at(ref.last_pos_in_block, i), d.imdu_delta_last_pos_in_block);
+    const ImduBlock d = element_at(m.blocks, i);
+    p.block_count[i] = add(element_at(ref.block_count, i), d.imdu_delta_block_count);
+    p.last_pos_in_block[i] =
+        add(element_at(ref.last_pos_in_block, i), d.imdu_delta_last_pos_in_block);
   }
   if (asve.asve_projection_texcoord_enable_flag && m.imdu_lod_idx == 0 &&
       m.imdu_texture_projection_present_flag && m.texture_projection)
@@ -472,7 +469,7 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
         if (static_cast<int64_t>(r->frame_index) == previous) rf = r.get();
     } else {
       for (const auto& r : references_)
-        if (((r->order % max_lsb) + max_lsb) % max_lsb == int64_t{at(list.afoc_lsb_lt, i)})
+        if (((r->order % max_lsb) + max_lsb) % max_lsb == int64_t{element_at(list.afoc_lsb_lt, i)})
           rf = r.get();
     }
     const DecodedTile* t = nullptr;

@@ -1,4 +1,5 @@
 #include "texture_projection.hpp"
+#include "../element_at.hpp"
 
 #include <cmath>
 
@@ -46,11 +47,6 @@ void projected(const SubpatchInformation& si, const ProjectionSubpatch* previous
   if (s.scale_present) s.subpatch_scale = si.si_subpatch_scale;
 }
 
-template <class T>
-T at(const std::vector<T>& v, size_t i) {
-  return i < v.size() ? v[i] : T{};
-}
-
 }  // namespace
 
 void decode_texture_projection(const TextureProjectionInformation& tpi,
@@ -59,11 +55,11 @@ void decode_texture_projection(const TextureProjectionInformation& tpi,
   size_t previous = 0;  // the model starts from sub-patch 0 whatever it is
   for (size_t idx = 0; idx < out.subpatches.size(); ++idx) {
     ProjectionSubpatch& s = out.subpatches[idx];
-    s.face_id = static_cast<int32_t>(at(tpi.tpi_face_id2subpatch_idx, idx));
-    if (tpi.tpi_subpatch_raw_enable_flag && at(tpi.tpi_subpatch_raw_present_flag, idx)) {
-      raw(at(tpi.subpatch_raw, idx), asps, s);
+    s.face_id = static_cast<int32_t>(element_at(tpi.tpi_face_id2subpatch_idx, idx));
+    if (tpi.tpi_subpatch_raw_enable_flag && element_at(tpi.tpi_subpatch_raw_present_flag, idx)) {
+      raw(element_at(tpi.subpatch_raw, idx), asps, s);
     } else {
-      projected(at(tpi.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
+      projected(element_at(tpi.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
       previous = idx;
     }
   }
@@ -77,12 +73,13 @@ void decode_texture_projection_inter(const TextureProjectionInterInformation& tp
   size_t previous = 0;
   for (size_t idx = 0; idx < out.subpatches.size(); ++idx) {
     ProjectionSubpatch& s = out.subpatches[idx];
-    s.face_id = static_cast<int32_t>(at(tpii.tpii_face_id2subpatch_idx, idx));
-    if (tpii.tpii_subpatch_inter_enable_flag && at(tpii.tpii_update_flag, idx)) {
-      const SubpatchInterInformation d = at(tpii.subpatch_inter, idx);
+    s.face_id = static_cast<int32_t>(element_at(tpii.tpii_face_id2subpatch_idx, idx));
+    if (tpii.tpii_subpatch_inter_enable_flag && element_at(tpii.tpii_update_flag, idx)) {
+      const SubpatchInterInformation d = element_at(tpii.subpatch_inter, idx);
       const int64_t from = static_cast<int64_t>(idx) + d.sii_subpatch_idx_diff;
-      const ProjectionSubpatch r =
-          from >= 0 ? at(reference.subpatches, static_cast<size_t>(from)) : ProjectionSubpatch{};
+      const ProjectionSubpatch r = from >= 0
+                                       ? element_at(reference.subpatches, static_cast<size_t>(from))
+                                       : ProjectionSubpatch{};
       s.projection_id = r.projection_id;
       s.orientation_id = r.orientation_id;
       s.pos_x = offset(r.pos_x, d.sii_2d_pos_x_delta);
@@ -93,10 +90,11 @@ void decode_texture_projection_inter(const TextureProjectionInterInformation& tp
       s.size_y_minus1 = offset(r.size_y_minus1, d.sii_2d_size_y_delta);
       s.scale_present = r.scale_present;
       if (s.scale_present) s.subpatch_scale = r.subpatch_scale;
-    } else if (tpii.tpii_subpatch_raw_enable_flag && at(tpii.tpii_subpatch_raw_present_flag, idx)) {
-      raw(at(tpii.subpatch_raw, idx), asps, s);
+    } else if (tpii.tpii_subpatch_raw_enable_flag &&
+               element_at(tpii.tpii_subpatch_raw_present_flag, idx)) {
+      raw(element_at(tpii.subpatch_raw, idx), asps, s);
     } else {
-      projected(at(tpii.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
+      projected(element_at(tpii.subpatch, idx), idx > 0 ? &out.subpatches[previous] : nullptr, s);
       previous = idx;
     }
   }

@@ -108,10 +108,8 @@ namespace {
 unsigned maps_per_frame(const V3cParameterSet* vps, uint32_t atlas_id, uint8_t unit_type,
                         bool auxiliary) {
   if (!vps || auxiliary || (unit_type != V3C_GVD && unit_type != V3C_AVD)) return 1;
-  for (const VpsAtlas& a : vps->atlases)
-    if (a.vps_atlas_id == atlas_id && !a.vps_multiple_map_streams_present_flag)
-      return a.vps_map_count_minus1 + 1u;
-  return 1;
+  const VpsAtlas* a = vps->find_atlas(atlas_id);
+  return a && !a->vps_multiple_map_streams_present_flag ? a->vps_map_count_minus1 + 1u : 1u;
 }
 
 }  // namespace

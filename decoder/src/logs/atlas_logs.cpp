@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "../atlas/texture_projection.hpp"
+#include "../element_at.hpp"
 #include "v3c/decoder/md5.hpp"
 
 namespace v3c::decoder {
@@ -15,11 +16,6 @@ namespace {
 // Little-endian, `bytes` low bytes of v.
 void put(std::vector<uint8_t>& out, uint64_t v, unsigned bytes) {
   for (unsigned i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
-
-template <class T>
-T at(const std::vector<T>& v, size_t i) {
-  return i < v.size() ? v[i] : T{};
 }
 
 // A floating-point value to 32 bits as the model's (uint32_t) cast gives it on x86-64 (through a
@@ -91,7 +87,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
   const AspsVdmcExtension& asve = asps.vdmc;
   put(out, p.submesh_id, 2);
   if (attribute >= 0) {
-    put_area(out, at(p.attribute, static_cast<size_t>(attribute)));
+    put_area(out, element_at(p.attribute, static_cast<size_t>(attribute)));
     return;
   }
   if (asve.asve_displacement_id_present_flag)
@@ -104,7 +100,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
   if (p.lod_idx == 0) {
     put(out, iterations, 1);
     for (size_t i = 0; i < iterations; ++i)
-      put(out, static_cast<uint32_t>(at(p.subdivision_method, i)), 1);
+      put(out, static_cast<uint32_t>(element_at(p.subdivision_method, i)), 1);
     put(out, static_cast<uint32_t>(p.subdivision_min_edge_length), 2);
     put(out, p.inverse_quantization_skip, 1);
     if (!p.inverse_quantization_skip) {
@@ -113,7 +109,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
       put(out, static_cast<uint32_t>(q.bit_depth_offset), 2);
       for (unsigned k = 0; k < components && k < 3; ++k) {
         for (size_t i = 0; i <= iterations; ++i) {
-          const std::array<double, 3> qp = at(q.lod_qp, i);
+          const std::array<double, 3> qp = element_at(q.lod_qp, i);
           put(out, model_uint32(qp[k]), 1);
         }
         put(out, q.log2_lod_inverse_scale[k], 1);
@@ -122,7 +118,7 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
       put(out, p.inverse_quantization_offset, 1);
       if (p.inverse_quantization_offset)
         for (size_t i = 0; i <= iterations; ++i) {
-          const auto level = at(p.inverse_quantization_offsets, i);
+          const auto level = element_at(p.inverse_quantization_offsets, i);
           for (unsigned j = 0; j < components && j < 3; ++j)
             for (unsigned k = 0; k < 3; ++k)
               for (int8_t v : level[j][k]) put(out, static_cast<uint8_t>(v), 1);
@@ -134,8 +130,8 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
       const LiftingParameters& l = p.lifting;
       if (asve.asve_lifting_offset_present_flag)
         for (size_t i = 0; i < iterations; ++i) {
-          put(out, static_cast<uint32_t>(at(l.offset_numerator, i)), 1);
-          put(out, static_cast<uint32_t>(at(l.offset_denominator_minus1, i)), 1);
+          put(out, static_cast<uint32_t>(element_at(l.offset_numerator, i)), 1);
+          put(out, static_cast<uint32_t>(element_at(l.offset_denominator_minus1, i)), 1);
         }
       if (asve.asve_directional_lifting_present_flag) {
         put(out, static_cast<uint32_t>(l.mean_numerator), 1);
@@ -146,8 +142,8 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
       put(out, l.skip_update, 1);
       put(out, l.valence_update_weight, 1);
       for (size_t i = 0; i < iterations; ++i) {
-        put(out, float_bits(at(l.update_weight, i)), 4);
-        put(out, float_bits(at(l.prediction_weight, i)), 4);
+        put(out, float_bits(element_at(l.update_weight, i)), 4);
+        put(out, float_bits(element_at(l.prediction_weight, i)), 4);
       }
     }
   }
@@ -155,12 +151,12 @@ void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& p, int attri
                             ? iterations + 1
                             : 1;
   for (size_t i = 0; i < levels; ++i) {
-    put(out, at(p.block_count, i), 4);
-    put(out, at(p.last_pos_in_block, i), 3);  // the model drops the top byte
+    put(out, element_at(p.block_count, i), 4);
+    put(out, element_at(p.last_pos_in_block, i), 3);  // the model drops the top byte
   }
   const int submesh = afps.vdmc.submesh_index(p.submesh_id);
   if (p.lod_idx == 0 && submesh >= 0 &&
-      at(afps.vdmc.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)))
+      element_at(afps.vdmc.afve_projection_texcoord_present_flag, static_cast<size_t>(submesh)))
     put_projection(out, p.projection, asps);
 }
 
@@ -191,10 +187,10 @@ std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
   const AtlasFrameParameterSet* afps = frame.afps.get();
   if (!asps || !afps) return lines;
   // The atlas in the VPS, and its V-DMC and packed-video extensions.
-  size_t k = 0;
-  while (k < vps.atlases.size() && vps.atlases[k].vps_atlas_id != frame.atlas_id) ++k;
-  if (k == vps.atlases.size()) return lines;
-  const VpsAtlas& a = vps.atlases[k];
+  const VpsAtlas* atlas = vps.find_atlas(frame.atlas_id);
+  if (!atlas) return lines;
+  const VpsAtlas& a = *atlas;
+  const auto k = static_cast<size_t>(atlas - vps.atlases.data());  // its index in the VPS
   const VpsExtension* packed = vps.find_extension(VPS_EXT_PACKED);
   const VpsExtension* vdmc = vps.find_extension(VPS_EXT_VDMC);
   const VdmcAtlasExtension* ext =
