@@ -68,8 +68,9 @@ int write_atlas_logs(const InputFile& input, const fs::path& dir, const std::str
     for (const NalUnit& n : unit.unit.nal_stream.nal_units) {
       const Status s = a.decoder->decode(n);
       if (!s.ok()) {
-        print_error(fmt::format("unit {}, atlas {}: {}", parser.unit_index(), h.vuh_atlas_id,
-                                s.error().message));
+        print_error(fmt::format("unit {} at byte {}, atlas {}, NAL unit {}: {}",
+                                parser.unit_index(), parser.unit_offset(), h.vuh_atlas_id,
+                                &n - unit.unit.nal_stream.nal_units.data(), s.error().message));
         code = kInvalid;
       }
       take(a, h.vuh_v3c_parameter_set_id);
