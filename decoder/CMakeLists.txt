@@ -17,7 +17,6 @@ add_library(v3c_decoder
   src/atlas/texture_projection.cpp
   src/atlas/atlas_decoder.cpp
   src/atlas/vdmc_parameters.cpp
-  src/frame_order.cpp
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp
   src/md5.cpp

@@ -5,6 +5,7 @@ add_library(v3c_syntax
   src/bit_writer.cpp
   src/displacement_names.cpp
   src/event.cpp
+  src/frame_order.cpp
   src/hevc_names.cpp
   src/hevc_parameter_sets.cpp
   src/hevc_tools.cpp

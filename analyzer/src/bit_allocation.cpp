@@ -58,7 +58,6 @@ uint64_t GroupStats::total() const {
 }
 
 using detail::CodedFrame;
-using detail::is_irap;
 using detail::NameTable;
 using detail::Role;
 using detail::Scope;
@@ -237,30 +236,20 @@ void BitAllocation::end_other() {
     const uint32_t atlas = s.unit.atlas_id.value_or(0);
     if (!is_video_unit(s.unit.type)) {
       Track& t = s.track();
+      const bool mesh_unit = s.unit.type == V3C_BMD || s.unit.type == V3C_ADD;
       if (s.nal_frame) {
         const uint64_t f = *s.nal_frame;
         if (f >= t.frames.size()) {
           CodedFrame frame;
           // BLA, GBLA, IDR and GIDR (BLA and IDR in the mesh sub-bitstreams) restart the order
           // count: a new coded sequence.
-          const bool mesh = s.unit.type == V3C_BMD || s.unit.type == V3C_ADD;
           const bool restart =
-              t.frames.empty() || (mesh ? mesh_restarts_order_count(s.nal_type_value)
-                                        : restarts_order_count(s.nal_type_value));
+              t.frames.empty() || (mesh_unit ? mesh_restarts_order_count(s.nal_type_value)
+                                             : restarts_order_count(s.nal_type_value));
           frame.cvs = t.frames.empty() ? 0 : t.frames.back().cvs + (restart ? 1 : 0);
           if (s.nal_lsb) {
             const auto [lsb, width] = *s.nal_lsb;
-            const int64_t max_lsb = int64_t{1} << std::min<uint8_t>(width, 32);
-            int64_t msb = 0;
-            if (!restart) {
-              msb = t.last_msb;
-              const int64_t l = static_cast<int64_t>(lsb), prev = t.last_lsb;
-              if (l < prev && prev - l >= max_lsb / 2) msb += max_lsb;
-              if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
-            }
-            t.last_msb = msb;
-            t.last_lsb = static_cast<uint32_t>(lsb);
-            frame.order = msb + static_cast<int64_t>(lsb);
+            frame.order = t.order.start(static_cast<uint32_t>(lsb), width, restart, 0).order;
           } else {
             frame.order = static_cast<int64_t>(t.frames.size());
           }
@@ -270,7 +259,8 @@ void BitAllocation::end_other() {
         CodedFrame& cf = t.frames[f];  // one row: one page lookup
         cf.bits += t.pending + nal_bits;
         cf.patches += s.nal_patches;
-        cf.irap = cf.irap && is_irap(s.nal_type_value);
+        cf.irap = cf.irap && (mesh_unit ? is_mesh_irap_nal_unit(s.nal_type_value)
+                                        : is_irap_nal_unit(s.nal_type_value));
         if (s.nal_submesh) cf.submeshes++;
         if (s.nal_intra_mesh) cf.intra += *s.nal_intra_mesh;
         t.pending = 0;

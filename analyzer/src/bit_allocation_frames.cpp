@@ -10,11 +10,11 @@
 
 #include "bit_allocation_state.hpp"
 #include "v3c/analyzer/output_order.hpp"
+#include "v3c/syntax/video/hevc_nal_unit_types.hpp"
 
 namespace v3c::analyzer {
 
 using detail::CodedFrame;
-using detail::is_irap;
 using detail::Track;
 using detail::TrackKey;
 
@@ -55,7 +55,7 @@ void BitAllocation::unit_done(const SampleStreamV3cUnit& ssu, const V3cParameter
     if (frame >= t.frames.size()) t.frames.resize(frame + 1);
     t.frames[frame].order = static_cast<int64_t>(frame);
     t.frames[frame].bits += p.bits;
-    t.frames[frame].irap = t.frames[frame].irap && is_irap(p.nal_unit_type);
+    t.frames[frame].irap = t.frames[frame].irap && is_hevc_irap(p.nal_unit_type);
     frames_in_unit = std::max(frames_in_unit, p.output_index / per_frame + 1);
     PictureStats ps;
     ps.unit = u.index;

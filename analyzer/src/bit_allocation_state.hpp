@@ -17,6 +17,7 @@
 #include "roll_up_names.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
 #include "v3c/decoder/video/video_pictures.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 
 namespace v3c::analyzer {
 namespace detail {
@@ -70,11 +71,6 @@ struct CodedFrame {
   bool irap = true;  // every NAL unit (picture) of the frame of an IRAP type
 };
 
-// BLA, IDR, CRA and the reserved IRAP types: 16..23 in HEVC and in the NAL sub-bitstreams.
-constexpr bool is_irap(unsigned nal_unit_type) {
-  return nal_unit_type >= 16 && nal_unit_type <= 23;
-}
-
 // One sub-bitstream: the frames of a NAL sub-bitstream (decoding order, sorted at the end), or
 // of a video sub-bitstream (output order, as the pictures give it).
 struct Track {
@@ -83,8 +79,7 @@ struct Track {
   RowStore<CodedFrame> frames;
   uint64_t pending = 0;             // bits of NAL units waiting for the next frame
   uint64_t frames_before_unit = 0;  // video: frames of the earlier units of this track
-  uint32_t last_lsb = 0;
-  int64_t last_msb = 0;
+  FrameOrderCounter order;          // order counts of the frames with order count LSBs
 };
 
 using TrackKey = std::tuple<uint8_t, uint32_t, uint32_t, uint32_t>;

@@ -40,7 +40,7 @@ const char* base_mesh_sei_payload_type(uint64_t v) {
 
 Status finalize_base_mesh_sei_rbsp(BaseMeshSeiRbsp& s, unsigned nal_unit_type) {
   const bool prefix =
-      nal_unit_type == BASEMESH_NAL_PREFIX_NSEI || nal_unit_type == BASEMESH_NAL_PREFIX_ESEI;
+      nal_unit_type == MESH_NAL_PREFIX_NSEI || nal_unit_type == MESH_NAL_PREFIX_ESEI;
   for (size_t i = 0; i < s.messages.size(); ++i) {
     auto& m = s.messages[i];
     m.sm_payload_type_byte = sei_detail::ff_code(m.payloadType);

@@ -222,7 +222,7 @@ BaseMeshSeiRbsp prefix_sei() {
   tc.payloadType = BMSEI_TIME_CODE;
   tc.payload.data = ReservedSeiMessage{Bytes(std::vector<uint8_t>{1, 2, 3})};
   s.messages.push_back(tc);
-  EXPECT_TRUE(finalize_base_mesh_sei_rbsp(s, BASEMESH_NAL_PREFIX_ESEI).ok());
+  EXPECT_TRUE(finalize_base_mesh_sei_rbsp(s, MESH_NAL_PREFIX_ESEI).ok());
   return s;
 }
 
@@ -270,10 +270,10 @@ const T& rbsp_of(const SampleStreamV3cUnit& s, size_t k) {
 TEST(BaseMeshRoundTrip, EveryStructureWithEdgeValues) {
   V3cUnit u = bmd_unit();
   auto& nals = u.nal_stream.nal_units;
-  nals.push_back(parsed_nal(BASEMESH_NAL_AUD, AccessUnitDelimiter{7}));
-  nals.push_back(parsed_nal(BASEMESH_NAL_BMSPS, full_sps()));
-  nals.push_back(parsed_nal(BASEMESH_NAL_BMFPS, full_fps()));
-  nals.push_back(parsed_nal(BASEMESH_NAL_PREFIX_ESEI, prefix_sei()));
+  nals.push_back(parsed_nal(MESH_NAL_AUD, AccessUnitDelimiter{7}));
+  nals.push_back(parsed_nal(MESH_NAL_SPS, full_sps()));
+  nals.push_back(parsed_nal(MESH_NAL_FPS, full_fps()));
+  nals.push_back(parsed_nal(MESH_NAL_PREFIX_ESEI, prefix_sei()));
   nals.push_back(parsed_nal(21, intra_layer()));  // CRA
   nals.push_back(parsed_nal(1, inter_layer()));   // TRAIL_R
   nals.push_back(parsed_nal(11, skip_layer()));   // SKIP_R
@@ -282,11 +282,11 @@ TEST(BaseMeshRoundTrip, EveryStructureWithEdgeValues) {
   fill.payloadType = BMSEI_FILLER_PAYLOAD;
   fill.payload.data = FillerPayload{Bytes(std::vector<uint8_t>(4, 0xFF))};
   suffix.messages.push_back(fill);
-  ASSERT_TRUE(finalize_base_mesh_sei_rbsp(suffix, BASEMESH_NAL_SUFFIX_NSEI).ok());
-  nals.push_back(parsed_nal(BASEMESH_NAL_SUFFIX_NSEI, suffix));
-  nals.push_back(parsed_nal(BASEMESH_NAL_FD, FillerData{3}));
-  nals.push_back(parsed_nal(BASEMESH_NAL_EOS, EmptyRbsp{}));
-  nals.push_back(parsed_nal(BASEMESH_NAL_EOB, EmptyRbsp{}));
+  ASSERT_TRUE(finalize_base_mesh_sei_rbsp(suffix, MESH_NAL_SUFFIX_NSEI).ok());
+  nals.push_back(parsed_nal(MESH_NAL_SUFFIX_NSEI, suffix));
+  nals.push_back(parsed_nal(MESH_NAL_FD, FillerData{3}));
+  nals.push_back(parsed_nal(MESH_NAL_EOS, EmptyRbsp{}));
+  nals.push_back(parsed_nal(MESH_NAL_EOB, EmptyRbsp{}));
 
   AttributeRecorder rec;
   const auto back = round_trip_unit(u, &rec);
@@ -347,11 +347,11 @@ TEST(BaseMeshRoundTrip, ReSentParameterSetsReplaceTheEarlierOnes) {
   a.ptl.sub_layers.resize(1);
   a.sub_layer_ordering.resize(1);
   a.bmsps_log2_max_mesh_frame_order_cnt_lsb_minus4 = 0;  // 4-bit order counts
-  nals.push_back(parsed_nal(BASEMESH_NAL_BMSPS, a));
-  nals.push_back(parsed_nal(BASEMESH_NAL_BMFPS, plain_fps(0, 0)));
+  nals.push_back(parsed_nal(MESH_NAL_SPS, a));
+  nals.push_back(parsed_nal(MESH_NAL_FPS, plain_fps(0, 0)));
   BaseMeshSequenceParameterSet b = a;
   b.bmsps_log2_max_mesh_frame_order_cnt_lsb_minus4 = 6;  // 10-bit order counts
-  nals.push_back(parsed_nal(BASEMESH_NAL_BMSPS, b));
+  nals.push_back(parsed_nal(MESH_NAL_SPS, b));
   BaseMeshSubmeshLayer l;
   l.header.smh_type = SKIP_BASEMESH;
   l.header.smh_basemesh_frm_order_cnt_lsb = 1023;  // fits the re-sent set only
@@ -381,8 +381,8 @@ BaseMeshParameterSets simple_sets() {
   BaseMeshRbsp fps = plain_fps(0, 0);
   BitWriter bw;
   Writer w(&bw);
-  EXPECT_TRUE(base_mesh_rbsp(w, sps, BASEMESH_NAL_BMSPS, sets).ok());
-  EXPECT_TRUE(base_mesh_rbsp(w, fps, BASEMESH_NAL_BMFPS, sets).ok());
+  EXPECT_TRUE(base_mesh_rbsp(w, sps, MESH_NAL_SPS, sets).ok());
+  EXPECT_TRUE(base_mesh_rbsp(w, fps, MESH_NAL_FPS, sets).ok());
   return sets;
 }
 
@@ -415,7 +415,7 @@ TEST(BaseMeshBadInput, MissingSequenceParameterSet) {
   BaseMeshRbsp fps = plain_fps(2, 9);
   BitWriter bw;
   Writer w(&bw);
-  EXPECT_TRUE(base_mesh_rbsp(w, fps, BASEMESH_NAL_BMFPS, sets).ok());
+  EXPECT_TRUE(base_mesh_rbsp(w, fps, MESH_NAL_FPS, sets).ok());
   AttributeRecorder rec;
   // IDR_N_LP: smh_no_output_of_prior_submesh_frames_flag '0', then
   // smh_submesh_frame_parameter_set_id = 2: ue '011'.
@@ -463,7 +463,7 @@ TEST(BaseMeshRead, SeiPayloadsOutsideTheirListAreBytesWithADiagnostic) {
   PositionMap map;
   Reader r(br, map, &rec);
   BaseMeshRbsp out;
-  const Status st = base_mesh_rbsp(r, out, BASEMESH_NAL_SUFFIX_NSEI, sets);
+  const Status st = base_mesh_rbsp(r, out, MESH_NAL_SUFFIX_NSEI, sets);
   ASSERT_TRUE(st.ok()) << st.describe();
   const auto& sei = std::get<BaseMeshSeiRbsp>(out);
   ASSERT_EQ(sei.messages.size(), 2u);
@@ -479,7 +479,7 @@ TEST(BaseMeshBadInput, SeiPayloadSizePastTheEnd) {
   BaseMeshParameterSets sets;
   AttributeRecorder rec;
   // payloadType 4 (user data unregistered), payloadSize 40, then only three bytes.
-  const Status st = read_rbsp({0x04, 0x28, 0x01, 0x02, 0x80}, BASEMESH_NAL_PREFIX_NSEI, sets, rec);
+  const Status st = read_rbsp({0x04, 0x28, 0x01, 0x02, 0x80}, MESH_NAL_PREFIX_NSEI, sets, rec);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message.find("sei_payload"), std::string::npos) << st.error().message;
   EXPECT_EQ(st.error().bit, 16u);

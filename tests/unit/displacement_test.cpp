@@ -255,7 +255,7 @@ DisplacementLayer layer(uint32_t type, uint32_t dfps_id, uint32_t dfoc, unsigned
 }
 
 TEST(Displacement, FullSequenceParameterSetRoundTrips) {
-  const auto back = round_trip({{kDisplNalDsps, full_dsps()}});
+  const auto back = round_trip({{MESH_NAL_SPS, full_dsps()}});
   const auto* s = std::get_if<DisplSequenceParameterSet>(&back[0]);
   ASSERT_NE(s, nullptr);
   EXPECT_EQ(s->profile_tier_level.dptl_sub_profile_idc[0], 0xFFFFFFFFFFFFFFFFull);
@@ -270,7 +270,7 @@ TEST(Displacement, FrameParameterSetAndLayersWithEveryConditionRoundTrip) {
   // DSPS 15 (full): long-term lists, IQ offsets present, 3 components, 8 LoDs by default.
   // DFPS 63 on it: 5 displacements with signalled 5-bit ids, output flag, 32-bit additional
   // dfoc lsbs, subdivision count 2 and its own quantization.
-  std::vector<Unit> units = {{kDisplNalDsps, full_dsps()}, {kDisplNalDfps, full_dfps(63, 15)}};
+  std::vector<Unit> units = {{MESH_NAL_SPS, full_dsps()}, {MESH_NAL_FPS, full_dfps(63, 15)}};
 
   // IDR intra layer: its own reference list with long-term entries, parameter and quantization
   // override to 4 LoDs (per-LoD quantization), LoD splits, every IQ offset.
@@ -363,33 +363,33 @@ TEST(Displacement, EndOfSequenceAndFillerRoundTrip) {
 TEST(Displacement, ReSentParameterSetReplacesTheEarlierOne) {
   DisplacementParameterSets sets;
   DisplacementRbsp r;
-  const auto& a = keep(write({kDisplNalDsps, plain_dsps(4)}, sets));
+  const auto& a = keep(write({MESH_NAL_SPS, plain_dsps(4)}, sets));
   auto changed = plain_dsps(4);
   changed.dsps_single_dimension_flag = false;
   changed.quantization.dqp_quantization_parameters = {1, 2, 3};
   changed.quantization.dqp_log2_lod_inverse_scale = {0, 0, 0};
-  const auto& b = keep(write({kDisplNalDsps, changed}, sets));
+  const auto& b = keep(write({MESH_NAL_SPS, changed}, sets));
   DisplacementParameterSets read_sets;
-  ASSERT_TRUE(read(a, kDisplNalDsps, r, read_sets).ok());
+  ASSERT_TRUE(read(a, MESH_NAL_SPS, r, read_sets).ok());
   EXPECT_EQ(read_sets.find_dsps(4)->components(), 1u);
-  ASSERT_TRUE(read(b, kDisplNalDsps, r, read_sets).ok());
+  ASSERT_TRUE(read(b, MESH_NAL_SPS, r, read_sets).ok());
   EXPECT_EQ(read_sets.find_dsps(4)->components(), 3u);
   EXPECT_EQ(read_sets.find_dsps(3), nullptr);
 }
 
 TEST(Displacement, MissingParameterSetIsADiagnosticAndAFailure) {
   DisplacementParameterSets sets;
-  write({kDisplNalDsps, plain_dsps(0)}, sets);
+  write({MESH_NAL_SPS, plain_dsps(0)}, sets);
   // A DFPS naming DSPS 1, never sent.
   {
     DisplacementParameterSets ws = sets;
-    ASSERT_FALSE(write_status({kDisplNalDfps, plain_dfps(0, 1)}, ws).ok());
+    ASSERT_FALSE(write_status({MESH_NAL_FPS, plain_dfps(0, 1)}, ws).ok());
     ws.dsps[1] = plain_dsps(1);
-    const auto& bytes = keep(write({kDisplNalDfps, plain_dfps(0, 1)}, ws));
+    const auto& bytes = keep(write({MESH_NAL_FPS, plain_dfps(0, 1)}, ws));
     EventSink events;
     DisplacementRbsp r;
     DisplacementParameterSets rs = sets;
-    const Status st = read(bytes, kDisplNalDfps, r, rs, &events);
+    const Status st = read(bytes, MESH_NAL_FPS, r, rs, &events);
     ASSERT_FALSE(st.ok());
     EXPECT_NE(st.error().message.find("dfps_displ_sequence_parameter_set_id 1"), std::string::npos)
         << st.describe();
@@ -400,10 +400,10 @@ TEST(Displacement, MissingParameterSetIsADiagnosticAndAFailure) {
   // A layer naming DFPS 7, never sent.
   {
     DisplacementParameterSets ws = sets;
-    write({kDisplNalDfps, plain_dfps(7, 0)}, ws);
+    write({MESH_NAL_FPS, plain_dfps(7, 0)}, ws);
     const auto& bytes = keep(write({19, layer(kIDispl, 7, 0, 1, {5})}, ws));
     DisplacementParameterSets rs = sets;
-    write({kDisplNalDfps, plain_dfps(6, 0)}, rs);
+    write({MESH_NAL_FPS, plain_dfps(6, 0)}, rs);
     EventSink events;
     DisplacementRbsp r;
     const Status st = read(bytes, 19, r, rs, &events);
@@ -418,8 +418,8 @@ TEST(Displacement, MissingParameterSetIsADiagnosticAndAFailure) {
 
 TEST(Displacement, TruncatedHeaderFailsInTheHeader) {
   DisplacementParameterSets sets;
-  write({kDisplNalDsps, full_dsps()}, sets);
-  write({kDisplNalDfps, full_dfps(63, 15)}, sets);
+  write({MESH_NAL_SPS, full_dsps()}, sets);
+  write({MESH_NAL_FPS, full_dfps(63, 15)}, sets);
   const DisplacementParameterSets before = sets;
   DisplacementLayer l = layer(kPDispl, 63, 1, 3, {1, 2});
   l.header.dh_lod_inter_flag = {1, 1, 1};
@@ -438,8 +438,8 @@ TEST(Displacement, TruncatedHeaderFailsInTheHeader) {
 
 TEST(Displacement, PayloadSizePastTheEndFailsAtThePayload) {
   DisplacementParameterSets sets;
-  write({kDisplNalDsps, plain_dsps(0)}, sets);
-  write({kDisplNalDfps, plain_dfps(0, 0)}, sets);
+  write({MESH_NAL_SPS, plain_dsps(0)}, sets);
+  write({MESH_NAL_FPS, plain_dfps(0, 0)}, sets);
   const DisplacementParameterSets before = sets;
   EventSink events;
   const auto bytes =
@@ -458,12 +458,12 @@ TEST(Displacement, PayloadSizePastTheEndFailsAtThePayload) {
 
 TEST(Displacement, ReservedTypeAndBadIdsFail) {
   DisplacementParameterSets sets;
-  write({kDisplNalDsps, plain_dsps(0)}, sets);
-  write({kDisplNalDfps, plain_dfps(0, 0)}, sets);
+  write({MESH_NAL_SPS, plain_dsps(0)}, sets);
+  write({MESH_NAL_FPS, plain_dfps(0, 0)}, sets);
   // dh_type 3 is reserved.
   EXPECT_FALSE(write_status({19, layer(3, 0, 0, 1, {})}, sets).ok());
   // The content does not match the NAL unit type.
-  EXPECT_FALSE(write_status({kDisplNalDfps, plain_dsps(0)}, sets).ok());
+  EXPECT_FALSE(write_status({MESH_NAL_FPS, plain_dsps(0)}, sets).ok());
 }
 
 // The V3C_ADD unit of a real stream: parsed with no error, its layers as the reference decoder's

@@ -6,7 +6,7 @@
 #include <array>
 #include <set>
 
-#include "v3c/decoder/frame_order.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/parser/component_presence.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/v3c/names.hpp"

@@ -11,6 +11,7 @@
 #include "v3c/syntax/bit_reader.hpp"
 #include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/v3c/names.hpp"
+#include "v3c/syntax/video/hevc_nal_unit_types.hpp"
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -18,53 +19,8 @@ namespace v3c::video {
 
 namespace {
 
-// nal_unit_type values of ITU-T H.265 Table 7-1 used here.
-namespace nut {
-constexpr uint8_t RADL_N = 6;
-constexpr uint8_t RADL_R = 7;
-constexpr uint8_t RASL_N = 8;
-constexpr uint8_t RASL_R = 9;
-constexpr uint8_t RSV_VCL_N14 = 14;
-constexpr uint8_t BLA_W_LP = 16;
-constexpr uint8_t BLA_N_LP = 18;
-constexpr uint8_t IDR_W_RADL = 19;
-constexpr uint8_t IDR_N_LP = 20;
-constexpr uint8_t CRA_NUT = 21;
-constexpr uint8_t RSV_IRAP_VCL23 = 23;
-constexpr uint8_t VPS_NUT = 32;
-constexpr uint8_t AUD_NUT = 35;
-constexpr uint8_t EOS_NUT = 36;
-constexpr uint8_t EOB_NUT = 37;
-constexpr uint8_t PREFIX_SEI_NUT = 39;
-constexpr uint8_t RSV_NVCL41 = 41;
-constexpr uint8_t RSV_NVCL44 = 44;
-constexpr uint8_t UNSPEC48 = 48;
-constexpr uint8_t UNSPEC55 = 55;
-}  // namespace nut
-
 constexpr unsigned kHeaderBytes = nal_header_bytes(VideoCodec::hevc);
 constexpr uint64_t kLengthFieldBytes = 4;  // nal_unit_length of a video sub-bitstream
-
-// The VCL NAL unit types that carry a slice_segment_layer_rbsp (7.4.2.2), the reserved ones
-// excepted.
-constexpr bool is_slice_segment(uint8_t t) {
-  return t <= nut::RASL_R || (t >= nut::BLA_W_LP && t <= nut::CRA_NUT);
-}
-constexpr bool is_irap(uint8_t t) { return t >= nut::BLA_W_LP && t <= nut::RSV_IRAP_VCL23; }
-constexpr bool is_idr(uint8_t t) { return t == nut::IDR_W_RADL || t == nut::IDR_N_LP; }
-constexpr bool is_bla(uint8_t t) { return t >= nut::BLA_W_LP && t <= nut::BLA_N_LP; }
-constexpr bool is_rasl(uint8_t t) { return t == nut::RASL_N || t == nut::RASL_R; }
-constexpr bool is_radl(uint8_t t) { return t == nut::RADL_N || t == nut::RADL_R; }
-// A sub-layer non-reference picture (7.4.2.2): TRAIL_N, TSA_N, STSA_N, RADL_N, RASL_N and
-// RSV_VCL_N10/12/14.
-constexpr bool is_sub_layer_non_reference(uint8_t t) { return t <= nut::RSV_VCL_N14 && t % 2 == 0; }
-// The non-VCL NAL unit types of which the first after the last VCL NAL unit of a picture starts
-// the next access unit (7.4.2.4.4).
-constexpr bool starts_access_unit(uint8_t t) {
-  return (t >= nut::VPS_NUT && t <= nut::AUD_NUT) || t == nut::PREFIX_SEI_NUT ||
-         (t >= nut::RSV_NVCL41 && t <= nut::RSV_NVCL44) ||
-         (t >= nut::UNSPEC48 && t <= nut::UNSPEC55);
-}
 
 // The first elements of slice_segment_header (7.3.6.1), as far as a picture needs them.
 struct SliceSegmentHeaderStart {
@@ -87,7 +43,7 @@ Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t
   auto scope = v.scope("slice_segment_header", "ITU-T H.265 7.3.6.1");
   TRY(v.u(1, "first_slice_segment_in_pic_flag", s.first_slice_segment_in_pic_flag));
   if (!s.first_slice_segment_in_pic_flag) return {};
-  if (is_irap(nal_unit_type))
+  if (is_hevc_irap(nal_unit_type))
     TRY(v.u(1, "no_output_of_prior_pics_flag", s.no_output_of_prior_pics_flag));
   TRY(v.ue("slice_pic_parameter_set_id", s.slice_pic_parameter_set_id));
   if (s.slice_pic_parameter_set_id >= sets.pps.size())
@@ -110,7 +66,7 @@ Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t
   if (s.slice_type > 2) return v.fail("slice_type shall be 0 (B), 1 (P) or 2 (I)");
   if (s.pps->output_flag_present_flag) TRY(v.u(1, "pic_output_flag", s.pic_output_flag));
   if (s.sps->separate_colour_plane_flag) TRY(v.u(2, "colour_plane_id", s.colour_plane_id));
-  if (!is_idr(nal_unit_type))
+  if (!is_hevc_idr(nal_unit_type))
     TRY(v.u(s.sps->log2_max_pic_order_cnt_lsb_minus4 + 4, "slice_pic_order_cnt_lsb",
             s.slice_pic_order_cnt_lsb));
   return {};
@@ -322,14 +278,15 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
   // HandleCraAsBlaFlag is 0: a CRA picture has NoRaslOutputFlag 1 only as the first picture of
   // the bitstream or the first after an end of sequence.
   const bool no_rasl_output_flag =
-      is_irap(t) && (is_idr(t) || is_bla(t) || st.first_picture || st.after_end_of_sequence);
-  if (is_irap(t)) {
+      is_hevc_irap(t) &&
+      (is_hevc_idr(t) || is_hevc_bla(t) || st.first_picture || st.after_end_of_sequence);
+  if (is_hevc_irap(t)) {
     if (no_rasl_output_flag && !st.first_picture) ++st.cvs;
     st.irap_no_rasl_output_flag = no_rasl_output_flag;
   }
   const uint32_t lsb = sh.slice_pic_order_cnt_lsb;
   int64_t msb = 0;
-  if (!(is_irap(t) && no_rasl_output_flag) && st.prev_tid0_pic_present) {
+  if (!(is_hevc_irap(t) && no_rasl_output_flag) && st.prev_tid0_pic_present) {
     const int64_t max_lsb = int64_t{1} << (sh.sps->log2_max_pic_order_cnt_lsb_minus4 + 4);
     const int64_t prev_lsb = st.prev_tid0_pic_order_cnt_lsb;
     const int64_t prev_msb = st.prev_tid0_pic_order_cnt_msb;
@@ -344,9 +301,10 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
   pic.cvs = st.cvs;
   pic.nal_unit_type = t;
   pic.slice_type = "BPI"[sh.slice_type];
-  pic.pic_output_flag = !(is_rasl(t) && st.irap_no_rasl_output_flag) && sh.pic_output_flag;
+  pic.pic_output_flag = !(is_hevc_rasl(t) && st.irap_no_rasl_output_flag) && sh.pic_output_flag;
   const unsigned temporal_id = h.nuh_temporal_id_plus1 > 0 ? h.nuh_temporal_id_plus1 - 1u : 0u;
-  if (temporal_id == 0 && !is_rasl(t) && !is_radl(t) && !is_sub_layer_non_reference(t)) {
+  if (temporal_id == 0 && !is_hevc_rasl(t) && !is_hevc_radl(t) &&
+      !is_hevc_sub_layer_non_reference(t)) {
     st.prev_tid0_pic_present = true;
     st.prev_tid0_pic_order_cnt_lsb = lsb;
     st.prev_tid0_pic_order_cnt_msb = msb;
@@ -373,9 +331,10 @@ class PictureGrouper {
     const uint64_t header_offset = offset + kLengthFieldBytes;
     if (t == kHevcSpsNut || t == kHevcPpsNut)
       TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_, memo_, limits_), index, t));
-    if (is_slice_segment(t)) return add_slice_segment(nal, index, header_offset + kHeaderBytes);
-    if (starts_access_unit(t) && !out_.empty() && next_start_ == kNone) next_start_ = index;
-    if (t == nut::EOS_NUT || t == nut::EOB_NUT) poc_.after_end_of_sequence = true;
+    if (is_hevc_slice_segment(t))
+      return add_slice_segment(nal, index, header_offset + kHeaderBytes);
+    if (opens_hevc_access_unit(t) && !out_.empty() && next_start_ == kNone) next_start_ = index;
+    if (t == HEVC_NAL_EOS || t == HEVC_NAL_EOB) poc_.after_end_of_sequence = true;
     return {};
   }
 

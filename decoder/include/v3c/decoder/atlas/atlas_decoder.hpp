@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "v3c/decoder/atlas/mesh_patch.hpp"
-#include "v3c/decoder/frame_order.hpp"
 #include "v3c/syntax/status.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c::decoder {

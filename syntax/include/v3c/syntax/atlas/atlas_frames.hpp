@@ -14,6 +14,7 @@
 #include "v3c/syntax/atlas/asps.hpp"
 #include "v3c/syntax/atlas/atlas_tile_header.hpp"
 #include "v3c/syntax/atlas/vpcc_patches.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 
 namespace v3c {
@@ -29,8 +30,14 @@ class AtlasFrameList {
   uint64_t frame_of(const AtlasTileHeader& ath, unsigned nal_unit_type,
                     const AtlasSequenceParameterSet& asps) {
     const uint32_t lsb = ath.ath_atlas_frm_order_cnt_lsb;
-    if (frames_ == 0 || lsb != last_lsb_) start_frame(lsb, nal_unit_type, asps);
-    return frames_ - 1;
+    if (counter_.starts_frame(lsb)) {
+      const FrameOrder o =
+          counter_.start(lsb, asps.afoc_lsb_bits(), restarts_order_count(nal_unit_type),
+                         asps.asps_atlas_sequence_parameter_set_id);
+      if (decoded_.size() == kKeptFrames) decoded_.pop_front();
+      decoded_.push_back(Frame{o.order, {}});
+    }
+    return counter_.current().decode_index;
   }
 
   // Atlas frame order count of the current frame.
@@ -89,28 +96,7 @@ class AtlasFrameList {
     return nullptr;
   }
 
-  void start_frame(uint32_t lsb, unsigned nal_unit_type, const AtlasSequenceParameterSet& asps) {
-    const int64_t max_lsb = int64_t{1} << asps.afoc_lsb_bits();
-    // BLA, GBLA, IDR and GIDR atlas frames start the count again.
-    const bool restart = frames_ == 0 || restarts_order_count(nal_unit_type);
-    int64_t msb = 0;
-    if (!restart) {
-      const int64_t l = lsb;
-      const int64_t prev = last_lsb_;
-      msb = last_msb_;
-      if (l < prev && prev - l >= max_lsb / 2) msb += max_lsb;
-      if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
-    }
-    last_msb_ = msb;
-    last_lsb_ = lsb;
-    ++frames_;
-    if (decoded_.size() == kKeptFrames) decoded_.pop_front();
-    decoded_.push_back(Frame{msb + lsb, {}});
-  }
-
-  uint64_t frames_ = 0;
-  uint32_t last_lsb_ = 0;
-  int64_t last_msb_ = 0;
+  FrameOrderCounter counter_;
   std::deque<Frame> decoded_;
 };
 

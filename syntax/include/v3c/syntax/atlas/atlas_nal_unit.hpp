@@ -101,42 +101,42 @@ auto* rbsp_alternative(R& r) {
 template <class V, class R>
 Status atlas_rbsp(V& v, R& rbsp, unsigned nal_unit_type, AtlasParameterSets& sets) {
   const auto mismatch = [&] { return v.fail("the NAL unit's content does not match its type"); };
-  if (nal_unit_type == 36) {
+  if (nal_unit_type == NAL_ASPS) {
     auto* a = rbsp_alternative<AtlasSequenceParameterSet, V>(rbsp);
     if (!a) return mismatch();
     TRY(atlas_sequence_parameter_set_rbsp(v, *a));
     sets.asps[a->asps_atlas_sequence_parameter_set_id & 15] = *a;
     return {};
   }
-  if (nal_unit_type == 37) {
+  if (nal_unit_type == NAL_AFPS) {
     auto* f = rbsp_alternative<AtlasFrameParameterSet, V>(rbsp);
     if (!f) return mismatch();
     TRY(atlas_frame_parameter_set_rbsp(v, *f, [&](uint32_t id) { return sets.find_asps(id); }));
     sets.afps[f->afps_atlas_frame_parameter_set_id & 63] = *f;
     return {};
   }
-  if (nal_unit_type == 38 || nal_unit_type == 39) {
+  if (nal_unit_type == NAL_AUD || nal_unit_type == NAL_V3C_AUD) {
     auto* d = rbsp_alternative<AccessUnitDelimiter, V>(rbsp);
     if (!d) return mismatch();
     return access_unit_delimiter_rbsp(v, *d);
   }
-  if (nal_unit_type == 40 || nal_unit_type == 41) {
+  if (nal_unit_type == NAL_EOS || nal_unit_type == NAL_EOB) {
     if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
     return empty_rbsp(v);
   }
-  if (nal_unit_type == 47) {
+  if (nal_unit_type == NAL_AAPS) {
     auto* a = rbsp_alternative<AtlasAdaptationParameterSet, V>(rbsp);
     if (!a) return mismatch();
     return atlas_adaptation_parameter_set_rbsp(v, *a);
   }
-  if (nal_unit_type >= 43 && nal_unit_type <= 46) {
+  if (is_atlas_sei_nal_unit(nal_unit_type)) {
     auto* s = rbsp_alternative<SeiRbsp, V>(rbsp);
     if (!s) return mismatch();
     SeiContext ctx;
     ctx.nal_unit_type = static_cast<uint8_t>(nal_unit_type);
     return sei_rbsp(v, *s, ctx);
   }
-  if (nal_unit_type == 42) {
+  if (nal_unit_type == NAL_FD) {
     auto* f = rbsp_alternative<FillerData, V>(rbsp);
     if (!f) return mismatch();
     return filler_data_rbsp(v, *f);

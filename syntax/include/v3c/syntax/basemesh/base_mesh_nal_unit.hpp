@@ -18,14 +18,6 @@
 
 namespace v3c {
 
-// Base-mesh NAL unit types of the non-ACL RBSPs (../shared/reference/V3C-TABLES.md).
-constexpr unsigned BASEMESH_NAL_BMSPS = 30;
-constexpr unsigned BASEMESH_NAL_BMFPS = 31;
-constexpr unsigned BASEMESH_NAL_AUD = 32;
-constexpr unsigned BASEMESH_NAL_EOS = 33;
-constexpr unsigned BASEMESH_NAL_EOB = 34;
-constexpr unsigned BASEMESH_NAL_FD = 35;
-
 using BaseMeshRbsp =
     std::variant<std::monostate, BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet,
                  BaseMeshSubmeshLayer, AccessUnitDelimiter, FillerData, EmptyRbsp, BaseMeshSeiRbsp>;
@@ -35,7 +27,7 @@ using BaseMeshRbsp =
 struct BaseMeshParameterSets {
   std::array<std::optional<BaseMeshSequenceParameterSet>, 16> sps;
   std::array<std::optional<BaseMeshFrameParameterSet>, 64> fps;
-  BaseMeshFrameCounter frames;
+  FrameOrderCounter frames;
 
   const BaseMeshSequenceParameterSet* find_sps(uint32_t id) const {
     return id < sps.size() && sps[id] ? &*sps[id] : nullptr;
@@ -50,8 +42,7 @@ constexpr bool is_base_mesh_submesh_layer(unsigned t) { return is_mesh_coded_fra
 
 // Whether this version parses the RBSP of a base-mesh NAL unit type; the others stay bytes.
 constexpr bool is_parsed_base_mesh_nal_unit(unsigned t) {
-  return is_base_mesh_submesh_layer(t) ||
-         (t >= BASEMESH_NAL_BMSPS && t <= BASEMESH_NAL_SUFFIX_ESEI);
+  return is_base_mesh_submesh_layer(t) || (t >= MESH_NAL_SPS && t <= MESH_NAL_SUFFIX_ESEI);
 }
 
 template <class V, class R>
@@ -82,14 +73,14 @@ template <class V, class R>
 Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSets& sets) {
   const auto mismatch = [&] { return v.fail("the NAL unit's content does not match its type"); };
   switch (nal_unit_type) {
-    case BASEMESH_NAL_BMSPS: {
+    case MESH_NAL_SPS: {
       auto* s = rbsp_alternative<BaseMeshSequenceParameterSet, V>(rbsp);
       if (!s) return mismatch();
       TRY(base_mesh_sequence_parameter_set_rbsp(v, *s));
       sets.sps[s->bmsps_sequence_parameter_set_id & 15] = *s;
       return {};
     }
-    case BASEMESH_NAL_BMFPS: {
+    case MESH_NAL_FPS: {
       auto* f = rbsp_alternative<BaseMeshFrameParameterSet, V>(rbsp);
       if (!f) return mismatch();
       TRY(base_mesh_frame_parameter_set_rbsp(v, *f,
@@ -97,17 +88,17 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
       sets.fps[f->bfps_mesh_frame_parameter_set_id & 63] = *f;
       return {};
     }
-    case BASEMESH_NAL_AUD: {
+    case MESH_NAL_AUD: {
       auto* d = rbsp_alternative<AccessUnitDelimiter, V>(rbsp);
       if (!d) return mismatch();
       return base_mesh_access_unit_delimiter_rbsp(v, *d);
     }
-    case BASEMESH_NAL_EOS:
-    case BASEMESH_NAL_EOB: {
+    case MESH_NAL_EOS:
+    case MESH_NAL_EOB: {
       if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
-      auto scope = v.scope(
-          nal_unit_type == BASEMESH_NAL_EOS ? "end_of_sequence_rbsp" : "end_of_bitstream_rbsp",
-          "ISO/IEC 23090-29 Annex H");
+      auto scope =
+          v.scope(nal_unit_type == MESH_NAL_EOS ? "end_of_sequence_rbsp" : "end_of_bitstream_rbsp",
+                  "ISO/IEC 23090-29 Annex H");
       if constexpr (V::reading) {
         if (v.bits_left() != 0)
           v.diagnose(Severity::error, "trailing-data",
@@ -115,15 +106,15 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
       }
       return {};
     }
-    case BASEMESH_NAL_FD: {
+    case MESH_NAL_FD: {
       auto* f = rbsp_alternative<FillerData, V>(rbsp);
       if (!f) return mismatch();
       return base_mesh_filler_data_rbsp(v, *f);
     }
-    case BASEMESH_NAL_PREFIX_NSEI:
-    case BASEMESH_NAL_SUFFIX_NSEI:
-    case BASEMESH_NAL_PREFIX_ESEI:
-    case BASEMESH_NAL_SUFFIX_ESEI: {
+    case MESH_NAL_PREFIX_NSEI:
+    case MESH_NAL_SUFFIX_NSEI:
+    case MESH_NAL_PREFIX_ESEI:
+    case MESH_NAL_SUFFIX_ESEI: {
       auto* s = rbsp_alternative<BaseMeshSeiRbsp, V>(rbsp);
       if (!s) return mismatch();
       return base_mesh_sei_rbsp(v, *s, nal_unit_type);

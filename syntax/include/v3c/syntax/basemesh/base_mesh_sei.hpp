@@ -13,6 +13,7 @@
 #include "v3c/syntax/sei/sei.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -32,12 +33,6 @@ enum BaseMeshSeiPayloadType : uint16_t {
   BMSEI_COMPONENT_CODEC_MAPPING = 10,
   BMSEI_ATTRIBUTE_TRANSFORMATION_PARAMS = 11,
 };
-
-// Base-mesh NAL unit types of the SEI RBSPs.
-constexpr unsigned BASEMESH_NAL_PREFIX_NSEI = 36;
-constexpr unsigned BASEMESH_NAL_SUFFIX_NSEI = 37;
-constexpr unsigned BASEMESH_NAL_PREFIX_ESEI = 38;
-constexpr unsigned BASEMESH_NAL_SUFFIX_ESEI = 39;
 
 namespace names {
 const char* base_mesh_sei_payload_type(uint64_t v);  // nullptr for a reserved type
@@ -210,7 +205,7 @@ template <class V, class S>
 Status base_mesh_sei_rbsp(V& v, S& s, unsigned nal_unit_type) {
   auto scope = v.scope("sei_rbsp", "ISO/IEC 23090-5 8.3.6.4");
   const bool prefix =
-      nal_unit_type == BASEMESH_NAL_PREFIX_NSEI || nal_unit_type == BASEMESH_NAL_PREFIX_ESEI;
+      nal_unit_type == MESH_NAL_PREFIX_NSEI || nal_unit_type == MESH_NAL_PREFIX_ESEI;
   if constexpr (V::reading) s.messages.clear();
   size_t i = 0;
   do {

@@ -13,6 +13,7 @@
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -75,21 +76,6 @@ struct BaseMeshSubmeshLayer {
   BaseMeshSubmeshHeader header;
   BaseMeshSubmeshDataUnitIntra intra;  // I_BASEMESH
   BaseMeshSubmeshDataUnitInter inter;  // P_BASEMESH
-};
-
-// Counts base-mesh frames in decoding order: a submesh whose smh_basemesh_frm_order_cnt_lsb
-// differs from the previous submesh's starts a new frame.
-struct BaseMeshFrameCounter {
-  uint64_t frames = 0;
-  bool any = false;
-  uint32_t last_mfoc_lsb = 0;
-
-  uint64_t frame_of(uint32_t mfoc_lsb) {
-    if (!any || mfoc_lsb != last_mfoc_lsb) ++frames;
-    any = true;
-    last_mfoc_lsb = mfoc_lsb;
-    return frames - 1;
-  }
 };
 
 namespace base_mesh_detail {
@@ -241,12 +227,17 @@ Status base_mesh_submesh_data_unit(V& v, L& l, const BaseMeshSequenceParameterSe
 
 template <class V, class L, class FindSps, class FindFps>
 Status base_mesh_submesh_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindSps find_sps,
-                                    FindFps find_fps, BaseMeshFrameCounter& frames) {
+                                    FindFps find_fps, FrameOrderCounter& frames) {
   auto scope = v.scope("base_mesh_submesh_layer_rbsp", "ISO/IEC 23090-29 Annex H");
   const BaseMeshSequenceParameterSet* sps = nullptr;
   const BaseMeshFrameParameterSet* fps = nullptr;
   TRY(base_mesh_submesh_header(v, l.header, nal_unit_type, find_sps, find_fps, sps, fps));
-  v.attribute("base_mesh_frame_index", frames.frame_of(l.header.smh_basemesh_frm_order_cnt_lsb));
+  v.attribute(
+      "base_mesh_frame_index",
+      frames
+          .frame_of(l.header.smh_basemesh_frm_order_cnt_lsb, sps->mfoc_lsb_bits(),
+                    mesh_restarts_order_count(nal_unit_type), sps->bmsps_sequence_parameter_set_id)
+          .decode_index);
   v.attribute("submesh_id", l.header.smh_id);
   v.attribute("submesh_type", submesh_type_letter(l.header.smh_type));
   // The codec of the submesh's payload: the static-mesh codec of an I submesh, the motion codec

@@ -7,6 +7,8 @@
 
 #include "v3c/syntax/bytes.hpp"
 #include "v3c/syntax/displacement/displacement_header.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
+#include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -19,21 +21,6 @@ struct DisplacementDataUnit {
 struct DisplacementLayer {
   DisplacementHeader header;
   DisplacementDataUnit data;
-};
-
-// Counts displacement frames in decoding order: a layer whose dh_displ_frm_order_cnt_lsb
-// differs from the previous layer's starts a new frame.
-struct DisplacementFrameCounter {
-  uint64_t frames = 0;
-  bool any = false;
-  uint32_t last_dfoc_lsb = 0;
-
-  uint64_t frame_of(uint32_t dfoc_lsb) {
-    if (!any || dfoc_lsb != last_dfoc_lsb) ++frames;
-    any = true;
-    last_dfoc_lsb = dfoc_lsb;
-    return frames - 1;
-  }
 };
 
 constexpr const char* displacement_data_unit_word(uint32_t dh_type) {
@@ -65,11 +52,16 @@ Status displacement_data_unit(V& v, D& d, uint32_t dh_type) {
 
 template <class V, class L, class FindDsps, class FindDfps>
 Status displacement_layer_rbsp(V& v, L& l, unsigned nal_unit_type, FindDsps find_dsps,
-                               FindDfps find_dfps, DisplacementFrameCounter& frames) {
+                               FindDfps find_dfps, FrameOrderCounter& frames) {
   auto scope = v.scope("displacement_layer_rbsp", "ISO/IEC 23090-29 J.7.1.2");
   DisplacementActiveSets active;
   TRY(displacement_header(v, l.header, nal_unit_type, find_dsps, find_dfps, active));
-  v.attribute("displacement_frame_index", frames.frame_of(l.header.dh_displ_frm_order_cnt_lsb));
+  v.attribute("displacement_frame_index",
+              frames
+                  .frame_of(l.header.dh_displ_frm_order_cnt_lsb, active.dsps->dfoc_bits(),
+                            mesh_restarts_order_count(nal_unit_type),
+                            active.dsps->dsps_sequence_parameter_set_id)
+                  .decode_index);
   v.attribute("data_unit_type", displacement_data_unit_word(l.header.dh_type));
   TRY(displacement_data_unit(v, l.data, l.header.dh_type));
   return v.rbsp_trailing_bits();

@@ -25,7 +25,7 @@ using DisplacementRbsp =
 struct DisplacementParameterSets {
   std::array<std::optional<DisplSequenceParameterSet>, 16> dsps;
   std::array<std::optional<DisplFrameParameterSet>, 64> dfps;
-  DisplacementFrameCounter frames;
+  FrameOrderCounter frames;
 
   const DisplSequenceParameterSet* find_dsps(uint32_t id) const {
     return id < dsps.size() && dsps[id] ? &*dsps[id] : nullptr;
@@ -35,9 +35,6 @@ struct DisplacementParameterSets {
   }
 };
 
-constexpr unsigned kDisplNalDsps = 30;
-constexpr unsigned kDisplNalDfps = 31;
-
 // The NAL unit types carrying a displacement_layer_rbsp: the VCL types (TRAIL_N .. SKIP_R and
 // BLA_W_LP .. CRA).
 constexpr bool is_displacement_layer(unsigned t) { return is_mesh_coded_frame_nal_unit(t); }
@@ -45,8 +42,8 @@ constexpr bool is_displacement_layer(unsigned t) { return is_mesh_coded_frame_na
 // Whether this version parses the RBSP of a displacement NAL unit type; the others (AUD, SEI,
 // reserved and unspecified types) stay bytes.
 constexpr bool is_parsed_displacement_nal_unit(unsigned t) {
-  return is_displacement_layer(t) || t == kDisplNalDsps || t == kDisplNalDfps ||
-         (t >= 33 && t <= 35);
+  return is_displacement_layer(t) || t == MESH_NAL_SPS || t == MESH_NAL_FPS ||
+         (t >= MESH_NAL_EOS && t <= MESH_NAL_FD);
 }
 
 // Visits the RBSP of a displacement NAL unit of a type is_parsed_displacement_nal_unit()
@@ -56,25 +53,25 @@ Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementPara
   const auto mismatch = [&] { return v.fail("the NAL unit's content does not match its type"); };
   const auto find_dsps = [&](uint32_t id) { return sets.find_dsps(id); };
   const auto find_dfps = [&](uint32_t id) { return sets.find_dfps(id); };
-  if (nal_unit_type == kDisplNalDsps) {
+  if (nal_unit_type == MESH_NAL_SPS) {
     auto* s = rbsp_alternative<DisplSequenceParameterSet, V>(rbsp);
     if (!s) return mismatch();
     TRY(displ_sequence_parameter_set_rbsp(v, *s));
     sets.dsps[s->dsps_sequence_parameter_set_id & 15] = *s;
     return {};
   }
-  if (nal_unit_type == kDisplNalDfps) {
+  if (nal_unit_type == MESH_NAL_FPS) {
     auto* f = rbsp_alternative<DisplFrameParameterSet, V>(rbsp);
     if (!f) return mismatch();
     TRY(displ_frame_parameter_set_rbsp(v, *f, find_dsps));
     sets.dfps[f->dfps_displ_frame_parameter_set_id & 63] = *f;
     return {};
   }
-  if (nal_unit_type == 33 || nal_unit_type == 34) {
+  if (nal_unit_type == MESH_NAL_EOS || nal_unit_type == MESH_NAL_EOB) {
     if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
     return empty_rbsp(v);
   }
-  if (nal_unit_type == 35) {
+  if (nal_unit_type == MESH_NAL_FD) {
     auto* f = rbsp_alternative<FillerData, V>(rbsp);
     if (!f) return mismatch();
     return filler_data_rbsp(v, *f);

@@ -23,6 +23,15 @@ enum AtlasNalUnitType : unsigned {
   NAL_RSV_IRAP_ACL_29 = 29,
   NAL_ASPS = 36,
   NAL_AFPS = 37,
+  NAL_AUD = 38,
+  NAL_V3C_AUD = 39,
+  NAL_EOS = 40,
+  NAL_EOB = 41,
+  NAL_FD = 42,
+  NAL_PREFIX_NSEI = 43,
+  NAL_SUFFIX_NSEI = 44,
+  NAL_PREFIX_ESEI = 45,
+  NAL_SUFFIX_ESEI = 46,
   NAL_AAPS = 47,
 };
 
@@ -36,6 +45,9 @@ constexpr bool restarts_order_count(unsigned t) { return t >= NAL_BLA_W_LP && t 
 constexpr bool is_coded_frame_nal_unit(unsigned t) {
   return t < NAL_RSV_ACL_N12 || (t >= NAL_BLA_W_LP && t <= NAL_GCRA);
 }
+constexpr bool is_atlas_sei_nal_unit(unsigned t) {
+  return t >= NAL_PREFIX_NSEI && t <= NAL_SUFFIX_ESEI;
+}
 
 // Base-mesh and AC-displacement NAL unit types (30 and 31 are the family's SPS and FPS).
 enum MeshNalUnitType : unsigned {
@@ -44,8 +56,16 @@ enum MeshNalUnitType : unsigned {
   MESH_NAL_BLA_W_LP = 16,
   MESH_NAL_IDR_N_LP = 20,
   MESH_NAL_CRA = 21,
-  MESH_NAL_SPS = 30,
-  MESH_NAL_FPS = 31,
+  MESH_NAL_SPS = 30,  // BMSPS, DSPS
+  MESH_NAL_FPS = 31,  // BMFPS, DFPS
+  MESH_NAL_AUD = 32,  // base mesh only
+  MESH_NAL_EOS = 33,
+  MESH_NAL_EOB = 34,
+  MESH_NAL_FD = 35,
+  MESH_NAL_PREFIX_NSEI = 36,  // base mesh only, as the SEI types below
+  MESH_NAL_SUFFIX_NSEI = 37,
+  MESH_NAL_PREFIX_ESEI = 38,
+  MESH_NAL_SUFFIX_ESEI = 39,
 };
 
 // BLA and IDR frames of the mesh sub-bitstreams: the frame order count starts again.
@@ -56,6 +76,8 @@ constexpr bool mesh_restarts_order_count(unsigned t) {
 constexpr bool is_mesh_coded_frame_nal_unit(unsigned t) {
   return t <= MESH_NAL_SKIP_R || (t >= MESH_NAL_BLA_W_LP && t <= MESH_NAL_CRA);
 }
+// Intra random access point frames of the mesh sub-bitstreams, reserved IRAP types included.
+constexpr bool is_mesh_irap_nal_unit(unsigned t) { return t >= MESH_NAL_BLA_W_LP && t <= 23; }
 // The headers of both families read their no-output-of-prior-frames flag for types 16..29 (the
 // IRAP range, reserved types included): is_irap_nal_unit.
 

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-namespace v3c::decoder {
+namespace v3c {
 
 struct FrameOrder {
   uint64_t decode_index = 0;  // in decoding order
@@ -28,9 +28,18 @@ class FrameOrderCounter {
   // frame's.
   FrameOrder start(uint32_t lsb, unsigned lsb_bits, bool restarts, uint32_t sequence_set);
 
+  // The frame a layer with these LSBs belongs to, started here when the layer starts one.
+  const FrameOrder& frame_of(uint32_t lsb, unsigned lsb_bits, bool restarts,
+                             uint32_t sequence_set) {
+    if (starts_frame(lsb)) start(lsb, lsb_bits, restarts, sequence_set);
+    return current_;
+  }
+  const FrameOrder& current() const { return current_; }  // the frame started last
+
   uint64_t frames() const { return frames_; }
 
  private:
+  FrameOrder current_;
   uint64_t frames_ = 0;
   uint32_t last_lsb_ = 0;
   int64_t last_msb_ = 0;
@@ -40,4 +49,4 @@ class FrameOrderCounter {
   uint64_t run_frames_ = 0;  // frames the current run spans (largest order count + 1)
 };
 
-}  // namespace v3c::decoder
+}  // namespace v3c

@@ -1,8 +1,8 @@
-#include "v3c/decoder/frame_order.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 
 #include <algorithm>
 
-namespace v3c::decoder {
+namespace v3c {
 
 FrameOrder FrameOrderCounter::start(uint32_t lsb, unsigned lsb_bits, bool restarts,
                                     uint32_t sequence_set) {
@@ -28,7 +28,8 @@ FrameOrder FrameOrderCounter::start(uint32_t lsb, unsigned lsb_bits, bool restar
   last_order_ = order;
   last_msb_ = msb;
   last_lsb_ = lsb;
+  current_ = f;
   return f;
 }
 
-}  // namespace v3c::decoder
+}  // namespace v3c
