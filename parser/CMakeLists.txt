@@ -2,6 +2,7 @@ add_library(v3c_parser
   src/annexb.cpp
   src/component_presence.cpp
   src/input_file.cpp
+  src/stream.cpp
   src/stream_parser.cpp
   src/stream_writer.cpp)
 add_library(v3c::parser ALIAS v3c_parser)

@@ -3,6 +3,7 @@
 
 # Every stream parses and rewrites byte for byte; the MANIFEST's values; truncations.
 v3c_add_test(stream_test streams stream_test.cpp)
+v3c_add_test(stream_model_test streams stream_model_test.cpp)
 v3c_add_test(manifest_test streams manifest_test.cpp)
 v3c_add_test(truncation_test streams truncation_test.cpp)
 

@@ -17,8 +17,7 @@
 #include "support/picture_log.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
-#include "v3c/parser/input_file.hpp"
-#include "v3c/parser/stream_parser.hpp"
+#include "v3c/parser/stream.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -33,20 +32,18 @@ struct Assembled {
 // The stream's units through the assembler, each fed `times(unit)` times (0 drops it).
 Assembled assemble(const fs::path& path,
                    const std::function<int(const SampleStreamV3cUnit&)>& times = {}) {
-  InputFile input;
-  EXPECT_TRUE(input.open(path.string()).ok());
-  StreamParser parser(input.data(), ParseOptions{Depth::full});
-  EXPECT_TRUE(parser.read_header().ok());
+  std::unique_ptr<Stream> stream;
+  EXPECT_TRUE(Stream::open(path.string(), ParseOptions{Depth::full}, stream).ok());
   FrameAssembler assembler;
   Assembled out;
   Status st;
-  for (auto unit = std::make_shared<SampleStreamV3cUnit>(); parser.next(*unit, st);
-       unit = std::make_shared<SampleStreamV3cUnit>()) {
+  for (UnitRef unit; stream && stream->next(unit, st);) {
     EXPECT_TRUE(unit->payload_status.ok()) << unit->payload_status.describe();
-    const V3cParameterSet* vps = parser.vps_store().get(unit->unit.header.vuh_v3c_parameter_set_id);
+    const V3cParameterSet* vps = stream->vps_of(unit->unit.header);
     for (int i = times ? times(*unit) : 1; i > 0; --i) assembler.add(unit, vps);
     while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
   }
+  EXPECT_TRUE(st.ok()) << st.describe();
   assembler.finish();
   while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
   out.diagnostics = assembler.diagnostics();
@@ -124,11 +121,31 @@ TEST(FrameAssembly, VdmcFramesMatchTheReferenceDecoderLogs) {
     for (size_t k = 0; k < a.frames.size(); ++k) {
       ASSERT_TRUE(a.frames[k].base_mesh) << "frame " << k;
       std::vector<uint64_t> ids;
-      for (const FrameLayer& l : a.frames[k].base_mesh->layers) ids.push_back(l.id);
+      for (const FrameLayer& l : a.frames[k].base_mesh->layers) {
+        ids.push_back(l.id);
+        // Each layer keeps the BMFPS it names and the BMSPS that one names.
+        ASSERT_TRUE(l.base_mesh.fps && l.base_mesh.sps) << "frame " << k;
+        const auto& h = std::get<BaseMeshSubmeshLayer>(l.nal().structure).header;
+        EXPECT_EQ(l.base_mesh.fps->bfps_mesh_frame_parameter_set_id,
+                  h.smh_submesh_frame_parameter_set_id);
+        EXPECT_EQ(l.base_mesh.sps->bmsps_sequence_parameter_set_id,
+                  l.base_mesh.fps->bfps_mesh_sequence_parameter_set_id);
+      }
       std::sort(ids.begin(), ids.end());
       std::vector<uint64_t> expected = submeshes[k];
       std::sort(expected.begin(), expected.end());
       EXPECT_EQ(ids, expected) << "frame " << k;
+      // The streams with arithmetic-coded displacements (MANIFEST: s2, s5) have a displacement
+      // frame with each frame, its layers with their DFPS and DSPS.
+      const bool acd = path.string().find("_acd") != std::string::npos;
+      EXPECT_EQ(a.frames[k].displacement.has_value(), acd) << "frame " << k;
+      if (!a.frames[k].displacement) continue;
+      EXPECT_FALSE(a.frames[k].displacement->layers.empty());
+      for (const FrameLayer& l : a.frames[k].displacement->layers) {
+        ASSERT_TRUE(l.displacement.fps && l.displacement.sps) << "frame " << k;
+        EXPECT_EQ(l.displacement.sps->dsps_sequence_parameter_set_id,
+                  l.displacement.fps->dfps_displ_sequence_parameter_set_id);
+      }
     }
 
     // The patches of every tile the model logs.
@@ -221,16 +238,13 @@ TEST(FrameAssembly, AMissingOrExtraComponentIsNamed) {
 TEST(FrameAssembly, FramesWaitingForAMissingComponentAreBounded) {
   V3C_REQUIRE_STREAMS();
   const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
-  InputFile input;
-  ASSERT_TRUE(input.open(s1.string()).ok());
-  StreamParser parser(input.data(), ParseOptions{Depth::full});
-  ASSERT_TRUE(parser.read_header().ok());
+  std::unique_ptr<Stream> stream;
+  ASSERT_TRUE(Stream::open(s1.string(), ParseOptions{Depth::full}, stream).ok());
   std::vector<UnitRef> units;
   Status st;
-  for (auto unit = std::make_shared<SampleStreamV3cUnit>(); parser.next(*unit, st);
-       unit = std::make_shared<SampleStreamV3cUnit>())
+  for (UnitRef unit; stream->next(unit, st);)
     if (unit->unit.header.vuh_unit_type != V3C_GVD) units.push_back(unit);
-  const V3cParameterSet* vps = parser.vps_store().get(0);
+  const V3cParameterSet* vps = stream->vps_store().get(0);
   ASSERT_TRUE(vps);
   FrameAssembler assembler;
   std::vector<AssembledFrame> frames;

@@ -6,8 +6,8 @@
 #include <array>
 #include <set>
 
-#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/parser/component_presence.hpp"
+#include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/v3c/names.hpp"
 
@@ -46,11 +46,18 @@ struct Reordered {
 };
 
 // The frames of a base-mesh or displacement sub-bitstream: layers grouped into frames by their
-// order count LSBs, the LSB width from the active sequence parameter set.
+// order count LSBs, the LSB width from the active sequence parameter set. The parameter sets are
+// kept as they come, so that each layer keeps the ones it activated.
+template <class Sps, class Fps>
+struct MeshSets {
+  std::array<std::shared_ptr<const Sps>, 16> sps;
+  std::array<std::shared_ptr<const Fps>, 64> fps;
+};
+
 struct MeshTrack {
   FrameOrderCounter counter;
-  std::array<uint32_t, 64> fps_sps{};   // sequence parameter set of each frame parameter set
-  std::array<unsigned, 16> lsb_bits{};  // 0: not received
+  MeshSets<BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet> base_mesh;
+  MeshSets<DisplSequenceParameterSet, DisplFrameParameterSet> displacement;
   std::optional<MeshFrame> current;
   Reordered<MeshFrame> frames;
   bool expected = false;
@@ -59,16 +66,14 @@ struct MeshTrack {
     if (current) frames.pending.push_back(std::move(*current));
     current.reset();
   }
-  void layer(const UnitRef& unit, size_t nal, uint32_t fps, uint32_t lsb, uint32_t id,
-             uint32_t type, unsigned nal_unit_type) {
-    const uint32_t sps = fps < fps_sps.size() ? fps_sps[fps] : 0;
-    const unsigned bits = sps < lsb_bits.size() && lsb_bits[sps] ? lsb_bits[sps] : 4;
+  // `bits` the active sequence parameter set's LSB width (4, the least, without one).
+  void layer(FrameLayer l, uint32_t lsb, unsigned bits, uint32_t sps, unsigned nal_unit_type) {
     if (!current || counter.starts_frame(lsb)) {
       close();
       const FrameOrder o = counter.start(lsb, bits, mesh_restarts_order_count(nal_unit_type), sps);
       current = MeshFrame{o.order, o.frame_index, {}};
     }
-    current->layers.push_back({unit, nal, id, type});
+    current->layers.push_back(std::move(l));
   }
 };
 
@@ -146,26 +151,39 @@ void FrameAssembler::add(UnitRef unit, const V3cParameterSet* vps) {
       const NalUnit& n = nals[i];
       if (!n.rbsp_parsed || !n.status.ok()) continue;
       const unsigned nut = n.header.nal_unit_type;
+      auto& bm = t.base_mesh;
+      auto& dm = t.displacement;
       if (const auto* s = std::get_if<BaseMeshSequenceParameterSet>(&n.structure)) {
-        t.lsb_bits[s->bmsps_sequence_parameter_set_id % 16] =
-            s->bmsps_log2_max_mesh_frame_order_cnt_lsb_minus4 + 4;
+        bm.sps[s->bmsps_sequence_parameter_set_id % 16] =
+            std::make_shared<const BaseMeshSequenceParameterSet>(*s);
       } else if (const auto* f = std::get_if<BaseMeshFrameParameterSet>(&n.structure)) {
-        t.fps_sps[f->bfps_mesh_frame_parameter_set_id % 64] =
-            f->bfps_mesh_sequence_parameter_set_id;
+        bm.fps[f->bfps_mesh_frame_parameter_set_id % 64] =
+            std::make_shared<const BaseMeshFrameParameterSet>(*f);
       } else if (const auto* l = std::get_if<BaseMeshSubmeshLayer>(&n.structure)) {
         const BaseMeshSubmeshHeader& sh = l->header;
-        t.layer(unit, i, sh.smh_submesh_frame_parameter_set_id, sh.smh_basemesh_frm_order_cnt_lsb,
-                sh.smh_id, sh.smh_type, nut);
+        FrameLayer layer{unit, i, sh.smh_id, sh.smh_type, {}, {}};
+        layer.base_mesh.fps = bm.fps[sh.smh_submesh_frame_parameter_set_id % 64];
+        const uint32_t sps =
+            layer.base_mesh.fps ? layer.base_mesh.fps->bfps_mesh_sequence_parameter_set_id : 0;
+        layer.base_mesh.sps = bm.sps[sps % 16];
+        const unsigned bits = layer.base_mesh.sps ? layer.base_mesh.sps->mfoc_lsb_bits() : 4;
+        t.layer(std::move(layer), sh.smh_basemesh_frm_order_cnt_lsb, bits, sps, nut);
       } else if (const auto* ds = std::get_if<DisplSequenceParameterSet>(&n.structure)) {
-        t.lsb_bits[ds->dsps_sequence_parameter_set_id % 16] =
-            ds->dsps_log2_max_displ_frame_order_cnt_lsb_minus4 + 4;
+        dm.sps[ds->dsps_sequence_parameter_set_id % 16] =
+            std::make_shared<const DisplSequenceParameterSet>(*ds);
       } else if (const auto* df = std::get_if<DisplFrameParameterSet>(&n.structure)) {
-        t.fps_sps[df->dfps_displ_frame_parameter_set_id % 64] =
-            df->dfps_displ_sequence_parameter_set_id;
+        dm.fps[df->dfps_displ_frame_parameter_set_id % 64] =
+            std::make_shared<const DisplFrameParameterSet>(*df);
       } else if (const auto* dl = std::get_if<DisplacementLayer>(&n.structure)) {
         const DisplacementHeader& dh = dl->header;
-        t.layer(unit, i, dh.dh_displ_frame_parameter_set_id, dh.dh_displ_frm_order_cnt_lsb,
-                dh.dh_displ_id, dh.dh_type, nut);
+        FrameLayer layer{unit, i, dh.dh_displ_id, dh.dh_type, {}, {}};
+        layer.displacement.fps = dm.fps[dh.dh_displ_frame_parameter_set_id % 64];
+        const uint32_t sps = layer.displacement.fps
+                                 ? layer.displacement.fps->dfps_displ_sequence_parameter_set_id
+                                 : 0;
+        layer.displacement.sps = dm.sps[sps % 16];
+        const unsigned bits = layer.displacement.sps ? layer.displacement.sps->dfoc_bits() : 4;
+        t.layer(std::move(layer), dh.dh_displ_frm_order_cnt_lsb, bits, sps, nut);
       }
     }
     // A unit holds whole frames: its last frame is complete.

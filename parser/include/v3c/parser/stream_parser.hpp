@@ -47,6 +47,11 @@ class StreamParser {
   uint64_t unit_offset() const { return offset_; }  // byte offset of its v3c_unit_header
   uint64_t position() const { return bits_.position() / 8; }
   const VpsStore& vps_store() const { return vps_; }
+  // The NAL sub-bitstreams' parameter sets of an atlas received so far, or nullptr.
+  const SubBitstreamSets* parameter_sets(uint32_t atlas_id) const {
+    const auto it = parameter_sets_.find(atlas_id);
+    return it == parameter_sets_.end() ? nullptr : &it->second;
+  }
 
  private:
   void end_of_stream();

@@ -26,13 +26,11 @@
 
 #include "v3c/decoder/atlas/atlas_decoder.hpp"
 #include "v3c/decoder/video/video_pictures.hpp"
+#include "v3c/parser/stream.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c::decoder {
-
-// A unit of the stream, kept alive for as long as a frame refers to it.
-using UnitRef = std::shared_ptr<const SampleStreamV3cUnit>;
 
 // A video sub-bitstream of an atlas.
 struct VideoComponent {
@@ -44,12 +42,26 @@ struct VideoComponent {
 };
 std::string describe(const VideoComponent& c);
 
-// A NAL unit of a base-mesh or displacement frame: a submesh layer or a displacement layer.
+// The parameter sets a layer activates, as they were when it came: for a submesh layer the BMSPS
+// and BMFPS, for a displacement layer the DSPS and DFPS.
+struct SubmeshLayerSets {
+  std::shared_ptr<const BaseMeshSequenceParameterSet> sps;
+  std::shared_ptr<const BaseMeshFrameParameterSet> fps;
+};
+struct DisplacementLayerSets {
+  std::shared_ptr<const DisplSequenceParameterSet> sps;
+  std::shared_ptr<const DisplFrameParameterSet> fps;
+};
+
+// A NAL unit of a base-mesh or displacement frame: a submesh layer or a displacement layer,
+// kept alive (its unit and bytes) for as long as the frame is held.
 struct FrameLayer {
   UnitRef unit;
   size_t nal_index = 0;
-  uint32_t id = 0;    // smh_id (the submesh id) or dh_displ_id
-  uint32_t type = 0;  // smh_type or dh_type
+  uint32_t id = 0;                     // smh_id (the submesh id) or dh_displ_id
+  uint32_t type = 0;                   // smh_type or dh_type
+  SubmeshLayerSets base_mesh;          // of a submesh layer; null where a set was not received
+  DisplacementLayerSets displacement;  // of a displacement layer
   const NalUnit& nal() const { return unit->unit.nal_stream.nal_units[nal_index]; }
 };
 
