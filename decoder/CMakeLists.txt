@@ -7,6 +7,7 @@ pkg_check_modules(V3C_AV REQUIRED IMPORTED_TARGET libavcodec libavutil)
 # OpenImageIO through pkg-config: Debian 12's CMake package config of libopenimageio-dev names
 # the command-line tools (/usr/bin/iconvert, ...) of another package and fails without them.
 pkg_check_modules(V3C_OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(draco REQUIRED CONFIG)
 
 add_library(v3c_image MODULE src/image/image_module.cpp)
 set_target_properties(v3c_image PROPERTIES PREFIX "" OUTPUT_NAME v3c_image
@@ -17,9 +18,13 @@ add_library(v3c_decoder
   src/atlas/texture_projection.cpp
   src/atlas/atlas_decoder.cpp
   src/atlas/vdmc_parameters.cpp
+  src/basemesh/base_mesh_decoder.cpp
+  src/basemesh/draco_mesh.cpp
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp
+  src/logs/base_mesh_log.cpp
   src/md5.cpp
+  src/mesh/mesh.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp
   src/video/hevc_tool_support.cpp
@@ -37,7 +42,7 @@ target_include_directories(v3c_decoder PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(v3c_decoder
   PUBLIC v3c::parser
-  PRIVATE PkgConfig::V3C_AV ${CMAKE_DL_LIBS} v3c::warnings)
+  PRIVATE PkgConfig::V3C_AV draco::draco ${CMAKE_DL_LIBS} v3c::warnings)
 # Where png_writer.cpp looks for the module (see there).
 file(RELATIVE_PATH V3C_IMAGE_MODULE_FROM_BINDIR "${CMAKE_INSTALL_FULL_BINDIR}"
   "${CMAKE_INSTALL_FULL_LIBDIR}/v3c")

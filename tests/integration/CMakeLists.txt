@@ -97,3 +97,8 @@ target_link_libraries(atlas_decoding_test PRIVATE v3c::decoder)
 # and pictures against the reference decoder's logs and the V-PCC MANIFEST.
 v3c_add_test(frame_assembly_test streams frame_assembly_test.cpp)
 target_link_libraries(frame_assembly_test PRIVATE v3c::decoder)
+
+# Base-mesh decoding: the base-mesh log we write from our decoded submeshes against the
+# reference decoder's.
+v3c_add_test(base_mesh_decoding_test streams base_mesh_decoding_test.cpp)
+target_link_libraries(base_mesh_decoding_test PRIVATE v3c::decoder)

@@ -6,6 +6,7 @@
 #include <array>
 #include <set>
 
+#include "v3c/decoder/basemesh/base_mesh_decoder.hpp"
 #include "v3c/parser/component_presence.hpp"
 #include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
@@ -61,9 +62,19 @@ struct MeshTrack {
   std::optional<MeshFrame> current;
   Reordered<MeshFrame> frames;
   bool expected = false;
+  // The base-mesh track with Options::decode_base_mesh: each frame decoded as it ends, in
+  // decoding order, a failure put in `diagnostics`.
+  std::unique_ptr<BaseMeshDecoder> decoder;
+  std::vector<std::string>* diagnostics = nullptr;
+  std::string where;
 
   void close() {
-    if (current) frames.pending.push_back(std::move(*current));
+    if (!current) return;
+    if (decoder) {
+      const Status st = decoder->decode(*current, current->decoded);
+      if (!st.ok() && diagnostics) diagnostics->push_back(where + ": " + st.error().message);
+    }
+    frames.pending.push_back(std::move(*current));
     current.reset();
   }
   // `bits` the active sequence parameter set's LSB width (4, the least, without one).
@@ -71,7 +82,7 @@ struct MeshTrack {
     if (!current || counter.starts_frame(lsb)) {
       close();
       const FrameOrder o = counter.start(lsb, bits, mesh_restarts_order_count(nal_unit_type), sps);
-      current = MeshFrame{o.order, o.frame_index, {}};
+      current = MeshFrame{o.order, o.frame_index, {}, nullptr};
     }
     current->layers.push_back(std::move(l));
   }
@@ -87,7 +98,13 @@ struct VideoTrack {
 }  // namespace
 
 struct FrameAssembler::Atlas {
-  Atlas(uint32_t id, AtlasDecoder::Options o) : atlas_id(id), decoder(id, o) {}
+  Atlas(uint32_t id, const Options& o, std::vector<std::string>* diagnostics)
+      : atlas_id(id), decoder(id, o.atlas) {
+    if (!o.decode_base_mesh) return;
+    base_mesh.decoder = std::make_unique<BaseMeshDecoder>();
+    base_mesh.diagnostics = diagnostics;
+    base_mesh.where = fmt::format("atlas {}", id);
+  }
   uint32_t atlas_id;
   AtlasDecoder decoder;
   Reordered<std::shared_ptr<const DecodedAtlasFrame>> frames;
@@ -103,7 +120,7 @@ FrameAssembler::~FrameAssembler() = default;
 
 FrameAssembler::Atlas& FrameAssembler::atlas(uint32_t id) {
   auto& slot = atlases_[id];
-  if (!slot) slot = std::make_unique<Atlas>(id, options_.atlas);
+  if (!slot) slot = std::make_unique<Atlas>(id, options_, &diagnostics_);
   return *slot;
 }
 

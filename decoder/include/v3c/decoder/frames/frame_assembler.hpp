@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "v3c/decoder/atlas/atlas_decoder.hpp"
+#include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
 #include "v3c/decoder/video/video_pictures.hpp"
 #include "v3c/parser/stream.hpp"
 #include "v3c/syntax/limits.hpp"
@@ -70,6 +71,8 @@ struct MeshFrame {
   int64_t order = 0;  // its frame order count
   uint64_t frame_index = 0;
   std::vector<FrameLayer> layers;  // in decoding order
+  // A base-mesh frame with FrameAssembler::Options::decode_base_mesh: its decoded submeshes.
+  std::shared_ptr<const DecodedBaseMeshFrame> decoded;
 };
 
 struct FramePicture {
@@ -92,7 +95,10 @@ class FrameAssembler {
  public:
   struct Options {
     AtlasDecoder::Options atlas;  // placement_only for analysis
-    Limits limits;                // of the video parameter sets read to group pictures
+    // Base-mesh frames decoded as they come (in decoding order), into MeshFrame::decoded; a
+    // failure is a diagnostic.
+    bool decode_base_mesh = false;
+    Limits limits;  // of the video parameter sets read to group pictures
   };
   FrameAssembler() : FrameAssembler(Options{}) {}
   explicit FrameAssembler(Options options);

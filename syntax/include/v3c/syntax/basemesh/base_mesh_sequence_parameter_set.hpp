@@ -16,6 +16,17 @@ namespace names {
 const char* base_mesh_attribute_type(uint64_t v);  // bmsps_mesh_attribute_type_id
 }  // namespace names
 
+// bmsps_mesh_attribute_type_id (../shared/reference/V3C-TABLES.md).
+enum BaseMeshAttributeType : uint8_t {
+  MESH_ATTR_COLOR = 0,
+  MESH_ATTR_MATERIALID = 1,
+  MESH_ATTR_TRANSPARENCY = 2,
+  MESH_ATTR_REFLECTANCE = 3,
+  MESH_ATTR_NORMAL = 4,
+  MESH_ATTR_TEXCOORD = 5,
+  MESH_ATTR_FACEGROUPID = 6,
+};
+
 struct BaseMeshAttribute {
   uint8_t bmsps_mesh_attribute_index = 0;
   uint8_t bmsps_mesh_attribute_type_id = 0;

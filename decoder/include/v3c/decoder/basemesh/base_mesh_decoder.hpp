@@ -1,0 +1,37 @@
+// Base-mesh decoding (ISO/IEC 23090-29, the base-mesh decoding process): each submesh layer of a
+// base-mesh frame decoded to the mesh the reference decoder holds when it logs it, frames given
+// in decoding order. An intra submesh is decoded by its static-mesh codec (Draco through
+// libdraco; MPEG Edgebreaker: not yet), its positions rescaled from the codec's bit depth to the
+// BMSPS geometry bit depth and its texture coordinates by the BMSPS texture-coordinate bit depth
+// (into [0, 1]); a SKIP submesh is the submesh of its first reference frame; a P submesh (motion)
+// is not decoded yet.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
+#include "v3c/decoder/frames/frame_assembler.hpp"
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::decoder {
+
+class BaseMeshDecoder {
+ public:
+  // Frames kept for reference: the largest decoded frame buffer, and the current frame.
+  static constexpr size_t kKeptFrames = 17;
+
+  // Decodes a frame, given in decoding order. A submesh that fails keeps its failure in its
+  // DecodedSubmesh and the others are still decoded; the first failure is returned.
+  [[nodiscard]] Status decode(const MeshFrame& frame,
+                              std::shared_ptr<const DecodedBaseMeshFrame>& out);
+
+ private:
+  // The submesh `index` of the most recent kept frame of order count `order`, or nullptr.
+  const DecodedSubmesh* reference(int64_t order, uint32_t index) const;
+  std::deque<std::shared_ptr<const DecodedBaseMeshFrame>> kept_;
+};
+
+}  // namespace v3c::decoder

@@ -1,0 +1,24 @@
+// The reference decoder's base-mesh conformance log (V-DMC test model v14,
+// *_conformance_dec_basemesh_log.txt): per base-mesh frame of a coded sequence, by frame order
+// count, its submesh count and, per submesh slot, the vertex count, whether it has texture
+// coordinates and the MD5 of its mesh (docs/hashes.md).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
+
+namespace v3c::decoder {
+
+inline constexpr const char* kBaseMeshLogHeader = "**********BASEMESH BITSTREAM**********";
+
+// The lines after the header for the frames of one coded sequence, in any order: one slot per
+// order count from 0 to the largest, and in each one per submesh index up to the largest count
+// of any frame's BMFPS; a slot without a decoded mesh logs 0 vertices and the MD5 of nothing, as
+// the model does.
+std::vector<std::string> base_mesh_log_lines(
+    const std::vector<std::shared_ptr<const DecodedBaseMeshFrame>>& frames);
+
+}  // namespace v3c::decoder

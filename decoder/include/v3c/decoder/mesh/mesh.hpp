@@ -1,0 +1,27 @@
+// A triangle mesh as the decoding processes hold it: positions, triangles, texture coordinates
+// with their own triangles (indices into the texture coordinates, corner by corner), in doubles
+// and int32 as the reference decoder holds them, so that its conformance hashes can be taken.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace v3c::decoder {
+
+struct Mesh {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<int32_t, 3>> triangles;  // into positions
+  std::vector<std::array<double, 2>> texcoords;
+  std::vector<std::array<int32_t, 3>> texcoord_triangles;  // into texcoords, one per triangle
+
+  bool operator==(const Mesh&) const = default;
+};
+
+// The MD5 the reference decoder's conformance logs give a mesh (docs/hashes.md): positions as 3
+// little-endian doubles a vertex, then the triangles as 3 int32, then the texture coordinates as
+// 2 doubles, then their triangles as 3 int32; an empty array adds nothing.
+std::string conformance_md5(const Mesh& mesh);
+
+}  // namespace v3c::decoder

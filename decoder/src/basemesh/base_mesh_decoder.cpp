@@ -1,0 +1,160 @@
+#include "v3c/decoder/basemesh/base_mesh_decoder.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+#include "draco_mesh.hpp"
+#include "v3c/syntax/bit_writer.hpp"
+#include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
+#include "v3c/syntax/visitor.hpp"
+
+namespace v3c::decoder {
+namespace {
+
+Status failure(std::string what) { return Status(Error{std::move(what), "", 0}); }
+
+const BaseMeshAttribute* find_attribute(const BaseMeshSequenceParameterSet& sps, uint8_t type) {
+  for (const BaseMeshAttribute& a : sps.attributes)
+    if (a.bmsps_mesh_attribute_type_id == type) return &a;
+  return nullptr;
+}
+
+// The Draco bitstream of a submesh: the payload as coded (written back from its parsed form,
+// which reproduces it byte for byte), after the test model's option byte.
+Status draco_bitstream(const DracoPayload& payload, uint64_t bytes, std::vector<uint8_t>& out) {
+  const TmDracoOptions& o = payload.tm_options;
+  if (payload.tm_options_present &&
+      (o.tm_draco_use_position_flag || o.tm_draco_use_uv_flag || o.tm_draco_mesh_lossless_flag))
+    return failure(
+        "the Draco payload sets the test model's options (use_position, use_uv, mesh_lossless), "
+        "which need the model's patched Draco; stock libdraco decodes only payloads without them");
+  DracoPayload copy = payload;
+  BitWriter bits;
+  Writer w(&bits);
+  TRY(draco_payload(w, copy, bytes));
+  out = bits.buffer();
+  if (payload.tm_options_present) out.erase(out.begin());
+  return {};
+}
+
+Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequenceParameterSet& sps,
+                    Mesh& mesh) {
+  if (sps.bmsps_codec_specific_parameters_present_flag)
+    return failure("the BMSPS carries mesh codec prefix data, which is not supported yet");
+  const uint64_t codec = sps.bmsps_intra_mesh_codec_id;
+  if (codec == kMeshCodecDraco) {
+    std::vector<uint8_t> bitstream;
+    TRY(draco_bitstream(layer.intra.payload.draco, layer.intra.payload_bytes, bitstream));
+    TRY(decode_draco_mesh(bitstream, mesh));
+    // Draco positions are not rescaled: they are coded at the BMSPS geometry bit depth (the test
+    // model rescales them by an uninitialised bit depth, docs/deviations.md).
+  } else if (codec == kMeshCodecMpegEdgebreaker) {
+    return failure("MPEG Edgebreaker decoding is not implemented yet");
+  } else {
+    return failure(fmt::format("bmsps_intra_mesh_codec_id {} names no known mesh codec", codec));
+  }
+  if (!mesh.texcoords.empty()) {
+    const BaseMeshAttribute* a = find_attribute(sps, MESH_ATTR_TEXCOORD);
+    if (!a)
+      return failure(
+          "the submesh has texture coordinates and the BMSPS no TEXCOORD attribute for their bit "
+          "depth");
+    // As the model: a reciprocal multiply, not a division.
+    const double scale = std::pow(2.0, a->bmsps_attribute_bit_depth_minus1 + 1) - 1.0;
+    const double inverse = 1.0 / scale;
+    for (auto& uv : mesh.texcoords) {
+      uv[0] = uv[0] * inverse;
+      uv[1] = uv[1] * inverse;
+    }
+  }
+  return {};
+}
+
+// The order counts of the reference frame list of a submesh (equation 26: each short-term entry
+// a delta from the entry before it, long-term entries by their LSBs, resolved against the frames
+// kept); entries before order count 0 are dropped, as the model drops them.
+std::vector<int64_t> reference_orders(const BaseMeshSubmeshHeader& h,
+                                      const BaseMeshSequenceParameterSet& sps, int64_t order) {
+  const BaseMeshRefListStruct& list = h.active_ref_list(sps);
+  std::vector<int64_t> out;
+  int64_t base = order;
+  for (uint32_t i = 0; i < list.num_ref_entries && i < list.st_ref_mesh_frame_flag.size(); ++i) {
+    int64_t delta = 0;
+    if (list.st_ref_mesh_frame_flag[i])
+      delta = (2 * int64_t{list.strmf_entry_sign_flag[i]} - 1) * int64_t{list.abs_delta_mfoc_st[i]};
+    const int64_t ref = base - delta;
+    if (ref >= 0) out.push_back(ref);
+    base = ref;
+  }
+  return out;
+}
+
+}  // namespace
+
+const DecodedSubmesh* BaseMeshDecoder::reference(int64_t order, uint32_t index) const {
+  for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+    if ((*it)->order != order) continue;
+    for (const DecodedSubmesh& s : (*it)->submeshes)
+      if (s.submesh_index == index) return &s;
+  }
+  return nullptr;
+}
+
+Status BaseMeshDecoder::decode(const MeshFrame& frame,
+                               std::shared_ptr<const DecodedBaseMeshFrame>& out) {
+  auto decoded = std::make_shared<DecodedBaseMeshFrame>();
+  decoded->order = frame.order;
+  decoded->frame_index = frame.frame_index;
+  Status first;
+  for (const FrameLayer& l : frame.layers) {
+    DecodedSubmesh& s = decoded->submeshes.emplace_back();
+    s.submesh_id = l.id;
+    s.type = l.type;
+    const auto* layer = std::get_if<BaseMeshSubmeshLayer>(&l.nal().structure);
+    Status st;
+    if (!layer || !l.base_mesh.sps || !l.base_mesh.fps) {
+      st = failure("the submesh layer or its parameter sets were not received");
+    } else {
+      const BaseMeshSubmeshInformation& info = l.base_mesh.fps->submeshes;
+      decoded->submesh_count = info.bmsi_num_submeshes_minus1 + 1u;
+      decoded->submesh_ids = info.bmsi_submesh_id;
+      bool found = false;
+      for (uint32_t i = 0; i < info.bmsi_submesh_id.size() && !found; ++i)
+        if (info.bmsi_submesh_id[i] == l.id) s.submesh_index = i, found = true;
+      if (!found) {
+        st = failure(fmt::format("smh_id {} is not a submesh of its BMFPS", l.id));
+      } else if (l.type == I_BASEMESH) {
+        auto mesh = std::make_shared<Mesh>();
+        st = decode_intra(*layer, *l.base_mesh.sps, *mesh);
+        if (st.ok()) s.mesh = std::move(mesh);
+      } else if (l.type == SKIP_BASEMESH) {
+        const auto refs = reference_orders(layer->header, *l.base_mesh.sps, frame.order);
+        const DecodedSubmesh* ref = refs.empty() ? nullptr : reference(refs[0], s.submesh_index);
+        if (!ref || !ref->mesh) {
+          st =
+              failure(fmt::format("the reference frame of the SKIP submesh {} is not there", l.id));
+        } else {
+          s.mesh = ref->mesh;  // the same mesh, shared
+        }
+      } else if (l.type == P_BASEMESH) {
+        st = failure("motion-coded (P) submeshes are not decoded yet");
+      } else {
+        st = failure(fmt::format("smh_type {} is reserved", l.type));
+      }
+    }
+    if (!st.ok()) {
+      st = failure(fmt::format("base-mesh frame {} (order count {}), submesh {}: {}",
+                               frame.frame_index, frame.order, l.id, st.error().message));
+      if (first.ok()) first = st;
+      s.status = std::move(st);
+    }
+  }
+  if (kept_.size() == kKeptFrames) kept_.pop_front();
+  kept_.push_back(decoded);
+  out = std::move(decoded);
+  return first;
+}
+
+}  // namespace v3c::decoder
