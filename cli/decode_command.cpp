@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "decode_atlas.hpp"
+#include "decode_base_mesh.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "png_queue.hpp"
@@ -29,7 +31,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--atlas -o DIR [options]
+constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--atlas|--base-mesh -o DIR [options]
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
 V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
@@ -42,9 +44,14 @@ each patch inherits) and writes what the V-DMC reference decoder logs of it:
 DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt and ..._tile_log.txt, line for line the model's
 (compare them with diff -w), <stem> the input's name without its extension.
 
+--base-mesh decodes the base-mesh sub-bitstreams (Draco and SKIP submeshes; MPEG Edgebreaker
+and motion-coded submeshes are not decoded yet, and each one is reported) and writes what the
+reference decoder logs of them: DIR/<stem>_GOF_0_conformance_dec_basemesh_log.txt.
+
 Options:
   --video                    decode the video sub-bitstreams
   --atlas                    decode the atlas sub-bitstreams to the atlas and tile logs
+  --base-mesh                decode the base-mesh sub-bitstreams to the base-mesh log
   -o, --output DIR           the directory to write to (required; created when the first
                              file is written)
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
@@ -177,15 +184,17 @@ int decode_command(const std::vector<std::string>& argv) {
       {.name = "decode",
        .help = kHelp,
        .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level"}),
-       .switches = {"--video", "--atlas", "--no-png"},
+       .switches = {"--video", "--atlas", "--base-mesh", "--no-png"},
        .inputs = 1,
        .required = {"--output"},
        .usage = "one input file and -o DIR"},
       exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  if (!args.has("--video") && !args.has("--atlas")) {
-    print_error("decode needs --video or --atlas: what to decode (meshes are not decoded yet)");
+  if (!args.has("--video") && !args.has("--atlas") && !args.has("--base-mesh")) {
+    print_error(
+        "decode needs --video, --atlas or --base-mesh: what to decode (reconstructed meshes are "
+        "not decoded yet)");
     return kUsage;
   }
   video::DecodeOptions options;
@@ -204,11 +213,17 @@ int decode_command(const std::vector<std::string>& argv) {
     return kIo;
   }
   int atlas_code = kOk;
+  const std::string stem = fs::path(args.positional()[0]).stem().string();
   if (args.has("--atlas")) {
-    atlas_code = write_atlas_logs(input, dir.path, fs::path(args.positional()[0]).stem().string(),
-                                  options.limits);
-    if (!args.has("--video") || atlas_code == kIo) return atlas_code;
+    atlas_code = write_atlas_logs(input, dir.path, stem, options.limits);
+    if (atlas_code == kIo) return atlas_code;
   }
+  if (args.has("--base-mesh")) {
+    const int code = write_base_mesh_log(input, dir.path, stem, options.limits);
+    if (code == kIo) return code;
+    atlas_code = std::max(atlas_code, code);
+  }
+  if (!args.has("--video")) return atlas_code;
   if (auto path = args.value("--hashes")) {
     if (auto same = same_file_as_input(*path, {&input})) {
       print_error(*same);

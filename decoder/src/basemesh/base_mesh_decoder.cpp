@@ -132,9 +132,16 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
       } else if (l.type == SKIP_BASEMESH) {
         const auto refs = reference_orders(layer->header, *l.base_mesh.sps, frame.order);
         const DecodedSubmesh* ref = refs.empty() ? nullptr : reference(refs[0], s.submesh_index);
-        if (!ref || !ref->mesh) {
+        if (!ref) {
+          st = failure(refs.empty() ? std::string("the SKIP submesh has no reference frame")
+                                    : fmt::format("its reference frame (order count {}) has not "
+                                                  "been decoded before it",
+                                                  refs[0]));
+        } else if (!ref->mesh) {
           st =
-              failure(fmt::format("the reference frame of the SKIP submesh {} is not there", l.id));
+              failure(fmt::format("the submesh of its reference frame (order count {}) could not "
+                                  "be decoded",
+                                  refs[0]));
         } else {
           s.mesh = ref->mesh;  // the same mesh, shared
         }
