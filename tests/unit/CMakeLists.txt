@@ -25,6 +25,10 @@ v3c_add_test(vdmc_patches_test unit vdmc_patches_test.cpp)
 # V-PCC atlas structures: round trips and failures.
 v3c_add_test(vpcc_atlas_test unit vpcc_atlas_test.cpp)
 
+# The base-mesh log's layout and the mesh MD5, by hand-made frames.
+v3c_add_test(base_mesh_log_test unit base_mesh_log_test.cpp)
+target_link_libraries(base_mesh_log_test PRIVATE v3c::decoder)
+
 # The base-mesh (Annex H) and AC-displacement (Annex J) sub-bitstreams: every structure, and bad
 # input.
 v3c_add_test(base_mesh_test unit base_mesh_test.cpp)

@@ -23,9 +23,16 @@ std::vector<std::string> base_mesh_log_lines(
   // the index; docs/deviations.md.
   const std::vector<uint32_t>& ids = by_order.begin()->second->submesh_ids;
   const int64_t last = by_order.rbegin()->first;
+  uint64_t empty_slots = 0;
   for (int64_t order = 0; order <= last; ++order) {
-    lines.push_back(fmt::format("IdxOutOrderCntVal = {}, NumSubmeshes = {},", order, submeshes));
     const auto it = by_order.find(order);
+    // Order counts no frame has are logged as the model logs them, up to a bound: a stream
+    // whose counts jump by thousands does not make the log grow without its frames.
+    if (it == by_order.end() && ++empty_slots > kMaxEmptyFrameSlots) {
+      order = by_order.upper_bound(order)->first - 1;
+      continue;
+    }
+    lines.push_back(fmt::format("IdxOutOrderCntVal = {}, NumSubmeshes = {},", order, submeshes));
     for (uint32_t index = 0; index < submeshes; ++index) {
       int64_t logged_id = -1;
       for (size_t i = 0; i < ids.size(); ++i)

@@ -4,6 +4,7 @@
 // coordinates and the MD5 of its mesh (docs/hashes.md).
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 namespace v3c::decoder {
 
 inline constexpr const char* kBaseMeshLogHeader = "**********BASEMESH BITSTREAM**********";
+// Order counts without a frame logged at most (the rest are left out).
+inline constexpr uint64_t kMaxEmptyFrameSlots = 1024;
 
 // The lines after the header for the frames of one coded sequence, in any order: one slot per
 // order count from 0 to the largest, and in each one per submesh index up to the largest count
