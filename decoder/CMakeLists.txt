@@ -20,6 +20,8 @@ add_library(v3c_decoder
   src/atlas/vdmc_parameters.cpp
   src/basemesh/base_mesh_decoder.cpp
   src/basemesh/draco_mesh.cpp
+  src/basemesh/edgebreaker/arithmetic_decoder.cpp
+  src/basemesh/edgebreaker/symbols.cpp
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp

@@ -39,20 +39,10 @@ const char* base_mesh_sei_payload_type(uint64_t v) {
 }  // namespace names
 
 Status finalize_base_mesh_sei_rbsp(BaseMeshSeiRbsp& s, unsigned nal_unit_type) {
-  const bool prefix =
-      nal_unit_type == MESH_NAL_PREFIX_NSEI || nal_unit_type == MESH_NAL_PREFIX_ESEI;
+  const BaseMeshSeiFamily::Context ctx{is_base_mesh_prefix_sei(nal_unit_type)};
   for (size_t i = 0; i < s.messages.size(); ++i) {
-    auto& m = s.messages[i];
-    m.sm_payload_type_byte = sei_detail::ff_code(m.payloadType);
-    Measurer body;
-    TRY(base_mesh_detail::sei_payload_body(body, m.payload, m.payloadType, 0, prefix));
-    auto& p = m.payload;
-    uint64_t bits = body.bits() + p.sp_reserved_payload_extension_length;
-    if (p.sp_reserved_payload_extension_length > 0 || bits % 8 != 0) p.more_data_in_payload = true;
-    if (p.more_data_in_payload) bits = (bits + 1 + 7) / 8 * 8;
-    m.payloadSize = bits / 8;
-    m.sm_payload_size_byte = sei_detail::ff_code(m.payloadSize);
-    m.more_rbsp_data = i + 1 < s.messages.size();
+    TRY(finalize_sei_message_of<BaseMeshSeiFamily>(s.messages[i], ctx));
+    s.messages[i].more_rbsp_data = i + 1 < s.messages.size();
   }
   return {};
 }

@@ -114,17 +114,8 @@ void finalize_registered(SeiPayloadData& d) {
 }  // namespace
 
 Status finalize_sei_message(SeiMessage& m, const SeiContext& ctx) {
-  m.sm_payload_type_byte = sei_detail::ff_code(m.payloadType);
   finalize_registered(m.payload.data);
-  Measurer body;
-  TRY(sei_detail::sei_payload_body(body, m.payload, m.payloadType, 0, ctx));
-  auto& p = m.payload;
-  uint64_t bits = body.bits() + p.sp_reserved_payload_extension_length;
-  if (p.sp_reserved_payload_extension_length > 0 || bits % 8 != 0) p.more_data_in_payload = true;
-  if (p.more_data_in_payload) bits = (bits + 1 + 7) / 8 * 8;
-  m.payloadSize = bits / 8;
-  m.sm_payload_size_byte = sei_detail::ff_code(m.payloadSize);
-  return {};
+  return finalize_sei_message_of<AtlasSeiFamily>(m, ctx);
 }
 
 Status finalize_sei_rbsp(SeiRbsp& s, const SeiContext& ctx) {

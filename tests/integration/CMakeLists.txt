@@ -102,3 +102,7 @@ target_link_libraries(frame_assembly_test PRIVATE v3c::decoder)
 # reference decoder's.
 v3c_add_test(base_mesh_decoding_test streams base_mesh_decoding_test.cpp)
 target_link_libraries(base_mesh_decoding_test PRIVATE v3c::decoder)
+
+# MPEG Edgebreaker's entropy layer against the test model's decoder on every payload.
+v3c_add_test(edgebreaker_symbols_test streams edgebreaker_symbols_test.cpp)
+target_link_libraries(edgebreaker_symbols_test PRIVATE v3c::decoder)

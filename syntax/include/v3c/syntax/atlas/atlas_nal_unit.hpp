@@ -51,16 +51,18 @@ constexpr bool is_parsed_atlas_nal_unit(unsigned t) {
   return is_atlas_tile_layer(t) || (t >= NAL_ASPS && t <= NAL_AAPS);  // the non-ACL types
 }
 
+// The access unit delimiter and filler data of every NAL sub-bitstream; `clause` the family's
+// (the base mesh's: ISO/IEC 23090-29 Annex H).
 template <class V, class R>
-Status access_unit_delimiter_rbsp(V& v, R& r) {
-  auto scope = v.scope("access_unit_delimiter_rbsp", "ISO/IEC 23090-5 8.3.6.6");
+Status access_unit_delimiter_rbsp(V& v, R& r, const char* clause = "ISO/IEC 23090-5 8.3.6.6") {
+  auto scope = v.scope("access_unit_delimiter_rbsp", clause);
   TRY(v.u(3, "aframe_type", r.aframe_type));
   return v.rbsp_trailing_bits();
 }
 
 template <class V, class R>
-Status filler_data_rbsp(V& v, R& r) {
-  auto scope = v.scope("filler_data_rbsp", "ISO/IEC 23090-5 8.3.6.9");
+Status filler_data_rbsp(V& v, R& r, const char* clause = "ISO/IEC 23090-5 8.3.6.9") {
+  auto scope = v.scope("filler_data_rbsp", clause);
   if constexpr (V::reading) {
     while (v.bits_left() >= 8 && v.bits().peek(8) == 0xFF) {
       uint8_t ff = 0;

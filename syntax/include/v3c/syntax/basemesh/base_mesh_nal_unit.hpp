@@ -45,27 +45,7 @@ constexpr bool is_parsed_base_mesh_nal_unit(unsigned t) {
   return is_base_mesh_submesh_layer(t) || (t >= MESH_NAL_SPS && t <= MESH_NAL_SUFFIX_ESEI);
 }
 
-template <class V, class R>
-Status base_mesh_access_unit_delimiter_rbsp(V& v, R& r) {
-  auto scope = v.scope("access_unit_delimiter_rbsp", "ISO/IEC 23090-29 Annex H");
-  TRY(v.u(3, "aframe_type", r.aframe_type));
-  return v.rbsp_trailing_bits();
-}
-
-template <class V, class R>
-Status base_mesh_filler_data_rbsp(V& v, R& r) {
-  auto scope = v.scope("filler_data_rbsp", "ISO/IEC 23090-29 Annex H");
-  if constexpr (V::reading) {
-    while (v.bits_left() >= 8 && v.bits().peek(8) == 0xFF) {
-      uint8_t ff = 0;
-      TRY(v.fixed(8, Name("fd_ff_byte", r.ff_bytes), ff, 0xFF));
-      ++r.ff_bytes;
-    }
-  } else {
-    for (uint32_t i = 0; i < r.ff_bytes; ++i) TRY(v.fixed(8, Name("fd_ff_byte", i), 0xFFu, 0xFF));
-  }
-  return v.rbsp_trailing_bits();
-}
+inline constexpr const char* kBaseMeshNalClause = "ISO/IEC 23090-29 Annex H";
 
 // Visits the RBSP of a base-mesh NAL unit of a type is_parsed_base_mesh_nal_unit() accepts, and
 // keeps the parameter sets it carries in `sets`.
@@ -91,7 +71,7 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
     case MESH_NAL_AUD: {
       auto* d = rbsp_alternative<AccessUnitDelimiter, V>(rbsp);
       if (!d) return mismatch();
-      return base_mesh_access_unit_delimiter_rbsp(v, *d);
+      return access_unit_delimiter_rbsp(v, *d, kBaseMeshNalClause);
     }
     case MESH_NAL_EOS:
     case MESH_NAL_EOB: {
@@ -109,7 +89,7 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
     case MESH_NAL_FD: {
       auto* f = rbsp_alternative<FillerData, V>(rbsp);
       if (!f) return mismatch();
-      return base_mesh_filler_data_rbsp(v, *f);
+      return filler_data_rbsp(v, *f, kBaseMeshNalClause);
     }
     case MESH_NAL_PREFIX_NSEI:
     case MESH_NAL_SUFFIX_NSEI:

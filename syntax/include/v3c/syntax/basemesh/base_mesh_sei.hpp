@@ -13,6 +13,7 @@
 #include "v3c/syntax/sei/sei.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/sei/sei_framing.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -72,29 +73,9 @@ using BaseMeshSeiPayloadData =
     std::variant<ReservedSeiMessage, FillerPayload, UserDataRegisteredItuTT35, UserDataUnregistered,
                  BaseMeshAttributeTransformationParams>;
 
-// As SeiPayload of the atlas: the payload, then what ends sei_payload() as read.
-struct BaseMeshSeiPayload {
-  BaseMeshSeiPayloadData data;
-  bool more_data_in_payload = false;
-  uint64_t sp_reserved_payload_extension_length = 0;
-  std::vector<uint64_t> sp_reserved_payload_extension_data;
-  bool operator==(const BaseMeshSeiPayload&) const = default;
-};
-
-struct BaseMeshSeiMessage {
-  std::vector<uint8_t> sm_payload_type_byte;
-  std::vector<uint8_t> sm_payload_size_byte;
-  uint64_t payloadType = 0;
-  uint64_t payloadSize = 0;
-  BaseMeshSeiPayload payload;
-  bool more_rbsp_data = false;
-  bool operator==(const BaseMeshSeiMessage&) const = default;
-};
-
-struct BaseMeshSeiRbsp {
-  std::vector<BaseMeshSeiMessage> messages;
-  bool operator==(const BaseMeshSeiRbsp&) const = default;
-};
+using BaseMeshSeiPayload = SeiPayloadOf<BaseMeshSeiPayloadData>;
+using BaseMeshSeiMessage = SeiMessageOf<BaseMeshSeiPayload>;
+using BaseMeshSeiRbsp = SeiRbspOf<BaseMeshSeiMessage>;
 
 // Fills in the framing of messages built by hand from payloadType and the payload (see
 // finalize_sei_message()); `nal_unit_type` is that of the SEI NAL unit.
@@ -174,53 +155,29 @@ Status sei_payload_body(V& v, P& p, uint64_t payloadType, uint64_t payloadSize, 
 
 }  // namespace base_mesh_detail
 
-template <class V, class P>
-Status base_mesh_sei_payload(V& v, P& p, uint64_t payloadType, uint64_t payloadSize, bool prefix) {
-  auto scope = v.scope("sei_payload", "ISO/IEC 23090-29 H.14.1.1");
-  const uint64_t end = v.position() + 8 * payloadSize;
-  TRY(base_mesh_detail::sei_payload_body(v, p, payloadType, payloadSize, prefix));
-  return sei_detail::sei_payload_end(v, p, end);
-}
+// The base-mesh payload table (H.14.1.1) for the shared framing; the context is whether the
+// NAL unit is a prefix SEI one.
+struct BaseMeshSeiFamily {
+  struct Context {
+    bool prefix = true;
+  };
+  static constexpr const char* kPayloadClause = "ISO/IEC 23090-29 H.14.1.1";
+  static constexpr const char* kWhat = "the base-mesh sei_payload";
+  static const char* name(uint64_t type) { return names::base_mesh_sei_payload_type(type); }
+  template <class V, class P>
+  static Status body(V& v, P& p, uint64_t type, uint64_t size, const Context& ctx) {
+    return base_mesh_detail::sei_payload_body(v, p, type, size, ctx.prefix);
+  }
+};
 
-template <class V, class M>
-Status base_mesh_sei_message(V& v, M& m, bool prefix, size_t index) {
-  auto scope = v.scope(Name("sei_message", index), "ISO/IEC 23090-5 8.3.8");
-  uint64_t type = 0;
-  uint64_t size = 0;
-  TRY(sei_detail::ff_coded(v, "sm_payload_type_byte", m.sm_payload_type_byte, type));
-  TRY(v.infer("payloadType", m.payloadType, type, names::base_mesh_sei_payload_type));
-  TRY(sei_detail::ff_coded(v, "sm_payload_size_byte", m.sm_payload_size_byte, size));
-  TRY(v.infer("payloadSize", m.payloadSize, size));
-  const char* name = names::base_mesh_sei_payload_type(type);
-  v.attribute("payload_name", name ? name : "reserved");
-  const std::string what = std::string("the base-mesh sei_payload of payloadType ") +
-                           std::to_string(type) + " (" + (name ? name : "reserved") + ")";
-  Range r;
-  TRY(v.enter(size, what.c_str(), r));
-  TRY(base_mesh_sei_payload(v, m.payload, type, size, prefix));
-  return v.leave(r);
+constexpr bool is_base_mesh_prefix_sei(unsigned nal_unit_type) {
+  return nal_unit_type == MESH_NAL_PREFIX_NSEI || nal_unit_type == MESH_NAL_PREFIX_ESEI;
 }
 
 template <class V, class S>
 Status base_mesh_sei_rbsp(V& v, S& s, unsigned nal_unit_type) {
-  auto scope = v.scope("sei_rbsp", "ISO/IEC 23090-5 8.3.6.4");
-  const bool prefix =
-      nal_unit_type == MESH_NAL_PREFIX_NSEI || nal_unit_type == MESH_NAL_PREFIX_ESEI;
-  if constexpr (V::reading) s.messages.clear();
-  size_t i = 0;
-  do {
-    if constexpr (V::reading) {
-      TRY(v.append(s.messages, "SEI messages"));
-    } else if (i >= s.messages.size()) {
-      return v.fail("sei_rbsp: more_rbsp_data is set after the last message of the structure");
-    }
-    TRY(base_mesh_sei_message(v, s.messages[i], prefix, i));
-    ++i;
-  } while (v.more_rbsp_data(s.messages[i - 1].more_rbsp_data));
-  if (i != s.messages.size())
-    return v.fail("sei_rbsp: the structure holds " + std::to_string(s.messages.size()) +
-                  " messages but more_rbsp_data ends it after " + std::to_string(i));
-  return v.rbsp_trailing_bits();
+  return sei_rbsp_of<BaseMeshSeiFamily>(v, s, {is_base_mesh_prefix_sei(nal_unit_type)},
+                                        [](const auto&, auto&) {});
 }
 
 }  // namespace v3c

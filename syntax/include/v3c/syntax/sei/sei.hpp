@@ -17,6 +17,7 @@
 #include "v3c/syntax/sei/decoded_atlas_information_hash.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
+#include "v3c/syntax/sei/sei_framing.hpp"
 #include "v3c/syntax/sei/vdmc_sei.hpp"
 #include "v3c/syntax/sei/viewport.hpp"
 #include "v3c/syntax/sei/volumetric_annotation.hpp"
@@ -36,30 +37,9 @@ using SeiPayloadData =
                  AttributeTransformationParams, OccupancySynthesis, GeometrySmoothing,
                  AttributeSmoothing, VpccRegisteredSei, VdmcRegisteredSei>;
 
-struct SeiPayload {
-  SeiPayloadData data;
-  // The end of sei_payload(): more_data_in_payload() as read, then the length in bits and the
-  // value of sp_reserved_payload_extension_data (in pieces of 64 bits, the last one shorter).
-  bool more_data_in_payload = false;
-  uint64_t sp_reserved_payload_extension_length = 0;
-  std::vector<uint64_t> sp_reserved_payload_extension_data;
-  bool operator==(const SeiPayload&) const = default;
-};
-
-struct SeiMessage {
-  std::vector<uint8_t> sm_payload_type_byte;  // 0xFF-extended, as in the stream
-  std::vector<uint8_t> sm_payload_size_byte;
-  uint64_t payloadType = 0;  // derived: the sum of sm_payload_type_byte
-  uint64_t payloadSize = 0;  // derived: the sum of sm_payload_size_byte
-  SeiPayload payload;
-  bool more_rbsp_data = false;  // more_rbsp_data() after this message, as read
-  bool operator==(const SeiMessage&) const = default;
-};
-
-struct SeiRbsp {
-  std::vector<SeiMessage> messages;
-  bool operator==(const SeiRbsp&) const = default;
-};
+using SeiPayload = SeiPayloadOf<SeiPayloadData>;
+using SeiMessage = SeiMessageOf<SeiPayload>;
+using SeiRbsp = SeiRbspOf<SeiMessage>;
 
 // Fills in the derived and framing fields of a message built by hand from payloadType and the
 // payload: sm_payload_type_byte, payloadSize, sm_payload_size_byte, more_data_in_payload (set
@@ -176,90 +156,39 @@ Status sei_payload_body(V& v, P& p, uint64_t payloadType, uint64_t payloadSize,
   }
 }
 
-// The end of sei_payload(): when the payload syntax stops before 8 * payloadSize bits, or off a
-// byte boundary, the reserved extension data, sp_payload_bit_equal_to_one and the zero bits.
-template <class V, class P>
-Status sei_payload_end(V& v, P& p, uint64_t end) {
-  if constexpr (V::reading) p.more_data_in_payload = !(v.byte_aligned() && v.position() == end);
-  if (!p.more_data_in_payload) return {};
-  if constexpr (V::reading) {
-    const uint64_t last_one = last_one_bit(v.bits());
-    p.sp_reserved_payload_extension_length = last_one < end ? last_one - v.position() : 0;
-  }
-  const uint64_t bits = p.sp_reserved_payload_extension_length;
-  TRY(v.resize(p.sp_reserved_payload_extension_data, (bits + 63) / 64, 1,
-               "sp_reserved_payload_extension_data"));
-  for (uint64_t i = 0; i * 64 < bits; ++i) {
-    const auto n = static_cast<unsigned>(bits - i * 64 < 64 ? bits - i * 64 : 64);
-    const Name name = bits <= 64 ? Name("sp_reserved_payload_extension_data")
-                                 : Name("sp_reserved_payload_extension_data", i);
-    TRY(v.u(n, name, p.sp_reserved_payload_extension_data[i]));
-  }
-  if (bits > 0)
-    v.diagnose(Severity::info, "sei-payload-extension",
-               std::to_string(bits) + " bits of sp_reserved_payload_extension_data");
-  uint8_t one = 1;
-  TRY(v.fixed(1, "sp_payload_bit_equal_to_one", one, 1));
-  const auto k = static_cast<unsigned>((8 - (v.position() & 7)) & 7);
-  uint8_t zeros = 0;
-  if (k) TRY(v.fixed(k, "sp_payload_bit_equal_to_zero", zeros, 0));
-  return {};
-}
-
 }  // namespace sei_detail
+
+// The atlas's payload table (F.2.1) for the shared framing.
+struct AtlasSeiFamily {
+  using Context = SeiContext;
+  static constexpr const char* kPayloadClause = "ISO/IEC 23090-5 F.2.1";
+  static constexpr const char* kWhat = "the sei_payload";
+  static const char* name(uint64_t type) { return names::sei_payload_type(type); }
+  template <class V, class P>
+  static Status body(V& v, P& p, uint64_t type, uint64_t size, const SeiContext& ctx) {
+    return sei_detail::sei_payload_body(v, p, type, size, ctx);
+  }
+};
 
 template <class V, class P>
 Status sei_payload(V& v, P& p, uint64_t payloadType, uint64_t payloadSize, const SeiContext& ctx) {
-  auto scope = v.scope("sei_payload", "ISO/IEC 23090-5 F.2.1");
-  const uint64_t end = v.position() + 8 * payloadSize;
-  TRY(sei_detail::sei_payload_body(v, p, payloadType, payloadSize, ctx));
-  return sei_detail::sei_payload_end(v, p, end);
+  return sei_payload_of<AtlasSeiFamily>(v, p, payloadType, payloadSize, ctx);
 }
 
 template <class V, class M>
 Status sei_message(V& v, M& m, const SeiContext& ctx, size_t index = 0) {
-  auto scope = v.scope(Name("sei_message", index), "ISO/IEC 23090-5 8.3.8");
-  uint64_t type = 0;
-  uint64_t size = 0;
-  TRY(sei_detail::ff_coded(v, "sm_payload_type_byte", m.sm_payload_type_byte, type));
-  TRY(v.infer("payloadType", m.payloadType, type, names::sei_payload_type));
-  TRY(sei_detail::ff_coded(v, "sm_payload_size_byte", m.sm_payload_size_byte, size));
-  TRY(v.infer("payloadSize", m.payloadSize, size));
-  const char* name = names::sei_payload_type(type);
-  v.attribute("payload_name", name ? name : "reserved");
-  const std::string what = std::string("the sei_payload of payloadType ") + std::to_string(type) +
-                           " (" + (name ? name : "reserved") + ")";
-  Range r;
-  TRY(v.enter(size, what.c_str(), r));
-  TRY(sei_payload(v, m.payload, type, size, ctx));
-  return v.leave(r);
+  return sei_message_of<AtlasSeiFamily>(v, m, ctx, index);
 }
 
 template <class V, class S>
 Status sei_rbsp(V& v, S& s, const SeiContext& ctx) {
-  auto scope = v.scope("sei_rbsp", "ISO/IEC 23090-5 8.3.6.4");
-  SeiContext local = ctx;
   SeiHrdContext hrd;
-  if constexpr (V::reading) s.messages.clear();
-  size_t i = 0;
-  do {
-    if constexpr (V::reading) {
-      TRY(v.append(s.messages, "SEI messages"));
-    } else if (i >= s.messages.size()) {
-      return v.fail("sei_rbsp: more_rbsp_data is set after the last message of the structure");
-    }
-    auto& m = s.messages[i];
-    TRY(sei_message(v, m, local, i));
+  return sei_rbsp_of<AtlasSeiFamily>(v, s, ctx, [&](const auto& m, SeiContext& local) {
     if (const auto* bp = std::get_if<BufferingPeriod>(&m.payload.data); bp && ctx.hrd) {
       hrd = with_buffering_period(*ctx.hrd, *bp);
       local.hrd = &hrd;
     }
-    ++i;
-  } while (v.more_rbsp_data(s.messages[i - 1].more_rbsp_data));
-  if (i != s.messages.size())
-    return v.fail("sei_rbsp: the structure holds " + std::to_string(s.messages.size()) +
-                  " messages but more_rbsp_data ends it after " + std::to_string(i));
-  return v.rbsp_trailing_bits();
+  });
 }
 
 }  // namespace v3c
