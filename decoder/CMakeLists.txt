@@ -21,6 +21,8 @@ add_library(v3c_decoder
   src/basemesh/base_mesh_decoder.cpp
   src/basemesh/draco_mesh.cpp
   src/basemesh/edgebreaker/arithmetic_decoder.cpp
+  src/basemesh/edgebreaker/integer_sqrt.cpp
+  src/basemesh/edgebreaker/mesh_decoding.cpp
   src/basemesh/edgebreaker/symbols.cpp
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp

@@ -25,7 +25,7 @@ target_link_libraries(v3c_fuzz_support PUBLIC v3c::parser PRIVATE v3c::warnings)
 
 function(v3c_fuzz_target name)
   set(libs v3c_fuzz_support v3c::warnings)
-  if(name IN_LIST V3C_FUZZ_VIDEO_TARGETS)
+  if(name IN_LIST V3C_FUZZ_VIDEO_TARGETS OR name STREQUAL "edgebreaker")
     list(APPEND libs v3c::decoder)
   endif()
   if(name IN_LIST V3C_FUZZ_ANALYZER_TARGETS)

@@ -1,12 +1,39 @@
 // edgebreaker: an MPEG Edgebreaker mesh-codec payload (the static mesh of an intra submesh data
-// unit), read and written back through mesh_codec_payload().
+// unit), read and written back through mesh_codec_payload(), and what reads decoded: its entropy
+// layer and its mesh, every index of the mesh within its arrays.
+#include <cstdio>
+#include <cstdlib>
 #include "fuzz_main.hpp"
 #include "fuzz_support.hpp"
 #include "structure_mutation.hpp"
+
+#include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   v3c::fuzz::mesh_codec({data, size}, v3c::kMeshCodecMpegEdgebreaker);
+  v3c::BitReader bits({data, size});
+  v3c::PositionMap map;
+  v3c::Reader r(bits, map, nullptr);
+  v3c::MeshCodecPayload payload;
+  if (!v3c::mesh_codec_payload(r, payload, v3c::kMeshCodecMpegEdgebreaker, size).ok()) return 0;
+  namespace eb = v3c::decoder::edgebreaker;
+  eb::Symbols symbols;
+  if (!eb::decode_symbols(payload.meb, uint64_t{1} << 16, symbols).ok()) return 0;
+  v3c::decoder::Mesh mesh;
+  if (!eb::decode_mesh(payload.meb, symbols, mesh).ok()) return 0;
+  for (const auto& t : mesh.triangles)
+    for (int32_t v : t)
+      if (v < 0 || static_cast<size_t>(v) >= mesh.positions.size()) {
+        std::fprintf(stderr, "edgebreaker: a triangle names no vertex\n");
+        std::abort();
+      }
+  for (const auto& t : mesh.texcoord_triangles)
+    for (int32_t v : t)
+      if (v < 0 || static_cast<size_t>(v) >= mesh.texcoords.size()) {
+        std::fprintf(stderr, "edgebreaker: a texture coordinate triangle names no value\n");
+        std::abort();
+      }
   return 0;
 }
 

@@ -356,27 +356,30 @@ TEST_F(Cli, DecodeAtlasWritesTheReferenceDecodersAtlasLogs) {
   EXPECT_NE(none.err.find("--video, --atlas or --base-mesh"), std::string::npos) << none.err;
 }
 
-// decode --base-mesh on the Draco stream: the base-mesh log is the reference decoder's, spaces
-// aside. On a stream whose submeshes it cannot decode yet it says which and why, exits 3, and
-// still writes the log with those slots empty, as the model logs an undecoded slot.
+// decode --base-mesh: the base-mesh log is the reference decoder's, spaces aside, on the Draco
+// stream and on an MPEG Edgebreaker one. On a stream whose submeshes it cannot decode yet (s3's
+// motion-coded ones) it says which and why, exits 3, and still writes the log with those slots
+// empty, as the model logs an undecoded slot.
 TEST_F(Cli, DecodeBaseMeshWritesTheReferenceDecodersBaseMeshLog) {
   V3C_REQUIRE_STREAMS();
-  const fs::path s7 =
-      test::streams_dir() / "vdmc" / "s7_ai_draco_basemesh" / "s7_ai_draco_basemesh.vdmc";
   const fs::path out = dir_ / "logs";
-  const test::RunResult r = run("decode " + s7.string() + " --base-mesh -o " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const fs::path ours = out / "s7_ai_draco_basemesh_GOF_0_conformance_dec_basemesh_log.txt";
-  ASSERT_TRUE(fs::exists(ours)) << ours;
-  EXPECT_EQ(without_whitespace(test::slurp(ours)),
-            without_whitespace(test::slurp(test::conformance_log(s7, "basemesh_log"))));
-
-  const fs::path s19 = test::streams_dir() / "vdmc" / "s19_ld_skip" / "s19_ld_skip.vdmc";
-  const test::RunResult partial = run("decode " + s19.string() + " --base-mesh -o " + out.string());
+  for (const char* name : {"s7_ai_draco_basemesh", "s19_ld_skip"}) {
+    const fs::path stream = test::streams_dir() / "vdmc" / name / (std::string(name) + ".vdmc");
+    const test::RunResult r = run("decode " + stream.string() + " --base-mesh -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_basemesh_log.txt");
+    ASSERT_TRUE(fs::exists(ours)) << ours;
+    EXPECT_EQ(without_whitespace(test::slurp(ours)),
+              without_whitespace(test::slurp(test::conformance_log(stream, "basemesh_log"))))
+        << name;
+  }
+  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
+  const test::RunResult partial = run("decode " + s3.string() + " --base-mesh -o " + out.string());
   EXPECT_EQ(partial.code, 3);
-  EXPECT_NE(partial.err.find("base-mesh frame 1 (order count 1), submesh 0"), std::string::npos)
+  EXPECT_NE(partial.err.find("base-mesh frame 1 (order count 1), submesh 0: motion-coded"),
+            std::string::npos)
       << partial.err;
-  EXPECT_TRUE(fs::exists(out / "s19_ld_skip_GOF_0_conformance_dec_basemesh_log.txt"));
+  EXPECT_TRUE(fs::exists(out / "s3_ld_inter_gvd_GOF_0_conformance_dec_basemesh_log.txt"));
 }
 
 }  // namespace

@@ -6,7 +6,10 @@
 #include <string>
 
 #include "draco_mesh.hpp"
+#include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
+#include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/syntax/bit_writer.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
 #include "v3c/syntax/visitor.hpp"
 
@@ -51,7 +54,20 @@ Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequencePar
     // Draco positions are not rescaled: they are coded at the BMSPS geometry bit depth (the test
     // model rescales them by an uninitialised bit depth, docs/deviations.md).
   } else if (codec == kMeshCodecMpegEdgebreaker) {
-    return failure("MPEG Edgebreaker decoding is not implemented yet");
+    const MeshCoding& coding = layer.intra.payload.meb;
+    edgebreaker::Symbols symbols;
+    TRY(edgebreaker::decode_symbols(coding, Limits{}.max_count, symbols));
+    TRY(edgebreaker::decode_mesh(coding, symbols, mesh));
+    // From the codec's bit depth to the BMSPS's, where they differ: as the model, a multiply by
+    // the reciprocal of the ratio.
+    const unsigned qp = coding.header.position_encoding.mesh_position_bit_depth_minus1 + 1u;
+    const unsigned bd = sps.bmsps_geometry_3d_bit_depth_minus1 + 1u;
+    if (qp != bd) {
+      const double scale = ((1u << qp) - 1.0) / ((1u << bd) - 1.0);
+      const double inverse = 1.0 / scale;
+      for (auto& p : mesh.positions)
+        for (double& x : p) x = x * inverse;
+    }
   } else {
     return failure(fmt::format("bmsps_intra_mesh_codec_id {} names no known mesh codec", codec));
   }

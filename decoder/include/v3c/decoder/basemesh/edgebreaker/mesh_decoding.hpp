@@ -1,0 +1,18 @@
+// MPEG Edgebreaker decoding after the entropy layer (ISO/IEC 23090-29 Annex I): the reverse
+// Edgebreaker rebuilding the corner table from the CLERS symbols and handles, the vertex
+// traversal (Edgebreaker or prediction-degree order), position prediction (multi-parallelogram,
+// trapezoid, coarse fallbacks, start values), texture coordinates (seams, their own index table,
+// min-stretch prediction in fixed point) and the re-indexing of the output, into the arrays the
+// reference decoder takes from it: integer positions and texture coordinates as doubles.
+#pragma once
+
+#include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
+#include "v3c/decoder/mesh/mesh.hpp"
+#include "v3c/syntax/meshcodec/edgebreaker.hpp"
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::decoder::edgebreaker {
+
+[[nodiscard]] Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out);
+
+}  // namespace v3c::decoder::edgebreaker

@@ -1,0 +1,718 @@
+#include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "integer_sqrt.hpp"
+
+namespace v3c::decoder::edgebreaker {
+namespace {
+
+Status failure(std::string what) {
+  return Status(Error{"MPEG Edgebreaker: " + std::move(what), "", 0});
+}
+
+// A corner table: triangle t has the corners 3t, 3t+1, 3t+2; V the vertex (or attribute index)
+// of each corner, O its opposite corner, negative where there is none (-1 unknown, -2 a seam of
+// an attribute table, -3 a boundary). Every accessor gives -1 outside the table.
+struct Corners {
+  std::vector<int32_t> V, O;
+  int size() const { return static_cast<int>(V.size()); }
+  static int n(int c) { return c < 0 ? -1 : (c % 3 == 2 ? c - 2 : c + 1); }
+  static int p(int c) { return c < 0 ? -1 : (c % 3 == 0 ? c + 2 : c - 1); }
+  static int t(int c) { return c < 0 ? -1 : c / 3; }
+  int v(int c) const { return c < 0 || c >= size() ? -1 : V[static_cast<size_t>(c)]; }
+  int o(int c) const { return c < 0 || c >= size() ? -1 : O[static_cast<size_t>(c)]; }
+  int r(int c) const { return o(n(c)); }
+  int l(int c) const { return o(p(c)); }
+  void set_v(int c, int x) {
+    if (c >= 0 && c < size()) V[static_cast<size_t>(c)] = x;
+  }
+  void set_o(int c, int x) {
+    if (c >= 0 && c < size()) O[static_cast<size_t>(c)] = x;
+  }
+  void match(int a, int b) {
+    set_o(a, b);
+    set_o(b, a);
+  }
+};
+
+using Vec3 = std::array<int64_t, 3>;
+using Vec2 = std::array<int64_t, 2>;
+
+// The prediction-degree traversal (as Draco's): from each start corner, faces by the stacks of
+// three priorities, a vertex's priority rising with each face that reaches it; one corner a
+// vertex, in visit order. Degrees are not reset between start corners.
+std::vector<int> degree_traversal(const Corners& ct, int vertices, int triangles,
+                                  const std::vector<int>& starts) {
+  std::vector<uint8_t> face(static_cast<size_t>(triangles), 0);
+  std::vector<uint8_t> seen(static_cast<size_t>(std::max(vertices, 0)), 0);
+  std::vector<int> degree(seen.size(), 0);
+  std::array<std::vector<int>, 3> stacks;
+  int best = 0;
+  std::vector<int> out;
+  auto face_visited = [&](int f) { return f < 0 || f >= triangles || face[size_t(f)]; };
+  auto vertex_visited = [&](int v) { return v < 0 || v >= vertices || seen[size_t(v)]; };
+  auto visit = [&](int v, int c) {
+    if (vertex_visited(v)) return;
+    seen[size_t(v)] = 1;
+    out.push_back(c);
+  };
+  auto priority = [&](int c) {
+    const int v = ct.v(c);
+    if (vertex_visited(v)) return 0;
+    return ++degree[size_t(v)] > 1 ? 1 : 2;
+  };
+  auto pop = [&]() {
+    for (int i = best; i < 3; ++i) {
+      if (stacks[size_t(i)].empty()) continue;
+      const int c = stacks[size_t(i)].back();
+      stacks[size_t(i)].pop_back();
+      best = i;
+      return c;
+    }
+    return -1;
+  };
+  for (int s : starts) {
+    if (face_visited(Corners::t(s))) continue;
+    stacks[0].push_back(s);
+    best = 0;
+    const int next = ct.v(Corners::n(s)), prev = ct.v(Corners::p(s));
+    if (next < 0 || prev < 0) continue;
+    visit(ct.v(s), s);
+    visit(next, Corners::n(s));
+    visit(prev, Corners::p(s));
+    for (int c; (c = pop()) != -1;) {
+      if (face_visited(Corners::t(c))) continue;
+      for (;;) {
+        face[size_t(Corners::t(c))] = 1;
+        visit(ct.v(c), c);
+        const int right = ct.r(c), left = ct.l(c);
+        const bool right_done = face_visited(Corners::t(right));
+        if (!face_visited(Corners::t(left))) {
+          const int pr = priority(left);
+          if (right_done && pr <= best) {
+            c = left;
+            continue;
+          }
+          stacks[size_t(pr)].push_back(left);
+          best = std::min(best, pr);
+        }
+        if (!right_done) {
+          const int pr = priority(right);
+          if (pr <= best) {
+            c = right;
+            continue;
+          }
+          stacks[size_t(pr)].push_back(right);
+          best = std::min(best, pr);
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+// Reads one list entry after another; running out is an error.
+template <class T>
+struct Cursor {
+  const std::vector<T>* list = nullptr;
+  size_t step = 1;  // entries an item takes
+  size_t at = 0;
+  bool overrun = false;
+  const T* next() {
+    if (!list || at + step > list->size()) {
+      overrun = true;
+      return nullptr;
+    }
+    const T* p = list->data() + at;
+    at += step;
+    return p;
+  }
+};
+
+class Decoder {
+ public:
+  Decoder(const MeshCoding& coding, const Symbols& s) : coding_(coding), s_(s) {}
+  Status run(Mesh& out);
+
+ private:
+  Status connectivity();
+  void close_star(int c, int n);
+  void read_boundary(int b, int& n);
+  void decode_position(int c);
+  void texcoord_connectivity(Corners& aux, std::vector<int>& starts);
+  void decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux);
+  void predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux, Vec2& acc);
+  bool vertex_ok(int v) const { return v >= 0 && v < nv_; }
+
+  const MeshCoding& coding_;
+  const Symbols& s_;
+  int nt_ = 0, nv_ = 0, nb_ = 0, components_ = 0;
+  Corners ct_;
+  std::vector<int8_t> mv_;
+  std::vector<int> fc_, starts_, read_corners_, processed_;
+  std::string symbols_;
+  std::vector<Vec3> g_;
+  Cursor<int32_t> fine_{}, coarse_{};
+  Cursor<uint32_t> start_{};
+  // Texture coordinates.
+  std::vector<Vec2> uv_;
+  std::vector<int8_t> uv_set_;
+  Cursor<int32_t> uv_fine_{}, uv_coarse_{};
+  Cursor<uint32_t> uv_start_{};
+  Cursor<uint8_t> orientations_{}, seams_{};
+  bool broken_ = false;  // an index out of its table: the stream is corrupt
+};
+
+Status Decoder::connectivity() {
+  ct_.V.assign(size_t(nt_) * 3, -1);
+  ct_.O.assign(size_t(nt_) * 3, -1);
+  mv_.assign(size_t(nv_), 0);
+  fc_.assign(size_t(std::max(nb_, 1)), 0);
+  for (size_t i = 0; i + 1 < s_.handles.size(); i += 2) {
+    const int b = s_.handles[i], c = s_.handles[i + 1];
+    const int at = b > 0 ? b : -b;
+    if (at >= ct_.size() || c < 0 || c >= ct_.size()) return failure("a handle names no corner");
+    ct_.O[size_t(at)] = b > 0 ? c : -c;
+    ct_.O[size_t(c)] = b;
+  }
+  // Forward: the symbol of every triangle, the P triangles that start the components without a
+  // boundary included, and each component's start corner.
+  size_t next_symbol = 0;
+  int t = 0, open = 0;
+  if (nt_ > 0) {
+    if (nb_ == 0) {
+      starts_.push_back(Corners::p(0));
+      symbols_.push_back('P');
+      t = 1;
+    } else {
+      starts_.push_back(0);
+    }
+  }
+  while (t < nt_) {
+    if (next_symbol >= s_.clers.size())
+      return failure("the CLERS symbols end before the triangles");
+    const char s = s_.clers[next_symbol++];
+    const int c = 3 * t;
+    symbols_.push_back(s);
+    ++t;
+    if (s == 'S' && ct_.l(c) == -1) ++open;
+    if (s != 'E') continue;
+    if (open > 0) {
+      --open;
+      continue;
+    }
+    ++components_;
+    if (t < nt_) starts_.push_back(components_ >= nb_ ? Corners::p(3 * t) : 3 * t);
+    if (components_ < nb_) fc_[size_t(components_)] = t;
+    if (components_ >= nb_ && t < nt_) {
+      symbols_.push_back('P');
+      ++t;
+    }
+  }
+  // Backward: the corner table and the vertices, numbered down from the last.
+  int n = nv_ - 1;
+  t = static_cast<int>(symbols_.size()) - 1;
+  std::vector<int> stack;
+  int components = components_;
+  while (components > 0 && !broken_) {
+    int c = -1;
+    while (t >= 0 && (components > nb_ || t >= fc_[size_t(components - 1)])) {
+      const int c0 = 3 * t;
+      bool p_triangle = false;
+      switch (symbols_[size_t(t)]) {
+        case 'C':
+          ct_.match(c, c0 + 1);
+          close_star(c0 + 2, n);
+          read_corners_.push_back(c0);
+          --n;
+          break;
+        case 'L':
+          ct_.match(c, c0 + 1);
+          break;
+        case 'R':
+          ct_.match(c, c0 + 2);
+          break;
+        case 'S': {
+          ct_.match(c, c0 + 1);
+          const int g = c0 + 2;
+          if (ct_.o(g) == -1) {
+            if (stack.empty()) return failure("an S symbol finds no E before it");
+            ct_.match(g, stack.back());
+            stack.pop_back();
+          } else if (ct_.o(g) < 0) {  // an interior boundary
+            ct_.match(g, -ct_.o(g));
+            int x = Corners::p(g);
+            for (int guard = 0; ct_.r(x) >= 0 && guard <= ct_.size(); ++guard) x = ct_.r(x);
+            read_boundary(Corners::p(x), n);
+          }
+          break;
+        }
+        case 'E':
+          if (c > 0) stack.push_back(c);
+          break;
+        case 'P':
+          p_triangle = true;
+          ct_.match(c, c0);
+          close_star(c0 + 1, n - 2);
+          close_star(c0 + 2, n - 1);
+          close_star(c0, n);
+          read_corners_.insert(read_corners_.end(), {c0 + 1, c0, c0 + 2});
+          n -= 3;
+          --components;
+          break;
+        default:
+          return failure(fmt::format("'{}' is no CLERS symbol", symbols_[size_t(t)]));
+      }
+      c = c0;
+      processed_.push_back(p_triangle ? Corners::p(c0) : c0);
+      --t;
+      if (broken_) break;
+    }
+    if (nb_ != 0) {
+      --components;
+      if (components < 0) break;
+      read_boundary(3 * fc_[size_t(components)] + 1, n);
+    }
+  }
+  if (broken_) return failure("the connectivity names more vertices than the mesh has");
+  for (int32_t v : ct_.V)
+    if (!vertex_ok(v)) return failure("a corner has no vertex after the connectivity");
+  return {};
+}
+
+void Decoder::close_star(int c, int n) {
+  if (!vertex_ok(n)) {
+    broken_ = true;
+    return;
+  }
+  mv_[size_t(n)] = 1;
+  int b = c;
+  for (int guard = 0; ct_.l(b) >= 0 && ct_.l(b) != c && guard <= ct_.size(); ++guard) {
+    ct_.set_v(Corners::n(b), n);
+    b = ct_.l(b);
+  }
+  ct_.set_v(Corners::n(b), n);
+  ct_.match(Corners::p(b), c);
+}
+
+void Decoder::read_boundary(int b, int& n) {
+  for (int guard = 0; ct_.l(b) >= 0 && guard <= ct_.size(); ++guard) b = ct_.l(b);
+  int rounds = 0;
+  do {
+    if (!vertex_ok(n) || b < 0 || ++rounds > ct_.size()) {
+      broken_ = true;
+      return;
+    }
+    read_corners_.push_back(b);
+    mv_[size_t(n)] = 1;
+    ct_.set_v(b, n);
+    b = Corners::p(b);
+    ct_.set_o(b, -3);
+    for (int guard = 0; ct_.l(b) >= 0 && guard <= ct_.size(); ++guard) {
+      b = ct_.l(b);
+      ct_.set_v(Corners::n(b), n);
+    }
+    --n;
+  } while (ct_.v(b) < 0);
+}
+
+Vec3 operator+(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 operator-(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 operator*(int64_t k, const Vec3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+Vec3 residual3(const int32_t* r) { return {r ? r[0] : 0, r ? r[1] : 0, r ? r[2] : 0}; }
+
+void Decoder::decode_position(int c) {
+  const int v = ct_.v(c);
+  if (!vertex_ok(v) || mv_[size_t(v)] > 0) return;
+  auto marked = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
+  std::array<Vec3, 4> para{}, trap{};
+  int count = 0, count_trap = 0;
+  int a = c;
+  int next = Corners::n(ct_.o(Corners::n(a)));
+  while (next >= 0 && next != c) {
+    a = next;
+    next = Corners::n(ct_.o(Corners::n(a)));
+  }
+  const bool boundary = next != c;
+  const int start = a;
+  do {
+    const int opp = ct_.v(ct_.o(a)), prev = ct_.v(Corners::p(a)), nxt = ct_.v(Corners::n(a));
+    if (count < 4 && marked(opp) && marked(prev) && marked(nxt))
+      para[size_t(count++)] = g_[size_t(prev)] + g_[size_t(nxt)] - g_[size_t(opp)];
+    if (count_trap < 4 && marked(opp)) {
+      if (marked(prev)) {
+        const int tn = ct_.v(ct_.o(Corners::p(a)));
+        if (marked(tn)) {
+          trap[size_t(count_trap++)] =
+              4 * g_[size_t(prev)] + 2 * (g_[size_t(tn)] - g_[size_t(opp)]);
+        } else if (tn > -1 && marked(nxt)) {
+          const int e = ct_.o(Corners::p(ct_.o(Corners::p(a))));
+          if (Corners::n(e) > -1 && Corners::p(e) > -1) {
+            const int en = ct_.v(ct_.o(Corners::n(e))), ep = ct_.v(ct_.o(Corners::p(e)));
+            if (marked(en) && marked(ep))
+              trap[size_t(count_trap++)] = 4 * g_[size_t(prev)] +
+                                           (2 * g_[size_t(nxt)] + g_[size_t(en)] - g_[size_t(ep)]) -
+                                           2 * g_[size_t(opp)];
+          }
+        }
+      } else if (prev > -1 && marked(nxt)) {
+        const int tn = ct_.v(ct_.o(Corners::p(a)));
+        const int oa = ct_.o(a);
+        if (marked(tn) && Corners::n(oa) > -1 && Corners::p(oa) > -1) {
+          const int en = ct_.v(ct_.o(Corners::n(oa))), ep = ct_.v(ct_.o(Corners::p(oa)));
+          if (marked(en) && marked(ep))
+            trap[size_t(count_trap++)] =
+                2 * (2 * g_[size_t(nxt)] + g_[size_t(ep)] - g_[size_t(en)]) +
+                2 * (g_[size_t(tn)] - g_[size_t(opp)]);
+        }
+      }
+    }
+    a = Corners::p(ct_.o(Corners::p(a)));
+  } while (a >= 0 && a != start);
+  mv_[size_t(v)] = 1;
+  // Weights of 1, 2, 3 and 4 predictions in 1/32 (thirds approximated).
+  static constexpr int64_t kWeights[4][4] = {
+      {32, 0, 0, 0}, {16, 16, 0, 0}, {11, 10, 11, 0}, {8, 8, 8, 8}};
+  auto weighted = [&](const std::array<Vec3, 4>& preds, int k, int shift) {
+    Vec3 sum{0, 0, 0};
+    for (int i = 0; i < k; ++i) sum = sum + kWeights[k - 1][i] * preds[size_t(i)];
+    const int64_t round = int64_t{1} << (shift - 1);
+    return Vec3{(sum[0] + round) >> shift, (sum[1] + round) >> shift, (sum[2] + round) >> shift};
+  };
+  if (count > 0 && count > count_trap * 2 - 1) {
+    g_[size_t(v)] = residual3(fine_.next()) + weighted(para, count, 5);
+    return;
+  }
+  if (count_trap > 0) {
+    g_[size_t(v)] = residual3(fine_.next()) + weighted(trap, count_trap, 7);
+    return;
+  }
+  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > -1; };
+  const int pv = ct_.v(Corners::p(c)), nv = ct_.v(Corners::n(c));
+  int from = -1;
+  if (decoded(pv)) {
+    from = pv;
+  } else if (decoded(nv)) {
+    from = nv;
+  } else if (boundary && decoded(ct_.v(Corners::p(start)))) {
+    from = ct_.v(Corners::p(start));
+  }
+  if (from >= 0) {
+    g_[size_t(v)] = residual3(coarse_.next()) + g_[size_t(from)];
+    return;
+  }
+  const uint32_t* s = start_.next();
+  g_[size_t(v)] = s ? Vec3{s[0], s[1], s[2]} : Vec3{0, 0, 0};
+}
+
+// Seams and the texture coordinates' own index table (an attribute with
+// mesh_attribute_separate_index_flag): one seam bit an interior edge, from the side of the lower
+// triangle, triangles in order; indices numbered by first reach, each swinging round its vertex
+// up to a seam or a boundary. With the degree traversal the table keeps the real opposites and
+// every seam's two corners start the traversal too.
+void Decoder::texcoord_connectivity(Corners& aux, std::vector<int>& starts) {
+  const bool degree = coding_.header.mesh_vertex_traversal_method != 0;
+  aux.V.assign(ct_.V.size(), -1);
+  aux.O.assign(ct_.V.size(), -3);
+  if (degree) {
+    aux.O = ct_.O;
+    starts = starts_;
+  }
+  std::vector<uint8_t> done(ct_.V.size(), 0);
+  for (size_t i = processed_.size(); i-- > 0;) {
+    const int corner = processed_[i];
+    const int src = Corners::t(corner);
+    for (const int cur : {corner, Corners::n(corner), Corners::p(corner)}) {
+      const int opp = ct_.o(cur);
+      if (opp < 0 || done[size_t(opp)] || Corners::t(opp) < src) continue;
+      done[size_t(cur)] = 1;
+      const uint8_t* seam = seams_.next();
+      if (seam && *seam) {
+        aux.set_o(cur, -2);
+        aux.set_o(opp, -2);
+        if (degree) starts.insert(starts.end(), {cur, opp});
+      } else if (!degree) {
+        aux.set_o(cur, -1);
+        aux.set_o(opp, -1);
+      }
+    }
+  }
+  int index = 0;
+  for (size_t i = processed_.size(); i-- > 0;) {
+    const int corner = processed_[i];
+    for (const int cur : {corner, Corners::n(corner), Corners::p(corner)}) {
+      if (aux.v(cur) >= 0) continue;
+      const int k = index++;
+      aux.set_v(cur, k);
+      int m = cur;
+      for (int guard = 0;
+           ct_.o(Corners::n(m)) >= 0 && aux.o(Corners::n(m)) >= -1 && guard <= ct_.size();
+           ++guard) {
+        m = Corners::n(ct_.o(Corners::n(m)));
+        aux.set_v(m, k);
+        if (m == cur) break;
+      }
+      m = cur;
+      for (int guard = 0;
+           ct_.o(Corners::p(m)) >= 0 && aux.o(Corners::p(m)) >= -1 && guard <= ct_.size();
+           ++guard) {
+        m = Corners::p(ct_.o(Corners::p(m)));
+        aux.set_v(m, k);
+        if (m == cur) break;
+      }
+    }
+  }
+}
+
+// One min-stretch prediction of the texture coordinate of corner c, in 1/256 (its triangle's
+// other two corners decoded): the projection of c onto the opposite edge carried into the
+// texture plane, and the perpendicular offset, on the side away from the opposite corner's
+// coordinate or the side a signalled bit gives.
+void Decoder::predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux,
+                               Vec2& acc) {
+  constexpr int kFrac = 8;
+  auto uv_of = [&](int corner) { return uv_[size_t(tc[size_t(corner)])]; };
+  const Vec2 uv_p = uv_of(Corners::p(c)), uv_n = uv_of(Corners::n(c));
+  const Vec3 g_p = g_[size_t(ct_.v(Corners::p(c)))], g_n = g_[size_t(ct_.v(Corners::n(c)))],
+             g_c = g_[size_t(ct_.v(c))];
+  const Vec3 np = g_p - g_n, nc = g_c - g_n;
+  const Vec2 uv_np{uv_p[0] - uv_n[0], uv_p[1] - uv_n[1]};
+  const int64_t dot = np[0] * nc[0] + np[1] * nc[1] + np[2] * nc[2];
+  const int64_t d2 = np[0] * np[0] + np[1] * np[1] + np[2] * np[2];
+  if (d2 <= 0) {
+    acc[0] += ((uv_n[0] << kFrac) + (uv_p[0] << kFrac)) >> 1;
+    acc[1] += ((uv_n[1] << kFrac) + (uv_p[1] << kFrac)) >> 1;
+    return;
+  }
+  const int64_t q = (dot << kFrac) / d2;
+  const Vec2 uv_proj{(uv_n[0] << kFrac) + uv_np[0] * q, (uv_n[1] << kFrac) + uv_np[1] * q};
+  const Vec3 g_proj{(g_n[0] << kFrac) + np[0] * q, (g_n[1] << kFrac) + np[1] * q,
+                    (g_n[2] << kFrac) + np[2] * q};
+  const Vec3 d{(g_c[0] << kFrac) - g_proj[0], (g_c[1] << kFrac) - g_proj[1],
+               (g_c[2] << kFrac) - g_proj[2]};
+  const int64_t d2_d = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  const auto s = static_cast<int64_t>(integer_sqrt(static_cast<uint64_t>((d2_d / d2) << 2)) >> 1);
+  const Vec2 perp{uv_np[1] * s, -uv_np[0] * s};
+  const Vec2 cand0{uv_proj[0] + perp[0], uv_proj[1] + perp[1]};
+  const Vec2 cand1{uv_proj[0] - perp[0], uv_proj[1] - perp[1]};
+  const bool on_seam = aux && aux->o(c) == -2;
+  const int oc = ct_.o(c);
+  bool use_opposite = false;
+  Vec2 uv_o{0, 0};
+  if (!on_seam && oc >= 0 && tc[size_t(oc)] >= 0 && mv_[size_t(tc[size_t(oc)])] > 0) {
+    uv_o = uv_of(oc);
+    const Vec2 no{uv_o[0] - uv_n[0], uv_o[1] - uv_n[1]};
+    use_opposite = uv_np[0] * no[1] - uv_np[1] * no[0] != 0;
+  }
+  Vec2 chosen{};
+  if (use_opposite) {
+    const Vec2 e0{(uv_o[0] << kFrac) - cand0[0], (uv_o[1] << kFrac) - cand0[1]};
+    const Vec2 e1{(uv_o[0] << kFrac) - cand1[0], (uv_o[1] << kFrac) - cand1[1]};
+    chosen = e0[0] * e0[0] + e0[1] * e0[1] < e1[0] * e1[0] + e1[1] * e1[1] ? cand1 : cand0;
+  } else {
+    const uint8_t* bit = orientations_.next();
+    chosen = bit && *bit ? cand0 : cand1;
+  }
+  acc[0] += chosen[0];
+  acc[1] += chosen[1];
+}
+
+void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux) {
+  const int t = tc[size_t(c)];
+  if (t < 0 || size_t(t) >= uv_.size() || mv_[size_t(t)] > 0) return;
+  mv_[size_t(t)] = 1;
+  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
+  int a = c;
+  bool on_seam = seam_at(Corners::n(a));
+  int next = Corners::n(ct_.o(Corners::n(a)));
+  while (next >= 0 && next != c && !on_seam) {
+    a = next;
+    on_seam = seam_at(Corners::n(a));
+    next = Corners::n(ct_.o(Corners::n(a)));
+  }
+  const bool boundary = !on_seam && next != c;
+  const int start = a;
+  auto decoded_at = [&](int corner) {
+    const int x = corner < 0 ? -1 : tc[size_t(corner)];
+    return x > -1 && mv_[size_t(x)] > 0;
+  };
+  int count = 0;
+  Vec2 acc{0, 0};
+  do {
+    if (decoded_at(a) && decoded_at(Corners::p(a)) && decoded_at(Corners::n(a))) {
+      predict_texcoord(a, tc, aux, acc);
+      ++count;
+    }
+    on_seam = seam_at(Corners::p(a));
+    a = Corners::p(ct_.o(Corners::p(a)));
+  } while (a >= 0 && a != start && !on_seam && count < 8);
+  if (count > 0) {
+    const int32_t* r = uv_fine_.next();
+    for (size_t k = 0; k < 2; ++k) {
+      const int64_t round = acc[k] >= 0 ? 128 : -128;
+      uv_[size_t(t)][k] = ((acc[k] / count + round) >> 8) + (r ? r[k] : 0);
+    }
+    return;
+  }
+  auto usable = [&](int corner) {
+    const int x = corner < 0 ? -1 : tc[size_t(corner)];
+    return x > -1 && mv_[size_t(x)] > -1 ? x : -1;
+  };
+  int from = usable(Corners::p(c));
+  if (from < 0) from = usable(Corners::n(c));
+  if (from < 0 && boundary) from = usable(Corners::p(start));
+  if (from >= 0) {
+    const int32_t* r = uv_coarse_.next();
+    uv_[size_t(t)] = {uv_[size_t(from)][0] + (r ? r[0] : 0), uv_[size_t(from)][1] + (r ? r[1] : 0)};
+    return;
+  }
+  const uint32_t* st = uv_start_.next();
+  uv_[size_t(t)] = st ? Vec2{st[0], st[1]} : Vec2{0, 0};
+}
+
+Status Decoder::run(Mesh& out) {
+  const MeshCodingHeader& h = coding_.header;
+  const MeshPositionCodingPayload& p = coding_.position;
+  if (h.mesh_deduplicate_method != 0 && !s_.position_is_duplicate.empty())
+    return failure("signalled duplicate vertices are not decoded yet");
+  if (h.position_encoding.mesh_position_reverse_unification_flag)
+    return failure("reverse unification is not decoded yet");
+  nt_ = static_cast<int>(p.mesh_triangle_count);
+  nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
+  const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
+                            p.mesh_position_coarse_residuals_count + p.mesh_position_start_count;
+  if (vertices > (uint64_t{1} << 26) || p.mesh_triangle_count > (uint32_t{1} << 26))
+    return failure("more vertices or triangles than decoded here");
+  nv_ = static_cast<int>(vertices);
+  TRY(connectivity());
+
+  const bool degree = h.mesh_vertex_traversal_method != 0;
+  std::vector<int> visited;
+  if (degree) visited = degree_traversal(ct_, nv_, nt_, starts_);
+  std::vector<int> order = degree ? visited : read_corners_;
+  if (!degree) std::reverse(order.begin(), order.end());
+  g_.assign(size_t(nv_), Vec3{0, 0, 0});
+  mv_.assign(size_t(nv_), -1);
+  fine_ = {&s_.position_fine, 3};
+  coarse_ = {&s_.position_coarse, 3};
+  start_ = {&p.mesh_position_start, 3};
+  for (int c : order) decode_position(c);
+  if (fine_.overrun || coarse_.overrun || start_.overrun)
+    return failure("the position residuals end before the vertices");
+
+  // Texture coordinates: the first TEXCOORD attribute; the others are not decoded yet.
+  Corners aux;
+  bool own_index = false;
+  for (size_t i = 0; i < h.attributes.size(); ++i) {
+    const MeshAttributeHeader& a = h.attributes[i];
+    if (a.mesh_attribute_type == MEB_ATTR_COLOR) continue;
+    if (a.mesh_attribute_type != MEB_ATTR_TEXCOORD || !uv_.empty())
+      return failure(
+          fmt::format("attribute {} (type {}) is not decoded yet", i, a.mesh_attribute_type));
+    const MeshAttributePayload& ap = coding_.attributes[i];
+    const AttributeSymbols& as = s_.attributes[i];
+    if (a.encoding.mesh_attribute_per_face_flag || a.encoding.mesh_attribute_reference_index_plus1)
+      return failure("per-face or referenced texture coordinates are not decoded");
+    own_index = a.encoding.mesh_attribute_separate_index_flag;
+    const uint64_t values = uint64_t{ap.mesh_attribute_fine_residuals_count} +
+                            ap.mesh_attribute_coarse_residuals_count +
+                            ap.mesh_attribute_start_count;
+    const uint64_t count = own_index ? values : (values ? uint64_t(nv_) : 0);
+    if (count > (uint64_t{1} << 26)) return failure("more texture coordinates than decoded here");
+    uv_.assign(count, Vec2{0, 0});
+    uv_fine_ = {&as.fine, 2};
+    uv_coarse_ = {&as.coarse, 2};
+    uv_start_ = {&ap.mesh_attribute_start, 2};
+    orientations_ = {&as.stretch_orientations, 1};
+    seams_ = {&as.seams, 1};
+    mv_.assign(std::max(size_t(nv_), uv_.size()), -1);
+    if (!own_index) {
+      for (int c : order) decode_texcoord(c, ct_.V, nullptr);
+    } else {
+      std::vector<int> aux_starts;
+      texcoord_connectivity(aux, aux_starts);
+      for (int32_t x : aux.V)
+        if (x < 0 || size_t(x) >= uv_.size())
+          return failure("the texture coordinate index table names more values than coded");
+      if (degree) {
+        for (int c : degree_traversal(aux, int(uv_.size()), nt_, aux_starts))
+          decode_texcoord(c, aux.V, &aux);
+      } else {
+        for (size_t k = processed_.size(); k-- > 0;) {
+          const int corner = processed_[k];
+          for (const int cur : {corner, Corners::n(corner), Corners::p(corner)})
+            if (mv_[size_t(aux.v(cur))] <= 0) decode_texcoord(cur, aux.V, &aux);
+        }
+      }
+    }
+    if (uv_fine_.overrun || uv_coarse_.overrun || uv_start_.overrun)
+      return failure("the texture coordinate residuals end before the values");
+  }
+
+  // The output order: with mesh_reindex_output 1, vertices in prediction-degree order (texture
+  // coordinates with their own index keep theirs).
+  if (h.mesh_reindex_output == 1) {
+    if (!degree) visited = degree_traversal(ct_, nv_, nt_, starts_);
+    std::vector<int32_t> index(size_t(nv_), 0);
+    std::vector<Vec3> g(size_t(nv_), Vec3{0, 0, 0});
+    std::vector<Vec2> uv(own_index ? 0 : uv_.size(), Vec2{0, 0});
+    for (size_t i = 0; i < visited.size(); ++i) {
+      const int v = ct_.v(visited[i]);
+      index[size_t(v)] = static_cast<int32_t>(i);
+      g[i] = g_[size_t(v)];
+      if (!own_index && !uv_.empty()) uv[i] = uv_[size_t(v)];
+    }
+    g_.swap(g);
+    if (!own_index) uv_.swap(uv);
+    for (int32_t& v : ct_.V) v = index[size_t(v)];
+  }
+  // With deduplication the model renumbers by first use in the triangles.
+  if (h.mesh_deduplicate_method != 0) {
+    auto renumber = [](std::vector<int32_t>& corners, auto& values) {
+      std::vector<int32_t> to(values.size(), -1);
+      std::decay_t<decltype(values)> kept;
+      for (int32_t& c : corners) {
+        if (to[size_t(c)] < 0) {
+          to[size_t(c)] = static_cast<int32_t>(kept.size());
+          kept.push_back(values[size_t(c)]);
+        }
+        c = to[size_t(c)];
+      }
+      values.swap(kept);
+    };
+    renumber(ct_.V, g_);
+    if (own_index) renumber(aux.V, uv_);
+  }
+
+  out = Mesh{};
+  out.positions.reserve(g_.size());
+  for (const Vec3& v : g_) out.positions.push_back({double(v[0]), double(v[1]), double(v[2])});
+  for (int t = 0; t < nt_; ++t)
+    out.triangles.push_back(
+        {ct_.V[size_t(3 * t)], ct_.V[size_t(3 * t + 1)], ct_.V[size_t(3 * t + 2)]});
+  if (!uv_.empty()) {
+    for (const Vec2& v : uv_) out.texcoords.push_back({double(v[0]), double(v[1])});
+    const std::vector<int32_t>& tv = own_index ? aux.V : ct_.V;
+    for (int t = 0; t < nt_; ++t)
+      out.texcoord_triangles.push_back(
+          {tv[size_t(3 * t)], tv[size_t(3 * t + 1)], tv[size_t(3 * t + 2)]});
+  }
+  return {};
+}
+
+}  // namespace
+
+Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out) {
+  Decoder d(coding, symbols);
+  return d.run(out);
+}
+
+}  // namespace v3c::decoder::edgebreaker
