@@ -45,8 +45,8 @@ DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt and ..._tile_log.txt, line for li
 (compare them with diff -w), <stem> the input's name without its extension.
 
 --base-mesh decodes the base-mesh sub-bitstreams (MPEG Edgebreaker, Draco and SKIP submeshes;
-motion-coded submeshes, reverse unification and material ids are not decoded yet, and each
-submesh that is not is reported) and writes what the reference decoder logs of them:
+motion-coded submeshes and Edgebreaker normals and generic attributes are not decoded yet, and
+each submesh that is not is reported) and writes what the reference decoder logs of them:
 DIR/<stem>_GOF_0_conformance_dec_basemesh_log.txt.
 
 Options:

@@ -94,12 +94,11 @@ TEST(BaseMeshDecoding, DracoSubmeshesEqualTheReferenceLog) {
   }
 }
 
-// What is not decoded yet, by stream (MANIFEST): motion-coded P submeshes, reverse unification
-// (lossless), material ids.
+// What is not decoded yet, by stream (MANIFEST): motion-coded P submeshes.
 const std::map<std::string, std::string> kNotYet = {
-    {"s3_ld_inter_gvd", "motion-coded"}, {"s4_ai_lossless", "reverse unification"},
-    {"s5_ld_inter_acd", "motion-coded"}, {"s11_ra_inter_gvd", "motion-coded"},
-    {"s17_ai_projection_uv", "type 3"},
+    {"s3_ld_inter_gvd", "motion-coded"},
+    {"s5_ld_inter_acd", "motion-coded"},
+    {"s11_ra_inter_gvd", "motion-coded"},
 };
 
 TEST(BaseMeshDecoding, EveryStreamsLogEqualsTheReferenceAsFarAsItDecodes) {
@@ -133,7 +132,7 @@ TEST(BaseMeshDecoding, EveryStreamsLogEqualsTheReferenceAsFarAsItDecodes) {
       EXPECT_NE(diag.find(not_yet->second), std::string::npos) << diag;
   }
   EXPECT_EQ(streams, 20u);  // MANIFEST: s1..s20
-  EXPECT_EQ(equal, 15u);
+  EXPECT_EQ(equal, 17u);
 }
 
 // Every base-mesh frame of every stream is decoded or says why not, never silently dropped.

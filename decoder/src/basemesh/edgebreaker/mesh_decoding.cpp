@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <vector>
 
 #include "integer_sqrt.hpp"
@@ -150,7 +151,17 @@ class Decoder {
   void texcoord_connectivity(Corners& aux, std::vector<int>& starts);
   void decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux);
   void predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux, Vec2& acc);
+  Status decode_material_ids(const AttributeSymbols& a, std::vector<int32_t>& ids) const;
+  Status reverse_unification(std::vector<int32_t>& triangles, const std::vector<int32_t>& uv);
   bool vertex_ok(int v) const { return v >= 0 && v < nv_; }
+  // Decoded values are kept within 20 bits (signed), so that the prediction's products fit in 64
+  // bits; a value beyond ends the decoding (out_of_range_).
+  template <class V>
+  void check_range(const V& value) {
+    for (int64_t x : value)
+      if (x <= -kMaxValue || x >= kMaxValue) out_of_range_ = true;
+  }
+  static constexpr int64_t kMaxValue = int64_t{1} << 20;
 
   const MeshCoding& coding_;
   const Symbols& s_;
@@ -169,6 +180,7 @@ class Decoder {
   Cursor<uint32_t> uv_start_{};
   Cursor<uint8_t> orientations_{}, seams_{};
   bool broken_ = false;  // an index out of its table: the stream is corrupt
+  bool out_of_range_ = false;
 };
 
 Status Decoder::connectivity() {
@@ -224,7 +236,8 @@ Status Decoder::connectivity() {
   int components = components_;
   while (components > 0 && !broken_) {
     int c = -1;
-    while (t >= 0 && (components > nb_ || t >= fc_[size_t(components - 1)])) {
+    // (The model reads FC[-1] here when a P triangle ends the last component before triangle 0.)
+    while (t >= 0 && (components > nb_ || (components > 0 && t >= fc_[size_t(components - 1)]))) {
       const int c0 = 3 * t;
       bool p_triangle = false;
       switch (symbols_[size_t(t)]) {
@@ -331,7 +344,7 @@ Vec3 residual3(const int32_t* r) { return {r ? r[0] : 0, r ? r[1] : 0, r ? r[2] 
 
 void Decoder::decode_position(int c) {
   const int v = ct_.v(c);
-  if (!vertex_ok(v) || mv_[size_t(v)] > 0) return;
+  if (out_of_range_ || !vertex_ok(v) || mv_[size_t(v)] > 0) return;
   auto marked = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
   std::array<Vec3, 4> para{}, trap{};
   int count = 0, count_trap = 0;
@@ -472,6 +485,21 @@ void Decoder::texcoord_connectivity(Corners& aux, std::vector<int>& starts) {
   }
 }
 
+// Whether |a| < |b|: exactly in 64 bits where the squares fit (every stream a coder makes), else
+// in long double (only a corrupt stream gets there).
+bool shorter(const Vec2& a, const Vec2& b) {
+  constexpr int64_t kExact = int64_t{1} << 30;
+  auto small = [&](const Vec2& v) {
+    return v[0] > -kExact && v[0] < kExact && v[1] > -kExact && v[1] < kExact;
+  };
+  if (small(a) && small(b)) return a[0] * a[0] + a[1] * a[1] < b[0] * b[0] + b[1] * b[1];
+  auto norm = [](const Vec2& v) {
+    const auto x = static_cast<long double>(v[0]), y = static_cast<long double>(v[1]);
+    return x * x + y * y;
+  };
+  return norm(a) < norm(b);
+}
+
 // One min-stretch prediction of the texture coordinate of corner c, in 1/256 (its triangle's
 // other two corners decoded): the projection of c onto the opposite edge carried into the
 // texture plane, and the perpendicular offset, on the side away from the opposite corner's
@@ -516,7 +544,7 @@ void Decoder::predict_texcoord(int c, const std::vector<int32_t>& tc, const Corn
   if (use_opposite) {
     const Vec2 e0{(uv_o[0] << kFrac) - cand0[0], (uv_o[1] << kFrac) - cand0[1]};
     const Vec2 e1{(uv_o[0] << kFrac) - cand1[0], (uv_o[1] << kFrac) - cand1[1]};
-    chosen = e0[0] * e0[0] + e0[1] * e0[1] < e1[0] * e1[0] + e1[1] * e1[1] ? cand1 : cand0;
+    chosen = shorter(e0, e1) ? cand1 : cand0;
   } else {
     const uint8_t* bit = orientations_.next();
     chosen = bit && *bit ? cand0 : cand1;
@@ -527,7 +555,7 @@ void Decoder::predict_texcoord(int c, const std::vector<int32_t>& tc, const Corn
 
 void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux) {
   const int t = tc[size_t(c)];
-  if (t < 0 || size_t(t) >= uv_.size() || mv_[size_t(t)] > 0) return;
+  if (out_of_range_ || t < 0 || size_t(t) >= uv_.size() || mv_[size_t(t)] > 0) return;
   mv_[size_t(t)] = 1;
   auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
   int a = c;
@@ -560,6 +588,7 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
       const int64_t round = acc[k] >= 0 ? 128 : -128;
       uv_[size_t(t)][k] = ((acc[k] / count + round) >> 8) + (r ? r[k] : 0);
     }
+    check_range(uv_[size_t(t)]);
     return;
   }
   auto usable = [&](int corner) {
@@ -572,10 +601,169 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
   if (from >= 0) {
     const int32_t* r = uv_coarse_.next();
     uv_[size_t(t)] = {uv_[size_t(from)][0] + (r ? r[0] : 0), uv_[size_t(from)][1] + (r ? r[1] : 0)};
+    check_range(uv_[size_t(t)]);
     return;
   }
   const uint32_t* st = uv_start_.next();
   uv_[size_t(t)] = st ? Vec2{st[0], st[1]} : Vec2{0, 0};
+  check_range(uv_[size_t(t)]);
+}
+
+// Material ids, a triangle each in order: the previous triangle's unless flagged different,
+// else the id of the right, left or facing neighbour (the first decoded one found across each
+// edge or around its corners) as flags say, else a value coded as it is.
+Status Decoder::decode_material_ids(const AttributeSymbols& a, std::vector<int32_t>& ids) const {
+  ids.assign(size_t(nt_), -1);
+  std::vector<uint8_t> done(size_t(nt_), 0);
+  Cursor<uint8_t> different{&a.material_not_equal, 1}, right{&a.material_right, 1},
+      left{&a.material_left, 1}, facing{&a.material_facing, 1};
+  Cursor<uint32_t> values{&a.material_values, 1};
+  auto flag = [](Cursor<uint8_t>& c) {
+    const uint8_t* f = c.next();
+    return f && *f;
+  };
+  auto decoded = [&](int tri) { return tri >= 0 && tri < nt_ && done[size_t(tri)]; };
+  int previous_id = -1, previous = -1;
+  for (size_t i = processed_.size(); i-- > 0;) {
+    const int corner = processed_[i];
+    const std::array<int, 3> k = {corner, Corners::n(corner), Corners::p(corner)};
+    const int tri = Corners::t(corner);
+    if (!flag(different)) {
+      ids[size_t(tri)] = previous_id;
+      done[size_t(tri)] = 1;
+      previous = tri;
+      continue;
+    }
+    // By side: 0 right (across k[1]), 1 left (across k[2]), 2 facing (across k[0]).
+    std::array<bool, 3> known{};
+    std::array<int, 3> id{-1, -1, -1};
+    for (int side = 0; side < 3; ++side) {
+      const int across = Corners::t(ct_.o(k[size_t((side + 1) % 3)]));
+      known[size_t(side)] = decoded(across) && across != previous;
+      if (known[size_t(side)]) id[size_t(side)] = ids[size_t(across)];
+    }
+    for (size_t side = 0; side < 3; ++side) {
+      if (known[side]) continue;
+      // k is the corner of the side's edge: right k[1], left k[2], facing k[0].
+      const int kc = k[side], k1 = k[(side + 1) % 3], k2 = k[(side + 2) % 3];
+      int rc = ct_.o(Corners::n(ct_.o(k1)));
+      for (int guard = 0; rc >= 0 && rc != Corners::p(ct_.o(kc)) && !decoded(Corners::t(rc)) &&
+                          guard <= ct_.size();
+           ++guard)
+        rc = ct_.o(Corners::n(rc));
+      if (rc < 0 || !decoded(Corners::t(rc))) {
+        rc = ct_.o(Corners::p(ct_.o(k1)));
+        for (int guard = 0; rc >= 0 && rc != Corners::n(ct_.o(k2)) && !decoded(Corners::t(rc)) &&
+                            guard <= ct_.size();
+             ++guard)
+          rc = ct_.o(Corners::p(rc));
+      }
+      if (rc >= 0 && decoded(Corners::t(rc)) && Corners::t(rc) != previous &&
+          ids[size_t(Corners::t(rc))] >= 0) {
+        known[side] = true;
+        id[side] = ids[size_t(Corners::t(rc))];
+      }
+    }
+    done[size_t(tri)] = 1;
+    int fid = -1;
+    if (known[0] && flag(right)) fid = id[0];
+    if (fid < 0 && known[1] && id[1] != id[0] && flag(left)) fid = id[1];
+    if (fid < 0 && known[2] && id[2] != id[0] && id[2] != id[1] && flag(facing)) fid = id[2];
+    if (fid < 0) {
+      const uint32_t* v = values.next();
+      fid = v ? static_cast<int32_t>(*v) : -1;
+    }
+    ids[size_t(tri)] = previous_id = fid;
+    previous = tri;
+  }
+  if (different.overrun || values.overrun || right.overrun || left.overrun || facing.overrun)
+    return failure("the material id flags or values end before the triangles");
+  return {};
+}
+
+// Reverse unification (mesh_position_reverse_unification_flag): a position used with more than
+// one texture coordinate is split, one copy a coordinate, unless a copy with that coordinate
+// exists; then the difference information adds copies of listed vertices, points the corners of
+// each deleted vertex at the first vertex of its coordinates, sets listed corners, and deletes
+// the listed vertices.
+Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
+                                    const std::vector<int32_t>& uv) {
+  if (uv.empty()) return {};  // the model does nothing without a texture coordinate index
+  std::vector<int32_t> to_uv(g_.size(), -1), to_position(uv_.size(), -1);
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const int32_t pos = triangles[i], u = uv[i];
+    if (to_uv[size_t(pos)] == -1) {
+      to_uv[size_t(pos)] = u;
+      to_position[size_t(u)] = pos;
+    } else if (to_uv[size_t(pos)] != u) {
+      if (to_position[size_t(u)] == -1) {
+        g_.push_back(g_[size_t(pos)]);
+        to_uv.push_back(u);
+        to_position[size_t(u)] = static_cast<int32_t>(to_uv.size() - 1);
+        triangles[i] = to_position[size_t(u)];
+      } else if (g_[size_t(pos)] == g_[size_t(to_position[size_t(u)])]) {
+        triangles[i] = to_position[size_t(u)];
+      }
+    }
+  }
+  const MeshDifferenceInformation& d = coding_.position.difference;
+  auto prefix_sums = [](const std::vector<int32_t>& deltas, uint32_t count) {
+    std::vector<int64_t> out;
+    int64_t sum = 0;
+    for (uint32_t i = 0; i < count && i < deltas.size(); ++i) out.push_back(sum += deltas[i]);
+    return out;
+  };
+  const auto added = prefix_sums(d.mesh_add_point_idx_delta, d.mesh_add_point_count);
+  const auto deleted = prefix_sums(d.mesh_delete_point_idx_delta, d.mesh_delete_point_count);
+  const auto modified_triangles =
+      prefix_sums(d.mesh_modify_triangle_idx_delta, d.mesh_modify_point_count);
+  const auto modified_points =
+      prefix_sums(d.mesh_modify_point_idx_delta, d.mesh_modify_point_count);
+  const auto size = static_cast<int64_t>(g_.size());
+  auto in_range = [](const std::vector<int64_t>& v, int64_t n) {
+    return std::all_of(v.begin(), v.end(), [&](int64_t x) { return x >= 0 && x < n; });
+  };
+  if (!in_range(added, size) || !in_range(deleted, size) ||
+      !in_range(modified_triangles, int64_t(triangles.size() / 3)) ||
+      !in_range(modified_points, size) || d.mesh_modify_idx.size() < modified_points.size())
+    return failure("the difference information names vertices or triangles the mesh has not");
+  // The first vertex of each position, and the triangles of each vertex, before the changes.
+  std::map<Vec3, int32_t> first;
+  for (size_t i = g_.size(); i-- > 0;) first[g_[i]] = static_cast<int32_t>(i);
+  std::vector<std::vector<int32_t>> triangles_of(g_.size());
+  for (size_t i = 0; i < triangles.size(); ++i)
+    triangles_of[size_t(triangles[i])].push_back(static_cast<int32_t>(i / 3));
+  for (int64_t a : added) g_.push_back(g_[size_t(a)]);
+  for (int64_t x : deleted) {
+    const int32_t to = first[g_[size_t(x)]];
+    for (int32_t t : triangles_of[size_t(x)])
+      for (size_t k = 0; k < 3; ++k)
+        if (triangles[3 * size_t(t) + k] == x) triangles[3 * size_t(t) + k] = to;
+  }
+  for (size_t i = 0; i < modified_points.size(); ++i) {
+    if (d.mesh_modify_idx[i] > 2) return failure("mesh_modify_idx names no corner");
+    triangles[3 * size_t(modified_triangles[i]) + d.mesh_modify_idx[i]] =
+        static_cast<int32_t>(modified_points[i]);
+  }
+  if (deleted.empty()) return {};
+  std::vector<int64_t> gone = deleted;
+  std::sort(gone.begin(), gone.end());
+  std::vector<int32_t> to(g_.size(), -1);
+  size_t kept = 0, next = 0;
+  for (size_t i = 0; i < g_.size(); ++i) {
+    if (next < gone.size() && int64_t(i) == gone[next]) {
+      while (next < gone.size() && gone[next] == int64_t(i)) ++next;
+      continue;
+    }
+    to[i] = static_cast<int32_t>(kept);
+    g_[kept++] = g_[i];
+  }
+  g_.resize(kept);
+  for (int32_t& v : triangles) {
+    v = to[size_t(v)];
+    if (v < 0) return failure("reverse unification deletes a vertex a triangle still uses");
+  }
+  return {};
 }
 
 Status Decoder::run(Mesh& out) {
@@ -583,8 +771,6 @@ Status Decoder::run(Mesh& out) {
   const MeshPositionCodingPayload& p = coding_.position;
   if (h.mesh_deduplicate_method != 0 && !s_.position_is_duplicate.empty())
     return failure("signalled duplicate vertices are not decoded yet");
-  if (h.position_encoding.mesh_position_reverse_unification_flag)
-    return failure("reverse unification is not decoded yet");
   nt_ = static_cast<int>(p.mesh_triangle_count);
   nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
@@ -604,16 +790,27 @@ Status Decoder::run(Mesh& out) {
   fine_ = {&s_.position_fine, 3};
   coarse_ = {&s_.position_coarse, 3};
   start_ = {&p.mesh_position_start, 3};
-  for (int c : order) decode_position(c);
+  for (int c : order) {
+    decode_position(c);
+    if (const int v = ct_.v(c); vertex_ok(v)) check_range(g_[size_t(v)]);
+  }
+  if (out_of_range_) return failure("a decoded position beyond 20 bits");
   if (fine_.overrun || coarse_.overrun || start_.overrun)
     return failure("the position residuals end before the vertices");
 
-  // Texture coordinates: the first TEXCOORD attribute; the others are not decoded yet.
+  // Texture coordinates: the first TEXCOORD attribute; material ids; the others are not decoded
+  // yet.
   Corners aux;
+  std::vector<int32_t> face_ids;
   bool own_index = false;
   for (size_t i = 0; i < h.attributes.size(); ++i) {
     const MeshAttributeHeader& a = h.attributes[i];
     if (a.mesh_attribute_type == MEB_ATTR_COLOR) continue;
+    if (a.mesh_attribute_type == MEB_ATTR_MATERIAL_ID && face_ids.empty() &&
+        a.encoding.mesh_attribute_prediction_method == 0) {
+      TRY(decode_material_ids(s_.attributes[i], face_ids));
+      continue;
+    }
     if (a.mesh_attribute_type != MEB_ATTR_TEXCOORD || !uv_.empty())
       return failure(
           fmt::format("attribute {} (type {}) is not decoded yet", i, a.mesh_attribute_type));
@@ -653,6 +850,7 @@ Status Decoder::run(Mesh& out) {
         }
       }
     }
+    if (out_of_range_) return failure("a decoded texture coordinate beyond 20 bits");
     if (uv_fine_.overrun || uv_coarse_.overrun || uv_start_.overrun)
       return failure("the texture coordinate residuals end before the values");
   }
@@ -691,8 +889,11 @@ Status Decoder::run(Mesh& out) {
     renumber(ct_.V, g_);
     if (own_index) renumber(aux.V, uv_);
   }
+  if (h.position_encoding.mesh_position_reverse_unification_flag)
+    TRY(reverse_unification(ct_.V, own_index ? aux.V : std::vector<int32_t>{}));
 
   out = Mesh{};
+  out.face_ids = std::move(face_ids);
   out.positions.reserve(g_.size());
   for (const Vec3& v : g_) out.positions.push_back({double(v[0]), double(v[1]), double(v[2])});
   for (int t = 0; t < nt_; ++t)
