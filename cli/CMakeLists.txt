@@ -2,6 +2,7 @@ add_executable(v3c_cli
   args.cpp
   check_command.cpp
   command_line.cpp
+  conformance_logs.cpp
   decode_atlas.cpp
   decode_base_mesh.cpp
   decode_command.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "conformance_logs.hpp"
 #include "output.hpp"
 #include "v3c/decoder/atlas/atlas_decoder.hpp"
 #include "v3c/decoder/logs/atlas_logs.hpp"
@@ -24,18 +25,6 @@ struct AtlasLogs {
   // By frame index: the model writes its logs in that order.
   std::map<uint64_t, std::pair<std::vector<std::string>, std::vector<std::string>>> frames;
 };
-
-// One log file: its header line, then every frame's lines.
-bool write_log(const fs::path& path, const char* header, const AtlasLogs& logs, bool atlas,
-               const InputFile& input) {
-  Output out;
-  if (out.open(path.string(), false, {&input}) != kOk) return false;
-  fmt::print(out.file(), "{}\n", header);
-  for (const auto& [index, lines] : logs.frames)
-    for (const std::string& line : atlas ? lines.first : lines.second)
-      fmt::print(out.file(), "{}\n", line);
-  return out.commit();
-}
 
 }  // namespace
 
@@ -84,19 +73,19 @@ int write_atlas_logs(const InputFile& input, const fs::path& dir, const std::str
     print_error("the stream has no atlas sub-bitstream");
     return kInvalid;
   }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    print_error("cannot create the directory " + dir.string());
-    return kIo;
-  }
+  if (!make_log_directory(dir)) return kIo;
   for (auto& [id, a] : atlases) {
     a.decoder->flush();
     take(a, vps_of[id]);
-    const std::string name =
-        (id == 0 ? stem : fmt::format("{}_atlas{}", stem, id)) + "_GOF_0_conformance_dec_";
-    if (!write_log(dir / (name + "atlas_log.txt"), "**********ATLAS**********", a, true, input) ||
-        !write_log(dir / (name + "tile_log.txt"), "**********TILE**********", a, false, input))
+    std::vector<std::string> atlas_lines, tile_lines;
+    for (const auto& [index, lines] : a.frames) {
+      atlas_lines.insert(atlas_lines.end(), lines.first.begin(), lines.first.end());
+      tile_lines.insert(tile_lines.end(), lines.second.begin(), lines.second.end());
+    }
+    if (!write_log(conformance_log_path(dir, stem, id, "atlas_log"), "**********ATLAS**********",
+                   atlas_lines, input) ||
+        !write_log(conformance_log_path(dir, stem, id, "tile_log"), "**********TILE**********",
+                   tile_lines, input))
       return kIo;
   }
   return code;

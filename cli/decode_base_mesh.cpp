@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "conformance_logs.hpp"
 #include "output.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
@@ -56,22 +57,11 @@ int write_base_mesh_log(const InputFile& input, const fs::path& dir, const std::
     print_error("the stream has no base-mesh sub-bitstream");
     return kInvalid;
   }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    print_error("cannot create the directory " + dir.string());
-    return kIo;
-  }
-  for (const auto& [id, frames] : atlases) {
-    const fs::path path = dir / ((id == 0 ? stem : fmt::format("{}_atlas{}", stem, id)) +
-                                 "_GOF_0_conformance_dec_basemesh_log.txt");
-    Output out;
-    if (out.open(path.string(), false, {&input}) != kOk) return kIo;
-    fmt::print(out.file(), "{}\n", decoder::kBaseMeshLogHeader);
-    for (const std::string& line : decoder::base_mesh_log_lines(frames))
-      fmt::print(out.file(), "{}\n", line);
-    if (!out.commit()) return kIo;
-  }
+  if (!make_log_directory(dir)) return kIo;
+  for (const auto& [id, frames] : atlases)
+    if (!write_log(conformance_log_path(dir, stem, id, "basemesh_log"), decoder::kBaseMeshLogHeader,
+                   decoder::base_mesh_log_lines(frames), input))
+      return kIo;
   return code;
 }
 

@@ -291,7 +291,10 @@ Status Decoder::connectivity() {
     }
     if (nb_ != 0) {
       --components;
-      if (components < 0) break;
+      if (components < 0 || components >= nb_) {
+        broken_ = true;
+        break;
+      }
       read_boundary(3 * fc_[size_t(components)] + 1, n);
     }
   }
@@ -771,6 +774,12 @@ Status Decoder::run(Mesh& out) {
   const MeshPositionCodingPayload& p = coding_.position;
   if (h.mesh_deduplicate_method != 0 && !s_.position_is_duplicate.empty())
     return failure("signalled duplicate vertices are not decoded yet");
+  if (p.mesh_cc_with_boundary_count > p.mesh_triangle_count)
+    return failure("more components with a boundary than triangles");
+  // Each triangle is a CLERS symbol or the P triangle of a component, which an E ends.
+  if (p.mesh_triangle_count > 2 * uint64_t{s_.clers.size()} + 1)
+    return failure(
+        fmt::format("{} triangles from {} CLERS symbols", p.mesh_triangle_count, s_.clers.size()));
   nt_ = static_cast<int>(p.mesh_triangle_count);
   nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +

@@ -1,0 +1,37 @@
+#include "conformance_logs.hpp"
+
+#include <fmt/format.h>
+
+#include "args.hpp"
+#include "output.hpp"
+
+namespace v3c::cli {
+
+namespace fs = std::filesystem;
+
+fs::path conformance_log_path(const fs::path& dir, const std::string& stem, uint32_t atlas,
+                              const std::string& kind) {
+  return dir / ((atlas == 0 ? stem : fmt::format("{}_atlas{}", stem, atlas)) +
+                "_GOF_0_conformance_dec_" + kind + ".txt");
+}
+
+bool make_log_directory(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    print_error("cannot create the directory " + dir.string());
+    return false;
+  }
+  return true;
+}
+
+bool write_log(const fs::path& path, const char* header, const std::vector<std::string>& lines,
+               const InputFile& input) {
+  Output out;
+  if (out.open(path.string(), false, {&input}) != kOk) return false;
+  fmt::print(out.file(), "{}\n", header);
+  for (const std::string& line : lines) fmt::print(out.file(), "{}\n", line);
+  return out.commit();
+}
+
+}  // namespace v3c::cli
