@@ -44,10 +44,9 @@ each patch inherits) and writes what the V-DMC reference decoder logs of it:
 DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt and ..._tile_log.txt, line for line the model's
 (compare them with diff -w), <stem> the input's name without its extension.
 
---base-mesh decodes the base-mesh sub-bitstreams (MPEG Edgebreaker, Draco and SKIP submeshes;
-motion-coded submeshes and Edgebreaker normals and generic attributes are not decoded yet, and
-each submesh that is not is reported) and writes what the reference decoder logs of them:
-DIR/<stem>_GOF_0_conformance_dec_basemesh_log.txt.
+--base-mesh decodes the base-mesh sub-bitstreams (MPEG Edgebreaker, Draco, SKIP and
+motion-coded submeshes; each submesh that cannot be decoded is reported) and writes what the
+reference decoder logs of them: DIR/<stem>_GOF_0_conformance_dec_basemesh_log.txt.
 
 Options:
   --video                    decode the video sub-bitstreams

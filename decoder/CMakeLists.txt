@@ -24,6 +24,7 @@ add_library(v3c_decoder
   src/basemesh/edgebreaker/integer_sqrt.cpp
   src/basemesh/edgebreaker/mesh_decoding.cpp
   src/basemesh/edgebreaker/symbols.cpp
+  src/basemesh/motion_decoding.cpp
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp

@@ -1,13 +1,12 @@
 // Base-mesh decoding against the reference decoder's base-mesh logs: the log we write from our
-// decoded submeshes equals the model's line for line on every stream whose submeshes all decode
-// (MPEG Edgebreaker and Draco intra submeshes, SKIP submeshes), every submesh we decode elsewhere
-// has the model's MD5, and each base-mesh frame comes out with one decoded entry per submesh
-// layer, a submesh that does not decode carrying its reason and a diagnostic.
+// decoded submeshes (MPEG Edgebreaker and Draco intra, SKIP and motion-coded P submeshes) equals
+// the model's line for line on every V-DMC stream, and each base-mesh frame comes out with one
+// decoded entry per submesh layer, a submesh that does not decode carrying its reason and a
+// diagnostic.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -94,45 +93,18 @@ TEST(BaseMeshDecoding, DracoSubmeshesEqualTheReferenceLog) {
   }
 }
 
-// What is not decoded yet, by stream (MANIFEST): motion-coded P submeshes.
-const std::map<std::string, std::string> kNotYet = {
-    {"s3_ld_inter_gvd", "motion-coded"},
-    {"s5_ld_inter_acd", "motion-coded"},
-    {"s11_ra_inter_gvd", "motion-coded"},
-};
-
-TEST(BaseMeshDecoding, EveryStreamsLogEqualsTheReferenceAsFarAsItDecodes) {
+TEST(BaseMeshDecoding, EveryStreamsLogEqualsTheReference) {
   V3C_REQUIRE_STREAMS();
-  size_t streams = 0, equal = 0;
+  size_t streams = 0;
   for (const fs::path& path : test::all_v3c_streams()) {
     if (path.extension() != ".vdmc") continue;
     ++streams;
-    const std::string name = path.stem().string();
-    SCOPED_TRACE(name);
+    SCOPED_TRACE(path.stem().string());
     const Decoded d = decode(path);
-    const std::vector<std::string> ours = our_lines(d);
-    const std::vector<std::string> theirs =
-        reference_lines(test::conformance_log(path, "basemesh_log"));
-    const auto not_yet = kNotYet.find(name);
-    if (not_yet == kNotYet.end()) {
-      EXPECT_EQ(ours, theirs);
-      EXPECT_TRUE(d.diagnostics.empty()) << d.diagnostics.front();
-      equal += ours == theirs;
-      continue;
-    }
-    // The submeshes decoded have the model's lines; the others fail for the reason listed.
-    ASSERT_EQ(ours.size(), theirs.size());
-    for (size_t i = 0; i < ours.size(); ++i) {
-      if (ours[i].find("NumVertices=0,") == std::string::npos) {
-        EXPECT_EQ(ours[i], theirs[i]);
-      }
-    }
-    ASSERT_FALSE(d.diagnostics.empty());
-    for (const std::string& diag : d.diagnostics)
-      EXPECT_NE(diag.find(not_yet->second), std::string::npos) << diag;
+    EXPECT_EQ(our_lines(d), reference_lines(test::conformance_log(path, "basemesh_log")));
+    EXPECT_TRUE(d.diagnostics.empty()) << d.diagnostics.front();
   }
   EXPECT_EQ(streams, 20u);  // MANIFEST: s1..s20
-  EXPECT_EQ(equal, 17u);
 }
 
 // Every base-mesh frame of every stream is decoded or says why not, never silently dropped.

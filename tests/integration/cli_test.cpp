@@ -357,13 +357,13 @@ TEST_F(Cli, DecodeAtlasWritesTheReferenceDecodersAtlasLogs) {
 }
 
 // decode --base-mesh: the base-mesh log is the reference decoder's, spaces aside, on the Draco
-// stream and on an MPEG Edgebreaker one. On a stream whose submeshes it cannot decode yet (s3's
-// motion-coded ones) it says which and why, exits 3, and still writes the log with those slots
-// empty, as the model logs an undecoded slot.
+// stream, an MPEG Edgebreaker one with SKIP submeshes and one with motion-coded submeshes. On a
+// stream whose base mesh is corrupt (a fuzzing regression) it names the submesh and why, exits
+// 3, and still writes the log with that slot empty, as the model logs an undecoded slot.
 TEST_F(Cli, DecodeBaseMeshWritesTheReferenceDecodersBaseMeshLog) {
   V3C_REQUIRE_STREAMS();
   const fs::path out = dir_ / "logs";
-  for (const char* name : {"s7_ai_draco_basemesh", "s19_ld_skip"}) {
+  for (const char* name : {"s7_ai_draco_basemesh", "s19_ld_skip", "s3_ld_inter_gvd"}) {
     const fs::path stream = test::streams_dir() / "vdmc" / name / (std::string(name) + ".vdmc");
     const test::RunResult r = run("decode " + stream.string() + " --base-mesh -o " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
@@ -373,13 +373,15 @@ TEST_F(Cli, DecodeBaseMeshWritesTheReferenceDecodersBaseMeshLog) {
               without_whitespace(test::slurp(test::conformance_log(stream, "basemesh_log"))))
         << name;
   }
-  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
-  const test::RunResult partial = run("decode " + s3.string() + " --base-mesh -o " + out.string());
-  EXPECT_EQ(partial.code, 3);
-  EXPECT_NE(partial.err.find("base-mesh frame 1 (order count 1), submesh 0: motion-coded"),
+  const fs::path corrupt = fs::path(V3C_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "frames" /
+                           "edgebreaker-p-triangle-ends-last-component";
+  const test::RunResult bad = run("decode " + corrupt.string() + " --base-mesh -o " + out.string());
+  EXPECT_EQ(bad.code, 3);
+  EXPECT_NE(bad.err.find("base-mesh frame 0 (order count 0), submesh 0: MPEG Edgebreaker:"),
             std::string::npos)
-      << partial.err;
-  EXPECT_TRUE(fs::exists(out / "s3_ld_inter_gvd_GOF_0_conformance_dec_basemesh_log.txt"));
+      << bad.err;
+  EXPECT_TRUE(
+      fs::exists(out / (corrupt.filename().string() + "_GOF_0_conformance_dec_basemesh_log.txt")));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "draco_mesh.hpp"
+#include "motion_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/syntax/bit_writer.hpp"
@@ -109,6 +110,36 @@ std::vector<int64_t> reference_orders(const BaseMeshSubmeshHeader& h,
 
 }  // namespace
 
+Status BaseMeshDecoder::decode_inter(const BaseMeshSubmeshLayer& layer,
+                                     const BaseMeshSequenceParameterSet& sps, int64_t order,
+                                     DecodedSubmesh& s) const {
+  const auto refs = reference_orders(layer.header, sps, order);
+  const uint32_t index = layer.inter.bmsdu_reference_frame_index;
+  if (index >= refs.size())
+    return failure(fmt::format("bmsdu_reference_frame_index {} is past its {} reference frames",
+                               index, refs.size()));
+  const DecodedSubmesh* ref = reference(refs[index], s.submesh_index);
+  if (!ref)
+    return failure(fmt::format(
+        "its reference frame (order count {}) has not been decoded before it", refs[index]));
+  if (!ref->mesh || !ref->motion)
+    return failure(
+        fmt::format("the submesh of its reference frame (order count {}) could not be "
+                    "decoded",
+                    refs[index]));
+  std::vector<uint8_t> payload;
+  if (sps.bmsps_motion_codec_specific_parameters_present_flag)
+    payload = sps.bmsps_motion_codec_prefix_data;
+  const auto bytes = layer.inter.bmsdu_motion_payload.view();
+  payload.insert(payload.end(), bytes.begin(), bytes.end());
+  auto mesh = std::make_shared<Mesh>();
+  TRY(decode_motion(payload, *ref->mesh, *ref->motion, sps.bmsps_geometry_3d_bit_depth_minus1 + 1u,
+                    *mesh));
+  s.mesh = std::move(mesh);
+  s.motion = ref->motion;
+  return {};
+}
+
 const DecodedSubmesh* BaseMeshDecoder::reference(int64_t order, uint32_t index) const {
   for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
     if ((*it)->order != order) continue;
@@ -143,8 +174,15 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
         st = failure(fmt::format("smh_id {} is not a submesh of its BMFPS", l.id));
       } else if (l.type == I_BASEMESH) {
         auto mesh = std::make_shared<Mesh>();
-        st = decode_intra(*layer, *l.base_mesh.sps, *mesh);
-        if (st.ok()) s.mesh = std::move(mesh);
+        const BaseMeshSequenceParameterSet& sps = *l.base_mesh.sps;
+        st = decode_intra(*layer, sps, *mesh);
+        if (st.ok()) {
+          const bool derivation = !(sps.ptl.bmptl_toolset_constraints_present_flag &&
+                                    sps.ptl.bmptc.bmptc_motion_vector_derivation_disable_flag);
+          s.motion = std::make_shared<MotionTables>(motion_tables(
+              *mesh, sps.bmsps_inter_mesh_max_num_neighbours_minus1 + 1u, derivation));
+          s.mesh = std::move(mesh);
+        }
       } else if (l.type == SKIP_BASEMESH) {
         const auto refs = reference_orders(layer->header, *l.base_mesh.sps, frame.order);
         const DecodedSubmesh* ref = refs.empty() ? nullptr : reference(refs[0], s.submesh_index);
@@ -160,9 +198,10 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
                                   refs[0]));
         } else {
           s.mesh = ref->mesh;  // the same mesh, shared
+          s.motion = ref->motion;
         }
       } else if (l.type == P_BASEMESH) {
-        st = failure("motion-coded (P) submeshes are not decoded yet");
+        st = decode_inter(*layer, *l.base_mesh.sps, frame.order, s);
       } else {
         st = failure(fmt::format("smh_type {} is reserved", l.type));
       }

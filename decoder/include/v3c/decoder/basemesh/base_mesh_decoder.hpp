@@ -1,10 +1,10 @@
 // Base-mesh decoding (ISO/IEC 23090-29, the base-mesh decoding process): each submesh layer of a
 // base-mesh frame decoded to the mesh the reference decoder holds when it logs it, frames given
 // in decoding order. An intra submesh is decoded by its static-mesh codec (Draco through
-// libdraco; MPEG Edgebreaker: not yet), its positions rescaled from the codec's bit depth to the
+// libdraco; MPEG Edgebreaker), its positions rescaled from the codec's bit depth to the
 // BMSPS geometry bit depth and its texture coordinates by the BMSPS texture-coordinate bit depth
-// (into [0, 1]); a SKIP submesh is the submesh of its first reference frame; a P submesh (motion)
-// is not decoded yet.
+// (into [0, 1]); a SKIP submesh is the submesh of its first reference frame; a P submesh is its
+// reference frame's moved by its motion vectors.
 #pragma once
 
 #include <cstdint>
@@ -29,6 +29,9 @@ class BaseMeshDecoder {
                               std::shared_ptr<const DecodedBaseMeshFrame>& out);
 
  private:
+  [[nodiscard]] Status decode_inter(const BaseMeshSubmeshLayer& layer,
+                                    const BaseMeshSequenceParameterSet& sps, int64_t order,
+                                    DecodedSubmesh& s) const;
   // The submesh `index` of the most recent kept frame of order count `order`, or nullptr.
   const DecodedSubmesh* reference(int64_t order, uint32_t index) const;
   std::deque<std::shared_ptr<const DecodedBaseMeshFrame>> kept_;
