@@ -64,7 +64,7 @@ Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequencePar
     const unsigned qp = coding.header.position_encoding.mesh_position_bit_depth_minus1 + 1u;
     const unsigned bd = sps.bmsps_geometry_3d_bit_depth_minus1 + 1u;
     if (qp != bd) {
-      const double scale = ((1u << qp) - 1.0) / ((1u << bd) - 1.0);
+      const double scale = double((uint64_t{1} << qp) - 1) / double((uint64_t{1} << bd) - 1);
       const double inverse = 1.0 / scale;
       for (auto& p : mesh.positions)
         for (double& x : p) x = x * inverse;
