@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/assemble.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
@@ -21,28 +22,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Decoded {
-  std::vector<AssembledFrame> frames;
-  std::vector<std::string> diagnostics;
-};
+using Decoded = test::Assembled;
 
 Decoded decode(const fs::path& path) {
-  std::unique_ptr<Stream> stream;
-  EXPECT_TRUE(Stream::open(path.string(), ParseOptions{Depth::full}, stream).ok());
   FrameAssembler::Options options;
   options.decode_base_mesh = true;
-  FrameAssembler assembler(options);
-  Decoded out;
-  Status st;
-  for (UnitRef u; stream && stream->next(u, st);) {
-    assembler.add(u, stream->vps_of(u->unit.header));
-    while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
-  }
-  EXPECT_TRUE(st.ok()) << st.describe();
-  assembler.finish();
-  while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
-  out.diagnostics = assembler.diagnostics();
-  return out;
+  return test::assemble(path, options);
 }
 
 std::string without_spaces(std::string s) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "support/assemble.hpp"
 #include "support/picture_log.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
@@ -24,30 +25,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Assembled {
-  std::vector<AssembledFrame> frames;
-  std::vector<std::string> diagnostics;
-};
+using test::Assembled;
 
 // The stream's units through the assembler, each fed `times(unit)` times (0 drops it).
 Assembled assemble(const fs::path& path,
                    const std::function<int(const SampleStreamV3cUnit&)>& times = {}) {
-  std::unique_ptr<Stream> stream;
-  EXPECT_TRUE(Stream::open(path.string(), ParseOptions{Depth::full}, stream).ok());
-  FrameAssembler assembler;
-  Assembled out;
-  Status st;
-  for (UnitRef unit; stream && stream->next(unit, st);) {
-    EXPECT_TRUE(unit->payload_status.ok()) << unit->payload_status.describe();
-    const V3cParameterSet* vps = stream->vps_of(unit->unit.header);
-    for (int i = times ? times(*unit) : 1; i > 0; --i) assembler.add(unit, vps);
-    while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
-  }
-  EXPECT_TRUE(st.ok()) << st.describe();
-  assembler.finish();
-  while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
-  out.diagnostics = assembler.diagnostics();
-  return out;
+  return test::assemble(path, {}, times);
 }
 
 // Every match of `re` in the log, line by line: its groups as numbers.
