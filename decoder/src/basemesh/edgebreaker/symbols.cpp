@@ -67,9 +67,9 @@ constexpr Residual kOctahedralSecond{7, 1, 1, 1, 1, 0, 0};
 // Escape prefixes longer than this cannot be a 32-bit value.
 constexpr unsigned kMaxPrefix = 30;
 
-class Reader {
+class SymbolReader {
  public:
-  Reader(uint64_t max_values) : max_values_(max_values) {}
+  explicit SymbolReader(uint64_t max_values) : max_values_(max_values) {}
 
   void start(std::span<const uint8_t> packet, bool reset) {
     ad_.start(packet);
@@ -256,7 +256,7 @@ Status duplicate_flags(uint32_t method, uint32_t count, const std::vector<uint32
   return {};
 }
 
-Status attribute(Reader& r, const MeshCodingHeader& header, const MeshAttributeHeader& a,
+Status attribute(SymbolReader& r, const MeshCodingHeader& header, const MeshAttributeHeader& a,
                  const MeshAttributePayload& p, AttributeSymbols& out) {
   const MeshAttributesEncodingParameters& e = a.encoding;
   const bool separate = e.mesh_attribute_separate_index_flag;
@@ -334,7 +334,7 @@ Status decode_symbols(const MeshCoding& coding, uint64_t max_values, Symbols& ou
   const MeshPositionCodingPayload& p = coding.position;
   if (coding.attributes.size() != h.attributes.size())
     return failure("the attribute payloads do not match the header's attributes");
-  Reader r(max_values);
+  SymbolReader r(max_values);
   r.start(p.mesh_geo_entropy_packet.view(), true);
   TRY(r.handles(p.mesh_handles_count, out.handles));
   TRY(r.clers(p.mesh_clers_count, out.clers));
