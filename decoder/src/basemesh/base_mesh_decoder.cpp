@@ -110,23 +110,31 @@ std::vector<int64_t> reference_orders(const BaseMeshSubmeshHeader& h,
 
 }  // namespace
 
+Status BaseMeshDecoder::reference_submesh(const BaseMeshSubmeshLayer& layer,
+                                          const BaseMeshSequenceParameterSet& sps, int64_t order,
+                                          uint32_t entry, uint32_t index,
+                                          const DecodedSubmesh*& out) const {
+  const auto refs = reference_orders(layer.header, sps, order);
+  if (refs.empty()) return failure("the submesh has no reference frame");
+  if (entry >= refs.size())
+    return failure(fmt::format("bmsdu_reference_frame_index {} is past its {} reference frames",
+                               entry, refs.size()));
+  out = reference(refs[entry], index);
+  if (!out)
+    return failure(fmt::format(
+        "its reference frame (order count {}) has not been decoded before it", refs[entry]));
+  if (!out->mesh || !out->motion)
+    return failure(fmt::format(
+        "the submesh of its reference frame (order count {}) could not be decoded", refs[entry]));
+  return {};
+}
+
 Status BaseMeshDecoder::decode_inter(const BaseMeshSubmeshLayer& layer,
                                      const BaseMeshSequenceParameterSet& sps, int64_t order,
                                      DecodedSubmesh& s) const {
-  const auto refs = reference_orders(layer.header, sps, order);
-  const uint32_t index = layer.inter.bmsdu_reference_frame_index;
-  if (index >= refs.size())
-    return failure(fmt::format("bmsdu_reference_frame_index {} is past its {} reference frames",
-                               index, refs.size()));
-  const DecodedSubmesh* ref = reference(refs[index], s.submesh_index);
-  if (!ref)
-    return failure(fmt::format(
-        "its reference frame (order count {}) has not been decoded before it", refs[index]));
-  if (!ref->mesh || !ref->motion)
-    return failure(
-        fmt::format("the submesh of its reference frame (order count {}) could not be "
-                    "decoded",
-                    refs[index]));
+  const DecodedSubmesh* ref = nullptr;
+  TRY(reference_submesh(layer, sps, order, layer.inter.bmsdu_reference_frame_index, s.submesh_index,
+                        ref));
   std::vector<uint8_t> payload;
   if (sps.bmsps_motion_codec_specific_parameters_present_flag)
     payload = sps.bmsps_motion_codec_prefix_data;
@@ -184,19 +192,9 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
           s.mesh = std::move(mesh);
         }
       } else if (l.type == SKIP_BASEMESH) {
-        const auto refs = reference_orders(layer->header, *l.base_mesh.sps, frame.order);
-        const DecodedSubmesh* ref = refs.empty() ? nullptr : reference(refs[0], s.submesh_index);
-        if (!ref) {
-          st = failure(refs.empty() ? std::string("the SKIP submesh has no reference frame")
-                                    : fmt::format("its reference frame (order count {}) has not "
-                                                  "been decoded before it",
-                                                  refs[0]));
-        } else if (!ref->mesh) {
-          st =
-              failure(fmt::format("the submesh of its reference frame (order count {}) could not "
-                                  "be decoded",
-                                  refs[0]));
-        } else {
+        const DecodedSubmesh* ref = nullptr;
+        st = reference_submesh(*layer, *l.base_mesh.sps, frame.order, 0, s.submesh_index, ref);
+        if (st.ok()) {
           s.mesh = ref->mesh;  // the same mesh, shared
           s.motion = ref->motion;
         }

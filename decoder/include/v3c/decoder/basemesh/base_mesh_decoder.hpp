@@ -29,6 +29,11 @@ class BaseMeshDecoder {
                               std::shared_ptr<const DecodedBaseMeshFrame>& out);
 
  private:
+  // The submesh `index` of the reference list's entry `entry`, decoded.
+  [[nodiscard]] Status reference_submesh(const BaseMeshSubmeshLayer& layer,
+                                         const BaseMeshSequenceParameterSet& sps, int64_t order,
+                                         uint32_t entry, uint32_t index,
+                                         const DecodedSubmesh*& out) const;
   [[nodiscard]] Status decode_inter(const BaseMeshSubmeshLayer& layer,
                                     const BaseMeshSequenceParameterSet& sps, int64_t order,
                                     DecodedSubmesh& s) const;
