@@ -3,8 +3,7 @@ add_executable(v3c_cli
   check_command.cpp
   command_line.cpp
   conformance_logs.cpp
-  decode_atlas.cpp
-  decode_base_mesh.cpp
+  decode_frames.cpp
   decode_command.cpp
   diff_command.cpp
   json_text.cpp

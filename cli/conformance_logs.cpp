@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
+
 #include "args.hpp"
 #include "output.hpp"
 
@@ -15,7 +17,7 @@ fs::path conformance_log_path(const fs::path& dir, const std::string& stem, uint
                 "_GOF_0_conformance_dec_" + kind + ".txt");
 }
 
-bool make_log_directory(const fs::path& dir) {
+bool make_output_directory(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
@@ -25,12 +27,13 @@ bool make_log_directory(const fs::path& dir) {
   return true;
 }
 
-bool write_log(const fs::path& path, const char* header, const std::vector<std::string>& lines,
-               const InputFile& input) {
+bool write_log(const fs::path& path, const std::string& text, const InputFile& input) {
   Output out;
   if (out.open(path.string(), false, {&input}) != kOk) return false;
-  fmt::print(out.file(), "{}\n", header);
-  for (const std::string& line : lines) fmt::print(out.file(), "{}\n", line);
+  if (std::fwrite(text.data(), 1, text.size(), out.file()) != text.size()) {
+    print_error("cannot write " + path.string());
+    return false;
+  }
   return out.commit();
 }
 

@@ -1,10 +1,9 @@
-// Writing conformance logs under the reference decoder's names (decode --atlas, --base-mesh).
+// Writing conformance logs under the reference decoder's names (decode --conformance-log).
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "v3c/parser/input_file.hpp"
 
@@ -15,12 +14,11 @@ std::filesystem::path conformance_log_path(const std::filesystem::path& dir,
                                            const std::string& stem, uint32_t atlas,
                                            const std::string& kind);
 
-// Creates the directory; false (the error printed) when it cannot.
-bool make_log_directory(const std::filesystem::path& dir);
+// Creates the directory (and its parents); false (the error printed) when it cannot.
+bool make_output_directory(const std::filesystem::path& dir);
 
-// The log: its header line, then its lines; false (the error printed) on an I/O error. Never
-// onto the input, written under a temporary name and renamed into place.
-bool write_log(const std::filesystem::path& path, const char* header,
-               const std::vector<std::string>& lines, const InputFile& input);
+// The log's text; false (the error printed) on an I/O error. Never onto the input, written
+// under a temporary name and renamed into place.
+bool write_log(const std::filesystem::path& path, const std::string& text, const InputFile& input);
 
 }  // namespace v3c::cli

@@ -1,6 +1,6 @@
 // v3c decode --video: the video sub-bitstreams decoded to raw YUV (and attribute video to PNG),
-// with the per-picture plane hashes; --atlas: the atlas decoding process, written as the
-// reference decoder's atlas conformance logs (decode_atlas.cpp).
+// with the per-picture plane hashes; --base-mesh and --conformance-log: frame assembly and the
+// mesh decoders (decode_frames.cpp).
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -13,8 +13,7 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
-#include "decode_atlas.hpp"
-#include "decode_base_mesh.hpp"
+#include "decode_frames.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "png_queue.hpp"
@@ -31,7 +30,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--atlas|--base-mesh -o DIR [options]
+constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--base-mesh -o DIR [options]
+       v3c decode FILE --conformance-log DIR [options]
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
 V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
@@ -39,21 +39,27 @@ its pictures in output order; attribute video also gives one PNG a picture (BT.7
 as the V-DMC test model converts its texture). U is the index of the unit in the file, as in
 v3c parse.
 
---atlas runs the atlas decoding process (reference frames, patch prediction, the parameters
-each patch inherits) and writes what the V-DMC reference decoder logs of it:
-DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt and ..._tile_log.txt, line for line the model's
-(compare them with diff -w), <stem> the input's name without its extension.
-
 --base-mesh decodes the base-mesh sub-bitstreams (MPEG Edgebreaker, Draco, SKIP and
-motion-coded submeshes; each submesh that cannot be decoded is reported) and writes what the
-reference decoder logs of them: DIR/<stem>_GOF_0_conformance_dec_basemesh_log.txt.
+motion-coded submeshes) and writes each frame's submeshes as they leave the decoder:
+DIR/<stem>_basemesh_<frame>_submesh<id>.obj, <stem> the input's name without its extension,
+<frame> the frame's index in output order (4 digits), <id> its smh_id; --format ply writes
+binary PLY with the exact doubles instead. The meshes are the decoder's before the conversion
+to the VPS bit depth: positions at the BMSPS geometry bit depth, texture coordinates in [0, 1].
+Each submesh that cannot be decoded is reported and the others are still written.
+
+--conformance-log DIR runs the atlas decoding process and the base-mesh decoder and writes what
+the V-DMC reference decoder logs of them, under its names, line for line its files (compare
+them with cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt and
+..._basemesh_log.txt (for atlas j > 0, <stem>_atlas<j>_GOF_0_...). It goes with --base-mesh in
+the same pass.
 
 Options:
   --video                    decode the video sub-bitstreams
-  --atlas                    decode the atlas sub-bitstreams to the atlas and tile logs
-  --base-mesh                decode the base-mesh sub-bitstreams to the base-mesh log
-  -o, --output DIR           the directory to write to (required; created when the first
-                             file is written)
+  --base-mesh                decode the base-mesh sub-bitstreams to a mesh file a submesh
+  --format obj|ply           the mesh files of --base-mesh (default obj)
+  --conformance-log DIR      write the reference decoder's conformance logs into DIR
+  -o, --output DIR           the directory to write to (with --video or --base-mesh; created
+                             when the first file is written)
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
                              {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]},
                              ...]}
@@ -64,8 +70,8 @@ Options:
                              written on every core while decoding goes on
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
-Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit failed to decode or exceeded a
-limit (the other units are still decoded).
+Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit, frame or submesh failed to decode
+or exceeded a limit (the others are still decoded).
 )";
 
 const char* type_name(uint8_t t) {
@@ -183,18 +189,30 @@ int decode_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "decode",
        .help = kHelp,
-       .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level"}),
-       .switches = {"--video", "--atlas", "--base-mesh", "--no-png"},
+       .with_value = with_limit_options(
+           {"--output", "--hashes", "--frames", "--png-level", "--format", "--conformance-log"}),
+       .switches = {"--video", "--base-mesh", "--no-png"},
        .inputs = 1,
-       .required = {"--output"},
-       .usage = "one input file and -o DIR"},
+       .required = {},
+       .usage = "one input file and -o DIR or --conformance-log DIR"},
       exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
-  if (!args.has("--video") && !args.has("--atlas") && !args.has("--base-mesh")) {
+  const bool video = args.has("--video"), base_mesh = args.has("--base-mesh");
+  if (!video && !base_mesh && !args.has("--conformance-log")) {
     print_error(
-        "decode needs --video, --atlas or --base-mesh: what to decode (reconstructed meshes are "
-        "not decoded yet)");
+        "decode needs --video, --base-mesh or --conformance-log DIR: what to decode "
+        "(reconstructed meshes are not decoded yet)");
+    return kUsage;
+  }
+  if ((video || base_mesh) && !args.has("--output")) {
+    print_error(std::string(video ? "--video" : "--base-mesh") + " needs -o DIR");
+    return kUsage;
+  }
+  const auto format = format_option(args, {"obj", "ply"});
+  if (!format) return kUsage;
+  if (args.has("--format") && !base_mesh) {
+    print_error("--format chooses the mesh files of --base-mesh");
     return kUsage;
   }
   video::DecodeOptions options;
@@ -207,23 +225,26 @@ int decode_command(const std::vector<std::string>& argv) {
 
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
+  for (const char* name : {"--output", "--conformance-log"}) {
+    const auto path = args.value(name);
+    if (std::error_code ec; path && fs::exists(*path, ec) && !fs::is_directory(*path, ec)) {
+      print_error(*path + " exists and is not a directory");
+      return kIo;
+    }
+  }
+  int frames_code = kOk;
+  if (base_mesh || args.has("--conformance-log")) {
+    FrameOutputs outputs;
+    if (auto dir = args.value("--conformance-log")) outputs.conformance_logs = *dir;
+    if (base_mesh) outputs.base_meshes = *args.value("--output");
+    outputs.ply = *format == "ply";
+    outputs.stem = fs::path(args.positional()[0]).stem().string();
+    outputs.limits = options.limits;
+    frames_code = decode_frames(input, outputs);
+    if (frames_code == kIo) return frames_code;
+  }
+  if (!video) return frames_code;
   OutputDir dir{*args.value("--output")};
-  if (std::error_code ec; fs::exists(dir.path, ec) && !fs::is_directory(dir.path, ec)) {
-    print_error(dir.path.string() + " exists and is not a directory");
-    return kIo;
-  }
-  int atlas_code = kOk;
-  const std::string stem = fs::path(args.positional()[0]).stem().string();
-  if (args.has("--atlas")) {
-    atlas_code = write_atlas_logs(input, dir.path, stem, options.limits);
-    if (atlas_code == kIo) return atlas_code;
-  }
-  if (args.has("--base-mesh")) {
-    const int code = write_base_mesh_log(input, dir.path, stem, options.limits);
-    if (code == kIo) return code;
-    atlas_code = std::max(atlas_code, code);
-  }
-  if (!args.has("--video")) return atlas_code;
   if (auto path = args.value("--hashes")) {
     if (auto same = same_file_as_input(*path, {&input})) {
       print_error(*same);
@@ -325,7 +346,7 @@ int decode_command(const std::vector<std::string>& argv) {
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                failed ? fmt::format(", {} failed", failed) : "");
   if (code != kOk) return code;
-  return failed > 0 ? kInvalid : atlas_code;
+  return failed > 0 ? kInvalid : frames_code;
 }
 
 }  // namespace v3c::cli

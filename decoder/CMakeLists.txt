@@ -28,8 +28,10 @@ add_library(v3c_decoder
   src/frames/frame_assembler.cpp
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp
+  src/logs/conformance_logs.cpp
   src/md5.cpp
   src/mesh/mesh.cpp
+  src/mesh/mesh_files.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp
   src/video/hevc_tool_support.cpp

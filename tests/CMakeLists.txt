@@ -4,13 +4,14 @@ include(GoogleTest)
 # Test support: where the external streams are (one configurable directory, V3C_STREAMS_DIR,
 # overridable at run time by the environment variable of the same name).
 add_library(v3c_test_support STATIC support/streams.cpp support/cli.cpp support/picture_log.cpp
-  support/round_trip.cpp)
+  support/round_trip.cpp support/archive.cpp)
 target_include_directories(v3c_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(v3c_test_support PUBLIC
   V3C_STREAMS_DIR_DEFAULT="${V3C_STREAMS_DIR}"
   V3C_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   V3C_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  V3C_CLI_PATH="$<TARGET_FILE:v3c_cli>")
+  V3C_CLI_PATH="$<TARGET_FILE:v3c_cli>"
+  V3C_CMAKE_COMMAND="${CMAKE_COMMAND}")
 target_link_libraries(v3c_test_support PUBLIC v3c::parser GTest::gtest PRIVATE v3c::warnings)
 
 # v3c_add_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests discovered by CTest.

@@ -10,6 +10,7 @@ v3c_add_test(truncation_test streams truncation_test.cpp)
 # The command line: exit codes and outputs, and that no command loses a user's file.
 v3c_add_test(cli_test streams cli_test.cpp)
 add_dependencies(cli_test v3c_cli)
+target_link_libraries(cli_test PRIVATE v3c::decoder)
 v3c_add_test(data_safety_test streams data_safety_test.cpp)
 add_dependencies(data_safety_test v3c_cli)
 # Verdicts: errors on standard error, --strict, whole-stream checks, bounded reports.
@@ -98,10 +99,14 @@ target_link_libraries(atlas_decoding_test PRIVATE v3c::decoder)
 v3c_add_test(frame_assembly_test streams frame_assembly_test.cpp)
 target_link_libraries(frame_assembly_test PRIVATE v3c::decoder)
 
-# Base-mesh decoding: the base-mesh log we write from our decoded submeshes against the
-# reference decoder's.
+# Base-mesh decoding: the Draco submeshes against the reference decoder's log; every submesh
+# decoded or saying why.
 v3c_add_test(base_mesh_decoding_test streams base_mesh_decoding_test.cpp)
 target_link_libraries(base_mesh_decoding_test PRIVATE v3c::decoder)
+
+# The atlas, tile and base-mesh logs we write, byte for byte the reference decoder's.
+v3c_add_test(conformance_logs_test streams conformance_logs_test.cpp)
+target_link_libraries(conformance_logs_test PRIVATE v3c::decoder)
 
 # MPEG Edgebreaker's entropy layer against the test model's decoder on every payload.
 v3c_add_test(edgebreaker_symbols_test streams edgebreaker_symbols_test.cpp)

@@ -1,8 +1,6 @@
-// Base-mesh decoding against the reference decoder's base-mesh logs: the log we write from our
-// decoded submeshes (MPEG Edgebreaker and Draco intra, SKIP and motion-coded P submeshes) equals
-// the model's line for line on every V-DMC stream, and each base-mesh frame comes out with one
-// decoded entry per submesh layer, a submesh that does not decode carrying its reason and a
-// diagnostic.
+// Base-mesh decoding: the Draco submeshes against the reference decoder's base-mesh log, and on
+// every V-DMC stream one decoded entry per submesh layer, a submesh that does not decode
+// carrying its reason and a diagnostic (conformance_logs_test.cpp compares every stream's log).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -76,20 +74,6 @@ TEST(BaseMeshDecoding, DracoSubmeshesEqualTheReferenceLog) {
       }
     }
   }
-}
-
-TEST(BaseMeshDecoding, EveryStreamsLogEqualsTheReference) {
-  V3C_REQUIRE_STREAMS();
-  size_t streams = 0;
-  for (const fs::path& path : test::all_v3c_streams()) {
-    if (path.extension() != ".vdmc") continue;
-    ++streams;
-    SCOPED_TRACE(path.stem().string());
-    const Decoded d = decode(path);
-    EXPECT_EQ(our_lines(d), reference_lines(test::conformance_log(path, "basemesh_log")));
-    EXPECT_TRUE(d.diagnostics.empty()) << d.diagnostics.front();
-  }
-  EXPECT_EQ(streams, 20u);  // MANIFEST: s1..s20
 }
 
 // Every base-mesh frame of every stream is decoded or says why not, never silently dropped.

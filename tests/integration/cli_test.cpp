@@ -3,15 +3,21 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cstring>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 #include <sstream>
 
+#include "support/archive.hpp"
 #include "support/cli.hpp"
 #include "support/streams.hpp"
+#include "v3c/decoder/md5.hpp"
 
 namespace v3c {
 namespace {
@@ -329,59 +335,203 @@ TEST_F(Cli, RewriteIsByteExactAndOutputFlagWorks) {
   EXPECT_TRUE(Json::accept(slurp(json)));
 }
 
-std::string without_whitespace(std::string s) {
-  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }),
-          s.end());
-  return s;
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
 }
 
-// decode --atlas on an inter-coded stream: the two logs are the reference decoder's, spaces
-// aside (what diff -w compares); without --video or --atlas, decode says what it needs.
-TEST_F(Cli, DecodeAtlasWritesTheReferenceDecodersAtlasLogs) {
+// decode --conformance-log: the atlas, tile and base-mesh logs are the reference decoder's byte
+// for byte, on an inter-coded stream (motion-coded submeshes), the Draco one and one with SKIP
+// submeshes; without anything to decode, decode says what it needs.
+TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
   V3C_REQUIRE_STREAMS();
-  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
   const fs::path out = dir_ / "logs";
-  const test::RunResult r = run("decode " + s3.string() + " --atlas -o " + out.string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* kind : {"atlas_log", "tile_log"}) {
-    const fs::path ours =
-        out / (std::string("s3_ld_inter_gvd_GOF_0_conformance_dec_") + kind + ".txt");
-    const fs::path theirs = test::conformance_log(s3, kind);
-    ASSERT_TRUE(fs::exists(ours)) << ours;
-    EXPECT_EQ(without_whitespace(test::slurp(ours)), without_whitespace(test::slurp(theirs)))
-        << kind;
+  for (const char* name : {"s3_ld_inter_gvd", "s7_ai_draco_basemesh", "s19_ld_skip"}) {
+    const fs::path stream = test::streams_dir() / "vdmc" / name / (std::string(name) + ".vdmc");
+    const test::RunResult r =
+        run("decode " + stream.string() + " --conformance-log " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log"}) {
+      const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_" + kind + ".txt");
+      ASSERT_TRUE(fs::exists(ours)) << ours;
+      EXPECT_EQ(test::slurp(ours), test::slurp(test::conformance_log(stream, kind)))
+          << name << " " << kind;
+    }
   }
+  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
   const test::RunResult none = run("decode " + s3.string() + " -o " + out.string());
   EXPECT_EQ(none.code, 1);
-  EXPECT_NE(none.err.find("--video, --atlas or --base-mesh"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("--video, --base-mesh or --conformance-log"), std::string::npos)
+      << none.err;
+  const test::RunResult no_dir = run("decode " + s3.string() + " --base-mesh");
+  EXPECT_EQ(no_dir.code, 1);
+  EXPECT_NE(no_dir.err.find("--base-mesh needs -o DIR"), std::string::npos) << no_dir.err;
 }
 
-// decode --base-mesh: the base-mesh log is the reference decoder's, spaces aside, on the Draco
-// stream, an MPEG Edgebreaker one with SKIP submeshes and one with motion-coded submeshes. On a
-// stream whose base mesh is corrupt (a fuzzing regression) it names the submesh and why, exits
-// 3, and still writes the log with that slot empty, as the model logs an undecoded slot.
-TEST_F(Cli, DecodeBaseMeshWritesTheReferenceDecodersBaseMeshLog) {
+// A binary PLY as decode --base-mesh --format ply writes it, hashed in the reference decoder's
+// mesh layout (docs/hashes.md) from its vertex, face and texcoord elements, each texture
+// coordinate multiplied by `uv_scale`. The per-corner values must be the indexed ones.
+std::string ply_conformance_md5(const fs::path& path, double uv_scale = 1) {
+  const std::string data = test::slurp(path);
+  const size_t body = data.find("end_header\n");
+  if (body == std::string::npos) return "no header";
+  const std::string header = data.substr(0, body);
+  auto count = [&](const std::string& element) {
+    const size_t at = header.find("element " + element + " ");
+    return at == std::string::npos ? size_t{0} : std::stoul(header.substr(at + element.size() + 9));
+  };
+  const size_t vertices = count("vertex"), faces = count("face"), uvs = count("texcoord");
+  const bool uv = header.find("property list uchar int texcoord_indices") != std::string::npos;
+  size_t at = body + 11;
+  auto take = [&](void* out, size_t bytes) {
+    if (at + bytes > data.size()) return false;
+    std::memcpy(out, data.data() + at, bytes);
+    at += bytes;
+    return true;
+  };
+  std::vector<double> positions(3 * vertices);
+  if (!take(positions.data(), positions.size() * 8)) return "short";
+  std::vector<int32_t> triangles, uv_triangles;
+  std::vector<double> corners;
+  for (size_t f = 0; f < faces; ++f) {
+    uint8_t n = 0;
+    int32_t t[3];
+    if (!take(&n, 1) || n != 3 || !take(t, sizeof t)) return "bad face";
+    triangles.insert(triangles.end(), t, t + 3);
+    if (!uv) continue;
+    double c[6];
+    if (!take(&n, 1) || n != 6 || !take(c, sizeof c)) return "bad corners";
+    corners.insert(corners.end(), c, c + 6);
+    if (!take(&n, 1) || n != 3 || !take(t, sizeof t)) return "bad texcoord indices";
+    uv_triangles.insert(uv_triangles.end(), t, t + 3);
+  }
+  std::vector<double> texcoords(2 * uvs);
+  if (!take(texcoords.data(), texcoords.size() * 8) || at != data.size()) return "bad texcoords";
+  for (size_t i = 0; i < uv_triangles.size(); ++i) {
+    const auto k = static_cast<size_t>(uv_triangles[i]);
+    if (k >= uvs || corners[2 * i] != texcoords[2 * k] ||
+        corners[2 * i + 1] != texcoords[2 * k + 1])
+      return "corner values are not the indexed ones";
+  }
+  for (double& x : texcoords) x *= uv_scale;
+  decoder::Md5 md5;
+  auto add = [&](const auto& v) {
+    md5.add({reinterpret_cast<const uint8_t*>(v.data()), v.size() * sizeof(v[0])});
+  };
+  add(positions);
+  add(triangles);
+  add(texcoords);
+  add(uv_triangles);
+  return md5.hex();
+}
+
+// decode --base-mesh: s4 is lossless (its decoded meshes are its base meshes), so the OBJ of
+// each frame has the positions and faces of the reference decoder's OBJ files, line for line,
+// and as many texture coordinates. Its PLY files have the exact doubles: with the texture
+// coordinates times 4095 (the model's output keeps them in the 12-bit domain, dequantizeUV 0)
+// they hash to the MD5s of the model's mesh-frame log. With --format ply, the submeshes of s6
+// (three a frame) hash to the MD5s of the reference decoder's base-mesh log.
+TEST_F(Cli, DecodeBaseMeshWritesEachSubmeshAsObjOrPly) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s4 = test::streams_dir() / "vdmc" / "s4_ai_lossless" / "s4_ai_lossless.vdmc";
+  const fs::path reference = dir_ / "reference";
+  ASSERT_TRUE(
+      test::extract_archive(s4.parent_path() / "s4_ai_lossless_decoded_obj.tar.xz", reference));
+  const fs::path out = dir_ / "meshes";
+  const test::RunResult r = run("decode " + s4.string() + " --base-mesh -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* frame : {"0000", "0001"}) {
+    SCOPED_TRACE(frame);
+    const auto ours =
+        lines_of(test::slurp(out / fmt::format("s4_ai_lossless_basemesh_{}_submesh0.obj", frame)));
+    auto theirs =
+        lines_of(test::slurp(reference / fmt::format("s4_ai_lossless_{}_dec.obj", frame)));
+    ASSERT_FALSE(theirs.empty());
+    EXPECT_EQ(theirs.front(), fmt::format("mtllib s4_ai_lossless_{}_dec.mtl", frame));
+    theirs.erase(theirs.begin());
+    ASSERT_EQ(ours.size(), theirs.size());
+    size_t texcoords = 0, differing = 0;
+    for (size_t i = 0; i < ours.size(); ++i) {
+      if (ours[i].starts_with("vt ") && theirs[i].starts_with("vt ")) {
+        ++texcoords;
+      } else if (ours[i] != theirs[i] && ++differing <= 5) {
+        ADD_FAILURE() << "line " << i << ": " << ours[i] << " | " << theirs[i];
+      }
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(texcoords, 7353u);  // MANIFEST: s4 frame 0
+  }
+  const fs::path s4_ply = dir_ / "s4_ply";
+  const test::RunResult exact =
+      run("decode " + s4.string() + " --base-mesh --format ply -o " + s4_ply.string());
+  ASSERT_EQ(exact.code, 0) << exact.err;
+  std::vector<std::string> mframe_md5s;
+  for (const std::string& line : lines_of(test::slurp(test::conformance_log(s4, "mframe_log")))) {
+    std::smatch m;
+    if (std::regex_search(line, m, std::regex("MD5checksum = ([0-9a-f]{32})")))
+      mframe_md5s.push_back(m[1]);
+  }
+  ASSERT_EQ(mframe_md5s.size(), 2u);
+  EXPECT_EQ(ply_conformance_md5(s4_ply / "s4_ai_lossless_basemesh_0000_submesh0.ply", 4095),
+            mframe_md5s[0]);
+  EXPECT_EQ(ply_conformance_md5(s4_ply / "s4_ai_lossless_basemesh_0001_submesh0.ply", 4095),
+            mframe_md5s[1]);
+
+  const fs::path s6 =
+      test::streams_dir() / "vdmc" / "s6_ai_3submesh_2tiles" / "s6_ai_3submesh_2tiles.vdmc";
+  const fs::path ply = dir_ / "ply";
+  const test::RunResult p =
+      run("decode " + s6.string() + " --base-mesh --format ply -o " + ply.string());
+  ASSERT_EQ(p.code, 0) << p.err;
+  std::map<std::string, std::multiset<std::string>> logged, ours;  // frame -> MD5s
+  std::string frame;
+  for (const std::string& line : lines_of(test::slurp(test::conformance_log(s6, "basemesh_log")))) {
+    std::smatch m;
+    if (std::regex_search(line, m, std::regex("IdxOutOrderCntVal = (\\d+)")))
+      frame = fmt::format("{:04}", std::stoi(m[1]));
+    else if (std::regex_search(line, m, std::regex("MD5checkSumSubmesh = ([0-9a-f]{32})")))
+      logged[frame].insert(m[1]);
+  }
+  for (const auto& e : fs::directory_iterator(ply)) {
+    std::smatch m;
+    const std::string name = e.path().filename().string();
+    ASSERT_TRUE(std::regex_match(
+        name, m, std::regex("s6_ai_3submesh_2tiles_basemesh_(\\d{4})_submesh\\d\\.ply")))
+        << name;
+    ours[m[1]].insert(ply_conformance_md5(e.path()));
+  }
+  EXPECT_EQ(ours, logged);
+  EXPECT_EQ(logged.size(), 3u);
+  EXPECT_EQ(logged.begin()->second.size(), 3u);
+}
+
+// A corrupt submesh (a fuzzing regression) is an error naming the frame, the submesh and the byte
+// of its NAL unit; decoding exits 3, and the base-mesh log is still written with that slot empty,
+// as the model logs an undecoded slot. A submesh beyond --max-memory is refused the same way.
+TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
   V3C_REQUIRE_STREAMS();
   const fs::path out = dir_ / "logs";
-  for (const char* name : {"s7_ai_draco_basemesh", "s19_ld_skip", "s3_ld_inter_gvd"}) {
-    const fs::path stream = test::streams_dir() / "vdmc" / name / (std::string(name) + ".vdmc");
-    const test::RunResult r = run("decode " + stream.string() + " --base-mesh -o " + out.string());
-    ASSERT_EQ(r.code, 0) << r.err;
-    const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_basemesh_log.txt");
-    ASSERT_TRUE(fs::exists(ours)) << ours;
-    EXPECT_EQ(without_whitespace(test::slurp(ours)),
-              without_whitespace(test::slurp(test::conformance_log(stream, "basemesh_log"))))
-        << name;
-  }
   const fs::path corrupt = fs::path(V3C_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "frames" /
                            "edgebreaker-p-triangle-ends-last-component";
-  const test::RunResult bad = run("decode " + corrupt.string() + " --base-mesh -o " + out.string());
+  const test::RunResult bad =
+      run("decode " + corrupt.string() + " --conformance-log " + out.string());
   EXPECT_EQ(bad.code, 3);
-  EXPECT_NE(bad.err.find("base-mesh frame 0 (order count 0), submesh 0: MPEG Edgebreaker:"),
-            std::string::npos)
+  EXPECT_TRUE(std::regex_search(
+      bad.err, std::regex("base-mesh frame 0 \\(order count 0\\), submesh 0 \\(NAL unit at byte "
+                          "[0-9]+\\): MPEG Edgebreaker:")))
       << bad.err;
   EXPECT_TRUE(
       fs::exists(out / (corrupt.filename().string() + "_GOF_0_conformance_dec_basemesh_log.txt")));
+
+  const fs::path s4 = test::streams_dir() / "vdmc" / "s4_ai_lossless" / "s4_ai_lossless.vdmc";
+  const test::RunResult big =
+      run("decode " + s4.string() + " --base-mesh --max-memory 1M -o " + (dir_ / "big").string());
+  EXPECT_EQ(big.code, 3) << big.err;
+  EXPECT_NE(big.err.find("more than the 1048576 bytes (1M) --max-memory allows"), std::string::npos)
+      << big.err;
+  EXPECT_FALSE(fs::exists(dir_ / "big"));  // nothing decoded, nothing written
 }
 
 }  // namespace

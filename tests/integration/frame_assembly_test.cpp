@@ -249,10 +249,12 @@ TEST(FrameAssembly, FramesWaitingForAMissingComponentAreBounded) {
     EXPECT_TRUE(frames[k].base_mesh) << "frame " << k;
     EXPECT_EQ(pictures_of(frames[k], V3C_AVD, 0, 0), 1u) << "frame " << k;
   }
-  ASSERT_EQ(assembler.diagnostics().size(), 1u) << assembler.diagnostics()[1];
-  EXPECT_EQ(assembler.diagnostics()[0], "atlas 0: " + std::to_string(frames.size()) +
-                                            " frame(s) from frame 0 on have no picture of V3C_GVD "
-                                            "map 0");
+  ASSERT_EQ(assembler.diagnostics().size(), 1u) << assembler.diagnostics()[1].message;
+  EXPECT_EQ(assembler.diagnostics()[0].kind, v3c::decoder::FrameDiagnostic::Kind::assembly);
+  EXPECT_EQ(assembler.diagnostics()[0].message,
+            "atlas 0: " + std::to_string(frames.size()) +
+                " frame(s) from frame 0 on have no picture of V3C_GVD "
+                "map 0");
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ inline Assembled assemble(const std::filesystem::path& path,
   EXPECT_TRUE(st.ok()) << st.describe();
   assembler.finish();
   while (auto f = assembler.pop()) out.frames.push_back(std::move(*f));
-  out.diagnostics = assembler.diagnostics();
+  for (const decoder::FrameDiagnostic& d : assembler.diagnostics())
+    out.diagnostics.push_back(d.message);
   return out;
 }
 

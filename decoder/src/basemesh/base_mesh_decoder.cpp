@@ -43,8 +43,10 @@ Status draco_bitstream(const DracoPayload& payload, uint64_t bytes, std::vector<
   return {};
 }
 
-Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequenceParameterSet& sps,
-                    Mesh& mesh) {
+}  // namespace
+
+Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
+                                     const BaseMeshSequenceParameterSet& sps, Mesh& mesh) const {
   if (sps.bmsps_codec_specific_parameters_present_flag)
     return failure("the BMSPS carries mesh codec prefix data, which is not supported yet");
   const uint64_t codec = sps.bmsps_intra_mesh_codec_id;
@@ -57,7 +59,15 @@ Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequencePar
   } else if (codec == kMeshCodecMpegEdgebreaker) {
     const MeshCoding& coding = layer.intra.payload.meb;
     edgebreaker::Symbols symbols;
-    TRY(edgebreaker::decode_symbols(coding, Limits{}.max_count, symbols));
+    TRY(edgebreaker::decode_symbols(coding, limits_.max_count, symbols));
+    const uint64_t elements = symbols.clers.size() + symbols.position_fine.size() / 3 +
+                              symbols.position_coarse.size() / 3;
+    if (elements > limits_.max_memory / kBytesPerElement)
+      return failure(fmt::format(
+          "its {} triangles and {} vertices need about {} to decode, more than the {} {} allows",
+          symbols.clers.size(), (symbols.position_fine.size() + symbols.position_coarse.size()) / 3,
+          describe_bytes(elements * kBytesPerElement), describe_bytes(limits_.max_memory),
+          kMaxMemoryOption));
     TRY(edgebreaker::decode_mesh(coding, symbols, mesh));
     // From the codec's bit depth to the BMSPS's, where they differ: as the model, a multiply by
     // the reciprocal of the ratio.
@@ -88,6 +98,8 @@ Status decode_intra(const BaseMeshSubmeshLayer& layer, const BaseMeshSequencePar
   }
   return {};
 }
+
+namespace {
 
 // The order counts of the reference frame list of a submesh (equation 26: each short-term entry
 // a delta from the entry before it, long-term entries by their LSBs, resolved against the frames
@@ -205,8 +217,11 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
       }
     }
     if (!st.ok()) {
-      st = failure(fmt::format("base-mesh frame {} (order count {}), submesh {}: {}",
-                               frame.frame_index, frame.order, l.id, st.error().message));
+      const uint64_t byte = l.nal().file_offset;
+      st = Status(Error{fmt::format("base-mesh frame {} (order count {}), submesh {} (NAL unit at "
+                                    "byte {}): {}",
+                                    frame.frame_index, frame.order, l.id, byte, st.error().message),
+                        "", 8 * byte});
       if (first.ok()) first = st;
       s.status = std::move(st);
     }

@@ -65,14 +65,16 @@ struct MeshTrack {
   // The base-mesh track with Options::decode_base_mesh: each frame decoded as it ends, in
   // decoding order, a failure put in `diagnostics`.
   std::unique_ptr<BaseMeshDecoder> decoder;
-  std::vector<std::string>* diagnostics = nullptr;
+  std::vector<FrameDiagnostic>* diagnostics = nullptr;
   std::string where;
 
   void close() {
     if (!current) return;
     if (decoder) {
       const Status st = decoder->decode(*current, current->decoded);
-      if (!st.ok() && diagnostics) diagnostics->push_back(where + ": " + st.error().message);
+      if (!st.ok() && diagnostics)
+        diagnostics->push_back(
+            {FrameDiagnostic::Kind::decoding, where + ": " + st.error().message});
     }
     frames.pending.push_back(std::move(*current));
     current.reset();
@@ -98,10 +100,10 @@ struct VideoTrack {
 }  // namespace
 
 struct FrameAssembler::Atlas {
-  Atlas(uint32_t id, const Options& o, std::vector<std::string>* diagnostics)
+  Atlas(uint32_t id, const Options& o, std::vector<FrameDiagnostic>* diagnostics)
       : atlas_id(id), decoder(id, o.atlas) {
     if (!o.decode_base_mesh) return;
-    base_mesh.decoder = std::make_unique<BaseMeshDecoder>();
+    base_mesh.decoder = std::make_unique<BaseMeshDecoder>(o.limits);
     base_mesh.diagnostics = diagnostics;
     base_mesh.where = fmt::format("atlas {}", id);
   }
@@ -110,7 +112,8 @@ struct FrameAssembler::Atlas {
   Reordered<std::shared_ptr<const DecodedAtlasFrame>> frames;
   MeshTrack base_mesh, displacement;
   std::map<VideoComponent, VideoTrack> videos;
-  bool configured = false;  // the expected components taken from a VPS
+  bool configured = false;                     // the expected components taken from a VPS
+  std::shared_ptr<const V3cParameterSet> vps;  // of its last atlas unit
   uint64_t emitted = 0;
   std::map<std::string, std::pair<uint64_t, uint64_t>> missing;  // what -> (frames, first frame)
 };
@@ -155,9 +158,11 @@ void FrameAssembler::add(UnitRef unit, const V3cParameterSet* vps) {
   }
   const std::string where = fmt::format("atlas {}", a.atlas_id);
   if (type == V3C_AD) {
+    if (vps) a.vps = std::make_shared<const V3cParameterSet>(*vps);
     for (const NalUnit& n : unit->unit.nal_stream.nal_units) {
       const Status s = a.decoder.decode(n);
-      if (!s.ok()) diagnostics_.push_back(where + ": " + s.error().message);
+      if (!s.ok())
+        diagnostics_.push_back({FrameDiagnostic::Kind::decoding, where + ": " + s.error().message});
       while (auto f = a.decoder.pop_frame()) a.frames.pending.push_back(std::move(f));
     }
   } else if (type == V3C_BMD || type == V3C_ADD) {
@@ -215,7 +220,9 @@ void FrameAssembler::add(UnitRef unit, const V3cParameterSet* vps) {
     if (added) v.maps = maps_per_frame(vps, a.atlas_id, type, auxiliary);
     std::vector<video::VideoPicture> pictures;
     const Status s = video::video_pictures(unit->unit.video, pictures, options_.limits);
-    if (!s.ok()) diagnostics_.push_back(where + ", " + describe(c) + ": " + s.error().message);
+    if (!s.ok())
+      diagnostics_.push_back(
+          {FrameDiagnostic::Kind::assembly, where + ", " + describe(c) + ": " + s.error().message});
     std::stable_sort(pictures.begin(), pictures.end(),
                      [](const auto& x, const auto& y) { return x.output_index < y.output_index; });
     for (const video::VideoPicture& p : pictures) {
@@ -246,6 +253,7 @@ void FrameAssembler::release(Atlas& a, bool at_end) {
     AssembledFrame f;
     f.atlas_id = a.atlas_id;
     f.output_index = a.emitted;
+    f.vps = a.vps;
     f.atlas = std::move(a.frames.ready.front());
     a.frames.ready.pop_front();
     for (MeshTrack* t : {&a.base_mesh, &a.displacement}) {
@@ -284,13 +292,15 @@ void FrameAssembler::finish() {
     release(*a, true);
     const std::string where = fmt::format("atlas {}", id);
     for (const auto& [what, n] : a->missing)
-      diagnostics_.push_back(fmt::format("{}: {} frame(s) from frame {} on have no {}", where,
-                                         n.first, n.second, what));
+      diagnostics_.push_back({FrameDiagnostic::Kind::assembly,
+                              fmt::format("{}: {} frame(s) from frame {} on have no {}", where,
+                                          n.first, n.second, what)});
     // What no atlas frame took.
     auto left = [&](size_t n, const std::string& what) {
       if (n)
-        diagnostics_.push_back(fmt::format("{}: {} {} left over after the last of its {} frame(s)",
-                                           where, n, what, a->emitted));
+        diagnostics_.push_back({FrameDiagnostic::Kind::assembly,
+                                fmt::format("{}: {} {} left over after the last of its {} frame(s)",
+                                            where, n, what, a->emitted)});
     };
     left(a->base_mesh.frames.ready.size(), "base-mesh frame(s)");
     left(a->displacement.frames.ready.size(), "displacement frame(s)");

@@ -223,10 +223,11 @@ std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
     for (const MeshPatch& p : t.patches) append_patch_bytes(bytes, p, attribute, *asps, *t.afps);
   }
   lines.push_back(fmt::format(
-      "AtlasFrameOrderCntVal = {}, AtlasID = {: d}, AtlasFrameWidth = {}, AtlasFrameHeight = {}, "
-      "ASPSFrameSize = {}, AttributeCount = {: d}, AttributeFrameWidthMax = {}, "
-      "AttributeFrameHeightMax = {}, AttributeFrameSizeMax = {}, BasemeshAttributeCount = {: d}, "
-      "NumGeometryTilesAtlasFrame = {: d}, NumAttributeTilesAtlasFrameMax = {: d}, "
+      // The model's spacing, to the byte.
+      "AtlasFrameOrderCntVal = {}, AtlasID = {: d}, AtlasFrameWidth =  {}, AtlasFrameHeight = {}, "
+      "ASPSFrameSize = {}, AttributeCount  = {: d}, AttributeFrameWidthMax =  {}, "
+      "AttributeFrameHeightMax = {}, AttributeFrameSizeMax = {}, BasemeshAttributeCount  = {: d}, "
+      "NumGeometryTilesAtlasFrame   = {: d}, NumAttributeTilesAtlasFrameMax   = {: d}, "
       "NumSubmeshes = {: d}, AtlasTotalMeshpatches = {: d}, ATLASMD5 = {}",
       frame.frame_index, int64_t{frame.atlas_id}, asps->asps_frame_width, asps->asps_frame_height,
       uint64_t{asps->asps_frame_width} * asps->asps_frame_height, int64_t{attributes}, width_max,

@@ -7,14 +7,30 @@
 
 namespace v3c::decoder {
 
+BaseMeshLogFrame base_mesh_log_frame(const DecodedBaseMeshFrame& frame) {
+  BaseMeshLogFrame out{frame.order, frame.submesh_count, frame.submesh_ids, {}};
+  for (const DecodedSubmesh& s : frame.submeshes)
+    if (s.mesh)
+      out.submeshes.push_back({s.submesh_index, s.mesh->positions.size(),
+                               !s.mesh->texcoords.empty(), conformance_md5(*s.mesh)});
+  return out;
+}
+
 std::vector<std::string> base_mesh_log_lines(
     const std::vector<std::shared_ptr<const DecodedBaseMeshFrame>>& frames) {
-  std::map<int64_t, const DecodedBaseMeshFrame*> by_order;
+  std::vector<BaseMeshLogFrame> entries;
+  for (const auto& f : frames)
+    if (f) entries.push_back(base_mesh_log_frame(*f));
+  return base_mesh_log_lines(entries);
+}
+
+std::vector<std::string> base_mesh_log_lines(const std::vector<BaseMeshLogFrame>& frames) {
+  std::map<int64_t, const BaseMeshLogFrame*> by_order;
   uint32_t submeshes = 1;
-  for (const auto& f : frames) {
-    if (!f || f->order < 0) continue;
-    by_order[f->order] = f.get();
-    submeshes = std::max(submeshes, f->submesh_count);
+  for (const BaseMeshLogFrame& f : frames) {
+    if (f.order < 0) continue;
+    by_order[f.order] = &f;
+    submeshes = std::max(submeshes, f.submesh_count);
   }
   std::vector<std::string> lines;
   if (by_order.empty()) return lines;
@@ -40,15 +56,15 @@ std::vector<std::string> base_mesh_log_lines(
           logged_id = static_cast<int64_t>(i);
           break;
         }
-      const Mesh* mesh = nullptr;
+      const BaseMeshLogFrame::Submesh* decoded = nullptr;
       if (it != by_order.end())
-        for (const DecodedSubmesh& s : it->second->submeshes)
-          if (s.submesh_index == index && s.mesh) mesh = s.mesh.get();
-      static const Mesh kEmpty;
-      const Mesh& m = mesh ? *mesh : kEmpty;
+        for (const BaseMeshLogFrame::Submesh& s : it->second->submeshes)
+          if (s.submesh_index == index) decoded = &s;
+      static const BaseMeshLogFrame::Submesh kEmpty{0, 0, false, conformance_md5(Mesh{})};
+      const BaseMeshLogFrame::Submesh& m = decoded ? *decoded : kEmpty;
       lines.push_back(fmt::format(
           "SubmeshID = {}, NumVertices = {}, NumAttributes = {}, MD5checkSumSubmesh = {},",
-          logged_id, m.positions.size(), m.texcoords.empty() ? 0 : 1, conformance_md5(m)));
+          logged_id, m.vertices, m.texcoords ? 1 : 0, m.md5));
     }
   }
   return lines;

@@ -14,6 +14,7 @@
 
 #include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
+#include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/status.hpp"
 
 namespace v3c::decoder {
@@ -22,6 +23,14 @@ class BaseMeshDecoder {
  public:
   // Frames kept for reference: the largest decoded frame buffer, and the current frame.
   static constexpr size_t kKeptFrames = 17;
+  // The memory an intra submesh needs while it is decoded, per triangle and per vertex its
+  // symbols give (the mesh, its connectivity tables and the prediction state, with room to
+  // spare), charged against Limits::max_memory before anything is built.
+  static constexpr uint64_t kBytesPerElement = 160;
+
+  // `limits`: max_count bounds every list the Edgebreaker symbols give, max_memory one
+  // submesh's decoding.
+  explicit BaseMeshDecoder(Limits limits = {}) : limits_(limits) {}
 
   // Decodes a frame, given in decoding order. A submesh that fails keeps its failure in its
   // DecodedSubmesh and the others are still decoded; the first failure is returned.
@@ -34,11 +43,14 @@ class BaseMeshDecoder {
                                          const BaseMeshSequenceParameterSet& sps, int64_t order,
                                          uint32_t entry, uint32_t index,
                                          const DecodedSubmesh*& out) const;
+  [[nodiscard]] Status decode_intra(const BaseMeshSubmeshLayer& layer,
+                                    const BaseMeshSequenceParameterSet& sps, Mesh& mesh) const;
   [[nodiscard]] Status decode_inter(const BaseMeshSubmeshLayer& layer,
                                     const BaseMeshSequenceParameterSet& sps, int64_t order,
                                     DecodedSubmesh& s) const;
   // The submesh `index` of the most recent kept frame of order count `order`, or nullptr.
   const DecodedSubmesh* reference(int64_t order, uint32_t index) const;
+  Limits limits_;
   std::deque<std::shared_ptr<const DecodedBaseMeshFrame>> kept_;
 };
 

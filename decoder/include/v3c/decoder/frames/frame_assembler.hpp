@@ -85,10 +85,20 @@ struct FramePicture {
 struct AssembledFrame {
   uint32_t atlas_id = 0;
   uint64_t output_index = 0;  // its position among the atlas's frames in output order
+  // The VPS of the atlas's units when the frame left (nullptr where the stream has none).
+  std::shared_ptr<const V3cParameterSet> vps;
   std::shared_ptr<const DecodedAtlasFrame> atlas;  // nullptr where the atlas has no frame here
   std::optional<MeshFrame> base_mesh;
   std::optional<MeshFrame> displacement;
   std::vector<FramePicture> pictures;  // by component, then map
+};
+
+// What did not fit: a frame or layer that could not be decoded, or a component missing from a
+// frame or left over (a layer or picture that could not be placed).
+struct FrameDiagnostic {
+  enum class Kind { decoding, assembly };
+  Kind kind = Kind::assembly;
+  std::string message;  // "atlas N: ..."
 };
 
 class FrameAssembler {
@@ -98,7 +108,7 @@ class FrameAssembler {
     // Base-mesh frames decoded as they come (in decoding order), into MeshFrame::decoded; a
     // failure is a diagnostic.
     bool decode_base_mesh = false;
-    Limits limits;  // of the video parameter sets read to group pictures
+    Limits limits;  // of the video parameter sets read to group pictures, and of the decoders
   };
   FrameAssembler() : FrameAssembler(Options{}) {}
   explicit FrameAssembler(Options options);
@@ -114,9 +124,7 @@ class FrameAssembler {
   // The next frame, if any: frames of one atlas leave in output order.
   std::optional<AssembledFrame> pop();
 
-  // What did not fit: a component missing from a frame or left over, a layer or picture that could
-  // not be placed, an atlas frame that could not be decoded.
-  const std::vector<std::string>& diagnostics() const { return diagnostics_; }
+  const std::vector<FrameDiagnostic>& diagnostics() const { return diagnostics_; }
 
  private:
   struct Atlas;
@@ -125,7 +133,7 @@ class FrameAssembler {
   Options options_;
   std::map<uint32_t, std::unique_ptr<Atlas>> atlases_;
   std::deque<AssembledFrame> ready_;
-  std::vector<std::string> diagnostics_;
+  std::vector<FrameDiagnostic> diagnostics_;
 };
 
 }  // namespace v3c::decoder

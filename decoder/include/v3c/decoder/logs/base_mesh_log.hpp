@@ -17,10 +17,26 @@ inline constexpr const char* kBaseMeshLogHeader = "**********BASEMESH BITSTREAM*
 // Order counts without a frame logged at most (the rest are left out).
 inline constexpr uint64_t kMaxEmptyFrameSlots = 1024;
 
+// What the log keeps of a frame: without its meshes, only their counts and MD5s.
+struct BaseMeshLogFrame {
+  struct Submesh {
+    uint32_t submesh_index = 0;
+    size_t vertices = 0;
+    bool texcoords = false;
+    std::string md5;
+  };
+  int64_t order = 0;
+  uint32_t submesh_count = 0;
+  std::vector<uint32_t> submesh_ids;
+  std::vector<Submesh> submeshes;  // the decoded ones
+};
+BaseMeshLogFrame base_mesh_log_frame(const DecodedBaseMeshFrame& frame);
+
 // The lines after the header for the frames of one coded sequence, in any order: one slot per
 // order count from 0 to the largest, and in each one per submesh index up to the largest count
 // of any frame's BMFPS; a slot without a decoded mesh logs 0 vertices and the MD5 of nothing, as
 // the model does.
+std::vector<std::string> base_mesh_log_lines(const std::vector<BaseMeshLogFrame>& frames);
 std::vector<std::string> base_mesh_log_lines(
     const std::vector<std::shared_ptr<const DecodedBaseMeshFrame>>& frames);
 

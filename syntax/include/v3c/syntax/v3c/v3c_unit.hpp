@@ -39,6 +39,7 @@ using NalUnitRbsp =
 
 struct NalUnit {
   uint64_t ssnu_nal_unit_size = 0;
+  uint64_t file_offset = 0;  // reading: the byte of the file where its header begins
   NalUnitHeader header;
   bool rbsp_parsed = false;   // the RBSP was parsed (into `structure`)
   Bytes payload;              // the bytes after the header, emulation prevention included
@@ -208,6 +209,7 @@ template <class V, class N>
 Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names, Depth depth,
                               uint64_t unit_type, SubBitstreamSets* sets) {
   TRY(v.u(8 * size_bytes, "ssnu_nal_unit_size", n.ssnu_nal_unit_size));
+  if constexpr (V::reading) n.file_offset = v.file_bit() / 8;
   v.attribute("offset", v.file_bit() / 8);
   v.attribute("size", n.ssnu_nal_unit_size);
   Range r;

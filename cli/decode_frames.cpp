@@ -1,0 +1,124 @@
+#include "decode_frames.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "args.hpp"
+#include "conformance_logs.hpp"
+#include "output.hpp"
+#include "v3c/decoder/frames/frame_assembler.hpp"
+#include "v3c/decoder/logs/conformance_logs.hpp"
+#include "v3c/decoder/mesh/mesh_files.hpp"
+#include "v3c/parser/stream.hpp"
+
+namespace v3c::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string atlas_stem(const std::string& stem, uint32_t atlas) {
+  return atlas == 0 ? stem : fmt::format("{}_atlas{}", stem, atlas);
+}
+
+// The base meshes of a frame, a file a decoded submesh; false on an I/O error (printed).
+bool write_base_meshes(const decoder::AssembledFrame& frame, const FrameOutputs& outputs,
+                       const InputFile& input, bool& directory_made, uint64_t& files) {
+  if (!frame.base_mesh || !frame.base_mesh->decoded) return true;
+  for (const decoder::DecodedSubmesh& s : frame.base_mesh->decoded->submeshes) {
+    if (!s.mesh) continue;
+    if (!directory_made && !make_output_directory(*outputs.base_meshes)) return false;
+    directory_made = true;
+    const fs::path path =
+        *outputs.base_meshes /
+        fmt::format("{}_basemesh_{:04}_submesh{}.{}", atlas_stem(outputs.stem, frame.atlas_id),
+                    frame.output_index, s.submesh_id, outputs.ply ? "ply" : "obj");
+    Output out;
+    if (out.open(path.string(), true, {&input}) != kOk) return false;
+    const std::string bytes =
+        outputs.ply ? decoder::ply_bytes(*s.mesh) : decoder::obj_text(*s.mesh);
+    if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size()) {
+      print_error("cannot write " + path.string());
+      return false;
+    }
+    if (!out.commit()) return false;
+    ++files;
+  }
+  return true;
+}
+
+}  // namespace
+
+int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
+  Stream stream(input.data(), ParseOptions{.depth = Depth::full, .limits = outputs.limits});
+  Status fatal = stream.read_header();
+  decoder::FrameAssembler::Options options;
+  options.limits = outputs.limits;
+  options.decode_base_mesh = true;
+  decoder::FrameAssembler assembler(options);
+  decoder::ConformanceLogCollector logs;
+  const bool progress = ::isatty(::fileno(stderr)) != 0;
+  bool directory_made = false, io_failed = false, base_mesh_frames = false;
+  uint64_t frames = 0, files = 0;
+  auto take = [&] {
+    while (auto f = assembler.pop()) {
+      ++frames;
+      base_mesh_frames = base_mesh_frames || f->base_mesh.has_value();
+      if (outputs.conformance_logs) logs.add(*f);
+      if (outputs.base_meshes && !io_failed &&
+          !write_base_meshes(*f, outputs, input, directory_made, files))
+        io_failed = true;
+      if (progress) fmt::print(stderr, "\rv3c: {} frames", frames);
+    }
+  };
+  int code = kOk;
+  for (UnitRef unit; fatal.ok() && !io_failed && stream.next(unit, fatal);) {
+    if (!unit->payload_status.ok()) {
+      print_error(fmt::format("unit {} at byte {}: {}", stream.unit_index(), stream.unit_offset(),
+                              unit->payload_status.describe()));
+      code = kInvalid;
+    }
+    assembler.add(unit, stream.vps_of(unit->unit.header));
+    take();
+  }
+  assembler.finish();
+  take();
+  if (progress && frames) fmt::print(stderr, "\n");
+  if (io_failed) return kIo;
+  if (!fatal.ok()) {
+    print_error(fatal.describe());
+    code = kInvalid;
+  }
+  for (const decoder::FrameDiagnostic& d : assembler.diagnostics()) {
+    if (d.kind == decoder::FrameDiagnostic::Kind::decoding) {
+      print_error(d.message);
+      code = kInvalid;
+    } else {
+      print_note(d.message);
+    }
+  }
+  if (outputs.base_meshes && !base_mesh_frames) {
+    print_error("the stream has no base-mesh sub-bitstream");
+    code = kInvalid;
+  }
+  if (outputs.conformance_logs) {
+    const std::vector<decoder::ConformanceLog> all = logs.logs();
+    if (all.empty()) {
+      print_error("the stream has no atlas frame to log");
+      return kInvalid;
+    }
+    if (!make_output_directory(*outputs.conformance_logs)) return kIo;
+    for (const decoder::ConformanceLog& log : all)
+      if (!write_log(
+              conformance_log_path(*outputs.conformance_logs, outputs.stem, log.atlas_id, log.kind),
+              log.text, input))
+        return kIo;
+  }
+  if (!progress)
+    fmt::print(stderr, "v3c: {} frames decoded{}\n", frames,
+               outputs.base_meshes ? fmt::format(", {} base-mesh files written", files) : "");
+  return code;
+}
+
+}  // namespace v3c::cli

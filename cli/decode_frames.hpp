@@ -1,0 +1,31 @@
+// v3c decode --conformance-log and --base-mesh: the stream through frame assembly and the
+// decoders, in one pass; each frame's base meshes written as it leaves, the reference decoder's
+// conformance logs at the end (docs/hashes.md).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "v3c/parser/input_file.hpp"
+#include "v3c/syntax/limits.hpp"
+
+namespace v3c::cli {
+
+struct FrameOutputs {
+  // DIR/<stem>_GOF_0_conformance_dec_<kind>.txt for atlas 0, <stem>_atlas<j>_GOF_0_... for atlas
+  // j: the atlas, tile and base-mesh logs the stream has.
+  std::optional<std::filesystem::path> conformance_logs;
+  // DIR/<stem>_basemesh_<frame>_submesh<smh_id>.obj (or .ply), <frame> the frame's output index
+  // in 4 digits (<stem>_atlas<j>_basemesh_... for atlas j).
+  std::optional<std::filesystem::path> base_meshes;
+  bool ply = false;
+  std::string stem;  // the input's name without its extension
+  Limits limits;
+};
+
+// An exit code: kOk, kIo, or kInvalid when a unit, an atlas frame or a submesh could not be
+// decoded (the error printed; everything else is still decoded and written).
+int decode_frames(const InputFile& input, const FrameOutputs& outputs);
+
+}  // namespace v3c::cli

@@ -1,0 +1,88 @@
+#include "v3c/decoder/mesh/mesh_files.hpp"
+
+#include <fmt/format.h>
+
+#include <bit>
+#include <cstring>
+#include <iterator>
+
+namespace v3c::decoder {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "PLY is written little-endian");
+
+template <class T>
+void append_binary(std::string& out, const T& value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+}  // namespace
+
+std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
+  std::string out;
+  auto it = std::back_inserter(out);
+  if (!options.material_library.empty())
+    fmt::format_to(it, "mtllib {}\n", options.material_library);
+  for (const auto& p : mesh.positions) fmt::format_to(it, "v {:g} {:g} {:g}\n", p[0], p[1], p[2]);
+  for (const auto& t : mesh.texcoords) fmt::format_to(it, "vt {:g} {:g}\n", t[0], t[1]);
+  const bool with_texcoords =
+      !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    if (with_texcoords) {
+      const auto& u = mesh.texcoord_triangles[f];
+      fmt::format_to(it, "f {}/{} {}/{} {}/{}\n", int64_t{t[0]} + 1, int64_t{u[0]} + 1,
+                     int64_t{t[1]} + 1, int64_t{u[1]} + 1, int64_t{t[2]} + 1, int64_t{u[2]} + 1);
+    } else {
+      fmt::format_to(it, "f {} {} {}\n", int64_t{t[0]} + 1, int64_t{t[1]} + 1, int64_t{t[2]} + 1);
+    }
+  }
+  return out;
+}
+
+std::string ply_bytes(const Mesh& mesh, const PlyOptions& options) {
+  const bool with_texcoords =
+      !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by v3c decode\n";
+  if (!options.texture_file.empty()) out += "comment TextureFile " + options.texture_file + "\n";
+  out += fmt::format(
+      "element vertex {}\nproperty double x\nproperty double y\nproperty double z\n"
+      "element face {}\nproperty list uchar int vertex_indices\n",
+      mesh.positions.size(), mesh.triangles.size());
+  if (with_texcoords)
+    out += fmt::format(
+        "property list uchar double texcoord\nproperty list uchar int texcoord_indices\n"
+        "element texcoord {}\nproperty double u\nproperty double v\n",
+        mesh.texcoords.size());
+  out += "end_header\n";
+  out.reserve(out.size() + mesh.positions.size() * 24 +
+              mesh.triangles.size() * (with_texcoords ? 75 : 13) + mesh.texcoords.size() * 16);
+  for (const auto& p : mesh.positions)
+    for (double v : p) append_binary(out, v);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    append_binary(out, uint8_t{3});
+    for (int32_t v : mesh.triangles[f]) append_binary(out, v);
+    if (!with_texcoords) continue;
+    append_binary(out, uint8_t{6});
+    for (int32_t corner : mesh.texcoord_triangles[f]) {
+      // A corner's index outside the texture coordinates (a damaged mesh) writes zeros.
+      const bool valid = corner >= 0 && static_cast<size_t>(corner) < mesh.texcoords.size();
+      const std::array<double, 2> uv =
+          valid ? mesh.texcoords[static_cast<size_t>(corner)] : std::array<double, 2>{0, 0};
+      append_binary(out, uv[0]);
+      append_binary(out, uv[1]);
+    }
+    append_binary(out, uint8_t{3});
+    for (int32_t corner : mesh.texcoord_triangles[f]) append_binary(out, corner);
+  }
+  if (with_texcoords)
+    for (const auto& uv : mesh.texcoords) {
+      append_binary(out, uv[0]);
+      append_binary(out, uv[1]);
+    }
+  return out;
+}
+
+}  // namespace v3c::decoder
