@@ -111,3 +111,7 @@ target_link_libraries(conformance_logs_test PRIVATE v3c::decoder)
 # MPEG Edgebreaker's entropy layer against the test model's decoder on every payload.
 v3c_add_test(edgebreaker_symbols_test streams edgebreaker_symbols_test.cpp)
 target_link_libraries(edgebreaker_symbols_test PRIVATE v3c::decoder)
+
+# Draco through libdraco against Debian's draco_decoder: the Draco test files and s7.
+v3c_add_test(draco_test streams draco_test.cpp)
+target_link_libraries(draco_test PRIVATE v3c::decoder)

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "draco_mesh.hpp"
+#include "v3c/decoder/basemesh/draco.hpp"
 #include "motion_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"

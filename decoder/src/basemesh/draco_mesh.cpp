@@ -1,8 +1,11 @@
-#include "draco_mesh.hpp"
+#include "v3c/decoder/basemesh/draco.hpp"
 
 #include <draco/compression/decode.h>
 #include <draco/mesh/mesh.h>
 
+#include <cmath>
+#include <limits>
+#include <memory>
 #include <string>
 
 namespace v3c::decoder {
@@ -10,58 +13,90 @@ namespace {
 
 Status failure(const std::string& what) { return Status(Error{"Draco: " + what, "", 0}); }
 
+template <size_t N>
+Status read_attribute(const draco::PointCloud& pc, const draco::PointAttribute& a, const char* what,
+                      std::vector<std::array<double, N>>& values,
+                      std::vector<uint32_t>& per_point) {
+  if (a.num_components() != N)
+    return failure(std::string("the ") + what + " attribute has " +
+                   std::to_string(a.num_components()) + " components, not " + std::to_string(N));
+  values.resize(a.size());
+  for (draco::AttributeValueIndex i(0); i < static_cast<uint32_t>(a.size()); ++i)
+    if (!a.ConvertValue<double, N>(i, values[i.value()].data()))
+      return failure(std::string("a ") + what + " value does not convert to a number");
+  per_point.resize(pc.num_points());
+  for (draco::PointIndex p(0); p < pc.num_points(); ++p)
+    per_point[p.value()] = a.mapped_index(p).value();
+  return {};
+}
+
+// As the model: each value as an int32 (truncated toward zero), then as a double.
+template <size_t N>
+Status as_int32(std::vector<std::array<double, N>>& values, const char* what) {
+  for (auto& value : values)
+    for (double& v : value) {
+      if (!(v >= -2147483648.0 && v < 2147483648.0))
+        return failure(std::string("a ") + what + " value does not convert to int32");
+      v = std::trunc(v);
+    }
+  return {};
+}
+
 }  // namespace
 
-Status decode_draco_mesh(std::span<const uint8_t> bitstream, Mesh& out) {
-  out = Mesh{};
+Status decode_draco(std::span<const uint8_t> bitstream, DracoGeometry& out) {
+  out = DracoGeometry{};
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bitstream.data()), bitstream.size());
   const auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
   if (!type.ok()) return failure(type.status().error_msg_string());
-  if (type.value() != draco::TRIANGULAR_MESH)
-    return failure("the bitstream codes a point cloud, not a triangle mesh");
   draco::Decoder decoder;
-  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-  if (!decoded.ok()) return failure(decoded.status().error_msg_string());
-  const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
-
-  const draco::PointAttribute* position =
-      mesh->GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (!position || position->num_components() != 3)
-    return failure("the mesh has no 3-component position attribute");
-  const draco::PointAttribute* texcoord =
-      mesh->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD);
-  if (texcoord && texcoord->num_components() != 2)
-    return failure("the texture coordinate attribute has " +
-                   std::to_string(texcoord->num_components()) + " components, not 2");
-
-  out.positions.reserve(position->size());
-  for (draco::AttributeValueIndex i(0); i < static_cast<uint32_t>(position->size()); ++i) {
-    std::array<int32_t, 3> v{};
-    if (!position->ConvertValue<int32_t, 3>(i, v.data()))
-      return failure("a position value does not convert to int32");
-    out.positions.push_back({double(v[0]), double(v[1]), double(v[2])});
+  std::unique_ptr<draco::PointCloud> pc;
+  if (type.value() == draco::TRIANGULAR_MESH) {
+    auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+    if (!decoded.ok()) return failure(decoded.status().error_msg_string());
+    std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+    out.mesh = true;
+    out.faces.resize(mesh->num_faces());
+    for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f)
+      for (size_t c = 0; c < 3; ++c) out.faces[f.value()][c] = mesh->face(f)[c].value();
+    pc = std::move(mesh);
+  } else if (type.value() == draco::POINT_CLOUD) {
+    auto decoded = decoder.DecodePointCloudFromBuffer(&buffer);
+    if (!decoded.ok()) return failure(decoded.status().error_msg_string());
+    pc = std::move(decoded).value();
+  } else {
+    return failure("the bitstream codes no geometry type libdraco knows");
   }
-  if (texcoord) {
-    out.texcoords.reserve(texcoord->size());
-    for (draco::AttributeValueIndex i(0); i < static_cast<uint32_t>(texcoord->size()); ++i) {
-      std::array<int32_t, 2> v{};
-      if (!texcoord->ConvertValue<int32_t, 2>(i, v.data()))
-        return failure("a texture coordinate value does not convert to int32");
-      out.texcoords.push_back({double(v[0]), double(v[1])});
-    }
-  }
-  out.triangles.reserve(mesh->num_faces());
-  if (texcoord) out.texcoord_triangles.reserve(mesh->num_faces());
-  for (draco::FaceIndex f(0); f < mesh->num_faces(); ++f) {
-    const draco::Mesh::Face& face = mesh->face(f);
+  out.points = pc->num_points();
+  const draco::PointAttribute* position = pc->GetNamedAttribute(draco::GeometryAttribute::POSITION);
+  if (!position) return failure("the geometry has no position attribute");
+  TRY(read_attribute<3>(*pc, *position, "position", out.positions, out.point_positions));
+  if (const draco::PointAttribute* t = pc->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD))
+    TRY(read_attribute<2>(*pc, *t, "texture coordinate", out.texcoords, out.point_texcoords));
+  return {};
+}
+
+Status decode_draco_mesh(std::span<const uint8_t> bitstream, Mesh& out) {
+  out = Mesh{};
+  DracoGeometry g;
+  TRY(decode_draco(bitstream, g));
+  if (!g.mesh) return failure("the bitstream codes a point cloud, not a triangle mesh");
+  TRY(as_int32(g.positions, "position"));
+  TRY(as_int32(g.texcoords, "texture coordinate"));
+  out.positions = std::move(g.positions);
+  out.texcoords = std::move(g.texcoords);
+  const bool uv = !out.texcoords.empty();
+  out.triangles.reserve(g.faces.size());
+  if (uv) out.texcoord_triangles.reserve(g.faces.size());
+  for (const auto& face : g.faces) {
     std::array<int32_t, 3> t{}, tt{};
     for (size_t c = 0; c < 3; ++c) {
-      t[c] = static_cast<int32_t>(position->mapped_index(face[c]).value());
-      if (texcoord) tt[c] = static_cast<int32_t>(texcoord->mapped_index(face[c]).value());
+      t[c] = static_cast<int32_t>(g.point_positions[face[c]]);
+      if (uv) tt[c] = static_cast<int32_t>(g.point_texcoords[face[c]]);
     }
     out.triangles.push_back(t);
-    if (texcoord) out.texcoord_triangles.push_back(tt);
+    if (uv) out.texcoord_triangles.push_back(tt);
   }
   return {};
 }
