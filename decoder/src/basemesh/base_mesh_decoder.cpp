@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
-#include "v3c/decoder/basemesh/draco.hpp"
 #include "motion_decoding.hpp"
+#include "v3c/decoder/basemesh/draco.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/syntax/bit_writer.hpp"
@@ -135,7 +136,7 @@ Status BaseMeshDecoder::reference_submesh(const BaseMeshSubmeshLayer& layer,
   if (!out)
     return failure(fmt::format(
         "its reference frame (order count {}) has not been decoded before it", refs[entry]));
-  if (!out->mesh || !out->motion)
+  if (!out->mesh)
     return failure(fmt::format(
         "the submesh of its reference frame (order count {}) could not be decoded", refs[entry]));
   return {};
@@ -143,20 +144,32 @@ Status BaseMeshDecoder::reference_submesh(const BaseMeshSubmeshLayer& layer,
 
 Status BaseMeshDecoder::decode_inter(const BaseMeshSubmeshLayer& layer,
                                      const BaseMeshSequenceParameterSet& sps, int64_t order,
-                                     DecodedSubmesh& s) const {
+                                     DecodedSubmesh& s) {
   const DecodedSubmesh* ref = nullptr;
   TRY(reference_submesh(layer, sps, order, layer.inter.bmsdu_reference_frame_index, s.submesh_index,
                         ref));
+  auto known = std::find_if(motion_.begin(), motion_.end(),
+                            [&](const MeshMotion& m) { return m.mesh == ref->mesh; });
+  if (known == motion_.end()) {
+    const bool derivation = !(sps.ptl.bmptl_toolset_constraints_present_flag &&
+                              sps.ptl.bmptc.bmptc_motion_vector_derivation_disable_flag);
+    motion_.push_back(
+        {ref->mesh,
+         std::make_shared<const MotionTables>(motion_tables(
+             *ref->mesh, sps.bmsps_inter_mesh_max_num_neighbours_minus1 + 1u, derivation))});
+    known = motion_.end() - 1;
+  }
+  const std::shared_ptr<const MotionTables> tables = known->tables;
   std::vector<uint8_t> payload;
   if (sps.bmsps_motion_codec_specific_parameters_present_flag)
     payload = sps.bmsps_motion_codec_prefix_data;
   const auto bytes = layer.inter.bmsdu_motion_payload.view();
   payload.insert(payload.end(), bytes.begin(), bytes.end());
   auto mesh = std::make_shared<Mesh>();
-  TRY(decode_motion(payload, *ref->mesh, *ref->motion, sps.bmsps_geometry_3d_bit_depth_minus1 + 1u,
+  TRY(decode_motion(payload, *ref->mesh, *tables, sps.bmsps_geometry_3d_bit_depth_minus1 + 1u,
                     *mesh));
   s.mesh = std::move(mesh);
-  s.motion = ref->motion;
+  motion_.push_back({s.mesh, tables});
   return {};
 }
 
@@ -196,20 +209,11 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
         auto mesh = std::make_shared<Mesh>();
         const BaseMeshSequenceParameterSet& sps = *l.base_mesh.sps;
         st = decode_intra(*layer, sps, *mesh);
-        if (st.ok()) {
-          const bool derivation = !(sps.ptl.bmptl_toolset_constraints_present_flag &&
-                                    sps.ptl.bmptc.bmptc_motion_vector_derivation_disable_flag);
-          s.motion = std::make_shared<MotionTables>(motion_tables(
-              *mesh, sps.bmsps_inter_mesh_max_num_neighbours_minus1 + 1u, derivation));
-          s.mesh = std::move(mesh);
-        }
+        if (st.ok()) s.mesh = std::move(mesh);
       } else if (l.type == SKIP_BASEMESH) {
         const DecodedSubmesh* ref = nullptr;
         st = reference_submesh(*layer, *l.base_mesh.sps, frame.order, 0, s.submesh_index, ref);
-        if (st.ok()) {
-          s.mesh = ref->mesh;  // the same mesh, shared
-          s.motion = ref->motion;
-        }
+        if (st.ok()) s.mesh = ref->mesh;  // the same mesh, shared
       } else if (l.type == P_BASEMESH) {
         st = decode_inter(*layer, *l.base_mesh.sps, frame.order, s);
       } else {
@@ -228,6 +232,12 @@ Status BaseMeshDecoder::decode(const MeshFrame& frame,
   }
   if (kept_.size() == kKeptFrames) kept_.pop_front();
   kept_.push_back(decoded);
+  std::erase_if(motion_, [&](const MeshMotion& m) {
+    for (const auto& f : kept_)
+      for (const DecodedSubmesh& k : f->submeshes)
+        if (k.mesh == m.mesh) return false;
+    return true;
+  });
   out = std::move(decoded);
   return first;
 }

@@ -6,6 +6,7 @@
 #include <array>
 #include <map>
 
+#include "../mesh/first_index.hpp"
 #include "edgebreaker/arithmetic_decoder.hpp"
 
 namespace v3c::decoder {
@@ -51,11 +52,10 @@ MotionTables motion_tables(const Mesh& intra, unsigned max_neighbours, bool repr
   MotionTables t;
   const size_t n = intra.positions.size();
   t.representative.resize(n);
-  std::map<std::array<double, 3>, int32_t> first;
-  for (size_t v = 0; v < n; ++v) {
-    const auto [it, added] = first.try_emplace(intra.positions[v], static_cast<int32_t>(v));
-    t.representative[v] = representatives ? it->second : static_cast<int32_t>(v);
-  }
+  FirstIndex<double> first(representatives ? n : 0);
+  for (size_t v = 0; v < n; ++v)
+    t.representative[v] = representatives ? first.add(intra.positions[v], static_cast<int32_t>(v))
+                                          : static_cast<int32_t>(v);
   t.neighbours.assign(n, {});
   auto add = [&](int32_t vertex, int32_t neighbour) {
     if (vertex <= neighbour || size_t(vertex) >= n || max_neighbours == 0) return;

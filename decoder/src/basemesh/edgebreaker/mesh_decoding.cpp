@@ -9,6 +9,7 @@
 #include <map>
 #include <vector>
 
+#include "../../mesh/first_index.hpp"
 #include "integer_sqrt.hpp"
 
 namespace v3c::decoder::edgebreaker {
@@ -731,14 +732,15 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
       !in_range(modified_points, size) || d.mesh_modify_idx.size() < modified_points.size())
     return failure("the difference information names vertices or triangles the mesh has not");
   // The first vertex of each position, and the triangles of each vertex, before the changes.
-  std::map<Vec3, int32_t> first;
-  for (size_t i = g_.size(); i-- > 0;) first[g_[i]] = static_cast<int32_t>(i);
+  FirstIndex<int64_t> first(g_.size());
+  std::vector<int32_t> first_of(g_.size());
+  for (size_t i = 0; i < g_.size(); ++i) first_of[i] = first.add(g_[i], static_cast<int32_t>(i));
   std::vector<std::vector<int32_t>> triangles_of(g_.size());
   for (size_t i = 0; i < triangles.size(); ++i)
     triangles_of[size_t(triangles[i])].push_back(static_cast<int32_t>(i / 3));
   for (int64_t a : added) g_.push_back(g_[size_t(a)]);
   for (int64_t x : deleted) {
-    const int32_t to = first[g_[size_t(x)]];
+    const int32_t to = first_of[size_t(x)];
     for (int32_t t : triangles_of[size_t(x)])
       for (size_t k = 0; k < 3; ++k)
         if (triangles[3 * size_t(t) + k] == x) triangles[3 * size_t(t) + k] = to;

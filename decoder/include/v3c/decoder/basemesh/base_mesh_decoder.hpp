@@ -19,6 +19,8 @@
 
 namespace v3c::decoder {
 
+struct MotionTables;
+
 class BaseMeshDecoder {
  public:
   // Frames kept for reference: the largest decoded frame buffer, and the current frame.
@@ -47,11 +49,19 @@ class BaseMeshDecoder {
                                     const BaseMeshSequenceParameterSet& sps, Mesh& mesh) const;
   [[nodiscard]] Status decode_inter(const BaseMeshSubmeshLayer& layer,
                                     const BaseMeshSequenceParameterSet& sps, int64_t order,
-                                    DecodedSubmesh& s) const;
+                                    DecodedSubmesh& s);
   // The submesh `index` of the most recent kept frame of order count `order`, or nullptr.
   const DecodedSubmesh* reference(int64_t order, uint32_t index) const;
   Limits limits_;
   std::deque<std::shared_ptr<const DecodedBaseMeshFrame>> kept_;
+  // The motion tables of the kept meshes that P submeshes have referred to: made from an intra
+  // mesh when a P submesh first refers to it, passed on to the P meshes decoded from it (whose
+  // connectivity is the intra mesh's); dropped with the last kept frame holding the mesh.
+  struct MeshMotion {
+    std::shared_ptr<const Mesh> mesh;
+    std::shared_ptr<const MotionTables> tables;
+  };
+  std::vector<MeshMotion> motion_;
 };
 
 }  // namespace v3c::decoder

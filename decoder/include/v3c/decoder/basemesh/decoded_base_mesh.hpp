@@ -10,15 +10,12 @@
 
 namespace v3c::decoder {
 
-struct MotionTables;  // what an intra submesh leaves for the motion of P submeshes
-
 struct DecodedSubmesh {
-  uint32_t submesh_id = 0;                     // smh_id
-  uint32_t submesh_index = 0;                  // its position in the BMFPS's submesh list
-  uint32_t type = 0;                           // smh_type
-  std::shared_ptr<const Mesh> mesh;            // nullptr where the submesh could not be decoded
-  std::shared_ptr<const MotionTables> motion;  // of its intra submesh, for the P ones after it
-  Status status;                               // why not
+  uint32_t submesh_id = 0;           // smh_id
+  uint32_t submesh_index = 0;        // its position in the BMFPS's submesh list
+  uint32_t type = 0;                 // smh_type
+  std::shared_ptr<const Mesh> mesh;  // nullptr where the submesh could not be decoded
+  Status status;                     // why not
 };
 
 struct DecodedBaseMeshFrame {
