@@ -7,8 +7,11 @@
 // cut to its first picture (v3c_stream, stats, frames, decoder); the payload of each AD, CAD, BMD
 // and ADD unit (atlas_data, ...) and a copy with its first NAL units only; each video unit's
 // payload (video_unit), whole when small and cut to its first picture; the mesh-codec payload of
-// each intra submesh, written through the Writer (edgebreaker, draco). A .drc file is a draco seed,
+// each intra submesh, written through the Writer (edgebreaker, draco), and the motion buffer of
+// each P submesh after its decoding parameters (motion). A .drc file is a draco seed,
 // an Annex-B .h265 / .265 / .hevc file gives a video_unit seed.
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -88,25 +91,41 @@ std::vector<uint8_t> written(const Payload& write) {
 
 // The intra submesh payloads of a base-mesh unit, with the codec of their BMSPS.
 void mesh_seeds(Seeds& seeds, const std::string& stem, const NalSampleStream& s) {
-  std::array<int, 16> codec_of_sps{};  // bmsps_intra_mesh_codec_id by id, -1: not received
-  codec_of_sps.fill(-1);
+  std::array<const BaseMeshSequenceParameterSet*, 16> sps_by_id{};  // nullptr: not received
   std::array<int, 64> sps_of_fps{};
   sps_of_fps.fill(-1);
   for (size_t k = 0; k < s.nal_units.size(); ++k) {
     const NalUnit& n = s.nal_units[k];
     if (!n.rbsp_parsed) continue;
-    if (const auto* sps = std::get_if<BaseMeshSequenceParameterSet>(&n.structure)) {
-      codec_of_sps[sps->bmsps_sequence_parameter_set_id & 15] = sps->bmsps_intra_mesh_codec_id;
+    if (const auto* set = std::get_if<BaseMeshSequenceParameterSet>(&n.structure)) {
+      sps_by_id[set->bmsps_sequence_parameter_set_id & 15] = set;
     } else if (const auto* fps = std::get_if<BaseMeshFrameParameterSet>(&n.structure)) {
       // bfps_mesh_frame_parameter_set_id is 0..63.
       sps_of_fps[fps->bfps_mesh_frame_parameter_set_id & 63] =
           static_cast<int>(fps->bfps_mesh_sequence_parameter_set_id & 15);
     } else if (const auto* layer = std::get_if<BaseMeshSubmeshLayer>(&n.structure)) {
-      if (layer->header.smh_type != I_BASEMESH) continue;
       const int sps_id = sps_of_fps[layer->header.smh_submesh_frame_parameter_set_id & 63];
-      const int codec = sps_id < 0 ? -1 : codec_of_sps[static_cast<size_t>(sps_id)];
-      if (codec < 0) continue;
-      const auto id = static_cast<uint64_t>(codec);
+      const BaseMeshSequenceParameterSet* sps =
+          sps_id < 0 ? nullptr : sps_by_id[static_cast<size_t>(sps_id)];
+      if (!sps) continue;
+      if (layer->header.smh_type == P_BASEMESH) {
+        // The motion target's parameter byte, then the motion buffer.
+        const bool derivation = !(sps->ptl.bmptl_toolset_constraints_present_flag &&
+                                  sps->ptl.bmptc.bmptc_motion_vector_derivation_disable_flag);
+        const unsigned depth = sps->bmsps_geometry_3d_bit_depth_minus1 + 1u;
+        std::vector<uint8_t> bytes{static_cast<uint8_t>(
+            (sps->bmsps_inter_mesh_max_num_neighbours_minus1 & 7u) | (derivation ? 8u : 0u) |
+            ((depth >= 8 ? std::min(depth - 8, 15u) : 0u) << 4))};
+        if (sps->bmsps_motion_codec_specific_parameters_present_flag)
+          bytes.insert(bytes.end(), sps->bmsps_motion_codec_prefix_data.begin(),
+                       sps->bmsps_motion_codec_prefix_data.end());
+        const auto motion = layer->inter.bmsdu_motion_payload.view();
+        bytes.insert(bytes.end(), motion.begin(), motion.end());
+        seeds.put("motion", stem + "_nal" + std::to_string(k), bytes);
+        continue;
+      }
+      if (layer->header.smh_type != I_BASEMESH) continue;
+      const uint64_t id = sps->bmsps_intra_mesh_codec_id;
       const std::vector<uint8_t> bytes = written([&](Writer& w) {
         return mesh_codec_payload(w, layer->intra.payload, id, layer->intra.payload_bytes);
       });
@@ -280,7 +299,7 @@ int main(int argc, char** argv) {
   // A folder for every target, seeds or none, for the replay tests.
   for (const char* t :
        {"v3c_stream", "atlas_data", "common_atlas_data", "base_mesh_data", "displacement_data",
-        "edgebreaker", "draco", "video_unit", "decoder", "stats", "frames"})
+        "edgebreaker", "draco", "motion", "video_unit", "decoder", "stats", "frames"})
     std::filesystem::create_directories(seeds.out / t);
   v3c::fuzz::built_in_seeds(seeds);
   for (int i = 2; i < argc; ++i) {

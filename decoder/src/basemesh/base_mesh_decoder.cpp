@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "motion_decoding.hpp"
+#include "v3c/decoder/basemesh/motion_decoding.hpp"
 #include "v3c/decoder/basemesh/draco.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"

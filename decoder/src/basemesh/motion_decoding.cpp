@@ -1,4 +1,4 @@
-#include "motion_decoding.hpp"
+#include "v3c/decoder/basemesh/motion_decoding.hpp"
 
 #include <fmt/format.h>
 
