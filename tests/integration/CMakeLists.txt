@@ -115,3 +115,7 @@ target_link_libraries(edgebreaker_symbols_test PRIVATE v3c::decoder)
 # Draco through libdraco against Debian's draco_decoder: the Draco test files and s7.
 v3c_add_test(draco_test streams draco_test.cpp)
 target_link_libraries(draco_test PRIVATE v3c::decoder)
+
+# Our decoding against the reference decoder's per-stage dumps (stages/ of six streams).
+v3c_add_test(stage_dumps_test streams stage_dumps_test.cpp)
+target_link_libraries(stage_dumps_test PRIVATE v3c::decoder)
