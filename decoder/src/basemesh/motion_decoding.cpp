@@ -169,9 +169,10 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
       mv[v] = mv[size_t(tables.representative[v])];
       continue;
     }
+    // The flags may leave more vertices with their own vector than the groups code.
+    if (coded >= signalled) return failure("more vertices with a motion vector than coded");
     const uint64_t gi = coded / group, j = coded % group;
     ++coded;
-    if (gi >= groups) return failure("more vertices with a motion vector than coded");
     const Group& gr = g[gi];
     for (size_t k = 0; k < 3; ++k) {
       if (gr.skip || gr.skip_component[k]) continue;
