@@ -11,6 +11,7 @@
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
+#include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/parser/stream.hpp"
 
 namespace v3c::cli {
@@ -79,7 +80,25 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
                               unit->payload_status.describe()));
       code = kInvalid;
     }
-    assembler.add(unit, stream.vps_of(unit->unit.header));
+    const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
+    // The picture log: the model's, so of V-DMC streams only.
+    if (outputs.conformance_logs && vps && vps->find_extension(VPS_EXT_VDMC) &&
+        is_video_unit(unit->unit.header.vuh_unit_type) && unit->payload_status.ok()) {
+      const Status st = video::decode_unit(
+          unit->unit,
+          [&](const video::Picture& p) {
+            logs.add_picture(unit->unit.header, *vps, p);
+            return true;
+          },
+          video::DecodeOptions{.limits = outputs.limits});
+      if (!st.ok()) {
+        print_error(fmt::format(
+            "unit {} at byte {}: {} (the picture log has its pictures up to the failure)",
+            stream.unit_index(), stream.unit_offset(), st.error().message));
+        code = kInvalid;
+      }
+    }
+    assembler.add(unit, vps);
     take();
   }
   assembler.finish();

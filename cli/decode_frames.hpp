@@ -14,7 +14,7 @@ namespace v3c::cli {
 
 struct FrameOutputs {
   // DIR/<stem>_GOF_0_conformance_dec_<kind>.txt for atlas 0, <stem>_atlas<j>_GOF_0_... for atlas
-  // j: the atlas, tile and base-mesh logs the stream has.
+  // j: the atlas, tile, base-mesh and (of V-DMC streams) picture logs the stream has.
   std::optional<std::filesystem::path> conformance_logs;
   // DIR/<stem>_basemesh_<frame>_submesh<smh_id>.obj (or .ply), <frame> the frame's output index
   // in 4 digits (<stem>_atlas<j>_basemesh_... for atlas j).

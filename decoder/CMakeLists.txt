@@ -29,6 +29,7 @@ add_library(v3c_decoder
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp
   src/logs/conformance_logs.cpp
+  src/logs/picture_log.cpp
   src/md5.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp

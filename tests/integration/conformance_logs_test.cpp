@@ -1,6 +1,7 @@
 // The conformance logs we write in process, against the reference decoder's files: on every
-// V-DMC stream the atlas, tile and base-mesh logs are byte for byte the model's (header lines,
-// spacing and all), what `cmp` compares.
+// V-DMC stream the atlas, tile, base-mesh and picture logs are byte for byte the model's (header
+// lines, spacing and all), what `cmp` compares. MANIFEST: s4's texture video uses screen-content
+// coding tools Debian's libavcodec lacks, so it has no picture log of ours.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "support/assemble.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
+#include "v3c/decoder/video/video_decoder.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -25,17 +27,33 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
     SCOPED_TRACE(path.stem().string());
     FrameAssembler::Options options;
     options.decode_base_mesh = true;
-    const test::Assembled assembled = test::assemble(path, options);
-    EXPECT_TRUE(assembled.diagnostics.empty()) << assembled.diagnostics.front();
     ConformanceLogCollector collector;
+    V3cParameterSet vps;
+    size_t failed_videos = 0;
+    const test::Assembled assembled =
+        test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
+          if (u.unit.header.vuh_unit_type == V3C_VPS) vps = u.unit.vps;
+          if (is_video_unit(u.unit.header.vuh_unit_type)) {
+            const Status st = video::decode_unit(u.unit, [&](const video::Picture& p) {
+              collector.add_picture(u.unit.header, vps, p);
+              return true;
+            });
+            failed_videos += !st.ok();
+          }
+          return 1;
+        });
+    EXPECT_TRUE(assembled.diagnostics.empty()) << assembled.diagnostics.front();
     for (const AssembledFrame& f : assembled.frames) collector.add(f);
     std::map<std::string, std::string> ours;
     for (const ConformanceLog& log : collector.logs()) {
       EXPECT_EQ(log.atlas_id, 0u);  // MANIFEST: one atlas in every V-DMC stream
       ours[log.kind] = log.text;
     }
-    ASSERT_EQ(ours.size(), 3u);
-    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log"}) {
+    const bool scc = path.stem() == "s4_ai_lossless";
+    EXPECT_EQ(failed_videos, scc ? 1u : 0u);
+    ASSERT_EQ(ours.size(), scc ? 3u : 4u);
+    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "picture_log"}) {
+      if (scc && std::string(kind) == "picture_log") continue;
       const std::vector<uint8_t> theirs = test::read_file(test::conformance_log(path, kind));
       EXPECT_EQ(ours[kind], std::string(theirs.begin(), theirs.end())) << kind;
     }

@@ -1,6 +1,9 @@
 #include "v3c/decoder/logs/conformance_logs.hpp"
 
+#include <algorithm>
+
 #include "v3c/decoder/logs/atlas_logs.hpp"
+#include "v3c/decoder/video/picture_hash.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -22,6 +25,43 @@ void ConformanceLogCollector::add(const AssembledFrame& frame) {
     a.base_mesh.push_back(base_mesh_log_frame(*frame.base_mesh->decoded));
 }
 
+void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
+                                          const video::Picture& picture) {
+  using Kind = PictureLogSection::Kind;
+  Kind kind = Kind::geometry;
+  uint32_t type = 0;
+  if (unit.vuh_unit_type == V3C_PVD) {
+    kind = Kind::packed;
+  } else if (unit.vuh_unit_type == V3C_GVD) {
+    if (unit.vuh_map_index != 0 || unit.vuh_auxiliary_video_flag) return;
+  } else if (unit.vuh_unit_type == V3C_AVD) {
+    const VpsAtlas* atlas = vps.find_atlas(unit.vuh_atlas_id);
+    if (!atlas || unit.vuh_map_index != 0 || unit.vuh_auxiliary_video_flag ||
+        unit.vuh_attribute_index >= atlas->attribute.attributes.size())
+      return;
+    type = atlas->attribute.attributes[unit.vuh_attribute_index].ai_attribute_type_id;
+    if (type != ATTR_TEXTURE) return;  // the model logs texture attributes only
+    kind = Kind::attribute;
+  } else {
+    return;  // occupancy: no V-DMC stream has one
+  }
+  auto& sections = atlases_[unit.vuh_atlas_id].pictures;
+  auto it = std::find_if(sections.begin(), sections.end(), [&](const PictureLogSection& s) {
+    return s.kind == kind &&
+           (kind != Kind::attribute || s.attribute_index == unit.vuh_attribute_index);
+  });
+  if (it == sections.end()) {
+    sections.push_back({kind, unit.vuh_attribute_index, type, {}, 0, 0});
+    it = sections.end() - 1;
+  }
+  const std::vector<std::string> md5s = video::picture_md5s(picture);
+  std::array<std::string, 3> planes;
+  for (size_t k = 0; k < planes.size() && k < md5s.size(); ++k) planes[k] = md5s[k];
+  it->pictures.push_back(std::move(planes));
+  it->width = picture.width();
+  it->height = picture.height();
+}
+
 std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
   std::vector<ConformanceLog> out;
   for (const auto& [id, a] : atlases_) {
@@ -36,6 +76,11 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
     if (!a.base_mesh.empty()) {
       ConformanceLog log{id, "basemesh_log", std::string(kBaseMeshLogHeader) + "\n"};
       append_lines(log.text, base_mesh_log_lines(a.base_mesh));
+      out.push_back(std::move(log));
+    }
+    if (!a.pictures.empty()) {
+      ConformanceLog log{id, "picture_log", std::string(kPictureLogHeader) + "\n"};
+      append_lines(log.text, picture_log_lines(a.pictures));
       out.push_back(std::move(log));
     }
   }

@@ -10,12 +10,14 @@
 
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
+#include "v3c/decoder/logs/picture_log.hpp"
+#include "v3c/decoder/video/picture.hpp"
 
 namespace v3c::decoder {
 
 struct ConformanceLog {
   uint32_t atlas_id = 0;
-  std::string kind;  // the model's name: "atlas_log", "tile_log", "basemesh_log"
+  std::string kind;  // the model's name: "atlas_log", "tile_log", "basemesh_log", "picture_log"
   std::string text;  // the whole file: its header line, then a line each, every line ended
 };
 
@@ -23,14 +25,21 @@ class ConformanceLogCollector {
  public:
   // Every frame the assembler gives, in the order it gives them.
   void add(const AssembledFrame& frame);
+  // Every decoded picture of the stream's video units, in output order within each unit, with
+  // the unit's header and its VPS: those the model logs (packed video, geometry map 0, texture
+  // attributes) go to the picture log.
+  void add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
+                   const video::Picture& picture);
   // Per atlas, by atlas id: the atlas and tile logs of its decoded atlas frames (by frame index,
-  // as the model writes them), and the base-mesh log where base meshes were decoded.
+  // as the model writes them), the base-mesh log where base meshes were decoded, and the
+  // picture log where pictures were given.
   std::vector<ConformanceLog> logs() const;
 
  private:
   struct Atlas {
     std::map<uint64_t, std::vector<std::string>> atlas_lines, tile_lines;  // by frame index
     std::vector<BaseMeshLogFrame> base_mesh;  // a frame's hashes, not its meshes
+    std::vector<PictureLogSection> pictures;
   };
   std::map<uint32_t, Atlas> atlases_;
 };

@@ -25,6 +25,15 @@ struct GeometryInformation {
   uint8_t gi_auxiliary_geometry_codec_id = 0;
 };
 
+// ai_attribute_type_id (ISO/IEC 23090-5 Table 7).
+enum AttributeTypeId : uint8_t {
+  ATTR_TEXTURE = 0,
+  ATTR_MATERIAL_ID = 1,
+  ATTR_TRANSPARENCY = 2,
+  ATTR_REFLECTANCE = 3,
+  ATTR_NORMAL = 4,
+};
+
 struct AttributeEntry {
   uint8_t ai_attribute_type_id = 0;
   uint8_t ai_attribute_codec_id = 0;
