@@ -1,18 +1,22 @@
 // Our decoding against the reference decoder's per-stage dumps (stages/ of s1, s2, s3, s14, s15
 // and s16; stages/README.md): a stage that agrees here is bit-exact with the model up to that
 // point of the reconstruction. Today: stage 1, the base mesh as the subdivision receives it
-// (after base-mesh decoding, intra or inter, and every conversion), of every frame and submesh.
+// (after base-mesh decoding, intra or inter, and every conversion), and stage 2, the subdivided
+// mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <regex>
+#include <set>
 #include <string>
 
 #include "support/archive.hpp"
 #include "support/assemble.hpp"
 #include "support/stage_dumps.hpp"
 #include "support/streams.hpp"
+#include "v3c/decoder/reconstruction/subdivision.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -23,49 +27,125 @@ class StageDumps : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("v3c-stages-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+           ("v3c-stages-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
   void TearDown() override { fs::remove_all(dir_); }
+
+  struct Dump {
+    fs::path path;
+    const AssembledFrame* frame = nullptr;
+    const DecodedSubmesh* submesh = nullptr;
+  };
+  // Every dump file of a stage ("1_base", ...) of every stream, with the frame and submesh it is
+  // of; `check` runs on each.
+  size_t for_each_dump(const std::string& stage, const std::function<void(const Dump&)>& check) {
+    size_t files = 0;
+    const auto streams = test::streams_with_stage_dumps();
+    EXPECT_EQ(streams.size(), 6u);  // MANIFEST: s1, s2, s3, s14, s15, s16
+    for (const fs::path& stream : streams) {
+      SCOPED_TRACE(stream.stem().string());
+      const fs::path dumps = dir_ / stream.stem();
+      if (!test::extract_archive(stream.parent_path() / "stages" / "stages.tar.xz", dumps))
+        continue;
+      FrameAssembler::Options options;
+      options.decode_base_mesh = true;
+      const test::Assembled d = test::assemble(stream, options);
+      for (const auto& entry : fs::recursive_directory_iterator(dumps)) {
+        const std::string name = entry.path().filename().string();
+        std::smatch m;
+        if (!std::regex_match(name, m, std::regex("f(\\d{4})_sm(\\d+)_" + stage + "\\.txt")))
+          continue;
+        ++files;
+        SCOPED_TRACE(name);
+        const size_t frame = std::stoul(m[1]);
+        const auto index = static_cast<uint32_t>(std::stoul(m[2]));
+        if (frame >= d.frames.size()) {
+          ADD_FAILURE() << "no frame " << frame;
+          continue;
+        }
+        Dump dump{entry.path(), &d.frames[frame], nullptr};
+        if (dump.frame->base_mesh && dump.frame->base_mesh->decoded)
+          for (const DecodedSubmesh& s : dump.frame->base_mesh->decoded->submeshes)
+            if (s.submesh_index == index && s.mesh) dump.submesh = &s;
+        if (!dump.submesh) {
+          ADD_FAILURE() << "no decoded submesh " << index;
+          continue;
+        }
+        check(dump);
+      }
+    }
+    return files;
+  }
+
   fs::path dir_;
 };
 
+// The first patch of LoD 0 of a submesh in the frame's geometry tiles: where the model takes the
+// subdivision parameters from.
+const MeshPatch* base_patch(const AssembledFrame& f, uint32_t submesh_id) {
+  if (!f.atlas) return nullptr;
+  for (const DecodedTile& t : f.atlas->tiles)
+    if (!t.attribute)
+      for (const MeshPatch& p : t.patches)
+        if (p.submesh_id == submesh_id && p.lod_idx == 0) return &p;
+  return nullptr;
+}
+
+void expect_mesh(const Mesh& ours, const test::StageMesh& theirs) {
+  EXPECT_EQ(ours.positions.size(), theirs.positions.size());
+  size_t differing = 0;
+  for (size_t v = 0; v < std::min(ours.positions.size(), theirs.positions.size()); ++v)
+    if (ours.positions[v] != theirs.positions[v] && ++differing <= 3)
+      ADD_FAILURE() << "vertex " << v << ": " << ours.positions[v][0] << " " << ours.positions[v][1]
+                    << " " << ours.positions[v][2] << " | " << theirs.positions[v][0] << " "
+                    << theirs.positions[v][1] << " " << theirs.positions[v][2];
+  EXPECT_EQ(differing, 0u) << "positions that differ";
+  EXPECT_EQ(ours.triangles, theirs.triangles);
+  differing = 0;
+  for (size_t v = 0; v < std::min(ours.texcoords.size(), theirs.texcoords.size()); ++v)
+    differing += ours.texcoords[v] != theirs.texcoords[v];
+  EXPECT_EQ(ours.texcoords.size(), theirs.texcoords.size());
+  EXPECT_EQ(differing, 0u) << "texture coordinates that differ";
+  EXPECT_EQ(ours.texcoord_triangles, theirs.texcoord_triangles);
+}
+
 TEST_F(StageDumps, BaseMeshesAreWhatTheSubdivisionReceives) {
   V3C_REQUIRE_STREAMS();
-  const auto streams = test::streams_with_stage_dumps();
-  EXPECT_EQ(streams.size(), 6u);  // MANIFEST: s1, s2, s3, s14, s15, s16
-  size_t files = 0;
-  for (const fs::path& stream : streams) {
-    SCOPED_TRACE(stream.stem().string());
-    const fs::path dumps = dir_ / stream.stem();
-    ASSERT_TRUE(test::extract_archive(stream.parent_path() / "stages" / "stages.tar.xz", dumps));
-    FrameAssembler::Options options;
-    options.decode_base_mesh = true;
-    const test::Assembled d = test::assemble(stream, options);
-    for (const auto& entry : fs::recursive_directory_iterator(dumps)) {
-      const std::string name = entry.path().filename().string();
-      std::smatch m;
-      if (!std::regex_match(name, m, std::regex("f(\\d{4})_sm(\\d+)_1_base\\.txt"))) continue;
-      ++files;
-      SCOPED_TRACE(name);
-      const size_t frame = std::stoul(m[1]);
-      const auto index = static_cast<uint32_t>(std::stoul(m[2]));
-      ASSERT_LT(frame, d.frames.size());
-      const AssembledFrame& f = d.frames[frame];
-      ASSERT_TRUE(f.base_mesh && f.base_mesh->decoded);
-      const Mesh* ours = nullptr;
-      for (const DecodedSubmesh& s : f.base_mesh->decoded->submeshes)
-        if (s.submesh_index == index) ours = s.mesh.get();
-      ASSERT_NE(ours, nullptr);
-      test::StageMesh theirs;
-      std::string error;
-      ASSERT_TRUE(test::read_stage_mesh(entry.path(), theirs, error)) << error;
-      EXPECT_EQ(ours->positions, theirs.positions);
-      EXPECT_EQ(ours->triangles, theirs.triangles);
-      EXPECT_EQ(ours->texcoords, theirs.texcoords);
-      EXPECT_EQ(ours->texcoord_triangles, theirs.texcoord_triangles);
-    }
-  }
+  const size_t files = for_each_dump("1_base", [](const Dump& d) {
+    test::StageMesh theirs;
+    std::string error;
+    ASSERT_TRUE(test::read_stage_mesh(d.path, theirs, error)) << error;
+    expect_mesh(*d.submesh->mesh, theirs);
+  });
   EXPECT_EQ(files, 19u);  // every frame of each stream, both submeshes of s14
+}
+
+TEST_F(StageDumps, SubdivisionGivesTheModelsSubdividedMeshes) {
+  V3C_REQUIRE_STREAMS();
+  std::set<uint32_t> methods_seen;
+  const size_t files = for_each_dump("2_subdiv", [&](const Dump& d) {
+    const MeshPatch* patch = base_patch(*d.frame, d.submesh->submesh_id);
+    ASSERT_NE(patch, nullptr);
+    const auto count = static_cast<size_t>(patch->subdivision_iteration_count);
+    ASSERT_LE(count, patch->subdivision_method.size());
+    const std::vector<uint32_t> methods(patch->subdivision_method.begin(),
+                                        patch->subdivision_method.begin() + std::ptrdiff_t(count));
+    methods_seen.insert(methods.begin(), methods.end());
+    SubdividedMesh ours;
+    const Status st = subdivide(*d.submesh->mesh, methods, uint64_t{1} << 32, ours);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    test::StageMesh theirs;
+    std::string error;
+    ASSERT_TRUE(test::read_stage_mesh(d.path, theirs, error)) << error;
+    expect_mesh(ours.mesh, theirs);
+    ASSERT_EQ(ours.levels.size(), count + 1);
+    EXPECT_EQ(ours.levels.back().points, theirs.positions.size());
+    EXPECT_EQ(ours.parents.size(), theirs.positions.size());
+  });
+  EXPECT_EQ(files, 19u);
+  // MANIFEST, stages/README.md: every method but the edge-length adaptive variant is here.
+  EXPECT_EQ(methods_seen, (std::set<uint32_t>{0, 1, 2, 3}));
 }
 
 }  // namespace
