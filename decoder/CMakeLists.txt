@@ -33,6 +33,7 @@ add_library(v3c_decoder
   src/md5.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp
+  src/reconstruction/displacements.cpp
   src/reconstruction/subdivision.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp

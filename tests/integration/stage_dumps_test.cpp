@@ -2,7 +2,9 @@
 // and s16; stages/README.md): a stage that agrees here is bit-exact with the model up to that
 // point of the reconstruction. Today: stage 1, the base mesh as the subdivision receives it
 // (after base-mesh decoding, intra or inter, and every conversion), and stage 2, the subdivided
-// mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh.
+// mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh;
+// stage 3, the displacements after inverse quantisation, of the streams whose displacements are
+// video-coded.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,7 +18,9 @@
 #include "support/assemble.hpp"
 #include "support/stage_dumps.hpp"
 #include "support/streams.hpp"
+#include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
+#include "v3c/decoder/video/video_decoder.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -82,14 +86,25 @@ class StageDumps : public ::testing::Test {
 };
 
 // The first patch of LoD 0 of a submesh in the frame's geometry tiles: where the model takes the
-// subdivision parameters from.
-const MeshPatch* base_patch(const AssembledFrame& f, uint32_t submesh_id) {
+// subdivision and displacement parameters from.
+const MeshPatch* base_patch(const AssembledFrame& f, uint32_t submesh_id,
+                            const DecodedTile** tile = nullptr) {
   if (!f.atlas) return nullptr;
   for (const DecodedTile& t : f.atlas->tiles)
     if (!t.attribute)
       for (const MeshPatch& p : t.patches)
-        if (p.submesh_id == submesh_id && p.lod_idx == 0) return &p;
+        if (p.submesh_id == submesh_id && p.lod_idx == 0) {
+          if (tile) *tile = &t;
+          return &p;
+        }
   return nullptr;
+}
+
+std::vector<uint32_t> methods_of(const MeshPatch& patch) {
+  const auto count = std::min(static_cast<size_t>(patch.subdivision_iteration_count),
+                              patch.subdivision_method.size());
+  return {patch.subdivision_method.begin(),
+          patch.subdivision_method.begin() + std::ptrdiff_t(count)};
 }
 
 void expect_mesh(const Mesh& ours, const test::StageMesh& theirs) {
@@ -129,8 +144,7 @@ TEST_F(StageDumps, SubdivisionGivesTheModelsSubdividedMeshes) {
     ASSERT_NE(patch, nullptr);
     const auto count = static_cast<size_t>(patch->subdivision_iteration_count);
     ASSERT_LE(count, patch->subdivision_method.size());
-    const std::vector<uint32_t> methods(patch->subdivision_method.begin(),
-                                        patch->subdivision_method.begin() + std::ptrdiff_t(count));
+    const std::vector<uint32_t> methods = methods_of(*patch);
     methods_seen.insert(methods.begin(), methods.end());
     SubdividedMesh ours;
     const Status st = subdivide(*d.submesh->mesh, methods, uint64_t{1} << 32, ours);
@@ -146,6 +160,85 @@ TEST_F(StageDumps, SubdivisionGivesTheModelsSubdividedMeshes) {
   EXPECT_EQ(files, 19u);
   // MANIFEST, stages/README.md: every method but the edge-length adaptive variant is here.
   EXPECT_EQ(methods_seen, (std::set<uint32_t>{0, 1, 2, 3}));
+}
+
+// The geometry video's pictures of the stream (map 0), by output index.
+std::vector<video::Picture> geometry_pictures(const fs::path& stream) {
+  std::vector<video::Picture> out;
+  test::assemble(stream, {}, [&](const SampleStreamV3cUnit& u) {
+    const V3cUnitHeader& h = u.unit.header;
+    if (h.vuh_unit_type == V3C_GVD && h.vuh_map_index == 0 && !h.vuh_auxiliary_video_flag) {
+      const Status st = video::decode_unit(u.unit, [&](const video::Picture& p) {
+        out.push_back(video::owned_copy(p));
+        return true;
+      });
+      EXPECT_TRUE(st.ok()) << st.describe();
+    }
+    return 1;
+  });
+  return out;
+}
+
+TEST_F(StageDumps, DisplacementsFromVideoAreTheModelsAfterInverseQuantisation) {
+  V3C_REQUIRE_STREAMS();
+  std::map<fs::path, std::vector<video::Picture>> pictures;
+  size_t video_coded = 0;
+  const size_t files = for_each_dump("3_disp_dequant", [&](const Dump& d) {
+    const AssembledFrame& f = *d.frame;
+    ASSERT_TRUE(f.vps && f.atlas && f.atlas->asps);
+    const VpsAtlas* atlas = f.vps->find_atlas(f.atlas_id);
+    ASSERT_NE(atlas, nullptr);
+    if (!atlas->vps_geometry_video_present_flag) return;  // AC-coded (s2): not decoded yet
+    ++video_coded;
+    const fs::path stream = d.path.parent_path().parent_path();
+    auto& pics = pictures[stream];
+    if (pics.empty()) {
+      for (const fs::path& s : test::streams_with_stage_dumps())
+        if (s.stem() == stream.filename()) pics = geometry_pictures(s);
+    }
+    ASSERT_LT(f.output_index, pics.size());
+    const DecodedTile* tile = nullptr;
+    const MeshPatch* patch = base_patch(f, d.submesh->submesh_id, &tile);
+    ASSERT_NE(patch, nullptr);
+    const AtlasSequenceParameterSet& asps = *f.atlas->asps;
+    SubdividedMesh subdivided;
+    ASSERT_TRUE(
+        subdivide(*d.submesh->mesh, methods_of(*patch), uint64_t{1} << 32, subdivided).ok());
+    DisplacementPacking packing;
+    packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
+    packing.reverse = asps.vdmc.asve_packing_method;
+    packing.components = asps.vdmc.displacement_components();
+    packing.bit_depth = atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
+    packing.x = patch->geometry.x + (tile->area ? tile->area->x : 0);
+    packing.y = patch->geometry.y + (tile->area ? tile->area->y : 0);
+    packing.width = patch->geometry.width;
+    std::vector<size_t> counts, ends;
+    for (const SubdivisionLevel& l : subdivided.levels) {
+      counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
+      ends.push_back(l.points);
+    }
+    if (packing.reverse) counts = packed_vertex_counts(*patch, packing.block_size);
+    std::vector<Displacement> ours;
+    Status st = unpack_displacements(pics[f.output_index], packing, counts, ours);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    st = inverse_quantize(ours, ends, *patch, packing.components);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    std::vector<std::vector<double>> theirs;
+    std::string error;
+    ASSERT_TRUE(test::read_stage_rows(d.path, 3, theirs, error)) << error;
+    ASSERT_EQ(ours.size(), theirs.size());
+    size_t differing = 0;
+    for (size_t v = 0; v < ours.size(); ++v)
+      if ((ours[v][0] != theirs[v][0] || ours[v][1] != theirs[v][1] ||
+           ours[v][2] != theirs[v][2]) &&
+          ++differing <= 3)
+        ADD_FAILURE() << "vertex " << v << ": " << ours[v][0] << " " << ours[v][1] << " "
+                      << ours[v][2] << " | " << theirs[v][0] << " " << theirs[v][1] << " "
+                      << theirs[v][2];
+    EXPECT_EQ(differing, 0u) << "vertices whose displacement differs";
+  });
+  EXPECT_EQ(files, 19u);
+  EXPECT_EQ(video_coded, 15u);  // all but s2's 4 frames
 }
 
 }  // namespace

@@ -47,6 +47,31 @@ bool read_stage_mesh(const std::filesystem::path& path, StageMesh& out, std::str
   return true;
 }
 
+bool read_stage_rows(const std::filesystem::path& path, size_t columns,
+                     std::vector<std::vector<double>>& out, std::string& error) {
+  std::ifstream in(path);
+  out.clear();
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    std::istringstream words(line);
+    std::vector<double> row;
+    for (std::string w; words >> w;) {
+      char* end = nullptr;
+      row.push_back(std::strtod(w.c_str(), &end));
+      if (end == w.c_str() || *end) {
+        error = "not a number: " + w;
+        return false;
+      }
+    }
+    if (row.size() != columns) {
+      error = "a line of " + std::to_string(row.size()) + " values";
+      return false;
+    }
+    out.push_back(std::move(row));
+  }
+  return true;
+}
+
 std::vector<std::filesystem::path> streams_with_stage_dumps() {
   std::vector<std::filesystem::path> out;
   for (const auto& path : all_v3c_streams())

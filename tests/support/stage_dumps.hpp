@@ -20,6 +20,11 @@ struct StageMesh {
 // A mesh file (1_base, 2_subdiv, 7_final); false, with `error` set, when it is not one.
 bool read_stage_mesh(const std::filesystem::path& path, StageMesh& out, std::string& error);
 
+// A file of rows of `columns` doubles a line (3_disp_dequant, 4_disp_lifted, 5_normals,
+// 6_displaced); false, with `error` set, when a line is not that.
+bool read_stage_rows(const std::filesystem::path& path, size_t columns,
+                     std::vector<std::vector<double>>& out, std::string& error);
+
 // The streams that have stage dumps: <streams>/vdmc/<name>/stages/stages.tar.xz.
 std::vector<std::filesystem::path> streams_with_stage_dumps();
 

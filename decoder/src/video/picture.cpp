@@ -1,5 +1,7 @@
 #include "v3c/decoder/video/picture.hpp"
 
+#include <algorithm>
+
 namespace v3c::video {
 
 const char* to_string(ChromaFormat f) {
@@ -34,6 +36,24 @@ std::string raw_format_name(const Picture& p) {
   }
   if (p.bit_depth() > 8) name += std::to_string(p.bit_depth()) + "le";
   return name;
+}
+
+Picture owned_copy(const Picture& picture) {
+  Picture out;
+  out.index = picture.index;
+  out.chroma_format = picture.chroma_format;
+  for (const Plane& p : picture.planes) {
+    Plane& q = out.planes.emplace_back();
+    q.width = p.width;
+    q.height = p.height;
+    q.bit_depth = p.bit_depth;
+    q.stride = p.row_bytes();
+    q.storage.resize(q.stride * q.height);
+    for (uint32_t y = 0; y < p.height; ++y)
+      std::copy_n(p.row(y), q.stride, q.storage.data() + size_t{y} * q.stride);
+    q.data = q.storage.data();
+  }
+  return out;
 }
 
 }  // namespace v3c::video

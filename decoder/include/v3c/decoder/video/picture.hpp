@@ -42,6 +42,10 @@ struct Picture {
   uint8_t bit_depth() const { return planes.empty() ? 0 : planes[0].bit_depth; }
 };
 
+// A copy holding its own samples (rows packed, no padding): one that outlives the decoder's
+// callback, whose planes point into the decoder's frame.
+Picture owned_copy(const Picture& picture);
+
 // FFmpeg's name of the raw layout of such pictures, e.g. "yuv420p10le": what a player needs to
 // read a .yuv file of them.
 std::string raw_format_name(const Picture& p);

@@ -1,0 +1,132 @@
+#include "v3c/decoder/reconstruction/displacements.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string>
+
+namespace v3c::decoder {
+namespace {
+
+Status failure(const std::string& what) { return Status(Error{"displacements: " + what, "", 0}); }
+
+// The in-block position of Morton index k: its even bits make y, its odd bits x.
+std::array<uint32_t, 2> morton_xy(uint64_t k) {
+  uint32_t x = 0, y = 0;
+  for (unsigned bit = 0; bit < 32 && (k >> (2 * bit)) != 0; ++bit) {
+    y |= uint32_t((k >> (2 * bit)) & 1) << bit;
+    x |= uint32_t((k >> (2 * bit + 1)) & 1) << bit;
+  }
+  return {x, y};
+}
+
+}  // namespace
+
+std::vector<size_t> packed_vertex_counts(const MeshPatch& patch, uint32_t block_size) {
+  const size_t per_block = size_t{block_size} * block_size;
+  std::vector<size_t> counts;
+  for (size_t l = 0; l < patch.block_count.size(); ++l) {
+    const size_t blocks = patch.block_count[l];
+    const size_t last = l < patch.last_pos_in_block.size() ? patch.last_pos_in_block[l] : 0;
+    counts.push_back(blocks == 0 || last == 0 ? blocks * per_block
+                                              : (blocks - 1) * per_block + last);
+  }
+  return counts;
+}
+
+Status unpack_displacements(const video::Picture& picture, const DisplacementPacking& packing,
+                            std::span<const size_t> lod_vertices, std::vector<Displacement>& out) {
+  out.clear();
+  const uint64_t b = packing.block_size;
+  const uint64_t per_block = b * b;
+  if (b == 0 || packing.width == 0 || packing.components == 0 || packing.components > 3)
+    return failure("the packing has no block size, width or components");
+  const bool stacked = picture.chroma_format == video::ChromaFormat::yuv420 ||
+                       picture.chroma_format == video::ChromaFormat::yuv422;
+  if (!stacked && picture.planes.size() < packing.components)
+    return failure(fmt::format("the picture has {} planes for {} components", picture.planes.size(),
+                               packing.components));
+  std::vector<uint64_t> first_block;
+  uint64_t blocks = 0, vertices = 0;
+  for (size_t n : lod_vertices) {
+    first_block.push_back(blocks);
+    blocks += (n + per_block - 1) / per_block;  // each level starts on a block of its own
+    vertices += n;
+  }
+  const uint64_t blocks_per_row = (packing.width + b - 1) / b;
+  // The height of one component's area; the model's block count of the reversal.
+  const uint64_t area_height = (blocks + blocks_per_row - 1) / blocks_per_row * b;
+  const uint64_t area_blocks = packing.width * area_height / per_block;
+  const video::Plane& luma = picture.planes.at(0);
+  if (uint64_t{packing.x} + blocks_per_row * b > luma.width ||
+      uint64_t{packing.y} + area_height * (stacked ? packing.components : 1) > luma.height)
+    return failure(fmt::format("the patch's {} blocks at ({}, {}) reach past the {}x{} picture",
+                               blocks, packing.x, packing.y, luma.width, luma.height));
+  const double centre = double((1u << packing.bit_depth) >> 1);
+  out.assign(vertices, {0, 0, 0});
+  size_t v = 0;
+  for (size_t l = 0; l < lod_vertices.size(); ++l) {
+    for (uint64_t i = 0; i < lod_vertices[l]; ++i, ++v) {
+      uint64_t block = i / per_block + first_block[l], k = i % per_block;
+      if (packing.reverse) {
+        if (block >= area_blocks) return failure("a vertex beyond the patch's blocks");
+        block = area_blocks - 1 - block;
+        k = per_block - 1 - k;
+      }
+      const auto [dx, dy] = morton_xy(k);
+      const uint64_t x = packing.x + (block % blocks_per_row) * b + dx;
+      const uint64_t y = packing.y + (block / blocks_per_row) * b + dy;
+      for (unsigned c = 0; c < packing.components; ++c) {
+        const video::Plane& plane = stacked ? luma : picture.planes[c];
+        const uint64_t row = stacked ? c * area_height + y : y;
+        if (x >= plane.width || row >= plane.height)
+          return failure("a vertex's sample is outside the picture");
+        out[v][c] = double(plane.sample(uint32_t(x), uint32_t(row))) - centre;
+      }
+    }
+  }
+  return {};
+}
+
+Status inverse_quantize(std::vector<Displacement>& d, std::span<const size_t> lod_end,
+                        const MeshPatch& patch, unsigned components) {
+  if (patch.inverse_quantization_skip) return {};
+  const auto& scale = patch.quantization.inverse_scale;
+  if (lod_end.size() > scale.size())
+    return failure(
+        fmt::format("{} levels of detail and a scale table of {}", lod_end.size(), scale.size()));
+  if (!lod_end.empty() && lod_end.back() > d.size())
+    return failure("fewer displacements than subdivided vertices");
+  components = std::min(components, 3u);
+  size_t begin = 0;
+  for (size_t l = 0; l < lod_end.size(); ++l) {
+    for (size_t v = begin; v < lod_end[l]; ++v)
+      for (unsigned k = 0; k < components; ++k) d[v][k] = d[v][k] * scale[l][k];
+    begin = lod_end[l];
+  }
+  if (!patch.inverse_quantization_offset || patch.transform_method != 1) return {};
+  const auto& offsets = patch.inverse_quantization_offsets;
+  if (lod_end.size() > offsets.size())
+    return failure("fewer inverse-quantisation offsets than levels of detail");
+  // The precisions are predicted level to level (the sign is not), in 8 bits as in the model.
+  auto predicted = offsets;
+  for (size_t l = 1; l < predicted.size(); ++l)
+    for (size_t k = 0; k < 3; ++k)
+      for (size_t z = 0; z < 3; ++z)
+        for (size_t m = 1; m < 3; ++m)
+          predicted[l][k][z][m] = int8_t(predicted[l][k][z][m] + predicted[l - 1][k][z][m]);
+  begin = 0;
+  for (size_t l = 0; l < lod_end.size(); ++l) {
+    for (size_t v = begin; v < lod_end[l]; ++v)
+      for (unsigned k = 0; k < components; ++k) {
+        const double x = d[v][k];
+        const auto& o = predicted[l][k][x == 0 ? 0 : x > 0 ? 1 : 2];
+        const double sign = o[0] == 0 ? 1.0 : -1.0;
+        d[v][k] = x + sign * (std::pow(2.0, -double(o[1])) + std::pow(2.0, -double(o[2])));
+      }
+    begin = lod_end[l];
+  }
+  return {};
+}
+
+}  // namespace v3c::decoder
