@@ -29,11 +29,13 @@ add_library(v3c_decoder
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp
   src/logs/conformance_logs.cpp
+  src/logs/mesh_frame_log.cpp
   src/logs/picture_log.cpp
   src/md5.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp
   src/reconstruction/displacements.cpp
+  src/reconstruction/lifting.cpp
   src/reconstruction/subdivision.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp

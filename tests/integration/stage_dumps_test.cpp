@@ -3,8 +3,8 @@
 // point of the reconstruction. Today: stage 1, the base mesh as the subdivision receives it
 // (after base-mesh decoding, intra or inter, and every conversion), and stage 2, the subdivided
 // mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh;
-// stage 3, the displacements after inverse quantisation, of the streams whose displacements are
-// video-coded.
+// stages 3 and 4, the displacements after inverse quantisation and after inverse lifting, of the
+// streams whose displacements are video-coded.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -19,6 +19,7 @@
 #include "support/stage_dumps.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
+#include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 
@@ -179,56 +180,69 @@ std::vector<video::Picture> geometry_pictures(const fs::path& stream) {
   return out;
 }
 
-TEST_F(StageDumps, DisplacementsFromVideoAreTheModelsAfterInverseQuantisation) {
-  V3C_REQUIRE_STREAMS();
-  std::map<fs::path, std::vector<video::Picture>> pictures;
-  size_t video_coded = 0;
-  const size_t files = for_each_dump("3_disp_dequant", [&](const Dump& d) {
+// Our reconstruction of a dump's submesh up to the stage a test needs.
+struct Reconstructed {
+  SubdividedMesh subdivided;
+  std::vector<Displacement> displacements;  // after inverse quantisation
+  const MeshPatch* patch = nullptr;
+  const AtlasSequenceParameterSet* asps = nullptr;
+};
+
+class DisplacementStages : public StageDumps {
+ protected:
+  // False where the displacements are not video-coded (s2: arithmetic-coded, not decoded yet).
+  bool reconstruct(const Dump& d, Reconstructed& out) {
     const AssembledFrame& f = *d.frame;
-    ASSERT_TRUE(f.vps && f.atlas && f.atlas->asps);
+    EXPECT_TRUE(f.vps && f.atlas && f.atlas->asps);
+    if (!f.vps || !f.atlas || !f.atlas->asps) return false;
     const VpsAtlas* atlas = f.vps->find_atlas(f.atlas_id);
-    ASSERT_NE(atlas, nullptr);
-    if (!atlas->vps_geometry_video_present_flag) return;  // AC-coded (s2): not decoded yet
-    ++video_coded;
+    if (!atlas || !atlas->vps_geometry_video_present_flag) return false;
     const fs::path stream = d.path.parent_path().parent_path();
-    auto& pics = pictures[stream];
+    auto& pics = pictures_[stream];
     if (pics.empty()) {
       for (const fs::path& s : test::streams_with_stage_dumps())
         if (s.stem() == stream.filename()) pics = geometry_pictures(s);
     }
-    ASSERT_LT(f.output_index, pics.size());
+    EXPECT_LT(f.output_index, pics.size());
+    if (f.output_index >= pics.size()) return false;
     const DecodedTile* tile = nullptr;
-    const MeshPatch* patch = base_patch(f, d.submesh->submesh_id, &tile);
-    ASSERT_NE(patch, nullptr);
-    const AtlasSequenceParameterSet& asps = *f.atlas->asps;
-    SubdividedMesh subdivided;
-    ASSERT_TRUE(
-        subdivide(*d.submesh->mesh, methods_of(*patch), uint64_t{1} << 32, subdivided).ok());
+    out.patch = base_patch(f, d.submesh->submesh_id, &tile);
+    EXPECT_NE(out.patch, nullptr);
+    if (!out.patch) return false;
+    out.asps = f.atlas->asps.get();
+    EXPECT_TRUE(
+        subdivide(*d.submesh->mesh, methods_of(*out.patch), uint64_t{1} << 32, out.subdivided)
+            .ok());
     DisplacementPacking packing;
-    packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
-    packing.reverse = asps.vdmc.asve_packing_method;
-    packing.components = asps.vdmc.displacement_components();
+    packing.block_size = 1u << out.asps->asps_log2_patch_packing_block_size;
+    packing.reverse = out.asps->vdmc.asve_packing_method;
+    packing.components = out.asps->vdmc.displacement_components();
     packing.bit_depth = atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
-    packing.x = patch->geometry.x + (tile->area ? tile->area->x : 0);
-    packing.y = patch->geometry.y + (tile->area ? tile->area->y : 0);
-    packing.width = patch->geometry.width;
+    packing.x = out.patch->geometry.x + (tile->area ? tile->area->x : 0);
+    packing.y = out.patch->geometry.y + (tile->area ? tile->area->y : 0);
+    packing.width = out.patch->geometry.width;
     std::vector<size_t> counts, ends;
-    for (const SubdivisionLevel& l : subdivided.levels) {
+    for (const SubdivisionLevel& l : out.subdivided.levels) {
       counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
       ends.push_back(l.points);
     }
-    if (packing.reverse) counts = packed_vertex_counts(*patch, packing.block_size);
-    std::vector<Displacement> ours;
-    Status st = unpack_displacements(pics[f.output_index], packing, counts, ours);
-    ASSERT_TRUE(st.ok()) << st.describe();
-    st = inverse_quantize(ours, ends, *patch, packing.components);
-    ASSERT_TRUE(st.ok()) << st.describe();
+    if (packing.reverse) counts = packed_vertex_counts(*out.patch, packing.block_size);
+    Status st = unpack_displacements(pics[f.output_index], packing, counts, out.displacements);
+    EXPECT_TRUE(st.ok()) << st.describe();
+    if (!st.ok()) return false;
+    st = inverse_quantize(out.displacements, ends, *out.patch, packing.components);
+    EXPECT_TRUE(st.ok()) << st.describe();
+    return st.ok();
+  }
+
+  // Our rows against the dump's, as doubles.
+  static void expect_rows(const std::vector<Displacement>& ours, const fs::path& dump) {
     std::vector<std::vector<double>> theirs;
     std::string error;
-    ASSERT_TRUE(test::read_stage_rows(d.path, 3, theirs, error)) << error;
-    ASSERT_EQ(ours.size(), theirs.size());
+    ASSERT_TRUE(test::read_stage_rows(dump, 3, theirs, error)) << error;
+    ASSERT_GE(ours.size(), theirs.size());
     size_t differing = 0;
-    for (size_t v = 0; v < ours.size(); ++v)
+    for (size_t v = 0; v < theirs.size(); ++v)
       if ((ours[v][0] != theirs[v][0] || ours[v][1] != theirs[v][1] ||
            ours[v][2] != theirs[v][2]) &&
           ++differing <= 3)
@@ -236,9 +250,44 @@ TEST_F(StageDumps, DisplacementsFromVideoAreTheModelsAfterInverseQuantisation) {
                       << ours[v][2] << " | " << theirs[v][0] << " " << theirs[v][1] << " "
                       << theirs[v][2];
     EXPECT_EQ(differing, 0u) << "vertices whose displacement differs";
+  }
+
+  std::map<fs::path, std::vector<video::Picture>> pictures_;
+};
+
+TEST_F(DisplacementStages, DisplacementsFromVideoAreTheModelsAfterInverseQuantisation) {
+  V3C_REQUIRE_STREAMS();
+  size_t video_coded = 0;
+  const size_t files = for_each_dump("3_disp_dequant", [&](const Dump& d) {
+    Reconstructed r;
+    if (!reconstruct(d, r)) return;
+    ++video_coded;
+    EXPECT_EQ(r.displacements.size(), r.subdivided.mesh.positions.size());
+    expect_rows(r.displacements, d.path);
   });
   EXPECT_EQ(files, 19u);
   EXPECT_EQ(video_coded, 15u);  // all but s2's 4 frames
+}
+
+TEST_F(DisplacementStages, InverseLiftingGivesTheModelsDisplacements) {
+  V3C_REQUIRE_STREAMS();
+  size_t video_coded = 0;
+  bool directional = false;
+  const size_t files = for_each_dump("4_disp_lifted", [&](const Dump& d) {
+    Reconstructed r;
+    if (!reconstruct(d, r)) return;
+    ++video_coded;
+    ASSERT_EQ(r.patch->transform_method, 1u);  // MANIFEST: linear lifting in every stream
+    const LiftingFlags flags{r.asps->vdmc.asve_lifting_offset_present_flag,
+                             r.asps->vdmc.asve_directional_lifting_present_flag};
+    directional = directional || flags.directional;
+    const Status st = inverse_lifting(r.displacements, r.subdivided, r.patch->lifting, flags);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    expect_rows(r.displacements, d.path);
+  });
+  EXPECT_EQ(files, 19u);
+  EXPECT_EQ(video_coded, 15u);
+  EXPECT_TRUE(directional);  // s16
 }
 
 }  // namespace

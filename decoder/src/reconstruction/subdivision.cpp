@@ -98,6 +98,8 @@ class Subdivider {
              std::vector<Edge>& parents)
       : points_(points), triangles_(triangles), parents_(parents) {}
 
+  std::vector<uint32_t> valences;  // of the base vertices
+
   Status run(std::span<const uint32_t> methods, std::vector<Vec<3>>* normals,
              std::vector<size_t>& point_counts, std::vector<size_t>& triangle_counts) {
     const size_t base = points_.size();
@@ -144,8 +146,10 @@ class Subdivider {
     const auto of_vertex = vertex_triangles(triangles_, points_.size());
     std::vector<int32_t> around;
     edges_.clear();
+    valences.assign(points_.size(), 0);
     for (size_t v = 0; v < points_.size(); ++v) {
       neighbours_of(int32_t(v), triangles_, of_vertex, around);
+      valences[v] = uint32_t(around.size());
       for (int32_t x : around)
         if (x > int32_t(v)) edges_.push_back({int32_t(v), x});
     }
@@ -349,6 +353,7 @@ Status subdivide(const Mesh& base, std::span<const uint32_t> methods, uint64_t m
   std::vector<size_t> points, tris, uvs, uv_tris;
   Subdivider<3> positions(out.mesh.positions, out.mesh.triangles, out.parents);
   TRY(positions.run(methods, &out.normals, points, tris));
+  out.base_valences = std::move(positions.valences);
   if (!out.mesh.texcoords.empty() && !out.mesh.texcoord_triangles.empty()) {
     Subdivider<2> texcoords(out.mesh.texcoords, out.mesh.texcoord_triangles, out.texcoord_parents);
     TRY(texcoords.run(methods, nullptr, uvs, uv_tris));

@@ -34,6 +34,7 @@ struct SubdividedMesh {
   std::vector<SubdivisionLevel> levels;  // one more than the iterations
   // Of each vertex a level adds, the edge it splits (smaller end first); {-1, -1} for the base.
   std::vector<std::array<int32_t, 2>> parents, texcoord_parents;
+  std::vector<uint32_t> base_valences;  // of each base vertex: its distinct neighbours
   // The vertex normals of the last normal-based iteration, where one ran (for the positions up
   // to that level): what the model interpolates afterwards in place of the base mesh's.
   std::vector<std::array<double, 3>> normals;

@@ -1,0 +1,37 @@
+#include "v3c/decoder/logs/mesh_frame_log.hpp"
+
+#include <fmt/format.h>
+
+namespace v3c::decoder {
+namespace {
+
+void append_reconstructed(std::string& text, const std::vector<MeshFrameLogEntry>& frames) {
+  text += kReconstructedMeshFrameLogHeader;
+  text += "\n";
+  for (const MeshFrameLogEntry& f : frames)
+    text += fmt::format(
+        "AtlasFrameIndex = {}, MeshFrameOrderCntVal = {}, NumVertices = {}, MD5checksum = {}\n",
+        f.frame_index, f.frame_index, f.reconstructed_vertices, f.reconstructed_md5);
+}
+
+}  // namespace
+
+std::string mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
+  std::string text = std::string(kMeshFrameLogHeader) + "\n";
+  for (const MeshFrameLogEntry& f : frames)
+    text += fmt::format(
+        "AtlasFrameIndex = {}, MeshFrameOrderCntVal = {}, NumSubmeshes = {}, NumVertices = {}, "
+        "MD5checksum = {}\n",
+        f.frame_index, f.frame_index, f.submeshes, f.vertices, f.md5);
+  // The model's mesh-frame log file also takes the reconstructed frames' lines.
+  append_reconstructed(text, frames);
+  return text;
+}
+
+std::string reconstructed_mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
+  std::string text;
+  append_reconstructed(text, frames);
+  return text;
+}
+
+}  // namespace v3c::decoder
