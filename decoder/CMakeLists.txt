@@ -34,6 +34,7 @@ add_library(v3c_decoder
   src/md5.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp
+  src/reconstruction/displacement_application.cpp
   src/reconstruction/displacements.cpp
   src/reconstruction/lifting.cpp
   src/reconstruction/subdivision.cpp

@@ -2,9 +2,9 @@
 // it. The first byte chooses the decoder's parameters (bits 0-2: the neighbours at most, minus
 // 1; bit 3: representative vertices; bits 4-7: the bit depth minus 8, at most 16); the rest is
 // the motion buffer. The reference has the vertex count the buffer's header gives (at most
-// 16384; a larger count must be refused), a grid of triangles with every seventh vertex at the
-// position of the one before it. A decoded mesh must keep the reference's connectivity, have
-// one position a vertex, and every coordinate within the bit depth.
+// 2048, which keeps an execution short; a larger count must be refused), a grid of triangles with
+// every seventh vertex at the position of the one before it. A decoded mesh must keep the
+// reference's connectivity, have one position a vertex, and every coordinate within the bit depth.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -15,7 +15,7 @@
 
 namespace {
 
-constexpr uint64_t kMaxVertices = 16384;
+constexpr uint64_t kMaxVertices = 2048;
 
 // mcp_vertex_count as the header gives it (0 when it runs past the buffer).
 uint64_t vertex_count(std::span<const uint8_t> payload) {

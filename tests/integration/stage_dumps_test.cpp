@@ -3,10 +3,12 @@
 // point of the reconstruction. Today: stage 1, the base mesh as the subdivision receives it
 // (after base-mesh decoding, intra or inter, and every conversion), and stage 2, the subdivided
 // mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh;
-// stages 3 and 4, the displacements after inverse quantisation and after inverse lifting, of the
-// streams whose displacements are video-coded.
+// stages 3 and 4, the displacements after inverse quantisation and after inverse lifting, and
+// stages 5 and 6, the vertex frames and the displaced positions, of the streams whose
+// displacements are video-coded.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -18,6 +20,7 @@
 #include "support/assemble.hpp"
 #include "support/stage_dumps.hpp"
 #include "support/streams.hpp"
+#include "v3c/decoder/reconstruction/displacement_application.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
@@ -288,6 +291,65 @@ TEST_F(DisplacementStages, InverseLiftingGivesTheModelsDisplacements) {
   EXPECT_EQ(files, 19u);
   EXPECT_EQ(video_coded, 15u);
   EXPECT_TRUE(directional);  // s16
+}
+
+// Stages 5 and 6 from our stage 4: the frames as 9 doubles a vertex, the displaced positions.
+TEST_F(DisplacementStages, VertexFramesAndDisplacedPositionsAreTheModels) {
+  V3C_REQUIRE_STREAMS();
+  size_t frames_checked = 0, positions_checked = 0;
+  bool interpolated = false;
+  for (const std::string stage : {"5_normals", "6_displaced"}) {
+    for_each_dump(stage, [&](const Dump& d) {
+      Reconstructed r;
+      if (!reconstruct(d, r)) return;
+      const LiftingFlags flags{r.asps->vdmc.asve_lifting_offset_present_flag,
+                               r.asps->vdmc.asve_directional_lifting_present_flag};
+      ASSERT_TRUE(inverse_lifting(r.displacements, r.subdivided, r.patch->lifting, flags).ok());
+      const bool interpolate = r.asps->vdmc.asve_interpolate_subdivided_normals_flag;
+      interpolated = interpolated || interpolate;
+      const std::vector<VertexFrame> frames =
+          vertex_frames(r.subdivided, *d.submesh->mesh, interpolate);
+      std::vector<std::vector<double>> theirs;
+      std::string error;
+      if (stage == "5_normals") {
+        ++frames_checked;
+        ASSERT_TRUE(test::read_stage_rows(d.path, 9, theirs, error)) << error;
+        ASSERT_EQ(frames.size(), theirs.size());
+        size_t differing = 0;
+        for (size_t v = 0; v < frames.size(); ++v) {
+          const std::vector<double> ours = {
+              frames[v].normal[0],    frames[v].normal[1],    frames[v].normal[2],
+              frames[v].tangent[0],   frames[v].tangent[1],   frames[v].tangent[2],
+              frames[v].bitangent[0], frames[v].bitangent[1], frames[v].bitangent[2]};
+          bool same = true;
+          for (size_t k = 0; k < 9; ++k)  // the sign of a zero too
+            same = same && ours[k] == theirs[v][k] &&
+                   std::signbit(ours[k]) == std::signbit(theirs[v][k]);
+          if (!same && ++differing <= 3) ADD_FAILURE() << "vertex " << v;
+        }
+        EXPECT_EQ(differing, 0u) << "vertex frames that differ";
+        return;
+      }
+      ++positions_checked;
+      Mesh displaced = r.subdivided.mesh;
+      apply_displacements(displaced, r.displacements, frames,
+                          r.patch->displacement_coordinate_system,
+                          r.asps->asps_geometry_3d_bit_depth_minus1 + 1u);
+      ASSERT_TRUE(test::read_stage_rows(d.path, 3, theirs, error)) << error;
+      ASSERT_EQ(displaced.positions.size(), theirs.size());
+      size_t differing = 0;
+      for (size_t v = 0; v < theirs.size(); ++v)
+        if ((displaced.positions[v][0] != theirs[v][0] ||
+             displaced.positions[v][1] != theirs[v][1] ||
+             displaced.positions[v][2] != theirs[v][2]) &&
+            ++differing <= 3)
+          ADD_FAILURE() << "vertex " << v;
+      EXPECT_EQ(differing, 0u) << "displaced positions that differ";
+    });
+  }
+  EXPECT_EQ(frames_checked, 15u);
+  EXPECT_EQ(positions_checked, 15u);
+  EXPECT_TRUE(interpolated);  // s15
 }
 
 }  // namespace
