@@ -15,9 +15,18 @@ FrameOrder FrameOrderCounter::start(uint32_t lsb, unsigned lsb_bits, bool restar
     if (l > prev && l - prev > max_lsb / 2) msb -= max_lsb;
   }
   const int64_t order = msb + lsb;
-  if (frames_ > 0 && (sequence_set != last_set_ || order <= last_order_)) {
+  const auto slot = static_cast<uint64_t>(std::max<int64_t>(0, order));
+  const bool repeated = slot < run_seen_.size() && run_seen_[slot];
+  if (frames_ > 0 && (sequence_set != last_set_ || repeated)) {
     run_base_ += run_frames_;
     run_frames_ = 0;
+    run_seen_.clear();
+  }
+  // A count far beyond the run is not remembered (its repetition then goes unseen): the table
+  // stays within a bit a frame of the run.
+  if (slot < run_seen_.size() + (uint64_t{1} << 20)) {
+    if (slot >= run_seen_.size()) run_seen_.resize(slot + 1, false);
+    run_seen_[slot] = true;
   }
   FrameOrder f;
   f.decode_index = frames_++;

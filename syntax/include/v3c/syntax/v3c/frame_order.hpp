@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace v3c {
 
@@ -24,8 +25,9 @@ class FrameOrderCounter {
   // Starts a frame: `lsb_bits` is the active sequence parameter set's count of LSB bits,
   // `restarts` whether the frame is a BLA or IDR frame, `sequence_set` the active sequence
   // parameter set's id. A new run of frame indices starts where the sequence parameter set
-  // changes (as the test model counts) or the order count starts again at or below the last
-  // frame's.
+  // changes (as the test model counts) or an order count comes again that the run already had
+  // (a count that starts again without a restarting frame); counts that go down without
+  // repeating are frames coded ahead of their output (random access), in the same run.
   FrameOrder start(uint32_t lsb, unsigned lsb_bits, bool restarts, uint32_t sequence_set);
 
   // The frame a layer with these LSBs belongs to, started here when the layer starts one.
@@ -47,6 +49,7 @@ class FrameOrderCounter {
   uint32_t last_set_ = 0;
   uint64_t run_base_ = 0;    // frame index of the current run's order count 0
   uint64_t run_frames_ = 0;  // frames the current run spans (largest order count + 1)
+  std::vector<bool> run_seen_;  // the order counts the current run has had
 };
 
 }  // namespace v3c
