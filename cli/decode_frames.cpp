@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <map>
 
 #include "args.hpp"
 #include "conformance_logs.hpp"
@@ -11,13 +12,56 @@
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
+#include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/parser/stream.hpp"
+#include "v3c/syntax/sei/sei.hpp"
 
 namespace v3c::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Whether an atlas unit carries a zippering SEI message (post-reconstruction not applied yet).
+bool has_zippering(const V3cUnit& unit) {
+  for (const NalUnit& n : unit.nal_stream.nal_units)
+    if (const auto* sei = std::get_if<SeiRbsp>(&n.structure))
+      for (const SeiMessage& m : sei->messages)
+        if (const auto* v = std::get_if<VdmcRegisteredSei>(&m.payload.data))
+          if (v->vdmcPayloadType == VDMC_SEI_ZIPPERING) return true;
+  return false;
+}
+
+// The mesh-frame logs: each frame reconstructed as it leaves frame assembly, from the geometry
+// pictures of its atlas (kept until their frame takes them); written only when every frame of
+// the stream reconstructs and nothing would change it after (zippering).
+struct MeshFrames {
+  std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
+  std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
+  std::vector<decoder::ReconstructedFrame> frames;
+  std::string why_not;  // the first reason the logs are not written
+
+  void picture(const V3cUnitHeader& h, const video::Picture& p) {
+    if (h.vuh_unit_type != V3C_GVD || h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag) return;
+    const uint64_t k = geometry_pictures[h.vuh_atlas_id]++;
+    geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
+  }
+  void frame(const decoder::AssembledFrame& f, decoder::ConformanceLogCollector& logs) {
+    if (!why_not.empty()) return;
+    auto& pictures = geometry[f.atlas_id];
+    const auto it = pictures.find(f.output_index);
+    decoder::ReconstructedFrame r;
+    const Status st =
+        decoder::reconstruct_frame(f, it == pictures.end() ? nullptr : &it->second, {}, r);
+    if (it != pictures.end()) pictures.erase(it);
+    if (!st.ok()) {
+      why_not = st.error().message;
+      return;
+    }
+    const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
+    logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.mesh);
+  }
+};
 
 std::string atlas_stem(const std::string& stem, uint32_t atlas) {
   return atlas == 0 ? stem : fmt::format("{}_atlas{}", stem, atlas);
@@ -59,6 +103,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   options.decode_base_mesh = true;
   decoder::FrameAssembler assembler(options);
   decoder::ConformanceLogCollector logs;
+  MeshFrames mesh_frames;
+  bool vdmc = false;
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   bool directory_made = false, io_failed = false, base_mesh_frames = false;
   uint64_t frames = 0, files = 0;
@@ -66,7 +112,10 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     while (auto f = assembler.pop()) {
       ++frames;
       base_mesh_frames = base_mesh_frames || f->base_mesh.has_value();
-      if (outputs.conformance_logs) logs.add(*f);
+      if (outputs.conformance_logs) {
+        logs.add(*f);
+        if (vdmc) mesh_frames.frame(*f, logs);
+      }
       if (outputs.base_meshes && !io_failed &&
           !write_base_meshes(*f, outputs, input, directory_made, files))
         io_failed = true;
@@ -81,13 +130,19 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
       code = kInvalid;
     }
     const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
-    // The picture log: the model's, so of V-DMC streams only.
-    if (outputs.conformance_logs && vps && vps->find_extension(VPS_EXT_VDMC) &&
-        is_video_unit(unit->unit.header.vuh_unit_type) && unit->payload_status.ok()) {
+    vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
+    if (outputs.conformance_logs && vdmc && unit->unit.header.vuh_unit_type == V3C_AD &&
+        mesh_frames.why_not.empty() && has_zippering(unit->unit))
+      mesh_frames.why_not = "the stream has a zippering SEI message, which is not applied yet";
+    // The picture log (the model's, so of V-DMC streams only) and the geometry pictures of the
+    // reconstruction.
+    if (outputs.conformance_logs && vps && vdmc && is_video_unit(unit->unit.header.vuh_unit_type) &&
+        unit->payload_status.ok()) {
       const Status st = video::decode_unit(
           unit->unit,
           [&](const video::Picture& p) {
             logs.add_picture(unit->unit.header, *vps, p);
+            mesh_frames.picture(unit->unit.header, p);
             return true;
           },
           video::DecodeOptions{.limits = outputs.limits});
@@ -122,7 +177,11 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     code = kInvalid;
   }
   if (outputs.conformance_logs) {
-    const std::vector<decoder::ConformanceLog> all = logs.logs();
+    std::vector<decoder::ConformanceLog> all = logs.logs();
+    if (vdmc && !mesh_frames.why_not.empty()) {
+      std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
+      print_note("the mesh-frame logs are not written: " + mesh_frames.why_not);
+    }
     if (all.empty()) {
       print_error("the stream has no atlas frame to log");
       return kInvalid;

@@ -36,6 +36,7 @@ add_library(v3c_decoder
   src/mesh/mesh_files.cpp
   src/reconstruction/displacement_application.cpp
   src/reconstruction/displacements.cpp
+  src/reconstruction/frame_reconstruction.cpp
   src/reconstruction/lifting.cpp
   src/reconstruction/subdivision.cpp
   src/video/access_unit.cpp

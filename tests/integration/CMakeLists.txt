@@ -119,3 +119,7 @@ target_link_libraries(draco_test PRIVATE v3c::decoder)
 # Our decoding against the reference decoder's per-stage dumps (stages/ of six streams).
 v3c_add_test(stage_dumps_test streams stage_dumps_test.cpp)
 target_link_libraries(stage_dumps_test PRIVATE v3c::decoder)
+
+# Frame reconstruction against the reference decoder's mesh-frame logs.
+v3c_add_test(reconstruction_test streams reconstruction_test.cpp)
+target_link_libraries(reconstruction_test PRIVATE v3c::decoder)

@@ -342,8 +342,8 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// decode --conformance-log: the atlas, tile, base-mesh and picture logs are the reference
-// decoder's byte for byte, on an inter-coded stream (motion-coded submeshes), the Draco one and one with SKIP
+// decode --conformance-log: the atlas, tile, base-mesh, picture and mesh-frame logs are the
+// reference decoder's byte for byte, on an inter-coded stream (motion-coded submeshes), the Draco one and one with SKIP
 // submeshes; without anything to decode, decode says what it needs.
 TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
   V3C_REQUIRE_STREAMS();
@@ -353,7 +353,8 @@ TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
     const test::RunResult r =
         run("decode " + stream.string() + " --conformance-log " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "picture_log"}) {
+    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "picture_log",
+                             "mframe_log", "rec_mframe_log"}) {
       const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_" + kind + ".txt");
       ASSERT_TRUE(fs::exists(ours)) << ours;
       EXPECT_EQ(test::slurp(ours), test::slurp(test::conformance_log(stream, kind)))

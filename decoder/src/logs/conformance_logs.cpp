@@ -62,6 +62,14 @@ void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cPa
   it->height = picture.height();
 }
 
+void ConformanceLogCollector::add_mesh_frame(uint32_t atlas_id, uint64_t frame_index,
+                                             uint32_t submeshes, const Mesh& mesh,
+                                             const Mesh& reconstructed) {
+  atlases_[atlas_id].mesh_frames.push_back({frame_index, submeshes, mesh.positions.size(),
+                                            conformance_md5(mesh), reconstructed.positions.size(),
+                                            conformance_md5(reconstructed)});
+}
+
 std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
   std::vector<ConformanceLog> out;
   for (const auto& [id, a] : atlases_) {
@@ -77,6 +85,10 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
       ConformanceLog log{id, "basemesh_log", std::string(kBaseMeshLogHeader) + "\n"};
       append_lines(log.text, base_mesh_log_lines(a.base_mesh));
       out.push_back(std::move(log));
+    }
+    if (!a.mesh_frames.empty()) {
+      out.push_back({id, "mframe_log", mesh_frame_log_text(a.mesh_frames)});
+      out.push_back({id, "rec_mframe_log", reconstructed_mesh_frame_log_text(a.mesh_frames)});
     }
     if (!a.pictures.empty()) {
       ConformanceLog log{id, "picture_log", std::string(kPictureLogHeader) + "\n"};

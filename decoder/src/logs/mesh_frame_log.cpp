@@ -23,8 +23,6 @@ std::string mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
         "AtlasFrameIndex = {}, MeshFrameOrderCntVal = {}, NumSubmeshes = {}, NumVertices = {}, "
         "MD5checksum = {}\n",
         f.frame_index, f.frame_index, f.submeshes, f.vertices, f.md5);
-  // The model's mesh-frame log file also takes the reconstructed frames' lines.
-  append_reconstructed(text, frames);
   return text;
 }
 

@@ -10,6 +10,7 @@
 
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
+#include "v3c/decoder/logs/mesh_frame_log.hpp"
 #include "v3c/decoder/logs/picture_log.hpp"
 #include "v3c/decoder/video/picture.hpp"
 
@@ -17,7 +18,9 @@ namespace v3c::decoder {
 
 struct ConformanceLog {
   uint32_t atlas_id = 0;
-  std::string kind;  // the model's name: "atlas_log", "tile_log", "basemesh_log", "picture_log"
+  // The model's name: "atlas_log", "tile_log", "basemesh_log", "picture_log", "mframe_log",
+  // "rec_mframe_log".
+  std::string kind;
   std::string text;  // the whole file: its header line, then a line each, every line ended
 };
 
@@ -30,6 +33,10 @@ class ConformanceLogCollector {
   // attributes) go to the picture log.
   void add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
                    const video::Picture& picture);
+  // A reconstructed frame's mesh-frame log entry, `mesh` the frame before post-reconstruction
+  // and `reconstructed` after it, `submeshes` the base mesh's submesh slots.
+  void add_mesh_frame(uint32_t atlas_id, uint64_t frame_index, uint32_t submeshes, const Mesh& mesh,
+                      const Mesh& reconstructed);
   // Per atlas, by atlas id: the atlas and tile logs of its decoded atlas frames (by frame index,
   // as the model writes them), the base-mesh log where base meshes were decoded, and the
   // picture log where pictures were given.
@@ -40,6 +47,7 @@ class ConformanceLogCollector {
     std::map<uint64_t, std::vector<std::string>> atlas_lines, tile_lines;  // by frame index
     std::vector<BaseMeshLogFrame> base_mesh;  // a frame's hashes, not its meshes
     std::vector<PictureLogSection> pictures;
+    std::vector<MeshFrameLogEntry> mesh_frames;
   };
   std::map<uint32_t, Atlas> atlases_;
 };

@@ -1,7 +1,6 @@
 // The reference decoder's mesh-frame logs (V-DMC test model v14): per reconstructed frame, in
 // output order, its vertex count and the MD5 of its mesh (docs/hashes.md), before the
-// post-reconstruction (*_conformance_dec_mframe_log.txt, which then repeats the reconstructed
-// frames' lines) and after it (*_rec_mframe_log.txt).
+// post-reconstruction (*_conformance_dec_mframe_log.txt) and after it (*_rec_mframe_log.txt).
 #pragma once
 
 #include <cstdint>

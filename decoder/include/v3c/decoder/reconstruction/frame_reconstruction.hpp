@@ -1,0 +1,43 @@
+// V-DMC reconstruction of a frame (ISO/IEC 23090-29, 11.2 and 11.3), as the V-DMC test model v14
+// computes it: each base-mesh submesh, with the parameters of its first LoD-0 patch in the
+// frame's geometry tiles, subdivided, its displacements unpacked from the frame's geometry
+// picture, inverse quantised, inverse lifted and applied, its texture coordinates adapted to
+// its attribute patch and scaled to the texture-coordinate bit depth (the model's dequantizeUV
+// 0); then the submeshes appended in base-mesh submesh order. Not yet (an error naming it):
+// arithmetic-coded and packed-video displacements, LoD patches, the edge-length adaptive
+// subdivision, texture coordinates by projection; zippering (post-reconstruction) is not here.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "v3c/decoder/frames/frame_assembler.hpp"
+#include "v3c/decoder/mesh/mesh.hpp"
+#include "v3c/decoder/video/picture.hpp"
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::decoder {
+
+struct ReconstructionOptions {
+  // Texture coordinates left in [0, 1] (the model's dequantizeUV 1); by default they are scaled
+  // to the texture-coordinate bit depth, as in the conformance configurations.
+  bool normalized_texcoords = false;
+  uint64_t max_bytes = uint64_t{2} << 30;  // one submesh's subdivision
+};
+
+struct ReconstructedFrame {
+  uint32_t atlas_id = 0;
+  uint64_t frame_index = 0;            // in output order
+  std::vector<Mesh> submeshes;         // by base-mesh submesh index; empty where not decoded
+  std::vector<Status> submesh_status;  // why not
+  Mesh mesh;                           // the submeshes appended
+};
+
+// `geometry`: the frame's picture of the geometry video (map 0), nullptr where there is none.
+// A submesh that fails leaves its slot empty and its failure in submesh_status; the first
+// failure is returned.
+[[nodiscard]] Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geometry,
+                                       const ReconstructionOptions& options,
+                                       ReconstructedFrame& out);
+
+}  // namespace v3c::decoder

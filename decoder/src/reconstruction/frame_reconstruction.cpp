@@ -1,0 +1,215 @@
+#include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
+
+#include <fmt/format.h>
+
+#include <string>
+
+#include "v3c/decoder/reconstruction/displacement_application.hpp"
+#include "v3c/decoder/reconstruction/displacements.hpp"
+#include "v3c/decoder/reconstruction/lifting.hpp"
+#include "v3c/decoder/reconstruction/subdivision.hpp"
+
+namespace v3c::decoder {
+namespace {
+
+Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
+
+struct PatchOf {
+  const DecodedTile* tile = nullptr;
+  const MeshPatch* patch = nullptr;
+};
+
+// The first LoD-0 patch of a submesh in the frame's geometry tiles, as the model looks it up.
+PatchOf base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id) {
+  for (const DecodedTile& t : atlas.tiles)
+    if (!t.attribute)
+      for (const MeshPatch& p : t.patches)
+        if (p.submesh_id == submesh_id && p.lod_idx == 0) return {&t, &p};
+  return {};
+}
+
+unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParameterSet& asps,
+                            uint32_t atlas_id) {
+  if (asps.vdmc.asve_projection_texcoord_enable_flag)
+    return asps.vdmc.asve_projection_texcoord_output_bit_depth_minus1 + 1u;
+  const VpsExtension* ext = vps.find_extension(VPS_EXT_VDMC);
+  const VpsAtlas* atlas = vps.find_atlas(atlas_id);
+  if (!ext || !atlas) return 0;
+  const auto k = static_cast<size_t>(atlas - vps.atlases.data());
+  if (k >= ext->vdmc.atlases.size() || ext->vdmc.atlases[k].mesh_attributes.empty()) return 0;
+  return ext->vdmc.atlases[k].mesh_attributes[0].vps_ext_mesh_attribute_bit_depth_minus1 + 1u;
+}
+
+Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& submesh,
+                           const video::Picture* geometry, const ReconstructionOptions& options,
+                           Mesh& out) {
+  const DecodedAtlasFrame& atlas = *frame.atlas;
+  const AtlasSequenceParameterSet& asps = *atlas.asps;
+  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
+  const PatchOf base = base_patch(atlas, submesh.submesh_id);
+  if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
+  const MeshPatch& patch = *base.patch;
+  if (asps.vdmc.asve_lod_patches_enable_flag)
+    return failure("LoD patches (asve_lod_patches_enable_flag) are not reconstructed yet");
+  if (asps.vdmc.asve_projection_texcoord_enable_flag)
+    return failure("texture coordinates by projection (11.2.2) are not derived yet");
+  if (patch.subdivision_min_edge_length > 0)
+    return failure("the edge-length adaptive subdivision is not reconstructed yet");
+  const auto count = std::min(static_cast<size_t>(std::max(0, patch.subdivision_iteration_count)),
+                              patch.subdivision_method.size());
+  const std::vector<uint32_t> methods(patch.subdivision_method.begin(),
+                                      patch.subdivision_method.begin() + std::ptrdiff_t(count));
+  SubdividedMesh subdivided;
+  TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided));
+  const bool video = vps_atlas && vps_atlas->vps_geometry_video_present_flag;
+  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
+  const VpsExtension* packed = frame.vps->find_extension(VPS_EXT_PACKED);
+  if (packed) return failure("packed-video displacements are not reconstructed yet");
+  bool ac = false;
+  if (ext && vps_atlas) {
+    const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
+    ac = k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
+  }
+  if (ac && !video) return failure("arithmetic-coded displacements are not reconstructed yet");
+  if (video) {
+    if (!geometry) return failure("the frame has no geometry picture");
+    DisplacementPacking packing;
+    packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
+    packing.reverse = asps.vdmc.asve_packing_method;
+    packing.components = asps.vdmc.displacement_components();
+    packing.bit_depth = vps_atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
+    packing.x = patch.geometry.x + (base.tile->area ? base.tile->area->x : 0);
+    packing.y = patch.geometry.y + (base.tile->area ? base.tile->area->y : 0);
+    packing.width = patch.geometry.width;
+    std::vector<size_t> counts, ends;
+    for (const SubdivisionLevel& l : subdivided.levels) {
+      counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
+      ends.push_back(l.points);
+    }
+    // As the model, with reverse packing the counts the patch's blocks give.
+    if (packing.reverse) counts = packed_vertex_counts(patch, packing.block_size);
+    std::vector<Displacement> d;
+    TRY(unpack_displacements(*geometry, packing, counts, d));
+    TRY(inverse_quantize(d, ends, patch, packing.components));
+    if (d.size() < subdivided.mesh.positions.size())
+      return failure(fmt::format("{} displacements for {} subdivided vertices", d.size(),
+                                 subdivided.mesh.positions.size()));
+    if (patch.transform_method != 0)
+      TRY(inverse_lifting(d, subdivided, patch.lifting,
+                          {asps.vdmc.asve_lifting_offset_present_flag,
+                           asps.vdmc.asve_directional_lifting_present_flag}));
+    const auto frames = vertex_frames(subdivided, *submesh.mesh,
+                                      asps.vdmc.asve_interpolate_subdivided_normals_flag);
+    apply_displacements(subdivided.mesh, d, frames, patch.displacement_coordinate_system,
+                        asps.asps_geometry_3d_bit_depth_minus1 + 1u);
+  }
+  out = std::move(subdivided.mesh);
+  return {};
+}
+
+// The texture coordinates of each submesh as the model leaves them: adapted to each attribute
+// patch of the frame (with subtextures) and scaled, once per attribute patch; without attribute
+// tiles, scaled once.
+void finish_texcoords(const AssembledFrame& frame, const ReconstructionOptions& options,
+                      const std::vector<uint32_t>& ids, std::vector<Mesh>& meshes) {
+  const DecodedAtlasFrame& atlas = *frame.atlas;
+  const unsigned bits = texcoord_bit_depth(*frame.vps, *atlas.asps, frame.atlas_id);
+  const double scale = double(uint64_t{1} << bits) - 1.0;
+  auto scale_uv = [&](Mesh& m) {
+    if (options.normalized_texcoords) return;
+    for (auto& uv : m.texcoords) {
+      uv[0] = uv[0] * scale;
+      uv[1] = uv[1] * scale;
+    }
+  };
+  bool attribute_tiles = false;
+  for (const DecodedTile& t : atlas.tiles)
+    attribute_tiles = attribute_tiles || t.type == P_TILE_ATTR || t.type == I_TILE_ATTR;
+  if (!attribute_tiles) {
+    for (Mesh& m : meshes) scale_uv(m);
+    return;
+  }
+  const AtlasSequenceParameterSet& asps = *atlas.asps;
+  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
+  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
+  const VdmcAtlasExtension* vdmc = nullptr;
+  if (ext && vps_atlas) {
+    const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
+    if (k < ext->vdmc.atlases.size()) vdmc = &ext->vdmc.atlases[k];
+  }
+  const bool subtexture = !asps.vdmc.asve_attribute_subtexture_enabled_flag.empty() &&
+                          asps.vdmc.asve_attribute_subtexture_enabled_flag[0] && vdmc &&
+                          !vdmc->vps_ext_attribute_frame_width.empty();
+  for (const DecodedTile& t : atlas.tiles) {
+    if (t.type != P_TILE_ATTR && t.type != I_TILE_ATTR && t.type != SKIP_TILE_ATTR) continue;
+    for (const MeshPatch& p : t.patches) {
+      size_t slot = ids.size();
+      for (size_t i = 0; i < ids.size(); ++i)
+        if (ids[i] == p.submesh_id) slot = i;
+      if (slot == ids.size() || slot >= meshes.size()) continue;
+      Mesh& m = meshes[slot];
+      if (subtexture && !p.attribute.empty()) {
+        const double w = double(vdmc->vps_ext_attribute_frame_width[0]);
+        const double h = double(vdmc->vps_ext_attribute_frame_height[0]);
+        const PatchArea& a = p.attribute[0];
+        // As the model: the tile's horizontal offset is added, not its vertical one.
+        const double x = double(a.x + (t.area ? t.area->x : 0));
+        const double rx = double(a.width - 1) / (w - 1), ry = double(a.height - 1) / (h - 1);
+        const double ox = x / (w - 1), oy = (h - double(a.height) - double(a.y)) / (h - 1);
+        for (auto& uv : m.texcoords) {
+          uv[0] = uv[0] * rx;
+          uv[1] = uv[1] * ry;
+          uv[0] = uv[0] + ox;
+          uv[1] = uv[1] + oy;
+        }
+      }
+      scale_uv(m);
+    }
+  }
+}
+
+void append(Mesh& to, const Mesh& m) {
+  const auto points = static_cast<int32_t>(to.positions.size());
+  const auto uvs = static_cast<int32_t>(to.texcoords.size());
+  to.positions.insert(to.positions.end(), m.positions.begin(), m.positions.end());
+  to.texcoords.insert(to.texcoords.end(), m.texcoords.begin(), m.texcoords.end());
+  for (auto t : m.triangles) to.triangles.push_back({t[0] + points, t[1] + points, t[2] + points});
+  for (auto t : m.texcoord_triangles)
+    to.texcoord_triangles.push_back({t[0] + uvs, t[1] + uvs, t[2] + uvs});
+}
+
+}  // namespace
+
+Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geometry,
+                         const ReconstructionOptions& options, ReconstructedFrame& out) {
+  out = ReconstructedFrame{};
+  out.atlas_id = frame.atlas_id;
+  out.frame_index = frame.output_index;
+  if (!frame.atlas || !frame.atlas->asps || !frame.vps)
+    return failure("the frame has no decoded atlas frame or VPS");
+  if (!frame.base_mesh || !frame.base_mesh->decoded)
+    return failure("the frame has no decoded base mesh");
+  const DecodedBaseMeshFrame& base = *frame.base_mesh->decoded;
+  const size_t slots = std::max<size_t>(base.submesh_count, base.submesh_ids.size());
+  out.submeshes.resize(slots);
+  out.submesh_status.resize(slots);
+  Status first;
+  for (const DecodedSubmesh& s : base.submeshes) {
+    if (s.submesh_index >= slots) continue;
+    Status st =
+        s.mesh ? reconstruct_submesh(frame, s, geometry, options, out.submeshes[s.submesh_index])
+               : s.status;
+    if (!st.ok()) {
+      st = failure(fmt::format("frame {}, submesh {}: {}", frame.output_index, s.submesh_id,
+                               st.error().message));
+      out.submeshes[s.submesh_index] = Mesh{};
+      if (first.ok()) first = st;
+    }
+    out.submesh_status[s.submesh_index] = std::move(st);
+  }
+  finish_texcoords(frame, options, base.submesh_ids, out.submeshes);
+  for (const Mesh& m : out.submeshes) append(out.mesh, m);
+  return first;
+}
+
+}  // namespace v3c::decoder

@@ -1,0 +1,104 @@
+// Frame reconstruction against the reference decoder's mesh-frame logs: on every V-DMC stream
+// whose tools are reconstructed, every frame's mesh (its submeshes appended) hashes to the MD5
+// the model logs before post-reconstruction; the others say which tool is missing.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <regex>
+#include <string>
+
+#include "support/assemble.hpp"
+#include "support/streams.hpp"
+#include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
+#include "v3c/decoder/video/video_decoder.hpp"
+
+namespace v3c::decoder {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> logged_md5s(const fs::path& log, const std::string& header) {
+  std::vector<std::string> out;
+  std::ifstream in(log);
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("*")) {
+      inside = line == header;
+      continue;
+    }
+    std::smatch m;
+    if (inside && std::regex_search(line, m, std::regex("MD5checksum = ([0-9a-f]{32})")))
+      out.push_back(m[1]);
+  }
+  return out;
+}
+
+// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s2, s5, s8, s9,
+// s17 and s20); every other stream must give the model's mesh frames exactly.
+const std::map<std::string, std::string> kNotYet = {
+    {"s2_ai_acd", "arithmetic-coded displacements"},
+    {"s5_ld_inter_acd", "arithmetic-coded displacements"},
+    {"s8_ai_packed_video", "packed-video displacements"},
+    {"s9_ai_lod_patches", "LoD patches"},
+    {"s17_ai_projection_uv", "texture coordinates by projection"},
+    {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
+};
+
+TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
+  V3C_REQUIRE_STREAMS();
+  size_t exact = 0;
+  for (const fs::path& path : test::all_v3c_streams()) {
+    if (path.extension() != ".vdmc") continue;
+    const std::string name = path.stem().string();
+    SCOPED_TRACE(name);
+    std::vector<video::Picture> geometry;
+    FrameAssembler::Options options;
+    options.decode_base_mesh = true;
+    const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
+      const V3cUnitHeader& h = u.unit.header;
+      if (h.vuh_unit_type == V3C_GVD && h.vuh_map_index == 0 && !h.vuh_auxiliary_video_flag) {
+        const Status st = video::decode_unit(u.unit, [&](const video::Picture& p) {
+          geometry.push_back(video::owned_copy(p));
+          return true;
+        });
+        EXPECT_TRUE(st.ok()) << st.describe();
+      }
+      return 1;
+    });
+    std::sort(geometry.begin(), geometry.end(),
+              [](const auto& a, const auto& b) { return a.index < b.index; });
+    const auto expected =
+        logged_md5s(test::conformance_log(path, "mframe_log"),
+                    "**********MESH FRAME (before post-reconstruction)**********");
+    ASSERT_EQ(d.frames.size(), expected.size());
+    const auto missing = kNotYet.find(name);
+    size_t equal = 0;
+    for (const AssembledFrame& f : d.frames) {
+      ReconstructedFrame r;
+      const video::Picture* g =
+          f.output_index < geometry.size() ? &geometry[f.output_index] : nullptr;
+      const Status st = reconstruct_frame(f, g, {}, r);
+      if (missing != kNotYet.end()) {
+        ASSERT_FALSE(st.ok());
+        const std::string& message = st.error().message;
+        EXPECT_TRUE(message.find(missing->second) != std::string::npos &&
+                    message.find(" not ") != std::string::npos)
+            << message;
+        continue;
+      }
+      ASSERT_TRUE(st.ok()) << st.describe();
+      EXPECT_EQ(conformance_md5(r.mesh), expected[f.output_index]) << "frame " << f.output_index;
+      equal += conformance_md5(r.mesh) == expected[f.output_index];
+    }
+    exact += missing == kNotYet.end() && equal == d.frames.size();
+  }
+  EXPECT_EQ(exact, 14u);  // the 20 streams but the six above
+}
+
+}  // namespace
+}  // namespace v3c::decoder
