@@ -40,14 +40,19 @@ struct MeshFrames {
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
   std::vector<decoder::ReconstructedFrame> frames;
   std::string why_not;  // the first reason the logs are not written
+  bool failed = false;  // a frame failed to reconstruct (not for a missing tool)
 
   void picture(const V3cUnitHeader& h, const video::Picture& p) {
+    if (!why_not.empty()) return;  // nothing more is reconstructed
     if (h.vuh_unit_type != V3C_GVD || h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag) return;
     const uint64_t k = geometry_pictures[h.vuh_atlas_id]++;
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
   void frame(const decoder::AssembledFrame& f, decoder::ConformanceLogCollector& logs) {
-    if (!why_not.empty()) return;
+    if (!why_not.empty()) {
+      geometry.clear();
+      return;
+    }
     auto& pictures = geometry[f.atlas_id];
     const auto it = pictures.find(f.output_index);
     decoder::ReconstructedFrame r;
@@ -56,6 +61,8 @@ struct MeshFrames {
     if (it != pictures.end()) pictures.erase(it);
     if (!st.ok()) {
       why_not = st.error().message;
+      failed = !r.unsupported;
+      if (failed) print_error(fmt::format("atlas {}: {}", f.atlas_id, why_not));
       return;
     }
     const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
@@ -181,6 +188,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     if (vdmc && !mesh_frames.why_not.empty()) {
       std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
       print_note("the mesh-frame logs are not written: " + mesh_frames.why_not);
+      if (mesh_frames.failed) code = kInvalid;
     }
     if (all.empty()) {
       print_error("the stream has no atlas frame to log");

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -13,6 +12,7 @@
 #include <string>
 
 #include "support/assemble.hpp"
+#include "support/geometry_video.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
@@ -60,18 +60,9 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     FrameAssembler::Options options;
     options.decode_base_mesh = true;
     const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
-      const V3cUnitHeader& h = u.unit.header;
-      if (h.vuh_unit_type == V3C_GVD && h.vuh_map_index == 0 && !h.vuh_auxiliary_video_flag) {
-        const Status st = video::decode_unit(u.unit, [&](const video::Picture& p) {
-          geometry.push_back(video::owned_copy(p));
-          return true;
-        });
-        EXPECT_TRUE(st.ok()) << st.describe();
-      }
+      test::add_geometry_pictures(u, geometry);
       return 1;
     });
-    std::sort(geometry.begin(), geometry.end(),
-              [](const auto& a, const auto& b) { return a.index < b.index; });
     const auto expected =
         logged_md5s(test::conformance_log(path, "mframe_log"),
                     "**********MESH FRAME (before post-reconstruction)**********");

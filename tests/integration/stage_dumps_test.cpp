@@ -18,6 +18,7 @@
 
 #include "support/archive.hpp"
 #include "support/assemble.hpp"
+#include "support/geometry_video.hpp"
 #include "support/stage_dumps.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
@@ -170,14 +171,7 @@ TEST_F(StageDumps, SubdivisionGivesTheModelsSubdividedMeshes) {
 std::vector<video::Picture> geometry_pictures(const fs::path& stream) {
   std::vector<video::Picture> out;
   test::assemble(stream, {}, [&](const SampleStreamV3cUnit& u) {
-    const V3cUnitHeader& h = u.unit.header;
-    if (h.vuh_unit_type == V3C_GVD && h.vuh_map_index == 0 && !h.vuh_auxiliary_video_flag) {
-      const Status st = video::decode_unit(u.unit, [&](const video::Picture& p) {
-        out.push_back(video::owned_copy(p));
-        return true;
-      });
-      EXPECT_TRUE(st.ok()) << st.describe();
-    }
+    test::add_geometry_pictures(u, out);
     return 1;
   });
   return out;

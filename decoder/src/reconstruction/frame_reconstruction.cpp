@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <optional>
 #include <string>
 
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
@@ -40,6 +41,29 @@ unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParam
   return ext->vdmc.atlases[k].mesh_attributes[0].vps_ext_mesh_attribute_bit_depth_minus1 + 1u;
 }
 
+// What a submesh needs that is not reconstructed yet, or nothing.
+std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshPatch& patch) {
+  const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
+  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
+  const bool video = vps_atlas && vps_atlas->vps_geometry_video_present_flag;
+  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
+  bool ac = false;
+  if (ext && vps_atlas) {
+    const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
+    ac = k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
+  }
+  if (asps.vdmc.asve_lod_patches_enable_flag)
+    return "LoD patches (asve_lod_patches_enable_flag) are not reconstructed yet";
+  if (asps.vdmc.asve_projection_texcoord_enable_flag)
+    return "texture coordinates by projection (11.2.2) are not derived yet";
+  if (patch.subdivision_min_edge_length > 0)
+    return "the edge-length adaptive subdivision is not reconstructed yet";
+  if (frame.vps->find_extension(VPS_EXT_PACKED))
+    return "packed-video displacements are not reconstructed yet";
+  if (ac && !video) return "arithmetic-coded displacements are not reconstructed yet";
+  return std::nullopt;
+}
+
 Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& submesh,
                            const video::Picture* geometry, const ReconstructionOptions& options,
                            Mesh& out) {
@@ -49,12 +73,7 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   const PatchOf base = base_patch(atlas, submesh.submesh_id);
   if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
   const MeshPatch& patch = *base.patch;
-  if (asps.vdmc.asve_lod_patches_enable_flag)
-    return failure("LoD patches (asve_lod_patches_enable_flag) are not reconstructed yet");
-  if (asps.vdmc.asve_projection_texcoord_enable_flag)
-    return failure("texture coordinates by projection (11.2.2) are not derived yet");
-  if (patch.subdivision_min_edge_length > 0)
-    return failure("the edge-length adaptive subdivision is not reconstructed yet");
+  if (auto missing = missing_tool(frame, patch)) return failure(*missing);
   const auto count = std::min(static_cast<size_t>(std::max(0, patch.subdivision_iteration_count)),
                               patch.subdivision_method.size());
   const std::vector<uint32_t> methods(patch.subdivision_method.begin(),
@@ -62,15 +81,6 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   SubdividedMesh subdivided;
   TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided));
   const bool video = vps_atlas && vps_atlas->vps_geometry_video_present_flag;
-  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
-  const VpsExtension* packed = frame.vps->find_extension(VPS_EXT_PACKED);
-  if (packed) return failure("packed-video displacements are not reconstructed yet");
-  bool ac = false;
-  if (ext && vps_atlas) {
-    const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
-    ac = k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
-  }
-  if (ac && !video) return failure("arithmetic-coded displacements are not reconstructed yet");
   if (video) {
     if (!geometry) return failure("the frame has no geometry picture");
     DisplacementPacking packing;
@@ -196,6 +206,10 @@ Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geom
   Status first;
   for (const DecodedSubmesh& s : base.submeshes) {
     if (s.submesh_index >= slots) continue;
+    if (s.mesh) {
+      const PatchOf base_of = base_patch(*frame.atlas, s.submesh_id);
+      if (base_of.patch && missing_tool(frame, *base_of.patch)) out.unsupported = true;
+    }
     Status st =
         s.mesh ? reconstruct_submesh(frame, s, geometry, options, out.submeshes[s.submesh_index])
                : s.status;

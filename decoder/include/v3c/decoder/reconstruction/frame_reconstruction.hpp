@@ -31,6 +31,7 @@ struct ReconstructedFrame {
   std::vector<Mesh> submeshes;         // by base-mesh submesh index; empty where not decoded
   std::vector<Status> submesh_status;  // why not
   Mesh mesh;                           // the submeshes appended
+  bool unsupported = false;  // a submesh needs a tool not reconstructed yet (not a stream error)
 };
 
 // `geometry`: the frame's picture of the geometry video (map 0), nullptr where there is none.
