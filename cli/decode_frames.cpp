@@ -38,7 +38,7 @@ bool has_zippering(const V3cUnit& unit) {
 struct MeshFrames {
   std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
-  std::vector<decoder::ReconstructedFrame> frames;
+  decoder::ReconstructionOptions options;                           // max_bytes: --max-memory
   std::string why_not;  // the first reason the logs are not written
   bool failed = false;  // a frame failed to reconstruct (not for a missing tool)
 
@@ -57,7 +57,7 @@ struct MeshFrames {
     const auto it = pictures.find(f.output_index);
     decoder::ReconstructedFrame r;
     const Status st =
-        decoder::reconstruct_frame(f, it == pictures.end() ? nullptr : &it->second, {}, r);
+        decoder::reconstruct_frame(f, it == pictures.end() ? nullptr : &it->second, options, r);
     if (it != pictures.end()) pictures.erase(it);
     if (!st.ok()) {
       why_not = st.error().message;
@@ -111,6 +111,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   decoder::FrameAssembler assembler(options);
   decoder::ConformanceLogCollector logs;
   MeshFrames mesh_frames;
+  mesh_frames.options.max_bytes = outputs.limits.max_memory;
   bool vdmc = false;
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   bool directory_made = false, io_failed = false, base_mesh_frames = false;
