@@ -44,7 +44,9 @@ struct MeshFrames {
 
   void picture(const V3cUnitHeader& h, const video::Picture& p) {
     if (!why_not.empty()) return;  // nothing more is reconstructed
-    if (h.vuh_unit_type != V3C_GVD || h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag) return;
+    const bool geometry_video =
+        h.vuh_unit_type == V3C_GVD && h.vuh_map_index == 0 && !h.vuh_auxiliary_video_flag;
+    if (!geometry_video && h.vuh_unit_type != V3C_PVD) return;  // packed: its displacements
     const uint64_t k = geometry_pictures[h.vuh_atlas_id]++;
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }

@@ -38,13 +38,11 @@ std::vector<std::string> logged_md5s(const fs::path& log, const std::string& hea
   return out;
 }
 
-// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s2, s5, s8, s9,
-// s17 and s20); every other stream must give the model's mesh frames exactly.
+// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s2, s5, s17 and
+// s20); every other stream must give the model's mesh frames exactly.
 const std::map<std::string, std::string> kNotYet = {
     {"s2_ai_acd", "arithmetic-coded displacements"},
     {"s5_ld_inter_acd", "arithmetic-coded displacements"},
-    {"s8_ai_packed_video", "packed-video displacements"},
-    {"s9_ai_lod_patches", "LoD patches"},
     {"s17_ai_projection_uv", "texture coordinates by projection"},
     {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
 };
@@ -88,7 +86,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
-  EXPECT_EQ(exact, 14u);  // the 20 streams but the six above
+  EXPECT_EQ(exact, 16u);  // the 20 streams but the four above
 }
 
 }  // namespace

@@ -88,6 +88,45 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
   return {};
 }
 
+Status unpack_lod_patch(const video::Picture& picture, const DisplacementPacking& packing,
+                        uint32_t height, size_t vertices, std::vector<Displacement>& out) {
+  const uint64_t b = packing.block_size;
+  const uint64_t per_block = b * b;
+  if (b == 0 || packing.width == 0 || height == 0 || packing.components == 0 ||
+      packing.components > 3)
+    return failure("the LoD patch has no block size, size or components");
+  const bool stacked = picture.chroma_format == video::ChromaFormat::yuv420 ||
+                       picture.chroma_format == video::ChromaFormat::yuv422;
+  if (!stacked && picture.planes.size() < packing.components)
+    return failure(fmt::format("the picture has {} planes for {} components", picture.planes.size(),
+                               packing.components));
+  const uint64_t blocks_per_row = (packing.width + b - 1) / b;
+  const uint64_t area_blocks = blocks_per_row * ((height + b - 1) / b);
+  if ((vertices + per_block - 1) / per_block > area_blocks)
+    return failure(
+        fmt::format("{} vertices do not fit the LoD patch's {} blocks", vertices, area_blocks));
+  const double centre = double((1u << packing.bit_depth) >> 1);
+  for (uint64_t i = 0; i < vertices; ++i) {
+    uint64_t block = i / per_block, k = i % per_block;
+    if (packing.reverse) {
+      block = area_blocks - 1 - block;
+      k = per_block - 1 - k;
+    }
+    const auto [dx, dy] = morton_xy(k);
+    const uint64_t x = packing.x + (block % blocks_per_row) * b + dx;
+    const uint64_t y = packing.y + (block / blocks_per_row) * b + dy;
+    Displacement d{0, 0, 0};
+    for (unsigned c = 0; c < packing.components; ++c) {
+      const video::Plane& plane = picture.planes[stacked ? 0 : c];
+      if (x >= plane.width || y >= plane.height)
+        return failure("a vertex's sample is outside the picture");
+      d[c] = double(plane.sample(uint32_t(x), uint32_t(y))) - centre;
+    }
+    out.push_back(d);
+  }
+  return {};
+}
+
 Status inverse_quantize(std::vector<Displacement>& d, std::span<const size_t> lod_end,
                         const MeshPatch& patch, unsigned components) {
   if (patch.inverse_quantization_skip) return {};

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 
@@ -41,6 +42,44 @@ unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParam
   return ext->vdmc.atlases[k].mesh_attributes[0].vps_ext_mesh_attribute_bit_depth_minus1 + 1u;
 }
 
+// The packing information of the atlas's packed video, where it has one. As the model, that of
+// the VPS's first atlas.
+const PackingInformation* packed_video(const V3cParameterSet& vps, uint32_t atlas_id) {
+  const VpsExtension* ext = vps.find_extension(VPS_EXT_PACKED);
+  if (!ext || ext->packed.packing.empty() || ext->packed.vps_packed_video_present_flag.empty() ||
+      !ext->packed.vps_packed_video_present_flag[0] || !vps.find_atlas(atlas_id))
+    return nullptr;
+  return &ext->packed.packing[0];
+}
+
+// The displacements of a packed picture, as the model separates them: the size of the packing's
+// region 1, taken from the bottom left of the luma plane (the region's position is not used),
+// luma only.
+Status displacement_region(const video::Picture& packed, const PackingInformation& info,
+                           video::Picture& out) {
+  if (info.regions.size() < 2 || packed.planes.empty())
+    return failure("the packed video has no displacement region (region 1)");
+  const PackedRegion& r = info.regions[1];
+  const uint32_t w = r.pin_region_width_minus1 + 1u, h = r.pin_region_height_minus1 + 1u;
+  const video::Plane& luma = packed.planes[0];
+  if (w > luma.width || h > luma.height)
+    return failure(fmt::format("the displacement region {}x{} is larger than the {}x{} picture", w,
+                               h, luma.width, luma.height));
+  out = video::Picture{};
+  out.index = packed.index;
+  out.chroma_format = video::ChromaFormat::yuv420;
+  video::Plane& p = out.planes.emplace_back();
+  p.width = w;
+  p.height = h;
+  p.bit_depth = luma.bit_depth;
+  p.stride = p.row_bytes();
+  p.storage.resize(p.stride * h);
+  for (uint32_t y = 0; y < h; ++y)
+    std::copy_n(luma.row(luma.height - h + y), p.stride, p.storage.data() + size_t{y} * p.stride);
+  p.data = p.storage.data();
+  return {};
+}
+
 // What a submesh needs that is not reconstructed yet, or nothing.
 std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshPatch& patch) {
   const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
@@ -52,14 +91,10 @@ std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshP
     const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
     ac = k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
   }
-  if (asps.vdmc.asve_lod_patches_enable_flag)
-    return "LoD patches (asve_lod_patches_enable_flag) are not reconstructed yet";
   if (asps.vdmc.asve_projection_texcoord_enable_flag)
     return "texture coordinates by projection (11.2.2) are not derived yet";
   if (patch.subdivision_min_edge_length > 0)
     return "the edge-length adaptive subdivision is not reconstructed yet";
-  if (frame.vps->find_extension(VPS_EXT_PACKED))
-    return "packed-video displacements are not reconstructed yet";
   if (ac && !video) return "arithmetic-coded displacements are not reconstructed yet";
   return std::nullopt;
 }
@@ -80,14 +115,21 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
                                       patch.subdivision_method.begin() + std::ptrdiff_t(count));
   SubdividedMesh subdivided;
   TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided));
-  const bool video = vps_atlas && vps_atlas->vps_geometry_video_present_flag;
+  const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
+  const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;
+  video::Picture unpacked;
   if (video) {
     if (!geometry) return failure("the frame has no geometry picture");
+    if (packing_info) {
+      TRY(displacement_region(*geometry, *packing_info, unpacked));
+      geometry = &unpacked;
+    }
     DisplacementPacking packing;
     packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
     packing.reverse = asps.vdmc.asve_packing_method;
     packing.components = asps.vdmc.displacement_components();
-    packing.bit_depth = vps_atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
+    packing.bit_depth = packing_info ? packing_info->pin_geometry_2d_bit_depth_minus1 + 1u
+                                     : vps_atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
     packing.x = patch.geometry.x + (base.tile->area ? base.tile->area->x : 0);
     packing.y = patch.geometry.y + (base.tile->area ? base.tile->area->y : 0);
     packing.width = patch.geometry.width;
@@ -99,7 +141,26 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
     // As the model, with reverse packing the counts the patch's blocks give.
     if (packing.reverse) counts = packed_vertex_counts(patch, packing.block_size);
     std::vector<Displacement> d;
-    TRY(unpack_displacements(*geometry, packing, counts, d));
+    if (asps.vdmc.asve_lod_patches_enable_flag) {
+      // A patch a level of detail in the base patch's tile, each with its vertex count.
+      for (size_t l = 0; l < subdivided.levels.size(); ++l) {
+        const MeshPatch* lod = nullptr;
+        for (const MeshPatch& p : base.tile->patches)
+          if (p.submesh_id == submesh.submesh_id && p.lod_idx == l) {
+            lod = &p;
+            break;
+          }
+        if (!lod) return failure(fmt::format("the submesh has no patch of LoD {}", l));
+        DisplacementPacking at = packing;
+        at.x = lod->geometry.x + (base.tile->area ? base.tile->area->x : 0);
+        at.y = lod->geometry.y + (base.tile->area ? base.tile->area->y : 0);
+        at.width = lod->geometry.width;
+        const std::vector<size_t> n = packed_vertex_counts(*lod, packing.block_size);
+        TRY(unpack_lod_patch(*geometry, at, lod->geometry.height, n.empty() ? 0 : n[0], d));
+      }
+    } else {
+      TRY(unpack_displacements(*geometry, packing, counts, d));
+    }
     TRY(inverse_quantize(d, ends, patch, packing.components));
     if (d.size() < subdivided.mesh.positions.size())
       return failure(fmt::format("{} displacements for {} subdivided vertices", d.size(),

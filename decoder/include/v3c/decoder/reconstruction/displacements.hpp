@@ -42,6 +42,14 @@ std::vector<size_t> packed_vertex_counts(const MeshPatch& patch, uint32_t block_
                                           std::span<const size_t> lod_vertices,
                                           std::vector<Displacement>& out);
 
+// The LoD-patch layout (asve_lod_patches_enable_flag): `vertices` of one level of detail in a
+// patch of their own, `height` the patch's height in samples, appended to `out`: blocks in
+// raster order, reverse packing over the patch's own blocks, and, as the model reads it, every
+// component from luma at the same sample in 4:2:0 and 4:2:2 pictures (plane k in 4:4:4).
+[[nodiscard]] Status unpack_lod_patch(const video::Picture& picture,
+                                      const DisplacementPacking& packing, uint32_t height,
+                                      size_t vertices, std::vector<Displacement>& out);
+
 // Inverse quantisation by the patch's scale table: level l's vertices (from lod_end[l - 1], 0 for
 // l = 0, to lod_end[l], the subdivision's cumulative vertex counts) multiplied by its inverse
 // scale per component; then, where the patch has inverse-quantisation offsets and the linear

@@ -4,8 +4,8 @@
 // picture, inverse quantised, inverse lifted and applied, its texture coordinates adapted to
 // its attribute patch and scaled to the texture-coordinate bit depth (the model's dequantizeUV
 // 0); then the submeshes appended in base-mesh submesh order. Not yet (an error naming it):
-// arithmetic-coded and packed-video displacements, LoD patches, the edge-length adaptive
-// subdivision, texture coordinates by projection; zippering (post-reconstruction) is not here.
+// arithmetic-coded displacements, the edge-length adaptive subdivision, texture coordinates by
+// projection; zippering (post-reconstruction) is not here.
 #pragma once
 
 #include <cstdint>
@@ -34,7 +34,8 @@ struct ReconstructedFrame {
   bool unsupported = false;  // a submesh needs a tool not reconstructed yet (not a stream error)
 };
 
-// `geometry`: the frame's picture of the geometry video (map 0), nullptr where there is none.
+// `geometry`: the frame's picture of the geometry video (map 0), or of the packed video where the
+// displacements are packed; nullptr where there is none.
 // A submesh that fails leaves its slot empty and its failure in submesh_status; the first
 // failure is returned.
 [[nodiscard]] Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geometry,
