@@ -6,14 +6,17 @@
 #include <fmt/format.h>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 
 #include <regex>
 #include <string>
 
+#include "support/archive.hpp"
 #include "support/assemble.hpp"
 #include "support/geometry_video.hpp"
 #include "support/streams.hpp"
+#include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 
@@ -47,9 +50,20 @@ const std::map<std::string, std::string> kNotYet = {
     {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
 };
 
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Every frame's mesh hashes to the model's mframe log, and its OBJ file (positions,
+// texture coordinates and normals printed as the model prints them) is the reference decoder's
+// decoded OBJ byte for byte (but s14's, whose output the model zippers).
 TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
   V3C_REQUIRE_STREAMS();
-  size_t exact = 0;
+  const fs::path scratch =
+      fs::temp_directory_path() /
+      ("v3c-reconstruction-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  size_t exact = 0, obj_files = 0;
   for (const fs::path& path : test::all_v3c_streams()) {
     if (path.extension() != ".vdmc") continue;
     const std::string name = path.stem().string();
@@ -83,10 +97,24 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       ASSERT_TRUE(st.ok()) << st.describe();
       EXPECT_EQ(conformance_md5(r.mesh), expected[f.output_index]) << "frame " << f.output_index;
       equal += conformance_md5(r.mesh) == expected[f.output_index];
+      if (name == "s14_ai_zippering") continue;  // its output is zippered (not applied yet)
+      const fs::path objs = scratch / name;
+      if (!fs::exists(objs)) {
+        ASSERT_TRUE(
+            test::extract_archive(path.parent_path() / (name + "_decoded_obj.tar.xz"), objs));
+      }
+      const std::string stem = fmt::format("{}_{:04}_dec", name, f.output_index);
+      const std::string theirs = slurp(objs / (stem + ".obj"));
+      const std::string ours = obj_text(r.mesh, {.material_library = stem + ".mtl"});
+      EXPECT_TRUE(ours == theirs) << stem << ".obj differs (" << ours.size() << " against "
+                                  << theirs.size() << " bytes)";
+      obj_files += ours == theirs;
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
   EXPECT_EQ(exact, 16u);  // the 20 streams but the four above
+  EXPECT_EQ(obj_files, 53u);  // every frame of the 15 streams
+  fs::remove_all(scratch);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
     fmt::format_to(it, "mtllib {}\n", options.material_library);
   for (const auto& p : mesh.positions) fmt::format_to(it, "v {:g} {:g} {:g}\n", p[0], p[1], p[2]);
   for (const auto& t : mesh.texcoords) fmt::format_to(it, "vt {:g} {:g}\n", t[0], t[1]);
+  for (const auto& n : mesh.normals) fmt::format_to(it, "vn {:g} {:g} {:g}\n", n[0], n[1], n[2]);
   const bool with_texcoords =
       !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {

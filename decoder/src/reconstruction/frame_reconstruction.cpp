@@ -173,6 +173,9 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
                                       asps.vdmc.asve_interpolate_subdivided_normals_flag);
     apply_displacements(subdivided.mesh, d, frames, patch.displacement_coordinate_system,
                         asps.asps_geometry_3d_bit_depth_minus1 + 1u);
+    // The model's output keeps the normals the displacements were applied along.
+    subdivided.mesh.normals.reserve(frames.size());
+    for (const VertexFrame& f : frames) subdivided.mesh.normals.push_back(f.normal);
   }
   out = std::move(subdivided.mesh);
   return {};
@@ -244,6 +247,7 @@ void append(Mesh& to, const Mesh& m) {
   const auto uvs = static_cast<int32_t>(to.texcoords.size());
   to.positions.insert(to.positions.end(), m.positions.begin(), m.positions.end());
   to.texcoords.insert(to.texcoords.end(), m.texcoords.begin(), m.texcoords.end());
+  to.normals.insert(to.normals.end(), m.normals.begin(), m.normals.end());
   for (auto t : m.triangles) to.triangles.push_back({t[0] + points, t[1] + points, t[2] + points});
   for (auto t : m.texcoord_triangles)
     to.texcoord_triangles.push_back({t[0] + uvs, t[1] + uvs, t[2] + uvs});
