@@ -30,8 +30,18 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c decode FILE --video|--base-mesh -o DIR [options]
+constexpr const char* kHelp = R"(Usage: v3c decode FILE -o DIR [--conformance-log DIR] [options]
+       v3c decode FILE --video|--base-mesh -o DIR [options]
        v3c decode FILE --conformance-log DIR [options]
+
+Without --video or --base-mesh, decode reconstructs a V-DMC stream: each frame's mesh (base
+mesh, subdivision, displacements from video, inverse lifting, its submeshes appended) and its
+texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png
+(<stem> the input's name without its extension, <frame> the frame's index in output order, 4
+digits). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
+bit depth, as the model's conformance configuration) and normals as the model does, so that
+they equal its files byte for byte. A stream needing a tool not reconstructed yet is
+reconstructed up to the first frame that needs it.
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
 V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
@@ -62,8 +72,8 @@ Options:
   --base-mesh                decode the base-mesh sub-bitstreams to a mesh file a submesh
   --format obj|ply           the mesh files of --base-mesh (default obj)
   --conformance-log DIR      write the reference decoder's conformance logs into DIR
-  -o, --output DIR           the directory to write to (with --video or --base-mesh; created
-                             when the first file is written)
+  -o, --output DIR           the directory to write to (the meshes, or the files of --video or
+                             --base-mesh; created when the first file is written)
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
                              {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]},
                              ...]}
@@ -203,10 +213,10 @@ int decode_command(const std::vector<std::string>& argv) {
   if (!command_line) return exit;
   const Args& args = *command_line;
   const bool video = args.has("--video"), base_mesh = args.has("--base-mesh");
-  if (!video && !base_mesh && !args.has("--conformance-log")) {
-    print_error(
-        "decode needs --video, --base-mesh or --conformance-log DIR: what to decode "
-        "(reconstructed meshes are not decoded yet)");
+  // Without --video or --base-mesh, -o DIR is for the reconstructed meshes.
+  const bool meshes = !video && !base_mesh && args.has("--output");
+  if (!video && !base_mesh && !meshes && !args.has("--conformance-log")) {
+    print_error("decode needs -o DIR (the meshes), --video, --base-mesh or --conformance-log DIR");
     return kUsage;
   }
   if ((video || base_mesh) && !args.has("--output")) {
@@ -237,10 +247,11 @@ int decode_command(const std::vector<std::string>& argv) {
     }
   }
   int frames_code = kOk;
-  if (base_mesh || args.has("--conformance-log")) {
+  if (base_mesh || meshes || args.has("--conformance-log")) {
     FrameOutputs outputs;
     if (auto dir = args.value("--conformance-log")) outputs.conformance_logs = *dir;
     if (base_mesh) outputs.base_meshes = *args.value("--output");
+    if (meshes) outputs.meshes = *args.value("--output");
     outputs.ply = *format == "ply";
     outputs.stem = fs::path(args.positional()[0]).stem().string();
     outputs.limits = options.limits;

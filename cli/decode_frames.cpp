@@ -13,7 +13,9 @@
 #include "v3c/decoder/logs/conformance_logs.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
+#include "v3c/decoder/video/yuv_to_rgb.hpp"
 #include "v3c/parser/stream.hpp"
 #include "v3c/syntax/sei/sei.hpp"
 
@@ -38,9 +40,17 @@ bool has_zippering(const V3cUnit& unit) {
 struct MeshFrames {
   std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
-  decoder::ReconstructionOptions options;                           // max_bytes: --max-memory
-  std::string why_not;  // the first reason the logs are not written
-  bool failed = false;  // a frame failed to reconstruct (not for a missing tool)
+  std::map<uint32_t, std::map<uint64_t, video::Picture>> textures;  // attribute 0, map 0
+  std::map<uint32_t, uint64_t> texture_pictures;
+  bool want_logs = false;  // the mesh-frame logs are wanted
+  const FrameOutputs* outputs = nullptr;
+  const InputFile* input = nullptr;
+  bool zippering = false;
+  bool directory_made = false, io_failed = false;
+  uint64_t files = 0;
+  decoder::ReconstructionOptions options;  // max_bytes: --max-memory
+  std::string why_not;                     // the first reason the logs are not written
+  bool failed = false;                     // a frame failed to reconstruct (not for a missing tool)
 
   void picture(const V3cUnitHeader& h, const video::Picture& p) {
     if (!why_not.empty()) return;  // nothing more is reconstructed
@@ -50,9 +60,65 @@ struct MeshFrames {
     const uint64_t k = geometry_pictures[h.vuh_atlas_id]++;
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
+  void texture(const V3cUnitHeader& h, const video::Picture& p) {
+    if (!outputs->meshes || h.vuh_unit_type != V3C_AVD || h.vuh_attribute_index != 0 ||
+        h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag)
+      return;
+    const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
+    textures[h.vuh_atlas_id][k] = video::owned_copy(p);
+  }
+  // The frame's OBJ, MTL and PNG files; false on an I/O error (printed).
+  bool write_frame(const decoder::ReconstructedFrame& r) {
+    if (!directory_made && !make_output_directory(*outputs->meshes)) return false;
+    directory_made = true;
+    const std::string stem = fmt::format(
+        "{}_{:04}_dec",
+        r.atlas_id == 0 ? outputs->stem : fmt::format("{}_atlas{}", outputs->stem, r.atlas_id),
+        r.frame_index);
+    auto write = [&](const std::string& name, const std::string& bytes) {
+      Output out;
+      const fs::path path = *outputs->meshes / name;
+      if (out.open(path.string(), true, {input}) != kOk) return false;
+      if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size()) {
+        print_error("cannot write " + path.string());
+        return false;
+      }
+      ++files;
+      return out.commit();
+    };
+    auto& pictures = textures[r.atlas_id];
+    const auto texture = pictures.find(r.frame_index);
+    const bool textured = texture != pictures.end();
+    if (!write(stem + ".obj",
+               decoder::obj_text(r.mesh, {.material_library = textured ? stem + ".mtl" : ""})))
+      return false;
+    if (!textured) return true;
+    // The model's material file, its texture the frame's attribute picture.
+    if (!write(stem + ".mtl", fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
+                                          "Tr 1\nillum 2\nNs 0.1\nmap_Kd {}.png\n\n",
+                                          stem)))
+      return false;
+    video::RgbImage rgb;
+    const Status converted = video::yuv_to_rgb_bt709(texture->second, rgb);
+    pictures.erase(texture);
+    const fs::path png = *outputs->meshes / (stem + ".png");
+    if (auto same = same_file_as_input(png, {input})) {
+      print_error(*same);
+      return false;
+    }
+    const Status st =
+        converted.ok() ? video::write_png(png.string(), rgb, video::kPngFastest) : converted;
+    if (!st.ok()) {
+      print_error(png.string() + ": " + st.error().message);
+      return false;
+    }
+    ++files;
+    return true;
+  }
   void frame(const decoder::AssembledFrame& f, decoder::ConformanceLogCollector& logs) {
     if (!why_not.empty()) {
       geometry.clear();
+      textures.clear();
       return;
     }
     auto& pictures = geometry[f.atlas_id];
@@ -68,7 +134,8 @@ struct MeshFrames {
       return;
     }
     const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
-    logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.mesh);
+    if (want_logs) logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.mesh);
+    if (outputs->meshes && !io_failed && !write_frame(r)) io_failed = true;
   }
 };
 
@@ -114,6 +181,10 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   decoder::ConformanceLogCollector logs;
   MeshFrames mesh_frames;
   mesh_frames.options.max_bytes = outputs.limits.max_memory;
+  mesh_frames.want_logs = outputs.conformance_logs.has_value();
+  mesh_frames.outputs = &outputs;
+  mesh_frames.input = &input;
+  const bool reconstruct = outputs.conformance_logs || outputs.meshes;
   bool vdmc = false;
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   bool directory_made = false, io_failed = false, base_mesh_frames = false;
@@ -122,10 +193,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     while (auto f = assembler.pop()) {
       ++frames;
       base_mesh_frames = base_mesh_frames || f->base_mesh.has_value();
-      if (outputs.conformance_logs) {
-        logs.add(*f);
-        if (vdmc) mesh_frames.frame(*f, logs);
-      }
+      if (outputs.conformance_logs) logs.add(*f);
+      if (reconstruct && vdmc) mesh_frames.frame(*f, logs);
       if (outputs.base_meshes && !io_failed &&
           !write_base_meshes(*f, outputs, input, directory_made, files))
         io_failed = true;
@@ -141,18 +210,23 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
     const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
-    if (outputs.conformance_logs && vdmc && unit->unit.header.vuh_unit_type == V3C_AD &&
-        mesh_frames.why_not.empty() && has_zippering(unit->unit))
-      mesh_frames.why_not = "the stream has a zippering SEI message, which is not applied yet";
+    if (reconstruct && vdmc && unit->unit.header.vuh_unit_type == V3C_AD &&
+        !mesh_frames.zippering && has_zippering(unit->unit)) {
+      mesh_frames.zippering = true;
+      // The mesh-frame logs would be wrong; meshes are written without it (and said so).
+      if (!outputs.meshes)
+        mesh_frames.why_not = "the stream has a zippering SEI message, which is not applied yet";
+    }
     // The picture log (the model's, so of V-DMC streams only) and the geometry pictures of the
     // reconstruction.
-    if (outputs.conformance_logs && vps && vdmc && is_video_unit(unit->unit.header.vuh_unit_type) &&
+    if (reconstruct && vps && vdmc && is_video_unit(unit->unit.header.vuh_unit_type) &&
         unit->payload_status.ok()) {
       const Status st = video::decode_unit(
           unit->unit,
           [&](const video::Picture& p) {
-            logs.add_picture(unit->unit.header, *vps, p);
+            if (outputs.conformance_logs) logs.add_picture(unit->unit.header, *vps, p);
             mesh_frames.picture(unit->unit.header, p);
+            mesh_frames.texture(unit->unit.header, p);
             return true;
           },
           video::DecodeOptions{.limits = outputs.limits});
@@ -169,7 +243,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   assembler.finish();
   take();
   if (progress && frames) fmt::print(stderr, "\n");
-  if (io_failed) return kIo;
+  if (io_failed || mesh_frames.io_failed) return kIo;
   if (!fatal.ok()) {
     print_error(fatal.describe());
     code = kInvalid;
@@ -182,16 +256,33 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
       print_note(d.message);
     }
   }
+  if (reconstruct && vdmc && mesh_frames.failed) code = kInvalid;
+  if (outputs.meshes) {
+    if (!vdmc) {
+      print_error("the stream is not a V-DMC stream: there are no meshes to reconstruct");
+      code = kInvalid;
+    } else if (!mesh_frames.why_not.empty()) {
+      print_note("meshes are written up to the first frame that does not reconstruct: " +
+                 mesh_frames.why_not);
+    } else if (mesh_frames.zippering) {
+      print_note(
+          "the stream has a zippering SEI message, which is not applied yet: the meshes "
+          "are the frames before it");
+    }
+  }
   if (outputs.base_meshes && !base_mesh_frames) {
     print_error("the stream has no base-mesh sub-bitstream");
     code = kInvalid;
   }
   if (outputs.conformance_logs) {
     std::vector<decoder::ConformanceLog> all = logs.logs();
-    if (vdmc && !mesh_frames.why_not.empty()) {
+    if (vdmc && (!mesh_frames.why_not.empty() || mesh_frames.zippering)) {
       std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
-      print_note("the mesh-frame logs are not written: " + mesh_frames.why_not);
-      if (mesh_frames.failed) code = kInvalid;
+      print_note(
+          "the mesh-frame logs are not written: " +
+          (mesh_frames.why_not.empty()
+               ? std::string("the stream has a zippering SEI message, which is not applied yet")
+               : mesh_frames.why_not));
     }
     if (all.empty()) {
       print_error("the stream has no atlas frame to log");
@@ -205,8 +296,11 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
         return kIo;
   }
   if (!progress)
-    fmt::print(stderr, "v3c: {} frames decoded{}\n", frames,
-               outputs.base_meshes ? fmt::format(", {} base-mesh files written", files) : "");
+    fmt::print(stderr, "v3c: {} frames decoded{}{}\n", frames,
+               outputs.base_meshes ? fmt::format(", {} base-mesh files written", files) : "",
+               outputs.meshes
+                   ? fmt::format(", {} mesh and texture files written", mesh_frames.files)
+                   : "");
   return code;
 }
 

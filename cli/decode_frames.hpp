@@ -14,11 +14,14 @@ namespace v3c::cli {
 
 struct FrameOutputs {
   // DIR/<stem>_GOF_0_conformance_dec_<kind>.txt for atlas 0, <stem>_atlas<j>_GOF_0_... for atlas
-  // j: the atlas, tile, base-mesh and (of V-DMC streams) picture logs the stream has.
+  // j: the atlas, tile, base-mesh and, of V-DMC streams, picture and mesh-frame logs.
   std::optional<std::filesystem::path> conformance_logs;
   // DIR/<stem>_basemesh_<frame>_submesh<smh_id>.obj (or .ply), <frame> the frame's output index
   // in 4 digits (<stem>_atlas<j>_basemesh_... for atlas j).
   std::optional<std::filesystem::path> base_meshes;
+  // DIR/<stem>_<frame>_dec.obj, .mtl and .png: each frame's reconstructed mesh and its texture,
+  // named and written as the reference decoder writes them (<stem>_atlas<j>_... for atlas j).
+  std::optional<std::filesystem::path> meshes;
   bool ply = false;
   std::string stem;  // the input's name without its extension
   Limits limits;

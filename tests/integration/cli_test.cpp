@@ -18,6 +18,7 @@
 #include "support/cli.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/md5.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
 
 namespace v3c {
 namespace {
@@ -343,8 +344,8 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 // decode --conformance-log: the atlas, tile, base-mesh, picture and mesh-frame logs are the
-// reference decoder's byte for byte, on an inter-coded stream (motion-coded submeshes), the Draco one and one with SKIP
-// submeshes; without anything to decode, decode says what it needs.
+// reference decoder's byte for byte, on an inter-coded stream (motion-coded submeshes), the Draco
+// one and one with SKIP submeshes; without anything to decode, decode says what it needs.
 TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
   V3C_REQUIRE_STREAMS();
   const fs::path out = dir_ / "logs";
@@ -353,8 +354,8 @@ TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
     const test::RunResult r =
         run("decode " + stream.string() + " --conformance-log " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "picture_log",
-                             "mframe_log", "rec_mframe_log"}) {
+    for (const char* kind :
+         {"atlas_log", "tile_log", "basemesh_log", "picture_log", "mframe_log", "rec_mframe_log"}) {
       const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_" + kind + ".txt");
       ASSERT_TRUE(fs::exists(ours)) << ours;
       EXPECT_EQ(test::slurp(ours), test::slurp(test::conformance_log(stream, kind)))
@@ -362,9 +363,10 @@ TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
     }
   }
   const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
-  const test::RunResult none = run("decode " + s3.string() + " -o " + out.string());
+  const test::RunResult none = run("decode " + s3.string());
   EXPECT_EQ(none.code, 1);
-  EXPECT_NE(none.err.find("--video, --base-mesh or --conformance-log"), std::string::npos)
+  EXPECT_NE(none.err.find("decode needs -o DIR (the meshes), --video, --base-mesh or"),
+            std::string::npos)
       << none.err;
   const test::RunResult no_dir = run("decode " + s3.string() + " --base-mesh");
   EXPECT_EQ(no_dir.code, 1);
@@ -533,6 +535,45 @@ TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
   EXPECT_NE(big.err.find("more than the 1048576 bytes (1M) --max-memory allows"), std::string::npos)
       << big.err;
   EXPECT_FALSE(fs::exists(dir_ / "big"));  // nothing decoded, nothing written
+}
+
+// decode -o DIR: each frame's OBJ and MTL files are the reference decoder's byte for byte (s1,
+// and s11's random access), and the texture of frame 0 is its PNG pixel for pixel. A stream
+// needing a tool not reconstructed yet (s2's arithmetic-coded displacements) says so and writes
+// what it can.
+TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
+  V3C_REQUIRE_STREAMS();
+  for (const char* name : {"s1_ai_gvd", "s11_ra_inter_gvd"}) {
+    SCOPED_TRACE(name);
+    const fs::path folder = test::streams_dir() / "vdmc" / name;
+    const fs::path reference = dir_ / (std::string(name) + "_reference");
+    ASSERT_TRUE(
+        test::extract_archive(folder / (std::string(name) + "_decoded_obj.tar.xz"), reference));
+    const fs::path out = dir_ / name;
+    const test::RunResult r =
+        run("decode " + (folder / (std::string(name) + ".vdmc")).string() + " -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    size_t files = 0;
+    for (const auto& e : fs::directory_iterator(reference)) {
+      ++files;
+      EXPECT_EQ(test::slurp(out / e.path().filename()), test::slurp(e.path()))
+          << e.path().filename();
+    }
+    EXPECT_GE(files, 6u);
+    video::RgbImage ours, theirs;
+    const std::string png = std::string(name) + "_0000_dec.png";
+    ASSERT_TRUE(video::read_rgb((out / png).string(), ours).ok());
+    ASSERT_TRUE(video::read_rgb((folder / png).string(), theirs).ok());
+    EXPECT_EQ(ours.width, theirs.width);
+    EXPECT_EQ(ours.height, theirs.height);
+    EXPECT_TRUE(ours.pixels == theirs.pixels) << "the texture of frame 0 differs";
+  }
+  const fs::path s2 = test::streams_dir() / "vdmc" / "s2_ai_acd" / "s2_ai_acd.vdmc";
+  const test::RunResult ac = run("decode " + s2.string() + " -o " + (dir_ / "s2").string());
+  EXPECT_EQ(ac.code, 0) << ac.err;
+  EXPECT_NE(ac.err.find("arithmetic-coded displacements are not reconstructed yet"),
+            std::string::npos)
+      << ac.err;
 }
 
 }  // namespace
