@@ -112,7 +112,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
-  EXPECT_EQ(exact, 16u);  // the 20 streams but the four above
+  EXPECT_EQ(exact, 16u);      // the 20 streams but the four above
   EXPECT_EQ(obj_files, 53u);  // every frame of the 15 streams
   fs::remove_all(scratch);
 }

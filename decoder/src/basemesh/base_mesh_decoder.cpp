@@ -6,10 +6,10 @@
 #include <cmath>
 #include <string>
 
-#include "v3c/decoder/basemesh/motion_decoding.hpp"
 #include "v3c/decoder/basemesh/draco.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
+#include "v3c/decoder/basemesh/motion_decoding.hpp"
 #include "v3c/syntax/bit_writer.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"

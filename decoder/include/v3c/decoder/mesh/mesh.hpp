@@ -15,7 +15,7 @@ struct Mesh {
   std::vector<std::array<int32_t, 3>> triangles;  // into positions
   std::vector<std::array<double, 2>> texcoords;
   std::vector<std::array<int32_t, 3>> texcoord_triangles;  // into texcoords, one per triangle
-  std::vector<int32_t> face_ids;  // a material id a triangle, where coded (not hashed)
+  std::vector<int32_t> face_ids;               // a material id a triangle, where coded (not hashed)
   std::vector<std::array<double, 3>> normals;  // a normal a position, where made (not hashed)
 
   bool operator==(const Mesh&) const = default;

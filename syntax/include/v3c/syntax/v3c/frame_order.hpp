@@ -47,8 +47,8 @@ class FrameOrderCounter {
   int64_t last_msb_ = 0;
   int64_t last_order_ = 0;
   uint32_t last_set_ = 0;
-  uint64_t run_base_ = 0;    // frame index of the current run's order count 0
-  uint64_t run_frames_ = 0;  // frames the current run spans (largest order count + 1)
+  uint64_t run_base_ = 0;       // frame index of the current run's order count 0
+  uint64_t run_frames_ = 0;     // frames the current run spans (largest order count + 1)
   std::vector<bool> run_seen_;  // the order counts the current run has had
 };
 
