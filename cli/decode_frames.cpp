@@ -34,9 +34,11 @@ bool has_zippering(const V3cUnit& unit) {
   return false;
 }
 
-// The mesh-frame logs: each frame reconstructed as it leaves frame assembly, from the geometry
-// pictures of its atlas (kept until their frame takes them); written only when every frame of
-// the stream reconstructs and nothing would change it after (zippering).
+// Reconstruction for the mesh-frame logs and the mesh files: each frame reconstructed as it
+// leaves frame assembly, from the geometry (or packed) and texture pictures of its atlas, kept
+// until their frame takes them. The logs are written only when every frame reconstructs and no
+// post-reconstruction (zippering) would change them; mesh files up to the first frame that
+// does not reconstruct.
 struct MeshFrames {
   std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far

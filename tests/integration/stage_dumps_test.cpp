@@ -23,6 +23,7 @@
 #include "support/streams.hpp"
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
+#include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
@@ -90,26 +91,9 @@ class StageDumps : public ::testing::Test {
   fs::path dir_;
 };
 
-// The first patch of LoD 0 of a submesh in the frame's geometry tiles: where the model takes the
-// subdivision and displacement parameters from.
-const MeshPatch* base_patch(const AssembledFrame& f, uint32_t submesh_id,
-                            const DecodedTile** tile = nullptr) {
-  if (!f.atlas) return nullptr;
-  for (const DecodedTile& t : f.atlas->tiles)
-    if (!t.attribute)
-      for (const MeshPatch& p : t.patches)
-        if (p.submesh_id == submesh_id && p.lod_idx == 0) {
-          if (tile) *tile = &t;
-          return &p;
-        }
-  return nullptr;
-}
-
-std::vector<uint32_t> methods_of(const MeshPatch& patch) {
-  const auto count = std::min(static_cast<size_t>(patch.subdivision_iteration_count),
-                              patch.subdivision_method.size());
-  return {patch.subdivision_method.begin(),
-          patch.subdivision_method.begin() + std::ptrdiff_t(count)};
+// The submesh's base patch (frame_reconstruction's lookup), none without a decoded atlas frame.
+const MeshPatch* patch_of(const AssembledFrame& f, uint32_t submesh_id) {
+  return f.atlas ? base_patch(*f.atlas, submesh_id).patch : nullptr;
 }
 
 void expect_mesh(const Mesh& ours, const test::StageMesh& theirs) {
@@ -145,11 +129,11 @@ TEST_F(StageDumps, SubdivisionGivesTheModelsSubdividedMeshes) {
   V3C_REQUIRE_STREAMS();
   std::set<uint32_t> methods_seen;
   const size_t files = for_each_dump("2_subdiv", [&](const Dump& d) {
-    const MeshPatch* patch = base_patch(*d.frame, d.submesh->submesh_id);
+    const MeshPatch* patch = patch_of(*d.frame, d.submesh->submesh_id);
     ASSERT_NE(patch, nullptr);
     const auto count = static_cast<size_t>(patch->subdivision_iteration_count);
     ASSERT_LE(count, patch->subdivision_method.size());
-    const std::vector<uint32_t> methods = methods_of(*patch);
+    const std::vector<uint32_t> methods = subdivision_methods(*patch);
     methods_seen.insert(methods.begin(), methods.end());
     SubdividedMesh ours;
     const Status st = subdivide(*d.submesh->mesh, methods, uint64_t{1} << 32, ours);
@@ -202,22 +186,15 @@ class DisplacementStages : public StageDumps {
     }
     EXPECT_LT(f.output_index, pics.size());
     if (f.output_index >= pics.size()) return false;
-    const DecodedTile* tile = nullptr;
-    out.patch = base_patch(f, d.submesh->submesh_id, &tile);
+    const BasePatch base = base_patch(*f.atlas, d.submesh->submesh_id);
+    out.patch = base.patch;
     EXPECT_NE(out.patch, nullptr);
     if (!out.patch) return false;
     out.asps = f.atlas->asps.get();
-    EXPECT_TRUE(
-        subdivide(*d.submesh->mesh, methods_of(*out.patch), uint64_t{1} << 32, out.subdivided)
-            .ok());
-    DisplacementPacking packing;
-    packing.block_size = 1u << out.asps->asps_log2_patch_packing_block_size;
-    packing.reverse = out.asps->vdmc.asve_packing_method;
-    packing.components = out.asps->vdmc.displacement_components();
-    packing.bit_depth = atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
-    packing.x = out.patch->geometry.x + (tile->area ? tile->area->x : 0);
-    packing.y = out.patch->geometry.y + (tile->area ? tile->area->y : 0);
-    packing.width = out.patch->geometry.width;
+    EXPECT_TRUE(subdivide(*d.submesh->mesh, subdivision_methods(*out.patch), uint64_t{1} << 32,
+                          out.subdivided)
+                    .ok());
+    const DisplacementPacking packing = displacement_packing(f, base);
     std::vector<size_t> counts, ends;
     for (const SubdivisionLevel& l : out.subdivided.levels) {
       counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));

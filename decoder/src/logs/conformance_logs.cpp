@@ -65,9 +65,11 @@ void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cPa
 void ConformanceLogCollector::add_mesh_frame(uint32_t atlas_id, uint64_t frame_index,
                                              uint32_t submeshes, const Mesh& mesh,
                                              const Mesh& reconstructed) {
-  atlases_[atlas_id].mesh_frames.push_back({frame_index, submeshes, mesh.positions.size(),
-                                            conformance_md5(mesh), reconstructed.positions.size(),
-                                            conformance_md5(reconstructed)});
+  const std::string md5 = conformance_md5(mesh);
+  // Without post-reconstruction both are the one mesh: hashed once.
+  atlases_[atlas_id].mesh_frames.push_back(
+      {frame_index, submeshes, mesh.positions.size(), md5, reconstructed.positions.size(),
+       &reconstructed == &mesh ? md5 : conformance_md5(reconstructed)});
 }
 
 std::vector<ConformanceLog> ConformanceLogCollector::logs() const {

@@ -3,19 +3,6 @@
 #include <fmt/format.h>
 
 namespace v3c::decoder {
-namespace {
-
-void append_reconstructed(std::string& text, const std::vector<MeshFrameLogEntry>& frames) {
-  text += kReconstructedMeshFrameLogHeader;
-  text += "\n";
-  for (const MeshFrameLogEntry& f : frames)
-    text += fmt::format(
-        "AtlasFrameIndex = {}, MeshFrameOrderCntVal = {}, NumVertices = {}, MD5checksum = {}\n",
-        f.frame_index, f.frame_index, f.reconstructed_vertices, f.reconstructed_md5);
-}
-
-}  // namespace
-
 std::string mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
   std::string text = std::string(kMeshFrameLogHeader) + "\n";
   for (const MeshFrameLogEntry& f : frames)
@@ -27,8 +14,11 @@ std::string mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
 }
 
 std::string reconstructed_mesh_frame_log_text(const std::vector<MeshFrameLogEntry>& frames) {
-  std::string text;
-  append_reconstructed(text, frames);
+  std::string text = std::string(kReconstructedMeshFrameLogHeader) + "\n";
+  for (const MeshFrameLogEntry& f : frames)
+    text += fmt::format(
+        "AtlasFrameIndex = {}, MeshFrameOrderCntVal = {}, NumVertices = {}, MD5checksum = {}\n",
+        f.frame_index, f.frame_index, f.reconstructed_vertices, f.reconstructed_md5);
   return text;
 }
 

@@ -20,6 +20,56 @@ std::array<uint32_t, 2> morton_xy(uint64_t k) {
   return {x, y};
 }
 
+// A patch's samples as both layouts read them: the checks they share, and a vertex's components
+// at a block (in raster order) and a Morton index in it.
+class PatchSamples {
+ public:
+  PatchSamples(const video::Picture& picture, const DisplacementPacking& packing)
+      : picture_(picture),
+        packing_(packing),
+        stacked_(picture.chroma_format == video::ChromaFormat::yuv420 ||
+                 picture.chroma_format == video::ChromaFormat::yuv422),
+        centre_(double((1u << packing.bit_depth) >> 1)) {}
+
+  Status check() const {
+    if (packing_.block_size == 0 || packing_.width == 0 || packing_.components == 0 ||
+        packing_.components > 3)
+      return failure("the packing has no block size, width or components");
+    if (picture_.planes.empty() || (!stacked_ && picture_.planes.size() < packing_.components))
+      return failure(fmt::format("the picture has {} planes for {} components",
+                                 picture_.planes.size(), packing_.components));
+    return {};
+  }
+  bool stacked() const { return stacked_; }
+  uint64_t per_block() const { return uint64_t{packing_.block_size} * packing_.block_size; }
+  uint64_t blocks_per_row() const {
+    return (packing_.width + packing_.block_size - 1) / packing_.block_size;
+  }
+
+  // In 4:2:0 and 4:2:2 pictures component c is in luma `stack_height` rows below component 0 (0:
+  // all at the same sample); otherwise it is plane c.
+  Status read(uint64_t block, uint64_t k, uint64_t stack_height, Displacement& d) const {
+    const uint64_t b = packing_.block_size;
+    const auto [dx, dy] = morton_xy(k);
+    const uint64_t x = packing_.x + (block % blocks_per_row()) * b + dx;
+    const uint64_t y = packing_.y + (block / blocks_per_row()) * b + dy;
+    for (unsigned c = 0; c < packing_.components; ++c) {
+      const video::Plane& plane = picture_.planes[stacked_ ? 0 : c];
+      const uint64_t row = stacked_ ? c * stack_height + y : y;
+      if (x >= plane.width || row >= plane.height)
+        return failure("a vertex's sample is outside the picture");
+      d[c] = double(plane.sample(uint32_t(x), uint32_t(row))) - centre_;
+    }
+    return {};
+  }
+
+ private:
+  const video::Picture& picture_;
+  const DisplacementPacking& packing_;
+  bool stacked_;
+  double centre_;
+};
+
 }  // namespace
 
 std::vector<size_t> packed_vertex_counts(const MeshPatch& patch, uint32_t block_size) {
@@ -37,15 +87,9 @@ std::vector<size_t> packed_vertex_counts(const MeshPatch& patch, uint32_t block_
 Status unpack_displacements(const video::Picture& picture, const DisplacementPacking& packing,
                             std::span<const size_t> lod_vertices, std::vector<Displacement>& out) {
   out.clear();
-  const uint64_t b = packing.block_size;
-  const uint64_t per_block = b * b;
-  if (b == 0 || packing.width == 0 || packing.components == 0 || packing.components > 3)
-    return failure("the packing has no block size, width or components");
-  const bool stacked = picture.chroma_format == video::ChromaFormat::yuv420 ||
-                       picture.chroma_format == video::ChromaFormat::yuv422;
-  if (!stacked && picture.planes.size() < packing.components)
-    return failure(fmt::format("the picture has {} planes for {} components", picture.planes.size(),
-                               packing.components));
+  const PatchSamples samples(picture, packing);
+  TRY(samples.check());
+  const uint64_t b = packing.block_size, per_block = samples.per_block();
   std::vector<uint64_t> first_block;
   uint64_t blocks = 0, vertices = 0;
   for (size_t n : lod_vertices) {
@@ -53,16 +97,16 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
     blocks += (n + per_block - 1) / per_block;  // each level starts on a block of its own
     vertices += n;
   }
-  const uint64_t blocks_per_row = (packing.width + b - 1) / b;
+  const uint64_t blocks_per_row = samples.blocks_per_row();
   // The height of one component's area; the model's block count of the reversal.
   const uint64_t area_height = (blocks + blocks_per_row - 1) / blocks_per_row * b;
   const uint64_t area_blocks = packing.width * area_height / per_block;
-  const video::Plane& luma = picture.planes.at(0);
+  const video::Plane& luma = picture.planes[0];
   if (uint64_t{packing.x} + blocks_per_row * b > luma.width ||
-      uint64_t{packing.y} + area_height * (stacked ? packing.components : 1) > luma.height)
+      uint64_t{packing.y} + area_height * (samples.stacked() ? packing.components : 1) >
+          luma.height)
     return failure(fmt::format("the patch's {} blocks at ({}, {}) reach past the {}x{} picture",
                                blocks, packing.x, packing.y, luma.width, luma.height));
-  const double centre = double((1u << packing.bit_depth) >> 1);
   out.assign(vertices, {0, 0, 0});
   size_t v = 0;
   for (size_t l = 0; l < lod_vertices.size(); ++l) {
@@ -73,16 +117,7 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
         block = area_blocks - 1 - block;
         k = per_block - 1 - k;
       }
-      const auto [dx, dy] = morton_xy(k);
-      const uint64_t x = packing.x + (block % blocks_per_row) * b + dx;
-      const uint64_t y = packing.y + (block / blocks_per_row) * b + dy;
-      for (unsigned c = 0; c < packing.components; ++c) {
-        const video::Plane& plane = stacked ? luma : picture.planes[c];
-        const uint64_t row = stacked ? c * area_height + y : y;
-        if (x >= plane.width || row >= plane.height)
-          return failure("a vertex's sample is outside the picture");
-        out[v][c] = double(plane.sample(uint32_t(x), uint32_t(row))) - centre;
-      }
+      TRY(samples.read(block, k, area_height, out[v]));
     }
   }
   return {};
@@ -90,38 +125,23 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
 
 Status unpack_lod_patch(const video::Picture& picture, const DisplacementPacking& packing,
                         uint32_t height, size_t vertices, std::vector<Displacement>& out) {
-  const uint64_t b = packing.block_size;
-  const uint64_t per_block = b * b;
-  if (b == 0 || packing.width == 0 || height == 0 || packing.components == 0 ||
-      packing.components > 3)
-    return failure("the LoD patch has no block size, size or components");
-  const bool stacked = picture.chroma_format == video::ChromaFormat::yuv420 ||
-                       picture.chroma_format == video::ChromaFormat::yuv422;
-  if (!stacked && picture.planes.size() < packing.components)
-    return failure(fmt::format("the picture has {} planes for {} components", picture.planes.size(),
-                               packing.components));
-  const uint64_t blocks_per_row = (packing.width + b - 1) / b;
-  const uint64_t area_blocks = blocks_per_row * ((height + b - 1) / b);
+  const PatchSamples samples(picture, packing);
+  TRY(samples.check());
+  if (height == 0) return failure("the LoD patch has no height");
+  const uint64_t b = packing.block_size, per_block = samples.per_block();
+  const uint64_t area_blocks = samples.blocks_per_row() * ((height + b - 1) / b);
   if ((vertices + per_block - 1) / per_block > area_blocks)
     return failure(
         fmt::format("{} vertices do not fit the LoD patch's {} blocks", vertices, area_blocks));
-  const double centre = double((1u << packing.bit_depth) >> 1);
   for (uint64_t i = 0; i < vertices; ++i) {
     uint64_t block = i / per_block, k = i % per_block;
     if (packing.reverse) {
       block = area_blocks - 1 - block;
       k = per_block - 1 - k;
     }
-    const auto [dx, dy] = morton_xy(k);
-    const uint64_t x = packing.x + (block % blocks_per_row) * b + dx;
-    const uint64_t y = packing.y + (block / blocks_per_row) * b + dy;
     Displacement d{0, 0, 0};
-    for (unsigned c = 0; c < packing.components; ++c) {
-      const video::Plane& plane = picture.planes[stacked ? 0 : c];
-      if (x >= plane.width || y >= plane.height)
-        return failure("a vertex's sample is outside the picture");
-      d[c] = double(plane.sample(uint32_t(x), uint32_t(y))) - centre;
-    }
+    // As the model reads LoD patches: no stacking, every component at the luma sample.
+    TRY(samples.read(block, k, 0, d));
     out.push_back(d);
   }
   return {};

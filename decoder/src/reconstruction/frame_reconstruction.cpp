@@ -16,20 +16,6 @@ namespace {
 
 Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
-struct PatchOf {
-  const DecodedTile* tile = nullptr;
-  const MeshPatch* patch = nullptr;
-};
-
-// The first LoD-0 patch of a submesh in the frame's geometry tiles, as the model looks it up.
-PatchOf base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id) {
-  for (const DecodedTile& t : atlas.tiles)
-    if (!t.attribute)
-      for (const MeshPatch& p : t.patches)
-        if (p.submesh_id == submesh_id && p.lod_idx == 0) return {&t, &p};
-  return {};
-}
-
 unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParameterSet& asps,
                             uint32_t atlas_id) {
   if (asps.vdmc.asve_projection_texcoord_enable_flag)
@@ -99,22 +85,55 @@ std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshP
   return std::nullopt;
 }
 
+}  // namespace
+
+BasePatch base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id) {
+  for (const DecodedTile& t : atlas.tiles)
+    if (!t.attribute)
+      for (const MeshPatch& p : t.patches)
+        if (p.submesh_id == submesh_id && p.lod_idx == 0) return {&t, &p};
+  return {};
+}
+
+std::vector<uint32_t> subdivision_methods(const MeshPatch& patch) {
+  const auto count = std::min(static_cast<size_t>(std::max(0, patch.subdivision_iteration_count)),
+                              patch.subdivision_method.size());
+  return {patch.subdivision_method.begin(),
+          patch.subdivision_method.begin() + std::ptrdiff_t(count)};
+}
+
+DisplacementPacking displacement_packing(const AssembledFrame& frame, const BasePatch& base) {
+  const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
+  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
+  const PackingInformation* packed = packed_video(*frame.vps, frame.atlas_id);
+  DisplacementPacking packing;
+  packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
+  packing.reverse = asps.vdmc.asve_packing_method;
+  packing.components = asps.vdmc.displacement_components();
+  packing.bit_depth = packed      ? packed->pin_geometry_2d_bit_depth_minus1 + 1u
+                      : vps_atlas ? vps_atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u
+                                  : 0u;
+  const auto& area = base.tile->area;
+  packing.x = base.patch->geometry.x + (area ? area->x : 0);
+  packing.y = base.patch->geometry.y + (area ? area->y : 0);
+  packing.width = base.patch->geometry.width;
+  return packing;
+}
+
+namespace {
+
 Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& submesh,
                            const video::Picture* geometry, const ReconstructionOptions& options,
                            Mesh& out) {
   const DecodedAtlasFrame& atlas = *frame.atlas;
   const AtlasSequenceParameterSet& asps = *atlas.asps;
   const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
-  const PatchOf base = base_patch(atlas, submesh.submesh_id);
+  const BasePatch base = base_patch(atlas, submesh.submesh_id);
   if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
   const MeshPatch& patch = *base.patch;
   if (auto missing = missing_tool(frame, patch)) return failure(*missing);
-  const auto count = std::min(static_cast<size_t>(std::max(0, patch.subdivision_iteration_count)),
-                              patch.subdivision_method.size());
-  const std::vector<uint32_t> methods(patch.subdivision_method.begin(),
-                                      patch.subdivision_method.begin() + std::ptrdiff_t(count));
   SubdividedMesh subdivided;
-  TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided));
+  TRY(subdivide(*submesh.mesh, subdivision_methods(patch), options.max_bytes, subdivided));
   const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
   const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;
   video::Picture unpacked;
@@ -124,15 +143,7 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
       TRY(displacement_region(*geometry, *packing_info, unpacked));
       geometry = &unpacked;
     }
-    DisplacementPacking packing;
-    packing.block_size = 1u << asps.asps_log2_patch_packing_block_size;
-    packing.reverse = asps.vdmc.asve_packing_method;
-    packing.components = asps.vdmc.displacement_components();
-    packing.bit_depth = packing_info ? packing_info->pin_geometry_2d_bit_depth_minus1 + 1u
-                                     : vps_atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
-    packing.x = patch.geometry.x + (base.tile->area ? base.tile->area->x : 0);
-    packing.y = patch.geometry.y + (base.tile->area ? base.tile->area->y : 0);
-    packing.width = patch.geometry.width;
+    const DisplacementPacking packing = displacement_packing(frame, base);
     std::vector<size_t> counts, ends;
     for (const SubdivisionLevel& l : subdivided.levels) {
       counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
@@ -272,7 +283,7 @@ Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geom
   for (const DecodedSubmesh& s : base.submeshes) {
     if (s.submesh_index >= slots) continue;
     if (s.mesh) {
-      const PatchOf base_of = base_patch(*frame.atlas, s.submesh_id);
+      const BasePatch base_of = base_patch(*frame.atlas, s.submesh_id);
       if (base_of.patch && missing_tool(frame, *base_of.patch)) out.unsupported = true;
     }
     Status st =

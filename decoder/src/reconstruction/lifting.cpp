@@ -77,18 +77,13 @@ Status inverse_lifting(std::vector<Row>& s, const SubdividedMesh& mesh,
     }
     for (size_t v = begin; v < end; ++v) {
       const auto [v1, v2] = parents(v);
-      Row ps1{}, ps2{};
-      for (size_t k = 0; k < 3; ++k) {
-        ps1[k] = pw * s[v1][k];
-        ps2[k] = pw * s[v2][k];
-      }
       for (size_t k = 0; k < 3; ++k) s[v][k] = s[v][k] + pw * (s[v1][k] + s[v2][k]);
       if (!flags.directional) continue;
       const Row& r = s[v];
       const double wn = directional_weight(r, lifting) - 1.0;
-      const bool first = !(dot(r, s[v1]) > dot(r, s[v2]));
-      const Row& ps = first ? ps1 : ps2;
-      for (size_t k = 0; k < 3; ++k) s[v][k] = s[v][k] + wn * ps[k];
+      // The parents are final for this level: pw * s[t] is the prediction's share of parent t.
+      const size_t t = !(dot(r, s[v1]) > dot(r, s[v2])) ? v1 : v2;
+      for (size_t k = 0; k < 3; ++k) s[v][k] = s[v][k] + wn * (pw * s[t][k]);
     }
   }
   return {};

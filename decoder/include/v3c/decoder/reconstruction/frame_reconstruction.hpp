@@ -13,6 +13,7 @@
 
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/mesh/mesh.hpp"
+#include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/video/picture.hpp"
 #include "v3c/syntax/status.hpp"
 
@@ -33,6 +34,20 @@ struct ReconstructedFrame {
   Mesh mesh;                           // the submeshes appended
   bool unsupported = false;  // a submesh needs a tool not reconstructed yet (not a stream error)
 };
+
+// The first LoD-0 patch of a submesh in the frame's geometry tiles, and its tile: where the
+// model takes a submesh's reconstruction parameters from (both null where there is none).
+struct BasePatch {
+  const DecodedTile* tile = nullptr;
+  const MeshPatch* patch = nullptr;
+};
+BasePatch base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id);
+// The patch's subdivision method of each iteration.
+std::vector<uint32_t> subdivision_methods(const MeshPatch& patch);
+// How the patch's displacements are packed in the frame's geometry picture (or in the
+// displacement region of its packed picture): block size, reverse packing, components, the bit
+// depth they are centred on, the patch's position (its tile's offset added) and width.
+DisplacementPacking displacement_packing(const AssembledFrame& frame, const BasePatch& base);
 
 // `geometry`: the frame's picture of the geometry video (map 0), or of the packed video where the
 // displacements are packed; nullptr where there is none.
