@@ -35,7 +35,8 @@ constexpr const char* kHelp = R"(Usage: v3c decode FILE -o DIR [--conformance-lo
        v3c decode FILE --conformance-log DIR [options]
 
 Without --video or --base-mesh, decode reconstructs a V-DMC stream: each frame's mesh (base
-mesh, subdivision, displacements from video, inverse lifting, its submeshes appended) and its
+mesh, subdivision, displacements from video or arithmetic-coded, inverse lifting, its
+submeshes appended) and its
 texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png
 (<stem> the input's name without its extension, <frame> the frame's index in output order, 4
 digits). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
@@ -57,14 +58,15 @@ binary PLY with the exact doubles instead. The meshes are the decoder's before t
 to the VPS bit depth: positions at the BMSPS geometry bit depth, texture coordinates in [0, 1].
 Each submesh that cannot be decoded is reported and the others are still written.
 
---conformance-log DIR runs the atlas decoding process, the base-mesh decoder and, for V-DMC
-streams, the video decoder and the reconstruction of each frame, and writes what the V-DMC
-reference decoder logs of them, under its names, byte for byte its files (compare them with
-cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt, ..._basemesh_log.txt,
-..._picture_log.txt, ..._mframe_log.txt and ..._rec_mframe_log.txt (for atlas j > 0,
-<stem>_atlas<j>_GOF_0_...). The mesh-frame logs are written when every frame reconstructs (a
-note says which tool a stream needs that is not reconstructed yet: arithmetic-coded
-displacements, edge-length adaptive subdivision, projected texture coordinates, zippering).
+--conformance-log DIR runs the atlas decoding process, the base-mesh and displacement decoders
+and, for V-DMC streams, the video decoder and the reconstruction of each frame, and writes what
+the V-DMC reference decoder logs of them, under its names, byte for byte its files (compare
+them with cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt,
+..._basemesh_log.txt, ..._ac_displacement_log.txt, ..._picture_log.txt, ..._mframe_log.txt and
+..._rec_mframe_log.txt (for atlas j > 0, <stem>_atlas<j>_GOF_0_...). The mesh-frame logs are
+written when every frame reconstructs (a note says which tool a stream needs that is not
+reconstructed yet: edge-length adaptive subdivision, projected texture coordinates,
+zippering).
 It goes with --base-mesh in the same pass.
 
 Options:

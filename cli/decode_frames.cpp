@@ -179,6 +179,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   decoder::FrameAssembler::Options options;
   options.limits = outputs.limits;
   options.decode_base_mesh = true;
+  options.decode_displacements = true;
   decoder::FrameAssembler assembler(options);
   decoder::ConformanceLogCollector logs;
   MeshFrames mesh_frames;

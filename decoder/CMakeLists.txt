@@ -20,12 +20,16 @@ add_library(v3c_decoder
   src/atlas/vdmc_parameters.cpp
   src/basemesh/base_mesh_decoder.cpp
   src/basemesh/draco_mesh.cpp
-  src/basemesh/edgebreaker/arithmetic_decoder.cpp
   src/basemesh/edgebreaker/integer_sqrt.cpp
   src/basemesh/edgebreaker/mesh_decoding.cpp
   src/basemesh/edgebreaker/symbols.cpp
   src/basemesh/motion_decoding.cpp
+  src/displacement/displacement_decoder.cpp
+  src/displacement/displacement_entropy.cpp
+  src/displacement/displacement_quantization.cpp
+  src/entropy/arithmetic_decoder.cpp
   src/frames/frame_assembler.cpp
+  src/logs/ac_displacement_log.cpp
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp
   src/logs/conformance_logs.cpp

@@ -31,7 +31,7 @@ build=$(cd "$1" && pwd)
 seconds=$2
 shift 2
 all_targets=(v3c_stream atlas_data common_atlas_data base_mesh_data displacement_data
-  edgebreaker draco motion video_unit decoder stats frames)
+  edgebreaker draco motion ac_displacement video_unit decoder stats frames)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all_targets[@]}")
 streams=${V3C_STREAMS_DIR:-$root/../shared/streams}

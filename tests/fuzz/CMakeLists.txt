@@ -3,7 +3,7 @@
 # tool replays its committed regressions (regressions/<name>/) and the bundled example on every
 # test run, with structure-aware mutations of them.
 set(V3C_FUZZ_SYNTAX_TARGETS v3c_stream atlas_data common_atlas_data base_mesh_data
-  displacement_data edgebreaker draco motion)
+  displacement_data edgebreaker draco motion ac_displacement)
 set(V3C_FUZZ_VIDEO_TARGETS video_unit decoder frames)
 set(V3C_FUZZ_ANALYZER_TARGETS stats)
 set(V3C_FUZZ_TARGETS ${V3C_FUZZ_SYNTAX_TARGETS} ${V3C_FUZZ_VIDEO_TARGETS}
@@ -25,7 +25,7 @@ target_link_libraries(v3c_fuzz_support PUBLIC v3c::parser PRIVATE v3c::warnings)
 
 function(v3c_fuzz_target name)
   set(libs v3c_fuzz_support v3c::warnings)
-  if(name IN_LIST V3C_FUZZ_VIDEO_TARGETS OR name STREQUAL "edgebreaker" OR name STREQUAL "motion")
+  if(name IN_LIST V3C_FUZZ_VIDEO_TARGETS OR name MATCHES "^(edgebreaker|motion|ac_displacement)$")
     list(APPEND libs v3c::decoder)
   endif()
   if(name IN_LIST V3C_FUZZ_ANALYZER_TARGETS)

@@ -33,6 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!stream.read_header().ok()) return 0;
   v3c::decoder::FrameAssembler::Options options;
   options.decode_base_mesh = true;
+  options.decode_displacements = true;
   v3c::decoder::FrameAssembler assembler(options);
   const bool logs = v3c::fuzz::one_in_eight(input);
   std::map<uint32_t, uint64_t> next;  // the next output index of each atlas

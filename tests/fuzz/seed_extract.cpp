@@ -8,7 +8,8 @@
 // and ADD unit (atlas_data, ...) and a copy with its first NAL units only; each video unit's
 // payload (video_unit), whole when small and cut to its first picture; the mesh-codec payload of
 // each intra submesh, written through the Writer (edgebreaker, draco), and the motion buffer of
-// each P submesh after its decoding parameters (motion). A .drc file is a draco seed,
+// each P submesh after its decoding parameters (motion), and the coded data of each displacement
+// layer after its header's (ac_displacement). A .drc file is a draco seed,
 // an Annex-B .h265 / .265 / .hevc file gives a video_unit seed.
 #include <algorithm>
 #include <array>
@@ -137,6 +138,57 @@ void mesh_seeds(Seeds& seeds, const std::string& stem, const NalSampleStream& s)
   }
 }
 
+// The coded data of each intra or inter displacement layer, after the ac_displacement target's
+// header bytes made from its header and DSPS (layers of more than 4 levels of detail or 65535
+// vertices a level are left out).
+void displacement_seeds(Seeds& seeds, const std::string& stem, const NalSampleStream& s) {
+  std::array<const DisplSequenceParameterSet*, 16> sps_by_id{};
+  std::array<int, 64> sps_of_fps{};
+  sps_of_fps.fill(-1);
+  for (size_t k = 0; k < s.nal_units.size(); ++k) {
+    const NalUnit& n = s.nal_units[k];
+    if (!n.rbsp_parsed) continue;
+    if (const auto* set = std::get_if<DisplSequenceParameterSet>(&n.structure)) {
+      sps_by_id[set->dsps_sequence_parameter_set_id & 15] = set;
+    } else if (const auto* fps = std::get_if<DisplFrameParameterSet>(&n.structure)) {
+      sps_of_fps[fps->dfps_displ_frame_parameter_set_id & 63] =
+          static_cast<int>(fps->dfps_displ_sequence_parameter_set_id & 15);
+    } else if (const auto* layer = std::get_if<DisplacementLayer>(&n.structure)) {
+      const DisplacementHeader& h = layer->header;
+      const int sps_id = sps_of_fps[h.dh_displ_frame_parameter_set_id & 63];
+      const DisplSequenceParameterSet* sps =
+          sps_id < 0 ? nullptr : sps_by_id[static_cast<size_t>(sps_id)];
+      const size_t lods = h.dh_vertex_count_lod.size();
+      if (!sps || h.dh_type == kNoDataDispl || lods == 0 || lods > 4) continue;
+      const auto& qps = sps->quantization.dqp_quantization_parameters;
+      const unsigned qp = qps.empty() ? 10u : std::max(10u, unsigned{qps[0]});
+      std::vector<uint8_t> bytes{static_cast<uint8_t>(
+          (lods - 1) | (sps->components() == 3 ? 4u : 0u) |
+          (sps->dsps_inverse_quantization_offset_present_flag && h.dh_iq_offset_flag ? 8u : 0u) |
+          (std::min((qp - 10) / 6, 15u) << 4))};
+      bool fits = true;
+      for (size_t l = 0; l < lods; ++l) {
+        const uint32_t count = h.dh_vertex_count_lod[l];
+        fits = fits && count <= 0xFFFF;
+        const uint8_t subblocks =
+            l < h.dh_num_subblock_lod_minus1.size() ? h.dh_num_subblock_lod_minus1[l] : 0;
+        uint8_t precisions = 0;
+        if (l < h.iq_offsets.size() && !h.iq_offsets[l].empty()) {
+          const DisplIqOffset& o = h.iq_offsets[l][0][0];
+          precisions = static_cast<uint8_t>((o.dh_iq_offset_first_precision & 15) |
+                                            (o.dh_iq_offset_second_precision & 15) << 4);
+        }
+        bytes.insert(bytes.end(), {static_cast<uint8_t>(count), static_cast<uint8_t>(count >> 8),
+                                   subblocks, precisions});
+      }
+      if (!fits) continue;
+      const auto coded = layer->data.coded_data.view();
+      bytes.insert(bytes.end(), coded.begin(), coded.end());
+      seeds.put("ac_displacement", stem + "_nal" + std::to_string(k), bytes);
+    }
+  }
+}
+
 const char* nal_target(uint64_t unit_type) {
   switch (unit_type) {
     case V3C_AD:
@@ -157,6 +209,7 @@ void unit_seeds(Seeds& seeds, const std::string& stem, SampleStreamV3cUnit& s,
   if (is_nal_sample_stream_unit(type)) {
     seeds.put(nal_target(type), stem + ".bin", payload);
     if (type == V3C_BMD) mesh_seeds(seeds, stem, u.nal_stream);
+    if (type == V3C_ADD) displacement_seeds(seeds, stem, u.nal_stream);
     if (u.nal_stream.nal_units.size() > kFirstNalUnits) {
       SampleStreamV3cUnit first;
       first.unit.header = u.header;
@@ -242,8 +295,8 @@ void annex_b_seeds(Seeds& seeds, const fs::path& path, std::span<const uint8_t> 
 }
 
 // Seeds built in code and written through the Writer, for targets the bundled example does not
-// cover: a common-atlas NAL sample stream (its RBSPs are bytes) and a Draco payload with the test
-// model's option byte and metadata.
+// cover: a common-atlas NAL sample stream (its RBSPs are bytes), a Draco payload with the test
+// model's option byte and metadata, and an arithmetic-coded displacement layer.
 void built_in_seeds(Seeds& seeds) {
   SampleStreamV3cUnit cad;
   cad.unit.header.vuh_unit_type = V3C_CAD;
@@ -285,6 +338,11 @@ void built_in_seeds(Seeds& seeds) {
       break;
     }
   }
+  // ac_displacement: two levels of detail of 8 and 24 vertices (the second in 2 sub-blocks),
+  // three components with offsets, and coded data of every bin pattern.
+  std::vector<uint8_t> displacement{0x2D, 8, 0, 0, 0x21, 24, 0, 1, 0x32};
+  for (unsigned b = 0; b < 48; ++b) displacement.push_back(static_cast<uint8_t>(b * 37 + 11));
+  seeds.put("ac_displacement", "built_in.bin", displacement);
 }
 
 }  // namespace

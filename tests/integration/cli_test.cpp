@@ -343,19 +343,21 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// decode --conformance-log: the atlas, tile, base-mesh, picture and mesh-frame logs are the
-// reference decoder's byte for byte, on an inter-coded stream (motion-coded submeshes), the Draco
-// one and one with SKIP submeshes; without anything to decode, decode says what it needs.
+// decode --conformance-log: the atlas, tile, base-mesh, arithmetic-coded displacement, picture
+// and mesh-frame logs are the reference decoder's byte for byte, on an inter-coded stream
+// (motion-coded submeshes), the Draco one, one with SKIP submeshes and one with inter
+// arithmetic-coded displacements; without anything to decode, decode says what it needs.
 TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
   V3C_REQUIRE_STREAMS();
   const fs::path out = dir_ / "logs";
-  for (const char* name : {"s3_ld_inter_gvd", "s7_ai_draco_basemesh", "s19_ld_skip"}) {
+  for (const char* name :
+       {"s3_ld_inter_gvd", "s7_ai_draco_basemesh", "s19_ld_skip", "s5_ld_inter_acd"}) {
     const fs::path stream = test::streams_dir() / "vdmc" / name / (std::string(name) + ".vdmc");
     const test::RunResult r =
         run("decode " + stream.string() + " --conformance-log " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
-    for (const char* kind :
-         {"atlas_log", "tile_log", "basemesh_log", "picture_log", "mframe_log", "rec_mframe_log"}) {
+    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
+                             "picture_log", "mframe_log", "rec_mframe_log"}) {
       const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_" + kind + ".txt");
       ASSERT_TRUE(fs::exists(ours)) << ours;
       EXPECT_EQ(test::slurp(ours), test::slurp(test::conformance_log(stream, kind)))
@@ -538,12 +540,12 @@ TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
 }
 
 // decode -o DIR: each frame's OBJ and MTL files are the reference decoder's byte for byte (s1,
-// and s11's random access), and the texture of frame 0 is its PNG pixel for pixel. A stream
-// needing a tool not reconstructed yet (s2's arithmetic-coded displacements) says so and writes
-// what it can.
+// s11's random access, s5's arithmetic-coded inter displacements), and the texture of frame 0 is
+// its PNG pixel for pixel. A stream needing a tool not reconstructed yet (s20's edge-length
+// adaptive subdivision) says so and writes what it can.
 TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
   V3C_REQUIRE_STREAMS();
-  for (const char* name : {"s1_ai_gvd", "s11_ra_inter_gvd"}) {
+  for (const char* name : {"s1_ai_gvd", "s11_ra_inter_gvd", "s5_ld_inter_acd"}) {
     SCOPED_TRACE(name);
     const fs::path folder = test::streams_dir() / "vdmc" / name;
     const fs::path reference = dir_ / (std::string(name) + "_reference");
@@ -568,12 +570,13 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_EQ(ours.height, theirs.height);
     EXPECT_TRUE(ours.pixels == theirs.pixels) << "the texture of frame 0 differs";
   }
-  const fs::path s2 = test::streams_dir() / "vdmc" / "s2_ai_acd" / "s2_ai_acd.vdmc";
-  const test::RunResult ac = run("decode " + s2.string() + " -o " + (dir_ / "s2").string());
-  EXPECT_EQ(ac.code, 0) << ac.err;
-  EXPECT_NE(ac.err.find("arithmetic-coded displacements are not reconstructed yet"),
+  const fs::path s20 =
+      test::streams_dir() / "vdmc" / "s20_ai_edge_subdiv" / "s20_ai_edge_subdiv.vdmc";
+  const test::RunResult edge = run("decode " + s20.string() + " -o " + (dir_ / "s20").string());
+  EXPECT_EQ(edge.code, 0) << edge.err;
+  EXPECT_NE(edge.err.find("the edge-length adaptive subdivision is not reconstructed yet"),
             std::string::npos)
-      << ac.err;
+      << edge.err;
 }
 
 }  // namespace

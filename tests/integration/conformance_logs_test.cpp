@@ -1,5 +1,7 @@
 // The conformance logs we write in process, against the reference decoder's files: on every
-// V-DMC stream the atlas, tile, base-mesh and picture logs are byte for byte the model's (header
+// V-DMC stream the atlas, tile, base-mesh, arithmetic-coded displacement (s2 and s5 have
+// displacements in them; the others the header alone) and picture logs are byte for byte the
+// model's (header
 // lines, spacing and all), what `cmp` compares. MANIFEST: s4's texture video uses screen-content
 // coding tools Debian's libavcodec lacks, so it has no picture log of ours.
 #include <gtest/gtest.h>
@@ -27,6 +29,7 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
     SCOPED_TRACE(path.stem().string());
     FrameAssembler::Options options;
     options.decode_base_mesh = true;
+    options.decode_displacements = true;
     ConformanceLogCollector collector;
     V3cParameterSet vps;
     size_t failed_videos = 0;
@@ -51,8 +54,9 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
     }
     const bool scc = path.stem() == "s4_ai_lossless";
     EXPECT_EQ(failed_videos, scc ? 1u : 0u);
-    ASSERT_EQ(ours.size(), scc ? 3u : 4u);
-    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "picture_log"}) {
+    ASSERT_EQ(ours.size(), scc ? 4u : 5u);
+    for (const char* kind :
+         {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log", "picture_log"}) {
       if (scc && std::string(kind) == "picture_log") continue;
       const std::vector<uint8_t> theirs = test::read_file(test::conformance_log(path, kind));
       EXPECT_EQ(ours[kind], std::string(theirs.begin(), theirs.end())) << kind;

@@ -41,11 +41,9 @@ std::vector<std::string> logged_md5s(const fs::path& log, const std::string& hea
   return out;
 }
 
-// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s2, s5, s17 and
-// s20); every other stream must give the model's mesh frames exactly.
+// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s17 and s20);
+// every other stream must give the model's mesh frames exactly.
 const std::map<std::string, std::string> kNotYet = {
-    {"s2_ai_acd", "arithmetic-coded displacements"},
-    {"s5_ld_inter_acd", "arithmetic-coded displacements"},
     {"s17_ai_projection_uv", "texture coordinates by projection"},
     {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
 };
@@ -71,6 +69,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     std::vector<video::Picture> geometry;
     FrameAssembler::Options options;
     options.decode_base_mesh = true;
+    options.decode_displacements = true;
     const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
       test::add_geometry_pictures(u, geometry);
       return 1;
@@ -112,8 +111,8 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
-  EXPECT_EQ(exact, 16u);      // the 20 streams but the four above
-  EXPECT_EQ(obj_files, 53u);  // every frame of the 15 streams
+  EXPECT_EQ(exact, 18u);      // the 20 streams but the two above
+  EXPECT_EQ(obj_files, 63u);  // every frame of the 17 streams
   fs::remove_all(scratch);
 }
 

@@ -3,9 +3,9 @@
 // point of the reconstruction. Today: stage 1, the base mesh as the subdivision receives it
 // (after base-mesh decoding, intra or inter, and every conversion), and stage 2, the subdivided
 // mesh (mid-point, Loop, normal-based and Pythagorean iterations), of every frame and submesh;
-// stages 3 and 4, the displacements after inverse quantisation and after inverse lifting, and
-// stages 5 and 6, the vertex frames and the displaced positions, of the streams whose
-// displacements are video-coded.
+// stages 3 and 4, the displacements after inverse quantisation (from the geometry video, or
+// arithmetic-coded: s2) and after inverse lifting, and stages 5 and 6, the vertex frames and the
+// displaced positions.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,6 +60,7 @@ class StageDumps : public ::testing::Test {
         continue;
       FrameAssembler::Options options;
       options.decode_base_mesh = true;
+      options.decode_displacements = true;
       const test::Assembled d = test::assemble(stream, options);
       for (const auto& entry : fs::recursive_directory_iterator(dumps)) {
         const std::string name = entry.path().filename().string();
@@ -171,21 +172,14 @@ struct Reconstructed {
 
 class DisplacementStages : public StageDumps {
  protected:
-  // False where the displacements are not video-coded (s2: arithmetic-coded, not decoded yet).
+  // The displacements from the geometry video or, without one, the arithmetic-coded ones;
+  // `arithmetic` counts the latter.
   bool reconstruct(const Dump& d, Reconstructed& out) {
     const AssembledFrame& f = *d.frame;
     EXPECT_TRUE(f.vps && f.atlas && f.atlas->asps);
     if (!f.vps || !f.atlas || !f.atlas->asps) return false;
     const VpsAtlas* atlas = f.vps->find_atlas(f.atlas_id);
-    if (!atlas || !atlas->vps_geometry_video_present_flag) return false;
-    const fs::path stream = d.path.parent_path().parent_path();
-    auto& pics = pictures_[stream];
-    if (pics.empty()) {
-      for (const fs::path& s : test::streams_with_stage_dumps())
-        if (s.stem() == stream.filename()) pics = geometry_pictures(s);
-    }
-    EXPECT_LT(f.output_index, pics.size());
-    if (f.output_index >= pics.size()) return false;
+    if (!atlas) return false;
     const BasePatch base = base_patch(*f.atlas, d.submesh->submesh_id);
     out.patch = base.patch;
     EXPECT_NE(out.patch, nullptr);
@@ -194,12 +188,32 @@ class DisplacementStages : public StageDumps {
     EXPECT_TRUE(subdivide(*d.submesh->mesh, subdivision_methods(*out.patch), uint64_t{1} << 32,
                           out.subdivided)
                     .ok());
-    const DisplacementPacking packing = displacement_packing(f, base);
     std::vector<size_t> counts, ends;
     for (const SubdivisionLevel& l : out.subdivided.levels) {
       counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
       ends.push_back(l.points);
     }
+    const DisplacementPacking packing = displacement_packing(f, base);
+    if (!atlas->vps_geometry_video_present_flag) {
+      const DecodedDisplacement* decoded =
+          f.displacement && f.displacement->displacements
+              ? f.displacement->displacements->find(out.patch->displacement_id)
+              : nullptr;
+      EXPECT_NE(decoded, nullptr);
+      if (!decoded) return false;
+      EXPECT_TRUE(decoded->status.ok()) << decoded->status.describe();
+      ++arithmetic;
+      out.displacements = decoded->values();
+      return inverse_quantize(out.displacements, ends, *out.patch, packing.components).ok();
+    }
+    const fs::path stream = d.path.parent_path().parent_path();
+    auto& pics = pictures_[stream];
+    if (pics.empty()) {
+      for (const fs::path& s : test::streams_with_stage_dumps())
+        if (s.stem() == stream.filename()) pics = geometry_pictures(s);
+    }
+    EXPECT_LT(f.output_index, pics.size());
+    if (f.output_index >= pics.size()) return false;
     if (packing.reverse) counts = packed_vertex_counts(*out.patch, packing.block_size);
     Status st = unpack_displacements(pics[f.output_index], packing, counts, out.displacements);
     EXPECT_TRUE(st.ok()) << st.describe();
@@ -227,30 +241,32 @@ class DisplacementStages : public StageDumps {
   }
 
   std::map<fs::path, std::vector<video::Picture>> pictures_;
+  size_t arithmetic = 0;
 };
 
-TEST_F(DisplacementStages, DisplacementsFromVideoAreTheModelsAfterInverseQuantisation) {
+TEST_F(DisplacementStages, DisplacementsAreTheModelsAfterInverseQuantisation) {
   V3C_REQUIRE_STREAMS();
-  size_t video_coded = 0;
+  size_t checked = 0;
   const size_t files = for_each_dump("3_disp_dequant", [&](const Dump& d) {
     Reconstructed r;
     if (!reconstruct(d, r)) return;
-    ++video_coded;
+    ++checked;
     EXPECT_EQ(r.displacements.size(), r.subdivided.mesh.positions.size());
     expect_rows(r.displacements, d.path);
   });
   EXPECT_EQ(files, 19u);
-  EXPECT_EQ(video_coded, 15u);  // all but s2's 4 frames
+  EXPECT_EQ(checked, 19u);
+  EXPECT_EQ(arithmetic, 4u);  // s2's 4 frames
 }
 
 TEST_F(DisplacementStages, InverseLiftingGivesTheModelsDisplacements) {
   V3C_REQUIRE_STREAMS();
-  size_t video_coded = 0;
+  size_t checked = 0;
   bool directional = false;
   const size_t files = for_each_dump("4_disp_lifted", [&](const Dump& d) {
     Reconstructed r;
     if (!reconstruct(d, r)) return;
-    ++video_coded;
+    ++checked;
     ASSERT_EQ(r.patch->transform_method, 1u);  // MANIFEST: linear lifting in every stream
     const LiftingFlags flags{r.asps->vdmc.asve_lifting_offset_present_flag,
                              r.asps->vdmc.asve_directional_lifting_present_flag};
@@ -260,7 +276,7 @@ TEST_F(DisplacementStages, InverseLiftingGivesTheModelsDisplacements) {
     expect_rows(r.displacements, d.path);
   });
   EXPECT_EQ(files, 19u);
-  EXPECT_EQ(video_coded, 15u);
+  EXPECT_EQ(checked, 19u);
   EXPECT_TRUE(directional);  // s16
 }
 
@@ -318,8 +334,8 @@ TEST_F(DisplacementStages, VertexFramesAndDisplacedPositionsAreTheModels) {
       EXPECT_EQ(differing, 0u) << "displaced positions that differ";
     });
   }
-  EXPECT_EQ(frames_checked, 15u);
-  EXPECT_EQ(positions_checked, 15u);
+  EXPECT_EQ(frames_checked, 19u);
+  EXPECT_EQ(positions_checked, 19u);
   EXPECT_TRUE(interpolated);  // s15
 }
 

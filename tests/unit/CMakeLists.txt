@@ -74,3 +74,7 @@ target_link_libraries(output_order_test PRIVATE v3c::analyzer)
 # the spec's mode tables.
 v3c_add_test(bit_allocation_test unit bit_allocation_test.cpp)
 target_link_libraries(bit_allocation_test PRIVATE v3c::analyzer)
+
+# The arithmetic-coded displacement decoder on hand-made data units, and bad input.
+v3c_add_test(displacement_decoding_test unit displacement_decoding_test.cpp)
+target_link_libraries(displacement_decoding_test PRIVATE v3c::decoder)

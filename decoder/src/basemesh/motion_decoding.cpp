@@ -6,15 +6,11 @@
 #include <array>
 #include <map>
 
+#include "../entropy/arithmetic_decoder.hpp"
 #include "../mesh/first_index.hpp"
-#include "edgebreaker/arithmetic_decoder.hpp"
 
 namespace v3c::decoder {
 namespace {
-
-using edgebreaker::ArithmeticDecoder;
-using edgebreaker::Context;
-using edgebreaker::kContextStart;
 
 Status failure(std::string what) { return Status(Error{"motion: " + std::move(what), "", 0}); }
 
@@ -29,22 +25,6 @@ struct Contexts {
     for (auto& g : greater) g.fill(kContextStart);
   }
 };
-
-// Exp-Golomb of order 0: a unary prefix on `prefix(j)` bins, then as many bypass bits, high
-// first.
-template <class Prefix>
-Status exp_golomb(ArithmeticDecoder& ad, Prefix prefix, uint64_t& out) {
-  uint64_t value = 0;
-  unsigned k = 0;
-  while (prefix(k)) {
-    value += uint64_t{1} << k;
-    if (++k > 31) return failure("an exp-Golomb prefix runs on");
-  }
-  uint64_t suffix = 0;
-  for (unsigned b = 0; b < k; ++b) suffix = (suffix << 1) | ad.decode_bypass();
-  out = value + suffix;
-  return {};
-}
 
 }  // namespace
 
@@ -101,13 +81,13 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
   ad.start(payload.subspan(at));
   Contexts ctx;
   uint64_t duplicates = 0, trailing = 0;
-  TRY(exp_golomb(
-      ad, [&](unsigned) { return ad.decode(ctx.duplicates); }, duplicates));
+  TRY(exp_golomb0(
+      ad, [&](unsigned) { return ad.decode(ctx.duplicates); }, "motion", duplicates));
   if (duplicates > n) return failure("more signalled flags than vertices");
   std::vector<uint8_t> flags(duplicates);
   for (auto& f : flags) f = static_cast<uint8_t>(ad.decode(ctx.signalled));
-  TRY(exp_golomb(
-      ad, [&](unsigned) { return ad.decode(ctx.trailing_zeros); }, trailing));
+  TRY(exp_golomb0(
+      ad, [&](unsigned) { return ad.decode(ctx.trailing_zeros); }, "motion", trailing));
   if (duplicates + trailing > n) return failure("more signalled flags than vertices");
   const uint64_t not_signalled =
       uint64_t(std::count(flags.begin(), flags.end(), uint8_t{0})) + trailing;
@@ -146,10 +126,10 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
         int64_t a = 1;
         if (ad.decode(ctx.greater[1][k])) {
           uint64_t rest = 0;
-          TRY(exp_golomb(
+          TRY(exp_golomb0(
               ad,
               [&](unsigned j) { return j < 2 ? ad.decode(ctx.remainder[j]) : ad.decode_bypass(); },
-              rest));
+              "motion", rest));
           a += 1 + static_cast<int64_t>(rest);
         }
         r[k] = negative ? -a : a;

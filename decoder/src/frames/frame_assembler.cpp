@@ -7,6 +7,7 @@
 #include <set>
 
 #include "v3c/decoder/basemesh/base_mesh_decoder.hpp"
+#include "v3c/decoder/displacement/displacement_decoder.hpp"
 #include "v3c/parser/component_presence.hpp"
 #include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
@@ -65,17 +66,18 @@ struct MeshTrack {
   // The base-mesh track with Options::decode_base_mesh: each frame decoded as it ends, in
   // decoding order, a failure put in `diagnostics`.
   std::unique_ptr<BaseMeshDecoder> decoder;
+  // The displacement track with Options::decode_displacements, likewise.
+  std::unique_ptr<DisplacementDecoder> displacement_decoder;
   std::vector<FrameDiagnostic>* diagnostics = nullptr;
   std::string where;
 
   void close() {
     if (!current) return;
-    if (decoder) {
-      const Status st = decoder->decode(*current, current->decoded);
-      if (!st.ok() && diagnostics)
-        diagnostics->push_back(
-            {FrameDiagnostic::Kind::decoding, where + ": " + st.error().message});
-    }
+    Status st;
+    if (decoder) st = decoder->decode(*current, current->decoded);
+    if (displacement_decoder) st = displacement_decoder->decode(*current, current->displacements);
+    if (!st.ok() && diagnostics)
+      diagnostics->push_back({FrameDiagnostic::Kind::decoding, where + ": " + st.error().message});
     frames.pending.push_back(std::move(*current));
     current.reset();
   }
@@ -84,7 +86,7 @@ struct MeshTrack {
     if (!current || counter.starts_frame(lsb)) {
       close();
       const FrameOrder o = counter.start(lsb, bits, mesh_restarts_order_count(nal_unit_type), sps);
-      current = MeshFrame{o.order, o.frame_index, {}, nullptr};
+      current = MeshFrame{o.order, o.frame_index, {}, nullptr, nullptr};
     }
     current->layers.push_back(std::move(l));
   }
@@ -102,10 +104,13 @@ struct VideoTrack {
 struct FrameAssembler::Atlas {
   Atlas(uint32_t id, const Options& o, std::vector<FrameDiagnostic>* diagnostics)
       : atlas_id(id), decoder(id, o.atlas) {
-    if (!o.decode_base_mesh) return;
-    base_mesh.decoder = std::make_unique<BaseMeshDecoder>(o.limits);
-    base_mesh.diagnostics = diagnostics;
-    base_mesh.where = fmt::format("atlas {}", id);
+    if (o.decode_base_mesh) base_mesh.decoder = std::make_unique<BaseMeshDecoder>(o.limits);
+    if (o.decode_displacements)
+      displacement.displacement_decoder = std::make_unique<DisplacementDecoder>(o.limits);
+    for (MeshTrack* t : {&base_mesh, &displacement}) {
+      t->diagnostics = diagnostics;
+      t->where = fmt::format("atlas {}", id);
+    }
   }
   uint32_t atlas_id;
   AtlasDecoder decoder;

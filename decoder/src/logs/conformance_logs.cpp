@@ -23,6 +23,8 @@ void ConformanceLogCollector::add(const AssembledFrame& frame) {
   }
   if (frame.base_mesh && frame.base_mesh->decoded)
     a.base_mesh.push_back(base_mesh_log_frame(*frame.base_mesh->decoded));
+  if (frame.displacement && frame.displacement->displacements)
+    a.displacements.push_back(ac_displacement_log_frame(*frame.displacement->displacements));
 }
 
 void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
@@ -86,6 +88,12 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
     if (!a.base_mesh.empty()) {
       ConformanceLog log{id, "basemesh_log", std::string(kBaseMeshLogHeader) + "\n"};
       append_lines(log.text, base_mesh_log_lines(a.base_mesh));
+      out.push_back(std::move(log));
+    }
+    // As the model: a V-DMC stream has the log even without arithmetic-coded displacements.
+    if (!a.base_mesh.empty() || !a.displacements.empty()) {
+      ConformanceLog log{id, "ac_displacement_log", std::string(kAcDisplacementLogHeader) + "\n"};
+      append_lines(log.text, ac_displacement_log_lines(a.displacements));
       out.push_back(std::move(log));
     }
     if (!a.mesh_frames.empty()) {

@@ -68,21 +68,20 @@ Status displacement_region(const video::Picture& packed, const PackingInformatio
 
 // What a submesh needs that is not reconstructed yet, or nothing.
 std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshPatch& patch) {
-  const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
-  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
-  const bool video = vps_atlas && vps_atlas->vps_geometry_video_present_flag;
-  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
-  bool ac = false;
-  if (ext && vps_atlas) {
-    const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
-    ac = k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
-  }
-  if (asps.vdmc.asve_projection_texcoord_enable_flag)
+  if (frame.atlas->asps->vdmc.asve_projection_texcoord_enable_flag)
     return "texture coordinates by projection (11.2.2) are not derived yet";
   if (patch.subdivision_min_edge_length > 0)
     return "the edge-length adaptive subdivision is not reconstructed yet";
-  if (ac && !video) return "arithmetic-coded displacements are not reconstructed yet";
   return std::nullopt;
+}
+
+// Whether the atlas's displacements are arithmetic coded (a V3C_ADD sub-bitstream).
+bool arithmetic_coded_displacements(const AssembledFrame& frame) {
+  const VpsAtlas* vps_atlas = frame.vps->find_atlas(frame.atlas_id);
+  const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
+  if (!ext || !vps_atlas) return false;
+  const auto k = static_cast<size_t>(vps_atlas - frame.vps->atlases.data());
+  return k < ext->vdmc.atlases.size() && ext->vdmc.atlases[k].vps_ext_ac_displacement_present_flag;
 }
 
 }  // namespace
@@ -122,6 +121,45 @@ DisplacementPacking displacement_packing(const AssembledFrame& frame, const Base
 
 namespace {
 
+// The displacements of a submesh from the frame's geometry picture (or the displacement region of
+// its packed picture), before inverse quantisation. `counts`: the vertices each subdivision
+// level adds.
+Status video_displacements(const AssembledFrame& frame, const BasePatch& base, uint32_t submesh_id,
+                           const video::Picture* geometry, const PackingInformation* packing_info,
+                           std::vector<size_t> counts, std::vector<Displacement>& d) {
+  const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
+  const MeshPatch& patch = *base.patch;
+  if (!geometry) return failure("the frame has no geometry picture");
+  video::Picture unpacked;
+  if (packing_info) {
+    TRY(displacement_region(*geometry, *packing_info, unpacked));
+    geometry = &unpacked;
+  }
+  const DisplacementPacking packing = displacement_packing(frame, base);
+  const size_t levels = counts.size();
+  // As the model, with reverse packing the counts the patch's blocks give.
+  if (packing.reverse) counts = packed_vertex_counts(patch, packing.block_size);
+  if (!asps.vdmc.asve_lod_patches_enable_flag)
+    return unpack_displacements(*geometry, packing, counts, d);
+  // A patch a level of detail in the base patch's tile, each with its vertex count.
+  for (size_t l = 0; l < levels; ++l) {
+    const MeshPatch* lod = nullptr;
+    for (const MeshPatch& p : base.tile->patches)
+      if (p.submesh_id == submesh_id && p.lod_idx == l) {
+        lod = &p;
+        break;
+      }
+    if (!lod) return failure(fmt::format("the submesh has no patch of LoD {}", l));
+    DisplacementPacking at = packing;
+    at.x = lod->geometry.x + (base.tile->area ? base.tile->area->x : 0);
+    at.y = lod->geometry.y + (base.tile->area ? base.tile->area->y : 0);
+    at.width = lod->geometry.width;
+    const std::vector<size_t> n = packed_vertex_counts(*lod, packing.block_size);
+    TRY(unpack_lod_patch(*geometry, at, lod->geometry.height, n.empty() ? 0 : n[0], d));
+  }
+  return {};
+}
+
 Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& submesh,
                            const video::Picture* geometry, const ReconstructionOptions& options,
                            Mesh& out) {
@@ -136,58 +174,49 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   TRY(subdivide(*submesh.mesh, subdivision_methods(patch), options.max_bytes, subdivided));
   const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
   const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;
-  video::Picture unpacked;
-  if (video) {
-    if (!geometry) return failure("the frame has no geometry picture");
-    if (packing_info) {
-      TRY(displacement_region(*geometry, *packing_info, unpacked));
-      geometry = &unpacked;
-    }
-    const DisplacementPacking packing = displacement_packing(frame, base);
-    std::vector<size_t> counts, ends;
-    for (const SubdivisionLevel& l : subdivided.levels) {
-      counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
-      ends.push_back(l.points);
-    }
-    // As the model, with reverse packing the counts the patch's blocks give.
-    if (packing.reverse) counts = packed_vertex_counts(patch, packing.block_size);
-    std::vector<Displacement> d;
-    if (asps.vdmc.asve_lod_patches_enable_flag) {
-      // A patch a level of detail in the base patch's tile, each with its vertex count.
-      for (size_t l = 0; l < subdivided.levels.size(); ++l) {
-        const MeshPatch* lod = nullptr;
-        for (const MeshPatch& p : base.tile->patches)
-          if (p.submesh_id == submesh.submesh_id && p.lod_idx == l) {
-            lod = &p;
-            break;
-          }
-        if (!lod) return failure(fmt::format("the submesh has no patch of LoD {}", l));
-        DisplacementPacking at = packing;
-        at.x = lod->geometry.x + (base.tile->area ? base.tile->area->x : 0);
-        at.y = lod->geometry.y + (base.tile->area ? base.tile->area->y : 0);
-        at.width = lod->geometry.width;
-        const std::vector<size_t> n = packed_vertex_counts(*lod, packing.block_size);
-        TRY(unpack_lod_patch(*geometry, at, lod->geometry.height, n.empty() ? 0 : n[0], d));
-      }
-    } else {
-      TRY(unpack_displacements(*geometry, packing, counts, d));
-    }
-    TRY(inverse_quantize(d, ends, patch, packing.components));
-    if (d.size() < subdivided.mesh.positions.size())
-      return failure(fmt::format("{} displacements for {} subdivided vertices", d.size(),
-                                 subdivided.mesh.positions.size()));
-    if (patch.transform_method != 0)
-      TRY(inverse_lifting(d, subdivided, patch.lifting,
-                          {asps.vdmc.asve_lifting_offset_present_flag,
-                           asps.vdmc.asve_directional_lifting_present_flag}));
-    const auto frames = vertex_frames(subdivided, *submesh.mesh,
-                                      asps.vdmc.asve_interpolate_subdivided_normals_flag);
-    apply_displacements(subdivided.mesh, d, frames, patch.displacement_coordinate_system,
-                        asps.asps_geometry_3d_bit_depth_minus1 + 1u);
-    // The model's output keeps the normals the displacements were applied along.
-    subdivided.mesh.normals.reserve(frames.size());
-    for (const VertexFrame& f : frames) subdivided.mesh.normals.push_back(f.normal);
+  const bool arithmetic = !video && arithmetic_coded_displacements(frame);
+  if (!video && !arithmetic) {
+    out = std::move(subdivided.mesh);
+    return {};
   }
+  std::vector<size_t> counts, ends;
+  for (const SubdivisionLevel& l : subdivided.levels) {
+    counts.push_back(l.points - (ends.empty() ? 0 : ends.back()));
+    ends.push_back(l.points);
+  }
+  const unsigned components = asps.vdmc.displacement_components();
+  std::vector<Displacement> d;
+  if (video) {
+    TRY(video_displacements(frame, base, submesh.submesh_id, geometry, packing_info, counts, d));
+  } else {
+    const DecodedDisplacementFrame* decoded =
+        frame.displacement ? frame.displacement->displacements.get() : nullptr;
+    const DecodedDisplacement* layer = decoded ? decoded->find(patch.displacement_id) : nullptr;
+    if (!layer)
+      return failure(
+          fmt::format("the frame has no decoded displacement {}", patch.displacement_id));
+    if (!layer->status.ok()) return layer->status;
+    // A layer without data: no displacement (the model leaves the submesh's empty).
+    d = layer->type == kNoDataDispl
+            ? std::vector<Displacement>(subdivided.mesh.positions.size(), {0, 0, 0})
+            : layer->values();
+  }
+  // As the model, also on arithmetic-coded displacements (which are already dequantised).
+  TRY(inverse_quantize(d, ends, patch, components));
+  if (d.size() < subdivided.mesh.positions.size())
+    return failure(fmt::format("{} displacements for {} subdivided vertices", d.size(),
+                               subdivided.mesh.positions.size()));
+  if (patch.transform_method != 0)
+    TRY(inverse_lifting(d, subdivided, patch.lifting,
+                        {asps.vdmc.asve_lifting_offset_present_flag,
+                         asps.vdmc.asve_directional_lifting_present_flag}));
+  const auto frames =
+      vertex_frames(subdivided, *submesh.mesh, asps.vdmc.asve_interpolate_subdivided_normals_flag);
+  apply_displacements(subdivided.mesh, d, frames, patch.displacement_coordinate_system,
+                      asps.asps_geometry_3d_bit_depth_minus1 + 1u);
+  // The model's output keeps the normals the displacements were applied along.
+  subdivided.mesh.normals.reserve(frames.size());
+  for (const VertexFrame& f : frames) subdivided.mesh.normals.push_back(f.normal);
   out = std::move(subdivided.mesh);
   return {};
 }

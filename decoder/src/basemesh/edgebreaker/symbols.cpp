@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <array>
 
-#include "arithmetic_decoder.hpp"
+#include "../../entropy/arithmetic_decoder.hpp"
 
 namespace v3c::decoder::edgebreaker {
 namespace {

@@ -26,6 +26,7 @@
 
 #include "v3c/decoder/atlas/atlas_decoder.hpp"
 #include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
+#include "v3c/decoder/displacement/decoded_displacement.hpp"
 #include "v3c/decoder/video/video_pictures.hpp"
 #include "v3c/parser/stream.hpp"
 #include "v3c/syntax/limits.hpp"
@@ -73,6 +74,8 @@ struct MeshFrame {
   std::vector<FrameLayer> layers;  // in decoding order
   // A base-mesh frame with FrameAssembler::Options::decode_base_mesh: its decoded submeshes.
   std::shared_ptr<const DecodedBaseMeshFrame> decoded;
+  // A displacement frame with FrameAssembler::Options::decode_displacements: its decoded layers.
+  std::shared_ptr<const DecodedDisplacementFrame> displacements;
 };
 
 struct FramePicture {
@@ -108,6 +111,8 @@ class FrameAssembler {
     // Base-mesh frames decoded as they come (in decoding order), into MeshFrame::decoded; a
     // failure is a diagnostic.
     bool decode_base_mesh = false;
+    // Arithmetic-coded displacement frames decoded likewise, into MeshFrame::displacements.
+    bool decode_displacements = false;
     Limits limits;  // of the video parameter sets read to group pictures, and of the decoders
   };
   FrameAssembler() : FrameAssembler(Options{}) {}

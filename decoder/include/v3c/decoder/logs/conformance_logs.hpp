@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "v3c/decoder/frames/frame_assembler.hpp"
+#include "v3c/decoder/logs/ac_displacement_log.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
 #include "v3c/decoder/logs/mesh_frame_log.hpp"
 #include "v3c/decoder/logs/picture_log.hpp"
@@ -18,8 +19,8 @@ namespace v3c::decoder {
 
 struct ConformanceLog {
   uint32_t atlas_id = 0;
-  // The model's name: "atlas_log", "tile_log", "basemesh_log", "picture_log", "mframe_log",
-  // "rec_mframe_log".
+  // The model's name: "atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
+  // "picture_log", "mframe_log", "rec_mframe_log".
   std::string kind;
   std::string text;  // the whole file: its header line, then a line each, every line ended
 };
@@ -38,14 +39,15 @@ class ConformanceLogCollector {
   void add_mesh_frame(uint32_t atlas_id, uint64_t frame_index, uint32_t submeshes, const Mesh& mesh,
                       const Mesh& reconstructed);
   // Per atlas, by atlas id: the atlas and tile logs of its decoded atlas frames (by frame index,
-  // as the model writes them), the base-mesh log where base meshes were decoded, and the
-  // picture log where pictures were given.
+  // as the model writes them), the base-mesh and arithmetic-coded displacement logs where base
+  // meshes or displacements were decoded, and the picture log where pictures were given.
   std::vector<ConformanceLog> logs() const;
 
  private:
   struct Atlas {
     std::map<uint64_t, std::vector<std::string>> atlas_lines, tile_lines;  // by frame index
     std::vector<BaseMeshLogFrame> base_mesh;  // a frame's hashes, not its meshes
+    std::vector<AcDisplacementLogFrame> displacements;
     std::vector<PictureLogSection> pictures;
     std::vector<MeshFrameLogEntry> mesh_frames;
   };

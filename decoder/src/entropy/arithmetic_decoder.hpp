@@ -1,5 +1,6 @@
-// The binary arithmetic decoder of MPEG Edgebreaker (ISO/IEC 23090-29 Annex I, the Dirac-style
-// coder of the test model's schroarith): 32-bit range and code, adaptive contexts of one 16-bit
+// The binary arithmetic decoder of ISO/IEC 23090-29's entropy-coded payloads (MPEG Edgebreaker,
+// Annex I; base-mesh motion; the arithmetic-coded displacements, Annex J), the Dirac-style coder
+// of the test model's schroarith: 32-bit range and code, adaptive contexts of one 16-bit
 // probability of a 0 bin, starting at one half. Reading past the end of the packet reads 0xFF
 // bytes, as the model does.
 #pragma once
@@ -8,8 +9,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 
-namespace v3c::decoder::edgebreaker {
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::decoder {
 
 using Context = uint16_t;
 inline constexpr Context kContextStart = 0x8000;
@@ -81,4 +85,22 @@ class ArithmeticDecoder {
   int counter_ = 0;
 };
 
-}  // namespace v3c::decoder::edgebreaker
+// Exp-Golomb of order 0 on the decoder: a unary prefix of 1 bins ended by a 0, `prefix(j)` decoding
+// prefix bin j, then as many bypass bins as the prefix has ones, high first. A prefix longer than
+// 31 bins is refused (`what` names the value in the error).
+template <class Prefix>
+[[nodiscard]] Status exp_golomb0(ArithmeticDecoder& ad, Prefix prefix, const char* what,
+                                 uint64_t& out) {
+  uint64_t value = 0;
+  unsigned k = 0;
+  while (prefix(k)) {
+    value += uint64_t{1} << k;
+    if (++k > 31) return Status(Error{std::string(what) + ": an exp-Golomb prefix runs on", "", 0});
+  }
+  uint64_t suffix = 0;
+  for (unsigned b = 0; b < k; ++b) suffix = (suffix << 1) | ad.decode_bypass();
+  out = value + suffix;
+  return {};
+}
+
+}  // namespace v3c::decoder

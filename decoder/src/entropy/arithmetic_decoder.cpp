@@ -1,6 +1,6 @@
 #include "arithmetic_decoder.hpp"
 
-namespace v3c::decoder::edgebreaker {
+namespace v3c::decoder {
 
 void ArithmeticDecoder::start(std::span<const uint8_t> packet) {
   packet_ = packet;
@@ -17,4 +17,4 @@ unsigned ArithmeticDecoder::decode_bypass() {
   return decode(half);
 }
 
-}  // namespace v3c::decoder::edgebreaker
+}  // namespace v3c::decoder
