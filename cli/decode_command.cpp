@@ -41,7 +41,9 @@ texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj,
 (<stem> the input's name without its extension, <frame> the frame's index in output order, 4
 digits). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
 bit depth, as the model's conformance configuration) and normals as the model does, so that
-they equal its files byte for byte. A stream needing a tool not reconstructed yet is
+they equal its files byte for byte. --format ply writes DIR/<stem>_<frame>_dec.ply and .png
+instead: binary PLY with the exact doubles (positions and normals, per-corner and indexed
+texture coordinates; docs/hashes.md). A stream needing a tool not reconstructed yet is
 reconstructed up to the first frame that needs it.
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
@@ -72,7 +74,7 @@ It goes with --base-mesh in the same pass.
 Options:
   --video                    decode the video sub-bitstreams
   --base-mesh                decode the base-mesh sub-bitstreams to a mesh file a submesh
-  --format obj|ply           the mesh files of --base-mesh (default obj)
+  --format obj|ply           the mesh files (default obj)
   --conformance-log DIR      write the reference decoder's conformance logs into DIR
   -o, --output DIR           the directory to write to (the meshes, or the files of --video or
                              --base-mesh; created when the first file is written)
@@ -227,8 +229,8 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   const auto format = format_option(args, {"obj", "ply"});
   if (!format) return kUsage;
-  if (args.has("--format") && !base_mesh) {
-    print_error("--format chooses the mesh files of --base-mesh");
+  if (args.has("--format") && !base_mesh && !meshes) {
+    print_error("--format chooses the mesh files of -o DIR or --base-mesh");
     return kUsage;
   }
   video::DecodeOptions options;

@@ -69,7 +69,7 @@ struct MeshFrames {
     const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
     textures[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
-  // The frame's OBJ, MTL and PNG files; false on an I/O error (printed).
+  // The frame's OBJ and MTL (or PLY) and PNG files; false on an I/O error (printed).
   bool write_frame(const decoder::ReconstructedFrame& r) {
     if (!directory_made && !make_output_directory(*outputs->meshes)) return false;
     directory_made = true;
@@ -91,15 +91,22 @@ struct MeshFrames {
     auto& pictures = textures[r.atlas_id];
     const auto texture = pictures.find(r.frame_index);
     const bool textured = texture != pictures.end();
-    if (!write(stem + ".obj",
-               decoder::obj_text(r.mesh, {.material_library = textured ? stem + ".mtl" : ""})))
-      return false;
+    if (outputs->ply) {
+      if (!write(stem + ".ply",
+                 decoder::ply_bytes(r.mesh, {.texture_file = textured ? stem + ".png" : ""})))
+        return false;
+    } else {
+      if (!write(stem + ".obj",
+                 decoder::obj_text(r.mesh, {.material_library = textured ? stem + ".mtl" : ""})))
+        return false;
+      // The model's material file, its texture the frame's attribute picture.
+      if (textured &&
+          !write(stem + ".mtl", fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
+                                            "Tr 1\nillum 2\nNs 0.1\nmap_Kd {}.png\n\n",
+                                            stem)))
+        return false;
+    }
     if (!textured) return true;
-    // The model's material file, its texture the frame's attribute picture.
-    if (!write(stem + ".mtl", fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
-                                          "Tr 1\nillum 2\nNs 0.1\nmap_Kd {}.png\n\n",
-                                          stem)))
-      return false;
     video::RgbImage rgb;
     const Status converted = video::yuv_to_rgb_bt709(texture->second, rgb);
     pictures.erase(texture);

@@ -20,9 +20,10 @@ struct FrameOutputs {
   // in 4 digits (<stem>_atlas<j>_basemesh_... for atlas j).
   std::optional<std::filesystem::path> base_meshes;
   // DIR/<stem>_<frame>_dec.obj, .mtl and .png: each frame's reconstructed mesh and its texture,
-  // named and written as the reference decoder writes them (<stem>_atlas<j>_... for atlas j).
+  // named and written as the reference decoder writes them (<stem>_atlas<j>_... for atlas j);
+  // with `ply`, .ply and .png.
   std::optional<std::filesystem::path> meshes;
-  bool ply = false;
+  bool ply = false;  // PLY mesh files (of meshes and base_meshes)
   std::string stem;  // the input's name without its extension
   Limits limits;
 };

@@ -16,6 +16,7 @@
 
 #include "support/archive.hpp"
 #include "support/cli.hpp"
+#include "support/ply.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
@@ -569,6 +570,23 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_EQ(ours.width, theirs.width);
     EXPECT_EQ(ours.height, theirs.height);
     EXPECT_TRUE(ours.pixels == theirs.pixels) << "the texture of frame 0 differs";
+  }
+  // --format ply: a PLY file and the PNG a frame, the PLY the reconstruction's doubles (checked
+  // against the model's exact PLY files in reconstruction_test) with normals.
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  const test::RunResult ply =
+      run("decode " + s1.string() + " --format ply -o " + (dir_ / "s1_ply").string());
+  ASSERT_EQ(ply.code, 0) << ply.err;
+  for (int frame = 0; frame < 4; ++frame) {
+    const std::string stem = fmt::format("s1_ai_gvd_{:04}_dec", frame);
+    EXPECT_TRUE(fs::exists(dir_ / "s1_ply" / (stem + ".png"))) << stem;
+    EXPECT_FALSE(fs::exists(dir_ / "s1_ply" / (stem + ".obj"))) << stem;
+    test::PlyMesh m;
+    std::string error;
+    ASSERT_TRUE(test::read_ply(dir_ / "s1_ply" / (stem + ".ply"), m, error)) << error;
+    EXPECT_EQ(m.positions.size(), 13760u);  // MANIFEST: s1's frames
+    EXPECT_EQ(m.normals.size(), m.positions.size());
+    EXPECT_EQ(m.face_texcoords.size(), m.faces.size());
   }
   const fs::path s20 =
       test::streams_dir() / "vdmc" / "s20_ai_edge_subdiv" / "s20_ai_edge_subdiv.vdmc";

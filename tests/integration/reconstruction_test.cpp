@@ -4,17 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+
+#include <bit>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
-
 #include <regex>
 #include <string>
 
 #include "support/archive.hpp"
 #include "support/assemble.hpp"
 #include "support/geometry_video.hpp"
+#include "support/ply.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
@@ -48,20 +50,34 @@ const std::map<std::string, std::string> kNotYet = {
     {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
 };
 
+// Bit for bit, the sign of a zero too.
+template <class Rows>
+bool same_bits(const Rows& a, const Rows& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (a[i].size() != b[i].size()) return false;
+    for (size_t k = 0; k < a[i].size(); ++k)
+      if (std::bit_cast<uint64_t>(a[i][k]) != std::bit_cast<uint64_t>(b[i][k])) return false;
+  }
+  return true;
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Every frame's mesh hashes to the model's mframe log, and its OBJ file (positions,
-// texture coordinates and normals printed as the model prints them) is the reference decoder's
-// decoded OBJ byte for byte (but s14's, whose output the model zippers).
+// Every frame's mesh hashes to the model's mframe log, its OBJ file (positions, texture
+// coordinates and normals printed as the model prints them) is the reference decoder's decoded
+// OBJ byte for byte, and its PLY file holds the doubles of the model's exact PLY file (positions,
+// normals, faces, each corner's texture coordinates) bit for bit (but s14's, whose output the
+// model zippers; s7 has no exact PLY files).
 TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
   V3C_REQUIRE_STREAMS();
   const fs::path scratch =
       fs::temp_directory_path() /
       ("v3c-reconstruction-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
-  size_t exact = 0, obj_files = 0;
+  size_t exact = 0, obj_files = 0, ply_files = 0;
   for (const fs::path& path : test::all_v3c_streams()) {
     if (path.extension() != ".vdmc") continue;
     const std::string name = path.stem().string();
@@ -108,11 +124,32 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       EXPECT_TRUE(ours == theirs) << stem << ".obj differs (" << ours.size() << " against "
                                   << theirs.size() << " bytes)";
       obj_files += ours == theirs;
+      const fs::path exact_ply = path.parent_path() / "ply_exact" / (stem + ".ply.xz");
+      if (!fs::exists(exact_ply)) continue;
+      const fs::path their_ply = scratch / (stem + ".theirs.ply"),
+                     our_ply = scratch / (stem + ".ply");
+      ASSERT_TRUE(test::decompress_xz(exact_ply, their_ply));
+      {
+        std::ofstream out(our_ply, std::ios::binary);
+        const std::string bytes = ply_bytes(r.mesh);
+        out.write(bytes.data(), std::streamsize(bytes.size()));
+      }
+      test::PlyMesh a, b;
+      std::string error;
+      ASSERT_TRUE(test::read_ply(our_ply, a, error)) << error;
+      ASSERT_TRUE(test::read_ply(their_ply, b, error)) << error;
+      const bool same = same_bits(a.positions, b.positions) && same_bits(a.normals, b.normals) &&
+                        a.faces == b.faces && same_bits(a.face_texcoords, b.face_texcoords);
+      EXPECT_TRUE(same) << stem << ".ply: not the model's doubles";
+      ply_files += same;
+      fs::remove(their_ply);
+      fs::remove(our_ply);
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
   EXPECT_EQ(exact, 18u);      // the 20 streams but the two above
   EXPECT_EQ(obj_files, 63u);  // every frame of the 17 streams
+  EXPECT_EQ(ply_files, 60u);  // those but s7's 3
   fs::remove_all(scratch);
 }
 

@@ -1,5 +1,9 @@
 #include "support/ply.hpp"
 
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -88,7 +92,8 @@ bool read_ply(const std::filesystem::path& path, PlyMesh& out, std::string& erro
   };
   for (const Element& e : elements) {
     for (size_t i = 0; i < e.count; ++i) {
-      std::array<double, 3> xyz{};
+      std::array<double, 3> xyz{}, normal{};
+      bool has_normal = false;
       for (const Property& p : e.properties) {
         if (p.count_type.empty()) {
           if (!need(size_of(p.type))) return false;
@@ -96,21 +101,38 @@ bool read_ply(const std::filesystem::path& path, PlyMesh& out, std::string& erro
           at += size_of(p.type);
           if (e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z"))
             xyz[static_cast<size_t>(p.name[0] - 'x')] = v;
+          if (e.name == "vertex" && (p.name == "nx" || p.name == "ny" || p.name == "nz")) {
+            normal[static_cast<size_t>(p.name[1] - 'x')] = v;
+            has_normal = true;
+          }
           continue;
         }
         if (!need(size_of(p.count_type))) return false;
         const auto n = static_cast<size_t>(value_of(p.count_type, data.data() + at));
         at += size_of(p.count_type);
         if (!need(n * size_of(p.type))) return false;
-        std::vector<int64_t> list;
+        std::vector<double> list;
         for (size_t k = 0; k < n; ++k, at += size_of(p.type))
-          list.push_back(static_cast<int64_t>(value_of(p.type, data.data() + at)));
-        if (e.name == "face" && p.name == "vertex_indices") out.faces.push_back(std::move(list));
+          list.push_back(value_of(p.type, data.data() + at));
+        if (e.name == "face" && p.name == "vertex_indices") {
+          std::vector<int64_t>& face = out.faces.emplace_back();
+          for (double v : list) face.push_back(static_cast<int64_t>(v));
+        }
+        if (e.name == "face" && p.name == "texcoord") out.face_texcoords.push_back(std::move(list));
       }
       if (e.name == "vertex") out.positions.push_back(xyz);
+      if (e.name == "vertex" && has_normal) out.normals.push_back(normal);
     }
   }
   return true;
+}
+
+bool decompress_xz(const std::filesystem::path& xz, const std::filesystem::path& out) {
+  const std::string command = "xz -dc '" + xz.string() + "' > '" + out.string() + "'";
+  const int status = std::system(command.c_str());
+  const bool ok = status != -1 && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  EXPECT_TRUE(ok) << "cannot decompress " << xz << " (xz-utils)";
+  return ok;
 }
 
 }  // namespace v3c::test

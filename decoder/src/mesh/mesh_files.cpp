@@ -48,20 +48,25 @@ std::string ply_bytes(const Mesh& mesh, const PlyOptions& options) {
       !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
   std::string out = "ply\nformat binary_little_endian 1.0\ncomment written by v3c decode\n";
   if (!options.texture_file.empty()) out += "comment TextureFile " + options.texture_file + "\n";
-  out += fmt::format(
-      "element vertex {}\nproperty double x\nproperty double y\nproperty double z\n"
-      "element face {}\nproperty list uchar int vertex_indices\n",
-      mesh.positions.size(), mesh.triangles.size());
+  const bool with_normals = !mesh.normals.empty() && mesh.normals.size() == mesh.positions.size();
+  out += fmt::format("element vertex {}\nproperty double x\nproperty double y\nproperty double z\n",
+                     mesh.positions.size());
+  if (with_normals) out += "property double nx\nproperty double ny\nproperty double nz\n";
+  out += fmt::format("element face {}\nproperty list uchar int vertex_indices\n",
+                     mesh.triangles.size());
   if (with_texcoords)
     out += fmt::format(
         "property list uchar double texcoord\nproperty list uchar int texcoord_indices\n"
         "element texcoord {}\nproperty double u\nproperty double v\n",
         mesh.texcoords.size());
   out += "end_header\n";
-  out.reserve(out.size() + mesh.positions.size() * 24 +
+  out.reserve(out.size() + mesh.positions.size() * (with_normals ? 48 : 24) +
               mesh.triangles.size() * (with_texcoords ? 75 : 13) + mesh.texcoords.size() * 16);
-  for (const auto& p : mesh.positions)
-    for (double v : p) append_binary(out, v);
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    for (double x : mesh.positions[v]) append_binary(out, x);
+    if (with_normals)
+      for (double x : mesh.normals[v]) append_binary(out, x);
+  }
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     append_binary(out, uint8_t{3});
     for (int32_t v : mesh.triangles[f]) append_binary(out, v);

@@ -24,7 +24,8 @@ struct PlyOptions {
 };
 
 // Binary little-endian PLY with every double as it is held: an element vertex of double x, y,
-// z, and an element face of "list uchar int vertex_indices". Where the mesh has texture
+// z (and nx, ny, nz where the mesh has a normal a position), and an element face of "list uchar
+// int vertex_indices". Where the mesh has texture
 // coordinates, each face also has "list uchar double texcoord" (the 6 values of its corners, the
 // layout of the model's exact PLY files, which mesh viewers read) and "list uchar int
 // texcoord_indices", and an element texcoord (double u, v) follows: the texture coordinates as
