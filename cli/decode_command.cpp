@@ -67,8 +67,7 @@ them with cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt
 ..._basemesh_log.txt, ..._ac_displacement_log.txt, ..._picture_log.txt, ..._mframe_log.txt and
 ..._rec_mframe_log.txt (for atlas j > 0, <stem>_atlas<j>_GOF_0_...). The mesh-frame logs are
 written when every frame reconstructs (a note says which tool a stream needs that is not
-reconstructed yet: edge-length adaptive subdivision, projected texture coordinates,
-zippering).
+reconstructed yet: projected texture coordinates, zippering).
 It goes with --base-mesh in the same pass.
 
 Options:

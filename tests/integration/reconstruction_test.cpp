@@ -43,11 +43,10 @@ std::vector<std::string> logged_md5s(const fs::path& log, const std::string& hea
   return out;
 }
 
-// What each stream needs that is not reconstructed yet (MANIFEST: the tools of s17 and s20);
-// every other stream must give the model's mesh frames exactly.
+// What each stream needs that is not reconstructed yet (MANIFEST: the tool of s17); every other
+// stream must give the model's mesh frames exactly.
 const std::map<std::string, std::string> kNotYet = {
     {"s17_ai_projection_uv", "texture coordinates by projection"},
-    {"s20_ai_edge_subdiv", "edge-length adaptive subdivision"},
 };
 
 // Bit for bit, the sign of a zero too.
@@ -147,9 +146,9 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     }
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
-  EXPECT_EQ(exact, 18u);      // the 20 streams but the two above
-  EXPECT_EQ(obj_files, 63u);  // every frame of the 17 streams
-  EXPECT_EQ(ply_files, 60u);  // those but s7's 3
+  EXPECT_EQ(exact, 19u);      // the 20 streams but the one above
+  EXPECT_EQ(obj_files, 65u);  // every frame of the 18 streams
+  EXPECT_EQ(ply_files, 62u);  // those but s7's 3
   fs::remove_all(scratch);
 }
 

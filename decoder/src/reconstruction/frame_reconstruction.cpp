@@ -67,11 +67,9 @@ Status displacement_region(const video::Picture& packed, const PackingInformatio
 }
 
 // What a submesh needs that is not reconstructed yet, or nothing.
-std::optional<std::string> missing_tool(const AssembledFrame& frame, const MeshPatch& patch) {
+std::optional<std::string> missing_tool(const AssembledFrame& frame) {
   if (frame.atlas->asps->vdmc.asve_projection_texcoord_enable_flag)
     return "texture coordinates by projection (11.2.2) are not derived yet";
-  if (patch.subdivision_min_edge_length > 0)
-    return "the edge-length adaptive subdivision is not reconstructed yet";
   return std::nullopt;
 }
 
@@ -92,6 +90,11 @@ BasePatch base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id) {
       for (const MeshPatch& p : t.patches)
         if (p.submesh_id == submesh_id && p.lod_idx == 0) return {&t, &p};
   return {};
+}
+
+EdgeLengthLimit edge_length_limit(const AtlasSequenceParameterSet& asps, const MeshPatch& patch) {
+  return {static_cast<uint32_t>(std::max(0, patch.subdivision_min_edge_length)),
+          16 - static_cast<int32_t>(asps.asps_geometry_3d_bit_depth_minus1 + 1u)};
 }
 
 std::vector<uint32_t> subdivision_methods(const MeshPatch& patch) {
@@ -169,9 +172,10 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   const BasePatch base = base_patch(atlas, submesh.submesh_id);
   if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
   const MeshPatch& patch = *base.patch;
-  if (auto missing = missing_tool(frame, patch)) return failure(*missing);
+  if (auto missing = missing_tool(frame)) return failure(*missing);
   SubdividedMesh subdivided;
-  TRY(subdivide(*submesh.mesh, subdivision_methods(patch), options.max_bytes, subdivided));
+  TRY(subdivide(*submesh.mesh, subdivision_methods(patch), options.max_bytes, subdivided,
+                edge_length_limit(asps, patch)));
   const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
   const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;
   const bool arithmetic = !video && arithmetic_coded_displacements(frame);
@@ -313,7 +317,7 @@ Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geom
     if (s.submesh_index >= slots) continue;
     if (s.mesh) {
       const BasePatch base_of = base_patch(*frame.atlas, s.submesh_id);
-      if (base_of.patch && missing_tool(frame, *base_of.patch)) out.unsupported = true;
+      if (base_of.patch && missing_tool(frame)) out.unsupported = true;
     }
     Status st =
         s.mesh ? reconstruct_submesh(frame, s, geometry, options, out.submeshes[s.submesh_index])

@@ -51,6 +51,31 @@ uint64_t key(int32_t a, int32_t b) {
   return (uint64_t(uint32_t(std::min(a, b))) << 32) | uint32_t(std::max(a, b));
 }
 
+// The squared distance of two points on the 16-bit grid: each coordinate scaled by 2^shift and
+// truncated to an integer (as the model, which converts to int32), then summed left to right.
+int64_t grid_distance_square(const Vec<3>& a, const Vec<3>& b, int32_t shift) {
+  auto grid = [&](double x) {
+    const double scaled = shift < 0 ? x / double(1 << -shift) : x * double(1 << shift);
+    return static_cast<int64_t>(std::clamp(scaled, -2147483648.0, 2147483647.0));
+  };
+  int64_t d2 = 0;
+  for (size_t k = 0; k < 3; ++k) {
+    const int64_t d = grid(a[k]) - grid(b[k]);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+// The edge-length test of the adaptive variant: an edge is split when its length on the 16-bit
+// grid is at least twice the threshold (every edge with threshold 0).
+struct LengthTest {
+  int64_t threshold = 0;
+  int32_t shift = 0;
+  bool splits(const Vec<3>& a, const Vec<3>& b) const {
+    return threshold == 0 || grid_distance_square(a, b, shift) >= 4 * threshold * threshold;
+  }
+};
+
 // The model's Loop weights of an interior vertex by its neighbour count (1 to 20; 0 beyond).
 constexpr std::array<double, 20> kLoopBeta = {
     0.0000000000000000000, 0.1875000000000000000, 0.1875000000000000000, 0.1210937500000000000,
@@ -100,6 +125,19 @@ class Subdivider {
 
   std::vector<uint32_t> valences;  // of the base vertices
 
+  // The edge-length adaptive variant: `threshold` > 0. Positions keep, per iteration, their
+  // reference geometry (the base positions and pure mid-points, not moved by the method) and
+  // triangles as the iteration starts in `levels`; the texture coordinates take them from there,
+  // with the subdivided positions.
+  struct Adaptive {
+    int64_t threshold = 0;
+    int32_t shift = 0;
+    std::vector<std::vector<Vec<3>>>* reference = nullptr;  // by iteration
+    std::vector<std::vector<Triangle>>* triangles = nullptr;
+    const std::vector<Vec<3>>* positions = nullptr;  // texture coordinates: the subdivided ones
+  };
+  Adaptive adaptive;
+
   Status run(std::span<const uint32_t> methods, std::vector<Vec<3>>* normals,
              std::vector<size_t>& point_counts, std::vector<size_t>& triangle_counts) {
     const size_t base = points_.size();
@@ -107,11 +145,31 @@ class Subdivider {
       for (int32_t v : t)
         if (v < 0 || size_t(v) >= base) return failure("a triangle names no vertex");
     parents_.assign(base, {-1, -1});
-    first_edges();
+    const bool adapt = adaptive.threshold > 0;
+    const size_t count = methods.size();
+    if (!adapt) first_edges({});
+    if constexpr (D == 3)
+      if (adapt) reference_ = points_;
     point_counts = {points_.size()};
     triangle_counts = {triangles_.size()};
     for (size_t it = 0; it < methods.size(); ++it) {
       const uint32_t method = methods[it] <= SUBDIVISION_PYTHAGOREAN ? methods[it] : 0;
+      // As the model: the length test decides the edges of the last iteration only (it is made
+      // in the one before), every earlier edge is split.
+      const LengthTest test{it + 2 < count ? 0 : adaptive.threshold, adaptive.shift};
+      if (adapt) {
+        level_ = it;
+        if constexpr (D == 3) {
+          adaptive.reference->push_back(reference_);
+          adaptive.triangles->push_back(triangles_);
+        } else {
+          TRY(map_to_positions(it));
+        }
+        if (it == 0) {
+          parents_.resize(points_.size(), {-1, -1});
+          first_edges({count > 1 ? 0 : test.threshold, test.shift});
+        }
+      }
       const size_t p = points_.size();
       points_.resize(p + edges_.size());
       parents_.insert(parents_.end(), edges_.begin(), edges_.end());
@@ -132,7 +190,11 @@ class Subdivider {
           mid_point(p);
         }
       }
-      TRY(split(p, it + 1 < methods.size()));
+      if (adapt) {
+        TRY(adaptive_split(p, it + 1 < methods.size(), test));
+      } else {
+        TRY(split(p, it + 1 < methods.size()));
+      }
       point_counts.push_back(points_.size());
       triangle_counts.push_back(triangles_.size());
     }
@@ -141,19 +203,65 @@ class Subdivider {
 
  private:
   // The edges of the base mesh, numbered from its vertex count: by vertex, then its neighbours
-  // of a larger index in order of first occurrence.
-  void first_edges() {
+  // of a larger index in order of first occurrence (those the length test splits).
+  void first_edges(const LengthTest& test) {
     const auto of_vertex = vertex_triangles(triangles_, points_.size());
     std::vector<int32_t> around;
     edges_.clear();
     valences.assign(points_.size(), 0);
     for (size_t v = 0; v < points_.size(); ++v) {
       neighbours_of(int32_t(v), triangles_, of_vertex, around);
+      if (test.threshold > 0)
+        std::erase_if(around, [&](int32_t x) {
+          return !test.splits(reference_point(int32_t(v), 0), reference_point(x, 0));
+        });
       valences[v] = uint32_t(around.size());
       for (int32_t x : around)
         if (x > int32_t(v)) edges_.push_back({int32_t(v), x});
     }
     index_edges(points_.size());
+  }
+
+  // Of the adaptive variant: a vertex's reference point in iteration level_, `p` the level's
+  // first new vertex (0: every vertex is old). An old vertex's is its reference geometry (a
+  // texture coordinate's: its position's), a new one's the mid-point of its edge's.
+  Vec<3> reference_point(int32_t v, size_t p) const {
+    if (p == 0 || size_t(v) < p) {
+      if constexpr (D == 3) {
+        return reference_[size_t(v)];
+      } else {
+        return (*adaptive.reference)[level_][size_t(position_of_[size_t(v)])];
+      }
+    }
+    const Edge& e = edges_[size_t(v) - p];
+    return (reference_point(e[0], p) + reference_point(e[1], p)) * 0.5;
+  }
+
+  // Each texture coordinate's position in iteration `it`: the position at the same corner of the
+  // same triangle. In the first iteration a texture coordinate used at two corners whose
+  // positions differ is duplicated for the later corner (as the model).
+  Status map_to_positions(size_t it) {
+    const std::vector<Triangle>& by_position = (*adaptive.triangles)[it];
+    if (by_position.size() != triangles_.size())
+      return failure("the texture-coordinate triangles are not the position triangles");
+    const std::vector<Vec<3>>& positions = *adaptive.positions;
+    position_of_.assign(points_.size(), -1);
+    for (size_t t = 0; t < triangles_.size(); ++t)
+      for (size_t i = 0; i < 3; ++i) {
+        const int32_t uv = triangles_[t][i], position = by_position[t][i];
+        if (position < 0 || size_t(position) >= (*adaptive.reference)[it].size() ||
+            size_t(position) >= positions.size())
+          return failure("a triangle names no vertex");
+        int32_t& mapped = position_of_[size_t(uv)];
+        if (it > 0 || mapped == -1) {
+          mapped = position;
+        } else if (positions[size_t(mapped)] != positions[size_t(position)]) {
+          triangles_[t][i] = int32_t(points_.size());
+          points_.push_back(points_[size_t(uv)]);
+          position_of_.push_back(position);
+        }
+      }
+    return {};
   }
 
   void index_edges(size_t first) {
@@ -331,9 +439,94 @@ class Subdivider {
     return {};
   }
 
+  // The adaptive split: each triangle by the number of its sides that have a new vertex (none:
+  // kept; one: halved; two: into three, the diagonal the shorter one on the grid; three: into
+  // four), in place and the new triangles after all old ones; then, unless this was the last
+  // iteration, the next level's edges numbered as split() numbers them, only those the length
+  // test splits.
+  Status adaptive_split(size_t p, bool another, const LengthTest& test) {
+    if constexpr (D == 3) {
+      reference_.resize(points_.size());
+      for (size_t v = p; v < points_.size(); ++v)
+        reference_[v] =
+            (reference_[size_t(edges_[v - p][0])] + reference_[size_t(edges_[v - p][1])]) * 0.5;
+    }
+    const size_t count = triangles_.size();
+    std::vector<uint8_t> pattern(count, 1);
+    std::vector<Triangle> mids(count, {-1, -1, -1});
+    size_t total = 0;
+    for (size_t t = 0; t < count; ++t) {
+      for (size_t k = 0; k < 3; ++k) {
+        const auto it = vertex_of_edge_.find(key(triangles_[t][k], triangles_[t][(k + 1) % 3]));
+        if (it == vertex_of_edge_.end()) continue;
+        mids[t][k] = it->second;
+        ++pattern[t];
+      }
+      total += pattern[t];
+    }
+    triangles_.resize(total);
+    size_t next = count;
+    for (size_t t = 0; t < count; ++t) {
+      const Triangle tri = triangles_[t];
+      const Triangle& m = mids[t];
+      if (pattern[t] == 2) {
+        for (size_t k = 0; k < 3; ++k) {
+          if (m[k] < 0) continue;
+          triangles_[t] = {m[k], tri[(k + 2) % 3], tri[k]};
+          triangles_[next++] = {m[k], tri[(k + 1) % 3], tri[(k + 2) % 3]};
+          break;
+        }
+      } else if (pattern[t] == 3) {
+        for (size_t k = 0; k < 3; ++k) {
+          if (m[k] < 0 || m[(k + 1) % 3] < 0) continue;
+          const Vec<3> a = reference_point(tri[k], p), b = reference_point(tri[(k + 1) % 3], p),
+                       c = reference_point(tri[(k + 2) % 3], p);
+          const int64_t d0 = grid_distance_square((a + b) * 0.5, c, test.shift);
+          const int64_t d1 = grid_distance_square((b + c) * 0.5, a, test.shift);
+          if (d0 <= d1) {
+            triangles_[t] = {tri[(k + 2) % 3], m[k], m[(k + 1) % 3]};
+            triangles_[next++] = {tri[k], m[k], tri[(k + 2) % 3]};
+          } else {
+            triangles_[t] = {m[k], m[(k + 1) % 3], tri[k]};
+            triangles_[next++] = {tri[k], m[(k + 1) % 3], tri[(k + 2) % 3]};
+          }
+          triangles_[next++] = {m[k], tri[(k + 1) % 3], m[(k + 1) % 3]};
+          break;
+        }
+      } else if (pattern[t] == 4) {
+        triangles_[t] = m;
+        triangles_[next++] = {tri[0], m[0], m[2]};
+        triangles_[next++] = {m[0], tri[1], m[1]};
+        triangles_[next++] = {m[2], m[1], tri[2]};
+      }
+    }
+    if (!another) return {};
+    std::vector<Edge> edges;
+    for (size_t i = 0; i < edges_.size(); ++i) {
+      const auto v = int32_t(p + i);
+      const Vec<3> mid = reference_point(v, p);
+      for (int32_t end : edges_[i])
+        if (test.splits(reference_point(end, p), mid)) edges.push_back({end, v});
+    }
+    for (size_t t = 0; t < count; ++t)
+      for (size_t k = 0; k + 1 < pattern[t]; ++k) {
+        const int32_t a = triangles_[t][k], b = triangles_[t][(k + 1) % 3];
+        if (test.splits(reference_point(a, p), reference_point(b, p)))
+          edges.push_back({std::min(a, b), std::max(a, b)});
+      }
+    edges_ = std::move(edges);
+    index_edges(points_.size());
+    return {};
+  }
+
   std::vector<Vec<D>>& points_;
   std::vector<Triangle>& triangles_;
   std::vector<Edge>& parents_;
+  // The adaptive variant's state: the iteration, the reference geometry of positions, the
+  // position of each texture coordinate.
+  size_t level_ = 0;
+  std::vector<Vec<3>> reference_;
+  std::vector<int32_t> position_of_;
   std::vector<Edge> edges_;  // of the level being made: new vertex p + i splits edges_[i]
   std::unordered_map<uint64_t, int32_t> vertex_of_edge_;
 };
@@ -341,7 +534,7 @@ class Subdivider {
 }  // namespace
 
 Status subdivide(const Mesh& base, std::span<const uint32_t> methods, uint64_t max_bytes,
-                 SubdividedMesh& out) {
+                 SubdividedMesh& out, const EdgeLengthLimit& edge_length) {
   out = SubdividedMesh{};
   // Triangles quadruple each iteration; a vertex, a triangle and their tables take some 100 bytes.
   const double triangles = double(base.triangles.size() + base.texcoord_triangles.size()) *
@@ -351,11 +544,17 @@ Status subdivide(const Mesh& base, std::span<const uint32_t> methods, uint64_t m
                                methods.size(), base.triangles.size(), max_bytes));
   out.mesh = base;
   std::vector<size_t> points, tris, uvs, uv_tris;
+  std::vector<std::vector<Vec<3>>> reference;
+  std::vector<std::vector<Triangle>> reference_triangles;
   Subdivider<3> positions(out.mesh.positions, out.mesh.triangles, out.parents);
+  positions.adaptive = {edge_length.min_edge_length, edge_length.shift, &reference,
+                        &reference_triangles, nullptr};
   TRY(positions.run(methods, &out.normals, points, tris));
   out.base_valences = std::move(positions.valences);
   if (!out.mesh.texcoords.empty() && !out.mesh.texcoord_triangles.empty()) {
     Subdivider<2> texcoords(out.mesh.texcoords, out.mesh.texcoord_triangles, out.texcoord_parents);
+    texcoords.adaptive = {edge_length.min_edge_length, edge_length.shift, &reference,
+                          &reference_triangles, &out.mesh.positions};
     TRY(texcoords.run(methods, nullptr, uvs, uv_tris));
   }
   out.mesh.face_ids.clear();  // not carried over to the subdivided triangles yet

@@ -4,8 +4,7 @@
 // picture, inverse quantised, inverse lifted and applied, its texture coordinates adapted to
 // its attribute patch and scaled to the texture-coordinate bit depth (the model's dequantizeUV
 // 0); then the submeshes appended in base-mesh submesh order. Not yet (an error naming it):
-// arithmetic-coded displacements, the edge-length adaptive subdivision, texture coordinates by
-// projection; zippering (post-reconstruction) is not here.
+// texture coordinates by projection; zippering (post-reconstruction) is not here.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +13,7 @@
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/mesh/mesh.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
+#include "v3c/decoder/reconstruction/subdivision.hpp"
 #include "v3c/decoder/video/picture.hpp"
 #include "v3c/syntax/status.hpp"
 
@@ -42,8 +42,9 @@ struct BasePatch {
   const MeshPatch* patch = nullptr;
 };
 BasePatch base_patch(const DecodedAtlasFrame& atlas, uint32_t submesh_id);
-// The patch's subdivision method of each iteration.
+// The patch's subdivision method of each iteration, and its edge-length limit.
 std::vector<uint32_t> subdivision_methods(const MeshPatch& patch);
+EdgeLengthLimit edge_length_limit(const AtlasSequenceParameterSet& asps, const MeshPatch& patch);
 // How the patch's displacements are packed in the frame's geometry picture (or in the
 // displacement region of its packed picture): block size, reverse packing, components, the bit
 // depth they are centred on, the patch's position (its tile's offset added) and width.

@@ -2,8 +2,10 @@
 // iteration by iteration, each triangle into four, each iteration by its own method, positions
 // and texture coordinates alike, in the arithmetic and numbering of the V-DMC test model v14
 // (the order of its double operations, and its vertex and triangle order, which the
-// displacements and the conformance hashes depend on). The edge-length adaptive variant is not
-// here yet.
+// displacements and the conformance hashes depend on). In the edge-length adaptive variant the
+// last iteration splits only the edges whose length reaches twice the threshold (on the 16-bit
+// grid, measured on the mid-point geometry), and a triangle with one or two split sides is cut
+// into two or three.
 #pragma once
 
 #include <array>
@@ -40,8 +42,17 @@ struct SubdividedMesh {
   std::vector<std::array<double, 3>> normals;
 };
 
+// The edge-length adaptive variant (asve_subdivision_min_edge_length and its overrides): the
+// threshold (0: every edge is split) and the shift to the 16-bit grid (16 minus the geometry bit
+// depth).
+struct EdgeLengthLimit {
+  uint32_t min_edge_length = 0;
+  int32_t shift = 0;
+};
+
 // Each iteration by methods[i]. `max_bytes` bounds the memory of the result (an error beyond it).
 [[nodiscard]] Status subdivide(const Mesh& base, std::span<const uint32_t> methods,
-                               uint64_t max_bytes, SubdividedMesh& out);
+                               uint64_t max_bytes, SubdividedMesh& out,
+                               const EdgeLengthLimit& edge_length = {});
 
 }  // namespace v3c::decoder
