@@ -75,6 +75,10 @@ Options:
   --base-mesh                decode the base-mesh sub-bitstreams to a mesh file a submesh
   --format obj|ply           the mesh files (default obj)
   --conformance-log DIR      write the reference decoder's conformance logs into DIR
+  --lod K                    reconstruct at level of detail K: K subdivision iterations (at
+                             most the signalled count; 0: the base mesh's vertices, displaced)
+                             and the displacements of those levels, inverse lifting over them
+                             only, as the reference decoder's --decTargetLoD=K
   -o, --output DIR           the directory to write to (the meshes, or the files of --video or
                              --base-mesh; created when the first file is written)
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
@@ -206,8 +210,8 @@ int decode_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "decode",
        .help = kHelp,
-       .with_value = with_limit_options(
-           {"--output", "--hashes", "--frames", "--png-level", "--format", "--conformance-log"}),
+       .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level",
+                                         "--format", "--conformance-log", "--lod"}),
        .switches = {"--video", "--base-mesh", "--no-png"},
        .inputs = 1,
        .required = {},
@@ -237,6 +241,12 @@ int decode_command(const std::vector<std::string>& argv) {
   if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
   options.max_pictures = frames.value_or(0);
   if (!read_limits(args, options.limits)) return kUsage;
+  std::optional<uint64_t> lod;
+  if (!number_option(args, "--lod", 0, 7, lod)) return kUsage;
+  if (lod && !meshes && !args.has("--conformance-log")) {
+    print_error("--lod chooses the level of detail of -o DIR or --conformance-log DIR");
+    return kUsage;
+  }
   std::optional<uint64_t> png_level = video::kPngFastest;
   if (!number_option(args, "--png-level", 0, 9, png_level)) return kUsage;
 
@@ -256,6 +266,7 @@ int decode_command(const std::vector<std::string>& argv) {
     if (base_mesh) outputs.base_meshes = *args.value("--output");
     if (meshes) outputs.meshes = *args.value("--output");
     outputs.ply = *format == "ply";
+    if (lod) outputs.lod = static_cast<uint32_t>(*lod);
     outputs.stem = fs::path(args.positional()[0]).stem().string();
     outputs.limits = options.limits;
     frames_code = decode_frames(input, outputs);

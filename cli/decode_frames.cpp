@@ -191,6 +191,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   decoder::ConformanceLogCollector logs;
   MeshFrames mesh_frames;
   mesh_frames.options.max_bytes = outputs.limits.max_memory;
+  mesh_frames.options.lod = outputs.lod;
   mesh_frames.want_logs = outputs.conformance_logs.has_value();
   mesh_frames.outputs = &outputs;
   mesh_frames.input = &input;

@@ -3,6 +3,7 @@
 // conformance logs at the end (docs/hashes.md).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,8 +24,9 @@ struct FrameOutputs {
   // named and written as the reference decoder writes them (<stem>_atlas<j>_... for atlas j);
   // with `ply`, .ply and .png.
   std::optional<std::filesystem::path> meshes;
-  bool ply = false;  // PLY mesh files (of meshes and base_meshes)
-  std::string stem;  // the input's name without its extension
+  bool ply = false;             // PLY mesh files (of meshes and base_meshes)
+  std::optional<uint32_t> lod;  // the level of detail reconstructed (default: the signalled)
+  std::string stem;             // the input's name without its extension
   Limits limits;
 };
 

@@ -152,5 +152,62 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
   fs::remove_all(scratch);
 }
 
+// --lod K: the streams decoded by the reference decoder at a target level of detail
+// (MANIFEST: lod/lod0..lod2 of s1, s3, s9 and s11, its --decTargetLoD=K) give its mesh-frame
+// MD5s and its OBJ files byte for byte at each K.
+TEST(Reconstruction, LevelsOfDetailAreTheModelsTargetLoDDecodes) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path scratch =
+      fs::temp_directory_path() /
+      ("v3c-lod-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  size_t streams = 0, frames = 0, obj_files = 0, references = 0;
+  for (const fs::path& path : test::all_v3c_streams()) {
+    if (path.extension() != ".vdmc" || !fs::exists(path.parent_path() / "lod")) continue;
+    ++streams;
+    const std::string name = path.stem().string();
+    SCOPED_TRACE(name);
+    std::vector<video::Picture> geometry;
+    FrameAssembler::Options options;
+    options.decode_base_mesh = true;
+    options.decode_displacements = true;
+    const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
+      test::add_geometry_pictures(u, geometry);
+      return 1;
+    });
+    for (uint32_t k = 0; k < 3; ++k) {
+      SCOPED_TRACE("K = " + std::to_string(k));
+      const fs::path folder = path.parent_path() / "lod" / ("lod" + std::to_string(k));
+      const auto expected =
+          logged_md5s(folder / (name + "_GOF_0_conformance_dec_mframe_log.txt"),
+                      "**********MESH FRAME (before post-reconstruction)**********");
+      ASSERT_EQ(d.frames.size(), expected.size());
+      const fs::path objs = scratch / (name + std::to_string(k));
+      ASSERT_TRUE(test::extract_archive(
+          folder / fmt::format("{}_lod{}_decoded_obj.tar.xz", name, k), objs));
+      for (const auto& e : fs::directory_iterator(objs))
+        references += e.path().extension() == ".obj";
+      for (const AssembledFrame& f : d.frames) {
+        ReconstructedFrame r;
+        const video::Picture* g =
+            f.output_index < geometry.size() ? &geometry[f.output_index] : nullptr;
+        ReconstructionOptions lod;
+        lod.lod = k;
+        const Status st = reconstruct_frame(f, g, lod, r);
+        ASSERT_TRUE(st.ok()) << st.describe();
+        ++frames;
+        EXPECT_EQ(conformance_md5(r.mesh), expected[f.output_index]) << "frame " << f.output_index;
+        const std::string stem = fmt::format("{}_{:04}_dec", name, f.output_index);
+        const std::string ours = obj_text(r.mesh, {.material_library = stem + ".mtl"});
+        EXPECT_TRUE(ours == slurp(objs / (stem + ".obj"))) << stem << ".obj differs";
+        obj_files += ours == slurp(objs / (stem + ".obj"));
+      }
+    }
+  }
+  EXPECT_EQ(streams, 4u);  // MANIFEST: s1, s3, s9, s11
+  EXPECT_EQ(obj_files, frames);
+  EXPECT_EQ(obj_files, references);
+  fs::remove_all(scratch);
+}
+
 }  // namespace
 }  // namespace v3c::decoder

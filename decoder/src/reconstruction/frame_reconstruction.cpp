@@ -173,8 +173,11 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
   const MeshPatch& patch = *base.patch;
   if (auto missing = missing_tool(frame)) return failure(*missing);
+  std::vector<uint32_t> methods = subdivision_methods(patch);
+  // A level of detail beyond the signalled count is the signalled count (the model's is undefined).
+  if (options.lod) methods.resize(std::min<size_t>(*options.lod, methods.size()));
   SubdividedMesh subdivided;
-  TRY(subdivide(*submesh.mesh, subdivision_methods(patch), options.max_bytes, subdivided,
+  TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided,
                 edge_length_limit(asps, patch)));
   const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
   const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "v3c/decoder/frames/frame_assembler.hpp"
@@ -24,6 +25,10 @@ struct ReconstructionOptions {
   // to the texture-coordinate bit depth, as in the conformance configurations.
   bool normalized_texcoords = false;
   uint64_t max_bytes = uint64_t{2} << 30;  // one submesh's subdivision
+  // Scalable decoding at a level of detail (the model's decTargetLoD): each subdivided submesh
+  // subdivided this many times (at most its signalled count), its displacements those of the
+  // levels kept, inverse lifting over those levels only.
+  std::optional<uint32_t> lod;
 };
 
 struct ReconstructedFrame {
