@@ -11,6 +11,7 @@
 #include "output.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
+#include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
@@ -286,6 +287,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     code = kInvalid;
   }
   if (outputs.conformance_logs) {
+    if (vdmc) logs.add_stream_md5(decoder::md5_hex(input.data()));
     std::vector<decoder::ConformanceLog> all = logs.logs();
     if (vdmc && (!mesh_frames.why_not.empty() || mesh_frames.zippering)) {
       std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
@@ -300,11 +302,14 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
       return kInvalid;
     }
     if (!make_output_directory(*outputs.conformance_logs)) return kIo;
-    for (const decoder::ConformanceLog& log : all)
-      if (!write_log(
-              conformance_log_path(*outputs.conformance_logs, outputs.stem, log.atlas_id, log.kind),
-              log.text, input))
-        return kIo;
+    for (const decoder::ConformanceLog& log : all) {
+      const fs::path path =
+          log.whole_stream
+              ? *outputs.conformance_logs / (outputs.stem + "_conformance_dec_" + log.kind + ".txt")
+              : conformance_log_path(*outputs.conformance_logs, outputs.stem, log.atlas_id,
+                                     log.kind);
+      if (!write_log(path, log.text, input)) return kIo;
+    }
   }
   if (!progress)
     fmt::print(stderr, "v3c: {} frames decoded{}{}\n", frames,

@@ -33,6 +33,7 @@ add_library(v3c_decoder
   src/logs/atlas_logs.cpp
   src/logs/base_mesh_log.cpp
   src/logs/conformance_logs.cpp
+  src/logs/hls_log.cpp
   src/logs/mesh_frame_log.cpp
   src/logs/picture_log.cpp
   src/md5.cpp

@@ -344,10 +344,11 @@ std::vector<std::string> lines_of(const std::string& text) {
   return lines;
 }
 
-// decode --conformance-log: the atlas, tile, base-mesh, arithmetic-coded displacement, picture
-// and mesh-frame logs are the reference decoder's byte for byte, on an inter-coded stream
-// (motion-coded submeshes), the Draco one, one with SKIP submeshes and one with inter
-// arithmetic-coded displacements; without anything to decode, decode says what it needs.
+// decode --conformance-log: the atlas, tile, base-mesh, arithmetic-coded displacement,
+// high-level syntax, whole-stream MD5, picture and mesh-frame logs are the reference decoder's byte
+// for byte, on an inter-coded stream (motion-coded submeshes), the Draco one, one with SKIP
+// submeshes and one with inter arithmetic-coded displacements; without anything to decode, decode
+// says what it needs.
 TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
   V3C_REQUIRE_STREAMS();
   const fs::path out = dir_ / "logs";
@@ -357,8 +358,10 @@ TEST_F(Cli, DecodeConformanceLogWritesTheReferenceDecodersLogsByteForByte) {
     const test::RunResult r =
         run("decode " + stream.string() + " --conformance-log " + out.string());
     ASSERT_EQ(r.code, 0) << r.err;
+    const std::string md5_log = std::string(name) + "_conformance_dec_bitstream_md5.txt";
+    EXPECT_EQ(test::slurp(out / md5_log), test::slurp(stream.parent_path() / md5_log)) << name;
     for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
-                             "picture_log", "mframe_log", "rec_mframe_log"}) {
+                             "hls_md5", "picture_log", "mframe_log", "rec_mframe_log"}) {
       const fs::path ours = out / (std::string(name) + "_GOF_0_conformance_dec_" + kind + ".txt");
       ASSERT_TRUE(fs::exists(ours)) << ours;
       EXPECT_EQ(test::slurp(ours), test::slurp(test::conformance_log(stream, kind)))

@@ -1,7 +1,7 @@
 // The conformance logs we write in process, against the reference decoder's files: on every
 // V-DMC stream the atlas, tile, base-mesh, arithmetic-coded displacement (s2 and s5 have
-// displacements in them; the others the header alone) and picture logs are byte for byte the
-// model's (header
+// displacements in them; the others the header alone), high-level syntax (s14's with its
+// zippering SEI lines), whole-stream and picture logs are byte for byte the model's (header
 // lines, spacing and all), what `cmp` compares. MANIFEST: s4's texture video uses screen-content
 // coding tools Debian's libavcodec lacks, so it has no picture log of ours.
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include "support/assemble.hpp"
 #include "support/streams.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
+#include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 
 namespace v3c::decoder {
@@ -47,6 +48,8 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
         });
     EXPECT_TRUE(assembled.diagnostics.empty()) << assembled.diagnostics.front();
     for (const AssembledFrame& f : assembled.frames) collector.add(f);
+    const std::vector<uint8_t> stream = test::read_file(path);
+    collector.add_stream_md5(md5_hex(stream));
     std::map<std::string, std::string> ours;
     for (const ConformanceLog& log : collector.logs()) {
       EXPECT_EQ(log.atlas_id, 0u);  // MANIFEST: one atlas in every V-DMC stream
@@ -54,9 +57,12 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
     }
     const bool scc = path.stem() == "s4_ai_lossless";
     EXPECT_EQ(failed_videos, scc ? 1u : 0u);
-    ASSERT_EQ(ours.size(), scc ? 4u : 5u);
-    for (const char* kind :
-         {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log", "picture_log"}) {
+    ASSERT_EQ(ours.size(), scc ? 6u : 7u);
+    const std::vector<uint8_t> md5_log = test::read_file(
+        path.parent_path() / (path.stem().string() + "_conformance_dec_bitstream_md5.txt"));
+    EXPECT_EQ(ours["bitstream_md5"], std::string(md5_log.begin(), md5_log.end()));
+    for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
+                             "hls_md5", "picture_log"}) {
       if (scc && std::string(kind) == "picture_log") continue;
       const std::vector<uint8_t> theirs = test::read_file(test::conformance_log(path, kind));
       EXPECT_EQ(ours[kind], std::string(theirs.begin(), theirs.end())) << kind;

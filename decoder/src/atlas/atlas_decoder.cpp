@@ -347,6 +347,13 @@ Status AtlasDecoder::decode(const NalUnit& nal) {
   }
   if (const auto* layer = std::get_if<AtlasTileLayer>(&nal.structure))
     return decode_tile(*layer, nal.header.nal_unit_type);
+  if (const auto* sei = std::get_if<SeiRbsp>(&nal.structure)) {
+    const unsigned type = nal.header.nal_unit_type;
+    std::vector<SeiMessage>* to = type == NAL_PREFIX_NSEI || type == NAL_PREFIX_ESEI ? &prefix_sei_
+                                  : current_ ? &current_->sei
+                                             : nullptr;
+    if (to) to->insert(to->end(), sei->messages.begin(), sei->messages.end());
+  }
   return {};
 }
 
@@ -412,6 +419,8 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
     frame->afps_id = ath.ath_atlas_frame_parameter_set_id;
     frame->asps = asps_[frame->asps_id];
     frame->afps = afps_[frame->afps_id];
+    frame->sei = std::move(prefix_sei_);
+    prefix_sei_.clear();
     current_ = std::move(frame);
   }
   DecodedAtlasFrame& frame = *current_;

@@ -20,6 +20,8 @@ void ConformanceLogCollector::add(const AssembledFrame& frame) {
     const uint64_t index = frame.atlas->frame_index;
     if (frame.vps) a.atlas_lines[index] = atlas_log_lines(*frame.atlas, *frame.vps);
     a.tile_lines[index] = tile_log_lines(*frame.atlas);
+    if (frame.atlas->asps && frame.atlas->asps->asps_vdmc_extension_present_flag)
+      a.hls[frame.atlas->decode_index] = hls_log_frame(*frame.atlas);
   }
   if (frame.base_mesh && frame.base_mesh->decoded)
     a.base_mesh.push_back(base_mesh_log_frame(*frame.base_mesh->decoded));
@@ -100,12 +102,24 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
       out.push_back({id, "mframe_log", mesh_frame_log_text(a.mesh_frames)});
       out.push_back({id, "rec_mframe_log", reconstructed_mesh_frame_log_text(a.mesh_frames)});
     }
+    // Only where every frame's SEI messages are hashed: the log is whole or not written.
+    const bool hls_whole = std::none_of(a.hls.begin(), a.hls.end(),
+                                        [](const auto& f) { return f.second.unsupported; });
+    if (!a.hls.empty() && hls_whole) {
+      ConformanceLog log{id, "hls_md5", std::string(kHlsLogHeader) + "\n"};
+      for (const auto& [index, f] : a.hls) append_lines(log.text, f.lines);
+      out.push_back(std::move(log));
+    }
     if (!a.pictures.empty()) {
       ConformanceLog log{id, "picture_log", std::string(kPictureLogHeader) + "\n"};
       append_lines(log.text, picture_log_lines(a.pictures));
       out.push_back(std::move(log));
     }
   }
+  // As the model: the MD5 without a newline after it.
+  if (!stream_md5_.empty())
+    out.push_back({0, "bitstream_md5",
+                   "**********VDMC BITSTREAM**********\nBITSTRMD5 = " + stream_md5_, true});
   return out;
 }
 

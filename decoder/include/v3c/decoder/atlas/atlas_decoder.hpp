@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "v3c/decoder/atlas/mesh_patch.hpp"
+#include "v3c/syntax/sei/sei.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/frame_order.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
@@ -65,6 +66,9 @@ struct DecodedAtlasFrame {
   std::shared_ptr<const AtlasSequenceParameterSet> asps;
   std::shared_ptr<const AtlasFrameParameterSet> afps;
   std::vector<DecodedTile> tiles;  // in decoding order
+  // Its SEI messages: of the prefix SEI NAL units before its first tile (since the frame before)
+  // and the suffix ones after its tiles, in decoding order.
+  std::vector<SeiMessage> sei;
 };
 
 class AtlasDecoder {
@@ -114,6 +118,7 @@ class AtlasDecoder {
   std::array<std::optional<TileLayouts>, 64> layouts_;
   // The frame being decoded, the frames kept for reference, the frames completed.
   std::shared_ptr<DecodedAtlasFrame> current_;
+  std::vector<SeiMessage> prefix_sei_;  // for the next frame
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> references_;
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> done_;
   FrameOrderCounter order_;

@@ -11,6 +11,7 @@
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/ac_displacement_log.hpp"
 #include "v3c/decoder/logs/base_mesh_log.hpp"
+#include "v3c/decoder/logs/hls_log.hpp"
 #include "v3c/decoder/logs/mesh_frame_log.hpp"
 #include "v3c/decoder/logs/picture_log.hpp"
 #include "v3c/decoder/video/picture.hpp"
@@ -20,15 +21,19 @@ namespace v3c::decoder {
 struct ConformanceLog {
   uint32_t atlas_id = 0;
   // The model's name: "atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
-  // "picture_log", "mframe_log", "rec_mframe_log".
+  // "picture_log", "mframe_log", "rec_mframe_log", "hls_md5"; "bitstream_md5", of the whole
+  // stream (the model names it without the GOF and the atlas).
   std::string kind;
   std::string text;  // the whole file: its header line, then a line each, every line ended
+  bool whole_stream = false;
 };
 
 class ConformanceLogCollector {
  public:
   // Every frame the assembler gives, in the order it gives them.
   void add(const AssembledFrame& frame);
+  // The MD5 of the whole stream file (its bitstream_md5 log).
+  void add_stream_md5(const std::string& md5) { stream_md5_ = md5; }
   // Every decoded picture of the stream's video units, in output order within each unit, with
   // the unit's header and its VPS: those the model logs (packed video, geometry map 0, texture
   // attributes) go to the picture log.
@@ -48,10 +53,12 @@ class ConformanceLogCollector {
     std::map<uint64_t, std::vector<std::string>> atlas_lines, tile_lines;  // by frame index
     std::vector<BaseMeshLogFrame> base_mesh;  // a frame's hashes, not its meshes
     std::vector<AcDisplacementLogFrame> displacements;
+    std::map<uint64_t, HlsLogFrame> hls;  // by decode index
     std::vector<PictureLogSection> pictures;
     std::vector<MeshFrameLogEntry> mesh_frames;
   };
   std::map<uint32_t, Atlas> atlases_;
+  std::string stream_md5_;
 };
 
 }  // namespace v3c::decoder
