@@ -36,7 +36,7 @@ constexpr const char* kHelp = R"(Usage: v3c decode FILE -o DIR [--conformance-lo
 
 Without --video or --base-mesh, decode reconstructs a V-DMC stream: each frame's mesh (base
 mesh, subdivision, displacements from video or arithmetic-coded, inverse lifting, its
-submeshes appended) and its
+submeshes appended, zippered where an SEI message says so) and its
 texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png
 (<stem> the input's name without its extension, <frame> the frame's index in output order, 4
 digits). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
@@ -68,7 +68,7 @@ them with cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt
 ..._mframe_log.txt and ..._rec_mframe_log.txt (for atlas j > 0, <stem>_atlas<j>_GOF_0_...), and
 DIR/<stem>_conformance_dec_bitstream_md5.txt. The mesh-frame logs are
 written when every frame reconstructs (a note says which tool a stream needs that is not
-reconstructed yet: projected texture coordinates, zippering).
+reconstructed yet: projected texture coordinates, zippering by cracks).
 It goes with --base-mesh in the same pass.
 
 Options:

@@ -18,28 +18,16 @@
 #include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/decoder/video/yuv_to_rgb.hpp"
 #include "v3c/parser/stream.hpp"
-#include "v3c/syntax/sei/sei.hpp"
 
 namespace v3c::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Whether an atlas unit carries a zippering SEI message (post-reconstruction not applied yet).
-bool has_zippering(const V3cUnit& unit) {
-  for (const NalUnit& n : unit.nal_stream.nal_units)
-    if (const auto* sei = std::get_if<SeiRbsp>(&n.structure))
-      for (const SeiMessage& m : sei->messages)
-        if (const auto* v = std::get_if<VdmcRegisteredSei>(&m.payload.data))
-          if (v->vdmcPayloadType == VDMC_SEI_ZIPPERING) return true;
-  return false;
-}
-
 // Reconstruction for the mesh-frame logs and the mesh files: each frame reconstructed as it
 // leaves frame assembly, from the geometry (or packed) and texture pictures of its atlas, kept
-// until their frame takes them. The logs are written only when every frame reconstructs and no
-// post-reconstruction (zippering) would change them; mesh files up to the first frame that
-// does not reconstruct.
+// until their frame takes them. The logs are written only when every frame reconstructs; mesh
+// files up to the first frame that does not reconstruct.
 struct MeshFrames {
   std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
@@ -48,7 +36,6 @@ struct MeshFrames {
   bool want_logs = false;  // the mesh-frame logs are wanted
   const FrameOutputs* outputs = nullptr;
   const InputFile* input = nullptr;
-  bool zippering = false;
   bool directory_made = false, io_failed = false;
   uint64_t files = 0;
   decoder::ReconstructionOptions options;  // max_bytes: --max-memory
@@ -94,11 +81,11 @@ struct MeshFrames {
     const bool textured = texture != pictures.end();
     if (outputs->ply) {
       if (!write(stem + ".ply",
-                 decoder::ply_bytes(r.mesh, {.texture_file = textured ? stem + ".png" : ""})))
+                 decoder::ply_bytes(r.output(), {.texture_file = textured ? stem + ".png" : ""})))
         return false;
     } else {
-      if (!write(stem + ".obj",
-                 decoder::obj_text(r.mesh, {.material_library = textured ? stem + ".mtl" : ""})))
+      if (!write(stem + ".obj", decoder::obj_text(r.output(), {.material_library =
+                                                                   textured ? stem + ".mtl" : ""})))
         return false;
       // The model's material file, its texture the frame's attribute picture.
       if (textured &&
@@ -144,7 +131,7 @@ struct MeshFrames {
       return;
     }
     const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
-    if (want_logs) logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.mesh);
+    if (want_logs) logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.output());
     if (outputs->meshes && !io_failed && !write_frame(r)) io_failed = true;
   }
 };
@@ -222,13 +209,6 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
     const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
-    if (reconstruct && vdmc && unit->unit.header.vuh_unit_type == V3C_AD &&
-        !mesh_frames.zippering && has_zippering(unit->unit)) {
-      mesh_frames.zippering = true;
-      // The mesh-frame logs would be wrong; meshes are written without it (and said so).
-      if (!outputs.meshes)
-        mesh_frames.why_not = "the stream has a zippering SEI message, which is not applied yet";
-    }
     // The picture log (the model's, so of V-DMC streams only) and the geometry pictures of the
     // reconstruction.
     if (reconstruct && vps && vdmc && is_video_unit(unit->unit.header.vuh_unit_type) &&
@@ -276,10 +256,6 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     } else if (!mesh_frames.why_not.empty()) {
       print_note("meshes are written up to the first frame that does not reconstruct: " +
                  mesh_frames.why_not);
-    } else if (mesh_frames.zippering) {
-      print_note(
-          "the stream has a zippering SEI message, which is not applied yet: the meshes "
-          "are the frames before it");
     }
   }
   if (outputs.base_meshes && !base_mesh_frames) {
@@ -289,13 +265,9 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   if (outputs.conformance_logs) {
     if (vdmc) logs.add_stream_md5(decoder::md5_hex(input.data()));
     std::vector<decoder::ConformanceLog> all = logs.logs();
-    if (vdmc && (!mesh_frames.why_not.empty() || mesh_frames.zippering)) {
+    if (vdmc && !mesh_frames.why_not.empty()) {
       std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
-      print_note(
-          "the mesh-frame logs are not written: " +
-          (mesh_frames.why_not.empty()
-               ? std::string("the stream has a zippering SEI message, which is not applied yet")
-               : mesh_frames.why_not));
+      print_note("the mesh-frame logs are not written: " + mesh_frames.why_not);
     }
     if (all.empty()) {
       print_error("the stream has no atlas frame to log");

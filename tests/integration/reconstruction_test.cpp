@@ -66,11 +66,11 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Every frame's mesh hashes to the model's mframe log, its OBJ file (positions, texture
-// coordinates and normals printed as the model prints them) is the reference decoder's decoded
-// OBJ byte for byte, and its PLY file holds the doubles of the model's exact PLY file (positions,
-// normals, faces, each corner's texture coordinates) bit for bit (but s14's, whose output the
-// model zippers; s7 has no exact PLY files).
+// Every frame's mesh hashes to the model's mframe log and, after post-reconstruction (s14's
+// zippering), to its rec_mframe log; its OBJ file (positions, texture coordinates and normals
+// printed as the model prints them) is the reference decoder's decoded OBJ byte for byte, and
+// its PLY file holds the doubles of the model's exact PLY file (positions, normals, faces, each
+// corner's texture coordinates) bit for bit (s7 has no exact PLY files).
 TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
   V3C_REQUIRE_STREAMS();
   const fs::path scratch =
@@ -93,6 +93,9 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
         logged_md5s(test::conformance_log(path, "mframe_log"),
                     "**********MESH FRAME (before post-reconstruction)**********");
     ASSERT_EQ(d.frames.size(), expected.size());
+    const auto rec_expected = logged_md5s(test::conformance_log(path, "rec_mframe_log"),
+                                          "**********RECONSTRUCTED MESH FRAME**********");
+    ASSERT_EQ(rec_expected.size(), expected.size());
     const auto missing = kNotYet.find(name);
     size_t equal = 0;
     for (const AssembledFrame& f : d.frames) {
@@ -111,7 +114,8 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       ASSERT_TRUE(st.ok()) << st.describe();
       EXPECT_EQ(conformance_md5(r.mesh), expected[f.output_index]) << "frame " << f.output_index;
       equal += conformance_md5(r.mesh) == expected[f.output_index];
-      if (name == "s14_ai_zippering") continue;  // its output is zippered (not applied yet)
+      EXPECT_EQ(conformance_md5(r.output()), rec_expected[f.output_index])
+          << "frame " << f.output_index << " after post-reconstruction";
       const fs::path objs = scratch / name;
       if (!fs::exists(objs)) {
         ASSERT_TRUE(
@@ -119,7 +123,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       }
       const std::string stem = fmt::format("{}_{:04}_dec", name, f.output_index);
       const std::string theirs = slurp(objs / (stem + ".obj"));
-      const std::string ours = obj_text(r.mesh, {.material_library = stem + ".mtl"});
+      const std::string ours = obj_text(r.output(), {.material_library = stem + ".mtl"});
       EXPECT_TRUE(ours == theirs) << stem << ".obj differs (" << ours.size() << " against "
                                   << theirs.size() << " bytes)";
       obj_files += ours == theirs;
@@ -130,7 +134,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       ASSERT_TRUE(test::decompress_xz(exact_ply, their_ply));
       {
         std::ofstream out(our_ply, std::ios::binary);
-        const std::string bytes = ply_bytes(r.mesh);
+        const std::string bytes = ply_bytes(r.output());
         out.write(bytes.data(), std::streamsize(bytes.size()));
       }
       test::PlyMesh a, b;
@@ -147,8 +151,8 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     exact += missing == kNotYet.end() && equal == d.frames.size();
   }
   EXPECT_EQ(exact, 19u);      // the 20 streams but the one above
-  EXPECT_EQ(obj_files, 65u);  // every frame of the 18 streams
-  EXPECT_EQ(ply_files, 62u);  // those but s7's 3
+  EXPECT_EQ(obj_files, 67u);  // every frame of the 19 streams
+  EXPECT_EQ(ply_files, 64u);  // those but s7's 3
   fs::remove_all(scratch);
 }
 

@@ -26,6 +26,7 @@
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
+#include "v3c/decoder/reconstruction/zippering.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 
 namespace v3c::decoder {
@@ -337,6 +338,30 @@ TEST_F(DisplacementStages, VertexFramesAndDisplacedPositionsAreTheModels) {
   EXPECT_EQ(frames_checked, 19u);
   EXPECT_EQ(positions_checked, 19u);
   EXPECT_TRUE(interpolated);  // s15
+}
+
+// Stage 7 (s14): each submesh as it is appended, after the zippering SEI message and the
+// texture-coordinate adaptation and scaling.
+TEST_F(DisplacementStages, ZipperedSubmeshesAreTheModels) {
+  V3C_REQUIRE_STREAMS();
+  const size_t files = for_each_dump("7_final", [&](const Dump& d) {
+    const AssembledFrame& f = *d.frame;
+    ASSERT_TRUE(f.atlas && f.atlas->zippering);  // MANIFEST: s14 carries the SEI message
+    Reconstructed unused;
+    ASSERT_TRUE(reconstruct(d, unused));  // the geometry pictures of the stream
+    const fs::path stream = d.path.parent_path().parent_path();
+    const auto& pics = pictures_[stream];
+    ReconstructedFrame r;
+    const Status st = reconstruct_frame(f, &pics[f.output_index], {}, r);
+    ASSERT_TRUE(st.ok()) << st.describe();
+    std::vector<Mesh> zippered = r.submeshes;
+    ASSERT_TRUE(zipper(*f.atlas->zippering, f.atlas->zippering_persisted, zippered).ok());
+    test::StageMesh theirs;
+    std::string error;
+    ASSERT_TRUE(test::read_stage_mesh(d.path, theirs, error)) << error;
+    expect_mesh(zippered[d.submesh->submesh_index], theirs);
+  });
+  EXPECT_EQ(files, 4u);  // s14's 2 frames of 2 submeshes
 }
 
 }  // namespace

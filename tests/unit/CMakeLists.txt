@@ -78,3 +78,7 @@ target_link_libraries(bit_allocation_test PRIVATE v3c::analyzer)
 # The arithmetic-coded displacement decoder on hand-made data units, and bad input.
 v3c_add_test(displacement_decoding_test unit displacement_decoding_test.cpp)
 target_link_libraries(displacement_decoding_test PRIVATE v3c::decoder)
+
+# Zippering on hand-made submeshes.
+v3c_add_test(zippering_test unit zippering_test.cpp)
+target_link_libraries(zippering_test PRIVATE v3c::decoder)

@@ -421,6 +421,18 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
     frame->afps = afps_[frame->afps_id];
     frame->sei = std::move(prefix_sei_);
     prefix_sei_.clear();
+    for (const SeiMessage& m : frame->sei) {
+      const auto* v = std::get_if<VdmcRegisteredSei>(&m.payload.data);
+      if (!v || !std::holds_alternative<Zippering>(v->payload)) continue;
+      frame->zippering = std::get<Zippering>(v->payload);
+      persistent_zippering_.reset();
+      if (frame->zippering->zp_persistence_flag) persistent_zippering_ = frame->zippering;
+      break;
+    }
+    if (!frame->zippering && persistent_zippering_) {
+      frame->zippering = persistent_zippering_;
+      frame->zippering_persisted = true;
+    }
     current_ = std::move(frame);
   }
   DecodedAtlasFrame& frame = *current_;

@@ -10,6 +10,7 @@
 #include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
+#include "v3c/decoder/reconstruction/zippering.hpp"
 
 namespace v3c::decoder {
 namespace {
@@ -70,6 +71,11 @@ Status displacement_region(const video::Picture& packed, const PackingInformatio
 std::optional<std::string> missing_tool(const AssembledFrame& frame) {
   if (frame.atlas->asps->vdmc.asve_projection_texcoord_enable_flag)
     return "texture coordinates by projection (11.2.2) are not derived yet";
+  if (frame.atlas->zippering) {
+    std::string missing =
+        zippering_missing_tool(*frame.atlas->zippering, frame.atlas->zippering_persisted);
+    if (!missing.empty()) return missing;
+  }
   return std::nullopt;
 }
 
@@ -335,6 +341,16 @@ Status reconstruct_frame(const AssembledFrame& frame, const video::Picture* geom
   }
   finish_texcoords(frame, options, base.submesh_ids, out.submeshes);
   for (const Mesh& m : out.submeshes) append(out.mesh, m);
+  if (first.ok() && frame.atlas->zippering && out.submeshes.size() > 1) {
+    std::vector<Mesh> zippered = out.submeshes;
+    Status st = zipper(*frame.atlas->zippering, frame.atlas->zippering_persisted, zippered);
+    if (!st.ok()) {
+      out.unsupported = out.unsupported || missing_tool(frame).has_value();
+      return failure(fmt::format("frame {}: {}", frame.output_index, st.error().message));
+    }
+    Mesh& post = out.post_reconstructed.emplace();
+    for (const Mesh& m : zippered) append(post, m);
+  }
   return first;
 }
 

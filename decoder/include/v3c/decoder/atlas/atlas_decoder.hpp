@@ -69,6 +69,10 @@ struct DecodedAtlasFrame {
   // Its SEI messages: of the prefix SEI NAL units before its first tile (since the frame before)
   // and the suffix ones after its tiles, in decoding order.
   std::vector<SeiMessage> sei;
+  // The zippering SEI message in force: the frame's first, or the last persistent one of an
+  // earlier frame in decoding order (`zippering_persisted`).
+  std::optional<Zippering> zippering;
+  bool zippering_persisted = false;
 };
 
 class AtlasDecoder {
@@ -119,6 +123,7 @@ class AtlasDecoder {
   // The frame being decoded, the frames kept for reference, the frames completed.
   std::shared_ptr<DecodedAtlasFrame> current_;
   std::vector<SeiMessage> prefix_sei_;  // for the next frame
+  std::optional<Zippering> persistent_zippering_;
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> references_;
   std::deque<std::shared_ptr<const DecodedAtlasFrame>> done_;
   FrameOrderCounter order_;

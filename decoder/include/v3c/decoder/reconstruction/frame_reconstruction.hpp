@@ -3,8 +3,10 @@
 // frame's geometry tiles, subdivided, its displacements unpacked from the frame's geometry
 // picture, inverse quantised, inverse lifted and applied, its texture coordinates adapted to
 // its attribute patch and scaled to the texture-coordinate bit depth (the model's dequantizeUV
-// 0); then the submeshes appended in base-mesh submesh order. Not yet (an error naming it):
-// texture coordinates by projection; zippering (post-reconstruction) is not here.
+// 0); then the submeshes appended in base-mesh submesh order; then the frame's zippering SEI
+// message (post-reconstruction) applied to the submeshes, appended again. Not yet (an error
+// naming it): texture coordinates by projection, zippering by cracks and of unmatched levels of
+// detail.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +39,10 @@ struct ReconstructedFrame {
   std::vector<Mesh> submeshes;         // by base-mesh submesh index; empty where not decoded
   std::vector<Status> submesh_status;  // why not
   Mesh mesh;                           // the submeshes appended
+  // After post-reconstruction (zippering), where it changed the frame: the submeshes zippered
+  // and appended. output() is the frame's final mesh.
+  std::optional<Mesh> post_reconstructed;
+  const Mesh& output() const { return post_reconstructed ? *post_reconstructed : mesh; }
   bool unsupported = false;  // a submesh needs a tool not reconstructed yet (not a stream error)
 };
 
