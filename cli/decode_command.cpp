@@ -64,11 +64,11 @@ Each submesh that cannot be decoded is reported and the others are still written
 and, for V-DMC streams, the video decoder and the reconstruction of each frame, and writes what
 the V-DMC reference decoder logs of them, under its names, byte for byte its files (compare
 them with cmp): DIR/<stem>_GOF_0_conformance_dec_atlas_log.txt, ..._tile_log.txt,
-..._basemesh_log.txt, ..._ac_displacement_log.txt, ..._hls_md5.txt, ..._picture_log.txt,
-..._mframe_log.txt and ..._rec_mframe_log.txt (for atlas j > 0, <stem>_atlas<j>_GOF_0_...), and
-DIR/<stem>_conformance_dec_bitstream_md5.txt. The mesh-frame logs are
-written when every frame reconstructs (a note says which tool a stream needs that is not
-reconstructed yet: projected texture coordinates, zippering by cracks).
+..._basemesh_log.txt, ..._ac_displacement_log.txt, ..._hls_md5.txt, ..._dscr_bitstr.txt,
+..._picture_log.txt, ..._mframe_log.txt and ..._rec_mframe_log.txt (for atlas j > 0,
+<stem>_atlas<j>_GOF_0_...), and DIR/<stem>_conformance_dec_bitstream_md5.txt. The mesh-frame
+logs are written when every frame reconstructs (a note says which tool a stream needs that is
+not reconstructed yet: zippering by cracks, texture coordinates by connected components).
 It goes with --base-mesh in the same pass.
 
 Options:

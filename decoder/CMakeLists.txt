@@ -44,6 +44,7 @@ add_library(v3c_decoder
   src/reconstruction/frame_reconstruction.cpp
   src/reconstruction/lifting.cpp
   src/reconstruction/subdivision.cpp
+  src/reconstruction/texcoord_projection.cpp
   src/reconstruction/zippering.cpp
   src/video/access_unit.cpp
   src/video/annexb_split.cpp

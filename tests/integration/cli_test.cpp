@@ -545,8 +545,7 @@ TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
 
 // decode -o DIR: each frame's OBJ and MTL files are the reference decoder's byte for byte (s1,
 // s11's random access, s5's arithmetic-coded inter displacements), and the texture of frame 0 is
-// its PNG pixel for pixel. A stream needing a tool not reconstructed yet (s17's projected
-// texture coordinates) says so and writes what it can.
+// its PNG pixel for pixel; --format ply writes PLY files instead.
 TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
   V3C_REQUIRE_STREAMS();
   for (const char* name : {"s1_ai_gvd", "s11_ra_inter_gvd", "s5_ld_inter_acd"}) {
@@ -591,14 +590,6 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_EQ(m.normals.size(), m.positions.size());
     EXPECT_EQ(m.face_texcoords.size(), m.faces.size());
   }
-  const fs::path s17 =
-      test::streams_dir() / "vdmc" / "s17_ai_projection_uv" / "s17_ai_projection_uv.vdmc";
-  const test::RunResult projected =
-      run("decode " + s17.string() + " -o " + (dir_ / "s17").string());
-  EXPECT_EQ(projected.code, 0) << projected.err;
-  EXPECT_NE(projected.err.find("texture coordinates by projection (11.2.2) are not derived yet"),
-            std::string::npos)
-      << projected.err;
 }
 
 }  // namespace

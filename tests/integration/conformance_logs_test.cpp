@@ -57,12 +57,12 @@ TEST(ConformanceLogs, EveryStreamsLogsAreTheReferenceDecodersByteForByte) {
     }
     const bool scc = path.stem() == "s4_ai_lossless";
     EXPECT_EQ(failed_videos, scc ? 1u : 0u);
-    ASSERT_EQ(ours.size(), scc ? 6u : 7u);
+    ASSERT_EQ(ours.size(), scc ? 7u : 8u);
     const std::vector<uint8_t> md5_log = test::read_file(
         path.parent_path() / (path.stem().string() + "_conformance_dec_bitstream_md5.txt"));
     EXPECT_EQ(ours["bitstream_md5"], std::string(md5_log.begin(), md5_log.end()));
     for (const char* kind : {"atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
-                             "hls_md5", "picture_log"}) {
+                             "hls_md5", "dscr_bitstr", "picture_log"}) {
       if (scc && std::string(kind) == "picture_log") continue;
       const std::vector<uint8_t> theirs = test::read_file(test::conformance_log(path, kind));
       EXPECT_EQ(ours[kind], std::string(theirs.begin(), theirs.end())) << kind;

@@ -1,6 +1,6 @@
-// Frame reconstruction against the reference decoder's mesh-frame logs: on every V-DMC stream
-// whose tools are reconstructed, every frame's mesh (its submeshes appended) hashes to the MD5
-// the model logs before post-reconstruction; the others say which tool is missing.
+// Frame reconstruction against the reference decoder's mesh-frame logs: on every V-DMC stream,
+// every frame's mesh (its submeshes appended) hashes to the MD5 the model logs before
+// post-reconstruction, and after it.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -42,12 +42,6 @@ std::vector<std::string> logged_md5s(const fs::path& log, const std::string& hea
   }
   return out;
 }
-
-// What each stream needs that is not reconstructed yet (MANIFEST: the tool of s17); every other
-// stream must give the model's mesh frames exactly.
-const std::map<std::string, std::string> kNotYet = {
-    {"s17_ai_projection_uv", "texture coordinates by projection"},
-};
 
 // Bit for bit, the sign of a zero too.
 template <class Rows>
@@ -96,21 +90,12 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     const auto rec_expected = logged_md5s(test::conformance_log(path, "rec_mframe_log"),
                                           "**********RECONSTRUCTED MESH FRAME**********");
     ASSERT_EQ(rec_expected.size(), expected.size());
-    const auto missing = kNotYet.find(name);
     size_t equal = 0;
     for (const AssembledFrame& f : d.frames) {
       ReconstructedFrame r;
       const video::Picture* g =
           f.output_index < geometry.size() ? &geometry[f.output_index] : nullptr;
       const Status st = reconstruct_frame(f, g, {}, r);
-      if (missing != kNotYet.end()) {
-        ASSERT_FALSE(st.ok());
-        const std::string& message = st.error().message;
-        EXPECT_TRUE(message.find(missing->second) != std::string::npos &&
-                    message.find(" not ") != std::string::npos)
-            << message;
-        continue;
-      }
       ASSERT_TRUE(st.ok()) << st.describe();
       EXPECT_EQ(conformance_md5(r.mesh), expected[f.output_index]) << "frame " << f.output_index;
       equal += conformance_md5(r.mesh) == expected[f.output_index];
@@ -148,11 +133,11 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
       fs::remove(their_ply);
       fs::remove(our_ply);
     }
-    exact += missing == kNotYet.end() && equal == d.frames.size();
+    exact += equal == d.frames.size();
   }
-  EXPECT_EQ(exact, 19u);      // the 20 streams but the one above
-  EXPECT_EQ(obj_files, 67u);  // every frame of the 19 streams
-  EXPECT_EQ(ply_files, 64u);  // those but s7's 3
+  EXPECT_EQ(exact, 20u);      // MANIFEST: s1..s20
+  EXPECT_EQ(obj_files, 69u);  // every frame of every stream
+  EXPECT_EQ(ply_files, 66u);  // those but s7's 3
   fs::remove_all(scratch);
 }
 

@@ -105,6 +105,11 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
     // Only where every frame's SEI messages are hashed: the log is whole or not written.
     const bool hls_whole = std::none_of(a.hls.begin(), a.hls.end(),
                                         [](const auto& f) { return f.second.unsupported; });
+    // The model's bitstream description: a placeholder, the same for every stream.
+    if (!a.hls.empty())
+      out.push_back({id, "dscr_bitstr",
+                     "**********BITSTREAM DESCRIPTION**********\n"
+                     " (add description of conformance bitstream here)"});
     if (!a.hls.empty() && hls_whole) {
       ConformanceLog log{id, "hls_md5", std::string(kHlsLogHeader) + "\n"};
       for (const auto& [index, f] : a.hls) append_lines(log.text, f.lines);

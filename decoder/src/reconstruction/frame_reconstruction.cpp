@@ -3,13 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "../atlas/texture_projection.hpp"
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
+#include "v3c/decoder/reconstruction/texcoord_projection.hpp"
 #include "v3c/decoder/reconstruction/zippering.hpp"
 
 namespace v3c::decoder {
@@ -69,14 +73,48 @@ Status displacement_region(const video::Picture& packed, const PackingInformatio
 
 // What a submesh needs that is not reconstructed yet, or nothing.
 std::optional<std::string> missing_tool(const AssembledFrame& frame) {
-  if (frame.atlas->asps->vdmc.asve_projection_texcoord_enable_flag)
-    return "texture coordinates by projection (11.2.2) are not derived yet";
   if (frame.atlas->zippering) {
     std::string missing =
         zippering_missing_tool(*frame.atlas->zippering, frame.atlas->zippering_persisted);
     if (!missing.empty()) return missing;
   }
   return std::nullopt;
+}
+
+// The frame of a submesh's projected texture coordinates: the ASPS's scale, mapping and block
+// size, the AFPS's size and gutter of the submesh.
+Status texcoord_projection_frame(const AssembledFrame& frame, uint32_t submesh_id,
+                                 TexcoordProjectionFrame& out) {
+  const AtlasSequenceParameterSet& asps = *frame.atlas->asps;
+  const AspsVdmcExtension& asve = asps.vdmc;
+  out = TexcoordProjectionFrame{};
+  out.pack_scale = double(model_u40(asve.asve_projection_texcoord_upscale_factor_minus1) + 1) /
+                   std::pow(2.0, double(asve.asve_projection_texcoord_log2_downscale_factor));
+  out.bbox_bias = asve.asve_projection_texcoord_bbox_bias_enable_flag;
+  out.block_size = 1u << asps.asps_log2_patch_packing_block_size;
+  out.raw_projection_id = raw_projection_id(asps);
+  out.mapping = TexcoordProjectionFrame::Mapping::components;
+  if (asve.asve_projection_texcoord_mapping_attribute_index_present_flag) {
+    // The VPS mesh attribute the index names: face group ids, else texture coordinates.
+    out.mapping = TexcoordProjectionFrame::Mapping::texcoord;
+    const VpsExtension* ext = frame.vps->find_extension(VPS_EXT_VDMC);
+    const size_t index = asve.asve_projection_texcoord_mapping_attribute_index;
+    if (ext && !ext->vdmc.atlases.empty() && index < ext->vdmc.atlases[0].mesh_attributes.size() &&
+        ext->vdmc.atlases[0].mesh_attributes[index].vps_ext_mesh_attribute_type ==
+            MESH_ATTR_FACEGROUPID)
+      out.mapping = TexcoordProjectionFrame::Mapping::face_group;
+  }
+  const AtlasFrameParameterSet* afps = frame.atlas->afps.get();
+  const int k = afps ? afps->vdmc.submesh_index(submesh_id) : -1;
+  const AfpsVdmcExtension* afve = afps ? &afps->vdmc : nullptr;
+  if (k < 0 || size_t(k) >= afve->afve_projection_texcoord_width.size() ||
+      size_t(k) >= afve->afve_projection_texcoord_height.size() ||
+      size_t(k) >= afve->afve_projection_texcoord_gutter.size())
+    return failure("the AFPS gives the submesh no projected frame size");
+  out.width = afve->afve_projection_texcoord_width[size_t(k)];
+  out.height = afve->afve_projection_texcoord_height[size_t(k)];
+  out.gutter = afve->afve_projection_texcoord_gutter[size_t(k)];
+  return {};
 }
 
 // Whether the atlas's displacements are arithmetic coded (a V3C_ADD sub-bitstream).
@@ -179,11 +217,20 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
   if (!base.patch) return failure("the submesh has no patch of LoD 0 in the frame");
   const MeshPatch& patch = *base.patch;
   if (auto missing = missing_tool(frame)) return failure(*missing);
+  // Texture coordinates by projection, on the base mesh.
+  std::shared_ptr<const Mesh> base_mesh = submesh.mesh;
+  if (asps.vdmc.asve_projection_texcoord_enable_flag && patch.projection.present) {
+    TexcoordProjectionFrame projection_frame;
+    TRY(texcoord_projection_frame(frame, submesh.submesh_id, projection_frame));
+    auto projected = std::make_shared<Mesh>(*submesh.mesh);
+    TRY(project_texcoords(patch.projection, projection_frame, *projected));
+    base_mesh = std::move(projected);
+  }
   std::vector<uint32_t> methods = subdivision_methods(patch);
   // A level of detail beyond the signalled count is the signalled count (the model's is undefined).
   if (options.lod) methods.resize(std::min<size_t>(*options.lod, methods.size()));
   SubdividedMesh subdivided;
-  TRY(subdivide(*submesh.mesh, methods, options.max_bytes, subdivided,
+  TRY(subdivide(*base_mesh, methods, options.max_bytes, subdivided,
                 edge_length_limit(asps, patch)));
   const PackingInformation* packing_info = packed_video(*frame.vps, frame.atlas_id);
   const bool video = (vps_atlas && vps_atlas->vps_geometry_video_present_flag) || packing_info;
@@ -224,7 +271,7 @@ Status reconstruct_submesh(const AssembledFrame& frame, const DecodedSubmesh& su
                         {asps.vdmc.asve_lifting_offset_present_flag,
                          asps.vdmc.asve_directional_lifting_present_flag}));
   const auto frames =
-      vertex_frames(subdivided, *submesh.mesh, asps.vdmc.asve_interpolate_subdivided_normals_flag);
+      vertex_frames(subdivided, *base_mesh, asps.vdmc.asve_interpolate_subdivided_normals_flag);
   apply_displacements(subdivided.mesh, d, frames, patch.displacement_coordinate_system,
                       asps.asps_geometry_3d_bit_depth_minus1 + 1u);
   // The model's output keeps the normals the displacements were applied along.

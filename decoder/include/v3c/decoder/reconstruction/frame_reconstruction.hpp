@@ -4,9 +4,9 @@
 // picture, inverse quantised, inverse lifted and applied, its texture coordinates adapted to
 // its attribute patch and scaled to the texture-coordinate bit depth (the model's dequantizeUV
 // 0); then the submeshes appended in base-mesh submesh order; then the frame's zippering SEI
-// message (post-reconstruction) applied to the submeshes, appended again. Not yet (an error
-// naming it): texture coordinates by projection, zippering by cracks and of unmatched levels of
-// detail.
+// message (post-reconstruction) applied to the submeshes, appended again. Texture coordinates
+// by projection are derived on the base mesh first. Not yet (an error naming it): zippering by
+// cracks and of unmatched levels of detail, projection by connected components.
 #pragma once
 
 #include <cstdint>
