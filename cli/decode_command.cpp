@@ -2,7 +2,9 @@
 // with the per-picture plane hashes; --base-mesh and --conformance-log: frame assembly and the
 // mesh decoders (decode_frames.cpp).
 #include <fmt/format.h>
+
 #include <unistd.h>
+#include <charconv>
 
 #include <algorithm>
 #include <chrono>
@@ -85,7 +87,13 @@ Options:
   --hashes FILE              write the MD5 of each plane of each picture as JSON:
                              {"pictures": [{"unit": U, "index": N, "planes": [Y, U, V]},
                              ...]}
-  --frames N                 decode only the first N pictures of each video unit
+  --frames N                 --video: decode only the first N pictures of each video unit;
+                             -o DIR: reconstruct only the first N frames (their files and
+                             mesh-frame log entries; the other logs stay whole)
+  --frames A-B               -o DIR: reconstruct only frames A to B (output order, inclusive)
+  --precision N              significant digits of the OBJ values (default 6, as the model)
+  --dequantize-uv            texture coordinates in [0, 1] instead of the texture-coordinate
+                             bit depth's range (the model's dequantizeUV 1)
   --no-png                   do not write PNG files
   --png-level N              zlib compression of the PNG files, 0 (none) to 9 (smallest;
                              slowest); default 1, the fastest that compresses. They are
@@ -212,8 +220,8 @@ int decode_command(const std::vector<std::string>& argv) {
       {.name = "decode",
        .help = kHelp,
        .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level",
-                                         "--format", "--conformance-log", "--lod"}),
-       .switches = {"--video", "--base-mesh", "--no-png"},
+                                         "--format", "--conformance-log", "--lod", "--precision"}),
+       .switches = {"--video", "--base-mesh", "--no-png", "--dequantize-uv"},
        .inputs = 1,
        .required = {},
        .usage = "one input file and -o DIR or --conformance-log DIR"},
@@ -238,9 +246,33 @@ int decode_command(const std::vector<std::string>& argv) {
     return kUsage;
   }
   video::DecodeOptions options;
+  // --frames N, or A-B for the reconstruction.
   std::optional<uint64_t> frames;
-  if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
-  options.max_pictures = frames.value_or(0);
+  uint64_t first_frame = 0, last_frame = UINT64_MAX;
+  if (const auto range = args.value("--frames"); range && range->find('-') != std::string::npos) {
+    const size_t dash = range->find('-');
+    uint64_t a = 0, b = 0;
+    const auto [pa, ea] = std::from_chars(range->data(), range->data() + dash, a);
+    const auto [pb, eb] =
+        std::from_chars(range->data() + dash + 1, range->data() + range->size(), b);
+    if (ea != std::errc{} || eb != std::errc{} || pa != range->data() + dash ||
+        pb != range->data() + range->size() || a > b || video) {
+      print_error("--frames takes N, or A-B (A <= B) for -o DIR, not " + *range);
+      return kUsage;
+    }
+    first_frame = a;
+    last_frame = b;
+  } else {
+    if (!number_option(args, "--frames", 1, UINT64_MAX, frames)) return kUsage;
+    if (frames) last_frame = *frames - 1;
+  }
+  options.max_pictures = video ? frames.value_or(0) : 0;
+  std::optional<uint64_t> precision;
+  if (!number_option(args, "--precision", 1, 17, precision)) return kUsage;
+  if ((precision || args.has("--dequantize-uv")) && !meshes) {
+    print_error("--precision and --dequantize-uv choose the meshes of -o DIR");
+    return kUsage;
+  }
   if (!read_limits(args, options.limits)) return kUsage;
   std::optional<uint64_t> lod;
   if (!number_option(args, "--lod", 0, 7, lod)) return kUsage;
@@ -268,6 +300,10 @@ int decode_command(const std::vector<std::string>& argv) {
     if (meshes) outputs.meshes = *args.value("--output");
     outputs.ply = *format == "ply";
     if (lod) outputs.lod = static_cast<uint32_t>(*lod);
+    outputs.dequantize_uv = args.has("--dequantize-uv");
+    outputs.precision = static_cast<int>(precision.value_or(6));
+    outputs.first_frame = first_frame;
+    outputs.last_frame = last_frame;
     outputs.stem = fs::path(args.positional()[0]).stem().string();
     outputs.limits = options.limits;
     frames_code = decode_frames(input, outputs);

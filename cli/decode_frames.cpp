@@ -84,9 +84,9 @@ struct MeshFrames {
                  decoder::ply_bytes(r.output(), {.texture_file = textured ? stem + ".png" : ""})))
         return false;
     } else {
-      if (!write(stem + ".obj", decoder::obj_text(r.output(), {.material_library =
-                                                                   textured ? stem + ".mtl" : ""})))
-        return false;
+      const decoder::ObjOptions obj{.material_library = textured ? stem + ".mtl" : "",
+                                    .precision = outputs->precision};
+      if (!write(stem + ".obj", decoder::obj_text(r.output(), obj))) return false;
       // The model's material file, its texture the frame's attribute picture.
       if (textured &&
           !write(stem + ".mtl", fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
@@ -120,6 +120,11 @@ struct MeshFrames {
     }
     auto& pictures = geometry[f.atlas_id];
     const auto it = pictures.find(f.output_index);
+    if (f.output_index < outputs->first_frame || f.output_index > outputs->last_frame) {
+      if (it != pictures.end()) pictures.erase(it);
+      textures[f.atlas_id].erase(f.output_index);
+      return;
+    }
     decoder::ReconstructedFrame r;
     const Status st =
         decoder::reconstruct_frame(f, it == pictures.end() ? nullptr : &it->second, options, r);
@@ -180,6 +185,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   MeshFrames mesh_frames;
   mesh_frames.options.max_bytes = outputs.limits.max_memory;
   mesh_frames.options.lod = outputs.lod;
+  mesh_frames.options.normalized_texcoords = outputs.dequantize_uv;
   mesh_frames.want_logs = outputs.conformance_logs.has_value();
   mesh_frames.outputs = &outputs;
   mesh_frames.input = &input;

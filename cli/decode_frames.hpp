@@ -26,7 +26,12 @@ struct FrameOutputs {
   std::optional<std::filesystem::path> meshes;
   bool ply = false;             // PLY mesh files (of meshes and base_meshes)
   std::optional<uint32_t> lod;  // the level of detail reconstructed (default: the signalled)
-  std::string stem;             // the input's name without its extension
+  bool dequantize_uv = false;   // texture coordinates left in [0, 1] (the model's dequantizeUV)
+  int precision = 6;            // of the OBJ values
+  // The frames reconstructed, in output order (first, last), inclusive: their mesh files and
+  // mesh-frame log entries.
+  uint64_t first_frame = 0, last_frame = UINT64_MAX;
+  std::string stem;  // the input's name without its extension
   Limits limits;
 };
 

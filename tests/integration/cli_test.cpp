@@ -590,6 +590,30 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_EQ(m.normals.size(), m.positions.size());
     EXPECT_EQ(m.face_texcoords.size(), m.faces.size());
   }
+  // --frames A-B, --precision N, --dequantize-uv: frames 1 and 2 only, values with 9 digits that
+  // round to the reference's 6, texture coordinates the reference's divided by 4095 (s1's 12-bit
+  // texture coordinates).
+  const fs::path out = dir_ / "s1_range";
+  const test::RunResult range = run("decode " + s1.string() + " -o " + out.string() +
+                                    " --frames 1-2 --precision 9 --dequantize-uv");
+  ASSERT_EQ(range.code, 0) << range.err;
+  EXPECT_FALSE(fs::exists(out / "s1_ai_gvd_0000_dec.obj"));
+  EXPECT_FALSE(fs::exists(out / "s1_ai_gvd_0003_dec.obj"));
+  const fs::path reference = dir_ / "s1_ai_gvd_reference";
+  for (const char* stem : {"s1_ai_gvd_0001_dec", "s1_ai_gvd_0002_dec"}) {
+    std::istringstream ours(test::slurp(out / (std::string(stem) + ".obj")));
+    std::istringstream theirs(test::slurp(reference / (std::string(stem) + ".obj")));
+    size_t values = 0;
+    for (std::string a, b; std::getline(ours, a) && std::getline(theirs, b);) {
+      if (!a.starts_with("v ") && !a.starts_with("vt ")) continue;
+      std::istringstream x(a.substr(a.find(' '))), y(b.substr(b.find(' ')));
+      const double scale = a.starts_with("vt ") ? 4095.0 : 1.0;
+      for (double p = 0, q = 0; x >> p && y >> q; ++values)
+        ASSERT_NEAR(p * scale, q, std::max(1e-5, std::abs(q) * 1e-5)) << stem << ": " << a;
+    }
+    EXPECT_GT(values, 40000u) << stem;  // 13760 positions and 14244 texture coordinates
+  }
+  EXPECT_EQ(run("decode " + s1.string() + " -o " + out.string() + " --frames 2-1").code, 1);
 }
 
 }  // namespace

@@ -25,9 +25,19 @@ std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
   auto it = std::back_inserter(out);
   if (!options.material_library.empty())
     fmt::format_to(it, "mtllib {}\n", options.material_library);
-  for (const auto& p : mesh.positions) fmt::format_to(it, "v {:g} {:g} {:g}\n", p[0], p[1], p[2]);
-  for (const auto& t : mesh.texcoords) fmt::format_to(it, "vt {:g} {:g}\n", t[0], t[1]);
-  for (const auto& n : mesh.normals) fmt::format_to(it, "vn {:g} {:g} {:g}\n", n[0], n[1], n[2]);
+  const int d = options.precision;
+  if (d == 6) {  // the common case, without a precision argument per value
+    for (const auto& p : mesh.positions) fmt::format_to(it, "v {:g} {:g} {:g}\n", p[0], p[1], p[2]);
+    for (const auto& t : mesh.texcoords) fmt::format_to(it, "vt {:g} {:g}\n", t[0], t[1]);
+    for (const auto& n : mesh.normals) fmt::format_to(it, "vn {:g} {:g} {:g}\n", n[0], n[1], n[2]);
+  } else {
+    for (const auto& p : mesh.positions)
+      fmt::format_to(it, "v {:.{}g} {:.{}g} {:.{}g}\n", p[0], d, p[1], d, p[2], d);
+    for (const auto& t : mesh.texcoords)
+      fmt::format_to(it, "vt {:.{}g} {:.{}g}\n", t[0], d, t[1], d);
+    for (const auto& n : mesh.normals)
+      fmt::format_to(it, "vn {:.{}g} {:.{}g} {:.{}g}\n", n[0], d, n[1], d, n[2], d);
+  }
   const bool with_texcoords =
       !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {

@@ -10,13 +10,14 @@ namespace v3c::decoder {
 
 struct ObjOptions {
   std::string material_library;  // an "mtllib" line first, when not empty
+  int precision = 6;             // significant digits of every value (%g's 6 by default)
 };
 
 // "v x y z" a position, "vt u v" a texture coordinate, "vn x y z" a normal, then "f a/b c/d e/f"
 // a triangle (one-based; "f a b c" without texture coordinates): the lines and order of the V-DMC
 // test model's OBJ files, every value printed as C++ streams print a double by default (6
-// significant digits, as printf's %g), so that a decoder with the model's doubles writes the
-// model's files byte for byte.
+// significant digits, as printf's %g; `precision` others), so that a decoder with the model's
+// doubles writes the model's files byte for byte.
 std::string obj_text(const Mesh& mesh, const ObjOptions& options = {});
 
 struct PlyOptions {
