@@ -12,3 +12,6 @@ if(TARGET v3c::decoder)
 endif()
 add_executable(v3c_stats_bench stats_bench.cpp)
 target_link_libraries(v3c_stats_bench PRIVATE v3c::analyzer v3c::warnings)
+# Wall time and peak memory of a command (scripts/bench-reconstruct.sh).
+add_executable(v3c_measure measure.cpp)
+target_link_libraries(v3c_measure PRIVATE v3c::warnings)

@@ -46,7 +46,8 @@ bit depth, as the model's conformance configuration) and normals as the model do
 they equal its files byte for byte. --format ply writes DIR/<stem>_<frame>_dec.ply and .png
 instead: binary PLY with the exact doubles (positions and normals, per-corner and indexed
 texture coordinates; docs/hashes.md). A stream needing a tool not reconstructed yet is
-reconstructed up to the first frame that needs it.
+reconstructed up to the first frame that needs it; a frame that fails to reconstruct (a damaged
+stream) is an error naming it, and the other frames are still written and logged (exit 3).
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
 V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,

@@ -39,8 +39,12 @@ struct MeshFrames {
   bool directory_made = false, io_failed = false;
   uint64_t files = 0;
   decoder::ReconstructionOptions options;  // max_bytes: --max-memory
-  std::string why_not;                     // the first reason the logs are not written
-  bool failed = false;                     // a frame failed to reconstruct (not for a missing tool)
+  // The first tool a frame needs that is not reconstructed yet: nothing more is reconstructed
+  // and the mesh-frame logs are not written.
+  std::string why_not;
+  // Frames that failed to reconstruct (a damaged stream): reported, the others still decoded
+  // and logged.
+  uint64_t failed = 0;
 
   void picture(const V3cUnitHeader& h, const video::Picture& p) {
     if (!why_not.empty()) return;  // nothing more is reconstructed
@@ -130,9 +134,13 @@ struct MeshFrames {
         decoder::reconstruct_frame(f, it == pictures.end() ? nullptr : &it->second, options, r);
     if (it != pictures.end()) pictures.erase(it);
     if (!st.ok()) {
-      why_not = st.error().message;
-      failed = !r.unsupported;
-      if (failed) print_error(fmt::format("atlas {}: {}", f.atlas_id, why_not));
+      textures[f.atlas_id].erase(f.output_index);
+      if (r.unsupported) {
+        why_not = st.error().message;
+      } else {
+        ++failed;
+        print_error(fmt::format("atlas {}: {}", f.atlas_id, st.error().message));
+      }
       return;
     }
     const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
@@ -255,6 +263,10 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
   }
   if (reconstruct && vdmc && mesh_frames.failed) code = kInvalid;
+  if (reconstruct && vdmc && mesh_frames.failed && mesh_frames.why_not.empty())
+    print_note(fmt::format("{} frame{} did not reconstruct: {} from the mesh files and logs",
+                           mesh_frames.failed, mesh_frames.failed == 1 ? "" : "s",
+                           mesh_frames.failed == 1 ? "it is missing" : "they are missing"));
   if (outputs.meshes) {
     if (!vdmc) {
       print_error("the stream is not a V-DMC stream: there are no meshes to reconstruct");

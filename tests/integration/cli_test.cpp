@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "support/archive.hpp"
+#include "support/assemble.hpp"
 #include "support/cli.hpp"
 #include "support/ply.hpp"
 #include "support/streams.hpp"
@@ -514,6 +515,40 @@ TEST_F(Cli, DecodeBaseMeshWritesEachSubmeshAsObjOrPly) {
   EXPECT_EQ(ours, logged);
   EXPECT_EQ(logged.size(), 3u);
   EXPECT_EQ(logged.begin()->second.size(), 3u);
+}
+
+// A frame that does not reconstruct (s1 with frame 2's base mesh overwritten) is an error naming
+// it; the other frames are still reconstructed, written and logged as the reference decoder logs
+// them, and decode exits 3.
+TEST_F(Cli, DecodeReportsADamagedFrameAndDecodesTheOthers) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  const test::Assembled frames = test::assemble(s1);
+  ASSERT_EQ(frames.frames.size(), 4u);
+  ASSERT_TRUE(frames.frames[2].base_mesh);
+  const uint64_t at = frames.frames[2].base_mesh->layers.at(0).nal().file_offset;
+  std::string bytes = test::slurp(s1);
+  for (uint64_t i = at + 40; i < at + 1000 && i < bytes.size(); ++i) bytes[i] = char(0xFF);
+  const fs::path damaged = dir_ / "damaged.vdmc";
+  std::ofstream(damaged, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  const test::RunResult r = run("decode " + damaged.string() + " -o " + (dir_ / "meshes").string() +
+                                " --conformance-log " + (dir_ / "logs").string());
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("frame 2, submesh 0: base-mesh frame 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("1 frame did not reconstruct"), std::string::npos) << r.err;
+  for (int f : {0, 1, 3})
+    EXPECT_TRUE(fs::exists(dir_ / "meshes" / fmt::format("damaged_{:04}_dec.obj", f))) << f;
+  EXPECT_FALSE(fs::exists(dir_ / "meshes" / "damaged_0002_dec.obj"));
+  // The frames that reconstructed, as the reference decoder logs them.
+  const auto ours =
+      lines_of(test::slurp(dir_ / "logs" / "damaged_GOF_0_conformance_dec_mframe_log.txt"));
+  const auto theirs = lines_of(test::slurp(test::conformance_log(s1, "mframe_log")));
+  ASSERT_EQ(ours.size(), 4u);
+  ASSERT_EQ(theirs.size(), 5u);
+  EXPECT_EQ(ours[0], theirs[0]);
+  EXPECT_EQ(ours[1], theirs[1]);
+  EXPECT_EQ(ours[2], theirs[2]);
+  EXPECT_EQ(ours[3], theirs[4]);
 }
 
 // A corrupt submesh (a fuzzing regression) is an error naming the frame, the submesh and the byte
