@@ -55,6 +55,18 @@ bool same_bits(const Rows& a, const Rows& b) {
   return true;
 }
 
+// The stream's frames with their base meshes and displacements decoded, and its geometry
+// pictures (map 0) by output index.
+test::Assembled decoded_frames(const fs::path& path, std::vector<video::Picture>& geometry) {
+  FrameAssembler::Options options;
+  options.decode_base_mesh = true;
+  options.decode_displacements = true;
+  return test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
+    test::add_geometry_pictures(u, geometry);
+    return 1;
+  });
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -76,13 +88,7 @@ TEST(Reconstruction, MeshFramesHashAsTheModelLogsThem) {
     const std::string name = path.stem().string();
     SCOPED_TRACE(name);
     std::vector<video::Picture> geometry;
-    FrameAssembler::Options options;
-    options.decode_base_mesh = true;
-    options.decode_displacements = true;
-    const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
-      test::add_geometry_pictures(u, geometry);
-      return 1;
-    });
+    const test::Assembled d = decoded_frames(path, geometry);
     const auto expected =
         logged_md5s(test::conformance_log(path, "mframe_log"),
                     "**********MESH FRAME (before post-reconstruction)**********");
@@ -156,13 +162,7 @@ TEST(Reconstruction, LevelsOfDetailAreTheModelsTargetLoDDecodes) {
     const std::string name = path.stem().string();
     SCOPED_TRACE(name);
     std::vector<video::Picture> geometry;
-    FrameAssembler::Options options;
-    options.decode_base_mesh = true;
-    options.decode_displacements = true;
-    const test::Assembled d = test::assemble(path, options, [&](const SampleStreamV3cUnit& u) {
-      test::add_geometry_pictures(u, geometry);
-      return 1;
-    });
+    const test::Assembled d = decoded_frames(path, geometry);
     for (uint32_t k = 0; k < 3; ++k) {
       SCOPED_TRACE("K = " + std::to_string(k));
       const fs::path folder = path.parent_path() / "lod" / ("lod" + std::to_string(k));

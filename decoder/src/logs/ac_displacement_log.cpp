@@ -45,27 +45,19 @@ std::vector<std::string> ac_displacement_log_lines(
   if (by_order.empty()) return lines;
   const std::vector<uint32_t>& ids = by_order.begin()->second->signalled_ids;
   static const std::string kNothing = conformance_md5(Mesh{});
-  const int64_t last = by_order.rbegin()->first;
-  uint64_t empty_slots = 0;
-  for (int64_t order = 0; order <= last; ++order) {
-    const auto it = by_order.find(order);
-    // As in the base-mesh log: order counts no frame has are bounded.
-    if (it == by_order.end() && ++empty_slots > kMaxEmptyFrameSlots) {
-      order = by_order.upper_bound(order)->first - 1;
-      continue;
-    }
+  for_each_order_slot(by_order, [&](int64_t order, const AcDisplacementLogFrame* frame) {
     lines.push_back(fmt::format("IdxOutOrderCntVal = {}, NumSubdisplacements = {},", order, slots));
     for (uint64_t slot = 0; slot < slots; ++slot) {
       const int64_t id = ids.empty() ? int64_t(slot) : slot < ids.size() ? int64_t(ids[slot]) : -1;
       const AcDisplacementLogFrame::Displacement* decoded = nullptr;
-      if (it != by_order.end())
-        for (const auto& d : it->second->displacements)
-          if (index_of(it->second->signalled_ids, d.displ_id) == slot) decoded = &d;
+      if (frame)
+        for (const auto& d : frame->displacements)
+          if (index_of(frame->signalled_ids, d.displ_id) == slot) decoded = &d;
       lines.push_back(fmt::format(
           "SubdisplacementID = {}, NumDisplacements = {}, MD5checkSumSubdisplacement = {},", id,
           decoded ? decoded->values : 0, decoded ? decoded->md5 : kNothing));
     }
-  }
+  });
   return lines;
 }
 

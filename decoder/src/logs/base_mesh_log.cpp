@@ -38,16 +38,7 @@ std::vector<std::string> base_mesh_log_lines(const std::vector<BaseMeshLogFrame>
   // passes its index-to-id table where an id-to-index one is wanted): with ids not signalled,
   // the index; docs/deviations.md.
   const std::vector<uint32_t>& ids = by_order.begin()->second->submesh_ids;
-  const int64_t last = by_order.rbegin()->first;
-  uint64_t empty_slots = 0;
-  for (int64_t order = 0; order <= last; ++order) {
-    const auto it = by_order.find(order);
-    // Order counts no frame has are logged as the model logs them, up to a bound: a stream
-    // whose counts jump by thousands does not make the log grow without its frames.
-    if (it == by_order.end() && ++empty_slots > kMaxEmptyFrameSlots) {
-      order = by_order.upper_bound(order)->first - 1;
-      continue;
-    }
+  for_each_order_slot(by_order, [&](int64_t order, const BaseMeshLogFrame* frame) {
     lines.push_back(fmt::format("IdxOutOrderCntVal = {}, NumSubmeshes = {},", order, submeshes));
     for (uint32_t index = 0; index < submeshes; ++index) {
       int64_t logged_id = -1;
@@ -57,8 +48,8 @@ std::vector<std::string> base_mesh_log_lines(const std::vector<BaseMeshLogFrame>
           break;
         }
       const BaseMeshLogFrame::Submesh* decoded = nullptr;
-      if (it != by_order.end())
-        for (const BaseMeshLogFrame::Submesh& s : it->second->submeshes)
+      if (frame)
+        for (const BaseMeshLogFrame::Submesh& s : frame->submeshes)
           if (s.submesh_index == index) decoded = &s;
       static const BaseMeshLogFrame::Submesh kEmpty{0, 0, false, conformance_md5(Mesh{})};
       const BaseMeshLogFrame::Submesh& m = decoded ? *decoded : kEmpty;
@@ -66,7 +57,7 @@ std::vector<std::string> base_mesh_log_lines(const std::vector<BaseMeshLogFrame>
           "SubmeshID = {}, NumVertices = {}, NumAttributes = {}, MD5checkSumSubmesh = {},",
           logged_id, m.vertices, m.texcoords ? 1 : 0, m.md5));
     }
-  }
+  });
   return lines;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,25 @@ namespace v3c::decoder {
 inline constexpr const char* kBaseMeshLogHeader = "**********BASEMESH BITSTREAM**********";
 // Order counts without a frame logged at most (the rest are left out).
 inline constexpr uint64_t kMaxEmptyFrameSlots = 1024;
+
+// The slots of a log by frame order count, as the model writes them: every count from 0 to the
+// largest, `slot(order, frame)` with the frame of that count or nullptr; counts no frame has are
+// visited up to kMaxEmptyFrameSlots of them (a stream whose counts jump by thousands does not
+// make the log grow without its frames).
+template <class Frame, class Slot>
+void for_each_order_slot(const std::map<int64_t, const Frame*>& by_order, Slot slot) {
+  if (by_order.empty()) return;
+  const int64_t last = by_order.rbegin()->first;
+  uint64_t empty = 0;
+  for (int64_t order = 0; order <= last; ++order) {
+    const auto it = by_order.find(order);
+    if (it == by_order.end() && ++empty > kMaxEmptyFrameSlots) {
+      order = by_order.upper_bound(order)->first - 1;
+      continue;
+    }
+    slot(order, it == by_order.end() ? nullptr : it->second);
+  }
+}
 
 // What the log keeps of a frame: without its meshes, only their counts and MD5s.
 struct BaseMeshLogFrame {

@@ -21,8 +21,8 @@ namespace v3c::decoder {
 struct ConformanceLog {
   uint32_t atlas_id = 0;
   // The model's name: "atlas_log", "tile_log", "basemesh_log", "ac_displacement_log",
-  // "picture_log", "mframe_log", "rec_mframe_log", "hls_md5", "dscr_bitstr"; "bitstream_md5", of the whole
-  // stream (the model names it without the GOF and the atlas).
+  // "picture_log", "mframe_log", "rec_mframe_log", "hls_md5", "dscr_bitstr"; "bitstream_md5", of
+  // the whole stream (the model names it without the GOF and the atlas).
   std::string kind;
   std::string text;  // the whole file: its header line, then a line each, every line ended
   bool whole_stream = false;
