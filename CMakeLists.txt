@@ -28,6 +28,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/decoder/CMakeLists.txt)
   add_subdirectory(decoder)
 endif()
 add_subdirectory(analyzer)
+add_subdirectory(conformance)
 add_subdirectory(cli)
 add_subdirectory(streams)
 

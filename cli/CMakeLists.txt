@@ -2,6 +2,7 @@ add_executable(v3c_cli
   args.cpp
   check_command.cpp
   command_line.cpp
+  conform_command.cpp
   conformance_logs.cpp
   decode_frames.cpp
   decode_command.cpp
@@ -19,4 +20,5 @@ add_executable(v3c_cli
 set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
 target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
-target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::analyzer v3c::decoder Threads::Threads v3c::warnings)
+target_link_libraries(v3c_cli PRIVATE v3c::parser v3c::analyzer v3c::decoder v3c::conformance
+  Threads::Threads v3c::warnings)

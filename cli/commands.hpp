@@ -14,5 +14,6 @@ int decode_command(const std::vector<std::string>& args);
 int stats_command(const std::vector<std::string>& args);
 int diff_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
+int conform_command(const std::vector<std::string>& args);
 
 }  // namespace v3c::cli

@@ -194,10 +194,11 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   mesh_frames.options.max_bytes = outputs.limits.max_memory;
   mesh_frames.options.lod = outputs.lod;
   mesh_frames.options.normalized_texcoords = outputs.dequantize_uv;
-  mesh_frames.want_logs = outputs.conformance_logs.has_value();
+  const bool logging = outputs.conformance_logs || outputs.collected;
+  mesh_frames.want_logs = logging;
   mesh_frames.outputs = &outputs;
   mesh_frames.input = &input;
-  const bool reconstruct = outputs.conformance_logs || outputs.meshes;
+  const bool reconstruct = logging || outputs.meshes;
   bool vdmc = false;
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   bool directory_made = false, io_failed = false, base_mesh_frames = false;
@@ -206,7 +207,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     while (auto f = assembler.pop()) {
       ++frames;
       base_mesh_frames = base_mesh_frames || f->base_mesh.has_value();
-      if (outputs.conformance_logs) logs.add(*f);
+      if (logging) logs.add(*f);
       if (reconstruct && vdmc) mesh_frames.frame(*f, logs);
       if (outputs.base_meshes && !io_failed &&
           !write_base_meshes(*f, outputs, input, directory_made, files))
@@ -230,7 +231,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
       const Status st = video::decode_unit(
           unit->unit,
           [&](const video::Picture& p) {
-            if (outputs.conformance_logs) logs.add_picture(unit->unit.header, *vps, p);
+            if (logging) logs.add_picture(unit->unit.header, *vps, p);
             mesh_frames.picture(unit->unit.header, p);
             mesh_frames.texture(unit->unit.header, p);
             return true;
@@ -280,7 +281,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     print_error("the stream has no base-mesh sub-bitstream");
     code = kInvalid;
   }
-  if (outputs.conformance_logs) {
+  if (logging) {
     if (vdmc) logs.add_stream_md5(decoder::md5_hex(input.data()));
     std::vector<decoder::ConformanceLog> all = logs.logs();
     if (vdmc && !mesh_frames.why_not.empty()) {
@@ -291,23 +292,28 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
       print_error("the stream has no atlas frame to log");
       return kInvalid;
     }
-    if (!make_output_directory(*outputs.conformance_logs)) return kIo;
-    for (const decoder::ConformanceLog& log : all) {
-      const fs::path path =
-          log.whole_stream
-              ? *outputs.conformance_logs / (outputs.stem + "_conformance_dec_" + log.kind + ".txt")
-              : conformance_log_path(*outputs.conformance_logs, outputs.stem, log.atlas_id,
-                                     log.kind);
-      if (!write_log(path, log.text, input)) return kIo;
+    if (outputs.collected) {
+      *outputs.collected = std::move(all);
+      return code;
     }
+    if (!make_output_directory(*outputs.conformance_logs)) return kIo;
+    for (const decoder::ConformanceLog& log : all)
+      if (!write_log(*outputs.conformance_logs / conformance_log_name(outputs.stem, log), log.text,
+                     input))
+        return kIo;
   }
-  if (!progress)
+  if (!progress && !outputs.collected)
     fmt::print(stderr, "v3c: {} frames decoded{}{}\n", frames,
                outputs.base_meshes ? fmt::format(", {} base-mesh files written", files) : "",
                outputs.meshes
                    ? fmt::format(", {} mesh and texture files written", mesh_frames.files)
                    : "");
   return code;
+}
+
+std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log) {
+  if (log.whole_stream) return stem + "_conformance_dec_" + log.kind + ".txt";
+  return conformance_log_path(".", stem, log.atlas_id, log.kind).filename().string();
 }
 
 }  // namespace v3c::cli

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "v3c/decoder/logs/conformance_logs.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/limits.hpp"
 
@@ -33,7 +35,12 @@ struct FrameOutputs {
   uint64_t first_frame = 0, last_frame = UINT64_MAX;
   std::string stem;  // the input's name without its extension
   Limits limits;
+  // The logs collected here instead of written (v3c conform); no summary line is printed.
+  std::vector<decoder::ConformanceLog>* collected = nullptr;
 };
+
+// The file name the reference decoder gives a log.
+std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log);
 
 // An exit code: kOk, kIo, or kInvalid when a unit, an atlas frame or a submesh could not be
 // decoded (the error printed; everything else is still decoded and written).

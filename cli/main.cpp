@@ -23,7 +23,11 @@ Commands:
   parse FILE      every V3C unit and syntax element, as JSON, NDJSON or a text trace
   rewrite FILE    parse, then write back through the syntax writer (byte-exact for valid streams)
   extract FILE    one video sub-bitstream (--unit avd|gvd|ovd|pvd) as an Annex-B HEVC stream
-  decode FILE     decode the video sub-bitstreams (--video) to YUV, PNG and picture hashes
+  decode FILE     reconstruct a V-DMC stream's meshes and textures (OBJ, MTL, PNG or PLY) and
+                  the reference decoder's conformance logs; the video sub-bitstreams (--video)
+                  to YUV, PNG and picture hashes; the base meshes (--base-mesh)
+  conform FILE    decode a stream and compare its conformance logs with the reference
+                  decoder's (--reference-logs DIR), key by key, naming the first difference
   stats FILE      where the bits go: per unit, NAL unit, structure, element, frame and picture,
                   as JSON, CSV, a text table or an HTML report
   diff A B        two streams element by element, with the bit cost delta of each structure
@@ -33,7 +37,7 @@ Run 'v3c <command> --help' (or 'v3c help <command>') for the options of a comman
 FILE of - is standard input; -o - is standard output. No command writes over one of its
 inputs, and a file it writes appears only once it is whole.
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 invalid bitstream; diff: 4 the streams
-differ.
+differ; conform: 4 a log differs.
 )";
 
 }  // namespace
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
     if (command == "stats") return v3c::cli::stats_command;
     if (command == "diff") return v3c::cli::diff_command;
     if (command == "check") return v3c::cli::check_command;
+    if (command == "conform") return v3c::cli::conform_command;
     return nullptr;
   }();
   if (!run) {

@@ -549,6 +549,23 @@ TEST_F(Cli, DecodeReportsADamagedFrameAndDecodesTheOthers) {
   EXPECT_EQ(ours[1], theirs[1]);
   EXPECT_EQ(ours[2], theirs[2]);
   EXPECT_EQ(ours[3], theirs[4]);
+  // v3c conform names the first difference of each log against the reference decoder's.
+  const fs::path reference = s1.parent_path();
+  const test::RunResult conform =
+      run("conform " + damaged.string() + " --reference-logs " + reference.string());
+  EXPECT_EQ(conform.code, 4) << conform.err;
+  EXPECT_NE(conform.out.find("FAIL     mframe_log: first difference in frame 2, AtlasFrameIndex: "
+                             "reference 2, ours 3"),
+            std::string::npos)
+      << conform.out;
+  EXPECT_NE(conform.out.find("pass     atlas_log"), std::string::npos) << conform.out;
+  EXPECT_NE(conform.out.find("6 of 10 logs conform"), std::string::npos) << conform.out;
+  const test::RunResult whole =
+      run("conform " + s1.string() + " --reference-logs " + reference.string() + " --format json");
+  EXPECT_EQ(whole.code, 0) << whole.out << whole.err;
+  const auto j = nlohmann::json::parse(whole.out);
+  EXPECT_EQ(j["verdict"], "pass");
+  EXPECT_EQ(j["logs"].size(), 10u);  // every log the reference decoder wrote for s1
 }
 
 // A corrupt submesh (a fuzzing regression) is an error naming the frame, the submesh and the byte

@@ -82,3 +82,7 @@ target_link_libraries(displacement_decoding_test PRIVATE v3c::decoder)
 # Zippering on hand-made submeshes.
 v3c_add_test(zippering_test unit zippering_test.cpp)
 target_link_libraries(zippering_test PRIVATE v3c::decoder)
+
+# Conformance logs compared key by key (v3c conform).
+v3c_add_test(log_comparison_test unit log_comparison_test.cpp)
+target_link_libraries(log_comparison_test PRIVATE v3c::conformance)
