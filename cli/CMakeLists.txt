@@ -10,6 +10,7 @@ add_executable(v3c_cli
   json_text.cpp
   limit_options.cpp
   extract_command.cpp
+  hash_command.cpp
   main.cpp
   output.cpp
   parse_command.cpp

@@ -15,5 +15,6 @@ int stats_command(const std::vector<std::string>& args);
 int diff_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int conform_command(const std::vector<std::string>& args);
+int hash_command(const std::vector<std::string>& args);
 
 }  // namespace v3c::cli

@@ -32,6 +32,7 @@ Commands:
                   as JSON, CSV, a text table or an HTML report
   diff A B        two streams element by element, with the bit cost delta of each structure
   check FILE...   is each stream valid? one verdict line a file, with its first errors
+  hash FILE...    the conformance hashes of decoded meshes (.ply, .obj) and images (.png)
 
 Run 'v3c <command> --help' (or 'v3c help <command>') for the options of a command. An input
 FILE of - is standard input; -o - is standard output. No command writes over one of its
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
     if (command == "diff") return v3c::cli::diff_command;
     if (command == "check") return v3c::cli::check_command;
     if (command == "conform") return v3c::cli::conform_command;
+    if (command == "hash") return v3c::cli::hash_command;
     return nullptr;
   }();
   if (!run) {

@@ -39,6 +39,8 @@ add_library(v3c_decoder
   src/md5.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp
+  src/mesh/mesh_hash.cpp
+  src/mesh/mesh_reading.cpp
   src/reconstruction/displacement_application.cpp
   src/reconstruction/displacements.cpp
   src/reconstruction/frame_reconstruction.cpp

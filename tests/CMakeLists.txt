@@ -12,7 +12,7 @@ target_compile_definitions(v3c_test_support PUBLIC
   V3C_BINARY_DIR="${PROJECT_BINARY_DIR}"
   V3C_CLI_PATH="$<TARGET_FILE:v3c_cli>"
   V3C_CMAKE_COMMAND="${CMAKE_COMMAND}")
-target_link_libraries(v3c_test_support PUBLIC v3c::parser GTest::gtest PRIVATE v3c::warnings)
+target_link_libraries(v3c_test_support PUBLIC v3c::parser v3c::decoder GTest::gtest PRIVATE v3c::warnings)
 
 # v3c_add_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests discovered by CTest.
 function(v3c_add_test name label)

@@ -642,6 +642,21 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_EQ(m.normals.size(), m.positions.size());
     EXPECT_EQ(m.face_texcoords.size(), m.faces.size());
   }
+  // v3c hash: our PLY of frame 0 hashes to the reference decoder's logged MD5; the reference's
+  // OBJ (6 digits) and our PLY (exact) share the rounded hash; our PNG's planes are its PNG's.
+  const fs::path obj0 = dir_ / "s1_ai_gvd_reference" / "s1_ai_gvd_0000_dec.obj";
+  const test::RunResult hashes =
+      run("hash --format json " + (dir_ / "s1_ply" / "s1_ai_gvd_0000_dec.ply").string() + " " +
+          obj0.string() + " " + (dir_ / "s1_ply" / "s1_ai_gvd_0000_dec.png").string() + " " +
+          (test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd_0000_dec.png").string());
+  ASSERT_EQ(hashes.code, 0) << hashes.err;
+  const auto h = nlohmann::json::parse(hashes.out);
+  ASSERT_EQ(h.size(), 4u);
+  EXPECT_EQ(h[0]["md5"], "b6883a7c16cc4798348a46098f4a0563");  // MANIFEST: s1 frame 0
+  EXPECT_EQ(h[0]["rounded6"], h[1]["rounded6"]);
+  EXPECT_EQ(h[0]["vertices"], h[1]["vertices"]);
+  EXPECT_EQ(h[2]["planes"], h[3]["planes"]);
+  EXPECT_EQ(run("hash " + s1.string()).code, 2);  // not a mesh or an image
   // --frames A-B, --precision N, --dequantize-uv: frames 1 and 2 only, values with 9 digits that
   // round to the reference's 6, texture coordinates the reference's divided by 4095 (s1's 12-bit
   // texture coordinates).

@@ -1,0 +1,139 @@
+// v3c hash: the hashes a conformance check compares, of decoded mesh and image files.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "command_line.hpp"
+#include "commands.hpp"
+#include "output.hpp"
+#include "v3c/decoder/md5.hpp"
+#include "v3c/decoder/mesh/mesh_hash.hpp"
+#include "v3c/decoder/mesh/mesh_reading.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
+
+namespace v3c::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kHelp = R"(Usage: v3c hash FILE... [options]
+
+The hashes of decoded files (docs/hashes.md):
+  - a mesh (.ply, .obj): "md5", the reference decoder's conformance MD5 of it (positions,
+    triangles, texture coordinates, their triangles; exact when the file carries the exact
+    doubles, as v3c's and the reference decoder's PLY files do), and "rounded<N>", the MD5 of
+    its values rounded to N significant digits (default 6), which OBJ files printed at that
+    precision by any decoder share with the exact mesh;
+  - an image (.png): the MD5 of each of its R, G and B planes.
+
+Options:
+  --digits N                 the significant digits of the rounded hash (default 6)
+  --format text|json         output format (default text)
+  -o, --output OUT           write to OUT instead of standard output
+  -h, --help                 this help
+
+Exit codes: 0 ok, 1 usage, 2 a file cannot be read or is not a mesh or image.
+)";
+
+std::string slurp(const fs::path& p, bool& ok) {
+  std::ifstream in(p, std::ios::binary);
+  ok = bool(in);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+int hash_command(const std::vector<std::string>& argv) {
+  int exit = kOk;
+  const auto command_line = read_command_line(argv,
+                                              {.name = "hash",
+                                               .help = kHelp,
+                                               .with_value = {"--digits", "--format", "--output"},
+                                               .switches = {},
+                                               .inputs = 0,
+                                               .required = {},
+                                               .usage = "one or more mesh or image files"},
+                                              exit);
+  if (!command_line) return exit;
+  const Args& args = *command_line;
+  const auto format = format_option(args, {"text", "json"});
+  if (!format) return kUsage;
+  std::optional<uint64_t> digits = 6;
+  if (!number_option(args, "--digits", 1, 17, digits)) return kUsage;
+  Output out;
+  if (const int e = out.open(args.value("--output"), false, {}); e != kOk) return e;
+  nlohmann::ordered_json all = nlohmann::ordered_json::array();
+  int code = kOk;
+  for (const std::string& name : args.positional()) {
+    const fs::path path(name);
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    nlohmann::ordered_json j;
+    j["file"] = name;
+    Status st;
+    if (ext == ".png") {
+      video::RgbImage image;
+      st = video::read_rgb(name, image);
+      if (st.ok()) {
+        std::array<std::vector<uint8_t>, 3> planes;
+        for (size_t i = 0; i < image.pixels.size(); ++i) planes[i % 3].push_back(image.pixels[i]);
+        j["width"] = image.width;
+        j["height"] = image.height;
+        j["planes"] = {decoder::md5_hex(planes[0]), decoder::md5_hex(planes[1]),
+                       decoder::md5_hex(planes[2])};
+      }
+    } else if (ext == ".ply" || ext == ".obj") {
+      bool readable = false;
+      const std::string bytes = slurp(path, readable);
+      decoder::Mesh mesh;
+      if (!readable) {
+        st = Status(Error{"cannot read the file", "", 0});
+      } else if (ext == ".ply") {
+        decoder::PlyData ply;
+        st = decoder::read_ply({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()}, ply);
+        if (st.ok()) st = decoder::ply_mesh(ply, mesh);
+      } else {
+        st = decoder::read_obj(bytes, mesh);
+      }
+      if (st.ok()) {
+        j["vertices"] = mesh.positions.size();
+        j["triangles"] = mesh.triangles.size();
+        j["md5"] = decoder::conformance_md5(mesh);
+        j[fmt::format("rounded{}", *digits)] = decoder::rounded_md5(mesh, int(*digits));
+      }
+    } else {
+      st = Status(Error{"not a mesh (.ply, .obj) or image (.png) file", "", 0});
+    }
+    if (!st.ok()) {
+      print_error(name + ": " + st.error().message);
+      code = kIo;
+      continue;
+    }
+    all.push_back(j);
+  }
+  if (*format == "json") {
+    fmt::print(out.file(), "{}\n", all.dump(2));
+  } else {
+    for (const auto& j : all) {
+      if (j.contains("planes")) {
+        fmt::print(out.file(), "{}: {}x{}, R {} G {} B {}\n", j["file"].get<std::string>(),
+                   j["width"].get<uint32_t>(), j["height"].get<uint32_t>(),
+                   j["planes"][0].get<std::string>(), j["planes"][1].get<std::string>(),
+                   j["planes"][2].get<std::string>());
+      } else {
+        const std::string rounded = fmt::format("rounded{}", *digits);
+        fmt::print(out.file(), "{}: {} vertices, {} triangles, md5 {} {} {}\n",
+                   j["file"].get<std::string>(), j["vertices"].get<size_t>(),
+                   j["triangles"].get<size_t>(), j["md5"].get<std::string>(), rounded,
+                   j[rounded].get<std::string>());
+      }
+    }
+  }
+  if (!out.commit()) return kIo;
+  return code;
+}
+
+}  // namespace v3c::cli
