@@ -73,6 +73,10 @@ Status displacement_region(const video::Picture& packed, const PackingInformatio
 
 // What a submesh needs that is not reconstructed yet, or nothing.
 std::optional<std::string> missing_tool(const AssembledFrame& frame) {
+  const AspsVdmcExtension& asve = frame.atlas->asps->vdmc;
+  if (asve.asve_projection_texcoord_enable_flag &&
+      !asve.asve_projection_texcoord_mapping_attribute_index_present_flag)
+    return "texture coordinates by projection on connected components are not derived yet";
   if (frame.atlas->zippering) {
     std::string missing =
         zippering_missing_tool(*frame.atlas->zippering, frame.atlas->zippering_persisted);
