@@ -1,9 +1,9 @@
 // v3c_measure COMMAND [ARG...]: runs the command with its output discarded and prints
 // "wall=<seconds> maxrss_kb=<peak resident set of it>" (the wall time from fork to exit, the
 // peak from getrusage of the child); exits with the command's status.
+#include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -43,11 +41,6 @@ Options:
 Exit codes: 0 every log conforms, 1 usage, 2 input/output error, 3 the stream cannot be decoded
 (no log), 4 a log differs or is missing.
 )";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 struct Verdict {
   std::string file, kind;
@@ -126,7 +119,11 @@ int conform_command(const std::vector<std::string>& argv) {
     if (it == ours.end()) {
       v.result = Verdict::Result::missing;
     } else {
-      v.comparison = conformance::compare_logs(slurp(r), it->second->text);
+      InputFile reference;
+      if (!open_input(r.string(), reference)) return kIo;
+      const auto bytes = reference.data();
+      v.comparison = conformance::compare_logs(
+          {reinterpret_cast<const char*>(bytes.data()), bytes.size()}, it->second->text);
       v.result = v.comparison.equal() ? Verdict::Result::pass : Verdict::Result::fail;
     }
     verdicts.push_back(std::move(v));

@@ -2,8 +2,6 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "command_line.hpp"
@@ -37,12 +35,6 @@ Options:
 
 Exit codes: 0 ok, 1 usage, 2 a file cannot be read or is not a mesh or image.
 )";
-
-std::string slurp(const fs::path& p, bool& ok) {
-  std::ifstream in(p, std::ios::binary);
-  ok = bool(in);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 }  // namespace
 
@@ -86,17 +78,19 @@ int hash_command(const std::vector<std::string>& argv) {
                        decoder::md5_hex(planes[2])};
       }
     } else if (ext == ".ply" || ext == ".obj") {
-      bool readable = false;
-      const std::string bytes = slurp(path, readable);
+      InputFile file;
+      if (!open_input(name, file)) {
+        code = kIo;
+        continue;
+      }
+      const auto bytes = file.data();
       decoder::Mesh mesh;
-      if (!readable) {
-        st = Status(Error{"cannot read the file", "", 0});
-      } else if (ext == ".ply") {
+      if (ext == ".ply") {
         decoder::PlyData ply;
-        st = decoder::read_ply({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()}, ply);
+        st = decoder::read_ply(bytes, ply);
         if (st.ok()) st = decoder::ply_mesh(ply, mesh);
       } else {
-        st = decoder::read_obj(bytes, mesh);
+        st = decoder::read_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, mesh);
       }
       if (st.ok()) {
         j["vertices"] = mesh.positions.size();
