@@ -7,21 +7,17 @@
 // larger count must be refused). A decoded frame must have a value per vertex, leave the
 // components it does not code at 0 and, before inverse quantisation, hold whole levels.
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <span>
 
 #include "fuzz_main.hpp"
+#include "fuzz_support.hpp"
 #include "v3c/decoder/displacement/displacement_decoder.hpp"
 
 namespace {
 
 constexpr uint64_t kMaxVertices = 16384;
 
-[[noreturn]] void fault(const char* what) {
-  std::fprintf(stderr, "ac_displacement: %s\n", what);
-  std::abort();
-}
+[[noreturn]] void fault(const char* what) { v3c::fuzz::invariant_broken("ac_displacement", what); }
 
 }  // namespace
 

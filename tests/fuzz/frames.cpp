@@ -3,8 +3,6 @@
 // input in eight the tile, atlas and base-mesh logs of its frames. Whatever the input: frames of
 // an atlas leave in output order, numbered 0, 1, 2, ..., each with its atlas frame, no picture is
 // given to two frames, and every submesh layer is decoded or carries its failure.
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 #include <utility>
@@ -20,10 +18,7 @@
 
 namespace {
 
-[[noreturn]] void fail(const char* what) {
-  std::fprintf(stderr, "frame assembly: %s\n", what);
-  std::abort();
-}
+[[noreturn]] void fail(const char* what) { v3c::fuzz::invariant_broken("frame assembly", what); }
 
 }  // namespace
 

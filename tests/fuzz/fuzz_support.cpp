@@ -75,6 +75,11 @@ const V3cParameterSet& example_vps() {
   return vps;
 }
 
+void invariant_broken(const char* target, const char* what) {
+  std::fprintf(stderr, "%s: %s\n", target, what);
+  std::abort();
+}
+
 void rewrite_differs(const char* what, uint64_t byte, const char* why) {
   std::fprintf(stderr, "rewrite differs for %s at byte %llu: %s\n", what,
                static_cast<unsigned long long>(byte), why);

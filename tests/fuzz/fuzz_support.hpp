@@ -32,4 +32,7 @@ void mesh_codec(std::span<const uint8_t> input, uint64_t codec_id);
 // Reports a Writer output that differs from its input, then aborts (a finding).
 [[noreturn]] void rewrite_differs(const char* what, uint64_t byte, const char* why);
 
+// Reports a broken invariant of a target ("<target>: <what>"), then aborts (a finding).
+[[noreturn]] void invariant_broken(const char* target, const char* what);
+
 }  // namespace v3c::fuzz

@@ -6,11 +6,10 @@
 // every seventh vertex at the position of the one before it. A decoded mesh must keep the
 // reference's connectivity, have one position a vertex, and every coordinate within the bit depth.
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <span>
 
 #include "fuzz_main.hpp"
+#include "fuzz_support.hpp"
 #include "v3c/decoder/basemesh/motion_decoding.hpp"
 
 namespace {
@@ -46,10 +45,7 @@ v3c::decoder::Mesh grid(uint64_t n, unsigned bit_depth) {
   return m;
 }
 
-[[noreturn]] void fault(const char* what) {
-  std::fprintf(stderr, "motion: %s\n", what);
-  std::abort();
-}
+[[noreturn]] void fault(const char* what) { v3c::fuzz::invariant_broken("motion", what); }
 
 }  // namespace
 
