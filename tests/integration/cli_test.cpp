@@ -657,6 +657,16 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
   EXPECT_EQ(h[0]["vertices"], h[1]["vertices"]);
   EXPECT_EQ(h[2]["planes"], h[3]["planes"]);
   EXPECT_EQ(run("hash " + s1.string()).code, 2);  // not a mesh or an image
+  {                                               // a PLY file cut short: where it stops
+    const std::string bytes = test::slurp(dir_ / "s1_ply" / "s1_ai_gvd_0000_dec.ply");
+    std::ofstream(dir_ / "cut.ply", std::ios::binary).write(bytes.data(), 3000);
+    const test::RunResult cut = run("hash " + (dir_ / "cut.ply").string());
+    EXPECT_EQ(cut.code, 2);
+    EXPECT_TRUE(std::regex_search(
+        cut.err,
+        std::regex("the file ends inside vertex [0-9]+ of 13760 \\(byte [0-9]+ of 3000\\)")))
+        << cut.err;
+  }
   // --frames A-B, --precision N, --dequantize-uv: frames 1 and 2 only, values with 9 digits that
   // round to the reference's 6, texture coordinates the reference's divided by 4095 (s1's 12-bit
   // texture coordinates).

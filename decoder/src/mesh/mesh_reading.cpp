@@ -79,6 +79,11 @@ Status read_ply(std::span<const uint8_t> bytes, PlyData& out) {
   size_t at = end + 11;
   const auto* base = bytes.data();
   auto need = [&](size_t n) { return at + n <= bytes.size(); };
+  // Where the data stops short: the element, its entry and the byte.
+  auto ends = [&](const Element& e, size_t i) {
+    return failure(fmt::format("the file ends inside {} {} of {} (byte {} of {})", e.name, i,
+                               e.count, at, bytes.size()));
+  };
   for (const Element& e : elements) {
     for (size_t i = 0; i < e.count; ++i) {
       std::array<double, 3> xyz{}, normal{};
@@ -86,7 +91,7 @@ Status read_ply(std::span<const uint8_t> bytes, PlyData& out) {
       bool has_normal = false;
       for (const Property& p : e.properties) {
         if (p.count_type.empty()) {
-          if (!need(size_of(p.type))) return failure("the file ends inside its data");
+          if (!need(size_of(p.type))) return ends(e, i);
           const double v = value_of(p.type, base + at);
           at += size_of(p.type);
           if (e.name == "vertex" && (p.name == "x" || p.name == "y" || p.name == "z"))
@@ -99,10 +104,10 @@ Status read_ply(std::span<const uint8_t> bytes, PlyData& out) {
             uv[p.name == "u" ? 0 : 1] = v;
           continue;
         }
-        if (!need(size_of(p.count_type))) return failure("the file ends inside its data");
+        if (!need(size_of(p.count_type))) return ends(e, i);
         const auto n = static_cast<size_t>(value_of(p.count_type, base + at));
         at += size_of(p.count_type);
-        if (!need(n * size_of(p.type))) return failure("the file ends inside its data");
+        if (!need(n * size_of(p.type))) return ends(e, i);
         std::vector<double> list;
         for (size_t k = 0; k < n; ++k, at += size_of(p.type))
           list.push_back(value_of(p.type, base + at));
