@@ -3,6 +3,7 @@ add_executable(v3c_cli
   check_command.cpp
   command_line.cpp
   conform_command.cpp
+  conform_suite.cpp
   conformance_logs.cpp
   decode_frames.cpp
   decode_command.cpp

@@ -9,6 +9,8 @@ Args::Args(std::vector<std::string> argv, std::set<std::string> with_value,
     if (a == "-o") a = "--output";
     if (a == "-h") a = "--help";
     if (a == "-v") a = "--verbose";
+    if (a == "-j") a = "--jobs";
+    if (a.size() > 2 && a.starts_with("-j") && a[2] != '-') a = "--jobs=" + a.substr(2);
     if (a.size() < 2 || a[0] != '-' || a == "-") {
       positional_.push_back(a);
       continue;

@@ -9,10 +9,12 @@
 
 #include "command_line.hpp"
 #include "commands.hpp"
+#include "conform_suite.hpp"
 #include "decode_frames.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "v3c/conformance/log_comparison.hpp"
+#include "v3c/conformance/log_files.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -22,24 +24,57 @@ namespace fs = std::filesystem;
 constexpr int kNonConforming = 4;
 
 constexpr const char* kHelp = R"(Usage: v3c conform STREAM --reference-logs DIR [options]
+       v3c conform SUITE.json [options]
+       v3c conform --make-suite STREAM... -o SUITE.json [options]
 
-Decodes a V-DMC stream with v3c's decoder (in process: the atlas, base-mesh, displacement and
-video decoders and the reconstruction, as v3c decode --conformance-log) and compares each of its
-conformance logs with the reference decoder's file of the same name in DIR
-(<stem>_GOF_0_conformance_dec_<kind>.txt, <stem>_conformance_dec_bitstream_md5.txt), as the
-reference decoder's checker compares them: line by line, key by key, spaces and header lines
-ignored. Per log: pass, fail with the first difference (its frame, key and both values, and the
-line in each file), or missing (a reference log v3c does not write for this stream). Where DIR
+With --reference-logs: decodes a V-DMC stream with v3c's decoder (in process: everything v3c
+decode --conformance-log does) and compares each of its conformance logs with the reference
+decoder's file of the same name in DIR (<stem>_GOF_0_conformance_dec_<kind>.txt,
+<stem>_conformance_dec_bitstream_md5.txt) as the reference decoder's checker compares them: line
+by line, key by key, spaces and header lines ignored. Per log: pass, fail with the first
+difference (its frame, key and both values, and the line in each file), or missing. Where DIR
 has no log named after STREAM but the logs of one stream, those are taken.
+
+With SUITE.json (a suite manifest, docs/conformance.md): runs every stream of the suite through
+the decoder under test, each in a process of its own, and compares what it gives with the
+suite's expected values, value by value: a verdict per stream (pass, fail, error, timeout,
+not-supported, skipped, expected-failure) with its first divergence, and one per check.
+
+With --make-suite: writes a suite manifest of the streams, their expected values taken from the
+reference decoder's logs in each stream's directory (or --reference-logs DIR) and, with
+--reference-meshes DIR, the rounded hashes of the reference decoder's decoded meshes.
 
 Options:
   --reference-logs DIR       the reference decoder's logs of the stream
   --format text|json         output format (default text)
-  -o, --output OUT           write the report to OUT instead of standard output
+  -o, --output OUT           write the report (the manifest, with --make-suite) to OUT
+Suite runs:
+  --streams-dir DIR          where the suite's relative paths start (default: the suite's folder)
+  --decoder 'CMD'            the decoder under test, a shell command with {stream}, {outdir},
+                             {name} and {stem} replaced; it writes its meshes (OBJ or PLY, a
+                             file a frame, named with the frame number) and optionally its
+                             conformance logs into {outdir} (default: v3c's own decoder)
+  -j, --jobs N               streams decoded at once (default: the number of cores)
+  --timeout S                seconds a stream may take (default 600)
+  --only NAME                run only this stream (repeatable)
+  --junit FILE               also write a JUnit XML report
+  --markdown FILE            also write a Markdown report
+Making suites:
+  --make-suite               write a manifest instead of running one
+  --name NAME                the suite's name (default: the manifest's file name)
+  --suite-version V          its version (default 1)
+  --description TEXT         what it is
+  --by-reference             name each stream's reference-log directory instead of copying its
+                             values into the manifest
+  --reference-meshes DIR     the reference decoder's decoded meshes (<stem>_<frame>_dec.obj)
+  --digits N                 significant digits of the rounded mesh hashes (default 6)
+  --tolerance P[,T]          compare decoded meshes with the reference meshes, positions within
+                             P and texture coordinates within T (default P)
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
-Exit codes: 0 every log conforms, 1 usage, 2 input/output error, 3 the stream cannot be decoded
-(no log), 4 a log differs or is missing.
+Exit codes: 0 every log or stream conforms (suites: or is not supported, skipped or an expected
+failure), 1 usage, 2 input/output error, 3 the stream cannot be decoded (no log) or the suite is
+not valid, 4 a log or stream does not conform.
 )";
 
 struct Verdict {
@@ -60,21 +95,28 @@ int conform_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "conform",
        .help = kHelp,
-       .with_value = with_limit_options({"--reference-logs", "--format", "--output"}),
-       .switches = {},
-       .inputs = 1,
-       .required = {"--reference-logs"},
-       .usage = "one stream and --reference-logs DIR"},
+       .with_value = with_limit_options(
+           {"--reference-logs", "--format", "--output", "--streams-dir", "--decoder", "--jobs",
+            "--timeout", "--only", "--junit", "--markdown", "--name", "--suite-version",
+            "--description", "--reference-meshes", "--digits", "--tolerance"}),
+       .switches = {"--make-suite", "--by-reference"},
+       .inputs = 0,
+       .required = {},
+       .usage = "STREAM --reference-logs DIR, a SUITE.json, or --make-suite STREAM..."},
       exit);
   if (!command_line) return exit;
   const Args& args = *command_line;
+  if (args.has("--make-suite")) return make_suite_command(args);
+  if (args.positional().size() != 1) {
+    print_error(
+        "conform takes one stream with --reference-logs DIR, or one suite manifest (see "
+        "v3c conform --help)");
+    return kUsage;
+  }
+  if (!args.has("--reference-logs")) return run_suite_command(args, argv);
   const auto format = format_option(args, {"text", "json"});
   if (!format) return kUsage;
   const fs::path reference_dir = *args.value("--reference-logs");
-  if (std::error_code ec; !fs::is_directory(reference_dir, ec)) {
-    print_error(reference_dir.string() + " is not a directory");
-    return kIo;
-  }
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
   Output out;
@@ -82,21 +124,11 @@ int conform_command(const std::vector<std::string>& argv) {
 
   // The reference logs of the stream: those named after it, else the one stream's in DIR.
   std::string stem = fs::path(args.positional()[0]).stem().string();
-  std::map<std::string, std::vector<fs::path>> by_stem;
-  for (const auto& e : fs::directory_iterator(reference_dir)) {
-    const std::string name = e.path().filename().string();
-    const size_t at = name.find("_conformance_dec_");
-    if (at == std::string::npos || !name.ends_with(".txt")) continue;
-    const size_t gof = name.rfind("_GOF_", at);
-    by_stem[name.substr(0, gof == std::string::npos ? at : gof)].push_back(e.path());
-  }
-  if (!by_stem.count(stem) && by_stem.size() == 1) stem = by_stem.begin()->first;
-  if (!by_stem.count(stem)) {
-    print_error("no reference log of " + stem + " in " + reference_dir.string());
+  std::vector<fs::path> references;
+  if (const Status st = conformance::find_logs(reference_dir, stem, references); !st.ok()) {
+    print_error(st.error().message);
     return kIo;
   }
-  std::vector<fs::path> references = by_stem[stem];
-  std::sort(references.begin(), references.end());
 
   std::vector<decoder::ConformanceLog> logs;
   FrameOutputs outputs;
@@ -113,8 +145,7 @@ int conform_command(const std::vector<std::string>& argv) {
   for (const fs::path& r : references) {
     Verdict v;
     v.file = r.filename().string();
-    v.kind = v.file.substr(v.file.find("_conformance_dec_") + 17);
-    v.kind = v.kind.substr(0, v.kind.size() - 4);
+    v.kind = conformance::parse_log_file_name(v.file)->kind;
     const auto it = ours.find(v.file);
     if (it == ours.end()) {
       v.result = Verdict::Result::missing;

@@ -1,7 +1,5 @@
 #include "conformance_logs.hpp"
 
-#include <fmt/format.h>
-
 #include <cstdio>
 
 #include "args.hpp"
@@ -10,12 +8,6 @@
 namespace v3c::cli {
 
 namespace fs = std::filesystem;
-
-fs::path conformance_log_path(const fs::path& dir, const std::string& stem, uint32_t atlas,
-                              const std::string& kind) {
-  return dir / ((atlas == 0 ? stem : fmt::format("{}_atlas{}", stem, atlas)) +
-                "_GOF_0_conformance_dec_" + kind + ".txt");
-}
 
 bool make_output_directory(const fs::path& dir) {
   std::error_code ec;

@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "conformance_logs.hpp"
 #include "output.hpp"
+#include "v3c/conformance/log_files.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/decoder/logs/conformance_logs.hpp"
 #include "v3c/decoder/md5.hpp"
@@ -55,8 +56,8 @@ struct MeshFrames {
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
   void texture(const V3cUnitHeader& h, const video::Picture& p) {
-    if (!outputs->meshes || h.vuh_unit_type != V3C_AVD || h.vuh_attribute_index != 0 ||
-        h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag)
+    if (!outputs->meshes || !outputs->textures || h.vuh_unit_type != V3C_AVD ||
+        h.vuh_attribute_index != 0 || h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag)
       return;
     const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
     textures[h.vuh_atlas_id][k] = video::owned_copy(p);
@@ -82,7 +83,7 @@ struct MeshFrames {
     };
     auto& pictures = textures[r.atlas_id];
     const auto texture = pictures.find(r.frame_index);
-    const bool textured = texture != pictures.end();
+    const bool textured = texture != pictures.end() && outputs->textures;
     if (outputs->ply) {
       if (!write(stem + ".ply",
                  decoder::ply_bytes(r.output(), {.texture_file = textured ? stem + ".png" : ""})))
@@ -242,6 +243,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
             "unit {} at byte {}: {} (the picture log has its pictures up to the failure)",
             stream.unit_index(), stream.unit_offset(), st.error().message));
         code = kInvalid;
+        if (outputs.not_supported && video::is_not_supported(st))
+          outputs.not_supported->push_back(st.error().message);
       }
     }
     assembler.add(unit, vps);
@@ -281,6 +284,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     print_error("the stream has no base-mesh sub-bitstream");
     code = kInvalid;
   }
+  if (outputs.not_supported && !mesh_frames.why_not.empty())
+    outputs.not_supported->push_back(mesh_frames.why_not);
   if (logging) {
     if (vdmc) logs.add_stream_md5(decoder::md5_hex(input.data()));
     std::vector<decoder::ConformanceLog> all = logs.logs();
@@ -312,8 +317,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
 }
 
 std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log) {
-  if (log.whole_stream) return stem + "_conformance_dec_" + log.kind + ".txt";
-  return conformance_log_path(".", stem, log.atlas_id, log.kind).filename().string();
+  return conformance::log_file_name({stem, log.atlas_id, log.kind, log.whole_stream});
 }
 
 }  // namespace v3c::cli

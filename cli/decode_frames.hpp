@@ -37,6 +37,10 @@ struct FrameOutputs {
   Limits limits;
   // The logs collected here instead of written (v3c conform); no summary line is printed.
   std::vector<decoder::ConformanceLog>* collected = nullptr;
+  bool textures = true;  // the PNG of each mesh file
+  // Where set, what could not be decoded because this decoder lacks a tool (an HEVC tool of
+  // libavcodec, a reconstruction tool), a line each.
+  std::vector<std::string>* not_supported = nullptr;
 };
 
 // The file name the reference decoder gives a log.

@@ -77,21 +77,14 @@ int hash_command(const std::vector<std::string>& argv) {
         j["planes"] = {decoder::md5_hex(planes[0]), decoder::md5_hex(planes[1]),
                        decoder::md5_hex(planes[2])};
       }
-    } else if (ext == ".ply" || ext == ".obj") {
+    } else if (decoder::is_mesh_file_name(name)) {
       InputFile file;
       if (!open_input(name, file)) {
         code = kIo;
         continue;
       }
-      const auto bytes = file.data();
       decoder::Mesh mesh;
-      if (ext == ".ply") {
-        decoder::PlyData ply;
-        st = decoder::read_ply(bytes, ply);
-        if (st.ok()) st = decoder::ply_mesh(ply, mesh);
-      } else {
-        st = decoder::read_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, mesh);
-      }
+      st = decoder::read_mesh_file(name, file.data(), mesh);
       if (st.ok()) {
         j["vertices"] = mesh.positions.size();
         j["triangles"] = mesh.triangles.size();

@@ -37,6 +37,7 @@ add_library(v3c_decoder
   src/logs/mesh_frame_log.cpp
   src/logs/picture_log.cpp
   src/md5.cpp
+  src/sha256.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_files.cpp
   src/mesh/mesh_hash.cpp

@@ -123,3 +123,8 @@ target_link_libraries(stage_dumps_test PRIVATE v3c::decoder)
 # Frame reconstruction against the reference decoder's mesh-frame logs.
 v3c_add_test(reconstruction_test streams reconstruction_test.cpp)
 target_link_libraries(reconstruction_test PRIVATE v3c::decoder)
+
+# v3c conform on suites: the shipped V-DMC suite, manifests made by --make-suite, an external
+# decoder, every verdict.
+v3c_add_test(conformance_runner_test streams conformance_runner_test.cpp)
+add_dependencies(conformance_runner_test v3c_cli)

@@ -86,3 +86,5 @@ target_link_libraries(zippering_test PRIVATE v3c::decoder)
 # Conformance logs compared key by key (v3c conform).
 v3c_add_test(log_comparison_test unit log_comparison_test.cpp)
 target_link_libraries(log_comparison_test PRIVATE v3c::conformance)
+v3c_add_test(log_entries_test unit log_entries_test.cpp)
+target_link_libraries(log_entries_test PRIVATE v3c::conformance)

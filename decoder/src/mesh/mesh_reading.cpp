@@ -219,4 +219,29 @@ Status read_obj(std::string_view text, Mesh& out) {
   return {};
 }
 
+namespace {
+std::string lower_extension(std::string_view file_name) {
+  const size_t dot = file_name.rfind('.');
+  std::string ext(dot == std::string_view::npos ? "" : file_name.substr(dot));
+  for (char& c : ext)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return ext;
+}
+}  // namespace
+
+bool is_mesh_file_name(std::string_view file_name) {
+  const std::string ext = lower_extension(file_name);
+  return ext == ".ply" || ext == ".obj";
+}
+
+Status read_mesh_file(std::string_view file_name, std::span<const uint8_t> bytes, Mesh& out) {
+  const std::string ext = lower_extension(file_name);
+  if (ext == ".obj")
+    return read_obj({reinterpret_cast<const char*>(bytes.data()), bytes.size()}, out);
+  if (ext != ".ply") return failure("not a mesh file (.ply, .obj)");
+  PlyData ply;
+  TRY(read_ply(bytes, ply));
+  return ply_mesh(ply, out);
+}
+
 }  // namespace v3c::decoder

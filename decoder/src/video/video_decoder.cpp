@@ -238,6 +238,10 @@ const char* unit_type_name(uint8_t t) {
 
 }  // namespace
 
+bool is_not_supported(const Status& status) {
+  return !status.ok() && status.error().message.find("not supported") != std::string::npos;
+}
+
 std::string describe_unit(const V3cUnitHeader& h) {
   std::string s = std::string(unit_type_name(h.vuh_unit_type)) + " unit (atlas " +
                   std::to_string(h.vuh_atlas_id);

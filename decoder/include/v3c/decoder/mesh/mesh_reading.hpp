@@ -32,4 +32,10 @@ struct PlyData {
 // An OBJ file's v, vt, vn and f lines (f a, a/b, a/b/c or a//c; triangles only).
 [[nodiscard]] Status read_obj(std::string_view text, Mesh& out);
 
+// The mesh of a file by its name's extension (.ply or .obj, in any case); an error for others.
+[[nodiscard]] Status read_mesh_file(std::string_view file_name, std::span<const uint8_t> bytes,
+                                    Mesh& out);
+// Whether read_mesh_file reads a file of this name.
+bool is_mesh_file_name(std::string_view file_name);
+
 }  // namespace v3c::decoder

@@ -32,6 +32,9 @@ std::string describe_unit(const V3cUnitHeader& header);
 // and pictures over the limits.
 Status decode_unit(const V3cUnit& unit, const PictureFn& on_picture, DecodeOptions options = {});
 
+// Whether a failure of decode_unit is the decoder's (a codec or tool it lacks), not the stream's.
+bool is_not_supported(const Status& status);
+
 // The same for an Annex-B byte stream; `what` names it in errors.
 Status decode_annex_b(std::span<const uint8_t> stream, VideoCodec codec, const std::string& what,
                       const PictureFn& on_picture, DecodeOptions options = {});

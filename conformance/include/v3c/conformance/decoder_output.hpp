@@ -1,0 +1,79 @@
+// What a decoder under test gave for one stream: how it ended, what it said, its conformance logs,
+// and its decoded meshes with their hashes (and their differences from reference meshes).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "v3c/syntax/status.hpp"
+
+namespace v3c::conformance {
+
+struct DecodedLog {
+  uint32_t atlas_id = 0;
+  std::string kind;  // "rec_mframe_log", ...
+  std::string text;
+};
+
+// A decoded mesh against the reference mesh of its frame.
+struct MeshDifference {
+  bool same_triangles = false;           // the same triangles, vertex by vertex
+  bool same_texcoord_triangles = false;  // and the same texture-coordinate triangles
+  uint64_t vertices = 0, reference_vertices = 0;
+  uint64_t texcoords = 0, reference_texcoords = 0;
+  // The largest difference of one coordinate, over vertices paired by index; none when the
+  // counts differ.
+  std::optional<double> max_position_error, max_texcoord_error;
+};
+
+struct DecodedMesh {
+  uint32_t atlas_id = 0;
+  uint64_t frame = 0;
+  std::string file;  // its name in the output directory; empty: a reference frame it did not give
+  std::map<int, std::string> rounded;  // digits -> rounded hash (docs/hashes.md)
+  std::optional<MeshDifference> difference;
+  std::string error;  // the file cannot be read as a mesh, or is missing
+};
+
+struct DecoderOutput {
+  std::optional<int> exit_code;  // none when it did not exit
+  std::optional<int> signal;     // the signal that ended it
+  bool timed_out = false;
+  double seconds = 0;
+  std::string messages;       // what it wrote on standard error (the first 64 KiB)
+  std::string stream_sha256;  // of the stream file it was given, where the suite has one
+  std::vector<DecodedLog> logs;
+  std::vector<DecodedMesh> meshes;
+  // Components the decoder knows it cannot decode (an HEVC tool the linked libavcodec lacks):
+  // a value it does not give of them is not supported, not wrong.
+  std::vector<std::string> not_supported;
+};
+
+// What is wanted of the decoded meshes: rounded hashes with these digits, and the comparison
+// with the reference meshes in this directory (files named with their frame numbers).
+struct MeshRequest {
+  std::vector<int> digits;
+  std::optional<std::filesystem::path> reference_meshes;
+  std::string reference_prefix;  // the reference files of this stream start with it ("s1_")
+  bool wanted() const { return !digits.empty() || reference_meshes; }
+};
+
+// The conformance logs (<...>_conformance_dec_<kind>.txt) and mesh files (.obj, .ply) a decoder
+// wrote into `dir` or below it, hashed and compared as `request` asks.
+void collect_outputs(const std::filesystem::path& dir, const MeshRequest& request,
+                     DecoderOutput& out);
+
+// A decoded mesh's frame and atlas, from its file name: the last number in it (s1_0003_dec.obj
+// is frame 3), "_atlas<j>" for atlas j.
+std::optional<uint64_t> frame_of_file_name(std::string_view file_name);
+uint32_t atlas_of_file_name(std::string_view file_name);
+
+std::string output_json(const DecoderOutput& output);
+Status read_output_json(std::string_view json, DecoderOutput& out);
+
+}  // namespace v3c::conformance

@@ -1,0 +1,232 @@
+#include "v3c/conformance/decoder_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "v3c/conformance/log_files.hpp"
+#include "v3c/decoder/mesh/mesh_hash.hpp"
+#include "v3c/decoder/mesh/mesh_reading.hpp"
+
+namespace v3c::conformance {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+std::string read_all(const fs::path& path, bool& ok) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  ok = static_cast<bool>(in);
+  return s.str();
+}
+
+Status read_mesh(const fs::path& path, decoder::Mesh& mesh) {
+  bool ok = false;
+  const std::string bytes = read_all(path, ok);
+  if (!ok) return Status(Error{"cannot read " + path.string(), path.string(), 0});
+  return decoder::read_mesh_file(path.filename().string(),
+                                 {reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()},
+                                 mesh);
+}
+
+template <size_t N>
+std::optional<double> largest_error(const std::vector<std::array<double, N>>& a,
+                                    const std::vector<std::array<double, N>>& b) {
+  if (a.size() != b.size()) return std::nullopt;
+  double e = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t k = 0; k < N; ++k) e = std::max(e, std::fabs(a[i][k] - b[i][k]));
+  return e;
+}
+
+MeshDifference difference(const decoder::Mesh& m, const decoder::Mesh& r) {
+  MeshDifference d;
+  d.same_triangles = m.triangles == r.triangles;
+  d.same_texcoord_triangles = m.texcoord_triangles == r.texcoord_triangles;
+  d.vertices = m.positions.size();
+  d.reference_vertices = r.positions.size();
+  d.texcoords = m.texcoords.size();
+  d.reference_texcoords = r.texcoords.size();
+  d.max_position_error = largest_error(m.positions, r.positions);
+  d.max_texcoord_error = largest_error(m.texcoords, r.texcoords);
+  return d;
+}
+
+using MeshFiles = std::map<std::pair<uint32_t, uint64_t>, fs::path>;  // (atlas, frame) -> file
+
+MeshFiles mesh_files(const fs::path& dir, const std::string& prefix = "") {
+  MeshFiles files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!it->is_regular_file(ec) || !decoder::is_mesh_file_name(name) || !name.starts_with(prefix))
+      continue;
+    // The reference decoder's base-mesh files are not the decoded meshes.
+    if (name.find("basemesh") != std::string::npos) continue;
+    if (const auto frame = frame_of_file_name(name))
+      files.emplace(std::pair{atlas_of_file_name(name), *frame}, it->path());
+  }
+  return files;
+}
+
+}  // namespace
+
+std::optional<uint64_t> frame_of_file_name(std::string_view name) {
+  const size_t dot = name.rfind('.');
+  const std::string_view stem = name.substr(0, dot);
+  size_t end = stem.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1]))) --end;
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+  if (begin == end || end - begin > 9) return std::nullopt;
+  // "_atlas1" alone is not a frame number.
+  if (begin >= 6 && stem.substr(begin - 6, 6) == "_atlas") return std::nullopt;
+  return std::stoull(std::string(stem.substr(begin, end - begin)));
+}
+
+uint32_t atlas_of_file_name(std::string_view name) {
+  const size_t at = name.find("_atlas");
+  if (at == std::string_view::npos) return 0;
+  uint32_t id = 0;
+  for (size_t i = at + 6; i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])); ++i)
+    id = id * 10 + static_cast<uint32_t>(name[i] - '0');
+  return id;
+}
+
+void collect_outputs(const fs::path& dir, const MeshRequest& request, DecoderOutput& out) {
+  std::error_code ec;
+  std::vector<fs::path> logs;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec))
+    if (it->is_regular_file(ec) && parse_log_file_name(it->path().filename().string()))
+      logs.push_back(it->path());
+  std::sort(logs.begin(), logs.end());
+  for (const fs::path& p : logs) {
+    const auto name = parse_log_file_name(p.filename().string());
+    bool ok = false;
+    std::string text = read_all(p, ok);
+    out.logs.push_back({name->atlas_id, name->kind, std::move(text)});
+  }
+  if (!request.wanted()) return;
+  const MeshFiles decoded = mesh_files(dir);
+  const MeshFiles reference = request.reference_meshes
+                                  ? mesh_files(*request.reference_meshes, request.reference_prefix)
+                                  : MeshFiles{};
+  for (const auto& [where, path] : decoded) {
+    DecodedMesh m;
+    m.atlas_id = where.first;
+    m.frame = where.second;
+    m.file = fs::relative(path, dir, ec).string();
+    decoder::Mesh mesh;
+    if (const Status st = read_mesh(path, mesh); !st.ok()) {
+      m.error = st.error().message;
+      out.meshes.push_back(std::move(m));
+      continue;
+    }
+    for (int digits : request.digits) m.rounded[digits] = decoder::rounded_md5(mesh, digits);
+    if (const auto r = reference.find(where); r != reference.end()) {
+      decoder::Mesh expected;
+      if (const Status st = read_mesh(r->second, expected); st.ok())
+        m.difference = difference(mesh, expected);
+      else
+        m.error = "reference mesh " + r->second.filename().string() + ": " + st.error().message;
+    }
+    out.meshes.push_back(std::move(m));
+  }
+  for (const auto& [where, path] : reference)
+    if (!decoded.count(where)) {
+      DecodedMesh m;
+      m.atlas_id = where.first;
+      m.frame = where.second;
+      m.error =
+          "no decoded mesh of this frame (the reference has " + path.filename().string() + ")";
+      out.meshes.push_back(std::move(m));
+    }
+}
+
+std::string output_json(const DecoderOutput& o) {
+  Json j;
+  if (o.exit_code) j["exit_code"] = *o.exit_code;
+  if (o.signal) j["signal"] = *o.signal;
+  j["timed_out"] = o.timed_out;
+  j["seconds"] = o.seconds;
+  j["messages"] = o.messages;
+  j["stream_sha256"] = o.stream_sha256;
+  j["logs"] = Json::array();
+  for (const DecodedLog& l : o.logs)
+    j["logs"].push_back({{"atlas_id", l.atlas_id}, {"kind", l.kind}, {"text", l.text}});
+  j["meshes"] = Json::array();
+  for (const DecodedMesh& m : o.meshes) {
+    Json e{{"atlas_id", m.atlas_id}, {"frame", m.frame}, {"file", m.file}, {"error", m.error}};
+    for (const auto& [digits, hash] : m.rounded) e["rounded"][std::to_string(digits)] = hash;
+    if (const auto& d = m.difference) {
+      Json x{{"same_triangles", d->same_triangles},
+             {"same_texcoord_triangles", d->same_texcoord_triangles},
+             {"vertices", d->vertices},
+             {"reference_vertices", d->reference_vertices},
+             {"texcoords", d->texcoords},
+             {"reference_texcoords", d->reference_texcoords}};
+      if (d->max_position_error) x["max_position_error"] = *d->max_position_error;
+      if (d->max_texcoord_error) x["max_texcoord_error"] = *d->max_texcoord_error;
+      e["difference"] = std::move(x);
+    }
+    j["meshes"].push_back(std::move(e));
+  }
+  j["not_supported"] = o.not_supported;
+  return j.dump();
+}
+
+Status read_output_json(std::string_view text, DecoderOutput& o) {
+  const Json j = Json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    return Status(Error{"the decoder's result is not readable", "", 0});
+  try {
+    if (j.contains("exit_code")) o.exit_code = j["exit_code"].get<int>();
+    if (j.contains("signal")) o.signal = j["signal"].get<int>();
+    o.timed_out = j.value("timed_out", false);
+    o.seconds = j.value("seconds", 0.0);
+    o.messages = j.value("messages", "");
+    o.stream_sha256 = j.value("stream_sha256", "");
+    for (const Json& l : j.at("logs"))
+      o.logs.push_back({l.at("atlas_id").get<uint32_t>(), l.at("kind").get<std::string>(),
+                        l.at("text").get<std::string>()});
+    for (const Json& e : j.at("meshes")) {
+      DecodedMesh m;
+      m.atlas_id = e.at("atlas_id").get<uint32_t>();
+      m.file = e.at("file").get<std::string>();
+      m.error = e.at("error").get<std::string>();
+      m.frame = e.at("frame").get<uint64_t>();
+      if (e.contains("rounded"))
+        for (const auto& [digits, hash] : e["rounded"].items())
+          m.rounded[std::stoi(digits)] = hash.get<std::string>();
+      if (e.contains("difference")) {
+        const Json& x = e["difference"];
+        MeshDifference d;
+        d.same_triangles = x.at("same_triangles").get<bool>();
+        d.same_texcoord_triangles = x.at("same_texcoord_triangles").get<bool>();
+        d.vertices = x.at("vertices").get<uint64_t>();
+        d.reference_vertices = x.at("reference_vertices").get<uint64_t>();
+        d.texcoords = x.at("texcoords").get<uint64_t>();
+        d.reference_texcoords = x.at("reference_texcoords").get<uint64_t>();
+        if (x.contains("max_position_error"))
+          d.max_position_error = x["max_position_error"].get<double>();
+        if (x.contains("max_texcoord_error"))
+          d.max_texcoord_error = x["max_texcoord_error"].get<double>();
+        m.difference = d;
+      }
+      o.meshes.push_back(std::move(m));
+    }
+    o.not_supported = j.at("not_supported").get<std::vector<std::string>>();
+  } catch (const nlohmann::json::exception& e) {
+    return Status(Error{std::string("the decoder's result is not readable: ") + e.what(), "", 0});
+  }
+  return {};
+}
+
+}  // namespace v3c::conformance

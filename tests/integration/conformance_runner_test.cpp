@@ -1,0 +1,313 @@
+// v3c conform on suites: the shipped V-DMC suite against the reference decoder's logs, manifests
+// made by --make-suite, an external decoder given as a command template (a stand-in that writes
+// the reference decoder's own OBJ files), and the verdicts a decoder can earn (fail, timeout,
+// error, expected error, skipped, expected failure), in the text, JSON and JUnit reports.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+
+#include "support/archive.hpp"
+#include "support/cli.hpp"
+#include "support/streams.hpp"
+
+namespace v3c {
+namespace {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+class Conform : public test::CliTest {
+ protected:
+  static fs::path vdmc(const std::string& name) {
+    return test::streams_dir() / "vdmc" / name / (name + ".vdmc");
+  }
+  std::string streams() const { return " --streams-dir " + test::streams_dir().string(); }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path write_json(const std::string& name, const Json& j) const {
+    return write(name, j.dump(1));
+  }
+  static const Json& stream_of(const Json& report, const std::string& name) {
+    for (const Json& s : report["streams"])
+      if (s["name"] == name) return s;
+    throw std::runtime_error("no stream " + name + " in the report");
+  }
+  // A manifest of the streams with their reference logs' values copied in.
+  Json make_suite(const std::string& streams_args, const std::string& extra = "") const {
+    const fs::path out = dir_ / "made.json";
+    const test::RunResult r =
+        run("conform --make-suite " + streams_args + streams() + " -o " + out.string() + extra);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return Json::parse(test::slurp(out));
+  }
+};
+
+// Every check of the shipped suite is a value of a reference decoder's log; v3c's decoder gives
+// them all but s4's texture pictures, which the linked libavcodec cannot decode.
+TEST_F(Conform, ShippedVdmcSuitePassesWithS4NotSupported) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path suite = fs::path(V3C_SOURCE_DIR) / "streams" / "suites" / "vdmc-tm14.json";
+  const fs::path junit = dir_ / "junit.xml";
+  const test::RunResult r = run("conform " + suite.string() + streams() +
+                                " --format json -j 2 --junit " + junit.string());
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const Json report = Json::parse(r.out);
+  ASSERT_EQ(report["streams"].size(), 20u);
+  EXPECT_EQ(report["summary"]["pass"], 19);
+  EXPECT_EQ(report["summary"]["not-supported"], 1);
+  for (const Json& s : report["streams"]) {
+    const std::string name = s["name"];
+    // As many checks as the reference logs have values: each log line's Key = value pairs.
+    size_t values = 0;
+    for (const auto& e : fs::directory_iterator(vdmc(name).parent_path())) {
+      const std::string file = e.path().filename().string();
+      if (file.find("_conformance_dec_") == std::string::npos) continue;
+      std::ifstream in(e.path());
+      for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '*') continue;
+        static const std::regex pair("([A-Za-z][A-Za-z0-9 ]*)=");
+        const auto n = std::distance(std::sregex_iterator(line.begin(), line.end(), pair),
+                                     std::sregex_iterator());
+        // Frame and id keys name where a value is, they are not values; a line of text is one.
+        static const std::regex where(
+            "(IdxOutOrderCntVal|AtlasFrameIndex|SubmeshID|SubdisplacementID|TileID|MapIdx|"
+            "AttrIdx|AttrPartIdx) *=");
+        const auto ids = std::distance(std::sregex_iterator(line.begin(), line.end(), where),
+                                       std::sregex_iterator());
+        static const std::set<std::string> sections = {"Geometry", "Attribute", "PackedVideo"};
+        if (n > 0)
+          values += static_cast<size_t>(n - ids);
+        else if (line.find_first_not_of(' ') != std::string::npos && !sections.count(line))
+          values += 1;  // a line of text (dscr_bitstr)
+      }
+    }
+    size_t log_checks = 0;
+    for (const Json& c : s["checks"])
+      log_checks += c["kind"].get<std::string>().ends_with("_log") || c["kind"] == "hls_md5" ||
+                    c["kind"] == "bitstream_md5" || c["kind"] == "dscr_bitstr";
+    EXPECT_EQ(log_checks, values) << name;
+    if (name == "s4_ai_lossless") {
+      EXPECT_EQ(s["verdict"], "not-supported");
+      for (const Json& c : s["checks"])
+        EXPECT_TRUE(c["verdict"] == "pass" ||
+                    (c["verdict"] == "not-supported" &&
+                     (c["kind"] == "picture_log" || c["kind"] == "exit_code")))
+            << c.dump();
+    } else {
+      EXPECT_EQ(s["verdict"], "pass") << name << ": " << s["reason"];
+      EXPECT_EQ(s["counts"]["fail"], 0);
+    }
+  }
+  const std::string xml = test::slurp(junit);
+  EXPECT_NE(xml.find("tests=\"20\" failures=\"0\" errors=\"0\" skipped=\"1\""), std::string::npos)
+      << xml;
+}
+
+// A hash changed in a copy of a manifest, and in a copy of a reference log: that stream fails,
+// named by frame, component and key, in every report; the other stream still passes.
+TEST_F(Conform, ChangedExpectedValueFailsThatFrame) {
+  V3C_REQUIRE_STREAMS();
+  Json suite = make_suite(vdmc("s1_ai_gvd").string() + " " + vdmc("s3_ld_inter_gvd").string());
+  ASSERT_EQ(suite["streams"].size(), 2u);
+  std::string original;
+  for (Json& c : suite["streams"][0]["checks"])
+    if (c["kind"] == "rec_mframe_log" && c["frame"] == 2 && c["key"] == "MD5checksum") {
+      original = c["value"];
+      c["value"] = "0123456789abcdef0123456789abcdef";
+    }
+  ASSERT_EQ(original.size(), 32u);
+  const fs::path changed = write_json("changed.json", suite);
+  const fs::path junit = dir_ / "j.xml", markdown = dir_ / "r.md";
+  const test::RunResult text = run("conform " + changed.string() + streams() + " --junit " +
+                                   junit.string() + " --markdown " + markdown.string());
+  EXPECT_EQ(text.code, 4) << text.err;
+  const std::string reason =
+      "frame 2, rec_mframe_log rec_mframe MD5checksum: expected "
+      "0123456789abcdef0123456789abcdef, got " +
+      original;
+  EXPECT_NE(text.out.find("fail             s1_ai_gvd"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(reason), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("pass             s3_ld_inter_gvd"), std::string::npos) << text.out;
+  EXPECT_NE(test::slurp(junit).find("<failure message=\"" + reason), std::string::npos);
+  EXPECT_NE(test::slurp(markdown).find("| 2 | rec_mframe_log | rec_mframe | MD5checksum |"),
+            std::string::npos);
+
+  const test::RunResult json = run("conform " + changed.string() + streams() + " --format json");
+  EXPECT_EQ(json.code, 4);
+  const Json report = Json::parse(json.out);
+  const Json& s1 = stream_of(report, "s1_ai_gvd");
+  EXPECT_EQ(s1["verdict"], "fail");
+  EXPECT_EQ(s1["counts"]["fail"], 1);
+  for (const Json& c : s1["checks"])
+    if (c["verdict"] == "fail") {
+      EXPECT_EQ(c["frame"], 2);
+      EXPECT_EQ(c["component"], "rec_mframe");
+      EXPECT_EQ(c["actual"], original);
+    }
+
+  // The same through a copy of the reference logs, one submesh hash of frame 1 changed.
+  const fs::path logs = dir_ / "logs";
+  fs::create_directories(logs);
+  for (const auto& e : fs::directory_iterator(vdmc("s1_ai_gvd").parent_path()))
+    if (e.path().filename().string().find("_conformance_dec_") != std::string::npos)
+      fs::copy_file(e.path(), logs / e.path().filename());
+  const fs::path basemesh = logs / "s1_ai_gvd_GOF_0_conformance_dec_basemesh_log.txt";
+  std::string text_log = test::slurp(basemesh);
+  const size_t frame1 = text_log.find("IdxOutOrderCntVal = 1");
+  const size_t md5 = text_log.find("MD5checkSumSubmesh = ", frame1) + 21;
+  text_log.replace(md5, 4, "ffff");
+  std::ofstream(basemesh) << text_log;
+  const Json by_reference = {{"suite", "copy"},
+                             {"streams", Json::array({{{"name", "s1"},
+                                                       {"path", vdmc("s1_ai_gvd").string()},
+                                                       {"reference_logs", logs.string()}}})}};
+  const test::RunResult r = run("conform " + write_json("copy.json", by_reference).string());
+  EXPECT_EQ(r.code, 4);
+  EXPECT_NE(r.out.find("frame 1, basemesh_log basemesh.submesh0 MD5checkSumSubmesh: expected ffff"),
+            std::string::npos)
+      << r.out;
+}
+
+// An external decoder: a script that "decodes" by copying the reference decoder's OBJ files,
+// judged on the rounded hashes and, within the tolerance, the reference meshes; a vertex moved
+// in one frame fails that frame.
+TEST_F(Conform, ExternalDecoderJudgedByItsMeshFiles) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path reference = dir_ / "reference";
+  ASSERT_TRUE(test::extract_archive(
+      vdmc("s1_ai_gvd").parent_path() / "s1_ai_gvd_decoded_obj.tar.xz", reference));
+  const Json suite =
+      make_suite(vdmc("s1_ai_gvd").string(),
+                 " --by-reference --reference-meshes " + reference.string() + " --tolerance 0.01");
+  const fs::path manifest = write_json("meshes.json", suite);
+  const fs::path script =
+      write("decoder.sh",
+            "#!/bin/sh\n"
+            "# usage: decoder.sh REFERENCE STEM OUTDIR [move]\n"
+            "cp \"$1/$2\"_*_dec.obj \"$3\"/ || exit 1\n"
+            "[ -z \"$4\" ] || sed -i '0,/^v /s/^v /v 1/' \"$3/$2_0001_dec.obj\"\n");
+  const std::string decoder =
+      " --decoder 'sh " + script.string() + " " + reference.string() + " {stem} {outdir}";
+  const test::RunResult good = run("conform " + manifest.string() + streams() + decoder + "'");
+  EXPECT_EQ(good.code, 0) << good.out << good.err;
+  EXPECT_NE(good.out.find("pass             s1_ai_gvd (25 checks passed, 173 untested"),
+            std::string::npos)
+      << good.out;
+
+  const test::RunResult moved =
+      run("conform " + manifest.string() + streams() + decoder + " move' --format json");
+  EXPECT_EQ(moved.code, 4) << moved.err;
+  const Json report = Json::parse(moved.out);
+  const Json& s = stream_of(report, "s1_ai_gvd");
+  EXPECT_EQ(s["verdict"], "fail");
+  EXPECT_TRUE(s["reason"].get<std::string>().starts_with("frame 1, mesh mesh rounded6: expected"))
+      << s["reason"];
+  bool position_error = false;
+  for (const Json& c : s["checks"]) {
+    if (c["verdict"] != "fail") continue;
+    EXPECT_EQ(c["frame"], 1) << c.dump();
+    if (c["key"] == "max_position_error") {
+      position_error = true;
+      EXPECT_GT(std::stod(c["actual"].get<std::string>()), 0.01);
+    }
+  }
+  EXPECT_TRUE(position_error) << moved.out;
+
+  // v3c's decoder on the same manifest: exact PLY meshes, within 0.01 of the 6-digit OBJ files.
+  const test::RunResult ours = run("conform " + manifest.string() + streams());
+  EXPECT_EQ(ours.code, 0) << ours.out << ours.err;
+}
+
+// The verdicts that are not about values: a decoder that hangs, one that crashes, a negative
+// stream, skipped streams, expected failures, a stream file missing or not the one the suite
+// names.
+TEST_F(Conform, TimeoutCrashNegativeSkipAndExpectedFailure) {
+  V3C_REQUIRE_STREAMS();
+  const std::string s1 = vdmc("s1_ai_gvd").string();
+  std::vector<uint8_t> cut = test::read_file(s1);
+  cut.resize(cut.size() / 2);
+  const fs::path damaged = write_copy("cut.vdmc", cut);
+  const Json suite = {
+      {"suite", "verdicts"},
+      {"streams",
+       {{{"name", "hangs"},
+         {"path", s1},
+         {"decoder", "sleep 30"},
+         {"reference_logs", vdmc("s1_ai_gvd").parent_path().string()}},
+        {{"name", "crashes"},
+         {"path", s1},
+         {"decoder", "kill -SEGV $$"},
+         {"reference_logs", vdmc("s1_ai_gvd").parent_path().string()}},
+        {{"name", "negative"},
+         {"path", damaged.string()},
+         {"expect", {{"result", "error"}, {"exit_code", 3}}}},
+        {{"name", "valid-but-expected-to-fail"},
+         {"path", s1},
+         {"expect", {{"result", "error"}}},
+         {"expected_failure", "a test of expected failures"}},
+        {{"name", "skipped"}, {"path", "nowhere.vdmc"}, {"skip", "not in this suite yet"}},
+        {{"name", "missing"}, {"path", "nowhere.vdmc"}},
+        {{"name", "other-file"},
+         {"path", s1},
+         {"sha256", std::string(64, '0')},
+         {"reference_logs", vdmc("s1_ai_gvd").parent_path().string()}}}}};
+  const test::RunResult r =
+      run("conform " + write_json("verdicts.json", suite).string() + " --timeout 2 --format json");
+  EXPECT_EQ(r.code, 4) << r.err;
+  const Json report = Json::parse(r.out);
+  EXPECT_EQ(stream_of(report, "hangs")["verdict"], "timeout");
+  EXPECT_EQ(stream_of(report, "crashes")["verdict"], "error");
+  EXPECT_NE(stream_of(report, "crashes")["reason"].get<std::string>().find("signal 11"),
+            std::string::npos);
+  EXPECT_EQ(stream_of(report, "negative")["verdict"], "pass");
+  EXPECT_EQ(stream_of(report, "valid-but-expected-to-fail")["verdict"], "expected-failure");
+  EXPECT_EQ(stream_of(report, "skipped")["verdict"], "skipped");
+  EXPECT_EQ(stream_of(report, "missing")["verdict"], "error");
+  const Json& other = stream_of(report, "other-file");
+  EXPECT_EQ(other["verdict"], "fail");
+  EXPECT_TRUE(other["reason"].get<std::string>().starts_with("stream file sha256: expected 000"))
+      << other["reason"];
+
+  // Without the two decoders that misbehave and the wrong file, the suite passes (exit 0).
+  Json rest = suite;
+  rest["streams"].erase(6);
+  rest["streams"].erase(5);
+  rest["streams"].erase(1);
+  rest["streams"].erase(0);
+  const test::RunResult ok = run("conform " + write_json("rest.json", rest).string());
+  EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find("3 streams: 1 pass, 1 skipped, 1 expected-failure"), std::string::npos)
+      << ok.out;
+}
+
+// A manifest that is not valid is refused, naming the member.
+TEST_F(Conform, InvalidManifestNamesTheMember) {
+  const test::RunResult unknown =
+      run("conform " +
+          write("bad.json", R"({"suite": "x", "streams": [{"name": "a", "path": "a", "nmae": 1}]})")
+              .string());
+  EXPECT_EQ(unknown.code, 3);
+  EXPECT_NE(unknown.err.find("$.streams[0].nmae: not a member"), std::string::npos) << unknown.err;
+  const test::RunResult sha =
+      run("conform " +
+          write("sha.json",
+                R"({"suite": "x", "streams": [{"name": "a", "path": "a", "sha256": "12"}]})")
+              .string());
+  EXPECT_EQ(sha.code, 3);
+  EXPECT_NE(sha.err.find("$.streams[0].sha256"), std::string::npos) << sha.err;
+  const test::RunResult twice =
+      run("conform " + write("twice.json", R"({"suite": "x", "streams": [{"name": "a", "path": "a"},
+                                          {"name": "a", "path": "b"}]})")
+                           .string());
+  EXPECT_EQ(twice.code, 3);
+  EXPECT_NE(twice.err.find("$.streams[1].name"), std::string::npos) << twice.err;
+}
+
+}  // namespace
+}  // namespace v3c
