@@ -127,4 +127,15 @@ target_link_libraries(reconstruction_test PRIVATE v3c::decoder)
 # v3c conform on suites: the shipped V-DMC suite, manifests made by --make-suite, an external
 # decoder, every verdict.
 v3c_add_test(conformance_runner_test streams conformance_runner_test.cpp)
-add_dependencies(conformance_runner_test v3c_cli)
+add_dependencies(conformance_runner_test v3c_cli v3c_make_negative_suite)
+target_compile_definitions(conformance_runner_test PRIVATE
+  V3C_MALFORMED_CASES="${PROJECT_SOURCE_DIR}/tests/malformed/cases.json"
+  V3C_MAKE_NEGATIVE_SUITE="$<TARGET_FILE:v3c_make_negative_suite>")
+
+# The negative suite's streams and manifest, made from the malformed corpus
+# (scripts/make-negative-suite.sh).
+add_executable(v3c_make_negative_suite ${PROJECT_SOURCE_DIR}/tests/malformed/make_negative_suite.cpp
+  ${PROJECT_SOURCE_DIR}/tests/malformed/layout.cpp ${PROJECT_SOURCE_DIR}/tests/malformed/corrupt.cpp)
+target_include_directories(v3c_make_negative_suite PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(v3c_make_negative_suite PRIVATE v3c::parser fmt::fmt
+  nlohmann_json::nlohmann_json v3c::warnings)

@@ -4,6 +4,9 @@
 // error, expected error, skipped, expected failure), in the text, JSON and JUnit reports.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -284,6 +287,40 @@ TEST_F(Conform, TimeoutCrashNegativeSkipAndExpectedFailure) {
   EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
   EXPECT_NE(ok.out.find("3 streams: 1 pass, 1 skipped, 1 expected-failure"), std::string::npos)
       << ok.out;
+}
+
+// The negative suite (scripts/make-negative-suite.sh): every stream the malformed corpus declares
+// invalid is refused by v3c's decoder, with its exit code for invalid streams; a "decoder" that
+// accepts everything fails every one.
+TEST_F(Conform, NegativeSuiteRefusedByOurDecoderOnly) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path out = dir_ / "negative";
+  const std::string make = std::string(V3C_MAKE_NEGATIVE_SUITE) + " " + V3C_MALFORMED_CASES + " " +
+                           test::streams_dir().string() + " " + out.string() + " >/dev/null";
+  ASSERT_EQ(std::system(make.c_str()), 0);
+  const fs::path suite = out / "negative.json";
+  size_t expected = 0;
+  {
+    std::ifstream in(V3C_MALFORMED_CASES);
+    const Json corpus = Json::parse(in, nullptr, true, true);
+    for (const Json& c : corpus["cases"])
+      expected +=
+          c["expect"]["exit"] == 3 && !c["stream"].get<std::string>().starts_with("example/");
+  }
+  ASSERT_GE(expected, 20u);
+  const test::RunResult ours = run("conform " + suite.string() + " --format json");
+  EXPECT_EQ(ours.code, 0) << ours.err;
+  const Json report = Json::parse(ours.out);
+  ASSERT_EQ(report["streams"].size(), expected);
+  for (const Json& s : report["streams"]) {
+    EXPECT_EQ(s["verdict"], "pass") << s["name"] << ": " << s["reason"];
+    EXPECT_EQ(s["exit_code"], 3) << s["name"];
+  }
+  const test::RunResult lenient = run("conform " + suite.string() + " --decoder true");
+  EXPECT_EQ(lenient.code, 4);
+  EXPECT_NE(lenient.out.find(fmt::format("{} streams: {} fail", expected, expected)),
+            std::string::npos)
+      << lenient.out;
 }
 
 // A manifest that is not valid is refused, naming the member.
