@@ -9,6 +9,7 @@ add_library(v3c_syntax
   src/hevc_names.cpp
   src/hevc_parameter_sets.cpp
   src/hevc_tools.cpp
+  src/html_text.cpp
   src/json_sink.cpp
   src/mesh_codec_names.cpp
   src/names.cpp

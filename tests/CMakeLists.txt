@@ -4,7 +4,8 @@ include(GoogleTest)
 # Test support: where the external streams are (one configurable directory, V3C_STREAMS_DIR,
 # overridable at run time by the environment variable of the same name).
 add_library(v3c_test_support STATIC support/streams.cpp support/cli.cpp support/picture_log.cpp
-  support/round_trip.cpp support/archive.cpp support/ply.cpp support/stage_dumps.cpp)
+  support/round_trip.cpp support/archive.cpp support/ply.cpp support/stage_dumps.cpp
+  support/html_page.cpp)
 target_include_directories(v3c_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(v3c_test_support PUBLIC
   V3C_STREAMS_DIR_DEFAULT="${V3C_STREAMS_DIR}"
