@@ -59,6 +59,7 @@ Suite runs:
   --only NAME                run only this stream (repeatable)
   --junit FILE               also write a JUnit XML report
   --markdown FILE            also write a Markdown report
+  --html FILE                also write an HTML report (one page, no request)
 Making suites:
   --make-suite               write a manifest instead of running one
   --name NAME                the suite's name (default: the manifest's file name)
@@ -97,7 +98,7 @@ int conform_command(const std::vector<std::string>& argv) {
        .help = kHelp,
        .with_value = with_limit_options(
            {"--reference-logs", "--format", "--output", "--streams-dir", "--decoder", "--jobs",
-            "--timeout", "--only", "--junit", "--markdown", "--name", "--suite-version",
+            "--timeout", "--only", "--junit", "--markdown", "--html", "--name", "--suite-version",
             "--description", "--reference-meshes", "--digits", "--tolerance"}),
        .switches = {"--make-suite", "--by-reference"},
        .inputs = 0,

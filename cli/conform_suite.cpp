@@ -145,6 +145,9 @@ int run_suite_command(const Args& args, const std::vector<std::string>& argv) {
   if (const auto junit = args.value("--junit");
       junit && !write_text(*junit, cf::junit_report(results, info)))
     return kIo;
+  if (const auto html = args.value("--html");
+      html && !write_text(*html, cf::html_report(results, info)))
+    return kIo;
   if (const auto md = args.value("--markdown");
       md && !write_text(*md, cf::markdown_report(results, info)))
     return kIo;

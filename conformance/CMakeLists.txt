@@ -17,3 +17,14 @@ target_include_directories(v3c_conformance PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(v3c_conformance PUBLIC v3c::syntax PRIVATE v3c::decoder fmt::fmt
   nlohmann_json::nlohmann_json v3c::warnings)
+# The HTML report's stylesheet and script, compiled in from their own files.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/conform_assets.hpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/conform_assets.hpp
+    "-DNAMES=kConformCss\;kConformJs" "-DFILES=${CMAKE_CURRENT_SOURCE_DIR}/src/report/conform.css\;${CMAKE_CURRENT_SOURCE_DIR}/src/report/conform.js"
+    -P ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/conform.css
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/report/conform.js ${PROJECT_SOURCE_DIR}/cmake/Embed.cmake
+  COMMENT "Embedding the conformance report's CSS and JavaScript")
+target_sources(v3c_conformance PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/conform_assets.hpp)
+target_include_directories(v3c_conformance PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,5 +1,8 @@
 #include "v3c/conformance/reports.hpp"
 
+#include "conform_assets.hpp"
+#include "v3c/syntax/sinks/html_text.hpp"
+
 #include <fmt/format.h>
 
 #include <map>
@@ -84,7 +87,9 @@ std::string text_report(const std::vector<StreamResult>& results, const RunInfo&
   return out;
 }
 
-std::string json_report(const std::vector<StreamResult>& results, const RunInfo& info) {
+namespace {
+
+Json report_document(const std::vector<StreamResult>& results, const RunInfo& info) {
   Json j;
   j["suite"] = info.suite;
   if (!info.suite_version.empty()) j["suite_version"] = info.suite_version;
@@ -126,7 +131,63 @@ std::string json_report(const std::vector<StreamResult>& results, const RunInfo&
     }
     j["streams"].push_back(std::move(s));
   }
-  return j.dump(2) + "\n";
+  return j;
+}
+
+constexpr const char* kCsp =
+    "default-src 'none'; style-src 'unsafe-inline'; script-src 'unsafe-inline'; img-src data:";
+
+}  // namespace
+
+std::string json_report(const std::vector<StreamResult>& results, const RunInfo& info) {
+  return report_document(results, info).dump(2) + "\n";
+}
+
+std::string html_report(const std::vector<StreamResult>& results, const RunInfo& info) {
+  using html::html_escape;
+  std::string out =
+      "<!DOCTYPE html>\n<html lang=\"en\" data-report=\"loading\">\n<head>\n<meta "
+      "charset=\"utf-8\">\n<meta http-equiv=\"Content-Security-Policy\" content=\"";
+  out += kCsp;
+  out += "\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  out += "<meta name=\"generator\" content=\"v3c conform\">\n<title>v3c conform: " +
+         html_escape(info.suite) + "</title>\n<style>";
+  out += kConformCss;
+  out += "</style>\n</head>\n<body>\n<header>\n<h1>Conformance: " + html_escape(info.suite) +
+         "</h1>\n";
+  out += "<p class=\"meta\">" + html_escape(info.tool_version) + " on " +
+         html_escape(info.machine) + ", " + fmt::format("{:.1f}", info.seconds) + " s: <code>" +
+         html_escape(info.command_line) + "</code></p>\n<ul class=\"summary\" id=\"summary\">";
+  std::map<StreamVerdict, size_t> n;
+  for (const StreamResult& r : results) ++n[r.verdict];
+  for (StreamVerdict v : kAll)
+    if (n[v])
+      out += fmt::format("<li><span class=\"badge v-{0}\">{0}</span> {1}</li>", word(v), n[v]);
+  out += "</ul>\n</header>\n<main>\n<p id=\"report-error\" hidden></p>\n";
+  out +=
+      "<noscript><p>The tables and grids of this report are drawn by its inline script: enable "
+      "JavaScript to see them.</p></noscript>\n";
+  out +=
+      "<table id=\"overview\"><thead><tr><th>stream</th><th>verdict</th><th>passed</th>"
+      "<th>failed</th><th>not supported</th><th>untested</th><th>seconds</th><th>reason</th>"
+      "</tr></thead><tbody></tbody></table>\n";
+  out +=
+      "<ul class=\"legend\"><li><span class=\"cell-key v-pass\"></span>pass</li><li><span "
+      "class=\"cell-key v-fail\"></span>fail</li><li><span class=\"cell-key "
+      "v-not-supported\"></span>not supported</li><li><span class=\"cell-key "
+      "v-untested\"></span>untested</li></ul>\n<p class=\"note\">Each grid is a stream: a row a "
+      "log kind and component, a column a frame (\"stream\": values of no frame); a cell has the "
+      "colour of its worst check. Click a cell for its checks.</p>\n";
+  out += "<div id=\"streams\"></div>\n</main>\n<div id=\"details\" hidden></div>\n";
+  out +=
+      "<footer>Written by v3c conform (docs&#47;conformance.md). A single file: no request is "
+      "made, everything is in this page.</footer>\n";
+  out += "<script type=\"application/json\" id=\"v3c-conformance\">";
+  out += html::script_json(report_document(results, info));
+  out += "</script>\n<script>";
+  out += kConformJs;
+  out += "</script>\n</body>\n</html>\n";
+  return out;
 }
 
 std::string junit_report(const std::vector<StreamResult>& results, const RunInfo& info) {

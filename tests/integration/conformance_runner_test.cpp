@@ -14,6 +14,7 @@
 
 #include "support/archive.hpp"
 #include "support/cli.hpp"
+#include "support/html_page.hpp"
 #include "support/streams.hpp"
 
 namespace v3c {
@@ -175,6 +176,61 @@ TEST_F(Conform, ChangedExpectedValueFailsThatFrame) {
   EXPECT_NE(r.out.find("frame 1, basemesh_log basemesh.submesh0 MD5checkSumSubmesh: expected ffff"),
             std::string::npos)
       << r.out;
+}
+
+// The HTML report in headless Chromium: drawn, no request; the changed hash's cell is the one
+// failing cell, and a click on it lists the check.
+TEST_F(Conform, HtmlReportGridInChromium) {
+  V3C_REQUIRE_STREAMS();
+  const auto chromium = test::find_chromium();
+  if (!chromium)
+    GTEST_SKIP() << "chromium is not installed (not on the PATH, V3C_CHROMIUM not set): the "
+                    "report is not checked in a browser. scripts/install-deps.sh installs it.";
+  Json suite = make_suite(vdmc("s1_ai_gvd").string());
+  for (Json& c : suite["streams"][0]["checks"])
+    if (c["kind"] == "basemesh_log" && c["frame"] == 1 && c["key"] == "MD5checkSumSubmesh")
+      c["value"] = "changed";
+  const fs::path page = dir_ / "report.html";
+  const test::RunResult r = run("conform " + write_json("changed.json", suite).string() +
+                                streams() + " --html " + page.string());
+  ASSERT_EQ(r.code, 4) << r.err;
+  const std::string html = test::slurp(page);
+  EXPECT_EQ(html.find("//"), std::string::npos) << "a URL or line comment in the page";
+  for (const auto& v : test::url_attributes(html)) EXPECT_TRUE(test::local_reference(v)) << v;
+  // A copy that clicks the failing cell once the report is drawn.
+  std::string clicking = html;
+  clicking.insert(clicking.rfind("</body>"),
+                  "<script>document.querySelector('td.cell.v-fail').click();</script>\n");
+  const fs::path clicked = dir_ / "clicked.html";
+  test::write_text(clicked, clicking);
+  for (const fs::path& p : {page, clicked}) {
+    const test::BrowserRun b = test::load_in_chromium(*chromium, p, dir_ / p.stem());
+    ASSERT_EQ(b.exit_code, 0) << b.log;
+    EXPECT_NE(b.dom.find("<html lang=\"en\" data-report=\"drawn\">"), std::string::npos)
+        << test::element(b.dom, "<p id=\"report-error\"", "</p>");
+    std::string error;
+    for (const std::string& url : test::page_requests(b.net_log, error))
+      ADD_FAILURE() << "the page requested " << url;
+    EXPECT_TRUE(error.empty()) << error;
+    std::vector<std::pair<std::string, std::string>> failing;
+    size_t cells = 0;
+    for (const auto& td : test::tags(b.dom, "td")) {
+      if (!test::has_class(td, "cell") || test::has_class(td, "empty")) continue;
+      ++cells;
+      if (td.at("data-verdict") == "fail")
+        failing.emplace_back(td.at("data-row"), td.at("data-frame"));
+    }
+    EXPECT_GE(cells, 40u);
+    EXPECT_EQ(failing, (std::vector<std::pair<std::string, std::string>>{
+                           {"basemesh_log basemesh.submesh0", "1"}}));
+    const std::string details = test::element(b.dom, "<table id=\"details-table\"", "</table>");
+    if (p == clicked) {
+      EXPECT_NE(details.find("<td>MD5checkSumSubmesh</td><td>changed</td>"), std::string::npos)
+          << details;
+    } else {
+      EXPECT_TRUE(details.empty());
+    }
+  }
 }
 
 // An external decoder: a script that "decodes" by copying the reference decoder's OBJ files,

@@ -1,5 +1,5 @@
 // The conformance runner's reports of a suite's results: a terminal summary, JSON, JUnit XML and
-// Markdown (docs/conformance.md, "Reports").
+// Markdown and HTML (docs/conformance.md, "Reports").
 #pragma once
 
 #include <string>
@@ -28,6 +28,11 @@ std::string json_report(const std::vector<StreamResult>& results, const RunInfo&
 std::string junit_report(const std::vector<StreamResult>& results, const RunInfo& info);
 // A table of the streams, then the failures' details.
 std::string markdown_report(const std::vector<StreamResult>& results, const RunInfo& info);
+// One self-contained page (no request: a Content-Security-Policy forbids them): the streams'
+// table, then a grid a stream of its checks, a row a kind and component, a column a frame, each
+// cell coloured by its worst verdict; a click on a cell lists its checks. The JSON report's
+// document is embedded and drawn by the page's script.
+std::string html_report(const std::vector<StreamResult>& results, const RunInfo& info);
 
 // How many streams have each verdict, in word(StreamVerdict) order.
 std::string summary_line(const std::vector<StreamResult>& results);
