@@ -57,6 +57,8 @@ Suite runs:
   -j, --jobs N               streams decoded at once (default: the number of cores)
   --timeout S                seconds a stream may take (default 600)
   --only NAME                run only this stream (repeatable)
+  --fps N                    frames a second, for the per-second level limits (default 30)
+  --no-level-checks          do not check the level limits of V-DMC streams
   --junit FILE               also write a JUnit XML report
   --markdown FILE            also write a Markdown report
   --html FILE                also write an HTML report (one page, no request)
@@ -98,9 +100,9 @@ int conform_command(const std::vector<std::string>& argv) {
        .help = kHelp,
        .with_value = with_limit_options(
            {"--reference-logs", "--format", "--output", "--streams-dir", "--decoder", "--jobs",
-            "--timeout", "--only", "--junit", "--markdown", "--html", "--name", "--suite-version",
-            "--description", "--reference-meshes", "--digits", "--tolerance"}),
-       .switches = {"--make-suite", "--by-reference"},
+            "--timeout", "--only", "--fps", "--junit", "--markdown", "--html", "--name",
+            "--suite-version", "--description", "--reference-meshes", "--digits", "--tolerance"}),
+       .switches = {"--make-suite", "--by-reference", "--no-level-checks"},
        .inputs = 0,
        .required = {},
        .usage = "STREAM --reference-logs DIR, a SUITE.json, or --make-suite STREAM..."},

@@ -82,8 +82,10 @@ int run_suite_command(const Args& args, const std::vector<std::string>& argv) {
   if (!format) return kUsage;
   std::optional<uint64_t> jobs = std::max(1u, std::thread::hardware_concurrency());
   std::optional<uint64_t> timeout = 600;
+  std::optional<uint64_t> fps = 30;
   if (!number_option(args, "--jobs", 1, 256, jobs) ||
-      !number_option(args, "--timeout", 1, 86400, timeout))
+      !number_option(args, "--timeout", 1, 86400, timeout) ||
+      !number_option(args, "--fps", 1, 1000, fps))
     return kUsage;
   const std::string suite_path = args.positional()[0];
   InputFile file;
@@ -119,6 +121,8 @@ int run_suite_command(const Args& args, const std::vector<std::string>& argv) {
   options.own = own_decoder(limits);
   options.jobs = static_cast<unsigned>(*jobs);
   options.timeout_seconds = static_cast<double>(*timeout);
+  options.fps = static_cast<unsigned>(*fps);
+  options.level_checks = !args.has("--no-level-checks");
   const bool terminal = ::isatty(::fileno(stderr)) != 0;
   options.progress = [&](const cf::StreamResult& r, size_t done, size_t total) {
     if (terminal)

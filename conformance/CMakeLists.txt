@@ -4,6 +4,7 @@
 add_library(v3c_conformance
   src/decoder_output.cpp
   src/judge.cpp
+  src/level_limits.cpp
   src/log_comparison.cpp
   src/log_entries.cpp
   src/log_files.cpp

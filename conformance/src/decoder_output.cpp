@@ -158,6 +158,10 @@ std::string output_json(const DecoderOutput& o) {
   j["seconds"] = o.seconds;
   j["messages"] = o.messages;
   j["stream_sha256"] = o.stream_sha256;
+  if (o.level)
+    j["level"] = {{"level_idc", o.level->level_idc},
+                  {"attribute_level_idc", o.level->attribute_level_idc},
+                  {"vdmc", o.level->vdmc}};
   j["logs"] = Json::array();
   for (const DecodedLog& l : o.logs)
     j["logs"].push_back({{"atlas_id", l.atlas_id}, {"kind", l.kind}, {"text", l.text}});
@@ -193,6 +197,10 @@ Status read_output_json(std::string_view text, DecoderOutput& o) {
     o.seconds = j.value("seconds", 0.0);
     o.messages = j.value("messages", "");
     o.stream_sha256 = j.value("stream_sha256", "");
+    if (j.contains("level"))
+      o.level = StreamLevel{j["level"].at("level_idc").get<uint32_t>(),
+                            j["level"].at("attribute_level_idc").get<uint32_t>(),
+                            j["level"].at("vdmc").get<bool>()};
     for (const Json& l : j.at("logs"))
       o.logs.push_back({l.at("atlas_id").get<uint32_t>(), l.at("kind").get<std::string>(),
                         l.at("text").get<std::string>()});

@@ -7,6 +7,7 @@
 #include <set>
 #include <tuple>
 
+#include "v3c/conformance/level_limits.hpp"
 #include "v3c/conformance/log_entries.hpp"
 
 namespace v3c::conformance {
@@ -125,7 +126,7 @@ StreamResult not_run(const SuiteStream& stream, StreamVerdict verdict, std::stri
 }
 
 StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& expected,
-                   DecoderOutput output) {
+                   DecoderOutput output, unsigned fps) {
   StreamResult r;
   r.name = stream.name;
   r.path = stream.path;
@@ -214,6 +215,10 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
                           CheckVerdict::fail});
   if (stream.tolerance)
     for (const DecodedMesh& m : output.meshes) tolerance_checks(m, *stream.tolerance, r.checks);
+  if (output.level && output.level->vdmc && gave_logs) {
+    std::vector<CheckResult> levels = level_checks(*output.level, output.logs, fps);
+    r.checks.insert(r.checks.end(), levels.begin(), levels.end());
+  }
   if (code != 0)
     r.checks.push_back(
         {"exit_code", std::nullopt, "decoder", "exit_code", "0", std::to_string(code),

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "v3c/conformance/level_limits.hpp"
 #include "v3c/conformance/log_files.hpp"
 #include "v3c/decoder/sha256.hpp"
 
@@ -62,12 +63,11 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-std::string file_sha256(const fs::path& path) {
+std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
-  const std::string bytes = s.str();
-  return decoder::sha256_hex({reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()});
+  return s.str();
 }
 
 // In the child: decode, collect, report on `result_fd`; never returns.
@@ -75,7 +75,14 @@ std::string file_sha256(const fs::path& path) {
                         const RunOptions& options, int result_fd) {
   DecoderOutput out;
   const auto start = Clock::now();
-  if (!stream.sha256.empty() && options.verify_sha256) out.stream_sha256 = file_sha256(job.stream);
+  {
+    const std::string bytes = file_bytes(job.stream);
+    const std::span<const uint8_t> file(reinterpret_cast<const uint8_t*>(bytes.data()),
+                                        bytes.size());
+    if (!stream.sha256.empty() && options.verify_sha256)
+      out.stream_sha256 = decoder::sha256_hex(file);
+    if (options.level_checks) out.level = stream_level(file);
+  }
   if (job.command.empty()) {
     options.own(job.stream, out_dir, job.meshes, out);
   } else {
@@ -289,7 +296,7 @@ std::vector<StreamResult> run_suite(const Suite& suite, const RunOptions& option
     std::error_code ec;
     fs::remove_all(r.out_dir, ec);
     const SuiteStream& s = suite.streams[r.job.index];
-    finished(r.job.index, judge(s, r.job.expected, std::move(out)));
+    finished(r.job.index, judge(s, r.job.expected, std::move(out), options.fps));
   };
 
   while (next < queue.size() || !running.empty()) {

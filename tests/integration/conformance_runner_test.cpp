@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -16,6 +18,8 @@
 #include "support/cli.hpp"
 #include "support/html_page.hpp"
 #include "support/streams.hpp"
+#include "v3c/parser/stream_parser.hpp"
+#include "v3c/parser/stream_writer.hpp"
 
 namespace v3c {
 namespace {
@@ -377,6 +381,62 @@ TEST_F(Conform, NegativeSuiteRefusedByOurDecoderOnly) {
   EXPECT_NE(lenient.out.find(fmt::format("{} streams: {} fail", expected, expected)),
             std::string::npos)
       << lenient.out;
+}
+
+// s6 (3 submeshes in 2 tiles, signalled at level 2.2) is within every limit, as the reference
+// decoder's checker found (its decoder.log: "Level Limits Tests ( passed / total): 3 / 3").
+// Re-signalled at level 2.0 with v3c's writer, it exceeds the submeshes, tiles and atlas size of
+// Table A-8, each named with its value and limit.
+TEST_F(Conform, LevelLimitsOfTheSignalledLevel) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s6 = vdmc("s6_ai_3submesh_2tiles");
+  EXPECT_NE(test::slurp(s6.parent_path() / "decoder.log")
+                .find("Level Limits Tests ( passed / total): 3 / 3"),
+            std::string::npos);
+  const std::vector<uint8_t> original = test::read_file(s6);
+  const fs::path relevelled = dir_ / "s6_level_2_0.vdmc";
+  {
+    StreamParser parser(original, ParseOptions{Depth::full});
+    std::FILE* out = std::fopen(relevelled.c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    StreamWriter writer(out);
+    Status st = parser.read_header();
+    if (st.ok()) st = writer.write_header(parser.header());
+    SampleStreamV3cUnit unit;
+    while (st.ok() && parser.next(unit, st)) {
+      if (unit.unit.header.vuh_unit_type == V3C_VPS) {
+        ASSERT_EQ(unit.unit.vps.ptl.ptl_level_idc, 66);
+        unit.unit.vps.ptl.ptl_level_idc = 60;
+      }
+      st = writer.write_unit(unit);
+    }
+    std::fclose(out);
+    ASSERT_TRUE(st.ok()) << st.describe();
+  }
+  const std::string logs = s6.parent_path().string();
+  const Json suite = {
+      {"suite", "levels"},
+      {"streams",
+       {{{"name", "signalled"}, {"path", s6.string()}, {"reference_logs", logs}},
+        {{"name", "relevelled"}, {"path", relevelled.string()}, {"reference_logs", logs}}}}};
+  const test::RunResult r =
+      run("conform " + write_json("levels.json", suite).string() + " --format json");
+  EXPECT_EQ(r.code, 4) << r.err;
+  const Json report = Json::parse(r.out);
+  const Json& signalled = stream_of(report, "signalled");
+  EXPECT_EQ(signalled["verdict"], "pass") << signalled["reason"];
+  size_t level_checks = 0;
+  for (const Json& c : signalled["checks"]) level_checks += c["kind"] == "level";
+  EXPECT_EQ(level_checks, 9u);  // 7 of the atlas log, 2 of the base-mesh log
+  std::map<std::string, std::pair<std::string, std::string>> over;
+  for (const Json& c : stream_of(report, "relevelled")["checks"])
+    if (c["kind"] == "level" && c["verdict"] == "fail")
+      over[c["key"]] = {c["expected"], c["actual"]};
+  const std::map<std::string, std::pair<std::string, std::string>> expected = {
+      {"ASPSFrameSize", {"<= 65536 (level 2.0, Table A-8)", "81920"}},
+      {"NumSubmeshes", {"<= 1 (level 2.0, Table A-8)", "3"}},
+      {"NumGeometryTilesAtlasFrame", {"<= 1 (level 2.0, Table A-8)", "2"}}};
+  EXPECT_EQ(over, expected);
 }
 
 // A manifest that is not valid is refused, naming the member.

@@ -40,6 +40,13 @@ struct DecodedMesh {
   std::string error;  // the file cannot be read as a mesh, or is missing
 };
 
+// What the stream's first VPS signals (read by the runner, not the decoder).
+struct StreamLevel {
+  uint32_t level_idc = 0;            // ptl_level_idc: 30 times the level (1.0, 2.0, 2.1, 2.2)
+  uint32_t attribute_level_idc = 0;  // ptl_attribute_level_idc (1.0, 2.0, 3.0)
+  bool vdmc = false;                 // a V-DMC toolset
+};
+
 struct DecoderOutput {
   std::optional<int> exit_code;  // none when it did not exit
   std::optional<int> signal;     // the signal that ended it
@@ -47,6 +54,7 @@ struct DecoderOutput {
   double seconds = 0;
   std::string messages;       // what it wrote on standard error (the first 64 KiB)
   std::string stream_sha256;  // of the stream file it was given, where the suite has one
+  std::optional<StreamLevel> level;
   std::vector<DecodedLog> logs;
   std::vector<DecodedMesh> meshes;
   // Components the decoder knows it cannot decode (an HEVC tool the linked libavcodec lacks):

@@ -19,7 +19,8 @@ enum class CheckVerdict {
 };
 
 struct CheckResult {
-  std::string kind;  // a log kind, "mesh" (rounded hashes), "mesh_tolerance" or "exit_code"
+  // A log kind, "mesh" (rounded hashes), "mesh_tolerance", "level", "stream" or "exit_code".
+  std::string kind;
   std::optional<uint64_t> frame;
   std::string component, key;
   std::string expected, actual;  // "" where there is none on that side
@@ -45,9 +46,10 @@ struct StreamResult {
   DecoderOutput output;
 };
 
-// `expected` is the stream's checks, its inline ones and those of its reference logs.
+// `expected` is the stream's checks, its inline ones and those of its reference logs; the level
+// limits are checked (level_limits.hpp) where the output has the stream's level and logs.
 StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& expected,
-                   DecoderOutput output);
+                   DecoderOutput output, unsigned fps = 30);
 // A stream not run: skipped, or an error before the decoder ran (a missing stream file).
 StreamResult not_run(const SuiteStream& stream, StreamVerdict verdict, std::string reason);
 

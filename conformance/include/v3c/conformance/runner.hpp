@@ -29,6 +29,9 @@ struct RunOptions {
   unsigned jobs = 1;
   double timeout_seconds = 600;
   bool verify_sha256 = true;
+  // The level limits of the stream's VPS checked on the decoder's logs, `fps` frames a second.
+  bool level_checks = true;
+  unsigned fps = 30;
   // Called in the runner's process as each stream ends, in the order they end.
   std::function<void(const StreamResult&, size_t done, size_t total)> progress;
 };
