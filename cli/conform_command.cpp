@@ -70,6 +70,8 @@ Making suites:
   --by-reference             name each stream's reference-log directory instead of copying its
                              values into the manifest
   --reference-meshes DIR     the reference decoder's decoded meshes (<stem>_<frame>_dec.obj)
+  --reference-textures DIR   the reference decoder's textures (<stem>_<frame>_dec.png): their
+                             plane MD5s
   --digits N                 significant digits of the rounded mesh hashes (default 6)
   --tolerance P[,T]          compare decoded meshes with the reference meshes, positions within
                              P and texture coordinates within T (default P)
@@ -101,7 +103,8 @@ int conform_command(const std::vector<std::string>& argv) {
        .with_value = with_limit_options(
            {"--reference-logs", "--format", "--output", "--streams-dir", "--decoder", "--jobs",
             "--timeout", "--only", "--fps", "--junit", "--markdown", "--html", "--name",
-            "--suite-version", "--description", "--reference-meshes", "--digits", "--tolerance"}),
+            "--suite-version", "--description", "--reference-meshes", "--reference-textures",
+            "--digits", "--tolerance"}),
        .switches = {"--make-suite", "--by-reference", "--no-level-checks"},
        .inputs = 0,
        .required = {},

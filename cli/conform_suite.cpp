@@ -67,7 +67,7 @@ cf::InProcessDecoder own_decoder(const Limits& limits) {
     if (meshes.wanted()) {
       o.meshes = out_dir;
       o.ply = true;
-      o.textures = false;
+      o.textures = meshes.textures;
     }
     out.exit_code = decode_frames(input, o);
     for (decoder::ConformanceLog& l : logs)
@@ -233,6 +233,7 @@ int make_suite_command(const Args& args) {
     return kUsage;
   }
   const bool by_reference = args.has("--by-reference");
+  const auto textures_dir = args.value("--reference-textures");
   const fs::path base = args.value("--streams-dir")
                             .value_or(fs::path(*output).parent_path().empty()
                                           ? "."
@@ -312,6 +313,37 @@ int make_suite_command(const Args& args) {
         s.reference_meshes = relative_to(*meshes_dir, base);
         s.tolerance = tolerance;
       }
+    }
+    if (textures_dir) {
+      // The reference textures of this stream: <stem>_<frame>... PNG files in the directory.
+      std::vector<fs::path> pngs;
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(*textures_dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.starts_with(stem + "_") && name.ends_with(".png") && cf::frame_of_file_name(name))
+          pngs.push_back(e.path());
+      }
+      std::sort(pngs.begin(), pngs.end());
+      for (const fs::path& png : pngs) {
+        cf::DecodedTexture t;
+        cf::texture_hashes(png, t);
+        if (!t.error.empty()) {
+          print_error(png.string() + ": " + t.error);
+          return kInvalid;
+        }
+        const std::string name = png.filename().string();
+        const uint32_t atlas = cf::atlas_of_file_name(name);
+        const std::string component =
+            atlas == 0 ? "texture" : fmt::format("atlas{}.texture", atlas);
+        const auto frame = cf::frame_of_file_name(name);
+        s.checks.push_back(
+            {"texture", frame, component, "size", fmt::format("{}x{}", t.width, t.height)});
+        for (size_t k = 0; k < 3; ++k)
+          s.checks.push_back({"texture", frame, component, std::string(1, "RGB"[k]), t.planes[k]});
+      }
+      if (!pngs.empty())
+        s.source += fmt::format("; the plane MD5s of {} reference textures in {}", pngs.size(),
+                                relative_to(*textures_dir, base));
     }
     suite.streams.push_back(std::move(s));
   }

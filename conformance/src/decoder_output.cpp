@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "v3c/conformance/log_files.hpp"
+#include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/mesh/mesh_hash.hpp"
 #include "v3c/decoder/mesh/mesh_reading.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
 
 namespace v3c::conformance {
 
@@ -77,6 +79,20 @@ MeshFiles mesh_files(const fs::path& dir, const std::string& prefix = "") {
 
 }  // namespace
 
+void texture_hashes(const fs::path& png, DecodedTexture& out) {
+  video::RgbImage image;
+  if (const Status st = video::read_rgb(png.string(), image); !st.ok()) {
+    out.error = st.error().message;
+    return;
+  }
+  std::array<std::vector<uint8_t>, 3> planes;
+  for (auto& p : planes) p.reserve(image.pixels.size() / 3);
+  for (size_t i = 0; i < image.pixels.size(); ++i) planes[i % 3].push_back(image.pixels[i]);
+  out.width = image.width;
+  out.height = image.height;
+  for (size_t k = 0; k < 3; ++k) out.planes[k] = decoder::md5_hex(planes[k]);
+}
+
 std::optional<uint64_t> frame_of_file_name(std::string_view name) {
   const size_t dot = name.rfind('.');
   const std::string_view stem = name.substr(0, dot);
@@ -113,7 +129,25 @@ void collect_outputs(const fs::path& dir, const MeshRequest& request, DecoderOut
     std::string text = read_all(p, ok);
     out.logs.push_back({name->atlas_id, name->kind, std::move(text)});
   }
-  if (!request.wanted()) return;
+  if (request.textures) {
+    std::map<std::pair<uint32_t, uint64_t>, fs::path> pngs;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+         it.increment(ec)) {
+      const std::string name = it->path().filename().string();
+      if (!it->is_regular_file(ec) || !name.ends_with(".png")) continue;
+      if (const auto frame = frame_of_file_name(name))
+        pngs.emplace(std::pair{atlas_of_file_name(name), *frame}, it->path());
+    }
+    for (const auto& [where, path] : pngs) {
+      DecodedTexture t;
+      t.atlas_id = where.first;
+      t.frame = where.second;
+      t.file = fs::relative(path, dir, ec).string();
+      texture_hashes(path, t);
+      out.textures.push_back(std::move(t));
+    }
+  }
+  if (request.digits.empty() && !request.reference_meshes) return;
   const MeshFiles decoded = mesh_files(dir);
   const MeshFiles reference = request.reference_meshes
                                   ? mesh_files(*request.reference_meshes, request.reference_prefix)
@@ -182,6 +216,15 @@ std::string output_json(const DecoderOutput& o) {
     }
     j["meshes"].push_back(std::move(e));
   }
+  j["textures"] = Json::array();
+  for (const DecodedTexture& t : o.textures)
+    j["textures"].push_back({{"atlas_id", t.atlas_id},
+                             {"frame", t.frame},
+                             {"file", t.file},
+                             {"width", t.width},
+                             {"height", t.height},
+                             {"planes", t.planes},
+                             {"error", t.error}});
   j["not_supported"] = o.not_supported;
   return j.dump();
 }
@@ -229,6 +272,17 @@ Status read_output_json(std::string_view text, DecoderOutput& o) {
         m.difference = d;
       }
       o.meshes.push_back(std::move(m));
+    }
+    for (const Json& e : j.at("textures")) {
+      DecodedTexture t;
+      t.atlas_id = e.at("atlas_id").get<uint32_t>();
+      t.frame = e.at("frame").get<uint64_t>();
+      t.file = e.at("file").get<std::string>();
+      t.width = e.at("width").get<uint32_t>();
+      t.height = e.at("height").get<uint32_t>();
+      t.planes = e.at("planes").get<std::array<std::string, 3>>();
+      t.error = e.at("error").get<std::string>();
+      o.textures.push_back(std::move(t));
     }
     o.not_supported = j.at("not_supported").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {

@@ -186,6 +186,16 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
           key_of("mesh", m.frame, mesh_component(m.atlas_id), fmt::format("rounded{}", digits)),
           hash);
     }
+  for (const DecodedTexture& t : output.textures) {
+    if (!t.error.empty()) continue;
+    kinds_given.insert("texture");
+    const std::string component =
+        t.atlas_id == 0 ? "texture" : fmt::format("atlas{}.texture", t.atlas_id);
+    actual.emplace(key_of("texture", t.frame, component, "size"),
+                   fmt::format("{}x{}", t.width, t.height));
+    for (size_t k = 0; k < 3; ++k)
+      actual.emplace(key_of("texture", t.frame, component, std::string(1, "RGB"[k])), t.planes[k]);
+  }
   const bool gave_logs = !output.logs.empty();
 
   std::set<Key> matched;
@@ -198,7 +208,7 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
       matched.insert(k);
       c.actual = it->second;
       c.verdict = c.actual == c.expected ? CheckVerdict::pass : CheckVerdict::fail;
-    } else if (e.kind == "mesh" ? !kinds_given.count("mesh") : !gave_logs) {
+    } else if (e.kind == "mesh" || e.kind == "texture" ? !kinds_given.count(e.kind) : !gave_logs) {
       c.verdict = CheckVerdict::untested;
     } else if (!output.not_supported.empty() && !kinds_given.count(e.kind)) {
       c.verdict = CheckVerdict::not_supported;
@@ -207,10 +217,12 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
     }
     r.checks.push_back(std::move(c));
   }
-  // Values the decoder gave that the suite does not expect, in a kind it has values of (a frame
-  // too many, a second submesh).
+  // Values the decoder gave that the suite does not expect, in a log kind it has values of (a
+  // frame too many, a second submesh). Mesh and texture files of frames the suite has no value
+  // of are not judged (a suite may hold the reference's files of some frames only).
   for (const auto& [k, value] : actual)
-    if (!matched.count(k) && kinds_expected.count(std::get<0>(k)))
+    if (!matched.count(k) && kinds_expected.count(std::get<0>(k)) && std::get<0>(k) != "mesh" &&
+        std::get<0>(k) != "texture")
       r.checks.push_back({std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), "", value,
                           CheckVerdict::fail});
   if (stream.tolerance)

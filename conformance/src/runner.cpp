@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -186,6 +187,8 @@ std::vector<StreamResult> run_suite(const Suite& suite, const RunOptions& option
       if (c.kind == "mesh" && c.key.starts_with("rounded"))
         digits.insert(std::atoi(c.key.c_str() + 7));
     p.meshes.digits.assign(digits.begin(), digits.end());
+    p.meshes.textures = std::any_of(p.expected.begin(), p.expected.end(),
+                                    [](const ExpectedCheck& c) { return c.kind == "texture"; });
     if (s.tolerance) {
       if (s.reference_meshes.empty()) {
         finished(i, not_run(s, StreamVerdict::error,

@@ -237,29 +237,34 @@ TEST_F(Conform, HtmlReportGridInChromium) {
   }
 }
 
-// An external decoder: a script that "decodes" by copying the reference decoder's OBJ files,
-// judged on the rounded hashes and, within the tolerance, the reference meshes; a vertex moved
-// in one frame fails that frame.
+// An external decoder: a script that "decodes" by copying the reference decoder's OBJ files and
+// texture, judged on the rounded hashes, the reference meshes within the tolerance, and the
+// texture's plane MD5s; a vertex moved in one frame fails that frame.
 TEST_F(Conform, ExternalDecoderJudgedByItsMeshFiles) {
   V3C_REQUIRE_STREAMS();
   const fs::path reference = dir_ / "reference";
   ASSERT_TRUE(test::extract_archive(
       vdmc("s1_ai_gvd").parent_path() / "s1_ai_gvd_decoded_obj.tar.xz", reference));
-  const Json suite =
-      make_suite(vdmc("s1_ai_gvd").string(),
-                 " --by-reference --reference-meshes " + reference.string() + " --tolerance 0.01");
+  // With the reference decoder's texture of frame 0 (its PNG next to the stream).
+  fs::copy_file(vdmc("s1_ai_gvd").parent_path() / "s1_ai_gvd_0000_dec.png",
+                reference / "s1_ai_gvd_0000_dec.png");
+  const Json suite = make_suite(vdmc("s1_ai_gvd").string(),
+                                " --by-reference --reference-meshes " + reference.string() +
+                                    " --tolerance 0.01 --reference-textures " + reference.string());
   const fs::path manifest = write_json("meshes.json", suite);
   const fs::path script =
       write("decoder.sh",
             "#!/bin/sh\n"
             "# usage: decoder.sh REFERENCE STEM OUTDIR [move]\n"
-            "cp \"$1/$2\"_*_dec.obj \"$3\"/ || exit 1\n"
+            "cp \"$1/$2\"_*_dec.obj \"$1/$2\"_*_dec.png \"$3\"/ || exit 1\n"
             "[ -z \"$4\" ] || sed -i '0,/^v /s/^v /v 1/' \"$3/$2_0001_dec.obj\"\n");
   const std::string decoder =
       " --decoder 'sh " + script.string() + " " + reference.string() + " {stem} {outdir}";
   const test::RunResult good = run("conform " + manifest.string() + streams() + decoder + "'");
   EXPECT_EQ(good.code, 0) << good.out << good.err;
-  EXPECT_NE(good.out.find("pass             s1_ai_gvd (25 checks passed, 173 untested"),
+  // The file's sha256, 4 rounded hashes, 4 x 5 tolerance checks, the texture's size and 3 planes;
+  // the log values untested (the script writes no log).
+  EXPECT_NE(good.out.find("pass             s1_ai_gvd (29 checks passed, 173 untested"),
             std::string::npos)
       << good.out;
 

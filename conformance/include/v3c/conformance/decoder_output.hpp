@@ -2,6 +2,7 @@
 // and its decoded meshes with their hashes (and their differences from reference meshes).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -47,6 +48,16 @@ struct StreamLevel {
   bool vdmc = false;                 // a V-DMC toolset
 };
 
+// A decoded texture (a PNG file): the MD5 of each of its R, G and B planes (docs/hashes.md).
+struct DecodedTexture {
+  uint32_t atlas_id = 0;
+  uint64_t frame = 0;
+  std::string file;
+  uint32_t width = 0, height = 0;
+  std::array<std::string, 3> planes;
+  std::string error;  // the file cannot be read as an image
+};
+
 struct DecoderOutput {
   std::optional<int> exit_code;  // none when it did not exit
   std::optional<int> signal;     // the signal that ended it
@@ -57,6 +68,7 @@ struct DecoderOutput {
   std::optional<StreamLevel> level;
   std::vector<DecodedLog> logs;
   std::vector<DecodedMesh> meshes;
+  std::vector<DecodedTexture> textures;
   // Components the decoder knows it cannot decode (an HEVC tool the linked libavcodec lacks):
   // a value it does not give of them is not supported, not wrong.
   std::vector<std::string> not_supported;
@@ -68,13 +80,17 @@ struct MeshRequest {
   std::vector<int> digits;
   std::optional<std::filesystem::path> reference_meshes;
   std::string reference_prefix;  // the reference files of this stream start with it ("s1_")
-  bool wanted() const { return !digits.empty() || reference_meshes; }
+  bool textures = false;         // the plane MD5s of the PNG textures
+  bool wanted() const { return !digits.empty() || reference_meshes || textures; }
 };
 
-// The conformance logs (<...>_conformance_dec_<kind>.txt) and mesh files (.obj, .ply) a decoder
-// wrote into `dir` or below it, hashed and compared as `request` asks.
+// The conformance logs (<...>_conformance_dec_<kind>.txt), mesh files (.obj, .ply) and textures
+// (.png) a decoder wrote into `dir` or below it, hashed and compared as `request` asks.
 void collect_outputs(const std::filesystem::path& dir, const MeshRequest& request,
                      DecoderOutput& out);
+
+// The plane MD5s and size of a PNG file (or why it cannot be read).
+void texture_hashes(const std::filesystem::path& png, DecodedTexture& out);
 
 // A decoded mesh's frame and atlas, from its file name: the last number in it (s1_0003_dec.obj
 // is frame 3), "_atlas<j>" for atlas j.
