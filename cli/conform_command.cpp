@@ -41,7 +41,8 @@ suite's expected values, value by value: a verdict per stream (pass, fail, error
 not-supported, skipped, expected-failure) with its first divergence, and one per check.
 
 With --make-suite: writes a suite manifest of the streams, their expected values taken from the
-reference decoder's logs in each stream's directory (or --reference-logs DIR) and, with
+reference decoder's logs in each stream's directory (or --reference-logs DIR, where {stem} stands
+for the stream's name) and, with
 --reference-meshes DIR, the rounded hashes of the reference decoder's decoded meshes.
 
 Options:

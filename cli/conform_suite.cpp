@@ -253,9 +253,13 @@ int make_suite_command(const Args& args) {
     s.path = relative_to(path, base);
     s.sha256 = decoder::sha256_hex(input.data());
     read_profile(input, s);
-    const fs::path logs_dir =
+    // The stream's folder, or --reference-logs with {stem} replaced by the stream's name.
+    std::string logs_arg =
         args.value("--reference-logs")
             .value_or(path.parent_path().empty() ? "." : path.parent_path().string());
+    for (size_t at; (at = logs_arg.find("{stem}")) != std::string::npos;)
+      logs_arg.replace(at, 6, s.name);
+    const fs::path logs_dir = logs_arg;
     std::string stem = s.name;
     std::vector<fs::path> files;
     if (const Status st = cf::find_logs(logs_dir, stem, files); !st.ok()) {

@@ -227,14 +227,17 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
     // The picture log (the model's, so of V-DMC streams only) and the geometry pictures of the
     // reconstruction.
-    if (reconstruct && vps && vdmc && is_video_unit(unit->unit.header.vuh_unit_type) &&
+    // (TMC2's picture log of V-PCC streams too.)
+    if (vps && (vdmc ? reconstruct : logging) && is_video_unit(unit->unit.header.vuh_unit_type) &&
         unit->payload_status.ok()) {
       const Status st = video::decode_unit(
           unit->unit,
           [&](const video::Picture& p) {
             if (logging) logs.add_picture(unit->unit.header, *vps, p);
-            mesh_frames.picture(unit->unit.header, p);
-            mesh_frames.texture(unit->unit.header, p);
+            if (vdmc) {
+              mesh_frames.picture(unit->unit.header, p);
+              mesh_frames.texture(unit->unit.header, p);
+            }
             return true;
           },
           video::DecodeOptions{.limits = outputs.limits});
@@ -287,7 +290,15 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   if (outputs.not_supported && !mesh_frames.why_not.empty())
     outputs.not_supported->push_back(mesh_frames.why_not);
   if (logging) {
-    if (vdmc) logs.add_stream_md5(decoder::md5_hex(input.data()));
+    logs.add_stream_md5(decoder::md5_hex(input.data()));
+    if (!vdmc && outputs.not_supported)
+      outputs.not_supported->push_back(
+          "not supported: V-PCC point-cloud reconstruction (TMC2's pcframe_log and "
+          "rec_pcframe_log)");
+    for (const std::string& why : logs.unsupported()) {
+      print_note(why);
+      if (outputs.not_supported) outputs.not_supported->push_back(why);
+    }
     std::vector<decoder::ConformanceLog> all = logs.logs();
     if (vdmc && !mesh_frames.why_not.empty()) {
       std::erase_if(all, [](const auto& l) { return l.kind.ends_with("mframe_log"); });
@@ -317,7 +328,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
 }
 
 std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log) {
-  return conformance::log_file_name({stem, log.atlas_id, log.kind, log.whole_stream});
+  return conformance::log_file_name({stem, log.atlas_id, log.kind, log.whole_stream, log.tmc2});
 }
 
 }  // namespace v3c::cli

@@ -36,6 +36,7 @@ add_library(v3c_decoder
   src/logs/hls_log.cpp
   src/logs/mesh_frame_log.cpp
   src/logs/picture_log.cpp
+  src/logs/tmc2_logs.cpp
   src/md5.cpp
   src/sha256.cpp
   src/mesh/mesh.cpp

@@ -17,18 +17,56 @@ namespace fs = std::filesystem;
 namespace {
 constexpr std::string_view kMarker = "_conformance_dec_";
 constexpr std::string_view kGof = "_GOF_0";
+constexpr std::string_view kTmc2Marker = "_dec_";
+constexpr std::string_view kTmc2Kinds[] = {"atlas_log",      "tile_log",      "picture_log",
+                                           "hls_md5",        "bitstream_md5", "pcframe_log",
+                                           "rec_pcframe_log"};
 }  // namespace
 
 std::string log_file_name(const LogFileName& n) {
+  if (n.tmc2)
+    return fmt::format(
+        "{}{}{}.txt",
+        n.atlas_id == 0 || n.whole_stream ? n.stem : fmt::format("{}_atlas{}", n.stem, n.atlas_id),
+        kTmc2Marker, n.kind);
   if (n.whole_stream) return fmt::format("{}{}{}.txt", n.stem, kMarker, n.kind);
   const std::string prefix =
       n.atlas_id == 0 ? n.stem : fmt::format("{}_atlas{}", n.stem, n.atlas_id);
   return fmt::format("{}{}{}{}.txt", prefix, kGof, kMarker, n.kind);
 }
 
+namespace {
+
+std::optional<LogFileName> parse_tmc2_name(std::string_view file) {
+  for (std::string_view kind : kTmc2Kinds) {
+    const std::string suffix = std::string(kTmc2Marker) + std::string(kind) + ".txt";
+    if (!file.ends_with(suffix) || file.size() == suffix.size()) continue;
+    LogFileName n;
+    n.tmc2 = true;
+    n.kind = std::string(kind);
+    n.whole_stream = kind == "bitstream_md5";
+    std::string_view prefix = file.substr(0, file.size() - suffix.size());
+    if (const size_t a = prefix.rfind("_atlas"); a != std::string_view::npos) {
+      const std::string_view digits = prefix.substr(a + 6);
+      uint32_t id = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
+      if (ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty()) {
+        n.atlas_id = id;
+        prefix = prefix.substr(0, a);
+      }
+    }
+    n.stem = std::string(prefix);
+    return n;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<LogFileName> parse_log_file_name(std::string_view file) {
   const size_t at = file.rfind(kMarker);
-  if (at == std::string_view::npos || !file.ends_with(".txt")) return std::nullopt;
+  if (at == std::string_view::npos) return parse_tmc2_name(file);
+  if (!file.ends_with(".txt")) return std::nullopt;
   LogFileName n;
   n.kind = std::string(file.substr(at + kMarker.size(), file.size() - 4 - at - kMarker.size()));
   if (n.kind.empty()) return std::nullopt;

@@ -28,6 +28,10 @@ void Md5::add(std::span<const uint8_t> bytes) {
 std::string Md5::hex() {
   uint8_t digest[16];
   av_md5_final(impl_->md5, digest);
+  return hex_digest(digest);
+}
+
+std::string hex_digest(std::span<const uint8_t> digest) {
   static constexpr char kHex[] = "0123456789abcdef";
   std::string s;
   for (uint8_t b : digest) {

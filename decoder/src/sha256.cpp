@@ -1,5 +1,7 @@
 #include "v3c/decoder/sha256.hpp"
 
+#include "v3c/decoder/md5.hpp"
+
 extern "C" {
 #include <libavutil/mem.h>
 #include <libavutil/sha.h>
@@ -17,13 +19,7 @@ std::string sha256_hex(std::span<const uint8_t> bytes) {
   av_sha_update(sha.get(), bytes.data(), bytes.size());
   uint8_t digest[32];
   av_sha_final(sha.get(), digest);
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string s;
-  for (uint8_t b : digest) {
-    s += kHex[b >> 4];
-    s += kHex[b & 15];
-  }
-  return s;
+  return hex_digest(digest);
 }
 
 }  // namespace v3c::decoder

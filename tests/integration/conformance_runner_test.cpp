@@ -117,6 +117,30 @@ TEST_F(Conform, ShippedVdmcSuitePassesWithS4NotSupported) {
       << xml;
 }
 
+// The shipped V-PCC suite against TMC2's logs: every value of its atlas, tile, HLS, picture and
+// whole-stream logs passes; its point-cloud logs (no V-PCC reconstruction in v3c yet) are not
+// supported, so each stream is not-supported and the suite passes.
+TEST_F(Conform, ShippedVpccSuiteAgainstTmc2Logs) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path suite = fs::path(V3C_SOURCE_DIR) / "streams" / "suites" / "vpcc-tmc2.json";
+  const test::RunResult r = run("conform " + suite.string() + streams() + " --format json");
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  const Json report = Json::parse(r.out);
+  ASSERT_EQ(report["streams"].size(), 2u);
+  for (const Json& s : report["streams"]) {
+    EXPECT_EQ(s["verdict"], "not-supported") << s["name"];
+    std::map<std::string, size_t> passed;
+    for (const Json& c : s["checks"]) {
+      const std::string kind = c["kind"];
+      const bool point_cloud = kind == "pcframe_log" || kind == "rec_pcframe_log";
+      EXPECT_EQ(c["verdict"], point_cloud ? "not-supported" : "pass") << c.dump();
+      passed[kind] += c["verdict"] == "pass";
+    }
+    for (const char* kind : {"atlas_log", "tile_log", "hls_md5", "picture_log", "bitstream_md5"})
+      EXPECT_GT(passed[kind], 0u) << kind;
+  }
+}
+
 // A hash changed in a copy of a manifest, and in a copy of a reference log: that stream fails,
 // named by frame, component and key, in every report; the other stream still passes.
 TEST_F(Conform, ChangedExpectedValueFailsThatFrame) {

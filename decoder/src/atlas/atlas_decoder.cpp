@@ -444,6 +444,7 @@ Status AtlasDecoder::decode_tile(const AtlasTileLayer& layer, unsigned nal_unit_
   tile.afps_id = ath.ath_atlas_frame_parameter_set_id;
   tile.afps = afps_[tile.afps_id];
   tile.attribute = vdmc && is_attribute_tile(ath.ath_type);
+  if (!vdmc && !options_.placement_only) tile.vpcc_layer = std::make_shared<AtlasTileLayer>(layer);
   const TileLayouts& l = layouts(tile.afps_id, *f, *s);
   const size_t in_layout = find_tile(tile.attribute ? l.attribute_ids : l.geometry_ids, ath.ath_id);
   if (in_layout == SIZE_MAX) {

@@ -1,5 +1,7 @@
 #include "v3c/decoder/logs/conformance_logs.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "v3c/decoder/logs/atlas_logs.hpp"
@@ -16,6 +18,21 @@ void append_lines(std::string& text, const std::vector<std::string>& lines) {
 
 void ConformanceLogCollector::add(const AssembledFrame& frame) {
   Atlas& a = atlases_[frame.atlas_id];
+  if (frame.vps && !frame.vps->find_extension(VPS_EXT_VDMC)) {
+    a.tmc2 = true;
+    if (!frame.atlas || !a.tmc2_unsupported.empty()) return;
+    const std::string why = tmc2_unsupported(*frame.atlas);
+    if (!why.empty()) {
+      a.tmc2_unsupported =
+          fmt::format("{} (atlas {}, frame {})", why, frame.atlas_id, frame.atlas->order);
+      return;
+    }
+    const uint64_t at = frame.atlas->decode_index;  // TMC2 writes them in decoding order
+    a.tmc2_hls[at] = tmc2_hls_lines(*frame.atlas);
+    a.tmc2_atlas[at] = tmc2_atlas_lines(*frame.atlas, *frame.vps);
+    a.tmc2_tile[at] = tmc2_tile_lines(*frame.atlas);
+    return;
+  }
   if (frame.atlas) {
     const uint64_t index = frame.atlas->frame_index;
     if (frame.vps) a.atlas_lines[index] = atlas_log_lines(*frame.atlas, *frame.vps);
@@ -31,6 +48,10 @@ void ConformanceLogCollector::add(const AssembledFrame& frame) {
 
 void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
                                           const video::Picture& picture) {
+  if (!vps.find_extension(VPS_EXT_VDMC)) {
+    add_tmc2_picture(unit, vps, picture);
+    return;
+  }
   using Kind = PictureLogSection::Kind;
   Kind kind = Kind::geometry;
   uint32_t type = 0;
@@ -76,9 +97,72 @@ void ConformanceLogCollector::add_mesh_frame(uint32_t atlas_id, uint64_t frame_i
        &reconstructed == &mesh ? md5 : conformance_md5(reconstructed)});
 }
 
+void ConformanceLogCollector::add_tmc2_picture(const V3cUnitHeader& unit,
+                                               const V3cParameterSet& vps,
+                                               const video::Picture& picture) {
+  using Kind = Tmc2PictureSection::Kind;
+  const VpsAtlas* atlas = vps.find_atlas(unit.vuh_atlas_id);
+  if (!atlas) return;
+  Tmc2PictureSection s;
+  unsigned bits = 8;
+  s.multiple_map_streams = atlas->vps_multiple_map_streams_present_flag;
+  s.map_index = s.multiple_map_streams ? unit.vuh_map_index : 0;
+  s.auxiliary = unit.vuh_auxiliary_video_flag;
+  if (unit.vuh_unit_type == V3C_OVD) {
+    s.kind = Kind::occupancy;
+  } else if (unit.vuh_unit_type == V3C_GVD) {
+    s.kind = Kind::geometry;
+    bits = atlas->geometry.gi_geometry_2d_bit_depth_minus1 + 1u;
+  } else if (unit.vuh_unit_type == V3C_AVD &&
+             unit.vuh_attribute_index < atlas->attribute.attributes.size()) {
+    const AttributeEntry& e = atlas->attribute.attributes[unit.vuh_attribute_index];
+    s.kind = Kind::attribute;
+    s.attribute_index = unit.vuh_attribute_index;
+    s.attribute_type = e.ai_attribute_type_id;
+    bits = e.ai_attribute_2d_bit_depth_minus1 + 1u;
+  } else {
+    return;  // packed video: TMC2 v24 has none
+  }
+  auto& sections = atlases_[unit.vuh_atlas_id].tmc2_pictures;
+  auto it = std::find_if(sections.begin(), sections.end(), [&](const Tmc2PictureSection& o) {
+    return o.kind == s.kind && o.map_index == s.map_index && o.auxiliary == s.auxiliary &&
+           o.attribute_index == s.attribute_index;
+  });
+  if (it == sections.end()) it = sections.insert(sections.end(), s);
+  it->pictures.push_back(tmc2_picture_md5s(picture, s.kind, bits));
+  it->width = picture.width();
+  it->height = picture.height();
+}
+
+std::vector<std::string> ConformanceLogCollector::unsupported() const {
+  std::vector<std::string> out;
+  for (const auto& [id, a] : atlases_)
+    if (!a.tmc2_unsupported.empty())
+      out.push_back("not supported: " + a.tmc2_unsupported +
+                    ": its atlas, tile and HLS logs are not written");
+  return out;
+}
+
 std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
   std::vector<ConformanceLog> out;
+  bool tmc2 = false;
   for (const auto& [id, a] : atlases_) {
+    if (a.tmc2) {
+      tmc2 = true;
+      auto log = [&](const char* kind, const std::map<uint64_t, std::string>& lines) {
+        ConformanceLog l{id, kind, "", false, true};
+        for (const auto& [at, text] : lines) l.text += text;
+        out.push_back(std::move(l));
+      };
+      if (a.tmc2_unsupported.empty() && !a.tmc2_atlas.empty()) {
+        log("atlas_log", a.tmc2_atlas);
+        log("tile_log", a.tmc2_tile);
+        log("hls_md5", a.tmc2_hls);
+      }
+      if (!a.tmc2_pictures.empty())
+        out.push_back({id, "picture_log", tmc2_picture_log(a.tmc2_pictures), false, true});
+      continue;
+    }
     if (!a.tile_lines.empty()) {
       ConformanceLog atlas{id, "atlas_log", "**********ATLAS**********\n"};
       ConformanceLog tile{id, "tile_log", "**********TILE**********\n"};
@@ -121,8 +205,10 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
       out.push_back(std::move(log));
     }
   }
-  // As the model: the MD5 without a newline after it.
-  if (!stream_md5_.empty())
+  // As the models: the MD5 without a newline after it.
+  if (!stream_md5_.empty() && tmc2)
+    out.push_back({0, "bitstream_md5", "BITSTRMD5 = " + stream_md5_, true, true});
+  else if (!stream_md5_.empty())
     out.push_back({0, "bitstream_md5",
                    "**********VDMC BITSTREAM**********\nBITSTRMD5 = " + stream_md5_, true});
   return out;

@@ -14,13 +14,17 @@
 
 namespace v3c::conformance {
 
-// <stem>_GOF_0_conformance_dec_<kind>.txt for atlas 0, <stem>_atlas<j>_GOF_0_... for atlas j;
-// <stem>_conformance_dec_<kind>.txt for a log of the whole stream (bitstream_md5).
+// The V-DMC reference decoder's: <stem>_GOF_0_conformance_dec_<kind>.txt for atlas 0,
+// <stem>_atlas<j>_GOF_0_... for atlas j; <stem>_conformance_dec_<kind>.txt for a log of the
+// whole stream (bitstream_md5). The V-PCC reference decoder's (TMC2): <stem>_dec_<kind>.txt,
+// kind one of atlas_log, tile_log, picture_log, hls_md5, bitstream_md5, pcframe_log and
+// rec_pcframe_log (<stem>_atlas<j>_dec_<kind>.txt for atlas j: TMC2 logs atlas 0 only).
 struct LogFileName {
   std::string stem;
   uint32_t atlas_id = 0;
   std::string kind;
   bool whole_stream = false;
+  bool tmc2 = false;
 };
 
 std::string log_file_name(const LogFileName& name);

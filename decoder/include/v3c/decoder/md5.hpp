@@ -24,4 +24,7 @@ class Md5 {
 
 std::string md5_hex(std::span<const uint8_t> bytes);
 
+// A digest as lowercase hex digits, two a byte.
+std::string hex_digest(std::span<const uint8_t> digest);
+
 }  // namespace v3c::decoder

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "v3c/decoder/atlas/mesh_patch.hpp"
+#include "v3c/syntax/atlas/atlas_tile_layer.hpp"
 #include "v3c/syntax/sei/sei.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/frame_order.hpp"
@@ -48,6 +49,8 @@ struct DecodedTile {
   std::vector<PatchOrigin> origins;       // per patch
   std::vector<MeshPatch> patches;         // V-DMC
   std::vector<VpccPatch2d> vpcc_patches;  // V-PCC
+  // V-PCC: the tile's syntax as coded (its header and patch data units; not with placement_only).
+  std::shared_ptr<const AtlasTileLayer> vpcc_layer;
   size_t patch_count() const { return origins.size(); }
 };
 

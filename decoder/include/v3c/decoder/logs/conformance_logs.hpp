@@ -14,6 +14,7 @@
 #include "v3c/decoder/logs/hls_log.hpp"
 #include "v3c/decoder/logs/mesh_frame_log.hpp"
 #include "v3c/decoder/logs/picture_log.hpp"
+#include "v3c/decoder/logs/tmc2_logs.hpp"
 #include "v3c/decoder/video/picture.hpp"
 
 namespace v3c::decoder {
@@ -26,11 +27,15 @@ struct ConformanceLog {
   std::string kind;
   std::string text;  // the whole file: its header line, then a line each, every line ended
   bool whole_stream = false;
+  // A V-PCC stream's log, in the V-PCC reference decoder's (TMC2's) format and named as it names
+  // them (<stem>_dec_<kind>.txt); else the V-DMC reference decoder's.
+  bool tmc2 = false;
 };
 
 class ConformanceLogCollector {
  public:
-  // Every frame the assembler gives, in the order it gives them.
+  // Every frame the assembler gives, in the order it gives them. V-DMC frames go to the V-DMC
+  // reference decoder's logs, V-PCC frames to TMC2's (tmc2_logs.hpp).
   void add(const AssembledFrame& frame);
   // The MD5 of the whole stream file (its bitstream_md5 log).
   void add_stream_md5(const std::string& md5) { stream_md5_ = md5; }
@@ -47,8 +52,13 @@ class ConformanceLogCollector {
   // as the model writes them), the base-mesh and arithmetic-coded displacement logs where base
   // meshes or displacements were decoded, and the picture log where pictures were given.
   std::vector<ConformanceLog> logs() const;
+  // What the logs lack because they are not written for it yet (TMC2's logs of inter patches,
+  // of several tiles), a line each.
+  std::vector<std::string> unsupported() const;
 
  private:
+  void add_tmc2_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
+                        const video::Picture& picture);
   struct Atlas {
     std::map<uint64_t, std::vector<std::string>> atlas_lines, tile_lines;  // by frame index
     std::vector<BaseMeshLogFrame> base_mesh;  // a frame's hashes, not its meshes
@@ -56,6 +66,11 @@ class ConformanceLogCollector {
     std::map<uint64_t, HlsLogFrame> hls;  // by decode index
     std::vector<PictureLogSection> pictures;
     std::vector<MeshFrameLogEntry> mesh_frames;
+    // V-PCC: TMC2's logs, by decode index, and why they are not written where they are not.
+    bool tmc2 = false;
+    std::map<uint64_t, std::string> tmc2_hls, tmc2_atlas, tmc2_tile;
+    std::vector<Tmc2PictureSection> tmc2_pictures;
+    std::string tmc2_unsupported;
   };
   std::map<uint32_t, Atlas> atlases_;
   std::string stream_md5_;
