@@ -8,8 +8,7 @@
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "v3c/parser/input_file.hpp"
-#include "v3c/parser/stream_parser.hpp"
-#include "v3c/syntax/sinks/stats_sink.hpp"
+#include "v3c/parser/stream_check.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -35,25 +34,12 @@ Options:
 Exit codes: 0 every file valid, 1 usage, 2 a file could not be read, 3 a file is not valid.
 )";
 
-struct Finding {
-  std::string severity, code, message, path;
-  uint64_t bit = 0;
-};
-
 struct Verdict {
   std::string name;
   uint64_t size = 0;
   bool readable = true;
-  bool complete = true;
-  uint64_t units = 0;
-  uint64_t errors = 0;
-  uint64_t warnings = 0;
-  std::vector<Finding> listed;
+  StreamValidity validity;
 };
-
-Finding finding_of(const Error& e, const char* code) {
-  return {"error", code, e.message, e.path, e.bit};
-}
 
 // `opened`: how opening `input` went.
 Verdict check_file(const std::string& path, InputFile& input, const Status& opened,
@@ -62,45 +48,14 @@ Verdict check_file(const std::string& path, InputFile& input, const Status& open
   v.name = opened.ok() ? input.path() : path;  // "standard input" for "-"
   if (!opened.ok()) {
     v.readable = false;
-    v.complete = false;
-    v.errors = 1;
-    v.listed.push_back(finding_of(opened.error(), "io"));
+    v.validity.complete = false;
+    v.validity.errors = 1;
+    v.validity.listed.push_back(
+        {"error", "io", opened.error().message, opened.error().path, opened.error().bit});
     return v;
   }
   v.size = input.size();
-  DiagnosticCollector diags;
-  std::vector<Finding> failures;
-  StreamParser parser(input.data(), ParseOptions{.depth = Depth::full, .limits = limits}, &diags);
-  Status fatal = parser.read_header();
-  SampleStreamV3cUnit unit;
-  while (fatal.ok() && parser.next(unit, fatal)) {
-    if (!fatal.ok()) break;
-    ++v.units;
-    if (!unit.payload_status.ok()) {
-      v.complete = false;
-      ++v.errors;
-      if (failures.size() < max)
-        failures.push_back(finding_of(unit.payload_status.error(), "unit-failed"));
-    }
-    input.release_before(parser.position());
-  }
-  if (!fatal.ok()) {
-    v.complete = false;
-    ++v.errors;
-    failures.push_back(finding_of(fatal.error(), "stream-failed"));
-  }
-  v.errors += diags.count(Severity::error);
-  v.warnings = diags.count(Severity::warning);
-  // In file order: the diagnostics and the failures, each list already in that order.
-  std::vector<Finding> all = failures;
-  for (const Diagnostic& d : diags.kept()) {
-    if (d.severity == Severity::error || (verbose && d.severity == Severity::warning))
-      all.push_back({to_string(d.severity), d.code, d.message, d.path, d.bit});
-  }
-  std::stable_sort(all.begin(), all.end(),
-                   [](const Finding& a, const Finding& b) { return a.bit < b.bit; });
-  if (all.size() > max) all.resize(max);
-  v.listed = std::move(all);
+  v.validity = check_stream(input, limits, verbose, max);
   return v;
 }
 
@@ -110,30 +65,32 @@ std::string plural(uint64_t n, const char* what) {
 
 void write_text(std::FILE* out, const Verdict& v) {
   if (!v.readable) {
-    fmt::print(out, "{}: cannot be read: {}\n", v.name, v.listed.front().message);
+    fmt::print(out, "{}: cannot be read: {}\n", v.name, v.validity.listed.front().message);
     return;
   }
-  if (v.errors == 0) {
-    fmt::print(out, "{}: valid ({} units{})\n", v.name, v.units,
-               v.warnings ? ", " + plural(v.warnings, "warning") : "");
+  const StreamValidity& s = v.validity;
+  if (s.errors == 0) {
+    fmt::print(out, "{}: valid ({} units{})\n", v.name, s.units,
+               s.warnings ? ", " + plural(s.warnings, "warning") : "");
   } else {
-    fmt::print(out, "{}: not valid: {}, {}{}\n", v.name, plural(v.errors, "error"),
-               plural(v.warnings, "warning"), v.complete ? "" : " (not parsed to its end)");
+    fmt::print(out, "{}: not valid: {}, {}{}\n", v.name, plural(s.errors, "error"),
+               plural(s.warnings, "warning"), s.complete ? "" : " (not parsed to its end)");
   }
-  for (const Finding& f : v.listed)
+  for (const StreamFinding& f : s.listed)
     fmt::print(out, "  {}\n", finding_line(f.severity, f.code, f.message, f.path, f.bit));
 }
 
 Json verdict_json(const Verdict& v) {
   Json j = Json::object();
   j["file"] = {{"name", v.name}, {"size", v.size}};
-  j["valid"] = v.readable && v.errors == 0;
-  j["complete"] = v.complete;
-  j["units"] = v.units;
-  j["errors"] = v.errors;
-  j["warnings"] = v.warnings;
+  const StreamValidity& s = v.validity;
+  j["valid"] = v.readable && s.errors == 0;
+  j["complete"] = s.complete;
+  j["units"] = s.units;
+  j["errors"] = s.errors;
+  j["warnings"] = s.warnings;
   Json first = Json::array();
-  for (const Finding& f : v.listed)
+  for (const StreamFinding& f : s.listed)
     first.push_back({{"severity", f.severity},
                      {"code", f.code},
                      {"message", f.message},
@@ -189,7 +146,7 @@ int check_command(const std::vector<std::string>& argv) {
                                  args.has("--verbose"), *max_errors);
     inputs[i] = InputFile();  // unmapped once checked
     unreadable |= !v.readable;
-    invalid |= v.errors > 0;
+    invalid |= v.validity.errors > 0;
     if (format == "text") {
       write_text(out.file(), v);
     } else {

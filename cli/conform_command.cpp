@@ -38,7 +38,9 @@ has no log named after STREAM but the logs of one stream, those are taken.
 With SUITE.json (a suite manifest, docs/conformance.md): runs every stream of the suite through
 the decoder under test, each in a process of its own, and compares what it gives with the
 suite's expected values, value by value: a verdict per stream (pass, fail, error, timeout,
-not-supported, skipped, expected-failure) with its first divergence, and one per check.
+not-supported, skipped, expected-failure) with its first divergence, and one per check. Each
+stream's own parse must be clean and its rewrite byte for byte; V-DMC streams must be within the
+level limits of their signalled level.
 
 With --make-suite: writes a suite manifest of the streams, their expected values taken from the
 reference decoder's logs in each stream's directory (or --reference-logs DIR, where {stem} stands
@@ -60,6 +62,7 @@ Suite runs:
   --only NAME                run only this stream (repeatable)
   --fps N                    frames a second, for the per-second level limits (default 30)
   --no-level-checks          do not check the level limits of V-DMC streams
+  --no-stream-checks         do not check the streams' own parse and rewrite
   --junit FILE               also write a JUnit XML report
   --markdown FILE            also write a Markdown report
   --html FILE                also write an HTML report (one page, no request)
@@ -73,6 +76,8 @@ Making suites:
   --reference-meshes DIR     the reference decoder's decoded meshes (<stem>_<frame>_dec.obj)
   --reference-textures DIR   the reference decoder's textures (<stem>_<frame>_dec.png): their
                              plane MD5s
+  --known-error CODE         a diagnostic code of an error the streams are known to have (their
+                             encoder's, documented elsewhere): reported, not failed (repeatable)
   --digits N                 significant digits of the rounded mesh hashes (default 6)
   --tolerance P[,T]          compare decoded meshes with the reference meshes, positions within
                              P and texture coordinates within T (default P)
@@ -101,12 +106,27 @@ int conform_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "conform",
        .help = kHelp,
-       .with_value = with_limit_options(
-           {"--reference-logs", "--format", "--output", "--streams-dir", "--decoder", "--jobs",
-            "--timeout", "--only", "--fps", "--junit", "--markdown", "--html", "--name",
-            "--suite-version", "--description", "--reference-meshes", "--reference-textures",
-            "--digits", "--tolerance"}),
-       .switches = {"--make-suite", "--by-reference", "--no-level-checks"},
+       .with_value = with_limit_options({"--reference-logs",
+                                         "--format",
+                                         "--output",
+                                         "--streams-dir",
+                                         "--decoder",
+                                         "--jobs",
+                                         "--timeout",
+                                         "--only",
+                                         "--fps",
+                                         "--junit",
+                                         "--markdown",
+                                         "--html",
+                                         "--name",
+                                         "--suite-version",
+                                         "--description",
+                                         "--reference-meshes",
+                                         "--reference-textures",
+                                         "--known-error",
+                                         "--digits",
+                                         "--tolerance"}),
+       .switches = {"--make-suite", "--by-reference", "--no-level-checks", "--no-stream-checks"},
        .inputs = 0,
        .required = {},
        .usage = "STREAM --reference-logs DIR, a SUITE.json, or --make-suite STREAM..."},

@@ -123,6 +123,7 @@ int run_suite_command(const Args& args, const std::vector<std::string>& argv) {
   options.timeout_seconds = static_cast<double>(*timeout);
   options.fps = static_cast<unsigned>(*fps);
   options.level_checks = !args.has("--no-level-checks");
+  options.stream_checks = !args.has("--no-stream-checks");
   const bool terminal = ::isatty(::fileno(stderr)) != 0;
   options.progress = [&](const cf::StreamResult& r, size_t done, size_t total) {
     if (terminal)
@@ -349,6 +350,7 @@ int make_suite_command(const Args& args) {
         s.source += fmt::format("; the plane MD5s of {} reference textures in {}", pngs.size(),
                                 relative_to(*textures_dir, base));
     }
+    s.known_errors = args.values("--known-error");
     suite.streams.push_back(std::move(s));
   }
   if (suite.streams.empty()) {

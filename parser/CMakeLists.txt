@@ -3,6 +3,7 @@ add_library(v3c_parser
   src/component_presence.cpp
   src/input_file.cpp
   src/stream.cpp
+  src/stream_check.cpp
   src/stream_parser.cpp
   src/stream_writer.cpp)
 add_library(v3c::parser ALIAS v3c_parser)

@@ -192,6 +192,12 @@ std::string output_json(const DecoderOutput& o) {
   j["seconds"] = o.seconds;
   j["messages"] = o.messages;
   j["stream_sha256"] = o.stream_sha256;
+  if (o.parse_errors) {
+    j["parse_errors"] = *o.parse_errors;
+    j["parse_error_codes"] = o.parse_error_codes;
+    j["first_parse_error"] = o.first_parse_error;
+  }
+  j["rewrite"] = o.rewrite;
   if (o.level)
     j["level"] = {{"level_idc", o.level->level_idc},
                   {"attribute_level_idc", o.level->attribute_level_idc},
@@ -240,6 +246,12 @@ Status read_output_json(std::string_view text, DecoderOutput& o) {
     o.seconds = j.value("seconds", 0.0);
     o.messages = j.value("messages", "");
     o.stream_sha256 = j.value("stream_sha256", "");
+    if (j.contains("parse_errors")) {
+      o.parse_errors = j["parse_errors"].get<uint64_t>();
+      o.parse_error_codes = j.at("parse_error_codes").get<std::vector<std::string>>();
+      o.first_parse_error = j.at("first_parse_error").get<std::string>();
+    }
+    o.rewrite = j.value("rewrite", "");
     if (j.contains("level"))
       o.level = StreamLevel{j["level"].at("level_idc").get<uint32_t>(),
                             j["level"].at("attribute_level_idc").get<uint32_t>(),

@@ -171,6 +171,33 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
         {"stream", std::nullopt, "file", "sha256", stream.sha256, output.stream_sha256,
          output.stream_sha256 == stream.sha256 ? CheckVerdict::pass : CheckVerdict::fail});
 
+  // The stream's own checks: a clean parse (but for the errors it is known to have), and a
+  // rewrite that gives its bytes.
+  if (output.parse_errors) {
+    std::vector<std::string> unknown;
+    for (const std::string& error : output.parse_error_codes)
+      if (std::find(stream.known_errors.begin(), stream.known_errors.end(), error) ==
+          stream.known_errors.end())
+        unknown.push_back(error);
+    const bool clean =
+        *output.parse_errors == 0 || (unknown.empty() && !output.parse_error_codes.empty());
+    std::string actual =
+        *output.parse_errors == 0
+            ? "valid"
+            : fmt::format("{} error{}: {}", *output.parse_errors,
+                          *output.parse_errors == 1 ? "" : "s", output.first_parse_error);
+    if (*output.parse_errors > 0 && unknown.empty()) actual += " (known)";
+    r.checks.push_back({"stream", std::nullopt, "file", "parse",
+                        stream.known_errors.empty()
+                            ? "valid"
+                            : fmt::format("valid but for {}", fmt::join(stream.known_errors, ", ")),
+                        actual, clean ? CheckVerdict::pass : CheckVerdict::fail});
+  }
+  if (!output.rewrite.empty())
+    r.checks.push_back(
+        {"stream", std::nullopt, "file", "rewrite", "byte for byte", output.rewrite,
+         output.rewrite == "byte for byte" ? CheckVerdict::pass : CheckVerdict::fail});
+
   // What the decoder gave, value by value.
   std::map<Key, std::string> actual;
   std::set<std::string> kinds_given;

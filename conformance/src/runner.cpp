@@ -18,6 +18,7 @@
 #include "v3c/conformance/level_limits.hpp"
 #include "v3c/conformance/log_files.hpp"
 #include "v3c/decoder/sha256.hpp"
+#include "v3c/parser/stream_check.hpp"
 
 namespace v3c::conformance {
 
@@ -83,6 +84,27 @@ std::string file_bytes(const fs::path& path) {
     if (!stream.sha256.empty() && options.verify_sha256)
       out.stream_sha256 = decoder::sha256_hex(file);
     if (options.level_checks) out.level = stream_level(file);
+  }
+  if (options.stream_checks && !stream.expect_error) {
+    InputFile input;
+    if (input.open(job.stream.string()).ok()) {
+      // Every error listed (diagnostics are kept up to a number per code): their codes.
+      const StreamValidity v = check_stream(input, {}, false, SIZE_MAX);
+      out.parse_errors = v.errors;
+      if (!v.listed.empty())
+        out.first_parse_error = v.listed.front().message + " [" + v.listed.front().code + "]";
+      std::set<std::string> codes;
+      for (const StreamFinding& f : v.listed) codes.insert(f.code);
+      out.parse_error_codes.assign(codes.begin(), codes.end());
+      InputFile again;
+      std::string error;
+      if (again.open(job.stream.string()).ok()) {
+        const auto at = rewrite_difference(again, {}, error);
+        out.rewrite = !error.empty() ? "not written: " + error
+                      : at           ? "differs at byte " + std::to_string(*at)
+                                     : "byte for byte";
+      }
+    }
   }
   if (job.command.empty()) {
     options.own(job.stream, out_dir, job.meshes, out);

@@ -118,6 +118,16 @@ Status read_stream(const Json& j, const std::string& where, SuiteStream& s) {
     for (size_t i = 0; i < c->size(); ++i)
       TRY(read_check((*c)[i], fmt::format("{}[{}]", m.at("checks"), i), s.checks.emplace_back()));
   }
+  if (const Json* k = m.object("known_errors")) {
+    if (!k->is_array())
+      return wrong(m.at("known_errors"), "an array of diagnostic codes is expected");
+    for (size_t i = 0; i < k->size(); ++i) {
+      if (!(*k)[i].is_string())
+        return wrong(fmt::format("{}[{}]", m.at("known_errors"), i),
+                     "a diagnostic code is expected");
+      s.known_errors.push_back((*k)[i].get<std::string>());
+    }
+  }
   TRY(m.string("skip", s.skip));
   TRY(m.string("expected_failure", s.expected_failure));
   TRY(m.string("source", s.source));
@@ -187,6 +197,7 @@ std::string suite_json(const Suite& suite) {
       }
       e["checks"] = std::move(checks);
     }
+    if (!s.known_errors.empty()) e["known_errors"] = s.known_errors;
     optional("skip", s.skip);
     optional("expected_failure", s.expected_failure);
     optional("source", s.source);

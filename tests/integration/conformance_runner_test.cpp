@@ -119,7 +119,9 @@ TEST_F(Conform, ShippedVdmcSuitePassesWithS4NotSupported) {
 
 // The shipped V-PCC suite against TMC2's logs: every value of its atlas, tile, HLS, picture and
 // whole-stream logs passes; its point-cloud logs (no V-PCC reconstruction in v3c yet) are not
-// supported, so each stream is not-supported and the suite passes.
+// supported, so each stream is not-supported and the suite passes. Both streams' ASPS lacks its
+// trailing bits (MANIFEST), which the suite names as a known error: reported, not failed; a copy
+// of the suite that does not name it fails both on their parse.
 TEST_F(Conform, ShippedVpccSuiteAgainstTmc2Logs) {
   V3C_REQUIRE_STREAMS();
   const fs::path suite = fs::path(V3C_SOURCE_DIR) / "streams" / "suites" / "vpcc-tmc2.json";
@@ -138,7 +140,23 @@ TEST_F(Conform, ShippedVpccSuiteAgainstTmc2Logs) {
     }
     for (const char* kind : {"atlas_log", "tile_log", "hls_md5", "picture_log", "bitstream_md5"})
       EXPECT_GT(passed[kind], 0u) << kind;
+    bool parse_reported = false;
+    for (const Json& c : s["checks"])
+      if (c["key"] == "parse")
+        parse_reported =
+            c["actual"].get<std::string>().ends_with("[rbsp-trailing-bits-missing] (known)");
+    EXPECT_TRUE(parse_reported) << s["name"];
   }
+  Json strict = Json::parse(test::slurp(suite));
+  for (Json& s : strict["streams"]) s.erase("known_errors");
+  const test::RunResult failed =
+      run("conform " + write_json("strict.json", strict).string() + streams());
+  EXPECT_EQ(failed.code, 4);
+  EXPECT_NE(failed.out.find("fail             bunny_vox9_AI_2f"), std::string::npos) << failed.out;
+  EXPECT_NE(failed.out.find("stream file parse: expected valid, got 1 error: the RBSP ends without "
+                            "rbsp_trailing_bits"),
+            std::string::npos)
+      << failed.out;
 }
 
 // A hash changed in a copy of a manifest, and in a copy of a reference log: that stream fails,
@@ -286,9 +304,9 @@ TEST_F(Conform, ExternalDecoderJudgedByItsMeshFiles) {
       " --decoder 'sh " + script.string() + " " + reference.string() + " {stem} {outdir}";
   const test::RunResult good = run("conform " + manifest.string() + streams() + decoder + "'");
   EXPECT_EQ(good.code, 0) << good.out << good.err;
-  // The file's sha256, 4 rounded hashes, 4 x 5 tolerance checks, the texture's size and 3 planes;
-  // the log values untested (the script writes no log).
-  EXPECT_NE(good.out.find("pass             s1_ai_gvd (29 checks passed, 173 untested"),
+  // The file's sha256, parse and rewrite, 4 rounded hashes, 4 x 5 tolerance checks, the
+  // texture's size and 3 planes; the log values untested (the script writes no log).
+  EXPECT_NE(good.out.find("pass             s1_ai_gvd (31 checks passed, 173 untested"),
             std::string::npos)
       << good.out;
 

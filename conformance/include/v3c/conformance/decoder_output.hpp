@@ -66,6 +66,13 @@ struct DecoderOutput {
   std::string messages;       // what it wrote on standard error (the first 64 KiB)
   std::string stream_sha256;  // of the stream file it was given, where the suite has one
   std::optional<StreamLevel> level;
+  // The stream's own checks (RunOptions::stream_checks): its parse (the error count, the codes
+  // of its errors, the first one) and whether writing it back gives its bytes ("byte for byte",
+  // "differs at byte N", or why it could not be written).
+  std::optional<uint64_t> parse_errors;
+  std::vector<std::string> parse_error_codes;
+  std::string first_parse_error;
+  std::string rewrite;
   std::vector<DecodedLog> logs;
   std::vector<DecodedMesh> meshes;
   std::vector<DecodedTexture> textures;

@@ -31,6 +31,9 @@ struct RunOptions {
   bool verify_sha256 = true;
   // The level limits of the stream's VPS checked on the decoder's logs, `fps` frames a second.
   bool level_checks = true;
+  // The stream's own checks (no expected output needed): its parse is clean, and writing it
+  // back gives its bytes.
+  bool stream_checks = true;
   unsigned fps = 30;
   // Called in the runner's process as each stream ends, in the order they end.
   std::function<void(const StreamResult&, size_t done, size_t total)> progress;

@@ -44,6 +44,9 @@ struct SuiteStream {
   std::string reference_meshes;
   std::optional<Tolerance> tolerance;
   std::vector<ExpectedCheck> checks;
+  // Diagnostic codes of errors the stream is known to have (its encoder's non-conformance,
+  // `source` says where that is documented): reported, but they do not fail its parse check.
+  std::vector<std::string> known_errors;
   std::string skip;              // a reason: the stream is not run
   std::string expected_failure;  // a reason: a failure is expected, not counted
   std::string source;            // where the expected values came from
