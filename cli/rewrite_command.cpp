@@ -5,8 +5,7 @@
 #include "commands.hpp"
 #include "output.hpp"
 #include "v3c/parser/input_file.hpp"
-#include "v3c/parser/stream_parser.hpp"
-#include "v3c/parser/stream_writer.hpp"
+#include "v3c/parser/stream_check.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -44,20 +43,7 @@ int rewrite_command(const std::vector<std::string>& argv) {
   Output out;
   if (const int e = out.open(args.value("--output"), true, {&input}); e != kOk) return e;
 
-  StreamParser parser(input.data(), ParseOptions{Depth::full});
-  StreamWriter writer(out.file());
-  Status st = parser.read_header();
-  if (st.ok()) st = writer.write_header(parser.header());
-  SampleStreamV3cUnit unit;
-  while (st.ok() && parser.next(unit, st)) {
-    if (!st.ok()) break;
-    if (!unit.payload_status.ok()) {
-      st = unit.payload_status;
-      break;
-    }
-    st = writer.write_unit(unit);
-    input.release_before(parser.position());
-  }
+  const Status st = write_back(input, out.file(), {});
   if (!st.ok()) {
     // A partial rewrite looks like a stream cut short: nothing is written.
     print_error(st);

@@ -37,6 +37,18 @@ std::string log_file_name(const LogFileName& n) {
 
 namespace {
 
+// "<stem>_atlas<j>": j, and `prefix` cut to the stem; 0 (and `prefix` as it is) without one.
+uint32_t take_atlas_suffix(std::string_view& prefix) {
+  const size_t a = prefix.rfind("_atlas");
+  if (a == std::string_view::npos) return 0;
+  const std::string_view digits = prefix.substr(a + 6);
+  uint32_t id = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
+  if (ec != std::errc{} || end != digits.data() + digits.size() || digits.empty()) return 0;
+  prefix = prefix.substr(0, a);
+  return id;
+}
+
 std::optional<LogFileName> parse_tmc2_name(std::string_view file) {
   for (std::string_view kind : kTmc2Kinds) {
     const std::string suffix = std::string(kTmc2Marker) + std::string(kind) + ".txt";
@@ -46,15 +58,7 @@ std::optional<LogFileName> parse_tmc2_name(std::string_view file) {
     n.kind = std::string(kind);
     n.whole_stream = kind == "bitstream_md5";
     std::string_view prefix = file.substr(0, file.size() - suffix.size());
-    if (const size_t a = prefix.rfind("_atlas"); a != std::string_view::npos) {
-      const std::string_view digits = prefix.substr(a + 6);
-      uint32_t id = 0;
-      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
-      if (ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty()) {
-        n.atlas_id = id;
-        prefix = prefix.substr(0, a);
-      }
-    }
+    n.atlas_id = take_atlas_suffix(prefix);
     n.stem = std::string(prefix);
     return n;
   }
@@ -73,15 +77,7 @@ std::optional<LogFileName> parse_log_file_name(std::string_view file) {
   std::string_view prefix = file.substr(0, at);
   n.whole_stream = !prefix.ends_with(kGof);
   if (!n.whole_stream) prefix.remove_suffix(kGof.size());
-  if (const size_t a = prefix.rfind("_atlas"); !n.whole_stream && a != std::string_view::npos) {
-    const std::string_view digits = prefix.substr(a + 6);
-    uint32_t id = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
-    if (ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty()) {
-      n.atlas_id = id;
-      prefix = prefix.substr(0, a);
-    }
-  }
+  if (!n.whole_stream) n.atlas_id = take_atlas_suffix(prefix);
   n.stem = std::string(prefix);
   return n;
 }

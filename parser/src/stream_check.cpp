@@ -57,6 +57,21 @@ StreamValidity check_stream(InputFile& input, const Limits& limits, bool list_wa
   return v;
 }
 
+Status write_back(InputFile& input, std::FILE* out, const Limits& limits) {
+  StreamParser parser(input.data(), ParseOptions{.depth = Depth::full, .limits = limits});
+  StreamWriter writer(out);
+  Status st = parser.read_header();
+  if (st.ok()) st = writer.write_header(parser.header());
+  SampleStreamV3cUnit unit;
+  while (st.ok() && parser.next(unit, st)) {
+    if (!st.ok()) break;
+    if (!unit.payload_status.ok()) return unit.payload_status;
+    st = writer.write_unit(unit);
+    input.release_before(parser.position());
+  }
+  return st;
+}
+
 std::optional<uint64_t> rewrite_difference(InputFile& input, const Limits& limits,
                                            std::string& error) {
   char* buffer = nullptr;
@@ -66,19 +81,7 @@ std::optional<uint64_t> rewrite_difference(InputFile& input, const Limits& limit
     error = "cannot open a memory stream";
     return 0;
   }
-  StreamParser parser(input.data(), ParseOptions{.depth = Depth::full, .limits = limits});
-  StreamWriter writer(out);
-  Status st = parser.read_header();
-  if (st.ok()) st = writer.write_header(parser.header());
-  SampleStreamV3cUnit unit;
-  while (st.ok() && parser.next(unit, st)) {
-    if (!st.ok()) break;
-    if (!unit.payload_status.ok()) {
-      st = unit.payload_status;
-      break;
-    }
-    st = writer.write_unit(unit);
-  }
+  const Status st = write_back(input, out, limits);
   std::fclose(out);
   const std::unique_ptr<char, decltype(&std::free)> owned(buffer, &std::free);
   if (!st.ok()) {

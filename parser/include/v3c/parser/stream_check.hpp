@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct StreamValidity {
 // Parses the whole stream (Depth::full), releasing the pages read as it goes.
 StreamValidity check_stream(InputFile& input, const Limits& limits, bool list_warnings,
                             size_t max_listed);
+
+// The stream parsed (Depth::full) and written back to `out` through StreamWriter, one unit at a
+// time (the pages read are released as it goes); fails on the first unit that does not parse.
+[[nodiscard]] Status write_back(InputFile& input, std::FILE* out, const Limits& limits);
 
 // Writes the parsed stream back through StreamWriter and compares: none when the bytes are the
 // input's, else the first byte that differs (or the size where one is a prefix of the other),
