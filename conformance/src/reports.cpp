@@ -21,32 +21,7 @@ constexpr StreamVerdict kAll[] = {StreamVerdict::pass,
                                   StreamVerdict::skipped,
                                   StreamVerdict::expected_failure};
 
-std::string xml(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        // XML 1.0 allows no control characters but tab and the line ends.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r')
-          out += '?';
-        else
-          out += c;
-    }
-  }
-  return out;
-}
+std::string xml(const std::string& s) { return html::html_escape(s); }
 
 std::string markdown_cell(const std::string& s) {
   std::string out;
@@ -227,7 +202,8 @@ std::string junit_report(const std::vector<StreamResult>& results, const RunInfo
         break;
     }
     if (!r.output.messages.empty())
-      out += fmt::format("      <system-err>{}</system-err>\n", xml(r.output.messages));
+      out += fmt::format("      <system-err>{}</system-err>\n",
+                         html::html_escape(r.output.messages, true));
     out += "    </testcase>\n";
   }
   out += "  </testsuite>\n</testsuites>\n";

@@ -13,7 +13,7 @@ std::string valid_utf8(const std::string& s) {
 
 }  // namespace
 
-std::string html_escape(const std::string& raw) {
+std::string html_escape(const std::string& raw, bool keep_line_ends) {
   const std::string s = valid_utf8(raw);
   std::string out;
   out.reserve(s.size() + 16);
@@ -39,7 +39,7 @@ std::string html_escape(const std::string& raw) {
         break;
       case '\t':
       case '\n':
-        out += ' ';
+        out += keep_line_ends ? c : ' ';
         break;
       default:
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
