@@ -186,7 +186,7 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
             ? "valid"
             : fmt::format("{} error{}: {}", *output.parse_errors,
                           *output.parse_errors == 1 ? "" : "s", output.first_parse_error);
-    if (*output.parse_errors > 0 && unknown.empty()) actual += " (known)";
+    if (*output.parse_errors > 0 && clean) actual += " (known)";
     r.checks.push_back({"stream", std::nullopt, "file", "parse",
                         stream.known_errors.empty()
                             ? "valid"

@@ -10,10 +10,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "v3c/conformance/level_limits.hpp"
 #include "v3c/conformance/log_files.hpp"
@@ -65,25 +63,15 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-std::string file_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // In the child: decode, collect, report on `result_fd`; never returns.
 [[noreturn]] void child(const Prepared& job, const fs::path& out_dir, const SuiteStream& stream,
                         const RunOptions& options, int result_fd) {
   DecoderOutput out;
   const auto start = Clock::now();
-  {
-    const std::string bytes = file_bytes(job.stream);
-    const std::span<const uint8_t> file(reinterpret_cast<const uint8_t*>(bytes.data()),
-                                        bytes.size());
+  if (InputFile file; file.open(job.stream.string()).ok()) {
     if (!stream.sha256.empty() && options.verify_sha256)
-      out.stream_sha256 = decoder::sha256_hex(file);
-    if (options.level_checks) out.level = stream_level(file);
+      out.stream_sha256 = decoder::sha256_hex(file.data());
+    if (options.level_checks) out.level = stream_level(file.data());
   }
   if (options.stream_checks && !stream.expect_error) {
     InputFile input;
