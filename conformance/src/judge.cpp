@@ -30,7 +30,8 @@ int stage(const std::string& kind) {
   static const std::vector<std::string> order = {
       "stream",     "exit_code",      "picture_log",  "atlas_log",
       "tile_log",   "hls_md5",        "basemesh_log", "ac_displacement_log",
-      "mframe_log", "rec_mframe_log", "mesh",         "mesh_tolerance"};
+      "mframe_log", "rec_mframe_log", "mesh",         "mesh_tolerance",
+      "texture",    "level"};
   const auto it = std::find(order.begin(), order.end(), kind);
   return static_cast<int>(it - order.begin());
 }
@@ -254,7 +255,7 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
                           CheckVerdict::fail});
   if (stream.tolerance)
     for (const DecodedMesh& m : output.meshes) tolerance_checks(m, *stream.tolerance, r.checks);
-  if (output.level && output.level->vdmc && gave_logs) {
+  if (output.level && gave_logs) {
     std::vector<CheckResult> levels = level_checks(*output.level, output.logs, fps);
     r.checks.insert(r.checks.end(), levels.begin(), levels.end());
   }

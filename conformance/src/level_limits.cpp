@@ -36,6 +36,25 @@ struct AttributeLevel {
 constexpr AttributeLevel kAttribute[] = {
     {"1.0", 30, 2228224}, {"2.0", 60, 8912896}, {"3.0", 90, 35651584}};
 
+// Tables of ISO/IEC 23090-5 (V-PCC), a row a level, as TMC2's checker has them
+// (PccLibConformance/include/PCCConfigurationFileParser.h).
+struct VpccLevel {
+  const char* name;
+  uint32_t idc;
+  uint64_t max_map_count, max_attributes, max_attribute_dimension;  // Table A-5
+  uint64_t max_proj_patches, max_raw_patches, max_eom_patches;      // Table A-6
+  uint64_t max_tiles, max_atlas_size;
+  uint64_t max_proj_per_second, max_raw_per_second, max_eom_per_second;
+};
+constexpr VpccLevel kVpcc[] = {
+    {"1.0", 30, 2, 1, 3, 2048, 32, 32, 50, 2228224, 65536, 1024, 1024},
+    {"1.5", 45, 2, 3, 3, 4096, 64, 32, 50, 2228224, 131072, 2048, 1024},
+    {"2.0", 60, 4, 4, 3, 16384, 128, 64, 200, 8912896, 524288, 4096, 2048},
+    {"2.5", 75, 4, 8, 4, 32384, 128, 64, 200, 8912896, 1036288, 4096, 2048},
+    {"3.0", 90, 8, 16, 5, 65536, 512, 128, 500, 35651584, 2097152, 16384, 4096},
+    {"3.5", 105, 8, 24, 6, 65536, 512, 512, 500, 35651584, 4194304, 32768, 32768},
+};
+
 uint64_t number(const std::string& s) {
   uint64_t v = 0;
   std::from_chars(s.data(), s.data() + s.size(), v);
@@ -91,8 +110,72 @@ std::optional<StreamLevel> stream_level(std::span<const uint8_t> file) {
   return std::nullopt;
 }
 
+namespace {
+
+// key -> frame -> the largest value of a line (by frame), and the sum of its lines.
+struct LogValues {
+  std::map<std::string, std::map<uint64_t, uint64_t>> largest, sums;
+  std::vector<std::pair<uint64_t, uint64_t>> frames(const std::string& key) {
+    const auto& m = largest[key];
+    return {m.begin(), m.end()};
+  }
+};
+
+LogValues values_of(const DecodedLog& log) {
+  LogValues v;
+  for (const LogEntry& e : log_entries(log.kind, log.atlas_id, log.text)) {
+    if (!e.frame) continue;
+    const uint64_t n = number(e.value);
+    uint64_t& m = v.largest[e.key][*e.frame];
+    m = std::max(m, n);
+    v.sums[e.key][*e.frame] += n;
+  }
+  return v;
+}
+
+// The V-PCC limits, on TMC2's atlas log: per frame its sizes and counts, per second its patches.
+std::vector<CheckResult> vpcc_level_checks(const StreamLevel& level,
+                                           const std::vector<DecodedLog>& logs, unsigned fps) {
+  std::vector<CheckResult> out;
+  const VpccLevel* l = nullptr;
+  for (const VpccLevel& row : kVpcc)
+    if (row.idc == level.level_idc) l = &row;
+  if (!l) {
+    out.push_back({"level", std::nullopt, "vps", "ptl_level_idc",
+                   "30, 45, 60, 75, 90 or 105 (Table A-5)", std::to_string(level.level_idc),
+                   CheckVerdict::fail});
+    return out;
+  }
+  const std::string a5 = fmt::format("level {}, Table A-5", l->name);
+  const std::string a6 = fmt::format("level {}, Table A-6", l->name);
+  for (const DecodedLog& log : logs) {
+    if (log.kind != "atlas_log") continue;
+    LogValues v = values_of(log);
+    const std::string c = log.atlas_id == 0 ? "atlas" : fmt::format("atlas{}.atlas", log.atlas_id);
+    add_check(out, c, "VPSMapCount", l->max_map_count, a5, v.frames("VPSMapCount"));
+    add_check(out, c, "AttributeCount", l->max_attributes, a5, v.frames("AttributeCount"));
+    add_check(out, c, "AttributeDimension", l->max_attribute_dimension, a5,
+              v.frames("AttributeDimension"));
+    add_check(out, c, "ASPSFrameSize", l->max_atlas_size, a6, v.frames("ASPSFrameSize"));
+    add_check(out, c, "NumTilesAtlasFrame", l->max_tiles, a6, v.frames("NumTilesAtlasFrame"));
+    const std::pair<const char*, std::pair<uint64_t, uint64_t>> patches[] = {
+        {"AtlasTotalNumProjPatches", {l->max_proj_patches, l->max_proj_per_second}},
+        {"AtlasTotalNumRawPatches", {l->max_raw_patches, l->max_raw_per_second}},
+        {"AtlasTotalNumEomPatches", {l->max_eom_patches, l->max_eom_per_second}}};
+    for (const auto& [key, limits] : patches) {
+      add_check(out, c, key, limits.first, a6, v.frames(key));
+      add_check(out, c, std::string(key) + " per second", limits.second, a6,
+                per_second(v.sums[key], fps));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<CheckResult> level_checks(const StreamLevel& level, const std::vector<DecodedLog>& logs,
                                       unsigned fps) {
+  if (!level.vdmc) return vpcc_level_checks(level, logs, fps);
   std::vector<CheckResult> out;
   const GeometryLevel* g = nullptr;
   for (const GeometryLevel& l : kGeometry)
@@ -112,15 +195,9 @@ std::vector<CheckResult> level_checks(const StreamLevel& level, const std::vecto
 
   for (const DecodedLog& log : logs) {
     const std::string prefix = log.atlas_id == 0 ? "" : fmt::format("atlas{}.", log.atlas_id);
-    // key -> frame -> the largest value of a line, and the sum of its lines
-    std::map<std::string, std::map<uint64_t, uint64_t>> largest, sums;
-    for (const LogEntry& e : log_entries(log.kind, log.atlas_id, log.text)) {
-      if (!e.frame) continue;
-      const uint64_t v = number(e.value);
-      uint64_t& m = largest[e.key][*e.frame];
-      m = std::max(m, v);
-      sums[e.key][*e.frame] += v;
-    }
+    LogValues v = values_of(log);
+    auto& largest = v.largest;
+    auto& sums = v.sums;
     auto frames = [](const std::map<uint64_t, uint64_t>& m) {
       return std::vector<std::pair<uint64_t, uint64_t>>(m.begin(), m.end());
     };

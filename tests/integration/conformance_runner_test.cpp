@@ -41,6 +41,26 @@ class Conform : public test::CliTest {
   fs::path write_json(const std::string& name, const Json& j) const {
     return write(name, j.dump(1));
   }
+  // A copy of `from` whose VPS signals `level_idc` instead of `was`, written by v3c's writer.
+  static void relevel(const fs::path& from, const fs::path& to, unsigned was, unsigned level_idc) {
+    const std::vector<uint8_t> original = test::read_file(from);
+    StreamParser parser(original, ParseOptions{Depth::full});
+    std::FILE* out = std::fopen(to.c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    StreamWriter writer(out);
+    Status st = parser.read_header();
+    if (st.ok()) st = writer.write_header(parser.header());
+    SampleStreamV3cUnit unit;
+    while (st.ok() && parser.next(unit, st)) {
+      if (unit.unit.header.vuh_unit_type == V3C_VPS) {
+        EXPECT_EQ(unit.unit.vps.ptl.ptl_level_idc, was);
+        unit.unit.vps.ptl.ptl_level_idc = static_cast<uint8_t>(level_idc);
+      }
+      st = writer.write_unit(unit);
+    }
+    std::fclose(out);
+    ASSERT_TRUE(st.ok()) << st.describe();
+  }
   static const Json& stream_of(const Json& report, const std::string& name) {
     for (const Json& s : report["streams"])
       if (s["name"] == name) return s;
@@ -140,6 +160,9 @@ TEST_F(Conform, ShippedVpccSuiteAgainstTmc2Logs) {
     }
     for (const char* kind : {"atlas_log", "tile_log", "hls_md5", "picture_log", "bitstream_md5"})
       EXPECT_GT(passed[kind], 0u) << kind;
+    size_t levels = 0;
+    for (const Json& c : s["checks"]) levels += c["kind"] == "level" && c["verdict"] == "pass";
+    EXPECT_EQ(levels, 11u);  // Tables on TMC2's atlas log, all within level 1.0
     bool parse_reported = false;
     for (const Json& c : s["checks"])
       if (c["key"] == "parse")
@@ -147,6 +170,23 @@ TEST_F(Conform, ShippedVpccSuiteAgainstTmc2Logs) {
             c["actual"].get<std::string>().ends_with("[rbsp-trailing-bits-missing] (known)");
     EXPECT_TRUE(parse_reported) << s["name"];
   }
+  // A level idc without a table row (33) is named.
+  const fs::path odd = dir_ / "bunny_vox9_AI_2f.vpcc";
+  relevel(test::streams_dir() / "vpcc" / "bunny_vox9_AI_2f.vpcc", odd, 30, 33);
+  const Json odd_suite = {
+      {"suite", "odd"},
+      {"streams",
+       Json::array({{{"name", "odd"},
+                     {"path", odd.string()},
+                     {"known_errors", {"rbsp-trailing-bits-missing"}},
+                     {"reference_logs",
+                      (test::streams_dir() / "vpcc" / "bunny_vox9_AI_2f_tmc2").string()}}})}};
+  const test::RunResult level = run("conform " + write_json("odd.json", odd_suite).string());
+  EXPECT_EQ(level.code, 4);
+  EXPECT_NE(level.out.find("level vps ptl_level_idc: expected 30, 45, 60, 75, 90 or 105 (Table "
+                           "A-5), got 33"),
+            std::string::npos)
+      << level.out;
   Json strict = Json::parse(test::slurp(suite));
   for (Json& s : strict["streams"]) s.erase("known_errors");
   const test::RunResult failed =
@@ -440,26 +480,8 @@ TEST_F(Conform, LevelLimitsOfTheSignalledLevel) {
   EXPECT_NE(test::slurp(s6.parent_path() / "decoder.log")
                 .find("Level Limits Tests ( passed / total): 3 / 3"),
             std::string::npos);
-  const std::vector<uint8_t> original = test::read_file(s6);
   const fs::path relevelled = dir_ / "s6_level_2_0.vdmc";
-  {
-    StreamParser parser(original, ParseOptions{Depth::full});
-    std::FILE* out = std::fopen(relevelled.c_str(), "wb");
-    ASSERT_NE(out, nullptr);
-    StreamWriter writer(out);
-    Status st = parser.read_header();
-    if (st.ok()) st = writer.write_header(parser.header());
-    SampleStreamV3cUnit unit;
-    while (st.ok() && parser.next(unit, st)) {
-      if (unit.unit.header.vuh_unit_type == V3C_VPS) {
-        ASSERT_EQ(unit.unit.vps.ptl.ptl_level_idc, 66);
-        unit.unit.vps.ptl.ptl_level_idc = 60;
-      }
-      st = writer.write_unit(unit);
-    }
-    std::fclose(out);
-    ASSERT_TRUE(st.ok()) << st.describe();
-  }
+  relevel(s6, relevelled, 66, 60);
   const std::string logs = s6.parent_path().string();
   const Json suite = {
       {"suite", "levels"},

@@ -1,8 +1,11 @@
-// The level limits of the V-DMC profiles (ISO/IEC 23090-29 Annex A, Tables, as the
-// V-DMC test model v14.0's conformance checker holds them), checked on a decoder's conformance
-// logs: per frame the atlas frame size, attribute frame size, submeshes, geometry tiles, mesh
-// patches, base-mesh vertices per submesh and displacements; per second (any `fps` consecutive
-// frames) the submeshes, mesh patches, base-mesh vertices and displacements.
+// Level limits checked on a decoder's conformance logs. V-DMC (ISO/IEC 23090-29 Annex A, Tables
+// as the V-DMC test model v14.0's checker holds them): per frame the atlas frame
+// size, attribute frame size, submeshes, geometry tiles, mesh patches, base-mesh vertices per
+// submesh and displacements; per second (any `fps` consecutive frames) the submeshes, mesh
+// patches, base-mesh vertices and displacements. V-PCC (ISO/IEC 23090-5 Annex A, Tables A-5 and
+// A-6, as TMC2's checker holds them), on TMC2's atlas log: per frame the map count, attribute
+// count and dimension, atlas size, tiles and projected, raw and EOM patches, per second the
+// patches (the point counts need a V-PCC reconstruction).
 #pragma once
 
 #include <cstdint>
