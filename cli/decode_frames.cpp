@@ -225,9 +225,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
     const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
-    // The picture log (the model's, so of V-DMC streams only) and the geometry pictures of the
-    // reconstruction.
-    // (TMC2's picture log of V-PCC streams too.)
+    // The picture log (the V-DMC model's, or TMC2's of a V-PCC stream) and, of V-DMC streams,
+    // the geometry and texture pictures of the reconstruction.
     if (vps && (vdmc ? reconstruct : logging) && is_video_unit(unit->unit.header.vuh_unit_type) &&
         unit->payload_status.ok()) {
       const Status st = video::decode_unit(

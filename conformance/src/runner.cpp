@@ -178,7 +178,12 @@ std::vector<StreamResult> run_suite(const Suite& suite, const RunOptions& option
     p.index = i;
     p.stream = resolve(options.streams_dir, s.path);
     if (std::error_code ec; !fs::is_regular_file(p.stream, ec)) {
-      finished(i, not_run(s, StreamVerdict::error, "no stream file " + p.stream.string()));
+      finished(i, not_run(s, StreamVerdict::error,
+                          "no stream file " + p.stream.string() +
+                              (fs::path(s.path).is_absolute()
+                                   ? ""
+                                   : " (a relative path starts at --streams-dir, by default the "
+                                     "suite's folder)")));
       continue;
     }
     p.expected = s.checks;
