@@ -149,8 +149,9 @@ std::vector<ConformanceLog> ConformanceLogCollector::logs() const {
   for (const auto& [id, a] : atlases_) {
     if (a.tmc2) {
       tmc2 = true;
+      const uint32_t atlas_id = id;  // a structured binding cannot be captured (before C++20's)
       auto log = [&](const char* kind, const std::map<uint64_t, std::string>& lines) {
-        ConformanceLog l{id, kind, "", false, true};
+        ConformanceLog l{atlas_id, kind, "", false, true};
         for (const auto& [at, text] : lines) l.text += text;
         out.push_back(std::move(l));
       };
