@@ -13,6 +13,7 @@
 #include "decode_frames.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
+#include "v3c/conformance/log_entries.hpp"
 #include "v3c/conformance/log_files.hpp"
 #include "v3c/conformance/reports.hpp"
 #include "v3c/conformance/runner.hpp"
@@ -303,8 +304,7 @@ int make_suite_command(const Args& args) {
         const std::string name = m.filename().string();
         const uint32_t atlas = cf::atlas_of_file_name(name);
         s.checks.push_back({"mesh", cf::frame_of_file_name(name),
-                            atlas == 0 ? "mesh" : fmt::format("atlas{}.mesh", atlas),
-                            fmt::format("rounded{}", *digits),
+                            cf::atlas_component(atlas, "mesh"), fmt::format("rounded{}", *digits),
                             decoder::rounded_md5(mesh, static_cast<int>(*digits))});
         ++found;
       }
@@ -338,8 +338,7 @@ int make_suite_command(const Args& args) {
         }
         const std::string name = png.filename().string();
         const uint32_t atlas = cf::atlas_of_file_name(name);
-        const std::string component =
-            atlas == 0 ? "texture" : fmt::format("atlas{}.texture", atlas);
+        const std::string component = cf::atlas_component(atlas, "texture");
         const auto frame = cf::frame_of_file_name(name);
         s.checks.push_back(
             {"texture", frame, component, "size", fmt::format("{}x{}", t.width, t.height)});

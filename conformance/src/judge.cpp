@@ -20,9 +20,7 @@ Key key_of(const std::string& kind, std::optional<uint64_t> frame, const std::st
   return {kind, frame, component, key};
 }
 
-std::string mesh_component(uint32_t atlas_id) {
-  return atlas_id == 0 ? "mesh" : fmt::format("atlas{}.mesh", atlas_id);
-}
+std::string mesh_component(uint32_t atlas_id) { return atlas_component(atlas_id, "mesh"); }
 
 // The decoding stages in the order they run: the first divergence is the earliest frame's
 // earliest stage.
@@ -217,8 +215,7 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
   for (const DecodedTexture& t : output.textures) {
     if (!t.error.empty()) continue;
     kinds_given.insert("texture");
-    const std::string component =
-        t.atlas_id == 0 ? "texture" : fmt::format("atlas{}.texture", t.atlas_id);
+    const std::string component = atlas_component(t.atlas_id, "texture");
     actual.emplace(key_of("texture", t.frame, component, "size"),
                    fmt::format("{}x{}", t.width, t.height));
     for (size_t k = 0; k < 3; ++k)

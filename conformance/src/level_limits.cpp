@@ -151,7 +151,7 @@ std::vector<CheckResult> vpcc_level_checks(const StreamLevel& level,
   for (const DecodedLog& log : logs) {
     if (log.kind != "atlas_log") continue;
     LogValues v = values_of(log);
-    const std::string c = log.atlas_id == 0 ? "atlas" : fmt::format("atlas{}.atlas", log.atlas_id);
+    const std::string c = atlas_component(log.atlas_id, "atlas");
     add_check(out, c, "VPSMapCount", l->max_map_count, a5, v.frames("VPSMapCount"));
     add_check(out, c, "AttributeCount", l->max_attributes, a5, v.frames("AttributeCount"));
     add_check(out, c, "AttributeDimension", l->max_attribute_dimension, a5,
@@ -194,42 +194,36 @@ std::vector<CheckResult> level_checks(const StreamLevel& level, const std::vecto
   const std::string gl = fmt::format("level {}", g->name), al = fmt::format("level {}", a->name);
 
   for (const DecodedLog& log : logs) {
-    const std::string prefix = log.atlas_id == 0 ? "" : fmt::format("atlas{}.", log.atlas_id);
     LogValues v = values_of(log);
-    auto& largest = v.largest;
-    auto& sums = v.sums;
-    auto frames = [](const std::map<uint64_t, uint64_t>& m) {
-      return std::vector<std::pair<uint64_t, uint64_t>>(m.begin(), m.end());
-    };
     if (log.kind == "atlas_log") {
-      const std::string c = prefix + "atlas";
+      const std::string c = atlas_component(log.atlas_id, "atlas");
       add_check(out, c, "ASPSFrameSize", g->max_atlas_size, gl + ", Table A-8",
-                frames(largest["ASPSFrameSize"]));
+                v.frames("ASPSFrameSize"));
       add_check(out, c, "AttributeFrameSizeMax", a->max_attribute_size, al + ", Table A-7",
-                frames(largest["AttributeFrameSizeMax"]));
+                v.frames("AttributeFrameSizeMax"));
       add_check(out, c, "NumSubmeshes", g->max_submeshes, gl + ", Table A-8",
-                frames(largest["NumSubmeshes"]));
+                v.frames("NumSubmeshes"));
       add_check(out, c, "NumGeometryTilesAtlasFrame", g->max_tiles, gl + ", Table A-8",
-                frames(largest["NumGeometryTilesAtlasFrame"]));
+                v.frames("NumGeometryTilesAtlasFrame"));
       // Eight mesh patches a submesh, as the model's checker limits them.
       add_check(out, c, "AtlasTotalMeshpatches", 8 * g->max_submeshes, gl + ", 8 x Table A-8",
-                frames(largest["AtlasTotalMeshpatches"]));
+                v.frames("AtlasTotalMeshpatches"));
       add_check(out, c, "NumSubmeshes per second", g->max_submeshes_per_second, gl + ", Table A-9",
-                per_second(sums["NumSubmeshes"], fps));
+                per_second(v.sums["NumSubmeshes"], fps));
       add_check(out, c, "AtlasTotalMeshpatches per second", g->max_patches_per_second,
-                gl + ", Table A-9", per_second(sums["AtlasTotalMeshpatches"], fps));
+                gl + ", Table A-9", per_second(v.sums["AtlasTotalMeshpatches"], fps));
     } else if (log.kind == "basemesh_log") {
-      const std::string c = prefix + "basemesh";
+      const std::string c = atlas_component(log.atlas_id, "basemesh");
       add_check(out, c, "NumVertices", g->max_vertices, gl + ", Table A-10",
-                frames(largest["NumVertices"]));
+                v.frames("NumVertices"));
       add_check(out, c, "NumVertices per second", g->max_vertices_per_second, gl + ", Table A-10",
-                per_second(sums["NumVertices"], fps));
+                per_second(v.sums["NumVertices"], fps));
     } else if (log.kind == "ac_displacement_log") {
-      const std::string c = prefix + "ac_displacement";
+      const std::string c = atlas_component(log.atlas_id, "ac_displacement");
       add_check(out, c, "NumDisplacements", g->max_displ, gl + ", Table A-9",
-                frames(largest["NumDisplacements"]));
+                v.frames("NumDisplacements"));
       add_check(out, c, "NumDisplacements per second", g->max_displ, gl + ", Table A-9",
-                per_second(sums["NumDisplacements"], fps));
+                per_second(v.sums["NumDisplacements"], fps));
     }
   }
   return out;

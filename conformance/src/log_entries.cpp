@@ -41,9 +41,13 @@ std::string lower(std::string s) {
 
 }  // namespace
 
+std::string atlas_component(uint32_t atlas_id, std::string_view name) {
+  return atlas_id == 0 ? std::string(name) : fmt::format("atlas{}.{}", atlas_id, name);
+}
+
 std::vector<LogEntry> log_entries(std::string_view kind, uint32_t atlas_id, std::string_view text) {
-  std::string base = std::string(kind.ends_with("_log") ? kind.substr(0, kind.size() - 4) : kind);
-  if (atlas_id != 0) base = fmt::format("atlas{}.{}", atlas_id, base);
+  const std::string base =
+      atlas_component(atlas_id, kind.ends_with("_log") ? kind.substr(0, kind.size() - 4) : kind);
   const bool sections = kind == "picture_log";
   std::vector<LogEntry> out;
   std::optional<uint64_t> frame;

@@ -68,30 +68,26 @@ bool write_all(int fd, const std::string& s) {
                         const RunOptions& options, int result_fd) {
   DecoderOutput out;
   const auto start = Clock::now();
+  // One mapping of the stream for its own checks (pages released by a pass are read again by
+  // the next).
   if (InputFile file; file.open(job.stream.string()).ok()) {
     if (!stream.sha256.empty() && options.verify_sha256)
       out.stream_sha256 = decoder::sha256_hex(file.data());
     if (options.level_checks) out.level = stream_level(file.data());
-  }
-  if (options.stream_checks && !stream.expect_error) {
-    InputFile input;
-    if (input.open(job.stream.string()).ok()) {
+    if (options.stream_checks && !stream.expect_error) {
       // Every error listed (diagnostics are kept up to a number per code): their codes.
-      const StreamValidity v = check_stream(input, {}, false, SIZE_MAX);
+      const StreamValidity v = check_stream(file, {}, false, SIZE_MAX);
       out.parse_errors = v.errors;
       if (!v.listed.empty())
         out.first_parse_error = v.listed.front().message + " [" + v.listed.front().code + "]";
       std::set<std::string> codes;
       for (const StreamFinding& f : v.listed) codes.insert(f.code);
       out.parse_error_codes.assign(codes.begin(), codes.end());
-      InputFile again;
       std::string error;
-      if (again.open(job.stream.string()).ok()) {
-        const auto at = rewrite_difference(again, {}, error);
-        out.rewrite = !error.empty() ? "not written: " + error
-                      : at           ? "differs at byte " + std::to_string(*at)
-                                     : "byte for byte";
-      }
+      const auto at = rewrite_difference(file, {}, error);
+      out.rewrite = !error.empty() ? "not written: " + error
+                    : at           ? "differs at byte " + std::to_string(*at)
+                                   : "byte for byte";
     }
   }
   if (job.command.empty()) {

@@ -25,6 +25,9 @@ struct LogEntry {
   size_t line = 0;  // in the log, from 1
 };
 
+// A component's name in atlas `atlas_id`: `name`, "atlas<j>.<name>" for atlas j > 0.
+std::string atlas_component(uint32_t atlas_id, std::string_view name);
+
 // The checks of a log of atlas `atlas_id`. A line without `=` is a section name (of the picture
 // log) or, where no section is expected, a value with the key "text".
 std::vector<LogEntry> log_entries(std::string_view kind, uint32_t atlas_id, std::string_view text);
