@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
+#include "v3c/decoder/atlas/atlas_hash_stream.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/parser/stream_check.hpp"
 
@@ -19,13 +20,15 @@ constexpr const char* kHelp = R"(Usage: v3c check FILE... [options]
 
 Parses each V3C sample stream down to each syntax element and says whether it is valid: no
 framing or unit failure and no diagnostic of severity error (docs/diagnostics.md). One line a
-file, with its first errors below it.
+file, with its first errors below it. Decoded atlas information hash SEI messages are checked
+against the atlas frames they follow: a hash that differs is an error (atlas-hash-mismatch).
 
 Options:
   --format text|json         output format (default text). json: {"schema_version": 1,
                              "files": [{"file": {"name", "size"}, "valid", "complete",
-                             "units", "errors", "warnings", "first_errors": [{"severity",
-                             "code", "message", "path", "byte", "bit"}]}]}
+                             "units", "errors", "warnings", "hash_sei": {"messages",
+                             "hashes", "matched", "differ", "not_computed"}, "first_errors":
+                             [{"severity", "code", "message", "path", "byte", "bit"}]}]}
   --max-errors N             errors listed per file (default 3)
   -v, --verbose              list warnings too (in first_errors as well)
   -o, --output OUT           write to OUT instead of standard output
@@ -34,12 +37,54 @@ Options:
 Exit codes: 0 every file valid, 1 usage, 2 a file could not be read, 3 a file is not valid.
 )";
 
+struct HashSeiCounts {
+  uint64_t messages = 0, hashes = 0, matched = 0, differ = 0, not_computed = 0;
+};
+
 struct Verdict {
   std::string name;
   uint64_t size = 0;
   bool readable = true;
   StreamValidity validity;
+  HashSeiCounts hash_sei;
 };
+
+void add_finding(StreamValidity& s, StreamFinding f, size_t max) {
+  if (f.severity == "error") ++s.errors;
+  if (f.severity == "warning") ++s.warnings;
+  if (s.listed.size() < max) s.listed.push_back(std::move(f));
+}
+
+// The decoded atlas information hash messages, each hash recomputed from its frame.
+void check_hash_sei(InputFile& input, const Limits& limits, bool verbose, size_t max, Verdict& v) {
+  decoder::StreamHashChecks checks;
+  (void)decoder::check_stream_atlas_hashes(input.data(), limits, checks);  // parsed already
+  v.hash_sei.messages = checks.messages;
+  for (const decoder::FrameHashCheck& f : checks.checks) {
+    const decoder::AtlasHashCheck& c = f.check;
+    ++v.hash_sei.hashes;
+    const std::string what = fmt::format(
+        "atlas {} frame {}: the decoded atlas information hash SEI message's {}{} {}", f.atlas_id,
+        f.frame_index, c.unit, c.tile_id ? fmt::format(" {}", *c.tile_id) : "", c.type);
+    if (!c.not_supported.empty()) {
+      ++v.hash_sei.not_computed;
+      if (verbose)
+        add_finding(v.validity,
+                    {"warning", "atlas-hash-not-computed",
+                     what + " is not computed: " + c.not_supported, "", 0},
+                    max);
+    } else if (c.ok()) {
+      ++v.hash_sei.matched;
+    } else {
+      ++v.hash_sei.differ;
+      add_finding(
+          v.validity,
+          {"error", "atlas-hash-mismatch",
+           fmt::format("{} is {}, the frame's is {}", what, c.signalled, c.computed), "", 0},
+          max);
+    }
+  }
+}
 
 // `opened`: how opening `input` went.
 Verdict check_file(const std::string& path, InputFile& input, const Status& opened,
@@ -56,6 +101,7 @@ Verdict check_file(const std::string& path, InputFile& input, const Status& open
   }
   v.size = input.size();
   v.validity = check_stream(input, limits, verbose, max);
+  if (v.validity.complete) check_hash_sei(input, limits, verbose, max, v);
   return v;
 }
 
@@ -69,12 +115,15 @@ void write_text(std::FILE* out, const Verdict& v) {
     return;
   }
   const StreamValidity& s = v.validity;
+  const std::string hashes = v.hash_sei.hashes ? fmt::format(", {} of {} SEI hashes match",
+                                                             v.hash_sei.matched, v.hash_sei.hashes)
+                                               : "";
   if (s.errors == 0) {
-    fmt::print(out, "{}: valid ({} units{})\n", v.name, s.units,
-               s.warnings ? ", " + plural(s.warnings, "warning") : "");
+    fmt::print(out, "{}: valid ({} units{}{})\n", v.name, s.units,
+               s.warnings ? ", " + plural(s.warnings, "warning") : "", hashes);
   } else {
-    fmt::print(out, "{}: not valid: {}, {}{}\n", v.name, plural(s.errors, "error"),
-               plural(s.warnings, "warning"), s.complete ? "" : " (not parsed to its end)");
+    fmt::print(out, "{}: not valid: {}, {}{}{}\n", v.name, plural(s.errors, "error"),
+               plural(s.warnings, "warning"), hashes, s.complete ? "" : " (not parsed to its end)");
   }
   for (const StreamFinding& f : s.listed)
     fmt::print(out, "  {}\n", finding_line(f.severity, f.code, f.message, f.path, f.bit));
@@ -89,6 +138,11 @@ Json verdict_json(const Verdict& v) {
   j["units"] = s.units;
   j["errors"] = s.errors;
   j["warnings"] = s.warnings;
+  j["hash_sei"] = {{"messages", v.hash_sei.messages},
+                   {"hashes", v.hash_sei.hashes},
+                   {"matched", v.hash_sei.matched},
+                   {"differ", v.hash_sei.differ},
+                   {"not_computed", v.hash_sei.not_computed}};
   Json first = Json::array();
   for (const StreamFinding& f : s.listed)
     first.push_back({{"severity", f.severity},

@@ -18,6 +18,8 @@ add_library(v3c_decoder
   src/atlas/texture_projection.cpp
   src/atlas/atlas_decoder.cpp
   src/atlas/vdmc_parameters.cpp
+  src/atlas/atlas_hash.cpp
+  src/atlas/atlas_hash_stream.cpp
   src/basemesh/base_mesh_decoder.cpp
   src/basemesh/draco_mesh.cpp
   src/basemesh/edgebreaker/integer_sqrt.cpp

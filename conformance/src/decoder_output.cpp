@@ -198,6 +198,15 @@ std::string output_json(const DecoderOutput& o) {
     j["first_parse_error"] = o.first_parse_error;
   }
   j["rewrite"] = o.rewrite;
+  j["hash_sei"] = Json::array();
+  for (const HashSeiCheck& h : o.hash_sei)
+    j["hash_sei"].push_back({{"atlas_id", h.atlas_id},
+                             {"frame", h.frame},
+                             {"unit", h.unit},
+                             {"type", h.type},
+                             {"signalled", h.signalled},
+                             {"computed", h.computed},
+                             {"not_computed", h.not_computed}});
   if (o.level)
     j["level"] = {{"level_idc", o.level->level_idc},
                   {"attribute_level_idc", o.level->attribute_level_idc},
@@ -252,6 +261,13 @@ Status read_output_json(std::string_view text, DecoderOutput& o) {
       o.first_parse_error = j.at("first_parse_error").get<std::string>();
     }
     o.rewrite = j.value("rewrite", "");
+    if (j.contains("hash_sei"))
+      for (const Json& h : j["hash_sei"])
+        o.hash_sei.push_back({h.at("atlas_id").get<uint32_t>(), h.at("frame").get<uint64_t>(),
+                              h.at("unit").get<std::string>(), h.at("type").get<std::string>(),
+                              h.at("signalled").get<std::string>(),
+                              h.at("computed").get<std::string>(),
+                              h.at("not_computed").get<std::string>()});
     if (j.contains("level"))
       o.level = StreamLevel{j["level"].at("level_idc").get<uint32_t>(),
                             j["level"].at("attribute_level_idc").get<uint32_t>(),

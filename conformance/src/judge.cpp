@@ -197,6 +197,15 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
         {"stream", std::nullopt, "file", "rewrite", "byte for byte", output.rewrite,
          output.rewrite == "byte for byte" ? CheckVerdict::pass : CheckVerdict::fail});
 
+  // The stream's hash SEI messages, each hash recomputed from its atlas frame.
+  for (const HashSeiCheck& h : output.hash_sei)
+    r.checks.push_back({"stream", h.frame, atlas_component(h.atlas_id, "hash_sei"),
+                        h.unit + " " + h.type, h.signalled,
+                        h.not_computed.empty() ? h.computed : "not computed: " + h.not_computed,
+                        !h.not_computed.empty()     ? CheckVerdict::not_supported
+                        : h.computed == h.signalled ? CheckVerdict::pass
+                                                    : CheckVerdict::fail});
+
   // What the decoder gave, value by value.
   std::map<Key, std::string> actual;
   std::set<std::string> kinds_given;

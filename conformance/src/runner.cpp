@@ -13,8 +13,11 @@
 #include <map>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "v3c/conformance/level_limits.hpp"
 #include "v3c/conformance/log_files.hpp"
+#include "v3c/decoder/atlas/atlas_hash_stream.hpp"
 #include "v3c/decoder/sha256.hpp"
 #include "v3c/parser/stream_check.hpp"
 
@@ -88,6 +91,14 @@ bool write_all(int fd, const std::string& s) {
       out.rewrite = !error.empty() ? "not written: " + error
                     : at           ? "differs at byte " + std::to_string(*at)
                                    : "byte for byte";
+      decoder::StreamHashChecks hashes;
+      (void)decoder::check_stream_atlas_hashes(file.data(), {}, hashes);  // parse errors: above
+      for (const decoder::FrameHashCheck& f : hashes.checks) {
+        const decoder::AtlasHashCheck& c = f.check;
+        out.hash_sei.push_back({f.atlas_id, f.frame_index,
+                                c.tile_id ? fmt::format("{} {}", c.unit, *c.tile_id) : c.unit,
+                                c.type, c.signalled, c.computed, c.not_supported});
+      }
     }
   }
   if (job.command.empty()) {

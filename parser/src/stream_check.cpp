@@ -57,7 +57,7 @@ StreamValidity check_stream(InputFile& input, const Limits& limits, bool list_wa
   return v;
 }
 
-Status write_back(InputFile& input, std::FILE* out, const Limits& limits) {
+Status write_back(InputFile& input, std::FILE* out, const Limits& limits, const UnitEdit& edit) {
   StreamParser parser(input.data(), ParseOptions{.depth = Depth::full, .limits = limits});
   StreamWriter writer(out);
   Status st = parser.read_header();
@@ -66,6 +66,7 @@ Status write_back(InputFile& input, std::FILE* out, const Limits& limits) {
   while (st.ok() && parser.next(unit, st)) {
     if (!st.ok()) break;
     if (!unit.payload_status.ok()) return unit.payload_status;
+    if (edit) TRY(edit(unit));
     st = writer.write_unit(unit);
     input.release_before(parser.position());
   }

@@ -139,3 +139,9 @@ add_executable(v3c_make_negative_suite ${PROJECT_SOURCE_DIR}/tests/malformed/mak
 target_include_directories(v3c_make_negative_suite PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(v3c_make_negative_suite PRIVATE v3c::parser fmt::fmt
   nlohmann_json::nlohmann_json v3c::warnings)
+
+# Decoded atlas information hash SEI messages: made by rewrite --hash-sei with the reference
+# decoders' MD5s, verified by check and conform.
+v3c_add_test(atlas_hash_sei_test streams atlas_hash_sei_test.cpp)
+target_link_libraries(atlas_hash_sei_test PRIVATE v3c::decoder)
+add_dependencies(atlas_hash_sei_test v3c_cli)

@@ -180,6 +180,29 @@ bool logged(const DecodedTile& t) {
 
 }  // namespace
 
+std::vector<uint8_t> atlas_patch_bytes(const DecodedAtlasFrame& frame) {
+  std::vector<uint8_t> bytes;
+  if (!frame.asps) return bytes;
+  for (const DecodedTile& t : frame.tiles) {
+    if (!logged(t) || !t.afps) continue;
+    const int attribute = t.attribute ? attribute_of_tile(*t.afps, t.tile_id) : -1;
+    for (const MeshPatch& p : t.patches)
+      append_patch_bytes(bytes, p, attribute, *frame.asps, *t.afps);
+  }
+  return bytes;
+}
+
+std::vector<uint8_t> tile_patch_bytes(const DecodedAtlasFrame& frame, const DecodedTile& tile) {
+  std::vector<uint8_t> bytes;
+  if (!frame.asps || !tile.afps || !logged(tile)) return bytes;
+  const int attribute = tile.attribute ? attribute_of_tile(*tile.afps, tile.tile_id) : -1;
+  for (const MeshPatch& p : tile.patches) {
+    bytes.push_back(static_cast<uint8_t>(tile.type));  // before every patch
+    append_patch_bytes(bytes, p, attribute, *frame.asps, *tile.afps);
+  }
+  return bytes;
+}
+
 std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
                                          const V3cParameterSet& vps) {
   std::vector<std::string> lines{fmt::format("AtlasFrameIndex = {}", frame.frame_index)};
@@ -214,14 +237,9 @@ std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
   uint64_t attribute_tiles_max = 0;
   for (const TileLayout& t : afps->vdmc.attribute_tiles)
     attribute_tiles_max = std::max<uint64_t>(attribute_tiles_max, t.tile_count());
-  std::vector<uint8_t> bytes;
   uint64_t patches = 0;
-  for (const DecodedTile& t : frame.tiles) {
-    if (!logged(t) || !t.afps) continue;
-    patches += t.patches.size();
-    const int attribute = t.attribute ? attribute_of_tile(*t.afps, t.tile_id) : -1;
-    for (const MeshPatch& p : t.patches) append_patch_bytes(bytes, p, attribute, *asps, *t.afps);
-  }
+  for (const DecodedTile& t : frame.tiles)
+    if (logged(t) && t.afps) patches += t.patches.size();
   lines.push_back(fmt::format(
       // The model's spacing, to the byte.
       "AtlasFrameOrderCntVal = {}, AtlasID = {: d}, AtlasFrameWidth =  {}, AtlasFrameHeight = {}, "
@@ -234,7 +252,7 @@ std::vector<std::string> atlas_log_lines(const DecodedAtlasFrame& frame,
       height_max, width_max * height_max, int64_t{ext ? ext->vps_ext_mesh_data_attribute_count : 0},
       static_cast<int64_t>(afps->tiles.tile_count()), static_cast<int64_t>(attribute_tiles_max),
       int64_t{afps->vdmc.afmi_num_submeshes_in_atlas_frame_minus1} + 1,
-      static_cast<int64_t>(patches), md5_hex(bytes)));
+      static_cast<int64_t>(patches), md5_hex(atlas_patch_bytes(frame))));
   return lines;
 }
 
@@ -246,22 +264,14 @@ std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame) {
   std::stable_sort(tiles.begin(), tiles.end(),
                    [](const DecodedTile* a, const DecodedTile* b) { return a->index < b->index; });
   for (const DecodedTile* t : tiles) {
-    const AtlasFrameParameterSet* afps = t->afps.get();
-    const AtlasSequenceParameterSet* asps = frame.asps.get();
-    if (!afps || !asps) continue;
-    const int attribute_index = t->attribute ? attribute_of_tile(*afps, t->tile_id) : -1;
+    if (!t->afps || !frame.asps) continue;
     const PatchArea area = t->area.value_or(PatchArea{0, 0, 0, 0});
-    std::vector<uint8_t> bytes;
-    for (const MeshPatch& p : t->patches) {
-      bytes.push_back(static_cast<uint8_t>(t->type));  // before every patch
-      append_patch_bytes(bytes, p, attribute_index, *asps, *afps);
-    }
     lines.push_back(fmt::format(
         "TileID = {: d}, AtlasFrameOrderCntVal = {}, TileType = {}, TileOffsetX = {}, "
         "TileOffsetY = {}, TileWidth = {}, TileHeight = {}, TileTotalMeshpatches = {: d}, "
         "TILEMD5 = {}",
         int64_t{t->tile_id}, frame.frame_index, t->type, area.x, area.y, area.width, area.height,
-        static_cast<int64_t>(t->patches.size()), md5_hex(bytes)));
+        static_cast<int64_t>(t->patches.size()), md5_hex(tile_patch_bytes(frame, *t))));
   }
   return lines;
 }

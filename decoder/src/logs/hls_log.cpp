@@ -312,10 +312,10 @@ HlsLogFrame hls_log_frame(const DecodedAtlasFrame& frame) {
                                       md5_hex(zippering_bytes(std::get<Zippering>(v->payload)))));
       continue;
     }
-    // The other messages the model hashes into this log.
+    // The other messages the model hashes into this log. It looks for the decoded atlas
+    // information hash among the prefix messages, where it cannot be (a suffix message): never.
     const bool hashed = std::holds_alternative<ComponentCodecMapping>(data) ||
                         std::holds_alternative<AttributeTransformationParams>(data) ||
-                        std::holds_alternative<DecodedAtlasInformationHash>(data) ||
                         (v && !std::holds_alternative<ReservedSeiMessage>(v->payload));
     if (hashed && !out.unsupported)
       out.unsupported =

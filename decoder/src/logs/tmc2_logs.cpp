@@ -96,7 +96,7 @@ std::vector<Tmc2Patch> tmc2_patches(const DecodedTile& tile, const AtlasSequence
 
 // atlasPatchCommonByteString + atlasPatchApplicationByteString over the patches, projected ones
 // first, then raw, then EOM (TMC2 groups them so, whatever their order in the tile).
-std::string patches_md5(const std::vector<Tmc2Patch>& patches) {
+std::vector<uint8_t> patch_bytes(const std::vector<Tmc2Patch>& patches) {
   std::vector<uint8_t> bytes;
   for (const Tmc2Patch::Type type : {Tmc2Patch::projected, Tmc2Patch::raw, Tmc2Patch::eom})
     for (const Tmc2Patch& t : patches) {
@@ -116,14 +116,14 @@ std::string patches_md5(const std::vector<Tmc2Patch>& patches) {
         for (uint32_t n : t.eom_points) put(bytes, n, 2);
       }
     }
-  return md5_hex(bytes);
+  return bytes;
 }
 
 // The block-to-patch map as TMC2 hashes it: its formulas divide the positions and sizes (already
 // in blocks) by the block size once more and ignore the orientation; a block is written as its
 // patch index's low byte and a zero byte, 0xFF for none.
-std::string block_to_patch_md5(const std::vector<Tmc2Patch>& patches,
-                               const AtlasSequenceParameterSet& asps) {
+std::vector<uint8_t> block_to_patch_bytes(const std::vector<Tmc2Patch>& patches,
+                                          const AtlasSequenceParameterSet& asps) {
   const uint64_t block = uint64_t{1} << asps.asps_log2_patch_packing_block_size;
   const uint64_t w = (asps.asps_frame_width + block - 1) / block;
   const uint64_t h = (asps.asps_frame_height + block - 1) / block;
@@ -144,7 +144,7 @@ std::string block_to_patch_md5(const std::vector<Tmc2Patch>& patches,
     bytes.push_back(v < 0 ? uint8_t{0xFF} : static_cast<uint8_t>(v & 0xFF));
     bytes.push_back(0);
   }
-  return md5_hex(bytes);
+  return bytes;
 }
 
 const DecodedTile* first_tile(const DecodedAtlasFrame& f) {
@@ -171,7 +171,7 @@ std::string tmc2_unsupported(const DecodedAtlasFrame& f) {
   return "";
 }
 
-std::string tmc2_hls_lines(const DecodedAtlasFrame& f) {
+std::vector<uint8_t> tmc2_high_level_bytes(const DecodedAtlasFrame& f) {
   const AtlasSequenceParameterSet& a = *f.asps;
   std::vector<uint8_t> b;
   // aspsCommonByteString
@@ -203,7 +203,21 @@ std::string tmc2_hls_lines(const DecodedAtlasFrame& f) {
                      uint64_t{a.asps_frame_height}, uint64_t{0}, uint64_t{0},
                      uint64_t{t.signalled_tile_id_flag && !t.tile_id.empty() ? t.tile_id[0] : 0}})
     put(b, v, 2);
-  return fmt::format("AtlasFrameIndex = {}\nHLSMD5 = {}\n", f.order, md5_hex(b));
+  return b;
+}
+
+std::vector<uint8_t> tmc2_patch_bytes(const DecodedTile& tile, const DecodedAtlasFrame& f) {
+  return patch_bytes(tmc2_patches(tile, *f.asps, *f.afps));
+}
+
+std::vector<uint8_t> tmc2_block_to_patch_bytes(const DecodedTile& tile,
+                                               const DecodedAtlasFrame& f) {
+  return block_to_patch_bytes(tmc2_patches(tile, *f.asps, *f.afps), *f.asps);
+}
+
+std::string tmc2_hls_lines(const DecodedAtlasFrame& f) {
+  return fmt::format("AtlasFrameIndex = {}\nHLSMD5 = {}\n", f.order,
+                     md5_hex(tmc2_high_level_bytes(f)));
 }
 
 std::string tmc2_atlas_lines(const DecodedAtlasFrame& f, const V3cParameterSet& vps) {
@@ -227,8 +241,8 @@ std::string tmc2_atlas_lines(const DecodedAtlasFrame& f, const V3cParameterSet& 
       f.order, f.order, asps.asps_frame_width, asps.asps_frame_height,
       atlas ? atlas->vps_atlas_id : 0u, uint64_t{asps.asps_frame_width} * asps.asps_frame_height,
       atlas ? atlas->vps_map_count_minus1 + 1u : 1u, ai ? ai->ai_attribute_count : 0u, dimension,
-      f.afps->tiles.tile_count(), counts[0], counts[1], counts[2], patches_md5(patches),
-      block_to_patch_md5(patches, asps));
+      f.afps->tiles.tile_count(), counts[0], counts[1], counts[2], md5_hex(patch_bytes(patches)),
+      md5_hex(block_to_patch_bytes(patches, asps)));
 }
 
 std::string tmc2_tile_lines(const DecodedAtlasFrame& f) {
@@ -242,7 +256,8 @@ std::string tmc2_tile_lines(const DecodedAtlasFrame& f) {
         "TileID = {}, AtlasFrameOrderCntVal = {}, TileType = {}, TileOffsetX = 0, TileOffsetY = "
         "0, TileWidth = {}, TileHeight = {},  Tile MD5 = {}, Tile B2P MD5 = {}\n",
         ath.ath_id, ath.ath_atlas_frm_order_cnt_lsb, ath.ath_type, asps.asps_frame_width,
-        asps.asps_frame_height, patches_md5(patches), block_to_patch_md5(patches, asps));
+        asps.asps_frame_height, md5_hex(patch_bytes(patches)),
+        md5_hex(block_to_patch_bytes(patches, asps)));
   }
   return out;
 }

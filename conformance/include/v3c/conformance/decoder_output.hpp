@@ -58,6 +58,17 @@ struct DecodedTexture {
   std::string error;  // the file cannot be read as an image
 };
 
+// A hash of a decoded atlas information hash SEI message of the stream, recomputed from the
+// atlas frame it follows (read by the runner, not the decoder).
+struct HashSeiCheck {
+  uint32_t atlas_id = 0;
+  uint64_t frame = 0;
+  std::string unit;  // "high_level", "atlas", "atlas_b2p", "tile 3", "tile_b2p 3"
+  std::string type;  // "MD5", "CRC", "checksum"
+  std::string signalled, computed;
+  std::string not_computed;  // why v3c does not compute it
+};
+
 struct DecoderOutput {
   std::optional<int> exit_code;  // none when it did not exit
   std::optional<int> signal;     // the signal that ended it
@@ -73,6 +84,7 @@ struct DecoderOutput {
   std::vector<std::string> parse_error_codes;
   std::string first_parse_error;
   std::string rewrite;
+  std::vector<HashSeiCheck> hash_sei;
   std::vector<DecodedLog> logs;
   std::vector<DecodedMesh> meshes;
   std::vector<DecodedTexture> textures;

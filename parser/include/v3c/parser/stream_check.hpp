@@ -4,12 +4,14 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/limits.hpp"
+#include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c {
 
@@ -32,7 +34,10 @@ StreamValidity check_stream(InputFile& input, const Limits& limits, bool list_wa
 
 // The stream parsed (Depth::full) and written back to `out` through StreamWriter, one unit at a
 // time (the pages read are released as it goes); fails on the first unit that does not parse.
-[[nodiscard]] Status write_back(InputFile& input, std::FILE* out, const Limits& limits);
+// `edit`, when given, may change each unit before it is written (keeping its sizes right).
+using UnitEdit = std::function<Status(SampleStreamV3cUnit&)>;
+[[nodiscard]] Status write_back(InputFile& input, std::FILE* out, const Limits& limits,
+                                const UnitEdit& edit = {});
 
 // Writes the parsed stream back through StreamWriter and compares: none when the bytes are the
 // input's, else the first byte that differs (or the size where one is a prefix of the other),

@@ -16,6 +16,12 @@ namespace v3c::decoder {
 void append_patch_bytes(std::vector<uint8_t>& out, const MeshPatch& patch, int attribute,
                         const AtlasSequenceParameterSet& asps, const AtlasFrameParameterSet& afps);
 
+// The model's byte strings of a frame's patches, in tile layer order (its ATLASMD5), and of one
+// tile's patches, each after the tile type (its TILEMD5). Skip tiles, whose patches the model
+// does not decode, add nothing.
+std::vector<uint8_t> atlas_patch_bytes(const DecodedAtlasFrame& frame);
+std::vector<uint8_t> tile_patch_bytes(const DecodedAtlasFrame& frame, const DecodedTile& tile);
+
 // The lines of the tile log for one frame: "AtlasFrameIndex = N", then one line per tile with
 // patches, by tile index.
 std::vector<std::string> tile_log_lines(const DecodedAtlasFrame& frame);

@@ -21,6 +21,14 @@ namespace v3c::decoder {
 // Why TMC2's logs of this frame are not written, or "" when they are.
 std::string tmc2_unsupported(const DecodedAtlasFrame& frame);
 
+// TMC2's byte strings, which its logs hash and the decoded atlas information hash SEI message
+// hashes (PCCCodec's aspsCommonByteString and the rest; frames tmc2_unsupported accepts): of the
+// frame's ASPS and AFPS tile layout, of a tile's patches, and of its block-to-patch map.
+std::vector<uint8_t> tmc2_high_level_bytes(const DecodedAtlasFrame& frame);
+std::vector<uint8_t> tmc2_patch_bytes(const DecodedTile& tile, const DecodedAtlasFrame& frame);
+std::vector<uint8_t> tmc2_block_to_patch_bytes(const DecodedTile& tile,
+                                               const DecodedAtlasFrame& frame);
+
 // "AtlasFrameIndex = N\nHLSMD5 = <md5>\n": the MD5 of TMC2's byte string of the frame's ASPS and
 // AFPS tile layout.
 std::string tmc2_hls_lines(const DecodedAtlasFrame& frame);
