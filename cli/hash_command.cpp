@@ -11,6 +11,7 @@
 #include "v3c/decoder/mesh/mesh_hash.hpp"
 #include "v3c/decoder/mesh/mesh_reading.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
+#include "v3c/decoder/video/raw_video.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -25,7 +26,10 @@ The hashes of decoded files (docs/hashes.md):
     doubles, as v3c's and the reference decoder's PLY files do), and "rounded<N>", the MD5 of
     its values rounded to N significant digits (default 6), which OBJ files printed at that
     precision by any decoder share with the exact mesh;
-  - an image (.png): the MD5 of each of its R, G and B planes.
+  - an image (.png): the MD5 of each of its R, G and B planes;
+  - raw video (.yuv named "..._<W>x<H>_<format>.yuv", as v3c decode --video writes it, the
+    format FFmpeg's: yuv420p, yuv420p10le, yuv444p, gray, ...): per picture, the MD5 of each
+    plane as the conformance picture logs hash it.
 
 Options:
   --digits N                 the significant digits of the rounded hash (default 6)
@@ -33,7 +37,7 @@ Options:
   -o, --output OUT           write to OUT instead of standard output
   -h, --help                 this help
 
-Exit codes: 0 ok, 1 usage, 2 a file cannot be read or is not a mesh or image.
+Exit codes: 0 ok, 1 usage, 2 a file cannot be read or is not a mesh, image or raw video.
 )";
 
 }  // namespace
@@ -91,8 +95,20 @@ int hash_command(const std::vector<std::string>& argv) {
         j["md5"] = decoder::conformance_md5(mesh);
         j[fmt::format("rounded{}", *digits)] = decoder::rounded_md5(mesh, int(*digits));
       }
+    } else if (const auto layout = video::raw_video_layout(path.filename().string())) {
+      std::vector<video::RawPictureHashes> pictures;
+      st = video::raw_video_hashes(name, *layout, pictures);
+      if (st.ok()) {
+        j["width"] = layout->width;
+        j["height"] = layout->height;
+        j["format"] = layout->format;
+        j["pictures"] = nlohmann::ordered_json::array();
+        for (const video::RawPictureHashes& p : pictures) j["pictures"].push_back(p.planes);
+      }
     } else {
-      st = Status(Error{"not a mesh (.ply, .obj) or image (.png) file", "", 0});
+      st = Status(
+          Error{"not a mesh (.ply, .obj), image (.png) or raw video (_<W>x<H>_<format>.yuv) file",
+                "", 0});
     }
     if (!st.ok()) {
       print_error(name + ": " + st.error().message);
@@ -105,7 +121,17 @@ int hash_command(const std::vector<std::string>& argv) {
     fmt::print(out.file(), "{}\n", all.dump(2));
   } else {
     for (const auto& j : all) {
-      if (j.contains("planes")) {
+      if (j.contains("pictures")) {
+        fmt::print(out.file(), "{}: {}x{} {}, {} pictures\n", j["file"].get<std::string>(),
+                   j["width"].get<uint32_t>(), j["height"].get<uint32_t>(),
+                   j["format"].get<std::string>(), j["pictures"].size());
+        for (size_t k = 0; k < j["pictures"].size(); ++k) {
+          std::string line = fmt::format("  {}:", k);
+          for (size_t c = 0; c < j["pictures"][k].size(); ++c)
+            line += fmt::format(" {} {}", "YUV"[c], j["pictures"][k][c].get<std::string>());
+          fmt::print(out.file(), "{}\n", line);
+        }
+      } else if (j.contains("planes")) {
         fmt::print(out.file(), "{}: {}x{}, R {} G {} B {}\n", j["file"].get<std::string>(),
                    j["width"].get<uint32_t>(), j["height"].get<uint32_t>(),
                    j["planes"][0].get<std::string>(), j["planes"][1].get<std::string>(),

@@ -53,6 +53,7 @@ add_library(v3c_decoder
   src/reconstruction/texcoord_projection.cpp
   src/reconstruction/zippering.cpp
   src/video/access_unit.cpp
+  src/video/raw_video.cpp
   src/video/annexb_split.cpp
   src/video/hevc_tool_support.cpp
   src/video/picture.cpp

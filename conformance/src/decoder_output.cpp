@@ -1,5 +1,7 @@
 #include "v3c/conformance/decoder_output.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -11,6 +13,7 @@
 #include "v3c/decoder/mesh/mesh_hash.hpp"
 #include "v3c/decoder/mesh/mesh_reading.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
+#include "v3c/decoder/video/raw_video.hpp"
 
 namespace v3c::conformance {
 
@@ -61,20 +64,123 @@ MeshDifference difference(const decoder::Mesh& m, const decoder::Mesh& r) {
 
 using MeshFiles = std::map<std::pair<uint32_t, uint64_t>, fs::path>;  // (atlas, frame) -> file
 
-MeshFiles mesh_files(const fs::path& dir, const std::string& prefix = "") {
-  MeshFiles files;
+// What a decoder wrote, by kind, in one walk of its directory.
+struct OutputFiles {
+  std::vector<fs::path> logs, pngs, raw_videos;
+  MeshFiles meshes;
+};
+
+void add_mesh(MeshFiles& files, const fs::path& path, const std::string& prefix = "") {
+  const std::string name = path.filename().string();
+  if (!decoder::is_mesh_file_name(name) || !name.starts_with(prefix)) return;
+  // The reference decoder's base-mesh files are not the decoded meshes.
+  if (name.find("basemesh") != std::string::npos) return;
+  if (const auto frame = frame_of_file_name(name))
+    files.emplace(std::pair{atlas_of_file_name(name), *frame}, path);
+}
+
+OutputFiles output_files(const fs::path& dir) {
+  OutputFiles out;
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
        it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
     const std::string name = it->path().filename().string();
-    if (!it->is_regular_file(ec) || !decoder::is_mesh_file_name(name) || !name.starts_with(prefix))
-      continue;
-    // The reference decoder's base-mesh files are not the decoded meshes.
-    if (name.find("basemesh") != std::string::npos) continue;
-    if (const auto frame = frame_of_file_name(name))
-      files.emplace(std::pair{atlas_of_file_name(name), *frame}, it->path());
+    if (parse_log_file_name(name))
+      out.logs.push_back(it->path());
+    else if (name.ends_with(".png"))
+      out.pngs.push_back(it->path());
+    else if (name.ends_with(".yuv"))
+      out.raw_videos.push_back(it->path());
+    else
+      add_mesh(out.meshes, it->path());
   }
+  for (auto* list : {&out.logs, &out.pngs, &out.raw_videos}) std::sort(list->begin(), list->end());
+  return out;
+}
+
+MeshFiles mesh_files(const fs::path& dir, const std::string& prefix) {
+  MeshFiles files;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
+       it.increment(ec))
+    if (it->is_regular_file(ec)) add_mesh(files, it->path(), prefix);
   return files;
+}
+
+// The picture log's component of a raw video file, from the tags of its name.
+std::string picture_component(const std::string& stem) {
+  std::string kind = "attribute";
+  unsigned map = 0, attribute = 0;
+  size_t at = 0;
+  while (at <= stem.size()) {
+    const size_t end = std::min(stem.find('_', at), stem.size());
+    const std::string tag = stem.substr(at, end - at);
+    const auto tag_number = [&](size_t from) {
+      unsigned v = 0;
+      for (size_t i = from; i < tag.size() && std::isdigit(static_cast<unsigned char>(tag[i])); ++i)
+        v = v * 10 + static_cast<unsigned>(tag[i] - '0');
+      return v;
+    };
+    if (tag == "ovd") kind = "occupancy";
+    if (tag == "gvd") kind = "geometry";
+    if (tag == "avd") kind = "attribute";
+    if (tag == "pvd") kind = "packedvideo";
+    if (tag.starts_with("map") && tag.size() > 3) map = tag_number(3);
+    if (tag.starts_with("attr") && tag.size() > 4) attribute = tag_number(4);
+    at = end + 1;
+  }
+  if (kind == "packedvideo") return "picture.packedvideo";
+  if (kind == "attribute")
+    return fmt::format("picture.attribute.map{}.attr{}.part0", map, attribute);
+  return fmt::format("picture.{}.map{}", kind, map);
+}
+
+// The frame number of a raw video file of one picture: the last number of its stem that is not
+// a tag's (unit, atlas, map, attr).
+std::optional<uint64_t> raw_video_frame(const std::string& stem) {
+  std::optional<uint64_t> frame;
+  size_t at = 0;
+  while (at <= stem.size()) {
+    const size_t end = std::min(stem.find('_', at), stem.size());
+    std::string tag = stem.substr(at, end - at);
+    at = end + 1;
+    for (const char* t : {"unit", "atlas", "attr", "map"})
+      if (tag.starts_with(t)) tag.clear();
+    if (!tag.empty() && tag.size() < 10 && std::all_of(tag.begin(), tag.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c));
+        }))
+      frame = std::stoull(tag);
+  }
+  return frame;
+}
+
+void raw_video_pictures(const fs::path& path, const fs::path& dir, DecoderOutput& out) {
+  std::error_code ec;
+  const std::string name = path.filename().string();
+  const auto layout = video::raw_video_layout(name);
+  if (!layout) return;  // not a raw video file v3c reads
+  DecodedPicture base;
+  base.atlas_id = atlas_of_file_name(name);
+  base.component = picture_component(layout->stem);
+  base.file = fs::relative(path, dir, ec).string();
+  base.width = layout->width;
+  base.height = layout->height;
+  std::vector<video::RawPictureHashes> hashes;
+  if (const Status st = video::raw_video_hashes(path.string(), *layout, hashes); !st.ok()) {
+    base.error = st.error().message;
+    out.pictures.push_back(std::move(base));
+    return;
+  }
+  const std::optional<uint64_t> numbered =
+      hashes.size() == 1 ? raw_video_frame(layout->stem) : std::nullopt;
+  for (size_t k = 0; k < hashes.size(); ++k) {
+    DecodedPicture p = base;
+    p.frame = numbered.value_or(k);
+    p.planes = std::move(hashes[k].planes);
+    p.planes_as_words = std::move(hashes[k].planes_as_words);
+    out.pictures.push_back(std::move(p));
+  }
 }
 
 }  // namespace
@@ -117,26 +223,20 @@ uint32_t atlas_of_file_name(std::string_view name) {
 
 void collect_outputs(const fs::path& dir, const MeshRequest& request, DecoderOutput& out) {
   std::error_code ec;
-  std::vector<fs::path> logs;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
-       it.increment(ec))
-    if (it->is_regular_file(ec) && parse_log_file_name(it->path().filename().string()))
-      logs.push_back(it->path());
-  std::sort(logs.begin(), logs.end());
-  for (const fs::path& p : logs) {
+  const OutputFiles files = output_files(dir);
+  for (const fs::path& p : files.logs) {
     const auto name = parse_log_file_name(p.filename().string());
     bool ok = false;
     std::string text = read_all(p, ok);
     out.logs.push_back({name->atlas_id, name->kind, std::move(text)});
   }
+  for (const fs::path& p : files.raw_videos) raw_video_pictures(p, dir, out);
   if (request.textures) {
     std::map<std::pair<uint32_t, uint64_t>, fs::path> pngs;
-    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
-         it.increment(ec)) {
-      const std::string name = it->path().filename().string();
-      if (!it->is_regular_file(ec) || !name.ends_with(".png")) continue;
+    for (const fs::path& p : files.pngs) {
+      const std::string name = p.filename().string();
       if (const auto frame = frame_of_file_name(name))
-        pngs.emplace(std::pair{atlas_of_file_name(name), *frame}, it->path());
+        pngs.emplace(std::pair{atlas_of_file_name(name), *frame}, p);
     }
     for (const auto& [where, path] : pngs) {
       DecodedTexture t;
@@ -148,7 +248,7 @@ void collect_outputs(const fs::path& dir, const MeshRequest& request, DecoderOut
     }
   }
   if (request.digits.empty() && !request.reference_meshes) return;
-  const MeshFiles decoded = mesh_files(dir);
+  const MeshFiles& decoded = files.meshes;
   const MeshFiles reference = request.reference_meshes
                                   ? mesh_files(*request.reference_meshes, request.reference_prefix)
                                   : MeshFiles{};
@@ -240,6 +340,18 @@ std::string output_json(const DecoderOutput& o) {
                              {"height", t.height},
                              {"planes", t.planes},
                              {"error", t.error}});
+  j["pictures"] = Json::array();
+  for (const DecodedPicture& p : o.pictures)
+    j["pictures"].push_back({{"atlas_id", p.atlas_id},
+                             {"frame", p.frame},
+                             {"component", p.component},
+                             {"file", p.file},
+                             {"width", p.width},
+                             {"height", p.height},
+                             {"planes", p.planes},
+                             {"planes_as_words", p.planes_as_words},
+                             {"error", p.error}});
+  j["vpcc"] = o.vpcc;
   j["not_supported"] = o.not_supported;
   return j.dump();
 }
@@ -312,6 +424,21 @@ Status read_output_json(std::string_view text, DecoderOutput& o) {
       t.error = e.at("error").get<std::string>();
       o.textures.push_back(std::move(t));
     }
+    if (j.contains("pictures"))
+      for (const Json& e : j["pictures"]) {
+        DecodedPicture p;
+        p.atlas_id = e.at("atlas_id").get<uint32_t>();
+        p.frame = e.at("frame").get<uint64_t>();
+        p.component = e.at("component").get<std::string>();
+        p.file = e.at("file").get<std::string>();
+        p.width = e.at("width").get<uint32_t>();
+        p.height = e.at("height").get<uint32_t>();
+        p.planes = e.at("planes").get<std::vector<std::string>>();
+        p.planes_as_words = e.at("planes_as_words").get<std::vector<std::string>>();
+        p.error = e.at("error").get<std::string>();
+        o.pictures.push_back(std::move(p));
+      }
+    o.vpcc = j.value("vpcc", false);
     o.not_supported = j.at("not_supported").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& e) {
     return Status(Error{std::string("the decoder's result is not readable: ") + e.what(), "", 0});

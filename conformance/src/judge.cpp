@@ -230,6 +230,24 @@ StreamResult judge(const SuiteStream& stream, const std::vector<ExpectedCheck>& 
     for (size_t k = 0; k < 3; ++k)
       actual.emplace(key_of("texture", t.frame, component, std::string(1, "RGB"[k])), t.planes[k]);
   }
+  // Raw video pictures: the values of the picture log's lines of that picture. TMC2 hashes the
+  // 8-bit samples of geometry and attribute pictures as 16-bit words.
+  for (const DecodedPicture& p : output.pictures) {
+    if (!p.error.empty()) continue;
+    kinds_given.insert("picture_log");
+    const std::string component = atlas_component(p.atlas_id, p.component);
+    const bool words = output.vpcc && !p.planes_as_words.empty() &&
+                       (p.component.starts_with("picture.geometry") ||
+                        p.component.starts_with("picture.attribute"));
+    const std::vector<std::string>& planes = words ? p.planes_as_words : p.planes;
+    for (size_t k = 0; k < planes.size(); ++k)
+      actual.emplace(key_of("picture_log", p.frame, component, fmt::format("MD5checksumChan{}", k)),
+                     planes[k]);
+    actual.emplace(key_of("picture_log", std::nullopt, component, "Width"),
+                   std::to_string(p.width));
+    actual.emplace(key_of("picture_log", std::nullopt, component, "Height"),
+                   std::to_string(p.height));
+  }
   const bool gave_logs = !output.logs.empty();
 
   std::set<Key> matched;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <map>
 #include <tuple>
@@ -77,7 +78,14 @@ std::vector<LogEntry> log_entries(std::string_view kind, uint32_t atlas_id, std:
       }
       if (key != "Width" && key != "Height") only_size = false;
     }
-    if (sections && !ids.empty() && !has_frame) section_ids = ids;
+    if (sections && !ids.empty() && !has_frame) {
+      // One order of the ids whatever the log's (TMC2 prints AttrIdx first, the V-DMC model
+      // MapIdx), so that a picture is named alike in both and from a raw video file's name.
+      section_ids = ids;
+      const auto rank = [](const std::string& n) { return n == "map" ? 0 : n == "attr" ? 1 : 2; };
+      std::stable_sort(section_ids.begin(), section_ids.end(),
+                       [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
+    }
     std::string component = base;
     if (!section.empty()) component += "." + section;
     for (const auto& [name, value] : sections ? section_ids : ids) component += "." + name + value;

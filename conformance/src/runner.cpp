@@ -76,7 +76,9 @@ bool write_all(int fd, const std::string& s) {
   if (InputFile file; file.open(job.stream.string()).ok()) {
     if (!stream.sha256.empty() && options.verify_sha256)
       out.stream_sha256 = decoder::sha256_hex(file.data());
-    if (options.level_checks) out.level = stream_level(file.data());
+    const std::optional<StreamLevel> level = stream_level(file.data());
+    out.vpcc = level && !level->vdmc;
+    if (options.level_checks) out.level = level;
     if (options.stream_checks && !stream.expect_error) {
       // Every error listed (diagnostics are kept up to a number per code): their codes.
       const StreamValidity v = check_stream(file, {}, false, SIZE_MAX);

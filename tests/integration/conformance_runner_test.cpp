@@ -374,6 +374,96 @@ TEST_F(Conform, ExternalDecoderJudgedByItsMeshFiles) {
   EXPECT_EQ(ours.code, 0) << ours.out << ours.err;
 }
 
+// An external decoder that writes raw video (.yuv): each picture is judged on the reference
+// decoders' picture logs, plane by plane, whole videos (as `v3c decode --video` writes them:
+// V-DMC geometry and texture, V-PCC occupancy, two geometry maps and texture in TMC2's layout)
+// and single-picture files named by frame; one changed sample fails its frame and plane.
+TEST_F(Conform, ExternalDecoderJudgedByItsRawVideo) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path vpcc = test::streams_dir() / "vpcc";
+  const Json suite = {
+      {"suite", "yuv"},
+      {"streams", Json::array({{{"name", "s1"},
+                                {"path", vdmc("s1_ai_gvd").string()},
+                                {"reference_logs", vdmc("s1_ai_gvd").parent_path().string()}},
+                               {{"name", "bunny"},
+                                {"path", (vpcc / "bunny_vox9_RA_4f.vpcc").string()},
+                                {"known_errors", {"rbsp-trailing-bits-missing"}},
+                                {"reference_logs", (vpcc / "bunny_vox9_RA_4f_tmc2").string()}}})}};
+  const fs::path manifest = write_json("yuv.json", suite);
+  // split: the texture video as one file a frame; change: one chroma byte of frame 2.
+  const fs::path script = write(
+      "decoder.sh",
+      "#!/bin/sh\n"
+      "# usage: decoder.sh V3C STREAM OUTDIR [split|change]\n"
+      "\"$1\" decode \"$2\" --video -o \"$3\" --no-png 2>/dev/null || exit 1\n"
+      "cd \"$3\" && texture=$(ls *_avd_*_1024x1024_yuv420p10le.yuv 2>/dev/null) || exit 0\n"
+      "picture=3145728\n"
+      "if [ \"$4\" = split ]; then\n"
+      "  for k in 0 1 2 3; do dd if=$texture of=tex_000${k}_1024x1024_yuv420p10le.yuv bs=$picture "
+      "skip=$k count=1 2>/dev/null; done\n"
+      "  rm $texture\n"
+      "elif [ \"$4\" = change ]; then\n"
+      "  printf '\\377' | dd of=$texture bs=1 seek=$((2 * picture + 2097152 + 10)) conv=notrunc "
+      "2>/dev/null\n"
+      "fi\n");
+  const std::string decoder =
+      " --decoder 'sh " + script.string() + " " + V3C_CLI_PATH + " {stream} {outdir}";
+  for (const std::string mode : {"", " split"}) {
+    SCOPED_TRACE(mode);
+    const test::RunResult r =
+        run("conform " + manifest.string() + decoder + mode + "' --format json");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const Json report = Json::parse(r.out);
+    // s1: 2 videos of 4 pictures, 3 planes each and the size; bunny: occupancy (4 pictures),
+    // geometry (2 maps, 8 pictures) and texture (8), TMC2's layout.
+    const std::map<std::string, size_t> pictures = {{"s1", 28}, {"bunny", 66}};
+    for (const auto& [name, count] : pictures) {
+      size_t passed = 0;
+      for (const Json& c : stream_of(report, name).at("checks"))
+        if (c.at("kind") == "picture_log" && c.at("verdict") == "pass") ++passed;
+      EXPECT_EQ(passed, count) << name;
+    }
+  }
+  // v3c hash of a raw video file: per picture, the planes of the picture log's lines.
+  const fs::path video = dir_ / "video";
+  ASSERT_EQ(
+      run("decode " + vdmc("s1_ai_gvd").string() + " --video --no-png -o " + video.string()).code,
+      0);
+  const test::RunResult hashed = run(
+      "hash --format json " + (video / "unit003_gvd_atlas0_map0_256x128_yuv420p10le.yuv").string());
+  ASSERT_EQ(hashed.code, 0) << hashed.err;
+  const Json pictures = Json::parse(hashed.out).at(0).at("pictures");
+  ASSERT_EQ(pictures.size(), 4u);
+  const std::string log = test::slurp(vdmc("s1_ai_gvd").parent_path() /
+                                      "s1_ai_gvd_GOF_0_conformance_dec_picture_log.txt");
+  for (size_t k = 0; k < 4; ++k)
+    EXPECT_NE(
+        log.find(fmt::format(" IdxOutOrderCntVal = {},  MD5checksumChan0 = {},  "
+                             "MD5checksumChan1 = {},  MD5checksumChan2 = {} ",
+                             k, pictures[k][0].get<std::string>(),
+                             pictures[k][1].get<std::string>(), pictures[k][2].get<std::string>())),
+        std::string::npos)
+        << k;
+  std::ofstream(dir_ / "short_16x8_yuv420p.yuv") << "not a whole picture";
+  const test::RunResult short_file = run("hash " + (dir_ / "short_16x8_yuv420p.yuv").string());
+  EXPECT_EQ(short_file.code, 2);
+  EXPECT_NE(short_file.err.find("19 bytes are not a whole number of 192-byte 16x8 yuv420p "
+                                "pictures"),
+            std::string::npos)
+      << short_file.err;
+
+  const test::RunResult changed =
+      run("conform " + manifest.string() + decoder + " change' --format json");
+  EXPECT_EQ(changed.code, 4) << changed.err;
+  const Json changed_report = Json::parse(changed.out);
+  const Json& s1 = stream_of(changed_report, "s1");
+  EXPECT_EQ(s1["verdict"], "fail");
+  EXPECT_TRUE(s1["reason"].get<std::string>().starts_with(
+      "frame 2, picture_log picture.attribute.map0.attr0.part0 MD5checksumChan1: expected "))
+      << s1["reason"];
+}
+
 // The verdicts that are not about values: a decoder that hangs, one that crashes, a negative
 // stream, skipped streams, expected failures, a stream file missing or not the one the suite
 // names.

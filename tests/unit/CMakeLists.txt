@@ -29,6 +29,10 @@ v3c_add_test(vpcc_atlas_test unit vpcc_atlas_test.cpp)
 v3c_add_test(base_mesh_log_test unit base_mesh_log_test.cpp)
 target_link_libraries(base_mesh_log_test PRIVATE v3c::decoder)
 
+# Raw video file layouts from their names (FFmpeg's pixel formats).
+v3c_add_test(raw_video_test unit raw_video_test.cpp)
+target_link_libraries(raw_video_test PRIVATE v3c::decoder)
+
 # The OBJ and PLY files of decoded meshes, by a hand-made mesh.
 v3c_add_test(mesh_files_test unit mesh_files_test.cpp)
 target_link_libraries(mesh_files_test PRIVATE v3c::decoder)

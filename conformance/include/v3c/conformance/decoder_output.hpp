@@ -58,6 +58,23 @@ struct DecodedTexture {
   std::string error;  // the file cannot be read as an image
 };
 
+// A picture of a raw video file (.yuv, named as video::raw_video_layout reads) a decoder wrote:
+// the MD5 of each plane as the picture logs hash them (docs/hashes.md). The file's name says
+// which video: "_gvd"/"_avd"/"_ovd"/"_pvd" with "_map<m>" and "_attr<a>" (as `v3c decode --video`
+// writes them), none for a texture (attribute 0); its frame is the number the name ends with,
+// else the picture's place in the file (output order).
+struct DecodedPicture {
+  uint32_t atlas_id = 0;
+  uint64_t frame = 0;
+  std::string component;  // the picture log's: "picture.attribute.map0.attr0.part0", ...
+  std::string file;
+  uint32_t width = 0, height = 0;
+  std::vector<std::string> planes;
+  // 8-bit samples hashed as 16-bit words, as TMC2 hashes geometry and attribute pictures.
+  std::vector<std::string> planes_as_words;
+  std::string error;  // the file cannot be read, or is not a whole number of pictures
+};
+
 // A hash of a decoded atlas information hash SEI message of the stream, recomputed from the
 // atlas frame it follows (read by the runner, not the decoder).
 struct HashSeiCheck {
@@ -88,6 +105,8 @@ struct DecoderOutput {
   std::vector<DecodedLog> logs;
   std::vector<DecodedMesh> meshes;
   std::vector<DecodedTexture> textures;
+  std::vector<DecodedPicture> pictures;
+  bool vpcc = false;  // a V-PCC stream (its first VPS's toolset): TMC2's picture layout
   // Components the decoder knows it cannot decode (an HEVC tool the linked libavcodec lacks):
   // a value it does not give of them is not supported, not wrong.
   std::vector<std::string> not_supported;
@@ -103,8 +122,9 @@ struct MeshRequest {
   bool wanted() const { return !digits.empty() || reference_meshes || textures; }
 };
 
-// The conformance logs (<...>_conformance_dec_<kind>.txt), mesh files (.obj, .ply) and textures
-// (.png) a decoder wrote into `dir` or below it, hashed and compared as `request` asks.
+// The conformance logs (<...>_conformance_dec_<kind>.txt), mesh files (.obj, .ply), textures
+// (.png) and raw video files (.yuv) a decoder wrote into `dir` or below it, hashed and compared as
+// `request` asks (raw video files always).
 void collect_outputs(const std::filesystem::path& dir, const MeshRequest& request,
                      DecoderOutput& out);
 

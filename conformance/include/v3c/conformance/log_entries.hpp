@@ -17,7 +17,7 @@ struct LogEntry {
   // value of the whole stream or of a picture-log section (its Width and Height).
   std::optional<uint64_t> frame;
   // The kind without "_log", then the section and the ids the line is under, as
-  // "basemesh.submesh2", "picture.attribute.attr0.part0.map0", "tile.tile1"; "atlas<j>." first for
+  // "basemesh.submesh2", "picture.attribute.map0.attr0.part0", "tile.tile1"; "atlas<j>." first for
   // atlas j > 0.
   std::string component;
   std::string key;  // "MD5checksum"; "key#2" for the second of a name under one frame/component
