@@ -192,14 +192,14 @@ int conform_command(const std::vector<std::string>& argv) {
 
   if (*format == "json") {
     nlohmann::ordered_json j;
-    j["stream"] = input.path();
+    j["file"] = {{"name", input.path()}, {"size", input.size()}};
     j["reference_logs"] = reference_dir.string();
     j["verdict"] = conforms ? "pass" : "fail";
     j["logs"] = nlohmann::ordered_json::array();
     for (const Verdict& v : verdicts) {
       nlohmann::ordered_json l;
       l["kind"] = v.kind;
-      l["file"] = v.file;
+      l["reference_log"] = v.file;
       l["verdict"] = word(v.result);
       if (v.result != Verdict::Result::missing) {
         l["reference_records"] = v.comparison.expected_records;

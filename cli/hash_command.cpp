@@ -68,7 +68,9 @@ int hash_command(const std::vector<std::string>& argv) {
     std::string ext = path.extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     nlohmann::ordered_json j;
-    j["file"] = name;
+    std::error_code size_error;
+    const uintmax_t size = fs::file_size(path, size_error);
+    j["file"] = {{"name", name}, {"size", size_error ? 0 : size}};
     Status st;
     if (ext == ".png") {
       video::RgbImage image;
@@ -122,7 +124,7 @@ int hash_command(const std::vector<std::string>& argv) {
   } else {
     for (const auto& j : all) {
       if (j.contains("pictures")) {
-        fmt::print(out.file(), "{}: {}x{} {}, {} pictures\n", j["file"].get<std::string>(),
+        fmt::print(out.file(), "{}: {}x{} {}, {} pictures\n", j["file"]["name"].get<std::string>(),
                    j["width"].get<uint32_t>(), j["height"].get<uint32_t>(),
                    j["format"].get<std::string>(), j["pictures"].size());
         for (size_t k = 0; k < j["pictures"].size(); ++k) {
@@ -132,14 +134,14 @@ int hash_command(const std::vector<std::string>& argv) {
           fmt::print(out.file(), "{}\n", line);
         }
       } else if (j.contains("planes")) {
-        fmt::print(out.file(), "{}: {}x{}, R {} G {} B {}\n", j["file"].get<std::string>(),
+        fmt::print(out.file(), "{}: {}x{}, R {} G {} B {}\n", j["file"]["name"].get<std::string>(),
                    j["width"].get<uint32_t>(), j["height"].get<uint32_t>(),
                    j["planes"][0].get<std::string>(), j["planes"][1].get<std::string>(),
                    j["planes"][2].get<std::string>());
       } else {
         const std::string rounded = fmt::format("rounded{}", *digits);
         fmt::print(out.file(), "{}: {} vertices, {} triangles, md5 {} {} {}\n",
-                   j["file"].get<std::string>(), j["vertices"].get<size_t>(),
+                   j["file"]["name"].get<std::string>(), j["vertices"].get<size_t>(),
                    j["triangles"].get<size_t>(), j["md5"].get<std::string>(), rounded,
                    j[rounded].get<std::string>());
       }

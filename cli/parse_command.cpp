@@ -35,8 +35,8 @@ Options:
                                units[1].**.ath_type
                                pdu_2d_size_x_minus1
                              Output: text lines PATH = VALUE (NAME), a bytes payload as
-                             N bytes; json: {"schema_version":1,"matches":[{"path",
-                             "value","name" (named values only),"descriptor","bit","len"}]};
+                             N bytes; json: {"schema_version":2,"matches":[{"path",
+                             "value","name" (named values only),"desc","bit","len"}]};
                              ndjson: one match object a line
   --values-only              with --select and text: print only the value, one a line
   -o, --output OUT           write to OUT instead of standard output

@@ -10,7 +10,7 @@
 namespace v3c::analyzer {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;  // 2: "desc", as parse names it
 
 bool is_name_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
@@ -268,7 +268,7 @@ void append_json_string(Buffer& b, std::string_view s) {
   *it++ = '"';
 }
 
-// {"path":...,"value":...,"name":...,"descriptor":"u(5)","bit":...,"len":...}
+// {"path":...,"value":...,"name":...,"desc":"u(5)","bit":...,"len":...}
 void append_match_json(Buffer& b, std::string_view path, const Element& e) {
   auto it = std::back_inserter(b);
   fmt::format_to(it, "{{\"path\":");
@@ -279,7 +279,7 @@ void append_match_json(Buffer& b, std::string_view path, const Element& e) {
     fmt::format_to(it, ",\"name\":");
     append_json_string(b, e.value_name);
   }
-  fmt::format_to(it, ",\"descriptor\":\"{}\",\"bit\":{},\"len\":{}}}", desc_string(e.desc, e.width),
+  fmt::format_to(it, ",\"desc\":\"{}\",\"bit\":{},\"len\":{}}}", desc_string(e.desc, e.width),
                  e.bit, e.len);
 }
 

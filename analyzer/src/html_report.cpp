@@ -13,9 +13,12 @@
 // made, not from a URL string.
 
 #include "v3c/analyzer/html_report.hpp"
+#include "v3c/analyzer/stats_output.hpp"
 #include "v3c/syntax/sinks/html_text.hpp"
 
 #include "report_assets.hpp"
+
+#include <fmt/format.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -66,6 +69,13 @@ const Json* member(const Json& doc, const char* key) {
   return it == doc.end() ? nullptr : &*it;
 }
 
+// The stream's name: file.name.
+std::string stream_name(const Json& doc) {
+  const Json* file = member(doc, "file");
+  const Json* name = file != nullptr && file->is_object() ? member(*file, "name") : nullptr;
+  return name != nullptr && name->is_string() ? name->get<std::string>() : std::string();
+}
+
 // A count of the document: a non-negative integer, else 0.
 uint64_t count_value(const Json* v) {
   if (v == nullptr || !v->is_number_integer()) return 0;
@@ -97,9 +107,7 @@ void summary_item(std::string& out, const std::string& label, const std::string&
 
 std::string header_html(const Json& doc) {
   std::string out;
-  const Json* file = member(doc, "file");
-  const std::string file_name =
-      file != nullptr && file->is_string() ? file->get<std::string>() : std::string();
+  const std::string file_name = stream_name(doc);
   out += "<header>\n<h1>Where the bits go: <span class=\"file\">" +
          (file_name.empty() ? std::string("(unnamed stream)") : html_escape(file_name)) +
          "</span></h1>\n";
@@ -110,14 +118,19 @@ std::string header_html(const Json& doc) {
     return out;
   }
   const Json* version = member(doc, "schema_version");
-  if (version == nullptr || !version->is_number_integer() || version->get<int64_t>() != 1) {
+  if (version == nullptr || !version->is_number_integer() ||
+      version->get<int64_t>() != kStatsSchemaVersion) {
     out += "<p class=\"warn\">schema_version " +
            (version ? html_escape(dump_text(*version)) : "missing") +
-           ": this report was written for version 1; what it does not know is left out.</p>\n";
+           fmt::format(
+               ": this report was written for version {}; what it does not know is left "
+               "out.</p>\n",
+               kStatsSchemaVersion);
   }
   const double total = number_value(member(doc, "total_bits"));
   out += "<dl class=\"summary\">\n";
-  const Json* bytes = member(doc, "file_bytes");
+  const Json* file = member(doc, "file");
+  const Json* bytes = file != nullptr && file->is_object() ? member(*file, "size") : nullptr;
   summary_item(out, "file size", number_text(bytes) + " bytes");
   summary_item(out, "total bits", number_text(member(doc, "total_bits")));
   const Json* unparsed = member(doc, "unparsed_bits");
@@ -182,9 +195,7 @@ constexpr const char* kCsp =
 }  // namespace
 
 std::string html_report(const Json& stats) {
-  const Json* file = member(stats, "file");
-  const std::string file_name =
-      file != nullptr && file->is_string() ? file->get<std::string>() : std::string();
+  const std::string file_name = stream_name(stats);
   const bool has_frames = non_empty_array(member(stats, "frames"));
   const Json* tree = member(stats, "tree");
   const bool has_tree = tree != nullptr && tree->is_object();

@@ -239,8 +239,7 @@ nlohmann::ordered_json stats_json(const BitAllocation& a, const std::string& fil
                                   bool with_rows) {
   Json j;
   j["schema_version"] = kStatsSchemaVersion;
-  j["file"] = file_name;
-  j["file_bytes"] = a.file_bytes();
+  j["file"] = {{"name", file_name}, {"size", a.file_bytes()}};
   j["total_bits"] = a.total_bits();
   j["unparsed_bits"] =
       8 * a.file_bytes() > a.total_bits() ? 8 * a.file_bytes() - a.total_bits() : 0;

@@ -549,9 +549,9 @@ Json failure_json(const ParseFailure& f) {
 
 Json diff_json(const DiffResult& r, const DiffInputs& in, uint64_t max_differences) {
   Json j = Json::object();
-  j["schema_version"] = 1;
-  j["a"] = Json{{"file", in.a_name}, {"bytes", in.a_bytes}, {"units", r.units_a}};
-  j["b"] = Json{{"file", in.b_name}, {"bytes", in.b_bytes}, {"units", r.units_b}};
+  j["schema_version"] = 2;
+  j["a"] = Json{{"file", {{"name", in.a_name}, {"size", in.a_bytes}}}, {"units", r.units_a}};
+  j["b"] = Json{{"file", {{"name", in.b_name}, {"size", in.b_bytes}}}, {"units", r.units_b}};
   j["identical"] = r.identical();
   j["complete"] = r.complete();
   Json errors = Json::array();

@@ -380,7 +380,10 @@ TEST_F(diff_cli, RealPairAsJson) {
   ASSERT_EQ(r.code, 4) << r.err;
   EXPECT_TRUE(r.out.empty());
   const Json j = Json::parse(slurp(out));
-  EXPECT_EQ(j.at("schema_version"), 1);
+  EXPECT_EQ(j.at("schema_version"), 2);
+  EXPECT_EQ(j.at("a").at("file").at("name"), pa.string());
+  EXPECT_EQ(j.at("a").at("file").at("size"), fs::file_size(pa));
+  EXPECT_EQ(j.at("b").at("file").at("size"), fs::file_size(pb));
   EXPECT_EQ(j.at("identical"), false);
   EXPECT_EQ(j.at("complete"), true);
   EXPECT_EQ(j.at("units_compared"), 5);

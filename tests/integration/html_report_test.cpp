@@ -91,9 +91,8 @@ Json node(const std::string& name, const std::string& kind, uint64_t bits,
 // units (the units of the unit types, then made-up ones to fill a long table).
 Json sample_doc(const std::string& file_name, int n_units = 4) {
   Json d;
-  d["schema_version"] = 1;
-  d["file"] = file_name;
-  d["file_bytes"] = 2000;
+  d["schema_version"] = 2;
+  d["file"] = {{"name", file_name}, {"size", 2000}};
   d["total_bits"] = 16000;
   d["unparsed_bits"] = 0;
   d["sample_stream_header_bits"] = 8;
@@ -222,9 +221,8 @@ Json sample_doc(const std::string& file_name, int n_units = 4) {
 // A V-PCC-like document with the least: no frames, no tree, no pictures, no submeshes.
 Json minimal_doc() {
   Json d;
-  d["schema_version"] = 1;
-  d["file"] = "empty.vpcc";
-  d["file_bytes"] = 47;
+  d["schema_version"] = 2;
+  d["file"] = {{"name", "empty.vpcc"}, {"size", 47}};
   d["total_bits"] = 376;
   d["unparsed_bits"] = 0;
   d["by_unit_type"] = Json{{"V3C_VPS", unit_type_row(1, 368)}};
@@ -309,10 +307,10 @@ TEST(html_report, HeaderHasTheTotals) {
   EXPECT_EQ(html.find("unparsed bits"), std::string::npos);  // shown only when there are some
   Json d = sample_doc("x.vdmc");
   d["unparsed_bits"] = 1234567;
-  d["schema_version"] = 2;
+  d["schema_version"] = 3;
   const std::string damaged = analyzer::html_report(d);
   EXPECT_NE(damaged.find("<dt>unparsed bits</dt><dd>1,234,567</dd>"), std::string::npos);
-  EXPECT_NE(damaged.find("schema_version 2: this report was written for version 1"),
+  EXPECT_NE(damaged.find("schema_version 3: this report was written for version 2"),
             std::string::npos);
 }
 
@@ -334,9 +332,11 @@ TEST(html_report, EscapesAHostileFileName) {
   EXPECT_NE(html.find("<span class=\"file\">" + escaped + "</span>"), std::string::npos);
   // In the JSON blob: escaped as JSON, and read back intact.
   const auto [blob, rest] = split_blob(html);
-  EXPECT_NE(blob.find("\"file\":\"evil\\u003c\\/script\\u003e\\u003cscript\\u003ealert(\\\"x\\\")"),
-            std::string::npos);
-  EXPECT_EQ(Json::parse(blob)["file"], kHostileFile);
+  EXPECT_NE(
+      blob.find(
+          "\"file\":{\"name\":\"evil\\u003c\\/script\\u003e\\u003cscript\\u003ealert(\\\"x\\\")"),
+      std::string::npos);
+  EXPECT_EQ(Json::parse(blob)["file"]["name"], kHostileFile);
 }
 
 TEST(html_report, EmbedsTheWholeDocument) {
@@ -369,7 +369,7 @@ TEST(html_report, MissingKeys) {
   wrong["tree"] = 5;
   wrong["by_unit_type"] = Json::array({1, 2});
   wrong["by_nal_unit_type"] = Json{{"a", 1}};
-  wrong["file_bytes"] = -3;
+  wrong["file"]["size"] = -3;
   wrong["total_bits"] = 1.5;
   for (const Json& doc :
        {wrong, Json(nullptr), Json::array({1, 2}), Json("stats"), Json::object()}) {

@@ -390,7 +390,7 @@ TEST(Stats, CliFormats) {
       const Json j = Json::parse(text);
       // Written row by row, it is the document stats_json makes in memory.
       Analyzed in_memory = analyze(stream);
-      in_memory.json["file"] = stream.string();
+      in_memory.json["file"]["name"] = stream.string();
       EXPECT_EQ(j, in_memory.json);
       // Pretty: two spaces a level, one level deeper after a line that opens an object or an
       // array, one less on a line that closes one, the same otherwise.
@@ -414,7 +414,8 @@ TEST(Stats, CliFormats) {
                                 std::istreambuf_iterator<char>());
       EXPECT_EQ(std::count(compact.begin(), compact.end(), '\n'), 1);
       EXPECT_EQ(Json::parse(compact), j);
-      EXPECT_EQ(j["schema_version"], 1);
+      EXPECT_EQ(j["schema_version"], 2);
+      EXPECT_EQ(j["file"]["size"], fs::file_size(stream));
       EXPECT_EQ(j["total_bits"].get<uint64_t>(), 8 * fs::file_size(stream));
     } else if (format == "csv") {
       // 8 frames x 4 components (atlas, base mesh, geometry and attribute video), + header.

@@ -362,21 +362,21 @@ TEST(ElementSelectWriter, TextValuesOnly) {
 TEST(ElementSelectWriter, JsonDocument) {
   const std::string out = written(analyzer::make_json_match_writer, three_kinds);
   const Json j = Json::parse(out);
-  EXPECT_EQ(j, Json::parse(R"js({"schema_version":1,"matches":[
+  EXPECT_EQ(j, Json::parse(R"js({"schema_version":2,"matches":[
     {"path":"units[1].v3c_unit_header.vuh_unit_type","value":1,"name":"V3C_AD",
-     "descriptor":"u(5)","bit":48,"len":5},
-    {"path":"a.b[2]","value":-3,"descriptor":"se(v)","bit":100,"len":5},
-    {"path":"units[4].nal_units[0].nal_unit_payload","value":22,"descriptor":"b(8)","bit":800,
+     "desc":"u(5)","bit":48,"len":5},
+    {"path":"a.b[2]","value":-3,"desc":"se(v)","bit":100,"len":5},
+    {"path":"units[4].nal_units[0].nal_unit_payload","value":22,"desc":"b(8)","bit":800,
      "len":176}]})js"));
   // Keys in the documented order.
   std::vector<std::string> keys;
   for (const auto& [k, v] : j["matches"][0].items()) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"path", "value", "name", "descriptor", "bit", "len"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"path", "value", "name", "desc", "bit", "len"}));
 }
 
 TEST(ElementSelectWriter, JsonDocumentWithoutMatches) {
   const std::string out = written(analyzer::make_json_match_writer, [](analyzer::MatchWriter&) {});
-  EXPECT_EQ(Json::parse(out), Json::parse(R"({"schema_version":1,"matches":[]})"));
+  EXPECT_EQ(Json::parse(out), Json::parse(R"({"schema_version":2,"matches":[]})"));
 }
 
 TEST(ElementSelectWriter, Ndjson) {
@@ -388,7 +388,7 @@ TEST(ElementSelectWriter, Ndjson) {
   EXPECT_EQ(docs[0]["name"], "V3C_AD");
   EXPECT_EQ(docs[1]["value"], -3);
   EXPECT_FALSE(docs[1].contains("name"));
-  EXPECT_EQ(docs[2]["descriptor"], "b(8)");
+  EXPECT_EQ(docs[2]["desc"], "b(8)");
   EXPECT_EQ(docs[2]["value"], 22);
 }
 
@@ -463,7 +463,7 @@ TEST_F(ElementSelectCli, UnitTypesAreTheManifestsInOrder) {
                             " --select 'units[*].v3c_unit_header.vuh_unit_type' --format json");
     ASSERT_EQ(r.code, 0) << r.err;
     const Json j = Json::parse(r.out);
-    EXPECT_EQ(j["schema_version"], 1);
+    EXPECT_EQ(j["schema_version"], 2);
     std::vector<std::string> names;
     for (const Json& m : j["matches"]) names.push_back(m.value("name", std::string("?")));
     std::vector<std::string> expected;
@@ -509,7 +509,7 @@ TEST_F(ElementSelectCli, VpccUnitHeaderLinesAndPositions) {
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(Json::parse(lines[0]),
             Json::parse(R"js({"path":"units[0].v3c_unit_header.vuh_unit_type","value":0,
-                "name":"V3C_VPS","descriptor":"u(5)","bit":48,"len":5})js"));
+                "name":"V3C_VPS","desc":"u(5)","bit":48,"len":5})js"));
 }
 
 TEST_F(ElementSelectCli, VpccAtlasNalUnitsAreTheManifests) {
@@ -639,7 +639,7 @@ TEST_F(ElementSelectCli, PayloadsPrintTheirSize) {
   ASSERT_EQ(r.code, 0);
   const Json doc = Json::parse(r.out);  // kept: a loop over a temporary's member dangles
   for (const Json& m : doc["matches"]) {
-    EXPECT_EQ(m["descriptor"], "b(8)");
+    EXPECT_EQ(m["desc"], "b(8)");
     EXPECT_EQ(m["len"].get<uint64_t>(), 8 * m["value"].get<uint64_t>());
   }
 }

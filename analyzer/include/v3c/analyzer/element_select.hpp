@@ -111,7 +111,7 @@ class SelectSink final : public Sink {
 // "PATH = VALUE (NAME)" a line, or with `values_only` "VALUE"; b(8) payloads give their size,
 // "N bytes".
 std::unique_ptr<MatchWriter> make_text_match_writer(std::FILE* out, bool values_only);
-// {"schema_version":1,"matches":[{"path","value","name"?,"descriptor","bit","len"}, ...]}
+// {"schema_version":2,"matches":[{"path","value","name"?,"desc","bit","len"}, ...]}
 std::unique_ptr<MatchWriter> make_json_match_writer(std::FILE* out);
 // One match object a line.
 std::unique_ptr<MatchWriter> make_ndjson_match_writer(std::FILE* out);

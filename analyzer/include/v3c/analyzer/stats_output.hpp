@@ -32,7 +32,7 @@ AnalyzeResult analyze_stream(std::span<const uint8_t> data, BitAllocation& alloc
 AnalyzeResult analyze_stream(InputFile& input, BitAllocation& allocation, const Limits& limits = {},
                              const std::function<void(uint64_t)>& progress = {});
 
-constexpr int kStatsSchemaVersion = 1;
+constexpr int kStatsSchemaVersion = 2;
 
 // The whole document; without rows, "units", "frames", "groups" and "pictures" are empty
 // arrays.
