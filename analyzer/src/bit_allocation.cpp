@@ -263,6 +263,15 @@ void BitAllocation::end_other() {
                                         : is_irap_nal_unit(s.nal_type_value));
         if (s.nal_submesh) cf.submeshes++;
         if (s.nal_intra_mesh) cf.intra += *s.nal_intra_mesh;
+        if (s.nal_submesh && s.unit.type == V3C_BMD) {
+          const std::pair<uint32_t, uint64_t> key{atlas, *s.nal_submesh};
+          if (s.nal_intra_mesh) {
+            s.last_intra_mesh[key] = *s.nal_intra_mesh;
+            cf.mesh += *s.nal_intra_mesh;
+          } else if (const auto it = s.last_intra_mesh.find(key); it != s.last_intra_mesh.end()) {
+            cf.mesh += it->second;  // an inter or skip submesh: its reference's connectivity
+          }
+        }
         t.pending = 0;
       } else {
         t.pending += nal_bits;

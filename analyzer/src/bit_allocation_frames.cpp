@@ -101,6 +101,7 @@ void BitAllocation::finish(uint64_t file_bytes) {
       f.patches += coded.patches;
       f.submeshes += coded.submeshes;
       f.intra_mesh += coded.intra;
+      f.mesh += coded.mesh;
       f.random_access = f.random_access && coded.irap;
       frame_bits += coded.bits;
     };

@@ -68,6 +68,7 @@ struct CodedFrame {
   uint64_t patches = 0;
   uint64_t submeshes = 0;
   MeshCounts intra;  // of the submeshes coded intra (MPEG Edgebreaker)
+  MeshCounts mesh;   // of every submesh whose counts are known (intra, or carried)
   bool irap = true;  // every NAL unit (picture) of the frame of an IRAP type
 };
 
@@ -186,6 +187,9 @@ struct BitAllocation::State {
   std::optional<uint64_t> nal_submesh;
   uint64_t nal_patches = 0;
   std::optional<MeshCounts> nal_intra_mesh;  // an Edgebreaker submesh: its counts
+  // The counts of each submesh's last intra layer, by (atlas, submesh id), in decoding order:
+  // those of its inter and skip layers, which keep their reference's connectivity.
+  std::map<std::pair<uint32_t, uint64_t>, MeshCounts> last_intra_mesh;
   std::string nal_submesh_type;
   uint64_t ath_type = 0;
   // Patches: the mode of the patch being read.

@@ -99,6 +99,9 @@ Json frame_row(const FrameStats& f, const std::array<bool, kComponents>& present
     jf["intra_mesh"] = {{"submeshes", f.intra_mesh.submeshes},
                         {"triangles", f.intra_mesh.triangles},
                         {"vertices", f.intra_mesh.vertices}};
+    jf["mesh"] = {{"submeshes", f.mesh.submeshes},
+                  {"triangles", f.mesh.triangles},
+                  {"vertices", f.mesh.vertices}};
   }
   return jf;
 }
@@ -474,11 +477,12 @@ void stats_text(const BitAllocation& a, const std::string& file_name, const Text
                            known ? percent(*f.covered_area, *f.frame_area) : "-");
       }
       if (base_mesh) {
-        // The counts of the intra submeshes; "-" for a frame of inter or skip submeshes only.
-        const bool counted = f.intra_mesh.submeshes > 0;
+        // The counts of the submeshes (inter and skip ones: their last intra layer's); "-"
+        // where one is not known (Draco).
+        const bool counted = f.mesh.submeshes == f.submeshes && f.submeshes > 0;
         out += fmt::format(" {:>9} {:>9} {:>9}", f.submeshes,
-                           counted ? std::to_string(f.intra_mesh.triangles) : "-",
-                           counted ? std::to_string(f.intra_mesh.vertices) : "-");
+                           counted ? std::to_string(f.mesh.triangles) : "-",
+                           counted ? std::to_string(f.mesh.vertices) : "-");
       }
       out += "\n";
       put_when_full(out, put);

@@ -320,6 +320,40 @@ TEST(Stats, IntraMeshCountsAreTheManifests) {
     EXPECT_EQ(f["intra_mesh"]["submeshes"].get<uint64_t>(), 0u);
 }
 
+// Every frame's base-mesh vertices, inter and skip frames included (their counts carried from
+// their submesh's last intra layer), are the reference decoder's: the sum of its base-mesh log's
+// NumVertices over the frame's submeshes, on every Edgebreaker stream.
+TEST(Stats, FrameMeshCountsAreTheReferenceDecodersOnEveryFrame) {
+  V3C_REQUIRE_STREAMS();
+  size_t streams = 0, inter_frames = 0;
+  for (const auto& entry : fs::directory_iterator(test::streams_dir() / "vdmc")) {
+    const std::string name = entry.path().filename().string();
+    const fs::path log = entry.path() / (name + "_GOF_0_conformance_dec_basemesh_log.txt");
+    if (!fs::exists(log) || name == "s7_ai_draco_basemesh") continue;  // s7: Draco, not parsed
+    SCOPED_TRACE(name);
+    std::map<uint64_t, uint64_t> vertices;  // output frame -> the log's vertices
+    std::ifstream in(log);
+    std::string line;
+    uint64_t frame = 0;
+    const std::regex frame_re("IdxOutOrderCntVal = ([0-9]+)"), count_re("NumVertices = ([0-9]+)");
+    for (std::smatch m; std::getline(in, line);) {
+      if (std::regex_search(line, m, frame_re)) frame = std::stoull(m[1]);
+      if (std::regex_search(line, m, count_re)) vertices[frame] += std::stoull(m[1]);
+    }
+    const Analyzed a = analyze(entry.path() / (name + ".vdmc"));
+    ASSERT_EQ(a.json["frames"].size(), vertices.size());
+    for (const Json& f : a.json["frames"]) {
+      const uint64_t k = f["frame"].get<uint64_t>();
+      EXPECT_EQ(f["mesh"]["submeshes"], f["submeshes"]) << "frame " << k;
+      EXPECT_EQ(f["mesh"]["vertices"].get<uint64_t>(), vertices[k]) << "frame " << k;
+      if (f["intra_mesh"]["submeshes"] != f["submeshes"]) ++inter_frames;
+    }
+    ++streams;
+  }
+  EXPECT_GE(streams, 18u);
+  EXPECT_GT(inter_frames, 10u);  // s3, s5, s11, s19: inter and skip frames
+}
+
 // A stream cut anywhere: the bits read are all accounted for, in the tree, the unit types and
 // the frames, and nothing is lost or counted twice (run under ASan in CI).
 TEST(Stats, TruncatedStreamsStillAddUp) {

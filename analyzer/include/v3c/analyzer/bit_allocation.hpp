@@ -128,6 +128,9 @@ struct FrameStats {
   // Those of them coded intra with MPEG Edgebreaker, with their triangles and vertices (inter
   // and skip submeshes keep their reference's connectivity; Draco geometry is not parsed).
   MeshCounts intra_mesh;
+  // The counts of every submesh of the frame that are known: those coded intra, and those of
+  // inter and skip submeshes, carried from their submesh's last intra layer in decoding order.
+  MeshCounts mesh;
   // Patch coherence (PatchTracker), summed over the atlases.
   uint64_t new_patches = 0;
   uint64_t carried_patches = 0;
