@@ -41,7 +41,7 @@ mesh, subdivision, displacements from video or arithmetic-coded, inverse lifting
 submeshes appended, zippered where an SEI message says so) and its
 texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png
 (<stem> the input's name without its extension, <frame> the frame's index in output order, 4
-digits). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
+digits; --name PATTERN names them otherwise). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
 bit depth, as the model's conformance configuration) and normals as the model does, so that
 they equal its files byte for byte. --format ply writes DIR/<stem>_<frame>_dec.ply and .png
 instead: binary PLY with the exact doubles (positions and normals, per-corner and indexed
@@ -92,6 +92,11 @@ Options:
                              -o DIR: reconstruct only the first N frames (their files and
                              mesh-frame log entries; the other logs stay whole)
   --frames A-B               -o DIR: reconstruct only frames A to B (output order, inclusive)
+  --name PATTERN             -o DIR: the name of each frame's files, without extension:
+                             {stem} (the input's name without extension), {frame} (its
+                             index in output order; {frame:N} zero-padded to N digits),
+                             {atlas} (the atlas id); default {stem}_{frame:4}_dec, as the
+                             reference decoder names them (with _atlas<j> for atlas j > 0)
   --precision N              significant digits of the OBJ values (default 6, as the model)
   --dequantize-uv            texture coordinates in [0, 1] instead of the texture-coordinate
                              bit depth's range (the model's dequantizeUV 1)
@@ -220,8 +225,9 @@ int decode_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "decode",
        .help = kHelp,
-       .with_value = with_limit_options({"--output", "--hashes", "--frames", "--png-level",
-                                         "--format", "--conformance-log", "--lod", "--precision"}),
+       .with_value =
+           with_limit_options({"--output", "--hashes", "--frames", "--png-level", "--format",
+                               "--conformance-log", "--lod", "--precision", "--name"}),
        .switches = {"--video", "--base-mesh", "--no-png", "--dequantize-uv"},
        .inputs = 1,
        .required = {},
@@ -242,6 +248,13 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   const auto format = format_option(args, {"obj", "ply"});
   if (!format) return kUsage;
+  if (const auto name = args.value("--name")) {
+    std::string error = meshes ? name_pattern_error(*name) : "--name names the files of -o DIR";
+    if (!error.empty()) {
+      print_error(error);
+      return kUsage;
+    }
+  }
   if (args.has("--format") && !base_mesh && !meshes) {
     print_error("--format chooses the mesh files of -o DIR or --base-mesh");
     return kUsage;
@@ -306,6 +319,7 @@ int decode_command(const std::vector<std::string>& argv) {
     outputs.first_frame = first_frame;
     outputs.last_frame = last_frame;
     outputs.stem = fs::path(args.positional()[0]).stem().string();
+    outputs.name_pattern = args.value("--name").value_or("");
     outputs.limits = options.limits;
     frames_code = decode_frames(input, outputs);
     if (frames_code == kIo) return frames_code;

@@ -66,10 +66,8 @@ struct MeshFrames {
   bool write_frame(const decoder::ReconstructedFrame& r) {
     if (!directory_made && !make_output_directory(*outputs->meshes)) return false;
     directory_made = true;
-    const std::string stem = fmt::format(
-        "{}_{:04}_dec",
-        r.atlas_id == 0 ? outputs->stem : fmt::format("{}_atlas{}", outputs->stem, r.atlas_id),
-        r.frame_index);
+    const std::string stem =
+        frame_file_stem(outputs->name_pattern, outputs->stem, r.atlas_id, r.frame_index);
     auto write = [&](const std::string& name, const std::string& bytes) {
       Output out;
       const fs::path path = *outputs->meshes / name;
@@ -324,6 +322,44 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
                    ? fmt::format(", {} mesh and texture files written", mesh_frames.files)
                    : "");
   return code;
+}
+
+std::string frame_file_stem(const std::string& pattern, const std::string& stem, uint32_t atlas,
+                            uint64_t frame) {
+  if (pattern.empty())
+    return fmt::format("{}_{:04}_dec", atlas == 0 ? stem : fmt::format("{}_atlas{}", stem, atlas),
+                       frame);
+  std::string out;
+  for (size_t i = 0; i < pattern.size();) {
+    const size_t close = pattern[i] == '{' ? pattern.find('}', i) : std::string::npos;
+    const std::string field =
+        close == std::string::npos ? "" : pattern.substr(i + 1, close - i - 1);
+    if (field == "stem") {
+      out += stem;
+    } else if (field == "atlas") {
+      out += std::to_string(atlas);
+    } else if (field == "frame") {
+      out += std::to_string(frame);
+    } else if (field.starts_with("frame:") && field.size() > 6 &&
+               field.find_first_not_of("0123456789", 6) == std::string::npos && field.size() <= 8) {
+      out += fmt::format("{:0{}}", frame, std::stoi(field.substr(6)));
+    } else {
+      out += pattern[i++];
+      continue;
+    }
+    i = close + 1;
+  }
+  return out;
+}
+
+std::string name_pattern_error(const std::string& pattern) {
+  if (pattern.find("{frame}") == std::string::npos && pattern.find("{frame:") == std::string::npos)
+    return "--name needs {frame} (or {frame:N}), else every frame writes the same file";
+  if (pattern.find('/') != std::string::npos || pattern == "." || pattern == "..")
+    return "--name is a file name in the output directory, not a path";
+  if (frame_file_stem(pattern, "x", 0, 0) == frame_file_stem(pattern, "x", 0, 1))
+    return "--name's {frame:N} takes a digit count of 1 to 99";
+  return "";
 }
 
 std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log) {

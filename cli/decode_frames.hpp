@@ -34,6 +34,9 @@ struct FrameOutputs {
   // mesh-frame log entries.
   uint64_t first_frame = 0, last_frame = UINT64_MAX;
   std::string stem;  // the input's name without its extension
+  // The name of a frame's mesh files without extension (frame_file_stem); empty: the reference
+  // decoder's, <stem>_<frame>_dec.
+  std::string name_pattern;
   Limits limits;
   // The logs collected here instead of written (v3c conform); no summary line is printed.
   std::vector<decoder::ConformanceLog>* collected = nullptr;
@@ -42,6 +45,16 @@ struct FrameOutputs {
   // libavcodec, a reconstruction tool), a line each.
   std::vector<std::string>* not_supported = nullptr;
 };
+
+// A frame's file name without extension from a --name pattern: {stem} the input's name without
+// its extension, {frame} the frame's output index ({frame:N}: zero-padded to N digits), {atlas}
+// the atlas id; empty `pattern`: the reference decoder's "{stem}_{frame:4}_dec" (with
+// "_atlas<j>" after the stem for atlas j > 0).
+std::string frame_file_stem(const std::string& pattern, const std::string& stem, uint32_t atlas,
+                            uint64_t frame);
+// Why a --name pattern cannot be used ("" when it can): it must hold {frame}, and name a file in
+// the output directory.
+std::string name_pattern_error(const std::string& pattern);
 
 // The file name the reference decoder gives a log.
 std::string conformance_log_name(const std::string& stem, const decoder::ConformanceLog& log);

@@ -691,6 +691,32 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
     EXPECT_GT(values, 40000u) << stem;  // 13760 positions and 14244 texture coordinates
   }
   EXPECT_EQ(run("decode " + s1.string() + " -o " + out.string() + " --frames 2-1").code, 1);
+
+  // --name: frames 0 and 1 under another name, the same meshes as the reference decoder's files
+  // but for the material library line, the MTL naming its PNG.
+  const fs::path named = dir_ / "named";
+  const test::RunResult name = run("decode " + s1.string() + " -o " + named.string() +
+                                   " --frames 0-1 --name 'f{frame:2}_{stem}_a{atlas}'");
+  ASSERT_EQ(name.code, 0) << name.err;
+  for (int frame = 0; frame < 2; ++frame) {
+    const std::string stem = fmt::format("f{:02}_s1_ai_gvd_a0", frame);
+    std::string ours = test::slurp(named / (stem + ".obj"));
+    std::string theirs = test::slurp(reference / fmt::format("s1_ai_gvd_{:04}_dec.obj", frame));
+    ASSERT_TRUE(ours.starts_with("mtllib " + stem + ".mtl\n"));
+    ASSERT_TRUE(theirs.starts_with("mtllib"));
+    EXPECT_TRUE(ours.substr(ours.find('\n')) == theirs.substr(theirs.find('\n'))) << stem;
+    EXPECT_NE(test::slurp(named / (stem + ".mtl")).find("map_Kd " + stem + ".png"),
+              std::string::npos);
+    EXPECT_TRUE(fs::exists(named / (stem + ".png")));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(named), fs::directory_iterator()), 6);
+  for (const std::string bad : {"'{stem}'", "'../{frame}'", "'{frame:x}'"}) {
+    const test::RunResult r =
+        run("decode " + s1.string() + " -o " + (dir_ / "bad").string() + " --name " + bad);
+    EXPECT_EQ(r.code, 1) << bad;
+    EXPECT_NE(r.err.find("--name"), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 
 }  // namespace
