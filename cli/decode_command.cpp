@@ -95,8 +95,8 @@ Options:
   --name PATTERN             -o DIR: the name of each frame's files, without extension:
                              {stem} (the input's name without extension), {frame} (its
                              index in output order; {frame:N} zero-padded to N digits),
-                             {atlas} (the atlas id); default {stem}_{frame:4}_dec, as the
-                             reference decoder names them (with _atlas<j> for atlas j > 0)
+                             {atlas} (the atlas id; without it, atlas j > 0 adds _atlas<j>);
+                             default {stem}_{frame:4}_dec, the reference decoder's names
   --precision N              significant digits of the OBJ values (default 6, as the model)
   --dequantize-uv            texture coordinates in [0, 1] instead of the texture-coordinate
                              bit depth's range (the model's dequantizeUV 1)

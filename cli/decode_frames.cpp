@@ -349,6 +349,9 @@ std::string frame_file_stem(const std::string& pattern, const std::string& stem,
     }
     i = close + 1;
   }
+  // Another atlas's files may not take this atlas's names.
+  if (atlas != 0 && pattern.find("{atlas}") == std::string::npos)
+    out += fmt::format("_atlas{}", atlas);
   return out;
 }
 

@@ -48,8 +48,8 @@ struct FrameOutputs {
 
 // A frame's file name without extension from a --name pattern: {stem} the input's name without
 // its extension, {frame} the frame's output index ({frame:N}: zero-padded to N digits), {atlas}
-// the atlas id; empty `pattern`: the reference decoder's "{stem}_{frame:4}_dec" (with
-// "_atlas<j>" after the stem for atlas j > 0).
+// the atlas id ("_atlas<j>" is appended for atlas j > 0 when the pattern has no {atlas});
+// empty `pattern`: the reference decoder's "{stem}_{frame:4}_dec" ("_atlas<j>" after the stem).
 std::string frame_file_stem(const std::string& pattern, const std::string& stem, uint32_t atlas,
                             uint64_t frame);
 // Why a --name pattern cannot be used ("" when it can): it must hold {frame}, and name a file in
