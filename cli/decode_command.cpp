@@ -37,17 +37,18 @@ constexpr const char* kHelp = R"(Usage: v3c decode FILE -o DIR [--conformance-lo
        v3c decode FILE --conformance-log DIR [options]
 
 Without --video or --base-mesh, decode reconstructs a V-DMC stream: each frame's mesh (base
-mesh, subdivision, displacements from video or arithmetic-coded, inverse lifting, its
-submeshes appended, zippered where an SEI message says so) and its
-texture, as the V-DMC reference decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png
-(<stem> the input's name without its extension, <frame> the frame's index in output order, 4
-digits; --name PATTERN names them otherwise). The OBJ files print positions, texture coordinates (scaled to the texture-coordinate
-bit depth, as the model's conformance configuration) and normals as the model does, so that
-they equal its files byte for byte. --format ply writes DIR/<stem>_<frame>_dec.ply and .png
-instead: binary PLY with the exact doubles (positions and normals, per-corner and indexed
-texture coordinates; docs/hashes.md). A stream needing a tool not reconstructed yet is
-reconstructed up to the first frame that needs it; a frame that fails to reconstruct (a damaged
-stream) is an error naming it, and the other frames are still written and logged (exit 3).
+mesh, subdivision, displacements from video or arithmetic-coded, inverse lifting, its submeshes
+appended, zippered where an SEI message says so) and its texture, as the V-DMC reference
+decoder writes them: DIR/<stem>_<frame>_dec.obj, .mtl and .png (<stem> the input's name without
+its extension, <frame> the frame's index in output order, 4 digits; --name PATTERN names them
+otherwise). The OBJ files print positions, texture coordinates (scaled to the
+texture-coordinate bit depth, as the model's conformance configuration) and normals as the
+model does, so that they equal its files byte for byte. --format ply writes
+DIR/<stem>_<frame>_dec.ply and .png instead: binary PLY with the exact doubles (positions and
+normals, per-corner and indexed texture coordinates; docs/hashes.md). A stream needing a tool
+not reconstructed yet is reconstructed up to the first frame that needs it; a frame that fails
+to reconstruct (a damaged stream) is an error naming it, and the other frames are still written
+and logged (exit 3).
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
 V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,

@@ -15,6 +15,7 @@
 #include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
+#include "v3c/decoder/reconstruction/packed_video.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/decoder/video/yuv_to_rgb.hpp"
@@ -55,9 +56,17 @@ struct MeshFrames {
     const uint64_t k = geometry_pictures[h.vuh_atlas_id]++;
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
-  void texture(const V3cUnitHeader& h, const video::Picture& p) {
-    if (!outputs->meshes || !outputs->textures || h.vuh_unit_type != V3C_AVD ||
-        h.vuh_attribute_index != 0 || h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag)
+  void texture(const V3cUnitHeader& h, const V3cParameterSet& vps, const video::Picture& p) {
+    if (!outputs->meshes || !outputs->textures) return;
+    if (h.vuh_unit_type == V3C_PVD) {
+      // Packed video: its texture, cut out as the model cuts it (docs/deviations.md).
+      video::Picture texture;
+      if (!decoder::packed_texture(p, vps, h.vuh_atlas_id, texture).ok()) return;
+      textures[h.vuh_atlas_id][texture_pictures[h.vuh_atlas_id]++] = std::move(texture);
+      return;
+    }
+    if (h.vuh_unit_type != V3C_AVD || h.vuh_attribute_index != 0 || h.vuh_map_index != 0 ||
+        h.vuh_auxiliary_video_flag)
       return;
     const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
     textures[h.vuh_atlas_id][k] = video::owned_copy(p);
@@ -233,7 +242,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
             if (logging) logs.add_picture(unit->unit.header, *vps, p);
             if (vdmc) {
               mesh_frames.picture(unit->unit.header, p);
-              mesh_frames.texture(unit->unit.header, p);
+              mesh_frames.texture(unit->unit.header, *vps, p);
             }
             return true;
           },

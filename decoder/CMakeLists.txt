@@ -48,6 +48,7 @@ add_library(v3c_decoder
   src/reconstruction/displacement_application.cpp
   src/reconstruction/displacements.cpp
   src/reconstruction/frame_reconstruction.cpp
+  src/reconstruction/packed_video.cpp
   src/reconstruction/lifting.cpp
   src/reconstruction/subdivision.cpp
   src/reconstruction/texcoord_projection.cpp

@@ -596,11 +596,13 @@ TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
 }
 
 // decode -o DIR: each frame's OBJ and MTL files are the reference decoder's byte for byte (s1,
-// s11's random access, s5's arithmetic-coded inter displacements), and the texture of frame 0 is
-// its PNG pixel for pixel; --format ply writes PLY files instead.
+// s11's random access, s5's arithmetic-coded inter displacements, s8's packed video), and the
+// texture of frame 0 is its PNG pixel for pixel (s8's cut out of the packed video); --format ply
+// writes PLY files instead.
 TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
   V3C_REQUIRE_STREAMS();
-  for (const char* name : {"s1_ai_gvd", "s11_ra_inter_gvd", "s5_ld_inter_acd"}) {
+  for (const char* name :
+       {"s1_ai_gvd", "s11_ra_inter_gvd", "s5_ld_inter_acd", "s8_ai_packed_video"}) {
     SCOPED_TRACE(name);
     const fs::path folder = test::streams_dir() / "vdmc" / name;
     const fs::path reference = dir_ / (std::string(name) + "_reference");

@@ -12,6 +12,7 @@
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
+#include "v3c/decoder/reconstruction/packed_video.hpp"
 #include "v3c/decoder/reconstruction/subdivision.hpp"
 #include "v3c/decoder/reconstruction/texcoord_projection.hpp"
 #include "v3c/decoder/reconstruction/zippering.hpp"
@@ -31,44 +32,6 @@ unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParam
   const auto k = static_cast<size_t>(atlas - vps.atlases.data());
   if (k >= ext->vdmc.atlases.size() || ext->vdmc.atlases[k].mesh_attributes.empty()) return 0;
   return ext->vdmc.atlases[k].mesh_attributes[0].vps_ext_mesh_attribute_bit_depth_minus1 + 1u;
-}
-
-// The packing information of the atlas's packed video, where it has one. As the model, that of
-// the VPS's first atlas.
-const PackingInformation* packed_video(const V3cParameterSet& vps, uint32_t atlas_id) {
-  const VpsExtension* ext = vps.find_extension(VPS_EXT_PACKED);
-  if (!ext || ext->packed.packing.empty() || ext->packed.vps_packed_video_present_flag.empty() ||
-      !ext->packed.vps_packed_video_present_flag[0] || !vps.find_atlas(atlas_id))
-    return nullptr;
-  return &ext->packed.packing[0];
-}
-
-// The displacements of a packed picture, as the model separates them: the size of the packing's
-// region 1, taken from the bottom left of the luma plane (the region's position is not used),
-// luma only.
-Status displacement_region(const video::Picture& packed, const PackingInformation& info,
-                           video::Picture& out) {
-  if (info.regions.size() < 2 || packed.planes.empty())
-    return failure("the packed video has no displacement region (region 1)");
-  const PackedRegion& r = info.regions[1];
-  const uint32_t w = r.pin_region_width_minus1 + 1u, h = r.pin_region_height_minus1 + 1u;
-  const video::Plane& luma = packed.planes[0];
-  if (w > luma.width || h > luma.height)
-    return failure(fmt::format("the displacement region {}x{} is larger than the {}x{} picture", w,
-                               h, luma.width, luma.height));
-  out = video::Picture{};
-  out.index = packed.index;
-  out.chroma_format = video::ChromaFormat::yuv420;
-  video::Plane& p = out.planes.emplace_back();
-  p.width = w;
-  p.height = h;
-  p.bit_depth = luma.bit_depth;
-  p.stride = p.row_bytes();
-  p.storage.resize(p.stride * h);
-  for (uint32_t y = 0; y < h; ++y)
-    std::copy_n(luma.row(luma.height - h + y), p.stride, p.storage.data() + size_t{y} * p.stride);
-  p.data = p.storage.data();
-  return {};
 }
 
 // What a submesh needs that is not reconstructed yet, or nothing.
@@ -183,7 +146,7 @@ Status video_displacements(const AssembledFrame& frame, const BasePatch& base, u
   if (!geometry) return failure("the frame has no geometry picture");
   video::Picture unpacked;
   if (packing_info) {
-    TRY(displacement_region(*geometry, *packing_info, unpacked));
+    TRY(packed_displacements(*geometry, *packing_info, unpacked));
     geometry = &unpacked;
   }
   const DisplacementPacking packing = displacement_packing(frame, base);
