@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -19,6 +21,7 @@
 #include "limit_options.hpp"
 #include "output.hpp"
 #include "png_queue.hpp"
+#include "v3c/decoder/reconstruction/packed_video.hpp"
 #include "v3c/decoder/video/access_unit.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
@@ -51,7 +54,10 @@ to reconstruct (a damaged stream) is an error naming it, and the other frames ar
 and logged (exit 3).
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
-V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
+V3C sample stream with libavcodec. A packed video is also unpacked into its components as its
+packing information says (each region at its unpack position, by its signalled type, map and
+attribute): DIR/unit<U>_pvd_atlas<A>_<type>[_attr<a>]_map<m>_<W>x<H>_<format>.yuv, attribute
+components with their PNGs. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
 its pictures in output order; attribute video also gives one PNG a picture (BT.709 YUV to RGB
 as the V-DMC test model converts its texture). U is the index of the unit in the file, as in
 v3c parse.
@@ -166,6 +172,12 @@ struct UnitWriter {
   Output yuv;
   bool yuv_open = false;
   Status error;
+  // Packed video: its components, unpacked as its packing information says, each written as a
+  // unit of its own (<stem>_<component>_..., attribute ones with their PNGs).
+  const PackingInformation* packing = nullptr;
+  PngQueue* component_png = nullptr;
+  std::map<std::string, std::unique_ptr<UnitWriter>> components;
+  Status unpack_error;  // why the components are not unpacked (reported once)
 
   bool picture(const video::Picture& p) {
     if (!yuv_open) {
@@ -198,6 +210,29 @@ struct UnitWriter {
     }
     ++pictures;
     if (progress) fmt::print(stderr, "\rv3c: unit {}: {} pictures", unit_index, p.index + 1);
+    return !packing || !unpack_error.ok() || unpack(p);
+  }
+
+  bool unpack(const video::Picture& p) {
+    std::vector<decoder::UnpackedComponent> parts;
+    unpack_error = decoder::unpack_regions(p, *packing, parts);
+    for (const decoder::UnpackedComponent& c : parts) {
+      std::unique_ptr<UnitWriter>& w = components[c.name()];
+      if (!w) {
+        w = std::make_unique<UnitWriter>();
+        w->dir = dir;
+        w->input = input;
+        w->stem = stem + "_" + c.name();
+        w->png = c.unit_type == V3C_AVD ? component_png : nullptr;
+        w->png_stem = w->stem.substr(0, w->stem.rfind("_map"));
+        w->map_base = c.map_index;
+        w->unit_index = unit_index;
+      }
+      if (!w->picture(c.picture)) {
+        error = w->error;
+        return false;
+      }
+    }
     return true;
   }
 
@@ -209,6 +244,8 @@ struct UnitWriter {
   // Keeps the pictures decoded (a unit that fails part way keeps those before the failure),
   // unless writing them failed.
   bool finish() {
+    for (auto& [name, w] : components)
+      if (!w->finish()) return false;
     if (!yuv_open) return true;
     if (!error.ok()) {
       yuv.discard();
@@ -336,7 +373,7 @@ int decode_command(const std::vector<std::string>& argv) {
   nlohmann::ordered_json hashes = {{"pictures", nlohmann::ordered_json::array()}};
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
-  uint64_t video_units = 0, pictures = 0, png_files = 0;
+  uint64_t video_units = 0, pictures = 0, png_files = 0, unpacked = 0;
   std::optional<PngQueue> pngs;  // its threads only when PNGs are written
   if (!args.has("--no-png")) pngs.emplace(0, static_cast<int>(*png_level));
 
@@ -381,12 +418,14 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.input = &input;
     writer.stem = unit_stem(index, h);
     writer.png = h.vuh_unit_type == V3C_AVD && pngs ? &*pngs : nullptr;
+    writer.component_png = pngs ? &*pngs : nullptr;
     writer.png_stem = unit_stem(index, h, false);
     writer.map_base = h.vuh_map_index;
     if (const V3cParameterSet* vps = parser.vps_store().get(h.vuh_v3c_parameter_set_id)) {
       const VpsAtlas* atlas = vps->find_atlas(h.vuh_atlas_id);
       if (atlas && !atlas->vps_multiple_map_streams_present_flag)
         writer.interleaved_maps = atlas->vps_map_count_minus1 + 1u;
+      if (h.vuh_unit_type == V3C_PVD) writer.packing = decoder::packed_video(*vps, h.vuh_atlas_id);
     }
     writer.progress = progress;
     writer.unit_index = index;
@@ -396,6 +435,10 @@ int decode_command(const std::vector<std::string>& argv) {
     ++video_units;
     pictures += writer.pictures;
     png_files += writer.pngs;
+    for (const auto& [name, component] : writer.components) {
+      unpacked += component->pictures;
+      png_files += component->pngs;
+    }
     if (progress) fmt::print(stderr, "\n");
     if (!writer.finish()) writer.error = Status(Error{"cannot write " + writer.yuv.name(), {}, 0});
     if (!writer.error.ok()) {
@@ -405,6 +448,9 @@ int decode_command(const std::vector<std::string>& argv) {
       print_error(where + ": " + st.error().message);
       ++failed;
     }
+    if (!writer.unpack_error.ok())
+      print_note(where +
+                 ": its components are not unpacked: " + writer.unpack_error.error().message);
     input.release_before(parser.position());
   }
   if (!fatal.ok()) {
@@ -423,8 +469,10 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   // One line of summary where no progress was shown (standard error is not a terminal).
   if (!progress)
-    fmt::print(stderr, "v3c: decoded {} pictures of {} video units ({} PNG files) in {:.2f} s{}\n",
-               pictures, video_units, png_files,
+    fmt::print(stderr,
+               "v3c: decoded {} pictures of {} video units{} ({} PNG files) in {:.2f} s{}\n",
+               pictures, video_units,
+               unpacked ? fmt::format(", {} unpacked component pictures", unpacked) : "", png_files,
                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                failed ? fmt::format(", {} failed", failed) : "");
   if (code != kOk) return code;

@@ -21,6 +21,7 @@
 #include "support/streams.hpp"
 #include "v3c/decoder/md5.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
+#include "v3c/decoder/video/yuv_to_rgb.hpp"
 
 namespace v3c {
 namespace {
@@ -593,6 +594,49 @@ TEST_F(Cli, DecodeBaseMeshNamesABadSubmeshAndGoesOn) {
   EXPECT_NE(big.err.find("more than the 1048576 bytes (1M) --max-memory allows"), std::string::npos)
       << big.err;
   EXPECT_FALSE(fs::exists(dir_ / "big"));  // nothing decoded, nothing written
+}
+
+// decode --video unpacks a packed video into its components by its packing information: s8's
+// regions, as its encoder labels them (docs/deviations.md), a 1024x1024 "geometry" component
+// (its texture: converted, frame 0 is the reference decoder's PNG pixel for pixel) and a 256x128
+// "occupancy" one (its displacements), three pictures each.
+TEST_F(Cli, DecodeVideoUnpacksPackedVideo) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path folder = test::streams_dir() / "vdmc" / "s8_ai_packed_video";
+  const fs::path out = dir_ / "s8";
+  const test::RunResult r = run("decode " + (folder / "s8_ai_packed_video.vdmc").string() +
+                                " --video -o " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("decoded 3 pictures of 1 video units, 6 unpacked component pictures"),
+            std::string::npos)
+      << r.err;
+  const fs::path texture = out / "unit003_pvd_atlas0_gvd_map0_1024x1024_yuv420p10le.yuv";
+  const fs::path displacements = out / "unit003_pvd_atlas0_ovd_map0_256x128_yuv420p10le.yuv";
+  ASSERT_TRUE(fs::exists(texture));
+  EXPECT_EQ(fs::file_size(texture), 3u * 1024 * 1024 * 3);  // 3 pictures of 1.5 words a sample
+  EXPECT_EQ(fs::file_size(displacements), 3u * 256 * 128 * 3);
+  EXPECT_EQ(fs::file_size(out / "unit003_pvd_atlas0_1024x1168_yuv420p10le.yuv"),
+            3u * 1024 * 1168 * 3);
+  // Frame 0 of the texture component, as a picture, through the texture conversion.
+  const std::string bytes = test::slurp(texture);
+  video::Picture p;
+  const uint32_t sizes[3] = {1024, 512, 512};
+  size_t at = 0;
+  for (const uint32_t size : sizes) {
+    video::Plane& plane = p.planes.emplace_back();
+    plane.width = plane.height = size;
+    plane.bit_depth = 10;
+    plane.stride = size_t{size} * 2;
+    plane.storage.assign(bytes.begin() + static_cast<std::ptrdiff_t>(at),
+                         bytes.begin() + static_cast<std::ptrdiff_t>(at + plane.stride * size));
+    plane.data = plane.storage.data();
+    at += plane.stride * size;
+  }
+  video::RgbImage ours, theirs;
+  ASSERT_TRUE(video::yuv_to_rgb_bt709(p, ours).ok());
+  ASSERT_TRUE(video::read_rgb((folder / "s8_ai_packed_video_0000_dec.png").string(), theirs).ok());
+  EXPECT_EQ(ours.width, theirs.width);
+  EXPECT_TRUE(ours.pixels == theirs.pixels);
 }
 
 // decode -o DIR: each frame's OBJ and MTL files are the reference decoder's byte for byte (s1,

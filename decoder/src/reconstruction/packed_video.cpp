@@ -85,4 +85,97 @@ Status packed_texture(const video::Picture& packed, const V3cParameterSet& vps, 
   return crop(packed, a.vps_ext_attribute_frame_width[0], a.vps_ext_attribute_frame_height[0], out);
 }
 
+std::string UnpackedComponent::name() const {
+  const char* type = unit_type == V3C_OVD ? "ovd" : unit_type == V3C_GVD ? "gvd" : "avd";
+  std::string out = unit_type == V3C_AVD
+                        ? fmt::format("{}_attr{}_map{}", type, attribute_index, map_index)
+                        : fmt::format("{}_map{}", type, map_index);
+  if (unit_type == V3C_AVD && partition_index > 0) out += fmt::format("_part{}", partition_index);
+  if (auxiliary) out += "_aux";
+  return out;
+}
+
+Status unpack_regions(const video::Picture& packed, const PackingInformation& info,
+                      std::vector<UnpackedComponent>& out) {
+  out.clear();
+  if (packed.planes.empty()) return failure("an empty picture");
+  const uint32_t width = packed.width(), height = packed.height();
+  auto same = [](const UnpackedComponent& c, const UnpackedComponent& d) {
+    return c.unit_type == d.unit_type && c.map_index == d.map_index &&
+           c.attribute_index == d.attribute_index && c.partition_index == d.partition_index &&
+           c.auxiliary == d.auxiliary;
+  };
+  // The components, each with the luma size its regions span.
+  std::vector<std::pair<uint32_t, uint32_t>> sizes;
+  std::vector<size_t> component_of;
+  for (size_t i = 0; i < info.regions.size(); ++i) {
+    const PackedRegion& r = info.regions[i];
+    UnpackedComponent c;
+    c.unit_type = static_cast<uint8_t>(r.pin_region_type_id_minus2 + 2);
+    if (c.unit_type < V3C_OVD || c.unit_type > V3C_AVD)
+      return failure(fmt::format("region {} is of unit type {}, not a video's", i, c.unit_type));
+    if (r.pin_region_rotation_flag)
+      return failure(fmt::format("region {} is rotated: rotated regions are not unpacked", i));
+    const uint32_t w = r.pin_region_width_minus1 + 1u, h = r.pin_region_height_minus1 + 1u;
+    if (uint64_t{r.pin_region_top_left_x} + w > width ||
+        uint64_t{r.pin_region_top_left_y} + h > height)
+      return failure(fmt::format("region {} ({}x{} at {}, {}) is outside the {}x{} picture", i, w,
+                                 h, r.pin_region_top_left_x, r.pin_region_top_left_y, width,
+                                 height));
+    c.map_index = r.pin_region_map_index;
+    c.auxiliary = r.pin_region_auxiliary_data_flag;
+    if (c.unit_type == V3C_AVD) {
+      c.attribute_index = r.pin_region_attr_index;
+      c.partition_index = r.pin_region_attr_partition_index;
+    }
+    size_t k = 0;
+    while (k < out.size() && !same(out[k], c)) ++k;
+    if (k == out.size()) {
+      out.push_back(std::move(c));
+      sizes.emplace_back(0, 0);
+    }
+    sizes[k].first = std::max(sizes[k].first, r.pin_region_unpack_top_left_x + w);
+    sizes[k].second = std::max(sizes[k].second, r.pin_region_unpack_top_left_y + h);
+    component_of.push_back(k);
+  }
+  for (size_t k = 0; k < out.size(); ++k) {
+    video::Picture& p = out[k].picture;
+    p.index = packed.index;
+    p.chroma_format = packed.chroma_format;
+    for (const video::Plane& src : packed.planes) {
+      video::Plane& q = p.planes.emplace_back();
+      q.width = (sizes[k].first * src.width + width - 1) / width;
+      q.height = (sizes[k].second * src.height + height - 1) / height;
+      q.bit_depth = src.bit_depth;
+      q.stride = q.row_bytes();
+      q.storage.assign(q.stride * q.height, 0);
+      q.data = q.storage.data();
+    }
+  }
+  for (size_t i = 0; i < info.regions.size(); ++i) {
+    const PackedRegion& r = info.regions[i];
+    video::Picture& p = out[component_of[i]].picture;
+    for (size_t k = 0; k < packed.planes.size(); ++k) {
+      const video::Plane& src = packed.planes[k];
+      video::Plane& dst = p.planes[k];
+      // Luma coordinates scaled to the plane's subsampling.
+      const auto scale_x = [&](uint64_t v) { return static_cast<uint32_t>(v * src.width / width); };
+      const auto scale_y = [&](uint64_t v) {
+        return static_cast<uint32_t>(v * src.height / height);
+      };
+      const uint32_t w = scale_x(r.pin_region_width_minus1 + 1u);
+      const uint32_t h = scale_y(r.pin_region_height_minus1 + 1u);
+      const uint32_t sx = scale_x(r.pin_region_top_left_x), sy = scale_y(r.pin_region_top_left_y);
+      const uint32_t dx = scale_x(r.pin_region_unpack_top_left_x);
+      const uint32_t dy = scale_y(r.pin_region_unpack_top_left_y);
+      const size_t bytes = size_t{w} * src.bytes_per_sample();
+      for (uint32_t y = 0; y < h; ++y)
+        std::copy_n(
+            src.row(sy + y) + size_t{sx} * src.bytes_per_sample(), bytes,
+            dst.storage.data() + size_t{dy + y} * dst.stride + size_t{dx} * dst.bytes_per_sample());
+    }
+  }
+  return {};
+}
+
 }  // namespace v3c::decoder
