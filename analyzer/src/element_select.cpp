@@ -206,23 +206,32 @@ void SelectSink::end() {
   scopes_.pop_back();
 }
 
-void SelectSink::element(const Element& e) {
-  if (dead_depth_ > 0) return;
-  bool written = false;
+bool SelectSink::matches_here(const Name& name) {
+  bool matched = false;
   ++elements_;
   for (size_t i = frame_start_.back(); i < states_.size(); ++i) {
     const State& s = states_[i];
-    if (!segment_matches(segment(s), e.name)) continue;
+    if (!segment_matches(segment(s), name)) continue;
     const State next = advance(s);
     if (!accepting_[next.pattern][next.index]) continue;
     if (counted_at_[next.pattern] != elements_) {  // once per pattern and element
       counted_at_[next.pattern] = elements_;
       pattern_matches_[next.pattern]++;
     }
-    if (!written) write_match(e);
-    written = true;
+    matched = true;
   }
+  return matched;
 }
+
+void SelectSink::element(const Element& e) {
+  if (dead_depth_ == 0 && matches_here(e.name)) write_match(e);
+}
+
+void SelectSink::attribute(std::string_view key, uint64_t value) {
+  fact(key, std::to_string(value), false);
+}
+
+void SelectSink::attribute(std::string_view key, std::string_view value) { fact(key, value, true); }
 
 namespace {
 void append_name(std::string& out, const Name& n) {
@@ -231,6 +240,17 @@ void append_name(std::string& out, const Name& n) {
   for (uint8_t i = 0; i < n.count; ++i) fmt::format_to(std::back_inserter(out), "[{}]", n.sub[i]);
 }
 }  // namespace
+
+void SelectSink::fact(std::string_view key, std::string_view value, bool text) {
+  if (dead_depth_ > 0) return;
+  const std::string name(key);
+  if (!matches_here(Name(name.c_str()))) return;
+  path_.clear();
+  for (const Name& n : scopes_) append_name(path_, n);
+  append_name(path_, Name(name.c_str()));
+  matches_++;
+  out_.fact(path_, value, text);
+}
 
 void SelectSink::write_match(const Element& e) {
   path_.clear();
@@ -283,6 +303,19 @@ void append_match_json(Buffer& b, std::string_view path, const Element& e) {
                  e.bit, e.len);
 }
 
+// {"path":...,"value":123 or "text","fact":true}
+void append_fact_json(Buffer& b, std::string_view path, std::string_view value, bool text) {
+  auto it = std::back_inserter(b);
+  fmt::format_to(it, "{{\"path\":");
+  append_json_string(b, path);
+  fmt::format_to(it, ",\"value\":");
+  if (text)
+    append_json_string(b, value);
+  else
+    fmt::format_to(it, "{}", value);
+  fmt::format_to(it, ",\"fact\":true}}");
+}
+
 class TextMatchWriter final : public MatchWriter {
  public:
   TextMatchWriter(std::FILE* out, bool values_only) : out_(out), values_only_(values_only) {}
@@ -296,6 +329,12 @@ class TextMatchWriter final : public MatchWriter {
       if (e.value_name) fmt::format_to(it, " ({})", e.value_name);
     }
     b.push_back('\n');
+    out_.maybe_flush();
+  }
+  void fact(std::string_view path, std::string_view value, bool) override {
+    Buffer& b = out_.buf();
+    if (!values_only_) fmt::format_to(std::back_inserter(b), "{} = ", path);
+    fmt::format_to(std::back_inserter(b), "{}\n", value);
     out_.maybe_flush();
   }
   void finish() override { out_.flush(); }
@@ -319,6 +358,13 @@ class JsonMatchWriter final : public MatchWriter {
     append_match_json(b, path, e);
     out_.maybe_flush();
   }
+  void fact(std::string_view path, std::string_view value, bool text) override {
+    Buffer& b = out_.buf();
+    fmt::format_to(std::back_inserter(b), "{}\n", first_ ? "" : ",");
+    first_ = false;
+    append_fact_json(b, path, value, text);
+    out_.maybe_flush();
+  }
   void finish() override {
     fmt::format_to(std::back_inserter(out_.buf()), "{}]}}\n", first_ ? "" : "\n");
     out_.flush();
@@ -334,6 +380,11 @@ class NdjsonMatchWriter final : public MatchWriter {
   explicit NdjsonMatchWriter(std::FILE* out) : out_(out) {}
   void match(std::string_view path, const Element& e) override {
     append_match_json(out_.buf(), path, e);
+    out_.buf().push_back('\n');
+    out_.maybe_flush();
+  }
+  void fact(std::string_view path, std::string_view value, bool text) override {
+    append_fact_json(out_.buf(), path, value, text);
     out_.buf().push_back('\n');
     out_.maybe_flush();
   }

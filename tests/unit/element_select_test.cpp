@@ -122,8 +122,12 @@ class Recorder final : public analyzer::MatchWriter {
     paths.emplace_back(path);
     values.push_back(e.value);
   }
+  void fact(std::string_view path, std::string_view value, bool) override {
+    facts.emplace_back(std::string(path) + " = " + std::string(value));
+  }
   std::vector<std::string> paths;
   std::vector<uint64_t> values;
+  std::vector<std::string> facts;
 };
 
 // Names are built from their own buffers, so matching must compare the text, not the pointers.
@@ -201,6 +205,28 @@ std::vector<uint64_t> selected(const std::string& text) {
   return selected(std::vector<std::string>{text});
 }
 using V = std::vector<uint64_t>;
+
+// A scope's facts match by name as elements do, at their scope's path; a dead subtree's do not.
+TEST(ElementSelectSink, SelectsFactsOfScopes) {
+  Recorder r;
+  SelectSink sink({pattern("units[*].offset"), pattern("codec")}, r);
+  sink.begin(Name("units", 0));
+  sink.attribute("offset", uint64_t{5});
+  sink.attribute("size", uint64_t{44});
+  sink.end();
+  sink.begin(Name("units", 1));
+  sink.attribute("offset", uint64_t{53});
+  sink.begin("video_sub_bitstream");
+  sink.attribute("codec", std::string_view("HEVC"));
+  sink.attribute("offset", uint64_t{60});  // not a unit's
+  sink.end();
+  sink.end();
+  EXPECT_EQ(r.facts, (std::vector<std::string>{"units[0].offset = 5", "units[1].offset = 53",
+                                               "units[1].video_sub_bitstream.codec = HEVC"}));
+  EXPECT_EQ(sink.matches(), 3u);
+  EXPECT_EQ(sink.matches_of(0), 2u);
+  EXPECT_EQ(sink.matches_of(1), 1u);
+}
 
 TEST(ElementSelectSink, GivesTheFullPathOfAMatch) {
   Recorder r;
@@ -487,7 +513,43 @@ TEST_F(ElementSelectCli, UnitSizesAreTheManifestsPayloadBytes) {
     }
     for (size_t i = 0; i < s.units.size(); ++i)
       EXPECT_EQ(got[i], std::to_string(s.units[i].second)) << "unit " << i;
+    // The facts of each unit: its size, and where its header starts, one unit after the other
+    // (their size fields between them) to the end of the file.
+    const auto sizes = select(s.file, "--select 'units[*].size' --values-only");
+    const auto offsets = select(s.file, "--select 'units[*].offset' --values-only");
+    const auto precision =
+        select(s.file, "--select ssvh_unit_size_precision_bytes_minus1 --values-only");
+    ASSERT_EQ(sizes, got);
+    ASSERT_EQ(offsets.size(), got.size());
+    ASSERT_EQ(precision.size(), 1u);
+    uint64_t at = 1;  // the sample stream header
+    for (size_t i = 0; i < sizes.size(); ++i) {
+      at += std::stoull(precision[0]) + 1;
+      EXPECT_EQ(offsets[i], std::to_string(at)) << "unit " << i;
+      at += std::stoull(sizes[i]);
+    }
+    EXPECT_EQ(at, fs::file_size(s.file));
   }
+}
+
+// Facts are selected as elements are: in JSON with "fact": true, a video unit's codec a string.
+TEST_F(ElementSelectCli, FactsOfScopesAreSelected) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s3 = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";
+  const RunResult r =
+      run("parse " + s3.string() + " --select codec --select atlas_frame_index " + "--format json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Json j = Json::parse(r.out);
+  std::vector<std::string> frames, codecs;
+  for (const Json& m : j["matches"]) {
+    EXPECT_EQ(m["fact"], true);
+    if (m["path"].get<std::string>().ends_with(".codec")) codecs.push_back(m["value"]);
+    if (m["path"].get<std::string>().ends_with(".atlas_frame_index"))
+      frames.push_back(m["value"].dump());
+  }
+  EXPECT_EQ(codecs, (std::vector<std::string>{"HEVC", "HEVC"}));  // its GVD and AVD units
+  // The MANIFEST's 8 frames, one tile each.
+  EXPECT_EQ(frames, (std::vector<std::string>{"0", "1", "2", "3", "4", "5", "6", "7"}));
 }
 
 TEST_F(ElementSelectCli, VpccUnitHeaderLinesAndPositions) {

@@ -8,7 +8,10 @@
 //   *             any one segment
 //   **            any number of segments, none included
 // The whole path must match: units[*].v3c_unit_header.vuh_unit_type, **.nal_unit_type. A pattern
-// of one name alone is that name anywhere: ath_type is **.ath_type.
+// of one name alone is that name anywhere: ath_type is **.ath_type. The facts the parser states
+// of a scope (a unit's or NAL unit's offset and size, a video unit's codec, a submesh layer's
+// submesh_id, an atlas tile layer's atlas_frame_index, ...) are selected by name as elements are:
+// units[2].size, **.atlas_frame_index.
 #pragma once
 
 #include <array>
@@ -58,6 +61,8 @@ class MatchWriter {
   virtual ~MatchWriter() = default;
   virtual void begin() {}
   virtual void match(std::string_view path, const Element& e) = 0;
+  // A fact of a scope: a number, or with `text` a string.
+  virtual void fact(std::string_view path, std::string_view value, bool text) = 0;
   // Completes the output (closes the JSON document) and flushes it.
   virtual void finish() {}
 };
@@ -72,6 +77,8 @@ class SelectSink final : public Sink {
   void begin(const Name& n) override;
   void end() override;
   void element(const Element& e) override;
+  void attribute(std::string_view key, uint64_t value) override;
+  void attribute(std::string_view key, std::string_view value) override;
 
   uint64_t matches() const { return matches_; }
   // The elements pattern k matched (each written once, however many patterns match it).
@@ -91,6 +98,9 @@ class SelectSink final : public Sink {
   // The state after `s` consumed a segment: the next one, or still its `**`.
   State advance(State s) const;
   void write_match(const Element& e);
+  // Whether an element or fact of this name matches (counting it per pattern).
+  bool matches_here(const Name& name);
+  void fact(std::string_view key, std::string_view value, bool text);
 
   std::vector<SelectPattern> patterns_;
   // accepting_[p][i]: segments i.. of pattern p are all `**`, so a path may end there.
@@ -111,7 +121,8 @@ class SelectSink final : public Sink {
 // "PATH = VALUE (NAME)" a line, or with `values_only` "VALUE"; b(8) payloads give their size,
 // "N bytes".
 std::unique_ptr<MatchWriter> make_text_match_writer(std::FILE* out, bool values_only);
-// {"schema_version":2,"matches":[{"path","value","name"?,"desc","bit","len"}, ...]}
+// {"schema_version":2,"matches":[{"path","value","name"?,"desc","bit","len"}, ...]}; a fact:
+// {"path","value","fact":true}
 std::unique_ptr<MatchWriter> make_json_match_writer(std::FILE* out);
 // One match object a line.
 std::unique_ptr<MatchWriter> make_ndjson_match_writer(std::FILE* out);
