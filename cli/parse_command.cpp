@@ -28,16 +28,20 @@ Options:
                              union, in stream order). PATH is segments joined by '.': a name
                              (any subscripts), a name with subscripts such as nal_units[2] or
                              vps_frame_width[*] (exactly those), '*' (any one segment) or '**'
-                             (any number of segments); a name alone is that name anywhere. A
-                             PATH that matches nothing is named on standard error (with
-                             --strict, exit 3). Examples:
+                             (any number of segments); a name alone is that name anywhere.
+                             The facts of a scope (offset, size, codec, submesh_id,
+                             atlas_frame_index, ...) are selected by name too. A PATH that
+                             matches nothing is named on standard error (with --strict, exit
+                             3). Examples:
                                units[*].v3c_unit_header.vuh_unit_type
                                units[1].**.ath_type
                                pdu_2d_size_x_minus1
+                               units[*].size
                              Output: text lines PATH = VALUE (NAME), a bytes payload as
                              N bytes; json: {"schema_version":2,"matches":[{"path",
-                             "value","name" (named values only),"desc","bit","len"}]};
-                             ndjson: one match object a line
+                             "value","name" (named values only),"desc","bit","len"}]}, a
+                             fact {"path","value","fact":true}; ndjson: one match object a
+                             line
   --values-only              with --select and text: print only the value, one a line
   -o, --output OUT           write to OUT instead of standard output
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
