@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <deque>
+#include <memory>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -39,6 +42,8 @@ const char* to_string(Difference::Kind k) {
       return "only_in_a";
     case Difference::Kind::only_in_b:
       return "only_in_b";
+    case Difference::Kind::moved:
+      return "moved";
   }
   return "?";
 }
@@ -214,10 +219,10 @@ class StreamSide {
   }
 
   const UnitRecorder& recorder() const { return recorder_; }
+  const V3cUnitHeader& header() const { return unit_.unit.header; }
   const StatsSink& stats() const { return stats_; }
   uint64_t position() const { return parser_.position(); }
   uint64_t units() const { return units_; }
-  std::string unit_type() const { return recorder_.type().empty() ? "unknown" : recorder_.type(); }
 
  private:
   UnitRecorder recorder_;
@@ -303,7 +308,10 @@ std::optional<Difference> compare_unit(const UnitRecorder& ra, const UnitRecorde
   for (; i < ea.size() && i < eb.size(); ++i) {
     const Event& x = ea[i];
     const Event& y = eb[i];
-    if (!same_name(x, y)) break;
+    // The unit's own scope (units[k]) is the same whatever its index in each stream.
+    const bool unit_scope =
+        i == 0 && x.kind == Event::Kind::begin && x.kind == y.kind && x.text == y.text;
+    if (!unit_scope && !same_name(x, y)) break;
     if (x.kind == Event::Kind::begin) {
       stack.push_back(&x);
     } else if (x.kind == Event::Kind::end) {
@@ -357,23 +365,43 @@ class Comparison {
     if (auto d = compare_unit(a.recorder(), b.recorder()))
       add(std::move(*d), std::nullopt, kHeaderType);
   }
-  void unit(uint64_t index, const StreamSide& a, const StreamSide& b) {
+  // A's unit `index` against B's unit `index_b`.
+  void unit(uint64_t index, uint64_t index_b, const UnitRecorder& a, const UnitRecorder& b) {
     ++r_.units_compared;
     count_bits(&a, &b);
-    if (auto d = compare_unit(a.recorder(), b.recorder())) add(std::move(*d), index, a.unit_type());
+    // Out of order: B has it before a unit that pairs with an earlier one of A. (Units after one
+    // that only one stream has are shifted, not moved.)
+    const bool reordered = last_b_ && index_b < *last_b_;
+    last_b_ = std::max(last_b_.value_or(0), index_b);
+    if (auto d = compare_unit(a, b)) {
+      if (index_b != index) d->unit_b = index_b;
+      add(std::move(*d), index, type_of(a));
+    } else if (reordered) {
+      Difference moved;
+      moved.kind = Difference::Kind::moved;
+      moved.unit_b = index_b;
+      moved.a = event_at(a, 0, {});
+      moved.b = event_at(b, 0, {});
+      moved.path = moved.a->path;
+      moved.differing_elements = 1;
+      add(std::move(moved), index, type_of(a));
+    }
   }
-  void only(Side side, uint64_t index, const StreamSide& s) {
-    count_bits(side == Side::a ? &s : nullptr, side == Side::b ? &s : nullptr);
-    add(only_in(side, s.recorder()), index, s.unit_type());
+  void only(Side side, uint64_t index, const UnitRecorder& r) {
+    count_bits(side == Side::a ? &r : nullptr, side == Side::b ? &r : nullptr);
+    add(only_in(side, r), index, type_of(r));
   }
   void failure(Side side, const Status& st) {
     if (!st.ok()) r_.failures.push_back({side, st.error()});
   }
 
  private:
-  void count_bits(const StreamSide* a, const StreamSide* b) {
-    if (a) r_.by_unit_type[a->unit_type()].a += a->recorder().bits();
-    if (b) r_.by_unit_type[b->unit_type()].b += b->recorder().bits();
+  static std::string type_of(const UnitRecorder& r) {
+    return r.type().empty() ? "unknown" : r.type();
+  }
+  void count_bits(const UnitRecorder* a, const UnitRecorder* b) {
+    if (a) r_.by_unit_type[type_of(*a)].a += a->bits();
+    if (b) r_.by_unit_type[type_of(*b)].b += b->bits();
   }
   void add(Difference d, std::optional<uint64_t> unit, const std::string& type) {
     d.unit = unit;
@@ -387,6 +415,7 @@ class Comparison {
 
   const DiffOptions& options_;
   DiffResult& r_;
+  std::optional<uint64_t> last_b_;  // the latest of B's units paired so far
 };
 
 void count_structures(const StreamSide& a, const StreamSide& b, DiffResult& r) {
@@ -417,6 +446,22 @@ uint64_t framed_units(std::span<const uint8_t> file, const Limits& limits) {
   return n;
 }
 
+// What pairs units: their type, atlas, attribute, map and auxiliary flag (then their order).
+using UnitKey = std::tuple<uint8_t, uint32_t, uint32_t, uint32_t, bool>;
+UnitKey key_of(const V3cUnitHeader& h) {
+  return {h.vuh_unit_type, h.vuh_atlas_id, h.vuh_attribute_index, h.vuh_map_index,
+          h.vuh_auxiliary_video_flag};
+}
+
+// B's units read ahead of A's, waiting for the unit of A they pair with.
+struct PendingUnit {
+  UnitKey key;
+  uint64_t index = 0;
+  std::unique_ptr<UnitRecorder> recorder;
+};
+// How far B is read ahead for A's unit before it is taken as A's only.
+constexpr size_t kMaxReadAhead = 64;
+
 // Reads the next unit of a stream that has not ended; false when it has.
 bool advance(StreamSide& s, bool& ended, Status& failure) {
   if (ended) return false;
@@ -443,19 +488,44 @@ Status diff_streams(std::span<const uint8_t> a, std::span<const uint8_t> b,
   const bool headers_read = result.complete();
   bool ended_a = !headers_read;
   bool ended_b = !headers_read;
+  // Each unit of A pairs with B's next unit of its key: B is read ahead (at most kMaxReadAhead
+  // units) past units of other keys, which wait for A's.
+  std::deque<PendingUnit> pending;
+  uint64_t index_b = 0;
   for (uint64_t index = 0; result.complete(); ++index) {
-    Status fa, fb;
-    const bool more_a = advance(sa, ended_a, fa);
-    const bool more_b = advance(sb, ended_b, fb);
-    if (!more_a && !more_b) break;
-    if (more_a && more_b) {
-      cmp.unit(index, sa, sb);
-    } else if (more_a) {
-      cmp.only(Side::a, index, sa);
+    Status fa;
+    if (!advance(sa, ended_a, fa)) {
+      cmp.failure(Side::a, fa);
+      break;
+    }
+    const UnitKey key = key_of(sa.header());
+    size_t match = 0;  // in `pending` (a position: pushing invalidates iterators)
+    while (match < pending.size() && pending[match].key != key) ++match;
+    while (match == pending.size() && result.complete() && pending.size() < kMaxReadAhead) {
+      Status fb;
+      if (!advance(sb, ended_b, fb)) {
+        cmp.failure(Side::b, fb);
+        break;
+      }
+      pending.push_back(
+          {key_of(sb.header()), index_b++, std::make_unique<UnitRecorder>(sb.recorder())});
+      cmp.failure(Side::b, fb);
+      // A unit that fails (its header maybe unread) ends the comparison: compared as it is.
+      if (fb.ok() && pending.back().key != key) ++match;
+    }
+    if (match < pending.size()) {
+      cmp.unit(index, pending[match].index, sa.recorder(), *pending[match].recorder);
+      pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(match));
     } else {
-      cmp.only(Side::b, index, sb);
+      cmp.only(Side::a, index, sa.recorder());
     }
     cmp.failure(Side::a, fa);
+    if (options.consumed) options.consumed(sa.position(), sb.position());
+  }
+  // B's units no unit of A paired with, in B's order.
+  for (const PendingUnit& p : pending) cmp.only(Side::b, p.index, *p.recorder);
+  for (Status fb; result.complete() && advance(sb, ended_b, fb); fb = {}) {
+    cmp.only(Side::b, index_b++, sb.recorder());
     cmp.failure(Side::b, fb);
     if (options.consumed) options.consumed(sa.position(), sb.position());
   }
@@ -509,6 +579,7 @@ Json event_json(const std::optional<DiffEvent>& e) {
 Json difference_json(const Difference& d) {
   Json j = Json::object();
   j["unit"] = d.unit ? Json(*d.unit) : Json(nullptr);
+  if (d.unit_b) j["unit_b"] = *d.unit_b;
   j["type"] = d.type;
   j["kind"] = to_string(d.kind);
   j["path"] = d.path;
@@ -622,7 +693,9 @@ std::string parting_text(const DiffEvent& a, const DiffEvent& b) {
 }
 
 std::string unit_label(const Difference& d) {
-  return d.unit ? fmt::format("unit {} ({})", *d.unit, d.type) : std::string(kHeaderType);
+  if (!d.unit) return kHeaderType;
+  if (d.unit_b) return fmt::format("unit {} ({}; B's unit {})", *d.unit, d.type, *d.unit_b);
+  return fmt::format("unit {} ({})", *d.unit, d.type);
 }
 
 void first_difference_text(std::string& out, const Difference& d) {
@@ -652,6 +725,10 @@ void first_difference_text(std::string& out, const Difference& d) {
       out += fmt::format("first difference: {} is only in B\n    B: {}\n", unit_label(d),
                          event_text(*d.b));
       return;
+    case Difference::Kind::moved:
+      out += fmt::format("first difference: unit {} ({}) is B's unit {}: the same unit, moved\n",
+                         *d.unit, d.type, *d.unit_b);
+      return;
   }
 }
 
@@ -665,6 +742,8 @@ std::string summary_text(const Difference& d) {
       return "only in A";
     case Difference::Kind::only_in_b:
       return "only in B";
+    case Difference::Kind::moved:
+      return fmt::format("the same as B's unit {}: moved", *d.unit_b);
   }
   return {};
 }
@@ -680,8 +759,9 @@ void units_text(std::string& out, const DiffResult& r) {
   };
   row("unit", "type", "elements", "first difference");
   for (const Difference& d : r.differences) {
-    row(d.unit ? std::to_string(*d.unit) : std::string("header"), d.type,
-        std::to_string(d.differing_elements), summary_text(d));
+    row(d.unit ? std::to_string(*d.unit) + (d.unit_b ? fmt::format("/{}", *d.unit_b) : "")
+               : std::string("header"),
+        d.type, std::to_string(d.differing_elements), summary_text(d));
     if (d.kind == Difference::Kind::value && d.divergence)
       row("", "", "", "then " + parting_text(d.divergence->a, d.divergence->b));
   }

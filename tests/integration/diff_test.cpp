@@ -276,6 +276,61 @@ TEST(diff, UnitsOfOneStreamOnly) {
   EXPECT_EQ(r.first_difference->kind, Difference::Kind::only_in_b);
 }
 
+// The units of a stream file, each with its size field, from the MANIFEST's sizes.
+std::vector<std::vector<uint8_t>> unit_bytes(const std::vector<uint8_t>& file,
+                                             const std::vector<size_t>& sizes) {
+  const size_t size_bytes = (file.at(0) >> 5) + 1u;
+  std::vector<std::vector<uint8_t>> out;
+  size_t at = 1;
+  for (const size_t size : sizes) {
+    out.emplace_back(file.begin() + static_cast<std::ptrdiff_t>(at),
+                     file.begin() + static_cast<std::ptrdiff_t>(at + size_bytes + size));
+    at += size_bytes + size;
+  }
+  EXPECT_EQ(at, file.size());
+  return out;
+}
+
+std::vector<uint8_t> joined_units(const std::vector<uint8_t>& file,
+                                  const std::vector<std::vector<uint8_t>>& units) {
+  std::vector<uint8_t> out{file.at(0)};
+  for (const auto& u : units) out.insert(out.end(), u.begin(), u.end());
+  return out;
+}
+
+// Units pair by type, atlas, attribute and map, then order: a unit one stream lacks is the one
+// difference (the units after it are compared with their counterparts, not shifted ones), and
+// two units that trade places are one moved unit.
+TEST(diff, UnitsPairByTypeThenOrder) {
+  V3C_REQUIRE_STREAMS();
+  // MANIFEST: s13's VPS(35) AD(175) BMD(3258) GVD(3105); B lacks the base-mesh unit.
+  const auto a = test::read_file(vdmc("s13_ai_geometry_only"));
+  auto units = unit_bytes(a, {35, 175, 3258, 3105});
+  units.erase(units.begin() + 2);
+  DiffResult r = diff(a, joined_units(a, units));
+  EXPECT_TRUE(r.complete());
+  EXPECT_EQ(r.units_compared, 3u);
+  EXPECT_EQ(r.differing_units, 1u);
+  EXPECT_EQ(r.differing_elements, 1u);
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].kind, Difference::Kind::only_in_a);
+  EXPECT_EQ(r.differences[0].type, "V3C_BMD");
+  EXPECT_EQ(r.by_unit_type.at("V3C_GVD").a, r.by_unit_type.at("V3C_GVD").b);
+
+  // MANIFEST: s1's VPS(44) AD(224) BMD(4329) GVD(4094) AVD(45647); B has AVD before GVD.
+  const auto s1 = test::read_file(vdmc("s1_ai_gvd"));
+  units = unit_bytes(s1, {44, 224, 4329, 4094, 45647});
+  std::swap(units[3], units[4]);
+  r = diff(s1, joined_units(s1, units));
+  EXPECT_FALSE(r.identical());
+  EXPECT_EQ(r.units_compared, 5u);
+  ASSERT_EQ(r.differences.size(), 1u);
+  EXPECT_EQ(r.differences[0].kind, Difference::Kind::moved);
+  EXPECT_EQ(r.differences[0].unit, 4u);
+  EXPECT_EQ(r.differences[0].unit_b, 3u);
+  EXPECT_EQ(r.differences[0].type, "V3C_AVD");
+}
+
 // The offset of the header of NAL unit `k` of the NAL sample stream at byte `start`, walked
 // from the bytes: a 1-byte ssnh header, then size fields and NAL units.
 size_t nal_unit_header_offset(const std::vector<uint8_t>& file, size_t start, size_t k) {

@@ -52,11 +52,15 @@ struct Difference {
     structure,  // the paths part: an element or structure in one stream only
     only_in_a,  // a unit that stream B does not have
     only_in_b,
+    moved,  // a unit equal to B's unit `unit_b`, which B has before a unit it pairs earlier
   };
   Kind kind = Kind::value;
   std::optional<uint64_t> unit;  // nullopt: the sample_stream_v3c_header
-  std::string type;              // V3C unit type name (A's; B's for a unit only in B)
-  std::string path;              // where the streams part (A's path; B's for only_in_b)
+  // B's unit compared with A's unit `unit`, where its index differs (units are matched by type,
+  // atlas, attribute and map, then by order).
+  std::optional<uint64_t> unit_b;
+  std::string type;  // V3C unit type name (A's; B's for a unit only in B)
+  std::string path;  // where the streams part (A's path; B's for only_in_b)
   std::optional<DiffEvent> a, b;
   std::optional<uint64_t> first_differing_byte;  // b(8) payloads of equal length
   // Elements of this unit that differ, plus one where the paths part.
