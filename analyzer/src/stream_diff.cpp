@@ -298,49 +298,85 @@ bool same_element(const UnitRecorder& ra, const Event& x, const UnitRecorder& rb
 }
 
 // The differences inside one unit present in both streams: the first one, and how many.
+// Where a comparison that parted at `from` (with `depth` scopes open) picks up again: the
+// begin event of nal_units[k] at depth `at_depth`, none when its parent closes first.
+std::optional<size_t> next_nal_unit(const std::vector<Event>& events, size_t from, size_t depth,
+                                    size_t at_depth, int32_t k) {
+  for (size_t j = from; j < events.size(); ++j) {
+    const Event& e = events[j];
+    if (e.kind == Event::Kind::begin) {
+      if (depth == at_depth && e.text && *e.text == "nal_units" && e.sub_count == 1 &&
+          e.sub[0] == k)
+        return j;
+      ++depth;
+    } else if (e.kind == Event::Kind::end) {
+      if (depth == 0 || --depth < at_depth) return std::nullopt;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Difference> compare_unit(const UnitRecorder& ra, const UnitRecorder& rb) {
   std::optional<Difference> first;
   uint64_t count = 0;
   std::vector<const Event*> stack;
   const auto& ea = ra.events();
   const auto& eb = rb.events();
-  size_t i = 0;
-  for (; i < ea.size() && i < eb.size(); ++i) {
-    const Event& x = ea[i];
-    const Event& y = eb[i];
-    // The unit's own scope (units[k]) is the same whatever its index in each stream.
-    const bool unit_scope =
-        i == 0 && x.kind == Event::Kind::begin && x.kind == y.kind && x.text == y.text;
-    if (!unit_scope && !same_name(x, y)) break;
-    if (x.kind == Event::Kind::begin) {
-      stack.push_back(&x);
-    } else if (x.kind == Event::Kind::end) {
-      if (!stack.empty()) stack.pop_back();
-    } else {
-      std::optional<uint64_t> byte;
-      if (same_element(ra, x, rb, y, byte)) continue;
-      ++count;
-      if (first) continue;
-      const std::string path = joined(scope_path(stack), name_string(x));
-      first = Difference{};
-      first->kind = Difference::Kind::value;
-      first->path = path;
-      first->a = element_event(x, path);
-      first->b = element_event(y, path);
-      first->first_differing_byte = x.len == y.len ? byte : std::nullopt;
+  size_t i = 0, k = 0;  // in A's events, in B's
+  while (true) {
+    for (; i < ea.size() && k < eb.size(); ++i, ++k) {
+      const Event& x = ea[i];
+      const Event& y = eb[k];
+      // The unit's own scope (units[n]) is the same whatever its index in each stream.
+      const bool unit_scope =
+          i == 0 && x.kind == Event::Kind::begin && x.kind == y.kind && x.text == y.text;
+      if (!unit_scope && !same_name(x, y)) break;
+      if (x.kind == Event::Kind::begin) {
+        stack.push_back(&x);
+      } else if (x.kind == Event::Kind::end) {
+        if (!stack.empty()) stack.pop_back();
+      } else {
+        std::optional<uint64_t> byte;
+        if (same_element(ra, x, rb, y, byte)) continue;
+        ++count;
+        if (first) continue;
+        const std::string path = joined(scope_path(stack), name_string(x));
+        first = Difference{};
+        first->kind = Difference::Kind::value;
+        first->path = path;
+        first->a = element_event(x, path);
+        first->b = element_event(y, path);
+        first->first_differing_byte = x.len == y.len ? byte : std::nullopt;
+      }
     }
-  }
-  if (i < ea.size() || i < eb.size()) {
+    if (i >= ea.size() && k >= eb.size()) break;
+    // The paths part: once, named; then again from the next NAL unit of both, where the
+    // parting is inside one.
     ++count;
-    Difference::Divergence at{event_at(ra, i, stack), event_at(rb, i, stack)};
-    if (!first) {
-      first = Difference{};
-      first->kind = Difference::Kind::structure;
-      first->path = i < ea.size() ? at.a.path : at.b.path;
-      first->a = at.a;
-      first->b = at.b;
+    if (!first || !first->divergence) {
+      Difference::Divergence at{event_at(ra, i, stack), event_at(rb, k, stack)};
+      if (!first) {
+        first = Difference{};
+        first->kind = Difference::Kind::structure;
+        first->path = i < ea.size() ? at.a.path : at.b.path;
+        first->a = at.a;
+        first->b = at.b;
+      }
+      first->divergence = std::move(at);
     }
-    first->divergence = std::move(at);
+    size_t nal = stack.size();
+    while (nal > 0 && !(stack[nal - 1]->text && *stack[nal - 1]->text == "nal_units" &&
+                        stack[nal - 1]->sub_count == 1))
+      --nal;
+    if (nal == 0) break;
+    const size_t depth = nal - 1;
+    const int32_t next = stack[depth]->sub[0] + 1;
+    const auto ra_next = next_nal_unit(ea, i, stack.size(), depth, next);
+    const auto rb_next = next_nal_unit(eb, k, stack.size(), depth, next);
+    if (!ra_next || !rb_next) break;
+    stack.resize(depth);
+    i = *ra_next;
+    k = *rb_next;
   }
   if (first) first->differing_elements = count;
   return first;

@@ -378,6 +378,33 @@ TEST(diff, PathsPartAndTheNextUnitIsCompared) {
   EXPECT_EQ(r.by_unit_type.at("V3C_AD").delta(), 0);
 }
 
+// Where the paths part inside a NAL unit, the comparison picks up again at the next NAL unit of
+// both: tile layers 2 and 4 of s13's atlas unit made opaque (type 63) are two partings, and
+// tile layer 3 between them is compared (equal).
+TEST(diff, ComparisonResumesAtTheNextNalUnit) {
+  V3C_REQUIRE_STREAMS();
+  const auto a = test::read_file(vdmc("s13_ai_geometry_only"));
+  auto b = a;
+  for (const size_t k : {2u, 4u}) {
+    const size_t header = nal_unit_header_offset(a, 1 + (2 + 35) + 2 + 4, k);
+    ASSERT_EQ((a.at(header) >> 1) & 0x3f, 23);
+    b[header] |= 0x7e;
+  }
+  const DiffResult r = diff(a, b);
+  EXPECT_TRUE(r.complete());
+  ASSERT_EQ(r.differences.size(), 1u);
+  const Difference& d = r.differences[0];
+  EXPECT_EQ(d.path, "units[1].nal_units[2].nal_unit_header.nal_unit_type");
+  ASSERT_TRUE(d.divergence);
+  EXPECT_EQ(d.divergence->b.path, "units[1].nal_units[2].nal_unit_payload");
+  EXPECT_EQ(d.differing_elements, 4u);  // each type, and each parting
+  // Tile layer 3 made opaque alone: a third parting, its neighbours' comparison unchanged.
+  auto c = b;
+  const size_t three = nal_unit_header_offset(a, 1 + (2 + 35) + 2 + 4, 3);
+  c[three] |= 0x7e;
+  EXPECT_EQ(diff(a, c).differences.at(0).differing_elements, 6u);
+}
+
 // ------------------------------------------------------------------------------ command line
 
 using test::RunResult;
