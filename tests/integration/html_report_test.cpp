@@ -613,6 +613,55 @@ TEST_F(html_report_browser, MissingKeys) {
 
 // `v3c stats --format html` on a real V-DMC stream: the page the command writes carries the same
 // document as `--format json`, and is drawn from it.
+// The report of the streams with the most components, tiles and submeshes fits a 1400-pixel
+// window: the page does not scroll sideways (wide tables scroll in their own box).
+TEST_F(html_report_browser, FitsA1400PixelWindow) {
+  V3C_REQUIRE_STREAMS();
+  // The probe sees a page that is too wide (the control), as it would see a report.
+  const std::string probe =
+      "<script>window.addEventListener('load', function () {"
+      "var d = document.documentElement;"
+      "d.setAttribute('data-scroll-width', String(Math.max(d.scrollWidth, "
+      "document.body.scrollWidth)));"
+      "d.setAttribute('data-client-width', String(d.clientWidth));});</script>";
+  const auto widths = [&](const std::string& page, const std::string& run) {
+    const fs::path probed = work_ / (run + ".html");
+    write_text(probed, page);
+    const BrowserRun r = load_in_chromium(chromium_, probed, work_ / run, 1400);
+    EXPECT_EQ(r.exit_code, 0) << r.log;
+    const auto attrs = tags(r.dom, "html");
+    if (attrs.empty() || !attrs[0].count("data-scroll-width")) {
+      ADD_FAILURE() << "the probe did not run";
+      return std::pair{0, 0};
+    }
+    return std::pair{std::stoi(attrs[0].at("data-scroll-width")),
+                     std::stoi(attrs[0].at("data-client-width"))};
+  };
+  const auto [control_scroll, control_client] =
+      widths("<!DOCTYPE html><html><body><div style=\"width: 2000px\">wide</div>" + probe +
+                 "</body></html>",
+             "control");
+  EXPECT_GT(control_scroll, control_client);
+  for (const char* name :
+       {"vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc",
+        "vdmc/s11_ra_inter_gvd/s11_ra_inter_gvd.vdmc", "vpcc/bunny_vox9_RA_4f.vpcc"}) {
+    SCOPED_TRACE(name);
+    const fs::path html = work_ / "report.html";
+    const std::string cmd = std::string(V3C_CLI_PATH) + " stats " +
+                            shell_quote((test::streams_dir() / name).string()) +
+                            " --format html -o " + shell_quote(html.string());
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    // The probe after the report: the widths once the page is drawn.
+    std::string page = test::file_text(html);
+    const size_t body = page.rfind("</body>");
+    ASSERT_NE(body, std::string::npos);
+    page.insert(body, probe);
+    const auto [scroll, client] = widths(page, "report");
+    EXPECT_GT(client, 1300);  // the window is 1400 pixels wide, less a scroll bar
+    EXPECT_LE(scroll, client) << "the page scrolls sideways in a 1400-pixel window";
+  }
+}
+
 TEST_F(html_report_browser, RealStream) {
   V3C_REQUIRE_STREAMS();
   const fs::path stream = test::streams_dir() / "vdmc" / "s3_ld_inter_gvd" / "s3_ld_inter_gvd.vdmc";

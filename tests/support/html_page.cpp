@@ -126,8 +126,8 @@ std::optional<std::string> find_chromium() {
 }
 
 // Loads `page` in headless Chromium with a fresh profile: its DOM after load and its net log.
-BrowserRun load_in_chromium(const std::string& chromium, const fs::path& page,
-                            const fs::path& work) {
+BrowserRun load_in_chromium(const std::string& chromium, const fs::path& page, const fs::path& work,
+                            int window_width) {
   fs::create_directories(work);
   const fs::path profile = work / "profile", dom = work / "dom.html", log = work / "chromium.log";
   fs::remove_all(profile);
@@ -139,7 +139,8 @@ BrowserRun load_in_chromium(const std::string& chromium, const fs::path& page,
   const std::string cmd =
       "timeout 60 " + shell_quote(chromium) +
       " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run"
-      " --no-default-browser-check"
+      " --no-default-browser-check" +
+      (window_width > 0 ? " --window-size=" + std::to_string(window_width) + ",900" : "") +
       " --disable-background-networking --disable-component-update --disable-sync"
       " --disable-extensions --user-data-dir=" +
       shell_quote(profile.string()) + " --log-net-log=" + shell_quote(r.net_log.string()) +

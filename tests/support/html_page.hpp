@@ -46,9 +46,10 @@ struct BrowserRun {
 };
 
 // Loads `page` in headless Chromium with a fresh profile (under `work`): its DOM after the load
-// event (so after the page's script ran) and its net log.
+// event (so after the page's script ran) and its net log. `window_width`: the window's width in
+// pixels (0: Chromium's default).
 BrowserRun load_in_chromium(const std::string& chromium, const std::filesystem::path& page,
-                            const std::filesystem::path& work);
+                            const std::filesystem::path& work, int window_width = 0);
 
 // The http, https, ws and wss requests the page made, from Chromium's net log: URL requests whose
 // initiator is a document (Chromium's own requests have no initiator: "not an origin"). `error`
