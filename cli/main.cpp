@@ -9,6 +9,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "output.hpp"
+#include "v3c/decoder/basemesh/draco.hpp"
 #include "v3c/decoder/video/hevc_tool_support.hpp"
 #include "v3c/decoder/video/png_writer.hpp"
 
@@ -51,8 +52,10 @@ int main(int argc, char** argv) {
     return args.empty() ? v3c::cli::kUsage : v3c::cli::kOk;
   }
   if (args[0] == "--version") {
-    fmt::print("v3c {}\nlibavcodec {}\n{} (for PNG; loaded when an image is written)\n",
-               V3C_VERSION, v3c::video::libavcodec_version(), v3c::video::image_library_version());
+    fmt::print(
+        "v3c {}\nlibavcodec {}\nlibdraco {}\n{} (for PNG; loaded when an image is written)\n",
+        V3C_VERSION, v3c::video::libavcodec_version(), v3c::decoder::draco_version(),
+        v3c::video::image_library_version());
     return v3c::cli::kOk;
   }
   const std::string command = args[0];

@@ -73,6 +73,20 @@ TEST_F(Cli, UnitNamesTakeAnyCaseAndHelpTakesACommand) {
   EXPECT_EQ(version.code, 0);
   EXPECT_NE(version.out.find("libavcodec "), std::string::npos) << version.out;
   EXPECT_NE(version.out.find("OpenImageIO "), std::string::npos) << version.out;
+  // libdraco's, as the Debian package installed says (its upstream version).
+  EXPECT_TRUE(std::regex_search(version.out, std::regex("\nlibdraco [0-9]+\\.[0-9]+\\.[0-9]+\n")))
+      << version.out;
+  std::string package;
+  if (std::FILE* p = ::popen(
+          "dpkg-query -W -f='${Version}' libdraco-dev 2>/dev/null | sed 's/[+-].*//'", "r")) {
+    char buffer[64];
+    while (std::fgets(buffer, sizeof buffer, p)) package += buffer;
+    ::pclose(p);
+  }
+  if (!package.empty()) {
+    EXPECT_NE(version.out.find("libdraco " + package + "\n"), std::string::npos)
+        << version.out << " against the package's " << package;
+  }
 }
 
 TEST_F(Cli, ADashReadsStandardInputFromAPipeOrAFile) {

@@ -1,6 +1,7 @@
 #include "v3c/decoder/basemesh/draco.hpp"
 
 #include <draco/compression/decode.h>
+#include <draco/core/draco_version.h>
 #include <draco/mesh/mesh.h>
 
 #include <cmath>
@@ -100,5 +101,7 @@ Status decode_draco_mesh(std::span<const uint8_t> bitstream, Mesh& out) {
   }
   return {};
 }
+
+const char* draco_version() { return draco::kDracoVersion; }
 
 }  // namespace v3c::decoder

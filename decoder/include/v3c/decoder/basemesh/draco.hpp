@@ -26,6 +26,8 @@ struct DracoGeometry {
 };
 
 [[nodiscard]] Status decode_draco(std::span<const uint8_t> bitstream, DracoGeometry& out);
+// The version of the libdraco v3c is built with ("1.5.5": its headers say it).
+const char* draco_version();
 [[nodiscard]] Status decode_draco_mesh(std::span<const uint8_t> bitstream, Mesh& out);
 
 }  // namespace v3c::decoder
