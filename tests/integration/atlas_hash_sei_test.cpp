@@ -16,8 +16,9 @@
 #include "support/streams.hpp"
 #include "v3c/decoder/atlas/atlas_hash.hpp"
 #include "v3c/decoder/md5.hpp"
+#include "v3c/parser/input_file.hpp"
+#include "v3c/parser/stream_check.hpp"
 #include "v3c/parser/stream_parser.hpp"
-#include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/sei/sei.hpp"
 
 namespace v3c {
@@ -197,25 +198,21 @@ TEST_F(HashSei, EveryHashTypeVerifiesAndReplacesTheOld) {
 TEST_F(HashSei, ChangedHashFailsThatFrame) {
   V3C_REQUIRE_STREAMS();
   const fs::path good = hashed(vdmc_dir("s3_ld_inter_gvd") / "s3_ld_inter_gvd.vdmc", "md5");
-  const std::vector<uint8_t> data = test::read_file(good);
   const fs::path bad = dir_ / "changed.vdmc";
   {
-    StreamParser parser(data, ParseOptions{Depth::full});
+    InputFile input;
+    ASSERT_TRUE(input.open(good.string()).ok());
     std::FILE* out = std::fopen(bad.c_str(), "wb");
     ASSERT_NE(out, nullptr);
-    StreamWriter writer(out);
-    Status st = parser.read_header();
-    if (st.ok()) st = writer.write_header(parser.header());
-    SampleStreamV3cUnit unit;
     unsigned seen = 0;
-    while (st.ok() && parser.next(unit, st)) {
+    const Status st = write_back(input, out, {}, [&](SampleStreamV3cUnit& unit) {
       for (NalUnit& n : unit.unit.nal_stream.nal_units)
         if (auto* s = std::get_if<SeiRbsp>(&n.structure))
           for (SeiMessage& m : s->messages)
             if (auto* h = std::get_if<DecodedAtlasInformationHash>(&m.payload.data))
               if (seen++ == 2) h->atlas.daih_atlas_md5[0] ^= 0x01;
-      st = writer.write_unit(unit);
-    }
+      return Status{};
+    });
     std::fclose(out);
     ASSERT_TRUE(st.ok()) << st.describe();
   }

@@ -18,8 +18,8 @@
 #include "support/cli.hpp"
 #include "support/html_page.hpp"
 #include "support/streams.hpp"
-#include "v3c/parser/stream_parser.hpp"
-#include "v3c/parser/stream_writer.hpp"
+#include "v3c/parser/input_file.hpp"
+#include "v3c/parser/stream_check.hpp"
 
 namespace v3c {
 namespace {
@@ -43,21 +43,17 @@ class Conform : public test::CliTest {
   }
   // A copy of `from` whose VPS signals `level_idc` instead of `was`, written by v3c's writer.
   static void relevel(const fs::path& from, const fs::path& to, unsigned was, unsigned level_idc) {
-    const std::vector<uint8_t> original = test::read_file(from);
-    StreamParser parser(original, ParseOptions{Depth::full});
+    InputFile input;
+    ASSERT_TRUE(input.open(from.string()).ok());
     std::FILE* out = std::fopen(to.c_str(), "wb");
     ASSERT_NE(out, nullptr);
-    StreamWriter writer(out);
-    Status st = parser.read_header();
-    if (st.ok()) st = writer.write_header(parser.header());
-    SampleStreamV3cUnit unit;
-    while (st.ok() && parser.next(unit, st)) {
+    const Status st = write_back(input, out, {}, [&](SampleStreamV3cUnit& unit) {
       if (unit.unit.header.vuh_unit_type == V3C_VPS) {
         EXPECT_EQ(unit.unit.vps.ptl.ptl_level_idc, was);
         unit.unit.vps.ptl.ptl_level_idc = static_cast<uint8_t>(level_idc);
       }
-      st = writer.write_unit(unit);
-    }
+      return Status{};
+    });
     std::fclose(out);
     ASSERT_TRUE(st.ok()) << st.describe();
   }
