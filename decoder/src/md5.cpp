@@ -25,11 +25,13 @@ void Md5::add(std::span<const uint8_t> bytes) {
   av_md5_update(impl_->md5, bytes.data(), bytes.size());
 }
 
-std::string Md5::hex() {
-  uint8_t digest[16];
-  av_md5_final(impl_->md5, digest);
-  return hex_digest(digest);
+std::array<uint8_t, 16> Md5::digest() {
+  std::array<uint8_t, 16> out{};
+  av_md5_final(impl_->md5, out.data());
+  return out;
 }
+
+std::string Md5::hex() { return hex_digest(digest()); }
 
 std::string hex_digest(std::span<const uint8_t> digest) {
   static constexpr char kHex[] = "0123456789abcdef";
@@ -45,6 +47,12 @@ std::string md5_hex(std::span<const uint8_t> bytes) {
   Md5 m;
   m.add(bytes);
   return m.hex();
+}
+
+std::array<uint8_t, 16> md5_digest(std::span<const uint8_t> bytes) {
+  Md5 m;
+  m.add(bytes);
+  return m.digest();
 }
 
 }  // namespace v3c::decoder

@@ -64,20 +64,27 @@ HashInputs hash_inputs(const DecodedAtlasFrame& f) {
   return in;
 }
 
-std::vector<uint8_t> md5_bytes(std::span<const uint8_t> bytes) {
-  const std::string hex = md5_hex(bytes);
-  std::vector<uint8_t> out(16);
-  for (size_t i = 0; i < 16; ++i)
-    out[i] = static_cast<uint8_t>(std::stoul(hex.substr(2 * i, 2), nullptr, 16));
-  return out;
-}
-
 // The three value fields of one hash unit, whichever structure holds them.
 struct UnitFields {
   std::array<uint8_t, 16>* md5;
   uint16_t* crc;
   uint32_t* checksum;
 };
+UnitFields fields(DecodedHighLevelHash& h) {
+  return {&h.daih_high_level_md5, &h.daih_high_level_crc, &h.daih_high_level_checksum};
+}
+UnitFields fields(DecodedAtlasHash& h) {
+  return {&h.daih_atlas_md5, &h.daih_atlas_crc, &h.daih_atlas_checksum};
+}
+UnitFields fields(DecodedAtlasB2pHash& h) {
+  return {&h.daih_atlas_b2p_md5, &h.daih_atlas_b2p_crc, &h.daih_atlas_b2p_checksum};
+}
+UnitFields fields(DecodedAtlasTileHash& h) {
+  return {&h.daih_atlas_tile_md5, &h.daih_atlas_tile_crc, &h.daih_atlas_tile_checksum};
+}
+UnitFields fields(DecodedAtlasTileB2pHash& h) {
+  return {&h.daih_atlas_tile_b2p_md5, &h.daih_atlas_tile_b2p_crc, &h.daih_atlas_tile_b2p_checksum};
+}
 
 std::string signalled(const UnitFields& u, uint8_t type) {
   if (type == 0) return hex_digest(*u.md5);
@@ -93,8 +100,7 @@ std::string computed(std::span<const uint8_t> bytes, uint8_t type) {
 
 void fill(const UnitFields& u, std::span<const uint8_t> bytes, uint8_t type) {
   if (type == 0) {
-    const std::vector<uint8_t> d = md5_bytes(bytes);
-    std::copy(d.begin(), d.end(), u.md5->begin());
+    *u.md5 = md5_digest(bytes);
   } else if (type == 1) {
     *u.crc = atlas_hash_crc(bytes);
   } else {
@@ -161,31 +167,17 @@ std::vector<AtlasHashCheck> check_atlas_hash(const DecodedAtlasFrame& frame,
   };
   auto opt = [](const std::optional<std::vector<uint8_t>>& b) { return b ? &*b : nullptr; };
   if (m.daih_decoded_high_level_hash_present_flag)
-    add("high_level", std::nullopt,
-        {&m.high_level.daih_high_level_md5, &m.high_level.daih_high_level_crc,
-         &m.high_level.daih_high_level_checksum},
-        opt(in.high_level), "");
+    add("high_level", std::nullopt, fields(m.high_level), opt(in.high_level), "");
   if (m.daih_decoded_atlas_hash_present_flag)
-    add("atlas", std::nullopt,
-        {&m.atlas.daih_atlas_md5, &m.atlas.daih_atlas_crc, &m.atlas.daih_atlas_checksum},
-        opt(in.atlas), "");
+    add("atlas", std::nullopt, fields(m.atlas), opt(in.atlas), "");
   if (m.daih_decoded_atlas_b2p_hash_present_flag)
-    add("atlas_b2p", std::nullopt,
-        {&m.atlas_b2p.daih_atlas_b2p_md5, &m.atlas_b2p.daih_atlas_b2p_crc,
-         &m.atlas_b2p.daih_atlas_b2p_checksum},
-        opt(in.atlas_b2p), in.why_b2p);
+    add("atlas_b2p", std::nullopt, fields(m.atlas_b2p), opt(in.atlas_b2p), in.why_b2p);
   for (size_t t = 0; t < m.daih_tile_id.size(); ++t) {
     const uint64_t id = m.daih_tile_id[t];
     if (m.daih_decoded_atlas_tiles_hash_present_flag && t < m.tiles.size())
-      add("tile", id,
-          {&m.tiles[t].daih_atlas_tile_md5, &m.tiles[t].daih_atlas_tile_crc,
-           &m.tiles[t].daih_atlas_tile_checksum},
-          tile_bytes(in.tiles, id), "");
+      add("tile", id, fields(m.tiles[t]), tile_bytes(in.tiles, id), "");
     if (m.daih_decoded_atlas_tiles_b2p_hash_present_flag && t < m.tiles_b2p.size())
-      add("tile_b2p", id,
-          {&m.tiles_b2p[t].daih_atlas_tile_b2p_md5, &m.tiles_b2p[t].daih_atlas_tile_b2p_crc,
-           &m.tiles_b2p[t].daih_atlas_tile_b2p_checksum},
-          tile_bytes(in.tiles_b2p, id), in.why_b2p);
+      add("tile_b2p", id, fields(m.tiles_b2p[t]), tile_bytes(in.tiles_b2p, id), in.why_b2p);
   }
   return out;
 }
@@ -202,17 +194,12 @@ Status make_atlas_hash(const DecodedAtlasFrame& frame, uint8_t hash_type,
   out = {};
   out.daih_hash_type = hash_type;
   out.daih_decoded_high_level_hash_present_flag = true;
-  fill({&out.high_level.daih_high_level_md5, &out.high_level.daih_high_level_crc,
-        &out.high_level.daih_high_level_checksum},
-       *in.high_level, hash_type);
+  fill(fields(out.high_level), *in.high_level, hash_type);
   out.daih_decoded_atlas_hash_present_flag = true;
-  fill({&out.atlas.daih_atlas_md5, &out.atlas.daih_atlas_crc, &out.atlas.daih_atlas_checksum},
-       *in.atlas, hash_type);
+  fill(fields(out.atlas), *in.atlas, hash_type);
   if (in.atlas_b2p) {
     out.daih_decoded_atlas_b2p_hash_present_flag = true;
-    fill({&out.atlas_b2p.daih_atlas_b2p_md5, &out.atlas_b2p.daih_atlas_b2p_crc,
-          &out.atlas_b2p.daih_atlas_b2p_checksum},
-         *in.atlas_b2p, hash_type);
+    fill(fields(out.atlas_b2p), *in.atlas_b2p, hash_type);
   }
   if (in.tiles.empty()) return {};
   out.daih_decoded_atlas_tiles_hash_present_flag = true;
@@ -228,16 +215,12 @@ Status make_atlas_hash(const DecodedAtlasFrame& frame, uint8_t hash_type,
   out.daih_tile_id_len_minus1 = bits - 1;
   out.tiles.resize(in.tiles.size());
   for (size_t t = 0; t < in.tiles.size(); ++t)
-    fill({&out.tiles[t].daih_atlas_tile_md5, &out.tiles[t].daih_atlas_tile_crc,
-          &out.tiles[t].daih_atlas_tile_checksum},
-         in.tiles[t].second, hash_type);
+    fill(fields(out.tiles[t]), in.tiles[t].second, hash_type);
   if (out.daih_decoded_atlas_tiles_b2p_hash_present_flag) {
     out.tiles_b2p.resize(in.tiles.size());
     for (size_t t = 0; t < in.tiles.size(); ++t)
       if (const auto* b = tile_bytes(in.tiles_b2p, in.tiles[t].first))
-        fill({&out.tiles_b2p[t].daih_atlas_tile_b2p_md5, &out.tiles_b2p[t].daih_atlas_tile_b2p_crc,
-              &out.tiles_b2p[t].daih_atlas_tile_b2p_checksum},
-             *b, hash_type);
+        fill(fields(out.tiles_b2p[t]), *b, hash_type);
   }
   return {};
 }
