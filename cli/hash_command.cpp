@@ -7,10 +7,9 @@
 #include "command_line.hpp"
 #include "commands.hpp"
 #include "output.hpp"
-#include "v3c/decoder/md5.hpp"
+#include "v3c/conformance/decoder_output.hpp"
 #include "v3c/decoder/mesh/mesh_hash.hpp"
 #include "v3c/decoder/mesh/mesh_reading.hpp"
-#include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/decoder/video/raw_video.hpp"
 
 namespace v3c::cli {
@@ -73,15 +72,14 @@ int hash_command(const std::vector<std::string>& argv) {
     j["file"] = {{"name", name}, {"size", size_error ? 0 : size}};
     Status st;
     if (ext == ".png") {
-      video::RgbImage image;
-      st = video::read_rgb(name, image);
-      if (st.ok()) {
-        std::array<std::vector<uint8_t>, 3> planes;
-        for (size_t i = 0; i < image.pixels.size(); ++i) planes[i % 3].push_back(image.pixels[i]);
-        j["width"] = image.width;
-        j["height"] = image.height;
-        j["planes"] = {decoder::md5_hex(planes[0]), decoder::md5_hex(planes[1]),
-                       decoder::md5_hex(planes[2])};
+      conformance::DecodedTexture texture;
+      conformance::texture_hashes(path, texture);
+      if (texture.error.empty()) {
+        j["width"] = texture.width;
+        j["height"] = texture.height;
+        j["planes"] = texture.planes;
+      } else {
+        st = Status(Error{texture.error, "", 0});
       }
     } else if (decoder::is_mesh_file_name(name)) {
       InputFile file;

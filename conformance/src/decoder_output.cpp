@@ -108,27 +108,36 @@ MeshFiles mesh_files(const fs::path& dir, const std::string& prefix) {
   return files;
 }
 
+// The '_'-separated tags of a file name's stem.
+std::vector<std::string> tags_of(const std::string& stem) {
+  std::vector<std::string> out;
+  for (size_t at = 0; at <= stem.size();) {
+    const size_t end = std::min(stem.find('_', at), stem.size());
+    out.push_back(stem.substr(at, end - at));
+    at = end + 1;
+  }
+  return out;
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
 // The picture log's component of a raw video file, from the tags of its name.
 std::string picture_component(const std::string& stem) {
   std::string kind = "attribute";
   unsigned map = 0, attribute = 0;
-  size_t at = 0;
-  while (at <= stem.size()) {
-    const size_t end = std::min(stem.find('_', at), stem.size());
-    const std::string tag = stem.substr(at, end - at);
-    const auto tag_number = [&](size_t from) {
-      unsigned v = 0;
-      for (size_t i = from; i < tag.size() && std::isdigit(static_cast<unsigned char>(tag[i])); ++i)
-        v = v * 10 + static_cast<unsigned>(tag[i] - '0');
-      return v;
-    };
+  for (const std::string& tag : tags_of(stem)) {
     if (tag == "ovd") kind = "occupancy";
     if (tag == "gvd") kind = "geometry";
     if (tag == "avd") kind = "attribute";
     if (tag == "pvd") kind = "packedvideo";
-    if (tag.starts_with("map") && tag.size() > 3) map = tag_number(3);
-    if (tag.starts_with("attr") && tag.size() > 4) attribute = tag_number(4);
-    at = end + 1;
+    if (tag.starts_with("map") && all_digits(tag.substr(3)) && tag.size() < 12)
+      map = static_cast<unsigned>(std::stoul(tag.substr(3)));
+    if (tag.starts_with("attr") && all_digits(tag.substr(4)) && tag.size() < 13)
+      attribute = static_cast<unsigned>(std::stoul(tag.substr(4)));
   }
   if (kind == "packedvideo") return "picture.packedvideo";
   if (kind == "attribute")
@@ -136,22 +145,12 @@ std::string picture_component(const std::string& stem) {
   return fmt::format("picture.{}.map{}", kind, map);
 }
 
-// The frame number of a raw video file of one picture: the last number of its stem that is not
-// a tag's (unit, atlas, map, attr).
+// The frame number of a raw video file of one picture: the last tag of its stem that is a
+// number (the unit, atlas, map and attr tags are not).
 std::optional<uint64_t> raw_video_frame(const std::string& stem) {
   std::optional<uint64_t> frame;
-  size_t at = 0;
-  while (at <= stem.size()) {
-    const size_t end = std::min(stem.find('_', at), stem.size());
-    std::string tag = stem.substr(at, end - at);
-    at = end + 1;
-    for (const char* t : {"unit", "atlas", "attr", "map"})
-      if (tag.starts_with(t)) tag.clear();
-    if (!tag.empty() && tag.size() < 10 && std::all_of(tag.begin(), tag.end(), [](char c) {
-          return std::isdigit(static_cast<unsigned char>(c));
-        }))
-      frame = std::stoull(tag);
-  }
+  for (const std::string& tag : tags_of(stem))
+    if (all_digits(tag) && tag.size() < 10) frame = std::stoull(tag);
   return frame;
 }
 
