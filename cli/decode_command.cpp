@@ -54,13 +54,13 @@ to reconstruct (a damaged stream) is an error naming it, and the other frames ar
 and logged (exit 3).
 
 --video decodes every video sub-bitstream (occupancy, geometry, attribute, packed video) of a
-V3C sample stream with libavcodec. A packed video is also unpacked into its components as its
-packing information says (each region at its unpack position, by its signalled type, map and
-attribute): DIR/unit<U>_pvd_atlas<A>_<type>[_attr<a>]_map<m>_<W>x<H>_<format>.yuv, attribute
-components with their PNGs. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
+V3C sample stream with libavcodec. Each unit gives DIR/unit<U>_<type>_..._<W>x<H>_<format>.yuv,
 its pictures in output order; attribute video also gives one PNG a picture (BT.709 YUV to RGB
 as the V-DMC test model converts its texture). U is the index of the unit in the file, as in
-v3c parse.
+v3c parse. A packed video is also unpacked into its components as its packing information
+says (each region at its unpack position, by its signalled type, map and attribute):
+DIR/unit<U>_pvd_atlas<A>_<type>[_attr<a>]_map<m>_<W>x<H>_<format>.yuv, attribute components
+with their PNGs.
 
 --base-mesh decodes the base-mesh sub-bitstreams (MPEG Edgebreaker, Draco, SKIP and
 motion-coded submeshes) and writes each frame's submeshes as they leave the decoder:
