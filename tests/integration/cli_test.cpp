@@ -713,6 +713,8 @@ TEST_F(Cli, DecodeWritesTheReferenceDecodersMeshesAndTextures) {
   const auto h = nlohmann::json::parse(hashes.out);
   ASSERT_EQ(h.size(), 4u);
   EXPECT_EQ(h[0]["md5"], "b6883a7c16cc4798348a46098f4a0563");  // MANIFEST: s1 frame 0
+  EXPECT_EQ(h[0]["file"]["size"], fs::file_size(dir_ / "s1_ply" / "s1_ai_gvd_0000_dec.ply"));
+  EXPECT_EQ(h[1]["file"]["name"], obj0.string());
   EXPECT_EQ(h[0]["rounded6"], h[1]["rounded6"]);
   EXPECT_EQ(h[0]["vertices"], h[1]["vertices"]);
   EXPECT_EQ(h[2]["planes"], h[3]["planes"]);
