@@ -42,7 +42,7 @@ run() {
     mkdir -p "$dir"
     (cd "$dir" && timeout 120 "$cli" "$@" > stdout 2> stderr; echo $? > rc)
     # What changes from run to run: decode's time taken, FFmpeg's log context addresses.
-    sed -E -i -e 's/ in [0-9.]+ s$//' -e 's/@ 0x[0-9a-f]+/@ 0x/' "$dir/stderr"
+    sed -E -i -e 's/ in [0-9.]+ s(,|$)/\1/' -e 's/@ 0x[0-9a-f]+/@ 0x/' "$dir/stderr"
   done
   if ! diff -r -q "$out/old/$tag" "$out/new/$tag" > /dev/null; then
     differences=$((differences + 1))

@@ -1,8 +1,41 @@
 add_library(v3c_syntax
+  src/atlas/aaps.cpp
+  src/atlas/afps.cpp
+  src/atlas/asps.cpp
+  src/atlas/asps_vdmc_extension.cpp
+  src/atlas/atlas_nal_unit.cpp
+  src/atlas/atlas_tile_header.cpp
+  src/atlas/atlas_tile_layer.cpp
+  src/atlas/common.cpp
+  src/atlas/mesh_patch_data_units.cpp
+  src/atlas/mesh_texture_projection.cpp
+  src/atlas/ref_list_struct.cpp
+  src/atlas/vdmc_parameters.cpp
+  src/atlas/vdmc_patches.cpp
+  src/atlas/vpcc_extensions.cpp
+  src/atlas/vpcc_patches.cpp
+  src/atlas/vui_parameters.cpp
   src/atlas_names.cpp
   src/base_mesh_names.cpp
+  src/basemesh/base_mesh_frame_parameter_set.cpp
+  src/basemesh/base_mesh_nal_unit.cpp
+  src/basemesh/base_mesh_profile_tier_level.cpp
+  src/basemesh/base_mesh_ref_list_struct.cpp
+  src/basemesh/base_mesh_sei.cpp
+  src/basemesh/base_mesh_sequence_parameter_set.cpp
+  src/basemesh/base_mesh_submesh_layer.cpp
+  src/basemesh/base_mesh_vui_parameters.cpp
   src/bit_reader.cpp
   src/bit_writer.cpp
+  src/displacement/dfps.cpp
+  src/displacement/displ_profile_tier_level.cpp
+  src/displacement/displ_quantization_parameters.cpp
+  src/displacement/displ_ref_list_struct.cpp
+  src/displacement/displ_vui_parameters.cpp
+  src/displacement/displacement_header.cpp
+  src/displacement/displacement_layer.cpp
+  src/displacement/displacement_nal_unit.cpp
+  src/displacement/dsps.cpp
   src/displacement_names.cpp
   src/event.cpp
   src/frame_order.cpp
@@ -12,14 +45,40 @@ add_library(v3c_syntax
   src/html_text.cpp
   src/json_sink.cpp
   src/mesh_codec_names.cpp
+  src/meshcodec/draco_header.cpp
+  src/meshcodec/edgebreaker.cpp
+  src/meshcodec/mesh_codec_payload.cpp
+  src/meshcodec/varint.cpp
   src/names.cpp
   src/rbsp.cpp
-  src/sei.cpp
+  src/sei/decoded_atlas_information_hash.cpp
+  src/sei/sei.cpp
+  src/sei/sei_basic.cpp
+  src/sei/sei_common.cpp
+  src/sei/sei_framing.cpp
+  src/sei/vdmc_sei.cpp
+  src/sei/viewport.cpp
+  src/sei/volumetric_annotation.cpp
+  src/sei/vpcc_sei.cpp
   src/stats_sink.cpp
   src/status.cpp
   src/text_sinks.cpp
-  src/v3c_parameter_set.cpp
-  src/v3c_unit.cpp
+  src/v3c/nal_unit_header.cpp
+  src/v3c/packing_information.cpp
+  src/v3c/profile_tier_level.cpp
+  src/v3c/sample_stream.cpp
+  src/v3c/v3c_parameter_set.cpp
+  src/v3c/v3c_unit.cpp
+  src/v3c/v3c_unit_header.cpp
+  src/v3c/video_component_information.cpp
+  src/v3c/vps_vdmc_extension.cpp
+  src/video/hevc_hrd_parameters.cpp
+  src/video/hevc_pps.cpp
+  src/video/hevc_profile_tier_level.cpp
+  src/video/hevc_scaling_list_data.cpp
+  src/video/hevc_sps.cpp
+  src/video/hevc_st_ref_pic_set.cpp
+  src/video/hevc_vui_parameters.cpp
   src/visitor.cpp)
 add_library(v3c::syntax ALIAS v3c_syntax)
 set_target_properties(v3c_syntax PROPERTIES EXPORT_NAME syntax OUTPUT_NAME v3c_syntax)

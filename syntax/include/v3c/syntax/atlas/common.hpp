@@ -19,18 +19,6 @@ constexpr unsigned floor_log2(uint64_t x) {
 
 // `*_extension_data_flag` bits up to rbsp_trailing_bits: while (more_rbsp_data()) u(1).
 template <class V, class Bits>
-Status extension_data_flags(V& v, const char* name, Bits& bits) {
-  if constexpr (V::reading) {
-    bool more = false;
-    while (v.more_rbsp_data(more)) {
-      uint8_t b = 0;
-      TRY(v.u(1, Name(name, bits.size()), b));
-      bits.push_back(b);
-    }
-  } else {
-    for (size_t i = 0; i < bits.size(); ++i) TRY(v.u(1, Name(name, i), bits[i]));
-  }
-  return {};
-}
+Status extension_data_flags(V& v, const char* name, Bits& bits);
 
 }  // namespace v3c

@@ -49,39 +49,6 @@ constexpr bool is_parsed_displacement_nal_unit(unsigned t) {
 // Visits the RBSP of a displacement NAL unit of a type is_parsed_displacement_nal_unit()
 // accepts, and keeps the parameter sets it carries in `sets`.
 template <class V, class R>
-Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementParameterSets& sets) {
-  const auto mismatch = [&] { return v.fail("the NAL unit's content does not match its type"); };
-  const auto find_dsps = [&](uint32_t id) { return sets.find_dsps(id); };
-  const auto find_dfps = [&](uint32_t id) { return sets.find_dfps(id); };
-  if (nal_unit_type == MESH_NAL_SPS) {
-    auto* s = rbsp_alternative<DisplSequenceParameterSet, V>(rbsp);
-    if (!s) return mismatch();
-    TRY(displ_sequence_parameter_set_rbsp(v, *s));
-    sets.dsps[s->dsps_sequence_parameter_set_id & 15] = *s;
-    return {};
-  }
-  if (nal_unit_type == MESH_NAL_FPS) {
-    auto* f = rbsp_alternative<DisplFrameParameterSet, V>(rbsp);
-    if (!f) return mismatch();
-    TRY(displ_frame_parameter_set_rbsp(v, *f, find_dsps));
-    sets.dfps[f->dfps_displ_frame_parameter_set_id & 63] = *f;
-    return {};
-  }
-  if (nal_unit_type == MESH_NAL_EOS || nal_unit_type == MESH_NAL_EOB) {
-    if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();
-    return empty_rbsp(v);
-  }
-  if (nal_unit_type == MESH_NAL_FD) {
-    auto* f = rbsp_alternative<FillerData, V>(rbsp);
-    if (!f) return mismatch();
-    return filler_data_rbsp(v, *f);
-  }
-  if (!is_displacement_layer(nal_unit_type))
-    return v.fail("internal: no RBSP syntax for displacement NAL unit type " +
-                  std::to_string(nal_unit_type));
-  auto* l = rbsp_alternative<DisplacementLayer, V>(rbsp);
-  if (!l) return mismatch();
-  return displacement_layer_rbsp(v, *l, nal_unit_type, find_dsps, find_dfps, sets.frames);
-}
+Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementParameterSets& sets);
 
 }  // namespace v3c

@@ -35,10 +35,7 @@ struct MeshCodecPayload {
 namespace mesh_codec_detail {
 
 template <class V, class P>
-Status parse(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
-  if (codec_id == kMeshCodecMpegEdgebreaker) return mesh_coding(v, p.meb);
-  return draco_payload(v, p.draco, bytes);
-}
+Status parse(V& v, P& p, uint64_t codec_id, uint64_t bytes);
 
 }  // namespace mesh_codec_detail
 
@@ -46,43 +43,6 @@ Status parse(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
 // `codec_id`. The payload shall be consumed exactly: bytes left over are kept as
 // mesh_codec_trailing_data with an error diagnostic; a bitstream running past the end fails.
 template <class V, class P>
-Status mesh_codec_payload(V& v, P& p, uint64_t codec_id, uint64_t bytes) {
-  const char* codec = mesh_codec_name(codec_id);
-  if (!codec) {
-    v.diagnose(Severity::warning, "mesh-codec-unknown",
-               "bmsps_intra_mesh_codec_id " + std::to_string(codec_id) +
-                   " names no known mesh codec; its payload is kept as bytes");
-    return v.bytes("mesh_codec_payload", p.data, bytes);
-  }
-  v.attribute("mesh_codec", codec);
-  Range r;
-  TRY(v.enter(bytes, "the mesh codec payload", r));
-  const uint64_t start = v.position();
-  if constexpr (V::reading) {
-    p.long_varints.clear();
-    v.record_long_varints(&p.long_varints);
-  } else {
-    v.replay_long_varints(&p.long_varints);
-  }
-  Status st = mesh_codec_detail::parse(v, p, codec_id, bytes);
-  v.replay_long_varints(nullptr);
-  if (!st.ok()) {
-    if constexpr (V::reading) v.abandon(r);
-    return st;
-  }
-  const uint64_t used_bits = v.position() - start;
-  uint64_t left = 0;
-  if constexpr (V::reading) {
-    left = (8 * bytes - used_bits) / 8;
-    if (left)
-      v.diagnose(Severity::error, "mesh-codec-trailing-data",
-                 std::to_string(left) + " byte" + (left == 1 ? "" : "s") + " of the " + codec +
-                     " payload of " + std::to_string(bytes) + " bytes left after its bitstream");
-  } else {
-    left = p.trailing_data.size();
-  }
-  if (left) TRY(v.bytes("mesh_codec_trailing_data", p.trailing_data, left));
-  return v.leave(r);
-}
+Status mesh_codec_payload(V& v, P& p, uint64_t codec_id, uint64_t bytes);
 
 }  // namespace v3c

@@ -20,19 +20,9 @@ struct SampleStreamNalHeader {
 };
 
 template <class V, class H>
-Status sample_stream_v3c_header(V& v, H& h) {
-  auto scope = v.scope("sample_stream_v3c_header", "ISO/IEC 23090-5 C.2.1");
-  TRY(v.u(3, "ssvh_unit_size_precision_bytes_minus1", h.ssvh_unit_size_precision_bytes_minus1));
-  TRY(v.reserved(5, "ssvh_reserved_zero_5bits", h.ssvh_reserved_zero_5bits));
-  return {};
-}
+Status sample_stream_v3c_header(V& v, H& h);
 
 template <class V, class H>
-Status sample_stream_nal_header(V& v, H& h) {
-  auto scope = v.scope("sample_stream_nal_header", "ISO/IEC 23090-5 D.2.1");
-  TRY(v.u(3, "ssnh_unit_size_precision_bytes_minus1", h.ssnh_unit_size_precision_bytes_minus1));
-  TRY(v.reserved(5, "ssnh_reserved_zero_5bits", h.ssnh_reserved_zero_5bits));
-  return {};
-}
+Status sample_stream_nal_header(V& v, H& h);
 
 }  // namespace v3c

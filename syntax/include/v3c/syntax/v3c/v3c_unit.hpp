@@ -191,59 +191,11 @@ constexpr bool is_parsed_nal_unit(uint64_t unit_type, unsigned nal_unit_type) {
 
 // The RBSP of a NAL unit is_parsed_nal_unit() accepts, with the parameter sets of its atlas.
 template <class V, class N>
-Status sub_bitstream_rbsp(V& v, N& n, uint64_t unit_type, SubBitstreamSets& sets) {
-  const unsigned type = n.header.nal_unit_type;
-  switch (unit_type) {
-    case V3C_AD:
-      return atlas_rbsp(v, n.structure, type, sets.atlas);
-    case V3C_BMD:
-      return base_mesh_rbsp(v, n.structure, type, sets.base_mesh);
-    case V3C_ADD:
-      return displacement_rbsp(v, n.structure, type, sets.displacement);
-    default:
-      return v.fail("internal: no RBSP syntax for this unit type");
-  }
-}
+Status sub_bitstream_rbsp(V& v, N& n, uint64_t unit_type, SubBitstreamSets& sets);
 
 template <class V, class N>
 Status sample_stream_nal_unit(V& v, N& n, unsigned size_bytes, NameFn type_names, Depth depth,
-                              uint64_t unit_type, SubBitstreamSets* sets) {
-  TRY(v.u(8 * size_bytes, "ssnu_nal_unit_size", n.ssnu_nal_unit_size));
-  if constexpr (V::reading) n.file_offset = v.file_bit() / 8;
-  v.attribute("offset", v.file_bit() / 8);
-  v.attribute("size", n.ssnu_nal_unit_size);
-  Range r;
-  TRY(v.enter(n.ssnu_nal_unit_size, "the NAL unit", r));
-  if (n.ssnu_nal_unit_size < 2) {
-    v.diagnose(Severity::error, "nal-unit-too-short",
-               "a NAL unit of " + std::to_string(n.ssnu_nal_unit_size) +
-                   " bytes has no room for its 2-byte header");
-    TRY(v.bytes("nal_unit_payload", n.payload, n.ssnu_nal_unit_size));
-    return v.leave(r);
-  }
-  TRY(nal_unit_header(v, n.header, type_names));
-  const uint64_t payload_bytes = n.ssnu_nal_unit_size - 2;
-  if constexpr (V::reading) {
-    n.rbsp_parsed =
-        depth == Depth::full && sets && is_parsed_nal_unit(unit_type, n.header.nal_unit_type);
-  }
-  if (!n.rbsp_parsed) {
-    TRY(v.bytes("nal_unit_payload", n.payload, payload_bytes));
-    return v.leave(r);
-  }
-  if (!sets) return v.fail("internal: a parsed RBSP to write without its parameter sets");
-  Status st = nal_unit_rbsp(
-      v, n, payload_bytes, [&](auto& sub) { return sub_bitstream_rbsp(sub, n, unit_type, *sets); });
-  if constexpr (V::reading) {
-    if (!st.ok()) {
-      v.abandon(r);
-      n.status = std::move(st);
-      return {};
-    }
-  }
-  TRY(st);
-  return v.leave(r);
-}
+                              uint64_t unit_type, SubBitstreamSets* sets);
 
 // How many NAL units nal_sub_bitstream() appends from here, by their size fields alone (at most
 // `cap`): a unit of thousands of tiny NAL units then allocates its list once.
@@ -260,180 +212,20 @@ inline uint64_t count_sample_stream_nal_units(BitReader bits, unsigned size_byte
 
 // The payload of V3C_AD, V3C_CAD, V3C_BMD and V3C_ADD units (ISO/IEC 23090-5 D.2).
 template <class V, class S>
-Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstreamSets* sets) {
-  TRY(sample_stream_nal_header(v, s.header));
-  if (unit_type == V3C_CAD && depth == Depth::full)
-    v.diagnose(Severity::info, "cad-not-parsed",
-               "common atlas data: its NAL units are listed, their RBSPs are not parsed (no public "
-               "syntax in the test models)");
-  const NameFn type_names = nal_unit_type_names(unit_type);
-  const unsigned size_bytes = s.header.size_bytes();
-  if constexpr (V::reading) {
-    v.reserve(s.nal_units,
-              count_sample_stream_nal_units(v.bits(), size_bytes, v.limits().max_count));
-    // A failure inside a NAL unit does not end the unit: the next size field is read. The first
-    // failure is the unit's; the later ones are reported as they come.
-    Status first_failure;
-    const auto failed = [&](Status st) {
-      if (first_failure.ok()) {
-        first_failure = std::move(st);
-      } else {
-        v.report(st, "nal-unit-failed");
-      }
-    };
-    while (v.bits_left() > 0) {
-      auto scope = v.scope(Name("nal_units", s.nal_units.size()), "ISO/IEC 23090-5 D.2.2");
-      // Each NAL unit takes at least its size field and a 2-byte header.
-      Status framing;
-      if (v.bits_left() < 8 * (size_bytes + 2u)) {
-        framing =
-            v.fail("a NAL unit needs at least " + std::to_string(size_bytes + 2u) + " bytes (its " +
-                   std::to_string(size_bytes) + "-byte ssnu_nal_unit_size and 2-byte header), " +
-                   std::to_string(v.bits_left() / 8) + " left");
-      } else {
-        framing = v.append(s.nal_units, "NAL units");
-      }
-      if (framing.ok())
-        framing = sample_stream_nal_unit(v, s.nal_units.back(), size_bytes, type_names, depth,
-                                         unit_type, sets);
-      if (!framing.ok()) {  // nothing delimits what follows: the unit ends here
-        failed(std::move(framing));
-        return first_failure;
-      }
-      if (!s.nal_units.back().status.ok()) failed(s.nal_units.back().status);
-    }
-    return first_failure;
-  } else {
-    for (size_t k = 0; k < s.nal_units.size(); ++k) {
-      auto scope = v.scope(Name("nal_units", k), "ISO/IEC 23090-5 D.2.2");
-      TRY(sample_stream_nal_unit(v, s.nal_units[k], size_bytes, type_names, depth, unit_type,
-                                 sets));
-    }
-  }
-  return {};
-}
-
-template <class V, class N>
-Status video_nal_unit(V& v, N& n, VideoCodec codec) {
-  TRY(v.u(32, "nal_unit_length", n.nal_unit_length));
-  v.attribute("offset", v.file_bit() / 8);
-  v.attribute("size", n.nal_unit_length);
-  Range r;
-  TRY(v.enter(n.nal_unit_length, "the video NAL unit", r));
-  const unsigned header = nal_header_bytes(codec);
-  if (n.nal_unit_length < header) {
-    v.diagnose(Severity::error, "nal-unit-too-short",
-               "a video NAL unit of " + std::to_string(n.nal_unit_length) + " bytes has no header");
-    TRY(v.bytes("nal_unit_payload", n.payload, n.nal_unit_length));
-    return v.leave(r);
-  }
-  TRY(video_nal_unit_header(v, n.header, codec));
-  TRY(v.bytes("nal_unit_payload", n.payload, n.nal_unit_length - header));
-  return v.leave(r);
-}
+Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstreamSets* sets);
 
 // The payload of V3C_OVD, V3C_GVD, V3C_AVD and V3C_PVD units: NAL units with 4-byte lengths.
 template <class V, class S>
-Status video_sub_bitstream(V& v, S& s) {
-  v.attribute("codec", to_string(s.codec));
-  if constexpr (V::reading) {
-    while (v.bits_left() > 0) {
-      auto scope = v.scope(Name("nal_units", s.nal_units.size()));
-      if (v.bits_left() < 32)
-        return v.fail("a video NAL unit length needs 4 bytes, only " +
-                      std::to_string(v.bits_left() / 8) + " are left");
-      TRY(v.append(s.nal_units, "video NAL units"));
-      TRY(video_nal_unit(v, s.nal_units.back(), s.codec));
-    }
-  } else {
-    for (size_t k = 0; k < s.nal_units.size(); ++k) {
-      auto scope = v.scope(Name("nal_units", k));
-      TRY(video_nal_unit(v, s.nal_units[k], s.codec));
-    }
-  }
-  return {};
-}
+Status video_sub_bitstream(V& v, S& s);
 
 // v3c_unit(numBytesInV3CUnit), ISO/IEC 23090-5 8.3.2.1, inside a range of `size` bytes.
 template <class V, class U>
-Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
-  TRY(v3c_unit_header(v, u.header));
-  const uint64_t type = u.header.vuh_unit_type;
-  const uint64_t payload_bytes = size - 4;
-  if constexpr (V::reading)
-    u.opaque_payload = ctx.depth == Depth::units || is_reserved_unit_type(type);
-  if (is_reserved_unit_type(type))
-    v.diagnose(
-        Severity::error, "reserved-unit-type",
-        "vuh_unit_type " + std::to_string(type) + " is reserved; its payload is kept as bytes");
-  if (u.opaque_payload) return v.bytes("v3c_unit_payload", u.payload, payload_bytes);
-  if (type == V3C_VPS) return v3c_parameter_set(v, u.vps);
-  const V3cParameterSet* vps = nullptr;
-  if constexpr (V::reading) {
-    // Every unit but the VPS names its VPS (8.4.2.2); a NAL sub-bitstream is checked only when
-    // there is a VPS store to look in.
-    vps = ctx.vps_by_id ? ctx.vps_by_id(u.header.vuh_v3c_parameter_set_id) : nullptr;
-    const bool video = !is_nal_sample_stream_unit(type);
-    if (!vps && (video || ctx.vps_by_id))
-      v.diagnose(Severity::error, "missing-vps",
-                 "vuh_v3c_parameter_set_id " + std::to_string(u.header.vuh_v3c_parameter_set_id) +
-                     " names no V3C parameter set received before" +
-                     (video ? "; assuming HEVC video" : ""));
-  }
-  if (is_nal_sample_stream_unit(type)) {
-    SubBitstreamSets* sets =
-        ctx.parameter_sets ? &(*ctx.parameter_sets)[u.header.vuh_atlas_id] : nullptr;
-    return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, sets);
-  }
-  if constexpr (V::reading) u.video.codec = video_codec_of(vps);
-  return video_sub_bitstream(v, u.video);
-}
+Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx);
 
 // sample_stream_v3c_unit (ISO/IEC 23090-5 C.2.2). When reading, a failure inside the unit is
 // kept in payload_status and the reader moves to the next unit; only a framing failure (a size
 // field past the end) is returned.
 template <class V, class S>
-Status sample_stream_v3c_unit(V& v, S& s, const SampleStreamV3cHeader& h, const UnitContext& ctx) {
-  TRY(v.u(8 * h.size_bytes(), "ssvu_v3c_unit_size", s.ssvu_v3c_unit_size));
-  Range r;
-  const Status framing = v.enter(s.ssvu_v3c_unit_size, "the V3C unit", r);
-  if constexpr (V::reading) {
-    if (!framing.ok() && ctx.salvage_cut_unit && v.bits_left() >= 32) {
-      s.cut_by_end_of_file = true;
-      s.present_bytes = v.bits_left() / 8;
-      TRY(v.enter(s.present_bytes, "the V3C unit", r));
-      const Status st = v3c_unit(v, s.unit, s.present_bytes, ctx);
-      v.abandon(r);
-      // The video NAL unit the end of the file cuts is not kept.
-      auto& nals = s.unit.video.nal_units;
-      if (!nals.empty() && nals.back().payload.size() + nal_header_bytes(s.unit.video.codec) !=
-                               nals.back().nal_unit_length)
-        nals.pop_back();
-      s.payload_status = st.ok() ? framing : st;
-      return framing;
-    }
-  }
-  TRY(framing);
-  if (s.ssvu_v3c_unit_size < 4) {
-    Status st = v.fail("a V3C unit of " + std::to_string(s.ssvu_v3c_unit_size) +
-                       " bytes has no room for its 4-byte header");
-    if constexpr (V::reading) {
-      v.abandon(r);
-      s.payload_status = st;
-      return {};
-    }
-    return st;
-  }
-  Status st = v3c_unit(v, s.unit, s.ssvu_v3c_unit_size, ctx);
-  if constexpr (V::reading) {
-    if (!st.ok()) {
-      v.abandon(r);
-      s.payload_status = st;
-      return {};
-    }
-  }
-  TRY(st);
-  return v.leave(r);
-}
+Status sample_stream_v3c_unit(V& v, S& s, const SampleStreamV3cHeader& h, const UnitContext& ctx);
 
 }  // namespace v3c

@@ -41,13 +41,7 @@ struct VpsVdmcExtension {
 };
 
 template <class V, class D>
-Status displacement_information(V& v, D& d, unsigned j) {
-  auto scope = v.scope(Name("displacement_information", j), "ISO/IEC 23090-29 8.3.4.12");
-  TRY(v.u(8, Name("di_displacement_codec_id", j), d.di_displacement_codec_id));
-  TRY(v.u(1, Name("di_1d_displacement_flag", j), d.di_1d_displacement_flag));
-  TRY(v.reserved(15, Name("di_reserved_zero_15bits", j), d.di_reserved_zero_15bits));
-  return {};
-}
+Status displacement_information(V& v, D& d, unsigned j);
 
 // `nominal_frame_sizes[k]`: how many attribute frame sizes atlas k signals (one per attribute
 // video, or one in all when vps_ext_consistent_attribute_frame_flag is set).

@@ -138,77 +138,8 @@ inline constexpr PtlNames kSubLayerPtlNames{"sub_layer_profile_space",
                                             "sub_layer_reserved_zero_bit"};
 }  // namespace detail
 
-// The 88 bits of profile information; `i` is the sub-layer, or -1 for the general profile.
-template <class V, class P>
-Status hevc_profile_info(V& v, P& p, const detail::PtlNames& n, int i) {
-  const auto name = [i](const char* t) { return i < 0 ? Name(t) : Name(t, i); };
-  TRY(v.u(2, name(n.profile_space), p.profile_space));
-  TRY(v.u(1, name(n.tier_flag), p.tier_flag));
-  TRY(v.u(5, name(n.profile_idc), p.profile_idc, names::hevc_profile));
-  for (int j = 0; j < 32; ++j) {
-    const Name cn =
-        i < 0 ? Name(n.profile_compatibility_flag, j) : Name(n.profile_compatibility_flag, i, j);
-    TRY(v.u(1, cn, p.profile_compatibility_flag[static_cast<size_t>(j)]));
-  }
-  TRY(v.u(1, name(n.progressive_source_flag), p.progressive_source_flag));
-  TRY(v.u(1, name(n.interlaced_source_flag), p.interlaced_source_flag));
-  TRY(v.u(1, name(n.non_packed_constraint_flag), p.non_packed_constraint_flag));
-  TRY(v.u(1, name(n.frame_only_constraint_flag), p.frame_only_constraint_flag));
-  if (p.is(4) || p.is(5) || p.is(6) || p.is(7) || p.is(8) || p.is(9) || p.is(10) || p.is(11)) {
-    TRY(v.u(1, name(n.max_12bit_constraint_flag), p.max_12bit_constraint_flag));
-    TRY(v.u(1, name(n.max_10bit_constraint_flag), p.max_10bit_constraint_flag));
-    TRY(v.u(1, name(n.max_8bit_constraint_flag), p.max_8bit_constraint_flag));
-    TRY(v.u(1, name(n.max_422chroma_constraint_flag), p.max_422chroma_constraint_flag));
-    TRY(v.u(1, name(n.max_420chroma_constraint_flag), p.max_420chroma_constraint_flag));
-    TRY(v.u(1, name(n.max_monochrome_constraint_flag), p.max_monochrome_constraint_flag));
-    TRY(v.u(1, name(n.intra_constraint_flag), p.intra_constraint_flag));
-    TRY(v.u(1, name(n.one_picture_only_constraint_flag), p.one_picture_only_constraint_flag));
-    TRY(v.u(1, name(n.lower_bit_rate_constraint_flag), p.lower_bit_rate_constraint_flag));
-    if (p.is(5) || p.is(9) || p.is(10) || p.is(11)) {
-      TRY(v.u(1, name(n.max_14bit_constraint_flag), p.max_14bit_constraint_flag));
-      TRY(v.reserved(33, name(n.reserved_zero_33bits), p.reserved_zero_bits));
-    } else {
-      TRY(v.reserved(34, name(n.reserved_zero_34bits), p.reserved_zero_bits));
-    }
-  } else if (p.is(2)) {
-    TRY(v.reserved(7, name(n.reserved_zero_7bits), p.reserved_zero_7bits));
-    TRY(v.u(1, name(n.one_picture_only_constraint_flag), p.one_picture_only_constraint_flag));
-    TRY(v.reserved(35, name(n.reserved_zero_35bits), p.reserved_zero_bits));
-  } else {
-    TRY(v.reserved(43, name(n.reserved_zero_43bits), p.reserved_zero_bits));
-  }
-  if (p.is(1) || p.is(2) || p.is(3) || p.is(4) || p.is(5) || p.is(9) || p.is(11)) {
-    TRY(v.u(1, name(n.inbld_flag), p.inbld_or_reserved_flag));
-  } else {
-    TRY(v.reserved(1, name(n.reserved_zero_bit), p.inbld_or_reserved_flag));
-  }
-  return {};
-}
-
 template <class V, class P>
 Status hevc_profile_tier_level(V& v, P& ptl, bool profile_present_flag,
-                               unsigned max_num_sub_layers_minus1) {
-  auto scope = v.scope("profile_tier_level", "ITU-T H.265 7.3.3");
-  if (profile_present_flag) TRY(hevc_profile_info(v, ptl.general, detail::kGeneralPtlNames, -1));
-  TRY(v.u(8, "general_level_idc", ptl.general_level_idc));
-  TRY(v.resize(ptl.sub_layers, max_num_sub_layers_minus1, 2, "sps_max_sub_layers_minus1"));
-  for (unsigned i = 0; i < max_num_sub_layers_minus1; ++i) {
-    TRY(v.u(1, Name("sub_layer_profile_present_flag", i),
-            ptl.sub_layers[i].sub_layer_profile_present_flag));
-    TRY(v.u(1, Name("sub_layer_level_present_flag", i),
-            ptl.sub_layers[i].sub_layer_level_present_flag));
-  }
-  if (max_num_sub_layers_minus1 > 0)
-    for (unsigned i = max_num_sub_layers_minus1; i < 8; ++i)
-      TRY(v.reserved(2, Name("reserved_zero_2bits", i), ptl.reserved_zero_2bits[i]));
-  for (unsigned i = 0; i < max_num_sub_layers_minus1; ++i) {
-    auto& s = ptl.sub_layers[i];
-    if (s.sub_layer_profile_present_flag)
-      TRY(hevc_profile_info(v, s.profile, detail::kSubLayerPtlNames, static_cast<int>(i)));
-    if (s.sub_layer_level_present_flag)
-      TRY(v.u(8, Name("sub_layer_level_idc", i), s.sub_layer_level_idc));
-  }
-  return {};
-}
+                               unsigned max_num_sub_layers_minus1);
 
 }  // namespace v3c
