@@ -7,9 +7,13 @@ add_library(v3c_analyzer
   src/element_select.cpp
   src/html_report.cpp
   src/patch_tracker.cpp
+  src/stats_analysis.cpp
   src/stats_output.cpp
+  src/stats_text.cpp
   src/stats_tables.cpp
-  src/stream_diff.cpp)
+  src/stream_diff.cpp
+  src/stream_diff_json.cpp
+  src/stream_diff_text.cpp)
 add_library(v3c::analyzer ALIAS v3c_analyzer)
 # The HTML report's stylesheet and script, compiled in from their own files.
 set(V3C_REPORT_ASSETS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/report.css
