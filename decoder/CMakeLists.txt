@@ -1,7 +1,7 @@
 # v3c::decoder: the V-DMC atlas decoding process and its conformance logs; decoding of the V3C
 # video sub-bitstreams with FFmpeg's libavcodec, picture hashes, and the test model's YUV to RGB
-# conversion with PNG output. PNG goes through the image module v3c_image.so (OpenImageIO), which
-# the decoder loads only when it writes or reads one.
+# conversion with PNG output (libavcodec's PNG encoder). Images are read through the image module
+# v3c_image.so (OpenImageIO), which the decoder loads only when it reads one.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(V3C_AV REQUIRED IMPORTED_TARGET libavcodec libavutil)
 # OpenImageIO through pkg-config: Debian 12's CMake package config of libopenimageio-dev names

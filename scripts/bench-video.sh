@@ -110,7 +110,7 @@ ${ROWS%$'\n'}
 
 Target, within 10% of FFmpeg: $VERDICT
 
-Neither the benchmark program nor \`v3c\` maps OpenImageIO until a PNG is written: it lives
+Neither the benchmark program nor \`v3c\` maps OpenImageIO, which only reads images: it lives
 in the image module, loaded on first use (docs/video.md).
 MD
 } >"$OUT_MD"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix, builds tests/install/consumer against it with
-# find_package(v3c), runs it on the bundled example (4 units, a 3-picture texture), and decodes
-# the example's texture to PNG with the installed v3c (which loads the installed image module).
+# find_package(v3c), runs it on the bundled example (4 units, a 3-picture texture), decodes the
+# example's texture to PNG with the installed v3c and reads a PNG back (which loads the installed
+# image module).
 #   check_install.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1
@@ -20,9 +21,16 @@ echo "consumer: $out"
 [ "$out" = "3 pictures" ]
 "$work/prefix/bin/v3c" parse --strict "$src/streams/example/example.v3c" -o /dev/null
 test -f "$work/prefix/lib/v3c/v3c_image.so"
-# The installed v3c loads the installed module, not the build tree's (the dynamic loader says).
+# Decoding to PNG needs no image module (libavcodec writes PNG); reading a PNG back loads the
+# installed module, not the build tree's (the dynamic loader says).
 LD_DEBUG=files "$work/prefix/bin/v3c" decode --video "$src/streams/example/example.v3c" \
   -o "$work/decoded" 2>"$work/loader.txt"
-grep -q "file=$work/prefix/lib/v3c/v3c_image.so" "$work/loader.txt"
 test -f "$work/decoded/unit003_avd_atlas0_attr0_map0_0002.png"
+if grep -q "v3c_image.so" "$work/loader.txt"; then
+  echo "decode --video loaded the image module" >&2
+  exit 1
+fi
+LD_DEBUG=files "$work/prefix/bin/v3c" hash "$work/decoded/unit003_avd_atlas0_attr0_map0_0002.png" \
+  >/dev/null 2>"$work/loader.txt"
+grep -q "file=$work/prefix/lib/v3c/v3c_image.so" "$work/loader.txt"
 echo "install check passed"

@@ -1,32 +1,10 @@
-// The image module: PNG writing and image reading through OpenImageIO (see image_module.hpp).
+// The image module: image reading through OpenImageIO (see image_module.hpp).
 #include "image_module.hpp"
 
 #include <OpenImageIO/imageio.h>
 
 namespace v3c::image {
 namespace {
-
-bool write_png(const char* path, uint32_t width, uint32_t height, const uint8_t* rgb, int level,
-               std::string* error) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    *error = "cannot create a PNG writer: " + OIIO::geterror();
-    return false;
-  }
-  OIIO::ImageSpec spec(static_cast<int>(width), static_cast<int>(height), 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", level);
-  if (!out->open(path, spec)) {
-    *error = "cannot open: " + out->geterror();
-    return false;
-  }
-  const bool written = out->write_image(OIIO::TypeDesc::UINT8, rgb);
-  const bool closed = out->close();
-  if (!written || !closed) {
-    *error = "cannot write: " + out->geterror();
-    return false;
-  }
-  return true;
-}
 
 bool read_rgb(const char* path, uint32_t* width, uint32_t* height, std::vector<uint8_t>* rgb,
               std::string* error) {
@@ -53,7 +31,7 @@ bool read_rgb(const char* path, uint32_t* width, uint32_t* height, std::vector<u
 
 int library_version() { return OIIO::openimageio_version(); }
 
-constexpr ImageModule kModule{kImageModuleVersion, write_png, read_rgb, library_version};
+constexpr ImageModule kModule{kImageModuleVersion, read_rgb, library_version};
 
 }  // namespace
 }  // namespace v3c::image

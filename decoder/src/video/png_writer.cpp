@@ -3,13 +3,21 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <mutex>
 
 #include "../image/image_module.hpp"
+#include "av_handles.hpp"
+
+extern "C" {
+#include <libavutil/opt.h>
+}
 
 namespace v3c::video {
 namespace {
@@ -80,16 +88,41 @@ std::string image_library_version() {
          std::to_string(v % 100);
 }
 
+// libavcodec's PNG encoder, in process already for the video: loading OpenImageIO (some 260
+// libraries) costs more time and resident memory than the rest of a whole decode.
 Status write_png(const std::string& path, const RgbImage& image, int level) {
-  const Loaded& loaded = load_module();
-  if (!loaded.module) return fail(path, loaded.error);
-  if (image.pixels.size() != size_t{image.width} * image.height * 3)
+  if (image.pixels.size() != size_t{image.width} * image.height * 3 || image.pixels.empty())
     return fail(path, "the image has not width x height x 3 samples");
-  std::string error;
   if (level < 0 || level > 9) return fail(path, "a PNG compression level is 0 to 9");
-  if (!loaded.module->write_png(path.c_str(), image.width, image.height, image.pixels.data(), level,
-                                &error))
-    return fail(path, error);
+  const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
+  CodecHandle context(codec ? avcodec_alloc_context3(codec) : nullptr);
+  FrameHandle frame(av_frame_alloc());
+  PacketHandle packet(av_packet_alloc());
+  if (!context || !frame || !packet) return fail(path, "libavcodec has no PNG encoder");
+  context->width = static_cast<int>(image.width);
+  context->height = static_cast<int>(image.height);
+  context->pix_fmt = AV_PIX_FMT_RGB24;
+  context->time_base = AVRational{1, 1};
+  context->compression_level = level;
+  // Paeth prediction on every row: files the size of libpng's adaptive filtering, as fast.
+  av_opt_set(context->priv_data, "pred", "paeth", 0);
+  if (const int e = avcodec_open2(context.get(), codec, nullptr); e < 0)
+    return fail(path, "cannot open the PNG encoder: " + av_message(e));
+  frame->format = AV_PIX_FMT_RGB24;
+  frame->width = context->width;
+  frame->height = context->height;
+  // The encoder only reads the frame: it points into the image.
+  frame->data[0] = const_cast<uint8_t*>(image.pixels.data());
+  frame->linesize[0] = static_cast<int>(image.width * 3);
+  int e = avcodec_send_frame(context.get(), frame.get());
+  if (e >= 0) e = avcodec_receive_packet(context.get(), packet.get());
+  if (e < 0) return fail(path, "PNG encoding failed: " + av_message(e));
+  std::FILE* out = std::fopen(path.c_str(), "wb");
+  if (!out) return fail(path, std::string("cannot write: ") + std::strerror(errno));
+  const bool written =
+      std::fwrite(packet->data, 1, size_t(packet->size), out) == size_t(packet->size);
+  const bool closed = std::fclose(out) == 0;
+  if (!written || !closed) return fail(path, std::string("cannot write: ") + std::strerror(errno));
   return {};
 }
 

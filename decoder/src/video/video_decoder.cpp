@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "av_handles.hpp"
 #include "v3c/decoder/video/annexb_split.hpp"
 #include "v3c/decoder/video/hevc_tool_support.hpp"
 #include "v3c/decoder/video/picture_limits.hpp"
@@ -22,27 +23,8 @@ extern "C" {
 namespace v3c::video {
 namespace {
 
-struct CodecDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct ParserDeleter {
-  void operator()(AVCodecParserContext* p) const { av_parser_close(p); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-
 Status fail(const std::string& what, const std::string& message) {
   return Status(Error{what + ": " + message, {}, 0});
-}
-
-std::string av_message(int code) {
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, buf, sizeof buf);
-  return buf;
 }
 
 // Pictures the stream codes: VCL NAL units (types 0 to 31) starting a picture
@@ -211,10 +193,10 @@ class Session {
   Picture picture_;  // the picture handed on, pointing into frame_
   const PictureFn& on_picture_;
   DecodeOptions options_;
-  std::unique_ptr<AVCodecContext, CodecDeleter> context_;
-  std::unique_ptr<AVCodecParserContext, ParserDeleter> parser_;
-  std::unique_ptr<AVPacket, PacketDeleter> packet_;
-  std::unique_ptr<AVFrame, FrameDeleter> frame_;
+  CodecHandle context_;
+  ParserHandle parser_;
+  PacketHandle packet_;
+  FrameHandle frame_;
   uint64_t access_units_ = 0;
   uint64_t index_ = 0;
   bool stopped_ = false;

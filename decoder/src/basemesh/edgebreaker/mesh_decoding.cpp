@@ -59,6 +59,9 @@ std::vector<int> degree_traversal(const Corners& ct, int vertices, int triangles
   int best = 0;
   std::vector<int> out;
   auto face_visited = [&](int f) { return f < 0 || f >= triangles || face[size_t(f)]; };
+  auto visit_face = [&](int f) {
+    if (f >= 0 && f < triangles) face[size_t(f)] = 1;
+  };
   auto vertex_visited = [&](int v) { return v < 0 || v >= vertices || seen[size_t(v)]; };
   auto visit = [&](int v, int c) {
     if (vertex_visited(v)) return;
@@ -92,7 +95,7 @@ std::vector<int> degree_traversal(const Corners& ct, int vertices, int triangles
     for (int c; (c = pop()) != -1;) {
       if (face_visited(Corners::t(c))) continue;
       for (;;) {
-        face[size_t(Corners::t(c))] = 1;
+        visit_face(Corners::t(c));
         visit(ct.v(c), c);
         const int right = ct.r(c), left = ct.l(c);
         const bool right_done = face_visited(Corners::t(right));

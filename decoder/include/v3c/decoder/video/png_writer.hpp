@@ -1,4 +1,5 @@
-// PNG files of RGB images, through OpenImageIO in the image module (loaded on first use).
+// PNG files of RGB images, written by libavcodec's PNG encoder; images read through OpenImageIO in
+// the image module (loaded on first use).
 #pragma once
 
 #include <string>
