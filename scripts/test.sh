@@ -17,9 +17,8 @@ else
   echo "== external streams NOT FOUND at $streams: the stream tests will be skipped"
 fi
 
-# -O1 without debug information: CI has 30 minutes on 2 cores, and the template-heavy test files
-# compile in half the time of -O2 (66 s against 37 s for atlas_roundtrip_test.cpp), -g adding half
-# again. The flow-based warnings still run at -O1; a developer's build keeps RelWithDebInfo (-O2).
+# -O1 without debug information keeps the CI build short on 2 cores (docs/benchmarks-build.md);
+# the flow-based warnings still run at -O1. A developer's build keeps RelWithDebInfo (-O2 -g).
 echo "== build (-O1, warnings as errors)"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
   -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null

@@ -3,8 +3,6 @@
 // sub-bitstreams, or the NAL units of a video sub-bitstream, each with a 4-byte length.
 #pragma once
 
-#include <fmt/format.h>
-
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -114,66 +112,6 @@ struct UnitContext {
 NameFn nal_unit_type_names(uint64_t v3c_unit_type);
 // The video codec of a unit from the codec group of its VPS; HEVC when unknown.
 VideoCodec video_codec_of(const V3cParameterSet* vps);
-
-// The RBSP of a NAL unit, parsed in a buffer of its own: emulation-prevention bytes are removed
-// when reading (and reported as elements at their place in the file) and inserted when writing.
-template <class V, class N, class Parse>
-Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
-  const uint64_t start = v.file_bit();
-  std::vector<uint64_t> removed;  // RBSP byte positions before which an EPB stood
-  if constexpr (V::reading) {
-    std::span<const uint8_t> raw;
-    TRY(v.take_raw(payload_bytes, raw));
-    n.payload = Bytes(raw);
-    Rbsp r;
-    if (lacks_emulation_prevention(raw)) {
-      n.emulation_prevention = false;
-      v.diagnose(Severity::warning, "emulation-prevention-missing",
-                 "the NAL unit payload holds a byte pattern that emulation prevention rules out "
-                 "(0x000000, 0x000001 or 0x000002): it is read as written, without removing "
-                 "emulation prevention bytes");
-      r.bytes.assign(raw.begin(), raw.end());
-      r.map.base_bit = start;
-    } else {
-      r = extract_rbsp(raw, start / 8);
-      for (const uint64_t at : r.misplaced)
-        v.diagnose_at_file_bit(
-            start + 8 * at, Severity::error, "emulation-prevention-misplaced",
-            fmt::format("0x000003 followed by 0x{:02x}: emulation prevention puts 0x03 only "
-                        "before 0x00..0x03 (ISO/IEC 23090-5 8.3.5, H.265 7.4.2); the 0x03 is "
-                        "removed as an emulation_prevention_three_byte",
-                        raw[at + 1]));
-    }
-    n.rbsp = std::move(r.bytes);
-    removed = r.map.removed_before;
-    BitReader bits(n.rbsp);
-    Reader sub(bits, r.map);
-    sub.continue_from(v);
-    TRY(parse(sub));
-    n.trailing_bits = sub.trailing_bits();
-    if (bits.bits_left() > 0)
-      sub.diagnose(Severity::error, "trailing-data",
-                   std::to_string(bits.bits_left()) + " bits follow the rbsp_trailing_bits");
-  } else {
-    BitWriter out;
-    Writer sub(&out, start);
-    sub.continue_from(v);
-    sub.set_trailing_bits(n.trailing_bits);
-    TRY(parse(sub));
-    const std::vector<uint8_t> bytes = nal_unit_payload(n, out.buffer());
-    for (size_t i = 0, k = 0; n.emulation_prevention && i < bytes.size(); ++i) {
-      if (i >= 2 && bytes[i] == 3 && bytes[i - 1] == 0 && bytes[i - 2] == 0) {
-        removed.push_back(i - k);
-        ++k;
-      }
-    }
-    v.put_raw(bytes);
-  }
-  for (size_t i = 0; i < removed.size(); ++i)
-    v.note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8,
-                   start + 8 * (removed[i] + i), 8, 3);
-  return {};
-}
 
 // Whether this version parses the RBSP of a NAL unit of this type in a unit of this type.
 constexpr bool is_parsed_nal_unit(uint64_t unit_type, unsigned nal_unit_type) {
