@@ -1,7 +1,6 @@
 // The JSON and CSV forms of `v3c stats` (docs/json-schema.md); the text form is in stats_text.cpp.
 #include "v3c/analyzer/stats_output.hpp"
 
-
 #include <algorithm>
 #include <functional>
 #include <optional>
