@@ -11,12 +11,18 @@
 namespace v3c {
 
 template <class T>
+class ParameterSetLookup;
+
+// A callable giving the parameter set of type T with an id (the lookup itself excepted).
+template <class F, class T>
+concept ParameterSetFinder = !std::is_same_v<F, ParameterSetLookup<T>> &&
+                             std::is_invocable_r_v<const T*, const F&, uint32_t>;
+
+template <class T>
 class ParameterSetLookup {
  public:
-  template <class F>
-  requires(!std::is_same_v<std::remove_cvref_t<F>, ParameterSetLookup> &&
-           std::is_invocable_r_v<const T*, const F&, uint32_t>)
-      ParameterSetLookup(const F& f)  // NOLINT(google-explicit-constructor): any callable converts
+  template <ParameterSetFinder<T> F>
+  ParameterSetLookup(const F& f)  // NOLINT(google-explicit-constructor): any finder converts
       : callable_(&f), call_([](const void* c, uint32_t id) -> const T* {
           return (*static_cast<const F*>(c))(id);
         }) {}
