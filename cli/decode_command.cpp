@@ -107,7 +107,8 @@ Options:
   --precision N              significant digits of the OBJ values (default 6, as the model)
   --dequantize-uv            texture coordinates in [0, 1] instead of the texture-coordinate
                              bit depth's range (the model's dequantizeUV 1)
-  --no-png                   do not write PNG files
+  --no-png                   do not write PNG files; -o DIR: nor the MTL files that name
+                             them, and the attribute video is not decoded
   --png-level N              zlib compression of the PNG files, 0 (none) to 9 (smallest;
                              slowest); default 1, the fastest that compresses. They are
                              written on every core while decoding goes on
@@ -359,6 +360,8 @@ int decode_command(const std::vector<std::string>& argv) {
     outputs.stem = fs::path(args.positional()[0]).stem().string();
     outputs.name_pattern = args.value("--name").value_or("");
     outputs.limits = options.limits;
+    outputs.textures = !args.has("--no-png");
+    outputs.png_level = static_cast<int>(*png_level);
     frames_code = decode_frames(input, outputs);
     if (frames_code == kIo) return frames_code;
   }

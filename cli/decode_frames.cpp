@@ -115,10 +115,12 @@ struct MeshFrames {
       print_error(*same);
       return false;
     }
-    const Status st =
-        converted.ok() ? video::write_png(png.string(), rgb, video::kPngFastest) : converted;
-    if (!st.ok()) {
-      print_error(png.string() + ": " + st.error().message);
+    if (!converted.ok()) {
+      print_error(png.string() + ": " + converted.error().message);
+      return false;
+    }
+    if (const Status st = video::write_png(png.string(), rgb, outputs->png_level); !st.ok()) {
+      print_error(st.error().message);  // it names the file
       return false;
     }
     ++files;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "v3c/decoder/logs/conformance_logs.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/limits.hpp"
 
@@ -40,7 +41,8 @@ struct FrameOutputs {
   Limits limits;
   // The logs collected here instead of written (v3c conform); no summary line is printed.
   std::vector<decoder::ConformanceLog>* collected = nullptr;
-  bool textures = true;  // the PNG of each mesh file
+  bool textures = true;                // the PNG of each mesh file
+  int png_level = video::kPngFastest;  // their zlib compression level
   // Where set, what could not be decoded because this decoder lacks a tool (an HEVC tool of
   // libavcodec, a reconstruction tool), a line each.
   std::vector<std::string>* not_supported = nullptr;

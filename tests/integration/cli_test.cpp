@@ -535,6 +535,33 @@ TEST_F(Cli, DecodeBaseMeshWritesEachSubmeshAsObjOrPly) {
 // A frame that does not reconstruct (s1 with frame 2's base mesh overwritten) is an error naming
 // it; the other frames are still reconstructed, written and logged as the reference decoder logs
 // them, and decode exits 3.
+// --png-level and --no-png apply to the textures of -o DIR: level 0 stores the samples
+// uncompressed (a file at least as large as them) with the same pixels as the default level;
+// --no-png writes neither PNG nor MTL files and OBJ files that name no material.
+TEST_F(Cli, DecodePngOptionsApplyToFrameTextures) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  const std::string png = "s1_ai_gvd_0000_dec.png", obj = "s1_ai_gvd_0000_dec.obj";
+  for (const auto& [dir, options] : std::map<std::string, std::string>{
+           {"default", ""}, {"level0", " --png-level 0"}, {"no-png", " --no-png"}}) {
+    const test::RunResult r =
+        run("decode " + s1.string() + " --frames 1 -o " + (dir_ / dir).string() + options);
+    ASSERT_EQ(r.code, 0) << options << ": " << r.err;
+  }
+  video::RgbImage stored, compressed;
+  ASSERT_TRUE(video::read_rgb((dir_ / "level0" / png).string(), stored).ok());
+  ASSERT_TRUE(video::read_rgb((dir_ / "default" / png).string(), compressed).ok());
+  EXPECT_TRUE(stored.pixels == compressed.pixels);
+  EXPECT_GE(fs::file_size(dir_ / "level0" / png), stored.pixels.size());
+  EXPECT_LT(fs::file_size(dir_ / "default" / png), stored.pixels.size() / 2);
+  EXPECT_FALSE(fs::exists(dir_ / "no-png" / png));
+  EXPECT_FALSE(fs::exists(dir_ / "no-png" / "s1_ai_gvd_0000_dec.mtl"));
+  const std::string textured = test::slurp(dir_ / "default" / obj),
+                    plain = test::slurp(dir_ / "no-png" / obj);
+  ASSERT_EQ(textured.rfind("mtllib s1_ai_gvd_0000_dec.mtl\n", 0), 0u);
+  EXPECT_TRUE(plain == textured.substr(textured.find('\n') + 1)) << "the OBJ files differ";
+}
+
 TEST_F(Cli, DecodeReportsADamagedFrameAndDecodesTheOthers) {
   V3C_REQUIRE_STREAMS();
   const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
