@@ -8,9 +8,17 @@ target_compile_options(v3c_warnings INTERFACE
 
 add_library(v3c_options INTERFACE)
 add_library(v3c::options ALIAS v3c_options)
+# Bit-exact decoding (docs/hashes.md): no fused multiply-adds, as the reference decoder
+# is built, whatever -march a build chooses.
+target_compile_options(v3c_options INTERFACE $<BUILD_INTERFACE:-ffp-contract=off>)
+# The sanitizers instrument the code under test. The tests' own code (targets with the property
+# V3C_TEST_CODE: v3c_test_code()) is compiled plain at -O0 unless V3C_SANITIZE_TEST_CODE: it is
+# half of what a sanitizer build compiles and instrumenting it triples its compile time
+# (docs/contributing.md). Every target links the runtimes.
+set(v3c_instrumented "$<OR:$<BOOL:${V3C_SANITIZE_TEST_CODE}>,$<NOT:$<BOOL:$<TARGET_PROPERTY:V3C_TEST_CODE>>>>")
 if(V3C_SANITIZE)
   target_compile_options(v3c_options INTERFACE
-    $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer>)
+    "$<BUILD_INTERFACE:$<${v3c_instrumented}:-fsanitize=address$<COMMA>undefined;-fno-sanitize-recover=all;-fno-omit-frame-pointer>>")
   target_link_options(v3c_options INTERFACE
     $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
 endif()
@@ -19,6 +27,22 @@ if(V3C_FUZZ)
     message(FATAL_ERROR "V3C_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
   endif()
   target_compile_options(v3c_options INTERFACE
-    $<BUILD_INTERFACE:-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer>)
+    "$<BUILD_INTERFACE:$<${v3c_instrumented}:-fsanitize=fuzzer-no-link$<COMMA>address$<COMMA>undefined;-fno-omit-frame-pointer>>")
   target_link_options(v3c_options INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
 endif()
+if(V3C_SANITIZE OR V3C_FUZZ)
+  target_compile_options(v3c_options INTERFACE "$<BUILD_INTERFACE:$<$<NOT:${v3c_instrumented}>:-O0>>")
+endif()
+
+# v3c_test_code(TARGET...): the targets are test code (above). Their sources see V3C_SANITIZED,
+# 1 when the code they test runs under AddressSanitizer (slower, freed blocks in quarantine).
+function(v3c_test_code)
+  foreach(target ${ARGN})
+    set_target_properties(${target} PROPERTIES V3C_TEST_CODE ON)
+    if(V3C_SANITIZE OR V3C_FUZZ)
+      target_compile_definitions(${target} PRIVATE V3C_SANITIZED=1)
+    else()
+      target_compile_definitions(${target} PRIVATE V3C_SANITIZED=0)
+    endif()
+  endforeach()
+endfunction()
