@@ -12,6 +12,8 @@ endif()
 option(V3C_WERROR "Treat warnings as errors" OFF)
 option(V3C_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(V3C_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(V3C_SANITIZE_TEST_CODE
+  "With V3C_SANITIZE or V3C_FUZZ, instrument the tests' own code too (else plain, at -O0)" OFF)
 option(V3C_BUILD_TESTS "Build the tests" ON)
 set(V3C_STREAMS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/streams" CACHE PATH
     "Directory of the external test streams (vpcc/, vdmc/, draco/, hevc/)")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs what is needed, builds, and runs every test: the warnings-as-errors build, the same
-# tests under AddressSanitizer and UndefinedBehaviorSanitizer, and a short fuzz run (clang).
+# Installs what is needed, builds, and runs every test: the warnings-as-errors build (GCC), then
+# one clang build for the same tests under AddressSanitizer and UndefinedBehaviorSanitizer and a
+# short fuzz run.
 # This is what CI runs (.ci/run). External streams: V3C_STREAMS_DIR (default ../shared/streams).
 #   scripts/test.sh            everything
 #   V3C_FUZZ_SECONDS=0 scripts/test.sh   skip the fuzz run
@@ -25,25 +26,30 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHD
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure)
 
-echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer"
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DV3C_SANITIZE=ON -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON \
-  -DV3C_FUZZ_REPLAY=OFF -DV3C_BUILD_BENCH=OFF -DV3C_STREAMS_DIR="$streams" >/dev/null
-cmake --build build-asan -j"$jobs"
-(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest -j"$jobs" --output-on-failure -E install_consumer)
-
-# The fuzz targets (V3C_FUZZ_TARGETS, default all) for V3C_FUZZ_SECONDS each (default 5);
-# docs/fuzzing.md has what the stage costs. The seeds come from the extractor of the test build.
+# One clang build serves the sanitizer tests and the fuzz run: the code under test instrumented for
+# ASan, UBSan and libFuzzer, the tests' own code plain (V3C_SANITIZE_TEST_CODE, cmake/Options.cmake).
+# The fuzz targets (V3C_FUZZ_TARGETS, default all) run for V3C_FUZZ_SECONDS each (default 5);
+# docs/fuzzing.md has what the stage costs. The seeds come from the extractor of the first build.
 seconds=${V3C_FUZZ_SECONDS:-5}
-if [ "$seconds" != 0 ]; then
+fuzz=ON
+[ "$seconds" != 0 ] || fuzz=OFF
+echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer (clang; libFuzzer: $fuzz)"
+cmake -S . -B build-san -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DV3C_SANITIZE=ON -DV3C_FUZZ=$fuzz \
+  -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_FUZZ_REPLAY=OFF -DV3C_BUILD_BENCH=OFF \
+  -DV3C_STREAMS_DIR="$streams" >/dev/null
+cmake --build build-san -j"$jobs"
+# Checked once, in the first pass: the stream-wide checks of every frame's files and messages (the
+# same decoding runs here on every stream through Conform.ShippedVdmcSuitePassesWithS4NotSupported).
+once='Reconstruction.MeshFramesHashAsTheModelLogsThem|Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures'
+once+='|Verdicts.ADiagnosticRepeatedIsListedAHundredTimesAndCounted'
+(cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest -j"$jobs" --output-on-failure -E "install_consumer|$once")
+
+if [ "$fuzz" = ON ]; then
   read -r -a fuzz_targets <<<"${V3C_FUZZ_TARGETS:-}"
-  fuzz_build=(v3c_fuzzers)
-  [ ${#fuzz_targets[@]} -eq 0 ] || fuzz_build=("${fuzz_targets[@]/%/_fuzzer}")
   echo "== fuzz: ${V3C_FUZZ_TARGETS:-every target} for ${seconds}s each (clang, libFuzzer, ASan, UBSan)"
-  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only" -DV3C_FUZZ=ON -DV3C_BUILD_TESTS=OFF -DV3C_WERROR=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
-  cmake --build build-fuzz -j"$jobs" --target "${fuzz_build[@]}"
   V3C_STREAMS_DIR="$streams" V3C_FUZZ_SEED_EXTRACT=build/tests/fuzz/v3c_fuzz_seed_extract \
-    bash scripts/fuzz.sh build-fuzz "$seconds" "${fuzz_targets[@]}"
+    bash scripts/fuzz.sh build-san "$seconds" "${fuzz_targets[@]}"
 fi
 echo "== all tests passed"

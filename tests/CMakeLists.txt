@@ -14,11 +14,13 @@ target_compile_definitions(v3c_test_support PUBLIC
   V3C_CLI_PATH="$<TARGET_FILE:v3c_cli>"
   V3C_CMAKE_COMMAND="${CMAKE_COMMAND}")
 target_link_libraries(v3c_test_support PUBLIC v3c::parser v3c::decoder GTest::gtest PRIVATE v3c::warnings)
+v3c_test_code(v3c_test_support)
 
 # v3c_add_test(NAME LABEL SOURCES...): one GoogleTest executable, its tests discovered by CTest.
 function(v3c_add_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE v3c_test_support GTest::gtest_main v3c::warnings)
+  v3c_test_code(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -1,7 +1,7 @@
 # The fuzz targets (docs/fuzzing.md). Each target <name>.cpp is a libFuzzer binary <name>_fuzzer
-# with V3C_FUZZ (clang), and a replay tool <name>_replay when the tests are built; each replay
-# tool replays its committed regressions (regressions/<name>/) and the bundled example on every
-# test run, with structure-aware mutations of them.
+# with V3C_FUZZ (clang), and a replay tool <name>_replay when the tests are built with
+# V3C_FUZZ_REPLAY; each replay tool replays its committed regressions (regressions/<name>/) and
+# the bundled example on every test run, with structure-aware mutations of them.
 set(V3C_FUZZ_SYNTAX_TARGETS v3c_stream atlas_data common_atlas_data base_mesh_data
   displacement_data edgebreaker draco motion ac_displacement)
 set(V3C_FUZZ_VIDEO_TARGETS video_unit decoder frames)
@@ -31,7 +31,7 @@ function(v3c_fuzz_target name)
   if(name IN_LIST V3C_FUZZ_ANALYZER_TARGETS)
     list(APPEND libs v3c::analyzer)
   endif()
-  if(V3C_BUILD_TESTS)
+  if(V3C_BUILD_TESTS AND V3C_FUZZ_REPLAY)
     add_executable(${name}_replay ${name}.cpp fuzz_main.cpp)
     target_link_libraries(${name}_replay PRIVATE ${libs})
     # The seeds of the bundled example (fuzz_seeds) and the committed regressions.
@@ -61,7 +61,7 @@ endforeach()
 # Splits streams into per-target seeds (scripts/fuzz.sh runs it on every stream).
 add_executable(v3c_fuzz_seed_extract seed_extract.cpp)
 target_link_libraries(v3c_fuzz_seed_extract PRIVATE v3c::parser v3c::decoder v3c::warnings)
-if(V3C_BUILD_TESTS)
+if(V3C_BUILD_TESTS AND V3C_FUZZ_REPLAY)
   add_test(NAME fuzz_seeds COMMAND v3c_fuzz_seed_extract ${CMAKE_CURRENT_BINARY_DIR}/seeds
     ${example} ${PROJECT_SOURCE_DIR}/streams/example/texture.h265)
   set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)

@@ -139,6 +139,7 @@ add_executable(v3c_make_negative_suite ${PROJECT_SOURCE_DIR}/tests/malformed/mak
 target_include_directories(v3c_make_negative_suite PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(v3c_make_negative_suite PRIVATE v3c::parser fmt::fmt
   nlohmann_json::nlohmann_json v3c::warnings)
+v3c_test_code(v3c_make_negative_suite)
 
 # Decoded atlas information hash SEI messages: made by rewrite --hash-sei with the reference
 # decoders' MD5s, verified by check and conform.

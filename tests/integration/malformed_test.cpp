@@ -21,15 +21,8 @@
 #include "malformed/corrupt.hpp"
 #include "malformed/layout.hpp"
 #include "support/cli.hpp"
+#include "support/sanitizer.hpp"
 #include "support/streams.hpp"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define V3C_MALFORMED_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define V3C_MALFORMED_ASAN 1
-#endif
-#endif
 
 namespace v3c {
 namespace {
@@ -37,11 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 using malformed::Json;
 
-#ifdef V3C_MALFORMED_ASAN
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
+constexpr bool kAsan = test::kSanitized;
 // Peak resident memory allowed for one run on these inputs (tens of kilobytes): a stream can make
 // the tool allocate no more than it can justify. ASan's shadow memory needs more.
 constexpr long kMaxRssKiB = kAsan ? 512 * 1024 : 64 * 1024;

@@ -3,10 +3,11 @@
 
 namespace v3c::test {
 
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kSanitized = true;
-#else
-inline constexpr bool kSanitized = false;
+#ifndef V3C_SANITIZED
+#error "V3C_SANITIZED is set for test code by v3c_test_code() (cmake/Options.cmake)"
 #endif
+// Set by the build: the tests' own code may be compiled without the sanitizers that the code it
+// tests runs under.
+inline constexpr bool kSanitized = V3C_SANITIZED != 0;
 
 }  // namespace v3c::test
