@@ -8,6 +8,7 @@
 
 #include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
+#include "v3c/syntax/v3c/parameter_set_store.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c {
@@ -208,6 +209,7 @@ TEST(AtlasRoundTrip, TileOfAMissingFrameParameterSetIsAnError) {
   Writer w(&bw);
   ParameterSetStore sets;
   EXPECT_TRUE(atlas_rbsp(w, u.nal_stream.nal_units[0].structure, 36, sets[0].atlas).ok());
+  receive_parameter_set(sets[0].atlas, u.nal_stream.nal_units[0].structure);
   const Status st = atlas_rbsp(w, u.nal_stream.nal_units[1].structure, 1, sets[0].atlas);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.error().message.find("names no atlas frame parameter set"), std::string::npos);

@@ -11,6 +11,7 @@
 
 #include "v3c/parser/stream_writer.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
+#include "v3c/syntax/v3c/parameter_set_store.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
 namespace v3c {
@@ -382,7 +383,9 @@ BaseMeshParameterSets simple_sets() {
   BitWriter bw;
   Writer w(&bw);
   EXPECT_TRUE(base_mesh_rbsp(w, sps, MESH_NAL_SPS, sets).ok());
+  receive_parameter_set(sets, sps);
   EXPECT_TRUE(base_mesh_rbsp(w, fps, MESH_NAL_FPS, sets).ok());
+  receive_parameter_set(sets, fps);
   return sets;
 }
 
@@ -416,6 +419,7 @@ TEST(BaseMeshBadInput, MissingSequenceParameterSet) {
   BitWriter bw;
   Writer w(&bw);
   EXPECT_TRUE(base_mesh_rbsp(w, fps, MESH_NAL_FPS, sets).ok());
+  receive_parameter_set(sets, fps);
   AttributeRecorder rec;
   // IDR_N_LP: smh_no_output_of_prior_submesh_frames_flag '0', then
   // smh_submesh_frame_parameter_set_id = 2: ue '011'.

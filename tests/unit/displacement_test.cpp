@@ -15,6 +15,7 @@
 #include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/displacement/displacement_nal_unit.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
+#include "v3c/syntax/v3c/parameter_set_store.hpp"
 
 namespace v3c {
 namespace {
@@ -43,6 +44,7 @@ std::vector<uint8_t> write(const Unit& u, DisplacementParameterSets& sets, Sink*
   Writer w(&bw, 0, sink);
   const Status st = displacement_rbsp(w, u.second, u.first, sets);
   EXPECT_TRUE(st.ok()) << st.describe();
+  receive_parameter_set(sets, u.second);
   Measurer m;
   EXPECT_TRUE(displacement_rbsp(m, u.second, u.first, measured).ok());
   EXPECT_EQ(m.bits(), bw.position());
@@ -59,6 +61,7 @@ Status read(const std::vector<uint8_t>& bytes, unsigned type, DisplacementRbsp& 
   Status st = displacement_rbsp(r, out, type, sets);
   if (st.ok()) {
     EXPECT_EQ(br.bits_left(), 0u);
+    receive_parameter_set(sets, out);
   }
   return st;
 }
@@ -499,6 +502,7 @@ AddUnit check_add_unit(const std::string& name) {
       w.set_trailing_bits(n.trailing_bits);
       const Status ws = displacement_rbsp(w, n.structure, type, sets);
       EXPECT_TRUE(ws.ok()) << ws.describe();
+      receive_parameter_set(sets, n.structure);
       EXPECT_TRUE(bw.take() == n.rbsp)
           << name << ": NAL unit type " << type << " rewrites differently";
     }

@@ -42,16 +42,12 @@ Status atlas_rbsp(V& v, R& rbsp, unsigned nal_unit_type, AtlasParameterSets& set
   if (nal_unit_type == NAL_ASPS) {
     auto* a = rbsp_alternative<AtlasSequenceParameterSet, V>(rbsp);
     if (!a) return mismatch();
-    TRY(atlas_sequence_parameter_set_rbsp(v, *a));
-    sets.asps[a->asps_atlas_sequence_parameter_set_id & 15] = *a;
-    return {};
+    return atlas_sequence_parameter_set_rbsp(v, *a);
   }
   if (nal_unit_type == NAL_AFPS) {
     auto* f = rbsp_alternative<AtlasFrameParameterSet, V>(rbsp);
     if (!f) return mismatch();
-    TRY(atlas_frame_parameter_set_rbsp(v, *f, [&](uint32_t id) { return sets.find_asps(id); }));
-    sets.afps[f->afps_atlas_frame_parameter_set_id & 63] = *f;
-    return {};
+    return atlas_frame_parameter_set_rbsp(v, *f, [&](uint32_t id) { return sets.find_asps(id); });
   }
   if (nal_unit_type == NAL_AUD || nal_unit_type == NAL_V3C_AUD) {
     auto* d = rbsp_alternative<AccessUnitDelimiter, V>(rbsp);

@@ -11,17 +11,13 @@ Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSe
     case MESH_NAL_SPS: {
       auto* s = rbsp_alternative<BaseMeshSequenceParameterSet, V>(rbsp);
       if (!s) return mismatch();
-      TRY(base_mesh_sequence_parameter_set_rbsp(v, *s));
-      sets.sps[s->bmsps_sequence_parameter_set_id & 15] = *s;
-      return {};
+      return base_mesh_sequence_parameter_set_rbsp(v, *s);
     }
     case MESH_NAL_FPS: {
       auto* f = rbsp_alternative<BaseMeshFrameParameterSet, V>(rbsp);
       if (!f) return mismatch();
-      TRY(base_mesh_frame_parameter_set_rbsp(v, *f,
-                                             [&](uint32_t id) { return sets.find_sps(id); }));
-      sets.fps[f->bfps_mesh_frame_parameter_set_id & 63] = *f;
-      return {};
+      return base_mesh_frame_parameter_set_rbsp(v, *f,
+                                                [&](uint32_t id) { return sets.find_sps(id); });
     }
     case MESH_NAL_AUD: {
       auto* d = rbsp_alternative<AccessUnitDelimiter, V>(rbsp);

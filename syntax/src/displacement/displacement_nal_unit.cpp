@@ -12,16 +12,12 @@ Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementPara
   if (nal_unit_type == MESH_NAL_SPS) {
     auto* s = rbsp_alternative<DisplSequenceParameterSet, V>(rbsp);
     if (!s) return mismatch();
-    TRY(displ_sequence_parameter_set_rbsp(v, *s));
-    sets.dsps[s->dsps_sequence_parameter_set_id & 15] = *s;
-    return {};
+    return displ_sequence_parameter_set_rbsp(v, *s);
   }
   if (nal_unit_type == MESH_NAL_FPS) {
     auto* f = rbsp_alternative<DisplFrameParameterSet, V>(rbsp);
     if (!f) return mismatch();
-    TRY(displ_frame_parameter_set_rbsp(v, *f, find_dsps));
-    sets.dfps[f->dfps_displ_frame_parameter_set_id & 63] = *f;
-    return {};
+    return displ_frame_parameter_set_rbsp(v, *f, find_dsps);
   }
   if (nal_unit_type == MESH_NAL_EOS || nal_unit_type == MESH_NAL_EOB) {
     if (!rbsp_alternative<EmptyRbsp, V>(rbsp)) return mismatch();

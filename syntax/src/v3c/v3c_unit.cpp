@@ -110,11 +110,17 @@ Status sub_bitstream_rbsp(V& v, N& n, uint64_t unit_type, SubBitstreamSets& sets
   const unsigned type = n.header.nal_unit_type;
   switch (unit_type) {
     case V3C_AD:
-      return atlas_rbsp(v, n.structure, type, sets.atlas);
+      TRY(atlas_rbsp(v, n.structure, type, sets.atlas));
+      receive_parameter_set(sets.atlas, n.structure);
+      return {};
     case V3C_BMD:
-      return base_mesh_rbsp(v, n.structure, type, sets.base_mesh);
+      TRY(base_mesh_rbsp(v, n.structure, type, sets.base_mesh));
+      receive_parameter_set(sets.base_mesh, n.structure);
+      return {};
     case V3C_ADD:
-      return displacement_rbsp(v, n.structure, type, sets.displacement);
+      TRY(displacement_rbsp(v, n.structure, type, sets.displacement));
+      receive_parameter_set(sets.displacement, n.structure);
+      return {};
     default:
       return v.fail("internal: no RBSP syntax for this unit type");
   }

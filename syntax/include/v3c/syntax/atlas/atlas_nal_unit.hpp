@@ -42,6 +42,13 @@ struct AtlasParameterSets {
   const AtlasFrameParameterSet* find_afps(uint32_t id) const {
     return id < afps.size() && afps[id] ? &*afps[id] : nullptr;
   }
+  // A set read or written, in force for the NAL units after it (receive_parameter_set()).
+  void receive(const AtlasSequenceParameterSet& s) {
+    asps[s.asps_atlas_sequence_parameter_set_id & 15] = s;
+  }
+  void receive(const AtlasFrameParameterSet& f) {
+    afps[f.afps_atlas_frame_parameter_set_id & 63] = f;
+  }
 };
 
 constexpr bool is_atlas_tile_layer(unsigned t) { return is_coded_frame_nal_unit(t); }
@@ -75,8 +82,9 @@ auto* rbsp_alternative(R& r) {
   }
 }
 
-// Visits the RBSP of an atlas NAL unit of a type is_parsed_atlas_nal_unit() accepts, and keeps
-// the parameter sets it carries in `sets`.
+// Visits the RBSP of an atlas NAL unit of a type is_parsed_atlas_nal_unit() accepts, looking up
+// in `sets` the parameter sets it refers to; a set it carries is not stored
+// (receive_parameter_set() does that).
 template <class V, class R>
 Status atlas_rbsp(V& v, R& rbsp, unsigned nal_unit_type, AtlasParameterSets& sets);
 

@@ -35,6 +35,13 @@ struct BaseMeshParameterSets {
   const BaseMeshFrameParameterSet* find_fps(uint32_t id) const {
     return id < fps.size() && fps[id] ? &*fps[id] : nullptr;
   }
+  // A set read or written, in force for the NAL units after it (receive_parameter_set()).
+  void receive(const BaseMeshSequenceParameterSet& s) {
+    sps[s.bmsps_sequence_parameter_set_id & 15] = s;
+  }
+  void receive(const BaseMeshFrameParameterSet& f) {
+    fps[f.bfps_mesh_frame_parameter_set_id & 63] = f;
+  }
 };
 
 // TRAIL_N .. SKIP_R, BLA_W_LP .. CRA: the submesh layers.
@@ -47,8 +54,9 @@ constexpr bool is_parsed_base_mesh_nal_unit(unsigned t) {
 
 inline constexpr const char* kBaseMeshNalClause = "ISO/IEC 23090-29 Annex H";
 
-// Visits the RBSP of a base-mesh NAL unit of a type is_parsed_base_mesh_nal_unit() accepts, and
-// keeps the parameter sets it carries in `sets`.
+// Visits the RBSP of a base-mesh NAL unit of a type is_parsed_base_mesh_nal_unit() accepts,
+// looking up in `sets` the parameter sets it refers to; a set it carries is not stored
+// (receive_parameter_set() does that).
 template <class V, class R>
 Status base_mesh_rbsp(V& v, R& rbsp, unsigned nal_unit_type, BaseMeshParameterSets& sets);
 

@@ -33,6 +33,13 @@ struct DisplacementParameterSets {
   const DisplFrameParameterSet* find_dfps(uint32_t id) const {
     return id < dfps.size() && dfps[id] ? &*dfps[id] : nullptr;
   }
+  // A set read or written, in force for the NAL units after it (receive_parameter_set()).
+  void receive(const DisplSequenceParameterSet& s) {
+    dsps[s.dsps_sequence_parameter_set_id & 15] = s;
+  }
+  void receive(const DisplFrameParameterSet& f) {
+    dfps[f.dfps_displ_frame_parameter_set_id & 63] = f;
+  }
 };
 
 // The NAL unit types carrying a displacement_layer_rbsp: the VCL types (TRAIL_N .. SKIP_R and
@@ -47,7 +54,8 @@ constexpr bool is_parsed_displacement_nal_unit(unsigned t) {
 }
 
 // Visits the RBSP of a displacement NAL unit of a type is_parsed_displacement_nal_unit()
-// accepts, and keeps the parameter sets it carries in `sets`.
+// accepts, looking up in `sets` the parameter sets it refers to; a set it carries is not stored
+// (receive_parameter_set() does that).
 template <class V, class R>
 Status displacement_rbsp(V& v, R& rbsp, unsigned nal_unit_type, DisplacementParameterSets& sets);
 
