@@ -3,6 +3,56 @@
 
 namespace v3c {
 
+namespace {
+
+// NumPartitionColumns or NumPartitionRows of a uniform spacing, in units of 64 samples.
+uint32_t uniform_partitions_minus1(uint32_t frame_size, uint32_t size_minus1) {
+  if (frame_size == 0) return 0;
+  const uint64_t unit = (uint64_t{size_minus1} + 1) * 64;
+  return static_cast<uint32_t>((frame_size + unit - 1) / unit - 1);
+}
+
+// The element names of tile_layout under the prefix of each structure.
+struct TileNames {
+  const char* single_tile_in_atlas_frame_flag;
+  const char* uniform_partition_spacing_flag;
+  const char* partition_cols_width_minus1;
+  const char* partition_rows_height_minus1;
+  const char* num_partition_columns_minus1;
+  const char* num_partition_rows_minus1;
+  const char* partition_column_width_minus1;
+  const char* partition_row_height_minus1;
+  const char* single_partition_per_tile_flag;
+  const char* num_tiles_in_atlas_frame_minus1;
+  const char* top_left_partition_idx;
+  const char* bottom_right_partition_column_offset;
+  const char* bottom_right_partition_row_offset;
+  const char* nal_tile_present_flag;
+  const char* auxiliary_video_tile_row_width_minus1;
+  const char* auxiliary_video_tile_row_height;
+  const char* signalled_tile_id_flag;
+  const char* signalled_tile_id_length_minus1;
+  const char* tile_id;
+};
+#define V3C_TILE_NAMES(prefix)                                                               \
+  TileNames {                                                                                \
+    prefix "_single_tile_in_atlas_frame_flag", prefix "_uniform_partition_spacing_flag",     \
+        prefix "_partition_cols_width_minus1", prefix "_partition_rows_height_minus1",       \
+        prefix "_num_partition_columns_minus1", prefix "_num_partition_rows_minus1",         \
+        prefix "_partition_column_width_minus1", prefix "_partition_row_height_minus1",      \
+        prefix "_single_partition_per_tile_flag", prefix "_num_tiles_in_atlas_frame_minus1", \
+        prefix "_top_left_partition_idx", prefix "_bottom_right_partition_column_offset",    \
+        prefix "_bottom_right_partition_row_offset", prefix "_nal_tile_present_flag",        \
+        prefix "_auxiliary_video_tile_row_width_minus1",                                     \
+        prefix "_auxiliary_video_tile_row_height", prefix "_signalled_tile_id_flag",         \
+        prefix "_signalled_tile_id_length_minus1", prefix "_tile_id"                         \
+  }
+constexpr TileNames kAftiNames = V3C_TILE_NAMES("afti");
+constexpr TileNames kAftaiNames = V3C_TILE_NAMES("aftai");
+#undef V3C_TILE_NAMES
+
+}  // namespace
+
 // The partition and tile syntax of atlas_frame_tile_information and of
 // atlas_frame_tile_attribute_information. `attribute` selects the attribute-tile differences:
 // nal_tile_present_flag, no auxiliary video rows, tile ids counted from start_id.
@@ -16,9 +66,9 @@ Status tile_layout(V& v, T& t, const TileNames& nm, uint32_t frame_width, uint32
       TRY(v.ue(nm.partition_cols_width_minus1, t.partition_cols_width_minus1));
       TRY(v.ue(nm.partition_rows_height_minus1, t.partition_rows_height_minus1));
       TRY(v.infer(nm.num_partition_columns_minus1, t.num_partition_columns_minus1,
-                  detail::uniform_partitions_minus1(frame_width, t.partition_cols_width_minus1)));
+                  uniform_partitions_minus1(frame_width, t.partition_cols_width_minus1)));
       TRY(v.infer(nm.num_partition_rows_minus1, t.num_partition_rows_minus1,
-                  detail::uniform_partitions_minus1(frame_height, t.partition_rows_height_minus1)));
+                  uniform_partitions_minus1(frame_height, t.partition_rows_height_minus1)));
     } else {
       TRY(v.ue(nm.num_partition_columns_minus1, t.num_partition_columns_minus1));
       TRY(v.ue(nm.num_partition_rows_minus1, t.num_partition_rows_minus1));

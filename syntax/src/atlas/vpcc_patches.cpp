@@ -3,6 +3,22 @@
 
 namespace v3c::detail {
 
+Status vpcc_no_miv_extension(const Visitor& v, const AtlasTileContext& ctx, const char* what) {
+  if (ctx.asps.asps_miv_extension_present_flag)
+    return v.fail(std::string(what) + " (ISO/IEC 23090-12) is not parsed by this version");
+  return {};
+}
+
+// The index of alternative T in VpccPatch.
+template <class T, size_t I = 0>
+constexpr size_t vpcc_patch_index() {
+  if constexpr (std::is_same_v<T, std::variant_alternative_t<I, VpccPatch>>) {
+    return I;
+  } else {
+    return vpcc_patch_index<T, I + 1>();
+  }
+}
+
 // The reference index of an inter or merge patch: coded when NumRefIdxActive > 1, else 0.
 template <class V, class T>
 Status vpcc_ref_index(V& v, const char* name, T& field, const AtlasTileContext& ctx) {

@@ -3,9 +3,92 @@
 
 namespace v3c {
 
+namespace {
+
+// The element names of the profile part, general_ or sub_layer_.
+struct PtlNames {
+  const char* profile_space;
+  const char* tier_flag;
+  const char* profile_idc;
+  const char* profile_compatibility_flag;
+  const char* progressive_source_flag;
+  const char* interlaced_source_flag;
+  const char* non_packed_constraint_flag;
+  const char* frame_only_constraint_flag;
+  const char* max_12bit_constraint_flag;
+  const char* max_10bit_constraint_flag;
+  const char* max_8bit_constraint_flag;
+  const char* max_422chroma_constraint_flag;
+  const char* max_420chroma_constraint_flag;
+  const char* max_monochrome_constraint_flag;
+  const char* intra_constraint_flag;
+  const char* one_picture_only_constraint_flag;
+  const char* lower_bit_rate_constraint_flag;
+  const char* max_14bit_constraint_flag;
+  const char* reserved_zero_33bits;
+  const char* reserved_zero_34bits;
+  const char* reserved_zero_7bits;
+  const char* reserved_zero_35bits;
+  const char* reserved_zero_43bits;
+  const char* inbld_flag;
+  const char* reserved_zero_bit;
+};
+constexpr PtlNames kGeneralPtlNames{"general_profile_space",
+                                    "general_tier_flag",
+                                    "general_profile_idc",
+                                    "general_profile_compatibility_flag",
+                                    "general_progressive_source_flag",
+                                    "general_interlaced_source_flag",
+                                    "general_non_packed_constraint_flag",
+                                    "general_frame_only_constraint_flag",
+                                    "general_max_12bit_constraint_flag",
+                                    "general_max_10bit_constraint_flag",
+                                    "general_max_8bit_constraint_flag",
+                                    "general_max_422chroma_constraint_flag",
+                                    "general_max_420chroma_constraint_flag",
+                                    "general_max_monochrome_constraint_flag",
+                                    "general_intra_constraint_flag",
+                                    "general_one_picture_only_constraint_flag",
+                                    "general_lower_bit_rate_constraint_flag",
+                                    "general_max_14bit_constraint_flag",
+                                    "general_reserved_zero_33bits",
+                                    "general_reserved_zero_34bits",
+                                    "general_reserved_zero_7bits",
+                                    "general_reserved_zero_35bits",
+                                    "general_reserved_zero_43bits",
+                                    "general_inbld_flag",
+                                    "general_reserved_zero_bit"};
+constexpr PtlNames kSubLayerPtlNames{"sub_layer_profile_space",
+                                     "sub_layer_tier_flag",
+                                     "sub_layer_profile_idc",
+                                     "sub_layer_profile_compatibility_flag",
+                                     "sub_layer_progressive_source_flag",
+                                     "sub_layer_interlaced_source_flag",
+                                     "sub_layer_non_packed_constraint_flag",
+                                     "sub_layer_frame_only_constraint_flag",
+                                     "sub_layer_max_12bit_constraint_flag",
+                                     "sub_layer_max_10bit_constraint_flag",
+                                     "sub_layer_max_8bit_constraint_flag",
+                                     "sub_layer_max_422chroma_constraint_flag",
+                                     "sub_layer_max_420chroma_constraint_flag",
+                                     "sub_layer_max_monochrome_constraint_flag",
+                                     "sub_layer_intra_constraint_flag",
+                                     "sub_layer_one_picture_only_constraint_flag",
+                                     "sub_layer_lower_bit_rate_constraint_flag",
+                                     "sub_layer_max_14bit_constraint_flag",
+                                     "sub_layer_reserved_zero_33bits",
+                                     "sub_layer_reserved_zero_34bits",
+                                     "sub_layer_reserved_zero_7bits",
+                                     "sub_layer_reserved_zero_35bits",
+                                     "sub_layer_reserved_zero_43bits",
+                                     "sub_layer_inbld_flag",
+                                     "sub_layer_reserved_zero_bit"};
+
+}  // namespace
+
 // The 88 bits of profile information; `i` is the sub-layer, or -1 for the general profile.
 template <class V, class P>
-Status hevc_profile_info(V& v, P& p, const detail::PtlNames& n, int i) {
+Status hevc_profile_info(V& v, P& p, const PtlNames& n, int i) {
   const auto name = [i](const char* t) { return i < 0 ? Name(t) : Name(t, i); };
   TRY(v.u(2, name(n.profile_space), p.profile_space));
   TRY(v.u(1, name(n.tier_flag), p.tier_flag));
@@ -54,7 +137,7 @@ template <class V, class P>
 Status hevc_profile_tier_level(V& v, P& ptl, bool profile_present_flag,
                                unsigned max_num_sub_layers_minus1) {
   auto scope = v.scope("profile_tier_level", "ITU-T H.265 7.3.3");
-  if (profile_present_flag) TRY(hevc_profile_info(v, ptl.general, detail::kGeneralPtlNames, -1));
+  if (profile_present_flag) TRY(hevc_profile_info(v, ptl.general, kGeneralPtlNames, -1));
   TRY(v.u(8, "general_level_idc", ptl.general_level_idc));
   TRY(v.resize(ptl.sub_layers, max_num_sub_layers_minus1, 2, "sps_max_sub_layers_minus1"));
   for (unsigned i = 0; i < max_num_sub_layers_minus1; ++i) {
@@ -69,7 +152,7 @@ Status hevc_profile_tier_level(V& v, P& ptl, bool profile_present_flag,
   for (unsigned i = 0; i < max_num_sub_layers_minus1; ++i) {
     auto& s = ptl.sub_layers[i];
     if (s.sub_layer_profile_present_flag)
-      TRY(hevc_profile_info(v, s.profile, detail::kSubLayerPtlNames, static_cast<int>(i)));
+      TRY(hevc_profile_info(v, s.profile, kSubLayerPtlNames, static_cast<int>(i)));
     if (s.sub_layer_level_present_flag)
       TRY(v.u(8, Name("sub_layer_level_idc", i), s.sub_layer_level_idc));
   }

@@ -3,6 +3,37 @@
 
 namespace v3c {
 
+namespace {
+
+// 7.4.8, equations 7-61 and 7-62: the set predicted from `ref` with deltaRps.
+HevcRpsDeltas predict_rps(const HevcRpsDeltas& ref, int32_t delta_rps,
+                          const std::vector<uint8_t>& use_delta_flag) {
+  HevcRpsDeltas out;
+  const size_t neg = ref.s0.size();
+  const size_t all = ref.num_delta_pocs();
+  for (size_t j = ref.s1.size(); j-- > 0;) {
+    const int32_t d = ref.s1[j] + delta_rps;
+    if (d < 0 && use_delta_flag[neg + j]) out.s0.push_back(d);
+  }
+  if (delta_rps < 0 && use_delta_flag[all]) out.s0.push_back(delta_rps);
+  for (size_t j = 0; j < neg; ++j) {
+    const int32_t d = ref.s0[j] + delta_rps;
+    if (d < 0 && use_delta_flag[j]) out.s0.push_back(d);
+  }
+  for (size_t j = neg; j-- > 0;) {
+    const int32_t d = ref.s0[j] + delta_rps;
+    if (d > 0 && use_delta_flag[j]) out.s1.push_back(d);
+  }
+  if (delta_rps > 0 && use_delta_flag[all]) out.s1.push_back(delta_rps);
+  for (size_t j = 0; j < ref.s1.size(); ++j) {
+    const int32_t d = ref.s1[j] + delta_rps;
+    if (d > 0 && use_delta_flag[neg + j]) out.s1.push_back(d);
+  }
+  return out;
+}
+
+}  // namespace
+
 template <class V, class R>
 Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_term_ref_pic_sets,
                            std::vector<HevcRpsDeltas>& deltas) {
@@ -34,7 +65,7 @@ Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_t
     }
     const int32_t magnitude = static_cast<int32_t>(r.abs_delta_rps_minus1) + 1;
     const int32_t delta_rps = r.delta_rps_sign ? -magnitude : magnitude;
-    deltas.push_back(detail::predict_rps(ref, delta_rps, r.use_delta_flag));
+    deltas.push_back(predict_rps(ref, delta_rps, r.use_delta_flag));
     if (deltas.back().num_delta_pocs() > kHevcMaxRpsPictures)
       return v.fail("the predicted set holds more than 16 pictures");
     return {};

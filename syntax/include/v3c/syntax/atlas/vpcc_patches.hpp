@@ -325,17 +325,6 @@ inline VpccPatch2d vpcc_derive_patch_2d(VpccTileState& s, const VpccPatch& patch
   return r;
 }
 
-namespace detail {
-
-inline Status vpcc_no_miv_extension(const Visitor& v, const AtlasTileContext& ctx,
-                                    const char* what) {
-  if (ctx.asps.asps_miv_extension_present_flag)
-    return v.fail(std::string(what) + " (ISO/IEC 23090-12) is not parsed by this version");
-  return {};
-}
-
-}  // namespace detail
-
 template <class V, class U>
 Status patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s);
 
@@ -344,20 +333,6 @@ Status inter_patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileSt
 
 template <class V, class U>
 Status eom_patch_data_unit(V& v, U& u, const AtlasTileContext& ctx, VpccTileState& s);
-
-namespace detail {
-
-// The index of alternative T in VpccPatch.
-template <class T, size_t I = 0>
-constexpr size_t vpcc_patch_index() {
-  if constexpr (std::is_same_v<T, std::variant_alternative_t<I, VpccPatch>>) {
-    return I;
-  } else {
-    return vpcc_patch_index<T, I + 1>();
-  }
-}
-
-}  // namespace detail
 
 // patch_information_data( tileID, patchIdx, patchMode ) (ISO/IEC 23090-5 8.3.7.2), within the
 // scope the tile data unit opened. `s` is the tile's state: patches visit it in order.

@@ -34,35 +34,6 @@ struct HevcRpsDeltas {
 // More pictures than a DPB can hold (MaxDpbSize is at most 16) is an error of the stream.
 constexpr uint32_t kHevcMaxRpsPictures = 16;
 
-namespace detail {
-// 7.4.8, equations 7-61 and 7-62: the set predicted from `ref` with deltaRps.
-inline HevcRpsDeltas predict_rps(const HevcRpsDeltas& ref, int32_t delta_rps,
-                                 const std::vector<uint8_t>& use_delta_flag) {
-  HevcRpsDeltas out;
-  const size_t neg = ref.s0.size();
-  const size_t all = ref.num_delta_pocs();
-  for (size_t j = ref.s1.size(); j-- > 0;) {
-    const int32_t d = ref.s1[j] + delta_rps;
-    if (d < 0 && use_delta_flag[neg + j]) out.s0.push_back(d);
-  }
-  if (delta_rps < 0 && use_delta_flag[all]) out.s0.push_back(delta_rps);
-  for (size_t j = 0; j < neg; ++j) {
-    const int32_t d = ref.s0[j] + delta_rps;
-    if (d < 0 && use_delta_flag[j]) out.s0.push_back(d);
-  }
-  for (size_t j = neg; j-- > 0;) {
-    const int32_t d = ref.s0[j] + delta_rps;
-    if (d > 0 && use_delta_flag[j]) out.s1.push_back(d);
-  }
-  if (delta_rps > 0 && use_delta_flag[all]) out.s1.push_back(delta_rps);
-  for (size_t j = 0; j < ref.s1.size(); ++j) {
-    const int32_t d = ref.s1[j] + delta_rps;
-    if (d > 0 && use_delta_flag[neg + j]) out.s1.push_back(d);
-  }
-  return out;
-}
-}  // namespace detail
-
 // `deltas` holds the sets 0..stRpsIdx-1 of the SPS; the derived one is appended.
 template <class V, class R>
 Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_term_ref_pic_sets,
