@@ -15,8 +15,11 @@ void JsonTextWriter::flush() {
   buffer_.clear();
 }
 
-void JsonTextWriter::write(const Json& j, bool compact, size_t base) {
+void JsonTextWriter::write(const Json& j, bool compact, size_t base,
+                           const std::vector<ElementRecord>* records) {
+  records_ = records;
   value(j, compact, base);
+  records_ = nullptr;
   if (buffer_.size() >= kFlushAt) flush();
 }
 
@@ -28,11 +31,11 @@ void JsonTextWriter::indent(size_t n) {
 
 // A string as dump() escapes it. Plain ASCII is written here; anything else (bytes above 0x7f,
 // which dump checks as UTF-8) goes through dump itself.
-void JsonTextWriter::string(const std::string& s) {
+void JsonTextWriter::string(std::string_view s) {
   fmt::memory_buffer& out = buffer_;
   for (const char c : s) {
     if (static_cast<unsigned char>(c) >= 0x80) {
-      const std::string dumped = Json(s).dump();
+      const std::string dumped = Json(std::string(s)).dump();
       out.append(dumped.data(), dumped.data() + dumped.size());
       return;
     }
@@ -74,6 +77,67 @@ void JsonTextWriter::string(const std::string& s) {
   }
   out.append(run, end);
   out.push_back('"');
+}
+
+// The text of element_json(r), written without building it.
+void JsonTextWriter::element(const ElementRecord& r, bool compact, size_t depth) {
+  fmt::memory_buffer& out = buffer_;
+  bool first = true;
+  const auto key = [&](std::string_view k) {
+    out.push_back(first ? '{' : ',');
+    first = false;
+    if (!compact) {
+      out.push_back('\n');
+      indent(depth + 2);
+    }
+    out.push_back('"');
+    out.append(k);
+    out.append(compact ? std::string_view("\":") : std::string_view("\": "));
+  };
+  const auto number = [&](auto n) {
+    const fmt::format_int text(n);
+    out.append(text.data(), text.data() + text.size());
+  };
+  if (r.desc == Desc::bytes) {
+    key("offset");
+    number(r.bit / 8);
+    key("size");
+    number(r.value);
+  } else {
+    key("value");
+    if (r.is_signed)
+      number(static_cast<int64_t>(r.value));
+    else
+      number(r.value);
+  }
+  if (r.value_name) {
+    key("name");
+    string(r.value_name);
+  }
+  key("bit");
+  number(r.bit);
+  key("len");
+  number(r.len);
+  key("desc");
+  switch (r.desc) {
+    case Desc::u:
+    case Desc::f:
+      out.append(r.desc == Desc::u ? std::string_view("\"u(") : std::string_view("\"f("));
+      number(unsigned{r.width});
+      out.append(std::string_view(")\""));
+      break;
+    default:
+      string(desc_string(r.desc, r.width));
+  }
+  if (r.inferred) {
+    key("inferred");
+    out.append(std::string_view("true"));
+  }
+  if (!compact) {
+    out.push_back('\n');
+    indent(depth);
+  }
+  out.push_back('}');
 }
 
 void JsonTextWriter::value(const Json& j, bool compact, size_t depth) {
@@ -149,6 +213,16 @@ void JsonTextWriter::value(const Json& j, bool compact, size_t depth) {
     case Json::value_t::null:
       out.append(std::string_view("null"));
       return;
+    case Json::value_t::number_float: {
+      const double index = j.get<double>();
+      if (records_ && index >= 0 && index < static_cast<double>(records_->size())) {
+        element((*records_)[static_cast<size_t>(index)], compact, depth);
+        return;
+      }
+      const std::string dumped = j.dump();
+      out.append(dumped.data(), dumped.data() + dumped.size());
+      return;
+    }
     default: {  // floating point, binary, discarded: as dump writes them
       const std::string dumped = j.dump();
       out.append(dumped.data(), dumped.data() + dumped.size());

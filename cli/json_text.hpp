@@ -18,18 +18,22 @@ class JsonTextWriter {
   JsonTextWriter& operator=(const JsonTextWriter&) = delete;
   ~JsonTextWriter() { flush(); }
   // `compact`: as dump() (no whitespace); else as dump(2) with every line after the first
-  // indented by `base` more spaces.
-  void write(const Json& j, bool compact, size_t base);
+  // indented by `base` more spaces. A tree of a JsonSink with element records comes with its
+  // records(): each of its floating-point values is written as element_json() of its record.
+  void write(const Json& j, bool compact, size_t base,
+             const std::vector<ElementRecord>* records = nullptr);
   // Text as it is (punctuation between values).
   void raw(std::string_view text) { buffer_.append(text.data(), text.data() + text.size()); }
   void flush();
 
  private:
   void value(const Json& j, bool compact, size_t depth);
-  void string(const std::string& s);
+  void element(const ElementRecord& r, bool compact, size_t depth);
+  void string(std::string_view s);
   void indent(size_t n);
   std::FILE* out_;
   fmt::memory_buffer buffer_;
+  const std::vector<ElementRecord>* records_ = nullptr;  // of the tree being written
 };
 
 }  // namespace v3c::cli

@@ -51,7 +51,7 @@ class JsonOutput final : public ParseOutput {
       : text_(out),
         compact_(compact),
         max_memory_(max_memory),
-        units_(true),
+        units_(true, true),
         capped_(units_, max_memory) {
     sinks_.add(&header_);
   }
@@ -83,7 +83,7 @@ class JsonOutput final : public ParseOutput {
     if (error) u["error"] = error_json(*error);
     text_.raw(first_unit_ ? "\n    " : ",\n    ");
     first_unit_ = false;
-    text_.write(u, compact_, 4);
+    text_.write(u, compact_, 4, &units_.records());
   }
   void finish(const ParseSummary& s, const DiagnosticCollector& diags) override {
     if (!units_open_) header_done();  // the header failed: keep the document whole

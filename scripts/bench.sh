@@ -33,6 +33,7 @@ FRAMING_TARGET_MBS=1000      # >= 1 GB/s at --depth units
 ATLAS_PATCHES=1000000        # patches in each atlas benchmark stream
 PDU_TARGET=5000000           # >= 5M patch data units per second, Reader with no sink
 JSON_TARGET_MBS=50           # >= 50 MB/s of JSON on the atlas stream
+JSON_RATIO_TARGET=2          # indented JSON at most 2x the time of NDJSON on the same stream
 ATLAS_SOURCES=(vpcc/bunny_vox9_RA_4f.vpcc vdmc/s6_ai_3submesh_2tiles/s6_ai_3submesh_2tiles.vdmc)
 RSS_GROWTH_SLACK_KB=4096     # big-file peak RSS may exceed the 4x smaller file's by 25% + 4 MiB
 
@@ -112,6 +113,7 @@ measure() {
 mbs() { awk -v b="$1" -v s="$2" 'BEGIN {printf "%.0f", b / s / 1e6}'; }
 mib() { awk -v k="$1" 'BEGIN {printf "%.1f", k / 1024}'; }
 mb() { awk -v b="$1" 'BEGIN {printf "%.1f", b / 1e6}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
 
 echo "a) framing, big stream"
 measure /dev/null "$V3C" parse "$WORK/big.v3c" --depth units --format json -o /dev/null
@@ -146,8 +148,10 @@ echo "e) atlas data: patch data units per second, JSON"
 ATLAS_ROWS=""
 PDU_OK=1
 JSON_OK=1
+RATIO_OK=1
 PDU_WORST=""
 JSON_WORST=""
+RATIO_WORST=""
 for rel in "${ATLAS_SOURCES[@]}"; do
   src="$STREAMS_DIR/$rel"
   [[ -f "$src" ]] || die "missing $src"
@@ -160,13 +164,23 @@ for rel in "${ATLAS_SOURCES[@]}"; do
   measure "$WORK/atlas.json" "$V3C" parse "$WORK/atlas.v3c" --format json -o "$WORK/atlas.json"
   json_bytes="$(stat -c %s "$WORK/atlas.json")"
   json_mbs="$(mbs "$json_bytes" "$BEST_S")"
-  rm -f "$WORK/atlas.json" "$WORK/atlas.v3c"
+  json_s="$BEST_S" json_rss="$BEST_RSS_KB"
+  rm -f "$WORK/atlas.json"
+  measure "$WORK/atlas.ndjson" "$V3C" parse "$WORK/atlas.v3c" --format ndjson -o "$WORK/atlas.ndjson"
+  ndjson_bytes="$(stat -c %s "$WORK/atlas.ndjson")"
+  ratio="$(ratio "$json_s" "$BEST_S")"
+  rm -f "$WORK/atlas.ndjson" "$WORK/atlas.v3c"
+  awk -v r="$ratio" -v t="$JSON_RATIO_TARGET" 'BEGIN {exit !(r <= t)}' || RATIO_OK=0
+  if [[ -z "$RATIO_WORST" ]] || awk -v r="$ratio" -v w="$RATIO_WORST" 'BEGIN {exit !(r > w)}'; then
+    RATIO_WORST="$ratio"
+  fi
   ((pdus >= PDU_TARGET)) || PDU_OK=0
   ((json_mbs >= JSON_TARGET_MBS)) || JSON_OK=0
   if [[ -z "$PDU_WORST" ]] || ((pdus < PDU_WORST)); then PDU_WORST="$pdus"; fi
   if [[ -z "$JSON_WORST" ]] || ((json_mbs < JSON_WORST)); then JSON_WORST="$json_mbs"; fi
   ATLAS_ROWS+="| e) atlas of \`$rel\`, Reader, no sink | $patches patches, $(mb "$bytes") MB | $read_s | **$(awk -v p="$pdus" 'BEGIN {printf "%.2f", p / 1e6}')M patch data units/s** | |
-| e) the same, \`parse --format json -o OUT\` | $(mb "$bytes") MB -> $(mb "$json_bytes") MB JSON | $BEST_S | **$json_mbs MB/s** of output | $(mib "$BEST_RSS_KB") MiB |
+| e) the same, \`parse --format json -o OUT\` | $(mb "$bytes") MB -> $(mb "$json_bytes") MB JSON | $json_s | **$json_mbs MB/s** of output | $(mib "$json_rss") MiB |
+| e) the same, \`parse --format ndjson -o OUT\` | $(mb "$bytes") MB -> $(mb "$ndjson_bytes") MB NDJSON | $BEST_S | $(mbs "$ndjson_bytes" "$BEST_S") MB/s of output; JSON takes **${ratio}x** its time | $(mib "$BEST_RSS_KB") MiB |
 "
 done
 
@@ -194,6 +208,15 @@ if ((JSON_OK)); then
   JSON_VERDICT="**met**: at least $JSON_WORST MB/s of JSON on the atlas streams (target >= $JSON_TARGET_MBS MB/s)."
 else
   JSON_VERDICT="**MISSED**: $JSON_WORST MB/s of JSON on one atlas stream, below the target of $JSON_TARGET_MBS MB/s."
+fi
+
+MID_RATIO="$(ratio "$JSON_S" "$NDJSON_S")"
+awk -v r="$MID_RATIO" -v t="$JSON_RATIO_TARGET" 'BEGIN {exit !(r <= t)}' || RATIO_OK=0
+if awk -v r="$MID_RATIO" -v w="$RATIO_WORST" 'BEGIN {exit !(r > w)}'; then RATIO_WORST="$MID_RATIO"; fi
+if ((RATIO_OK)); then
+  RATIO_VERDICT="**met**: indented JSON takes at most ${RATIO_WORST}x the time of NDJSON (c and e; target <= ${JSON_RATIO_TARGET}x)."
+else
+  RATIO_VERDICT="**MISSED**: indented JSON takes ${RATIO_WORST}x the time of NDJSON on one stream (c and e; target <= ${JSON_RATIO_TARGET}x)."
 fi
 
 # --- report -------------------------------------------------------------------------------------
@@ -254,7 +277,8 @@ a size, so every file below is a valid stream of real units:
   whose tile layers repeat the source's until there are at least $ATLAS_PATCHES patches (no
   video). \`v3c_atlas_bench read\` then parses it at full depth with no sink, in process, and
   counts patch data units of every mode per second (best of $RUNS); \`v3c parse --format json\`
-  on the same file gives JSON MB/s (output bytes / wall seconds, parsing included). The V-PCC
+  on the same file gives JSON MB/s (output bytes / wall seconds, parsing included), and
+  \`--format ndjson\` the time the indented JSON is compared with. The V-PCC
   source has ~250 patches a tile; the V-DMC one has a few mesh patches a tile, so its figure
   includes more tile-layer and NAL-unit overhead per patch.
 
@@ -287,6 +311,7 @@ $TABLE
 - Memory independent of file size at \`--depth units\`: $MEM_VERDICT
 - Patch data units through the Reader with no sink >= 5M/s on one core: $PDU_VERDICT
 - JSON of the atlas streams >= 50 MB/s: $JSON_VERDICT
+- Indented JSON within ${JSON_RATIO_TARGET}x the time of NDJSON: $RATIO_VERDICT
 EOF
   if ((MEM_OK == 0)); then
     cat <<'EOF'

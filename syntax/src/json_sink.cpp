@@ -6,7 +6,18 @@
 
 namespace v3c {
 
-Json element_json(const Element& e) {
+ElementRecord element_record(const Element& e) {
+  return {.value = e.value,
+          .bit = e.bit,
+          .len = e.len,
+          .value_name = e.value_name,
+          .desc = e.desc,
+          .width = e.width,
+          .is_signed = e.is_signed,
+          .inferred = e.inferred};
+}
+
+Json element_json(const ElementRecord& e) {
   Json j = Json::object();
   // Room for every key: no reallocation while the object is filled.
   j.get_ref<Json::object_t&>().reserve(7);
@@ -14,7 +25,7 @@ Json element_json(const Element& e) {
     j["offset"] = e.bit / 8;
     j["size"] = e.value;
   } else if (e.is_signed) {
-    j["value"] = e.signed_value();
+    j["value"] = static_cast<int64_t>(e.value);
   } else {
     j["value"] = e.value;
   }
@@ -114,7 +125,12 @@ void JsonSink::element(const Element& e) {
   Json& s = slot(e.name);
   if (!sparse_.empty() && s.is_object())
     sparse_.erase(&s.get_ref<Json::object_t&>());  // a container no more
-  s = element_json(e);
+  if (element_records_) {
+    s = static_cast<double>(records_.size());
+    records_.push_back(element_record(e));
+  } else {
+    s = element_json(e);
+  }
 }
 
 void JsonSink::attribute(std::string_view key, uint64_t value) {
@@ -131,6 +147,8 @@ Json JsonSink::take() {
   stack_.assign(1, Open{&root_});
   depth_ = 0;
   events_ = padded_ = 0;
+  taken_records_.swap(records_);
+  records_.clear();
   sparse_.clear();
   return out;
 }

@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "support/streams.hpp"
+#include "v3c/parser/stream_parser.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
 #include "v3c/syntax/sinks/text_sinks.hpp"
@@ -185,6 +187,48 @@ TEST(StatsSink, AttributesBitsToElementsAndStructures) {
   EXPECT_EQ(stats.elements().at("loop_structure.inner.value").bits, 16u);
   EXPECT_EQ(stats.structures().at("loop_structure").bits, m.bits());
   EXPECT_EQ(stats.structures().at("loop_structure.inner").count, 2u);
+}
+
+// The tree with its binary leaves replaced by element_json() of their records.
+Json with_elements(const Json& j, const std::vector<ElementRecord>& records) {
+  if (j.is_number_float()) return element_json(records.at(static_cast<size_t>(j.get<double>())));
+  if (j.is_object()) {
+    Json out = Json::object();
+    for (const auto& [k, v] : j.items()) out[k] = with_elements(v, records);
+    return out;
+  }
+  if (j.is_array()) {
+    Json out = Json::array();
+    for (const Json& v : j) out.push_back(with_elements(v, records));
+    return out;
+  }
+  return j;
+}
+
+// Element records stand for exactly the objects a plain JsonSink builds: every unit of the
+// bundled example, every kind of element in it (named values, bytes, signed, inferred).
+TEST(JsonSink, ElementRecordsStandForTheElementsObjects) {
+  const auto data = test::read_file(std::string(V3C_SOURCE_DIR) + "/streams/example/example.v3c");
+  ASSERT_FALSE(data.empty());
+  JsonSink plain(true), records(true, true);
+  MultiSink both({&plain, &records});
+  StreamParser parser(data, ParseOptions{Depth::full}, &both);
+  ASSERT_TRUE(parser.read_header().ok());
+  (void)plain.take();
+  (void)records.take();
+  SampleStreamV3cUnit unit;
+  Status st;
+  size_t units = 0, elements = 0;
+  while (parser.next(unit, st)) {
+    ASSERT_TRUE(st.ok()) << st.describe();
+    const Json a = plain.take(), b = records.take();
+    EXPECT_EQ(a, with_elements(b, records.records())) << "unit " << units;
+    EXPECT_FALSE(b.dump().find("\"value\"") != std::string::npos);  // no element object left
+    elements += records.records().size();
+    ++units;
+  }
+  EXPECT_GT(units, 3u);
+  EXPECT_GT(elements, 100u);
 }
 
 TEST(MultiSink, FeedsEverySink) {

@@ -17,14 +17,34 @@ namespace v3c {
 
 using Json = nlohmann::ordered_json;
 
-// The JSON form of one element: {"value", "name"?, "bit", "len", "desc", "inferred"?}.
-Json element_json(const Element& e);
+// What the JSON form of an element holds.
+struct ElementRecord {
+  uint64_t value = 0;  // two's complement when is_signed; the byte count of a bytes element
+  uint64_t bit = 0;
+  uint64_t len = 0;
+  const char* value_name = nullptr;  // a NameFn's static string
+  Desc desc = Desc::u;
+  uint8_t width = 0;
+  bool is_signed = false;
+  bool inferred = false;
+};
+ElementRecord element_record(const Element& e);
+
+// The JSON form of one element: {"value", "name"?, "bit", "len", "desc", "inferred"?}, or for a
+// bytes element {"offset", "size", "bit", "len", "desc"}.
+Json element_json(const ElementRecord& r);
+inline Json element_json(const Element& e) { return element_json(element_record(e)); }
 
 class JsonSink final : public Sink {
  public:
   // With `top_scope_is_root`, the outermost scope (say units[7]) is the root object itself, so
-  // a document can be streamed one top-level entry at a time.
-  explicit JsonSink(bool top_scope_is_root = false) : flatten_top_(top_scope_is_root) {
+  // a document can be streamed one top-level entry at a time. With `element_records`, each
+  // element is kept as its record, not as its JSON object: the tree holds the record's index in
+  // records() as a floating-point number (a type nothing else in a stream's tree has, and one
+  // stored without an allocation), for a writer that writes element_json() of the record without
+  // building it (cli's JsonTextWriter).
+  explicit JsonSink(bool top_scope_is_root = false, bool element_records = false)
+      : flatten_top_(top_scope_is_root), element_records_(element_records) {
     stack_.push_back({&root_});
   }
   void begin(const Name& n) override;
@@ -36,6 +56,8 @@ class JsonSink final : public Sink {
   // The tree built so far; take() hands it over and starts a new one.
   const Json& root() const { return root_; }
   Json take();
+  // With element_records: the records of the tree take() handed over last.
+  const std::vector<ElementRecord>& records() const { return taken_records_; }
 
  private:
   // An object being filled, and where its last member lookup ended.
@@ -57,6 +79,8 @@ class JsonSink final : public Sink {
   // keeps): the place of each subscript's member.
   std::unordered_map<const Json::object_t*, std::unordered_map<int64_t, size_t>> sparse_;
   bool flatten_top_;
+  bool element_records_;
+  std::vector<ElementRecord> records_, taken_records_;
   unsigned depth_ = 0;
   Json root_ = Json::object();
   std::vector<Open> stack_;
