@@ -15,10 +15,11 @@ target_compile_options(v3c_options INTERFACE $<BUILD_INTERFACE:-ffp-contract=off
 # V3C_TEST_CODE: v3c_test_code()) is compiled plain at -O0 unless V3C_SANITIZE_TEST_CODE: it is
 # half of what a sanitizer build compiles and instrumenting it triples its compile time
 # (docs/contributing.md). Every target links the runtimes.
-set(v3c_instrumented "$<OR:$<BOOL:${V3C_SANITIZE_TEST_CODE}>,$<NOT:$<BOOL:$<TARGET_PROPERTY:V3C_TEST_CODE>>>>")
+set(v3c_test_code "$<BOOL:$<TARGET_PROPERTY:V3C_TEST_CODE>>")
+set(v3c_instrumented "$<OR:$<BOOL:${V3C_SANITIZE_TEST_CODE}>,$<NOT:${v3c_test_code}>>")
 if(V3C_SANITIZE)
-  target_compile_options(v3c_options INTERFACE
-    "$<BUILD_INTERFACE:$<${v3c_instrumented}:-fsanitize=address$<COMMA>undefined;-fno-sanitize-recover=all;-fno-omit-frame-pointer>>")
+  set(flags "-fsanitize=address$<COMMA>undefined;-fno-sanitize-recover=all;-fno-omit-frame-pointer")
+  target_compile_options(v3c_options INTERFACE "$<BUILD_INTERFACE:$<${v3c_instrumented}:${flags}>>")
   target_link_options(v3c_options INTERFACE
     $<BUILD_INTERFACE:-fsanitize=address,undefined -fno-sanitize-recover=all>)
 endif()
@@ -26,12 +27,13 @@ if(V3C_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "V3C_FUZZ needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  target_compile_options(v3c_options INTERFACE
-    "$<BUILD_INTERFACE:$<${v3c_instrumented}:-fsanitize=fuzzer-no-link$<COMMA>address$<COMMA>undefined;-fno-omit-frame-pointer>>")
+  set(flags "-fsanitize=fuzzer-no-link$<COMMA>address$<COMMA>undefined;-fno-omit-frame-pointer")
+  target_compile_options(v3c_options INTERFACE "$<BUILD_INTERFACE:$<${v3c_instrumented}:${flags}>>")
   target_link_options(v3c_options INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
 endif()
 if(V3C_SANITIZE OR V3C_FUZZ)
-  target_compile_options(v3c_options INTERFACE "$<BUILD_INTERFACE:$<$<NOT:${v3c_instrumented}>:-O0>>")
+  target_compile_options(v3c_options INTERFACE
+    "$<BUILD_INTERFACE:$<$<NOT:${v3c_instrumented}>:-O0>>")
 endif()
 
 # v3c_test_code(TARGET...): the targets are test code (above). Their sources see V3C_SANITIZED,

@@ -26,8 +26,9 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHD
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure)
 
-# One clang build serves the sanitizer tests and the fuzz run: the code under test instrumented for
-# ASan, UBSan and libFuzzer, the tests' own code plain (V3C_SANITIZE_TEST_CODE, cmake/Options.cmake).
+# One clang build serves the sanitizer tests and the fuzz run: the code under test instrumented
+# for ASan, UBSan and libFuzzer, the tests' own code plain (V3C_SANITIZE_TEST_CODE,
+# cmake/Options.cmake).
 # The fuzz targets (V3C_FUZZ_TARGETS, default all) run for V3C_FUZZ_SECONDS each (default 5);
 # docs/fuzzing.md has what the stage costs. The seeds come from the extractor of the first build.
 seconds=${V3C_FUZZ_SECONDS:-5}
@@ -39,9 +40,10 @@ cmake -S . -B build-san -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithD
   -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_FUZZ_REPLAY=OFF -DV3C_BUILD_BENCH=OFF \
   -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build-san -j"$jobs"
-# Checked once, in the first pass: the stream-wide checks of every frame's files and messages (the
-# same decoding runs here on every stream through Conform.ShippedVdmcSuitePassesWithS4NotSupported).
-once='Reconstruction.MeshFramesHashAsTheModelLogsThem|Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures'
+# Checked once, in the first pass: the stream-wide checks of every frame's files and messages
+# (the same decoding runs here on every stream: Conform.ShippedVdmcSuitePassesWithS4NotSupported).
+once='Reconstruction.MeshFramesHashAsTheModelLogsThem'
+once+='|Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures'
 once+='|Verdicts.ADiagnosticRepeatedIsListedAHundredTimesAndCounted'
 (cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E "install_consumer|$once")
