@@ -189,7 +189,7 @@ TEST(StatsSink, AttributesBitsToElementsAndStructures) {
   EXPECT_EQ(stats.structures().at("loop_structure.inner").count, 2u);
 }
 
-// The tree with its binary leaves replaced by element_json() of their records.
+// The tree with its number leaves (record indices) replaced by element_json() of the records.
 Json with_elements(const Json& j, const std::vector<ElementRecord>& records) {
   if (j.is_number_float()) return element_json(records.at(static_cast<size_t>(j.get<double>())));
   if (j.is_object()) {
@@ -205,8 +205,8 @@ Json with_elements(const Json& j, const std::vector<ElementRecord>& records) {
   return j;
 }
 
-// Element records stand for exactly the objects a plain JsonSink builds: every unit of the
-// bundled example, every kind of element in it (named values, bytes, signed, inferred).
+// Element records stand for exactly the objects a plain JsonSink builds: every element of every
+// unit of the bundled example.
 TEST(JsonSink, ElementRecordsStandForTheElementsObjects) {
   const auto data = test::read_file(std::string(V3C_SOURCE_DIR) + "/streams/example/example.v3c");
   ASSERT_FALSE(data.empty());
@@ -223,7 +223,7 @@ TEST(JsonSink, ElementRecordsStandForTheElementsObjects) {
     ASSERT_TRUE(st.ok()) << st.describe();
     const Json a = plain.take(), b = records.take();
     EXPECT_EQ(a, with_elements(b, records.records())) << "unit " << units;
-    EXPECT_FALSE(b.dump().find("\"value\"") != std::string::npos);  // no element object left
+    EXPECT_EQ(b.dump().find("\"value\""), std::string::npos);  // no element object left
     elements += records.records().size();
     ++units;
   }
