@@ -213,16 +213,13 @@ void JsonTextWriter::value(const Json& j, bool compact, size_t depth) {
     case Json::value_t::null:
       out.append(std::string_view("null"));
       return;
-    case Json::value_t::number_float: {
-      const double index = j.get<double>();
-      if (records_ && index >= 0 && index < static_cast<double>(records_->size())) {
+    case Json::value_t::number_float:
+      if (const double index = j.get<double>();
+          records_ && index >= 0 && index < static_cast<double>(records_->size())) {
         element((*records_)[static_cast<size_t>(index)], compact, depth);
         return;
       }
-      const std::string dumped = j.dump();
-      out.append(dumped.data(), dumped.data() + dumped.size());
-      return;
-    }
+      [[fallthrough]];
     default: {  // floating point, binary, discarded: as dump writes them
       const std::string dumped = j.dump();
       out.append(dumped.data(), dumped.data() + dumped.size());

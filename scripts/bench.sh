@@ -114,6 +114,13 @@ mbs() { awk -v b="$1" -v s="$2" 'BEGIN {printf "%.0f", b / s / 1e6}'; }
 mib() { awk -v k="$1" 'BEGIN {printf "%.1f", k / 1024}'; }
 mb() { awk -v b="$1" 'BEGIN {printf "%.1f", b / 1e6}'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.2f", a / b}'; }
+# note_ratio R: JSON took R times NDJSON's time; keeps RATIO_OK and the worst ratio, RATIO_WORST.
+note_ratio() {
+  awk -v r="$1" -v t="$JSON_RATIO_TARGET" 'BEGIN {exit !(r <= t)}' || RATIO_OK=0
+  if [[ -z "$RATIO_WORST" ]] || awk -v r="$1" -v w="$RATIO_WORST" 'BEGIN {exit !(r > w)}'; then
+    RATIO_WORST="$1"
+  fi
+}
 
 echo "a) framing, big stream"
 measure /dev/null "$V3C" parse "$WORK/big.v3c" --depth units --format json -o /dev/null
@@ -170,10 +177,7 @@ for rel in "${ATLAS_SOURCES[@]}"; do
   ndjson_bytes="$(stat -c %s "$WORK/atlas.ndjson")"
   ratio="$(ratio "$json_s" "$BEST_S")"
   rm -f "$WORK/atlas.ndjson" "$WORK/atlas.v3c"
-  awk -v r="$ratio" -v t="$JSON_RATIO_TARGET" 'BEGIN {exit !(r <= t)}' || RATIO_OK=0
-  if [[ -z "$RATIO_WORST" ]] || awk -v r="$ratio" -v w="$RATIO_WORST" 'BEGIN {exit !(r > w)}'; then
-    RATIO_WORST="$ratio"
-  fi
+  note_ratio "$ratio"
   ((pdus >= PDU_TARGET)) || PDU_OK=0
   ((json_mbs >= JSON_TARGET_MBS)) || JSON_OK=0
   if [[ -z "$PDU_WORST" ]] || ((pdus < PDU_WORST)); then PDU_WORST="$pdus"; fi
@@ -210,9 +214,7 @@ else
   JSON_VERDICT="**MISSED**: $JSON_WORST MB/s of JSON on one atlas stream, below the target of $JSON_TARGET_MBS MB/s."
 fi
 
-MID_RATIO="$(ratio "$JSON_S" "$NDJSON_S")"
-awk -v r="$MID_RATIO" -v t="$JSON_RATIO_TARGET" 'BEGIN {exit !(r <= t)}' || RATIO_OK=0
-if awk -v r="$MID_RATIO" -v w="$RATIO_WORST" 'BEGIN {exit !(r > w)}'; then RATIO_WORST="$MID_RATIO"; fi
+note_ratio "$(ratio "$JSON_S" "$NDJSON_S")"
 if ((RATIO_OK)); then
   RATIO_VERDICT="**met**: indented JSON takes at most ${RATIO_WORST}x the time of NDJSON (c and e; target <= ${JSON_RATIO_TARGET}x)."
 else

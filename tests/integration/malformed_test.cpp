@@ -30,10 +30,9 @@ namespace {
 namespace fs = std::filesystem;
 using malformed::Json;
 
-constexpr bool kAsan = test::kSanitized;
 // Peak resident memory allowed for one run on these inputs (tens of kilobytes): a stream can make
 // the tool allocate no more than it can justify. ASan's shadow memory needs more.
-constexpr long kMaxRssKiB = kAsan ? 512 * 1024 : 64 * 1024;
+constexpr long kMaxRssKiB = test::kSanitized ? 512 * 1024 : 64 * 1024;
 constexpr unsigned kTimeoutSeconds = 30;
 
 struct CliRun {
@@ -54,7 +53,7 @@ CliRun run_cli(const std::vector<std::string>& args, const fs::path& dir) {
     const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
-    if (!kAsan) {
+    if (!test::kSanitized) {
       const rlimit as{rlim_t{2} << 30, rlim_t{2} << 30};
       ::setrlimit(RLIMIT_AS, &as);
     }
