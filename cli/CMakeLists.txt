@@ -16,9 +16,9 @@ add_executable(v3c_cli
   output.cpp
   parse_command.cpp
   parse_output.cpp
-  png_queue.cpp
   rewrite_command.cpp
-  stats_command.cpp)
+  stats_command.cpp
+  work_queue.cpp)
 set_target_properties(v3c_cli PROPERTIES OUTPUT_NAME v3c)
 target_compile_definitions(v3c_cli PRIVATE V3C_VERSION="${PROJECT_VERSION}")
 find_package(Threads REQUIRED)

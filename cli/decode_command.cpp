@@ -20,7 +20,6 @@
 #include "decode_frames.hpp"
 #include "limit_options.hpp"
 #include "output.hpp"
-#include "png_queue.hpp"
 #include "v3c/decoder/reconstruction/packed_video.hpp"
 #include "v3c/decoder/video/access_unit.hpp"
 #include "v3c/decoder/video/picture_hash.hpp"
@@ -29,6 +28,7 @@
 #include "v3c/decoder/video/yuv_to_rgb.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/parser/stream_parser.hpp"
+#include "work_queue.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -110,8 +110,10 @@ Options:
   --no-png                   do not write PNG files; -o DIR: nor the MTL files that name
                              them, and the attribute video is not decoded
   --png-level N              zlib compression of the PNG files, 0 (none) to 9 (smallest;
-                             slowest); default 1, the fastest that compresses. They are
-                             written on every core while decoding goes on
+                             slowest); default 1, the fastest that compresses
+  --threads N                threads writing the files (textures, meshes) while decoding goes
+                             on; default 0, one per core; 1: decoding and writing on one
+                             thread. The files are the same whatever N
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit, frame or submesh failed to decode
@@ -160,7 +162,8 @@ struct UnitWriter {
   OutputDir* dir = nullptr;
   const InputFile* input = nullptr;
   std::string stem;
-  PngQueue* png = nullptr;  // attribute video: one PNG a picture
+  WorkQueue* png = nullptr;  // attribute video: one PNG a picture, written there
+  int png_level = video::kPngFastest;
   // Maps whose pictures alternate in this video sub-bitstream (vps_map_count_minus1 + 1 where
   // the maps are not streams of their own): picture k is frame k / maps of map k % maps.
   unsigned interleaved_maps = 1;
@@ -176,7 +179,7 @@ struct UnitWriter {
   // Packed video: its components, unpacked as its packing information says, each written as a
   // unit of its own (<stem>_<component>_..., attribute ones with their PNGs).
   const PackingInformation* packing = nullptr;
-  PngQueue* component_png = nullptr;
+  WorkQueue* component_png = nullptr;
   std::map<std::string, std::unique_ptr<UnitWriter>> components;
   Status unpack_error;  // why the components are not unpacked (reported once)
 
@@ -199,14 +202,25 @@ struct UnitWriter {
           {"unit", unit_index}, {"index", p.index}, {"planes", video::picture_md5s(p)}});
     }
     if (png) {
-      video::RgbImage rgb;
-      error = video::yuv_to_rgb_bt709(p, rgb);
-      if (!error.ok()) return false;
+      if (p.chroma_format != video::ChromaFormat::yuv420 &&
+          p.chroma_format != video::ChromaFormat::yuv444)
+        return io_error(std::string("YUV to RGB: chroma format ") +
+                        video::to_string(p.chroma_format) + " is not supported");
       const fs::path path = dir->path / fmt::format("{}_map{}_{:04}.png", png_stem,
                                                     map_base + p.index % interleaved_maps,
                                                     p.index / interleaved_maps);
       if (auto same = same_file_as_input(path, {input})) return io_error(*same);
-      png->push(path, std::move(rgb));
+      png->push([path, picture = video::owned_copy(p), level = png_level, in = input] {
+        video::RgbImage rgb;
+        std::string bytes;
+        Status st = video::yuv_to_rgb_bt709(picture, rgb);
+        if (st.ok()) st = video::png_bytes(rgb, level, bytes, path.string());
+        if (!st.ok()) {
+          print_error(st.error().message);
+          return false;
+        }
+        return write_whole_file(path, bytes, {in});
+      });
       ++pngs;
     }
     ++pictures;
@@ -225,6 +239,7 @@ struct UnitWriter {
         w->input = input;
         w->stem = stem + "_" + c.name();
         w->png = c.unit_type == V3C_AVD ? component_png : nullptr;
+        w->png_level = png_level;
         w->png_stem = w->stem.substr(0, w->stem.rfind("_map"));
         w->map_base = c.map_index;
         w->unit_index = unit_index;
@@ -266,7 +281,7 @@ int decode_command(const std::vector<std::string>& argv) {
        .help = kHelp,
        .with_value =
            with_limit_options({"--output", "--hashes", "--frames", "--png-level", "--format",
-                               "--conformance-log", "--lod", "--precision", "--name"}),
+                               "--conformance-log", "--lod", "--precision", "--name", "--threads"}),
        .switches = {"--video", "--base-mesh", "--no-png", "--dequantize-uv"},
        .inputs = 1,
        .required = {},
@@ -335,6 +350,9 @@ int decode_command(const std::vector<std::string>& argv) {
   }
   std::optional<uint64_t> png_level = video::kPngFastest;
   if (!number_option(args, "--png-level", 0, 9, png_level)) return kUsage;
+  std::optional<uint64_t> thread_count = 0;
+  if (!number_option(args, "--threads", 0, 256, thread_count)) return kUsage;
+  const auto threads = static_cast<unsigned>(*thread_count);
 
   InputFile input;
   if (!open_input(args.positional()[0], input)) return kIo;
@@ -362,6 +380,7 @@ int decode_command(const std::vector<std::string>& argv) {
     outputs.limits = options.limits;
     outputs.textures = !args.has("--no-png");
     outputs.png_level = static_cast<int>(*png_level);
+    outputs.threads = threads;
     frames_code = decode_frames(input, outputs);
     if (frames_code == kIo) return frames_code;
   }
@@ -377,8 +396,8 @@ int decode_command(const std::vector<std::string>& argv) {
   const bool progress = ::isatty(::fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   uint64_t video_units = 0, pictures = 0, png_files = 0, unpacked = 0;
-  std::optional<PngQueue> pngs;  // its threads only when PNGs are written
-  if (!args.has("--no-png")) pngs.emplace(0, static_cast<int>(*png_level));
+  std::optional<WorkQueue> pngs;  // its threads only when PNGs are written
+  if (!args.has("--no-png")) pngs.emplace(worker_threads(threads));
 
   StreamParser parser(
       input.data(),
@@ -422,6 +441,7 @@ int decode_command(const std::vector<std::string>& argv) {
     writer.stem = unit_stem(index, h);
     writer.png = h.vuh_unit_type == V3C_AVD && pngs ? &*pngs : nullptr;
     writer.component_png = pngs ? &*pngs : nullptr;
+    writer.png_level = static_cast<int>(*png_level);
     writer.png_stem = unit_stem(index, h, false);
     writer.map_base = h.vuh_map_index;
     if (const V3cParameterSet* vps = parser.vps_store().get(h.vuh_v3c_parameter_set_id)) {
@@ -460,10 +480,7 @@ int decode_command(const std::vector<std::string>& argv) {
     print_error(fatal);
     ++failed;
   }
-  if (Status st = pngs ? pngs->finish() : Status(); !st.ok()) {
-    print_error(st);
-    code = kIo;
-  }
+  if (pngs && !pngs->finish()) code = kIo;
   if (auto path = args.value("--hashes")) {
     Output out;
     if (const int e = out.open(path, false, {&input}); e != kOk) return e;

@@ -20,6 +20,7 @@
 #include "v3c/decoder/video/video_decoder.hpp"
 #include "v3c/decoder/video/yuv_to_rgb.hpp"
 #include "v3c/parser/stream.hpp"
+#include "work_queue.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -38,6 +39,7 @@ struct MeshFrames {
   bool want_logs = false;  // the mesh-frame logs are wanted
   const FrameOutputs* outputs = nullptr;
   const InputFile* input = nullptr;
+  WorkQueue* writers = nullptr;  // where the mesh files are written
   bool directory_made = false, io_failed = false;
   uint64_t files = 0;
   decoder::ReconstructionOptions options;  // max_bytes: --max-memory
@@ -71,60 +73,67 @@ struct MeshFrames {
     const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
     textures[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
-  // The frame's OBJ and MTL (or PLY) and PNG files; false on an I/O error (printed).
-  bool write_frame(const decoder::ReconstructedFrame& r) {
+  // The frame's OBJ and MTL (or PLY) and PNG files, queued for the writers; false on an I/O
+  // error (printed).
+  bool write_frame(decoder::ReconstructedFrame&& r) {
     if (!directory_made && !make_output_directory(*outputs->meshes)) return false;
     directory_made = true;
     const std::string stem =
         frame_file_stem(outputs->name_pattern, outputs->stem, r.atlas_id, r.frame_index);
-    auto write = [&](const std::string& name, const std::string& bytes) {
-      Output out;
-      const fs::path path = *outputs->meshes / name;
-      if (out.open(path.string(), true, {input}) != kOk) return false;
-      if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size()) {
-        print_error("cannot write " + path.string());
-        return false;
-      }
-      ++files;
-      return out.commit();
-    };
     auto& pictures = textures[r.atlas_id];
     const auto texture = pictures.find(r.frame_index);
     const bool textured = texture != pictures.end() && outputs->textures;
-    if (outputs->ply) {
-      if (!write(stem + ".ply",
-                 decoder::ply_bytes(r.output(), {.texture_file = textured ? stem + ".png" : ""})))
+    const fs::path dir = *outputs->meshes;
+    const fs::path png = dir / (stem + ".png");
+    if (textured) {
+      if (auto same = same_file_as_input(png, {input})) {
+        print_error(*same);
         return false;
-    } else {
-      const decoder::ObjOptions obj{.material_library = textured ? stem + ".mtl" : "",
-                                    .precision = outputs->precision};
-      if (!write(stem + ".obj", decoder::obj_text(r.output(), obj))) return false;
+      }
+    }
+    auto mesh = std::make_shared<decoder::Mesh>(
+        r.post_reconstructed ? std::move(*r.post_reconstructed) : std::move(r.mesh));
+    const bool ply = outputs->ply;
+    const int precision = outputs->precision;
+    const InputFile* in = input;
+    files += ply ? 1 : textured ? 2 : 1;
+    writers->push([=]() mutable {
+      std::string bytes =
+          ply ? decoder::ply_bytes(*mesh, {.texture_file = textured ? stem + ".png" : ""})
+              : decoder::obj_text(*mesh, {.material_library = textured ? stem + ".mtl" : "",
+                                          .precision = precision});
+      mesh.reset();  // written out in bytes
+      if (!write_whole_file(dir / (stem + (ply ? ".ply" : ".obj")), bytes, {in})) return false;
+      if (ply) return true;
       // The model's material file, its texture the frame's attribute picture.
-      if (textured &&
-          !write(stem + ".mtl", fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
-                                            "Tr 1\nillum 2\nNs 0.1\nmap_Kd {}.png\n\n",
-                                            stem)))
-        return false;
-    }
-    if (!textured) return true;
-    video::RgbImage rgb;
-    const Status converted = video::yuv_to_rgb_bt709(texture->second, rgb);
-    pictures.erase(texture);
-    const fs::path png = *outputs->meshes / (stem + ".png");
-    if (auto same = same_file_as_input(png, {input})) {
-      print_error(*same);
-      return false;
-    }
-    if (!converted.ok()) {
-      print_error(png.string() + ": " + converted.error().message);
-      return false;
-    }
-    if (const Status st = video::write_png(png.string(), rgb, outputs->png_level); !st.ok()) {
-      print_error(st.error().message);  // it names the file
-      return false;
-    }
+      return !textured ||
+             write_whole_file(dir / (stem + ".mtl"),
+                              fmt::format("newmtl material0000\nKa 1 1 1\nKd 1 1 1\nKs 1 1 1\n"
+                                          "Tr 1\nillum 2\nNs 0.1\nmap_Kd {}.png\n\n",
+                                          stem),
+                              {in});
+    });
+    if (!textured) return !writers->failed();
     ++files;
-    return true;
+    writers->push(
+        [png, in, level = outputs->png_level,
+         picture = std::make_shared<video::Picture>(std::move(texture->second))]() mutable {
+          std::string bytes;
+          Status st;
+          {
+            video::RgbImage rgb;
+            st = video::yuv_to_rgb_bt709(*picture, rgb);
+            picture.reset();  // its samples are in rgb now
+            if (st.ok()) st = video::png_bytes(rgb, level, bytes, png.string());
+          }
+          if (!st.ok()) {
+            print_error(st.error().message);  // it names the file
+            return false;
+          }
+          return write_whole_file(png, bytes, {in});
+        });
+    pictures.erase(texture);
+    return !writers->failed();
   }
   void frame(const decoder::AssembledFrame& f, decoder::ConformanceLogCollector& logs) {
     if (!why_not.empty()) {
@@ -155,7 +164,7 @@ struct MeshFrames {
     }
     const uint32_t slots = static_cast<uint32_t>(r.submeshes.size());
     if (want_logs) logs.add_mesh_frame(f.atlas_id, f.output_index, slots, r.mesh, r.output());
-    if (outputs->meshes && !io_failed && !write_frame(r)) io_failed = true;
+    if (outputs->meshes && !io_failed && !write_frame(std::move(r))) io_failed = true;
   }
 };
 
@@ -208,6 +217,8 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   mesh_frames.want_logs = logging;
   mesh_frames.outputs = &outputs;
   mesh_frames.input = &input;
+  WorkQueue writers(outputs.meshes ? worker_threads(outputs.threads) : 0);
+  mesh_frames.writers = &writers;
   const bool reconstruct = logging || outputs.meshes;
   bool vdmc = false;
   const bool progress = ::isatty(::fileno(stderr)) != 0;
@@ -263,6 +274,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
   }
   assembler.finish();
   take();
+  if (!writers.finish()) mesh_frames.io_failed = true;
   if (progress && frames) fmt::print(stderr, "\n");
   if (io_failed || mesh_frames.io_failed) return kIo;
   if (!fatal.ok()) {

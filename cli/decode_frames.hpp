@@ -43,6 +43,7 @@ struct FrameOutputs {
   std::vector<decoder::ConformanceLog>* collected = nullptr;
   bool textures = true;                // the PNG of each mesh file
   int png_level = video::kPngFastest;  // their zlib compression level
+  unsigned threads = 0;                // writing the mesh files: worker_threads(threads)
   // Where set, what could not be decoded because this decoder lacks a tool (an HEVC tool of
   // libavcodec, a reconstruction tool), a line each.
   std::vector<std::string>* not_supported = nullptr;

@@ -1,5 +1,6 @@
 // v3c: bitstream conformance and analysis for V3C (ISO/IEC 23090-5) and V-DMC (ISO/IEC 23090-29).
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <new>
 #include <string>
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
         v3c::video::image_library_version());
     return v3c::cli::kOk;
   }
+  // Pictures, images and meshes of a few MB are allocated and freed every frame: kept in the
+  // heap instead of mapped afresh each time, they cost no page faults after the first frame.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   const std::string command = args[0];
   args.erase(args.begin());
   const auto run = [&]() -> int (*)(const std::vector<std::string>&) {

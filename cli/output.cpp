@@ -16,8 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Per thread: what the main thread's writer was writing when it threw, not a worker's file.
 std::string& last_opened_name() {
-  static std::string name = "standard output";
+  thread_local std::string name = "standard output";
   return name;
 }
 
@@ -47,6 +48,17 @@ std::optional<std::string> same_file_as_input(const fs::path& path,
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return std::nullopt;
   return same_as_input(st, "the output " + path.string(), inputs);
+}
+
+bool write_whole_file(const fs::path& path, std::string_view bytes,
+                      std::initializer_list<const InputFile*> inputs) {
+  Output out;
+  if (out.open(path.string(), true, inputs) != kOk) return false;
+  if (std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size()) {
+    print_error(fmt::format("cannot write {}: {}", path.string(), std::strerror(errno)));
+    return false;
+  }
+  return out.commit();
 }
 
 const std::string& Output::last_opened() { return last_opened_name(); }
@@ -103,7 +115,11 @@ int Output::open(const std::optional<std::string>& path, bool binary,
     }
   }
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-  std::string pattern = (parent / ("." + target_.filename().string() + ".v3c-XXXXXX")).string();
+  // Built by appending: GCC 12 at -O3 warns falsely (-Wrestrict) about "." + a string.
+  std::string hidden = ".";
+  hidden += target_.filename().string();
+  hidden += ".v3c-XXXXXX";
+  std::string pattern = (parent / hidden).string();
   const int fd = ::mkstemp(pattern.data());
   // A writable file in a directory we may not write to: written in place, as it must be.
   if (fd < 0 && exists && (errno == EACCES || errno == EROFS) && ::access(path->c_str(), W_OK) == 0)

@@ -56,6 +56,11 @@ class Output {
 std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
                                               std::initializer_list<const InputFile*> inputs);
 
+// `bytes` as the file `path`, through Output (a temporary file renamed into place); false when
+// it failed, the error printed. Safe on worker threads.
+bool write_whole_file(const std::filesystem::path& path, std::string_view bytes,
+                      std::initializer_list<const InputFile*> inputs);
+
 void print_error(const std::string& message);
 void print_note(const std::string& message);  // "v3c: note: ..."
 // "error: byte B bit b in PATH: MESSAGE [CODE]" (no " in PATH" for an empty path): how a

@@ -2,7 +2,7 @@
 # Every output of two builds of v3c, compared byte for byte with their exit codes: for a refactor
 # that must change nothing a user sees. For every input file: parse (JSON, NDJSON, text, one
 # --select), stats (JSON, CSV, text, HTML), diff against itself and against the next input,
-# rewrite, and decode --video with its hashes. Lists each difference and exits 1 if there is one.
+# rewrite, decode --video with its hashes, and decode -o with the conformance logs. Lists each difference and exits 1 if there is one.
 #
 #   scripts/compare-outputs.sh OLD_V3C NEW_V3C OUT_DIR [FILE_OR_DIR...]
 #
@@ -68,6 +68,7 @@ for ((i = 0; i < n; i++)); do
   run "$t.diff.next" diff "$f" "$next" --format json -o out
   run "$t.rewrite" rewrite "$f" -o out
   run "$t.decode" decode "$f" --video -o dec --hashes hashes.json
+  run "$t.decode.meshes" decode "$f" -o meshes --conformance-log logs
 done
 echo "$n files, $differences differences"
 [ "$differences" -eq 0 ]

@@ -562,6 +562,25 @@ TEST_F(Cli, DecodePngOptionsApplyToFrameTextures) {
   EXPECT_TRUE(plain == textured.substr(textured.find('\n') + 1)) << "the OBJ files differ";
 }
 
+// The files are the same whatever the number of threads writing them: the 9 frames of a
+// random-access stream (coded out of output order), written on the decoding thread and on three
+// workers.
+TEST_F(Cli, DecodeWritesTheSameFilesOnAnyNumberOfThreads) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s11 = test::streams_dir() / "vdmc" / "s11_ra_inter_gvd" / "s11_ra_inter_gvd.vdmc";
+  std::map<std::string, std::map<std::string, std::string>> files;  // threads -> name -> bytes
+  for (const std::string threads : {"1", "3"}) {
+    const fs::path out = dir_ / ("threads" + threads);
+    const test::RunResult r =
+        run("decode " + s11.string() + " -o " + out.string() + " --threads " + threads);
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const auto& e : fs::directory_iterator(out))
+      files[threads][e.path().filename().string()] = slurp(e.path());
+  }
+  EXPECT_EQ(files["1"].size(), 27u);  // an OBJ, an MTL and a PNG a frame
+  EXPECT_TRUE(files["1"] == files["3"]);
+}
+
 TEST_F(Cli, DecodeReportsADamagedFrameAndDecodesTheOthers) {
   V3C_REQUIRE_STREAMS();
   const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";

@@ -220,5 +220,30 @@ TEST_F(DataSafety, AWriteErrorIsAnInputOutputErrorNamingTheFile) {
   }
 }
 
+// A frame file that cannot be written (a directory has its name) makes the decode an
+// input/output error naming it, whether files are written on worker threads or on the decoding
+// one; the files written before it are whole and no temporary file is left.
+TEST_F(DataSafety, AFrameFileThatCannotBeWrittenIsAnInputOutputError) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  const fs::path whole = dir_ / "whole";
+  ASSERT_EQ(run("decode " + s1.string() + " --frames 1 -o " + whole.string()).code, 0);
+  for (const std::string threads : {"1", "0"}) {
+    SCOPED_TRACE("--threads " + threads);
+    const fs::path out = dir_ / ("threads" + threads);
+    fs::create_directories(out / "s1_ai_gvd_0001_dec.png");
+    const RunResult r =
+        run("decode " + s1.string() + " -o " + out.string() + " --threads " + threads);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("s1_ai_gvd_0001_dec.png"), std::string::npos) << r.err;
+    // Frame 0's files are those of a decode that fails nowhere (checked against the reference
+    // decoder's in Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures).
+    for (const char* name :
+         {"s1_ai_gvd_0000_dec.obj", "s1_ai_gvd_0000_dec.mtl", "s1_ai_gvd_0000_dec.png"})
+      EXPECT_TRUE(slurp(out / name) == slurp(whole / name)) << name;
+  }
+  EXPECT_EQ(hidden_files(), std::vector<std::string>{});
+}
+
 }  // namespace
 }  // namespace v3c

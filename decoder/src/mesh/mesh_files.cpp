@@ -1,5 +1,6 @@
 #include "v3c/decoder/mesh/mesh_files.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <bit>
@@ -22,14 +23,20 @@ void append_binary(std::string& out, const T& value) {
 
 std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
   std::string out;
+  // Room for typical lines ("v" and "f" lines of some 30 characters): few reallocations.
+  out.reserve(32 * (mesh.positions.size() + mesh.texcoords.size() + mesh.normals.size()) +
+              40 * mesh.triangles.size());
   auto it = std::back_inserter(out);
   if (!options.material_library.empty())
     fmt::format_to(it, "mtllib {}\n", options.material_library);
   const int d = options.precision;
-  if (d == 6) {  // the common case, without a precision argument per value
-    for (const auto& p : mesh.positions) fmt::format_to(it, "v {:g} {:g} {:g}\n", p[0], p[1], p[2]);
-    for (const auto& t : mesh.texcoords) fmt::format_to(it, "vt {:g} {:g}\n", t[0], t[1]);
-    for (const auto& n : mesh.normals) fmt::format_to(it, "vn {:g} {:g} {:g}\n", n[0], n[1], n[2]);
+  if (d == 6) {  // the common case: a format compiled once, no precision argument per value
+    for (const auto& p : mesh.positions)
+      fmt::format_to(it, FMT_COMPILE("v {:g} {:g} {:g}\n"), p[0], p[1], p[2]);
+    for (const auto& t : mesh.texcoords)
+      fmt::format_to(it, FMT_COMPILE("vt {:g} {:g}\n"), t[0], t[1]);
+    for (const auto& n : mesh.normals)
+      fmt::format_to(it, FMT_COMPILE("vn {:g} {:g} {:g}\n"), n[0], n[1], n[2]);
   } else {
     for (const auto& p : mesh.positions)
       fmt::format_to(it, "v {:.{}g} {:.{}g} {:.{}g}\n", p[0], d, p[1], d, p[2], d);
@@ -44,10 +51,11 @@ std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
     const auto& t = mesh.triangles[f];
     if (with_texcoords) {
       const auto& u = mesh.texcoord_triangles[f];
-      fmt::format_to(it, "f {}/{} {}/{} {}/{}\n", int64_t{t[0]} + 1, int64_t{u[0]} + 1,
+      fmt::format_to(it, FMT_COMPILE("f {}/{} {}/{} {}/{}\n"), int64_t{t[0]} + 1, int64_t{u[0]} + 1,
                      int64_t{t[1]} + 1, int64_t{u[1]} + 1, int64_t{t[2]} + 1, int64_t{u[2]} + 1);
     } else {
-      fmt::format_to(it, "f {} {} {}\n", int64_t{t[0]} + 1, int64_t{t[1]} + 1, int64_t{t[2]} + 1);
+      fmt::format_to(it, FMT_COMPILE("f {} {} {}\n"), int64_t{t[0]} + 1, int64_t{t[1]} + 1,
+                     int64_t{t[2]} + 1);
     }
   }
   return out;

@@ -90,15 +90,15 @@ std::string image_library_version() {
 
 // libavcodec's PNG encoder, in process already for the video: loading OpenImageIO (some 260
 // libraries) costs more time and resident memory than the rest of a whole decode.
-Status write_png(const std::string& path, const RgbImage& image, int level) {
+Status png_bytes(const RgbImage& image, int level, std::string& bytes, const std::string& what) {
   if (image.pixels.size() != size_t{image.width} * image.height * 3 || image.pixels.empty())
-    return fail(path, "the image has not width x height x 3 samples");
-  if (level < 0 || level > 9) return fail(path, "a PNG compression level is 0 to 9");
+    return fail(what, "the image has not width x height x 3 samples");
+  if (level < 0 || level > 9) return fail(what, "a PNG compression level is 0 to 9");
   const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
   CodecHandle context(codec ? avcodec_alloc_context3(codec) : nullptr);
   FrameHandle frame(av_frame_alloc());
   PacketHandle packet(av_packet_alloc());
-  if (!context || !frame || !packet) return fail(path, "libavcodec has no PNG encoder");
+  if (!context || !frame || !packet) return fail(what, "libavcodec has no PNG encoder");
   context->width = static_cast<int>(image.width);
   context->height = static_cast<int>(image.height);
   context->pix_fmt = AV_PIX_FMT_RGB24;
@@ -107,7 +107,7 @@ Status write_png(const std::string& path, const RgbImage& image, int level) {
   // Paeth prediction on every row: files the size of libpng's adaptive filtering, as fast.
   av_opt_set(context->priv_data, "pred", "paeth", 0);
   if (const int e = avcodec_open2(context.get(), codec, nullptr); e < 0)
-    return fail(path, "cannot open the PNG encoder: " + av_message(e));
+    return fail(what, "cannot open the PNG encoder: " + av_message(e));
   frame->format = AV_PIX_FMT_RGB24;
   frame->width = context->width;
   frame->height = context->height;
@@ -116,11 +116,18 @@ Status write_png(const std::string& path, const RgbImage& image, int level) {
   frame->linesize[0] = static_cast<int>(image.width * 3);
   int e = avcodec_send_frame(context.get(), frame.get());
   if (e >= 0) e = avcodec_receive_packet(context.get(), packet.get());
-  if (e < 0) return fail(path, "PNG encoding failed: " + av_message(e));
+  if (e < 0) return fail(what, "PNG encoding failed: " + av_message(e));
+  context.reset();  // its buffers, as large as the image, before the copy
+  bytes.assign(reinterpret_cast<const char*>(packet->data), size_t(packet->size));
+  return {};
+}
+
+Status write_png(const std::string& path, const RgbImage& image, int level) {
+  std::string bytes;
+  if (Status st = png_bytes(image, level, bytes, path); !st.ok()) return st;
   std::FILE* out = std::fopen(path.c_str(), "wb");
   if (!out) return fail(path, std::string("cannot write: ") + std::strerror(errno));
-  const bool written =
-      std::fwrite(packet->data, 1, size_t(packet->size), out) == size_t(packet->size);
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
   const bool closed = std::fclose(out) == 0;
   if (!written || !closed) return fail(path, std::string("cannot write: ") + std::strerror(errno));
   return {};

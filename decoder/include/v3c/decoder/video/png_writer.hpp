@@ -12,6 +12,9 @@ namespace v3c::video {
 // zlib's compression levels: 1 is the fastest that compresses, 9 the smallest files.
 inline constexpr int kPngFastest = 1;
 inline constexpr int kPngSmallest = 9;
+// The PNG file of `image`; `what` names it in an error.
+Status png_bytes(const RgbImage& image, int level, std::string& bytes,
+                 const std::string& what = "PNG");
 Status write_png(const std::string& path, const RgbImage& image, int level = 6);
 // Reads any image OpenImageIO knows as 8-bit RGB (alpha dropped).
 Status read_rgb(const std::string& path, RgbImage& image);
