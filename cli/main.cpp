@@ -59,10 +59,9 @@ int main(int argc, char** argv) {
         v3c::video::image_library_version());
     return v3c::cli::kOk;
   }
-  // Pictures, images and meshes of a few MB are allocated and freed every frame: kept in the
-  // heap instead of mapped afresh each time, they cost no page faults after the first frame.
+  // Pictures, images and meshes of a few MB are allocated and freed every frame: taken from the
+  // heap instead of mapped afresh each time, most cost no page faults after the first frame.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 64 << 20);
   const std::string command = args[0];
   args.erase(args.begin());
   const auto run = [&]() -> int (*)(const std::vector<std::string>&) {

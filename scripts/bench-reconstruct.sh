@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Whole-decode benchmark: for each V-DMC stream, the wall time and peak memory of
 #   v3c decode FILE -o DIR           (OBJ, MTL and PNG of every frame, as the reference decoder
-#                                     writes them)
+#                                     writes them; on every core, and with --threads 1)
 #   v3c decode FILE --conformance-log DIR   (the logs only)
 # against the reference decoder's own figures (decoder_time.txt next to each stream: its wall
 # time and peak memory decoding and writing the same files, on a 2-core machine), and the floor:
@@ -48,7 +48,9 @@ best() {
 
 rows=""
 files_ok=0 logs_ok=0 floor_ok=0 memory_ok=0 streams=0
-worst_files="" worst_logs="" worst_floor=""
+worst_files="" worst_logs="" worst_floor="" worst_memory=""
+# What every run pays before it reads a byte: the process start, libavcodec's libraries loaded.
+read -r startup _ < <(best "$V3C" decode --help)
 for dir in "$STREAMS_DIR"/vdmc/s*/; do
   name="$(basename "$dir")"
   stream="$dir/$name.vdmc"
@@ -57,6 +59,7 @@ for dir in "$STREAMS_DIR"/vdmc/s*/; do
   read -r ref_wall ref_rss < <(sed -n 's/^wall \([0-9.]*\) s, maxrss \([0-9]*\) KB.*/\1 \2/p' \
     "$dir/decoder_time.txt")
   read -r files_wall files_rss < <(best "$V3C" decode "$stream" -o "$WORK/out")
+  read -r one_wall _ < <(best "$V3C" decode "$stream" -o "$WORK/out" --threads 1)
   read -r logs_wall logs_rss < <(best "$V3C" decode "$stream" --conformance-log "$WORK/out")
   # The floor: each video sub-bitstream extracted, then decoded by ffmpeg on one thread.
   floor=0
@@ -75,8 +78,8 @@ for dir in "$STREAMS_DIR"/vdmc/s*/; do
     worst_logs="$worst_logs $name"
   [[ "$over_floor" != "-" ]] && awk -v s="$over_floor" 'BEGIN {exit !(s <= 1.5)}' &&
     floor_ok=$((floor_ok + 1)) || worst_floor="$worst_floor $name"
-  ((files_rss < ref_rss)) && memory_ok=$((memory_ok + 1))
-  rows="$rows| $name | $ref_wall | $((ref_rss / 1024)) | $files_wall | $((files_rss / 1024)) | ${speed_files}x | $logs_wall | ${speed_logs}x | $floor | $over_floor |
+  ((files_rss < ref_rss)) && memory_ok=$((memory_ok + 1)) || worst_memory="$worst_memory $name"
+  rows="$rows| $name | $ref_wall | $((ref_rss / 1024)) | $files_wall | $((files_rss / 1024)) | ${speed_files}x | $one_wall | $logs_wall | ${speed_logs}x | $floor | $over_floor |
 "
 done
 ((streams > 0)) || die "no V-DMC stream with decoder_time.txt under $STREAMS_DIR/vdmc"
@@ -97,17 +100,20 @@ Per V-DMC stream: the reference decoder's wall time and peak memory from its
 log, no mesh files), Release build, measured by \`bench/measure.cpp\` (wall time from start to
 exit, peak resident memory), the best of $RUNS runs; and the floor, \`ffmpeg -threads 1\` alone
 decoding the stream's geometry, attribute and packed video sub-bitstreams (\`v3c extract\`),
-summed. v3c decodes frames one after another on one thread (libavcodec single-threaded too).
+summed. v3c decodes on one thread (libavcodec single-threaded too) and writes each frame's
+files on worker threads, one a core (\`--threads 1\`: decoding and writing on one thread, its own
+column). Starting v3c, libavcodec's shared libraries loaded (\`v3c decode --help\`), takes
+$startup s of every run.
 
 Machine: $CPU_MODEL, $(nproc) cores; $(date -u '+%Y-%m-%d').
 
-| stream | reference s | reference MB | files s | files MB | speed-up | logs s | speed-up | video floor s | logs / floor |
-|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|
+| stream | reference s | reference MB | files s | files MB | speed-up | files, 1 thread s | logs s | speed-up | video floor s | logs / floor |
+|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|
 $rows
 Targets:
 - at least 5 times faster than the reference writing the same files: $(verdict "$files_ok" "$worst_files")
 - at least 10 times faster with logs only: $(verdict "$logs_ok" "$worst_logs")
 - logs only within 1.5 times the video floor: $(verdict "$floor_ok" "$worst_floor")
-- peak memory below the reference's (writing files): $(verdict "$memory_ok" "")
+- peak memory below the reference's (writing files): $(verdict "$memory_ok" "$worst_memory")
 MD
 cat "$OUT_MD"

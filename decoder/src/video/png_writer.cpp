@@ -88,36 +88,54 @@ std::string image_library_version() {
          std::to_string(v % 100);
 }
 
+// An open PNG encoder for one image size and level.
+struct PngEncoder {
+  CodecHandle context;
+  uint32_t width = 0, height = 0;
+  int level = -1;
+};
+
 // libavcodec's PNG encoder, in process already for the video: loading OpenImageIO (some 260
 // libraries) costs more time and resident memory than the rest of a whole decode.
 Status png_bytes(const RgbImage& image, int level, std::string& bytes, const std::string& what) {
   if (image.pixels.size() != size_t{image.width} * image.height * 3 || image.pixels.empty())
     return fail(what, "the image has not width x height x 3 samples");
   if (level < 0 || level > 9) return fail(what, "a PNG compression level is 0 to 9");
-  const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
-  CodecHandle context(codec ? avcodec_alloc_context3(codec) : nullptr);
+  // Kept open for the next image on this thread: a fresh encoder allocates and zeroes an output
+  // buffer larger than the image each time.
+  thread_local PngEncoder encoder;
+  if (!encoder.context || encoder.width != image.width || encoder.height != image.height ||
+      encoder.level != level) {
+    encoder = {};
+    const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_PNG);
+    CodecHandle context(codec ? avcodec_alloc_context3(codec) : nullptr);
+    if (!context) return fail(what, "libavcodec has no PNG encoder");
+    context->width = static_cast<int>(image.width);
+    context->height = static_cast<int>(image.height);
+    context->pix_fmt = AV_PIX_FMT_RGB24;
+    context->time_base = AVRational{1, 1};
+    context->compression_level = level;
+    // Paeth prediction on every row: files the size of libpng's adaptive filtering, as fast.
+    av_opt_set(context->priv_data, "pred", "paeth", 0);
+    if (const int e = avcodec_open2(context.get(), codec, nullptr); e < 0)
+      return fail(what, "cannot open the PNG encoder: " + av_message(e));
+    encoder = {std::move(context), image.width, image.height, level};
+  }
   FrameHandle frame(av_frame_alloc());
   PacketHandle packet(av_packet_alloc());
-  if (!context || !frame || !packet) return fail(what, "libavcodec has no PNG encoder");
-  context->width = static_cast<int>(image.width);
-  context->height = static_cast<int>(image.height);
-  context->pix_fmt = AV_PIX_FMT_RGB24;
-  context->time_base = AVRational{1, 1};
-  context->compression_level = level;
-  // Paeth prediction on every row: files the size of libpng's adaptive filtering, as fast.
-  av_opt_set(context->priv_data, "pred", "paeth", 0);
-  if (const int e = avcodec_open2(context.get(), codec, nullptr); e < 0)
-    return fail(what, "cannot open the PNG encoder: " + av_message(e));
+  if (!frame || !packet) return fail(what, "out of memory");
   frame->format = AV_PIX_FMT_RGB24;
-  frame->width = context->width;
-  frame->height = context->height;
+  frame->width = encoder.context->width;
+  frame->height = encoder.context->height;
   // The encoder only reads the frame: it points into the image.
   frame->data[0] = const_cast<uint8_t*>(image.pixels.data());
   frame->linesize[0] = static_cast<int>(image.width * 3);
-  int e = avcodec_send_frame(context.get(), frame.get());
-  if (e >= 0) e = avcodec_receive_packet(context.get(), packet.get());
-  if (e < 0) return fail(what, "PNG encoding failed: " + av_message(e));
-  context.reset();  // its buffers, as large as the image, before the copy
+  int e = avcodec_send_frame(encoder.context.get(), frame.get());
+  if (e >= 0) e = avcodec_receive_packet(encoder.context.get(), packet.get());
+  if (e < 0) {
+    encoder = {};  // in an unknown state
+    return fail(what, "PNG encoding failed: " + av_message(e));
+  }
   bytes.assign(reinterpret_cast<const char*>(packet->data), size_t(packet->size));
   return {};
 }

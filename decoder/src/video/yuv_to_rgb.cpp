@@ -88,9 +88,12 @@ class Chroma {
   std::vector<float> tall_;
 };
 
+// round(255 * f) for f in [0, 1], halves away from zero as std::round, without a libm call:
+// the fraction of a float in [0, 255] is exact.
 uint8_t to8(double v) {
-  const auto f = static_cast<float>(std::clamp(v, 0.0, 1.0));
-  return static_cast<uint8_t>(std::clamp(std::round(255.F * f), 0.F, 255.F));
+  const float x = 255.F * static_cast<float>(std::clamp(v, 0.0, 1.0));
+  const int whole = static_cast<int>(x);
+  return static_cast<uint8_t>(whole + (x - static_cast<float>(whole) >= 0.5F ? 1 : 0));
 }
 
 }  // namespace
