@@ -45,7 +45,9 @@ Options:
   --values-only              with --select and text: print only the value, one a line
   -o, --output OUT           write to OUT instead of standard output
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
-                             headers (nal), or expand everything parsed (full, default)
+                             headers (nal), or expand everything parsed (full, default: the
+                             video NAL units' HEVC VPS, SPS, PPS and slice segment headers
+                             too, their slice data as bytes)
   --strict                   exit with 3 when any diagnostic of severity error is raised (or
                              a --select PATH matches nothing)
   -v, --verbose              print the warnings (and infos) on standard error too, not only
@@ -143,6 +145,7 @@ int parse_command(const std::vector<std::string>& argv) {
     options.depth = Depth::nal;
   } else if (depth == "full") {
     options.depth = Depth::full;
+    options.video_headers = true;
   } else {
     print_error("unknown depth '" + depth + "': use units, nal or full");
     return kUsage;

@@ -76,8 +76,10 @@ add_library(v3c_syntax
   src/video/hevc_pps.cpp
   src/video/hevc_profile_tier_level.cpp
   src/video/hevc_scaling_list_data.cpp
+  src/video/hevc_slice_segment_header.cpp
   src/video/hevc_sps.cpp
   src/video/hevc_st_ref_pic_set.cpp
+  src/video/hevc_vps.cpp
   src/video/hevc_vui_parameters.cpp
   src/visitor.cpp)
 add_library(v3c::syntax ALIAS v3c_syntax)

@@ -19,6 +19,10 @@ StreamParser::StreamParser(std::span<const uint8_t> file, ParseOptions options, 
   context_.salvage_cut_unit = options_.salvage_cut_unit;
   context_.vps_by_id = [this](unsigned id) { return vps_.get(id); };
   context_.parameter_sets = &parameter_sets_;
+  if (options_.video_headers) {
+    video_parameter_sets_ = std::make_unique<HevcStreamParameterSets>();
+    context_.video_parameter_sets = video_parameter_sets_.get();
+  }
 }
 
 namespace {

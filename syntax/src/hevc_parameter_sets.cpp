@@ -4,6 +4,9 @@
 
 #include "v3c/syntax/bit_writer.hpp"
 #include "v3c/syntax/rbsp.hpp"
+#include "v3c/syntax/video/hevc_nal_unit_types.hpp"
+#include "v3c/syntax/video/hevc_slice_segment_header.hpp"
+#include "v3c/syntax/video/hevc_vps.hpp"
 
 namespace v3c {
 
@@ -75,6 +78,100 @@ Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offse
     auto& slot = sets.pps[pps.pps_pic_parameter_set_id];
     slot = std::move(pps);
     info.pps = &*slot;
+  }
+  return {};
+}
+
+HevcParameterSets* HevcStreamParameterSets::of(const V3cUnitHeader& unit) {
+  const std::array<unsigned, 5> key = {unit.vuh_unit_type, unit.vuh_atlas_id,
+                                       unit.vuh_attribute_index, unit.vuh_map_index,
+                                       unit.vuh_auxiliary_video_flag ? 1u : 0u};
+  auto it = streams_.find(key);
+  if (it == streams_.end()) {
+    if (streams_.size() >= kMaxStreams) return nullptr;
+    it = streams_.emplace(key, std::make_unique<HevcParameterSets>()).first;
+  }
+  return it->second.get();
+}
+
+Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
+                                  uint64_t payload_bytes, Bytes& payload, HevcParameterSets& sets) {
+  const unsigned type = header.nal_unit_type;
+  const bool slice = is_hevc_slice_segment(type);
+  if (!slice && type != HEVC_NAL_VPS && type != kHevcSpsNut && type != kHevcPpsNut)
+    return v.bytes("nal_unit_payload", payload, payload_bytes);
+  const uint64_t start = v.file_bit();
+  std::span<const uint8_t> raw;
+  TRY(v.take_raw(payload_bytes, raw));
+  payload = Bytes(raw);
+  Rbsp rbsp;
+  uint64_t end = start + 8 * payload_bytes;  // where the structure's bits end in the file
+  // Read once without the sink: a structure that cannot be read is shown as bytes alone, not
+  // as the elements up to its failure and the bytes again.
+  auto read = [&](Sink* sink) -> Status {
+    BitReader bits(rbsp.bytes);
+    Reader sub(bits, rbsp.map);
+    sub.continue_from(v);
+    sub.set_sink(sink);
+    if (type == HEVC_NAL_VPS) {
+      HevcVps vps;
+      TRY(hevc_video_parameter_set_rbsp(sub, vps));
+    } else if (type == kHevcSpsNut) {
+      HevcSps sps;
+      TRY(hevc_seq_parameter_set_rbsp(sub, sps, header.nuh_layer_id));
+      if (sink) sets.sps[sps.sps_seq_parameter_set_id] = std::move(sps);
+    } else if (type == kHevcPpsNut) {
+      HevcPps pps;
+      TRY(hevc_pic_parameter_set_rbsp(sub, pps, [&](uint32_t id) { return sets.find_sps(id); }));
+      if (sink) sets.pps[pps.pps_pic_parameter_set_id] = std::move(pps);
+    } else {
+      auto scope = sub.scope("slice_segment_layer_rbsp", "ITU-T H.265 7.3.2.9");
+      HevcSliceSegmentHeader h;
+      TRY(hevc_slice_segment_header(sub, h, type, [&](uint32_t id) {
+        HevcSliceParameterSets found;
+        if (id < sets.pps.size() && sets.pps[id]) {
+          found.pps = &*sets.pps[id];
+          found.sps = sets.find_sps(found.pps->pps_seq_parameter_set_id);
+        }
+        return found;
+      }));
+      // The slice data and its trailing bits, as coded: emulation prevention included.
+      end = sub.file_bit();
+      sub.note_bytes("slice_segment_data", end,
+                     raw.subspan(static_cast<size_t>((end - start) / 8)));
+      return {};
+    }
+    if (bits.bits_left() > 0)
+      sub.diagnose(Severity::error, "trailing-data",
+                   std::to_string(bits.bits_left()) + " bits follow the rbsp_trailing_bits");
+    return {};
+  };
+  // A slice's header is read from the RBSP of the payload's first bytes, more of them when it
+  // runs past them: the slice data is not unescaped. Removing emulation prevention bytes looks
+  // back only, so the RBSP of a prefix is a prefix of the RBSP.
+  size_t prefix = slice ? std::min<size_t>(raw.size(), 64) : raw.size();
+  Status st;
+  for (;;) {
+    extract_rbsp(raw.first(prefix), start / 8, rbsp);
+    st = read(nullptr);
+    if (st.ok() || prefix == raw.size()) break;
+    prefix = std::min(raw.size(), 16 * prefix);
+  }
+  if (!st.ok()) {
+    if (st.error().message.starts_with("not supported")) {
+      v.diagnose(Severity::info, "video-header-not-parsed", st.error().message);
+    } else {
+      v.report(st, "video-header-failed");
+    }
+    v.note_bytes("nal_unit_payload", start, raw);
+    return {};
+  }
+  TRY(read(v.sink()));
+  const auto& removed = rbsp.map.removed_before;
+  for (size_t i = 0; i < removed.size(); ++i) {
+    const uint64_t bit = start + 8 * (removed[i] + i);
+    if (bit < end)
+      v.note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8, bit, 8, 3);
   }
   return {};
 }

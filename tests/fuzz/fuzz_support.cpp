@@ -88,7 +88,7 @@ void rewrite_differs(const char* what, uint64_t byte, const char* why) {
 
 void v3c_stream(std::span<const uint8_t> input) {
   AllSinks s(input);
-  StreamParser parser(input, ParseOptions{Depth::full}, &s.sinks);
+  StreamParser parser(input, ParseOptions{.depth = Depth::full, .video_headers = true}, &s.sinks);
   if (!parser.read_header().ok()) return;
   SampleStreamV3cUnit unit;
   Status st;

@@ -41,6 +41,10 @@ add_dependencies(video_test v3c_cli)
 # The HEVC parameter sets of the real streams' video units: parsing, rewriting, profiles and the
 # coding tools they enable.
 v3c_add_test(hevc_tools_test streams hevc_tools_test.cpp)
+# v3c parse's VPS, SPS, PPS and slice segment headers against FFmpeg's trace_headers.
+v3c_add_test(hevc_headers_test streams hevc_headers_test.cpp)
+target_link_libraries(hevc_headers_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(hevc_headers_test v3c_cli)
 
 # v3c stats: bit allocation totals, per-unit and per-frame bits against the MANIFEST and the
 # reference decoder's syntax traces.

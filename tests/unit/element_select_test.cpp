@@ -690,14 +690,15 @@ TEST_F(ElementSelectCli, DepthLimitsWhatCanMatch) {
             (std::vector<std::string>{"36", "37", "23", "23", "41"}));
 }
 
+// A video unit's slice data, a payload of bytes, prints as its size.
 TEST_F(ElementSelectCli, PayloadsPrintTheirSize) {
   V3C_REQUIRE_STREAMS();
   const auto lines =
-      select(vpcc("bunny_vox9_AI_2f.vpcc"), "--select 'units[2].**.nal_unit_payload'");
+      select(vpcc("bunny_vox9_AI_2f.vpcc"), "--select 'units[2].**.slice_segment_data'");
   ASSERT_FALSE(lines.empty());
   for (const auto& l : lines) EXPECT_TRUE(l.ends_with(" bytes")) << l;
   const RunResult r = run("parse " + vpcc("bunny_vox9_AI_2f.vpcc").string() +
-                          " --format json --select 'units[2].**.nal_unit_payload'");
+                          " --format json --select 'units[2].**.slice_segment_data'");
   ASSERT_EQ(r.code, 0);
   const Json doc = Json::parse(r.out);  // kept: a loop over a temporary's member dangles
   for (const Json& m : doc["matches"]) {

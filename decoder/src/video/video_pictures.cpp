@@ -13,6 +13,7 @@
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/video/hevc_nal_unit_types.hpp"
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
+#include "v3c/syntax/video/hevc_slice_segment_header.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c::video {
@@ -22,57 +23,15 @@ namespace {
 constexpr unsigned kHeaderBytes = nal_header_bytes(VideoCodec::hevc);
 constexpr uint64_t kLengthFieldBytes = 4;  // nal_unit_length of a video sub-bitstream
 
-// The first elements of slice_segment_header (7.3.6.1), as far as a picture needs them.
+// The start of a slice segment's header (hevc_slice_segment_header without `full`), with the
+// SPS and PPS it refers to.
 struct SliceSegmentHeaderStart {
-  bool first_slice_segment_in_pic_flag = false;
-  bool no_output_of_prior_pics_flag = false;
-  uint32_t slice_pic_parameter_set_id = 0;
-  uint32_t slice_type = 0;
-  bool pic_output_flag = true;
-  uint8_t colour_plane_id = 0;
-  uint32_t slice_pic_order_cnt_lsb = 0;
-  const HevcSps* sps = nullptr;  // the SPS and PPS the segment refers to
+  HevcSliceSegmentHeader header;
+  const HevcSps* sps = nullptr;
   const HevcPps* pps = nullptr;
 };
 
-// slice_segment_header (7.3.6.1) up to slice_pic_order_cnt_lsb; of a segment that is not the
-// first of its picture only first_slice_segment_in_pic_flag (its dependent_slice_segment_flag
-// and slice_segment_address are not needed).
-Status slice_segment_header_start(Reader& v, SliceSegmentHeaderStart& s, uint8_t nal_unit_type,
-                                  const HevcParameterSets& sets) {
-  auto scope = v.scope("slice_segment_header", "ITU-T H.265 7.3.6.1");
-  TRY(v.u(1, "first_slice_segment_in_pic_flag", s.first_slice_segment_in_pic_flag));
-  if (!s.first_slice_segment_in_pic_flag) return {};
-  if (is_hevc_irap(nal_unit_type))
-    TRY(v.u(1, "no_output_of_prior_pics_flag", s.no_output_of_prior_pics_flag));
-  TRY(v.ue("slice_pic_parameter_set_id", s.slice_pic_parameter_set_id));
-  if (s.slice_pic_parameter_set_id >= sets.pps.size())
-    return v.fail("slice_pic_parameter_set_id " + std::to_string(s.slice_pic_parameter_set_id) +
-                  " shall be in 0..63");
-  const auto& pps = sets.pps[s.slice_pic_parameter_set_id];
-  if (!pps)
-    return v.fail("slice_pic_parameter_set_id " + std::to_string(s.slice_pic_parameter_set_id) +
-                  " refers to a PPS that has not been received");
-  s.pps = &*pps;
-  s.sps = sets.find_sps(pps->pps_seq_parameter_set_id);
-  if (!s.sps)
-    return v.fail("the PPS " + std::to_string(s.slice_pic_parameter_set_id) + " refers to SPS " +
-                  std::to_string(pps->pps_seq_parameter_set_id) + ", which has not been received");
-  for (unsigned i = 0; i < s.pps->num_extra_slice_header_bits; ++i) {
-    bool slice_reserved_flag = false;
-    TRY(v.u(1, Name("slice_reserved_flag", i), slice_reserved_flag));
-  }
-  TRY(v.ue("slice_type", s.slice_type));
-  if (s.slice_type > 2) return v.fail("slice_type shall be 0 (B), 1 (P) or 2 (I)");
-  if (s.pps->output_flag_present_flag) TRY(v.u(1, "pic_output_flag", s.pic_output_flag));
-  if (s.sps->separate_colour_plane_flag) TRY(v.u(2, "colour_plane_id", s.colour_plane_id));
-  if (!is_hevc_idr(nal_unit_type))
-    TRY(v.u(s.sps->log2_max_pic_order_cnt_lsb_minus4 + 4, "slice_pic_order_cnt_lsb",
-            s.slice_pic_order_cnt_lsb));
-  return {};
-}
-
-// The elements above take at most 158 bits (two ue(v) of at most 32 leading zeros, 7 extra
+// That start of the header takes at most 158 bits (two ue(v) of at most 32 leading zeros, 7 extra
 // bits, a 16-bit POC LSB). An emulation_prevention_three_byte follows two zero bytes, so at most
 // one byte in three is one: the first 32 bytes of a payload hold at least 21 RBSP bytes (168
 // bits), whatever its emulation prevention. Only those are unescaped, not the slice data.
@@ -87,7 +46,17 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
   BitReader bits(rbsp.bytes);
   Reader r(bits, rbsp.map);
   auto scope = r.scope(Name("nal_units", index));
-  return slice_segment_header_start(r, s, nal.header.nal_unit_type, sets);
+  return hevc_slice_segment_header(
+      r, s.header, nal.header.nal_unit_type,
+      [&](uint32_t id) {
+        HevcSliceParameterSets found;
+        if (id < sets.pps.size() && sets.pps[id]) {
+          found.pps = s.pps = &*sets.pps[id];
+          found.sps = s.sps = sets.find_sps(found.pps->pps_seq_parameter_set_id);
+        }
+        return found;
+      },
+      false);
 }
 
 // SPSs and PPSs are re-sent unchanged in unit after unit and at every IRAP: the last few read
@@ -284,7 +253,7 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
     if (no_rasl_output_flag && !st.first_picture) ++st.cvs;
     st.irap_no_rasl_output_flag = no_rasl_output_flag;
   }
-  const uint32_t lsb = sh.slice_pic_order_cnt_lsb;
+  const uint32_t lsb = sh.header.slice_pic_order_cnt_lsb;
   int64_t msb = 0;
   if (!(is_hevc_irap(t) && no_rasl_output_flag) && st.prev_tid0_pic_present) {
     const int64_t max_lsb = int64_t{1} << (sh.sps->log2_max_pic_order_cnt_lsb_minus4 + 4);
@@ -300,8 +269,9 @@ void decode_picture_order(PocState& st, const VideoNalUnitHeader& h,
   pic.poc = msb + lsb;
   pic.cvs = st.cvs;
   pic.nal_unit_type = t;
-  pic.slice_type = "BPI"[sh.slice_type];
-  pic.pic_output_flag = !(is_hevc_rasl(t) && st.irap_no_rasl_output_flag) && sh.pic_output_flag;
+  pic.slice_type = "BPI"[sh.header.slice_type];
+  pic.pic_output_flag =
+      !(is_hevc_rasl(t) && st.irap_no_rasl_output_flag) && sh.header.pic_output_flag;
   const unsigned temporal_id = h.nuh_temporal_id_plus1 > 0 ? h.nuh_temporal_id_plus1 - 1u : 0u;
   if (temporal_id == 0 && !is_hevc_rasl(t) && !is_hevc_radl(t) &&
       !is_hevc_sub_layer_non_reference(t)) {
@@ -351,7 +321,7 @@ class PictureGrouper {
     TRY(in_nal_unit(
         read_slice_segment_header(nal, index, payload_offset, sets_.sets, sh, sets_.slice_rbsp),
         index, t));
-    if (!sh.first_slice_segment_in_pic_flag) {
+    if (!sh.header.first_slice_segment_in_pic_flag) {
       if (out_.empty())
         return in_nal_unit(Status(Error{"the first slice segment of the sub-bitstream has "
                                         "first_slice_segment_in_pic_flag 0: it starts no picture",

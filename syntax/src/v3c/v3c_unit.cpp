@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include "v3c/syntax/video/hevc_parameter_sets.hpp"
+
 namespace v3c {
 
 const char* to_string(VideoCodec c) {
@@ -220,8 +222,9 @@ Status nal_sub_bitstream(V& v, S& s, uint64_t unit_type, Depth depth, SubBitstre
   return {};
 }
 
+// `hevc`: reading, the parameter sets of the sub-bitstream when its NAL units are shown parsed.
 template <class V, class N>
-Status video_nal_unit(V& v, N& n, VideoCodec codec) {
+Status video_nal_unit(V& v, N& n, VideoCodec codec, HevcParameterSets* hevc) {
   TRY(v.u(32, "nal_unit_length", n.nal_unit_length));
   v.attribute("offset", v.file_bit() / 8);
   v.attribute("size", n.nal_unit_length);
@@ -235,12 +238,18 @@ Status video_nal_unit(V& v, N& n, VideoCodec codec) {
     return v.leave(r);
   }
   TRY(video_nal_unit_header(v, n.header, codec));
+  if constexpr (V::reading) {
+    if (hevc) {
+      TRY(show_hevc_nal_unit_payload(v, n.header, n.nal_unit_length - header, n.payload, *hevc));
+      return v.leave(r);
+    }
+  }
   TRY(v.bytes("nal_unit_payload", n.payload, n.nal_unit_length - header));
   return v.leave(r);
 }
 
 template <class V, class S>
-Status video_sub_bitstream(V& v, S& s) {
+Status video_nal_units(V& v, S& s, HevcParameterSets* hevc) {
   v.attribute("codec", to_string(s.codec));
   if constexpr (V::reading) {
     while (v.bits_left() > 0) {
@@ -249,15 +258,20 @@ Status video_sub_bitstream(V& v, S& s) {
         return v.fail("a video NAL unit length needs 4 bytes, only " +
                       std::to_string(v.bits_left() / 8) + " are left");
       TRY(v.append(s.nal_units, "video NAL units"));
-      TRY(video_nal_unit(v, s.nal_units.back(), s.codec));
+      TRY(video_nal_unit(v, s.nal_units.back(), s.codec, hevc));
     }
   } else {
     for (size_t k = 0; k < s.nal_units.size(); ++k) {
       auto scope = v.scope(Name("nal_units", k));
-      TRY(video_nal_unit(v, s.nal_units[k], s.codec));
+      TRY(video_nal_unit(v, s.nal_units[k], s.codec, nullptr));
     }
   }
   return {};
+}
+
+template <class V, class S>
+Status video_sub_bitstream(V& v, S& s) {
+  return video_nal_units(v, s, nullptr);
 }
 
 template <class V, class U>
@@ -291,7 +305,15 @@ Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
     return nal_sub_bitstream(v, u.nal_stream, type, ctx.depth, sets);
   }
   if constexpr (V::reading) u.video.codec = video_codec_of(vps);
-  return video_sub_bitstream(v, u.video);
+  HevcParameterSets* hevc = nullptr;
+  if (ctx.video_parameter_sets && ctx.depth == Depth::full && u.video.codec == VideoCodec::hevc) {
+    hevc = ctx.video_parameter_sets->of(u.header);
+    if (!hevc)
+      v.diagnose(Severity::info, "video-headers-not-shown",
+                 "more than " + std::to_string(HevcStreamParameterSets::kMaxStreams) +
+                     " video sub-bitstreams: the NAL units of this one are shown as bytes");
+  }
+  return video_nal_units(v, u.video, hevc);
 }
 
 template <class V, class S>

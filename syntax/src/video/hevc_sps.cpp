@@ -196,6 +196,7 @@ Status hevc_seq_parameter_set_rbsp(V& v, S& s, unsigned nuh_layer_id) {
   std::vector<HevcRpsDeltas> deltas;
   for (unsigned i = 0; i < s.num_short_term_ref_pic_sets; ++i)
     TRY(hevc_st_ref_pic_set(v, s.st_ref_pic_set[i], i, s.num_short_term_ref_pic_sets, deltas));
+  if constexpr (V::reading) s.rps_deltas = std::move(deltas);
   TRY(v.u(1, "long_term_ref_pics_present_flag", s.long_term_ref_pics_present_flag));
   if (s.long_term_ref_pics_present_flag) {
     TRY(v.ue("num_long_term_ref_pics_sps", s.num_long_term_ref_pics_sps));

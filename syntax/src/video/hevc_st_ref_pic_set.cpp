@@ -7,27 +7,36 @@ namespace {
 
 // 7.4.8, equations 7-61 and 7-62: the set predicted from `ref` with deltaRps.
 HevcRpsDeltas predict_rps(const HevcRpsDeltas& ref, int32_t delta_rps,
+                          const std::vector<uint8_t>& used_by_curr_pic_flag,
                           const std::vector<uint8_t>& use_delta_flag) {
   HevcRpsDeltas out;
   const size_t neg = ref.s0.size();
   const size_t all = ref.num_delta_pocs();
+  auto to_s0 = [&](int32_t d, size_t j) {
+    out.s0.push_back(d);
+    out.used_s0.push_back(used_by_curr_pic_flag[j]);
+  };
+  auto to_s1 = [&](int32_t d, size_t j) {
+    out.s1.push_back(d);
+    out.used_s1.push_back(used_by_curr_pic_flag[j]);
+  };
   for (size_t j = ref.s1.size(); j-- > 0;) {
     const int32_t d = ref.s1[j] + delta_rps;
-    if (d < 0 && use_delta_flag[neg + j]) out.s0.push_back(d);
+    if (d < 0 && use_delta_flag[neg + j]) to_s0(d, neg + j);
   }
-  if (delta_rps < 0 && use_delta_flag[all]) out.s0.push_back(delta_rps);
+  if (delta_rps < 0 && use_delta_flag[all]) to_s0(delta_rps, all);
   for (size_t j = 0; j < neg; ++j) {
     const int32_t d = ref.s0[j] + delta_rps;
-    if (d < 0 && use_delta_flag[j]) out.s0.push_back(d);
+    if (d < 0 && use_delta_flag[j]) to_s0(d, j);
   }
   for (size_t j = neg; j-- > 0;) {
     const int32_t d = ref.s0[j] + delta_rps;
-    if (d > 0 && use_delta_flag[j]) out.s1.push_back(d);
+    if (d > 0 && use_delta_flag[j]) to_s1(d, j);
   }
-  if (delta_rps > 0 && use_delta_flag[all]) out.s1.push_back(delta_rps);
+  if (delta_rps > 0 && use_delta_flag[all]) to_s1(delta_rps, all);
   for (size_t j = 0; j < ref.s1.size(); ++j) {
     const int32_t d = ref.s1[j] + delta_rps;
-    if (d > 0 && use_delta_flag[neg + j]) out.s1.push_back(d);
+    if (d > 0 && use_delta_flag[neg + j]) to_s1(d, neg + j);
   }
   return out;
 }
@@ -65,7 +74,7 @@ Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_t
     }
     const int32_t magnitude = static_cast<int32_t>(r.abs_delta_rps_minus1) + 1;
     const int32_t delta_rps = r.delta_rps_sign ? -magnitude : magnitude;
-    deltas.push_back(predict_rps(ref, delta_rps, r.use_delta_flag));
+    deltas.push_back(predict_rps(ref, delta_rps, r.used_by_curr_pic_flag, r.use_delta_flag));
     if (deltas.back().num_delta_pocs() > kHevcMaxRpsPictures)
       return v.fail("the predicted set holds more than 16 pictures");
     return {};
@@ -87,6 +96,7 @@ Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_t
     TRY(v.u(1, Name("used_by_curr_pic_s0_flag", i), r.used_by_curr_pic_s0_flag[i]));
     poc -= static_cast<int32_t>(r.delta_poc_s0_minus1[i]) + 1;
     d.s0.push_back(poc);
+    d.used_s0.push_back(r.used_by_curr_pic_s0_flag[i]);
   }
   poc = 0;
   for (unsigned i = 0; i < r.num_positive_pics; ++i) {
@@ -95,6 +105,7 @@ Status hevc_st_ref_pic_set(V& v, R& r, unsigned st_rps_idx, unsigned num_short_t
     TRY(v.u(1, Name("used_by_curr_pic_s1_flag", i), r.used_by_curr_pic_s1_flag[i]));
     poc += static_cast<int32_t>(r.delta_poc_s1_minus1[i]) + 1;
     d.s1.push_back(poc);
+    d.used_s1.push_back(r.used_by_curr_pic_s1_flag[i]);
   }
   deltas.push_back(std::move(d));
   return {};

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 
 #include "v3c/parser/component_presence.hpp"
 #include "v3c/parser/vps_store.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
+#include "v3c/syntax/video/hevc_parameter_sets.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -19,6 +21,9 @@ struct ParseOptions {
   Limits limits = {};
   // A last unit cut by the end of the file is read as far as it goes (UnitContext).
   bool salvage_cut_unit = false;
+  // At Depth::full: the HEVC VPS, SPS, PPS and slice segment headers of the video units are
+  // shown parsed (their elements for the sink) instead of as payload bytes.
+  bool video_headers = false;
 };
 
 class StreamParser {
@@ -65,6 +70,7 @@ class StreamParser {
   SampleStreamV3cHeader header_;
   VpsStore vps_;
   ParameterSetStore parameter_sets_;
+  std::unique_ptr<HevcStreamParameterSets> video_parameter_sets_;  // video_headers only
   UnitContext context_;
   uint64_t index_ = 0;
   uint64_t next_index_ = 0;

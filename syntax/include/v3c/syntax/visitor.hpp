@@ -119,6 +119,19 @@ class Visitor {
                     uint64_t value) {
     emit(name, desc, width, bit, len, value, false, nullptr);
   }
+  // The same for bytes (a payload shown as bytes after it was read).
+  void note_bytes(const Name& name, uint64_t bit, std::span<const uint8_t> bytes) {
+    if (!sink_) return;
+    Element e;
+    e.name = name;
+    e.desc = Desc::bytes;
+    e.width = 8;
+    e.bit = bit;
+    e.len = 8 * uint64_t{bytes.size()};
+    e.value = bytes.size();
+    e.bytes = bytes;
+    sink_->element(e);
+  }
 
   // A failure at the current position, with the current path.
   Status fail(std::string message) const { return fail_at(file_bit(), std::move(message)); }

@@ -18,6 +18,8 @@
 
 namespace v3c {
 
+class HevcStreamParameterSets;  // video/hevc_parameter_sets.hpp
+
 // How far below the V3C unit header a reader expands.
 enum class Depth : uint8_t {
   units,  // unit headers; payloads are one bytes event
@@ -104,6 +106,10 @@ struct UnitContext {
   // displacement units update it, reading and writing alike. Without it (nullptr) their RBSPs
   // are not parsed.
   ParameterSetStore* parameter_sets = nullptr;
+  // Reading at Depth::full: the HEVC parameter sets of the video sub-bitstreams. With it, video
+  // NAL units show their VPS, SPS, PPS and slice segment headers (show_hevc_nal_unit_payload);
+  // without it (nullptr) their payloads are bytes.
+  HevcStreamParameterSets* video_parameter_sets = nullptr;
   // Reading: a unit that the end of the file cuts is still read as far as it goes (its framing
   // failure is returned all the same), for the commands that keep what survives of it.
   bool salvage_cut_unit = false;

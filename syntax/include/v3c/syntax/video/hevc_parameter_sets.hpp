@@ -4,6 +4,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "v3c/syntax/sink.hpp"
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
+#include "v3c/syntax/v3c/v3c_unit_header.hpp"
 #include "v3c/syntax/video/hevc_pps.hpp"
 #include "v3c/syntax/video/hevc_sps.hpp"
 
@@ -29,6 +32,28 @@ struct HevcParameterSets {
 
   const HevcSps* find_sps(uint32_t id) const { return id < 16 && sps[id] ? &*sps[id] : nullptr; }
 };
+
+// The parameter sets of each video sub-bitstream of a stream: its units of one type, atlas,
+// attribute, map and auxiliary flag make one HEVC stream.
+class HevcStreamParameterSets {
+ public:
+  // Sets of more sub-bitstreams than this are not kept (some 110 KB each): their NAL units are
+  // not shown parsed.
+  static constexpr size_t kMaxStreams = 32;
+  // nullptr for a sub-bitstream past kMaxStreams.
+  HevcParameterSets* of(const V3cUnitHeader& unit);
+
+ private:
+  std::map<std::array<unsigned, 5>, std::unique_ptr<HevcParameterSets>> streams_;
+};
+
+// Reading for a sink: the payload (after the 2-byte header) of an HEVC NAL unit as its syntax
+// structure, emulation_prevention_three_bytes where they stand: a VPS, SPS or PPS whole (an SPS
+// or PPS then kept in `sets`), a slice segment's header (its slice data as bytes). Other NAL
+// unit types stay nal_unit_payload bytes, and so does a structure that cannot be read (the
+// failure reported as a diagnostic). `payload` keeps the bytes, for writing.
+Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
+                                  uint64_t payload_bytes, Bytes& payload, HevcParameterSets& sets);
 
 // What one NAL unit held.
 struct HevcNalUnitInfo {

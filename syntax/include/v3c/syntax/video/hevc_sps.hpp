@@ -112,6 +112,7 @@ struct HevcSps {
   bool pcm_loop_filter_disabled_flag = false;
   uint32_t num_short_term_ref_pic_sets = 0;
   std::vector<HevcStRefPicSet> st_ref_pic_set;
+  std::vector<HevcRpsDeltas> rps_deltas;  // derived from st_ref_pic_set (7.4.8); read only
   bool long_term_ref_pics_present_flag = false;
   uint32_t num_long_term_ref_pics_sps = 0;
   std::vector<uint32_t> lt_ref_pic_poc_lsb_sps;
@@ -139,6 +140,15 @@ struct HevcSps {
   }
   unsigned bit_depth_luma() const { return 8 + bit_depth_luma_minus8; }
   unsigned bit_depth_chroma() const { return 8 + bit_depth_chroma_minus8; }
+  // CtbLog2SizeY and PicSizeInCtbsY (7-10 to 7-19).
+  unsigned ctb_log2_size() const {
+    return log2_min_luma_coding_block_size_minus3 + 3 + log2_diff_max_min_luma_coding_block_size;
+  }
+  uint64_t pic_size_in_ctbs() const {
+    const uint64_t ctb = uint64_t{1} << ctb_log2_size();
+    return ((pic_width_in_luma_samples + ctb - 1) / ctb) *
+           ((pic_height_in_luma_samples + ctb - 1) / ctb);
+  }
   // ChromaArrayType (7.4.3.2.1).
   unsigned chroma_array_type() const { return separate_colour_plane_flag ? 0 : chroma_format_idc; }
 };

@@ -1,5 +1,6 @@
-// st_ref_pic_set of HEVC (ITU-T H.265 7.3.7), with the derivation of DeltaPocS0/S1 (7.4.8)
-// that later sets predicted from this one need for their element counts.
+// st_ref_pic_set of HEVC (ITU-T H.265 7.3.7), with the derivation of DeltaPocS0/S1 and
+// UsedByCurrPicS0/S1 (7.4.8) that later sets predicted from this one need for their element
+// counts, and a slice header for NumPicTotalCurr.
 #pragma once
 
 #include <cstdint>
@@ -24,11 +25,21 @@ struct HevcStRefPicSet {
   std::vector<uint8_t> used_by_curr_pic_s1_flag;
 };
 
-// DeltaPocS0 and DeltaPocS1 of one set (their sizes are NumNegativePics and NumPositivePics).
+// DeltaPocS0 and DeltaPocS1 of one set (their sizes are NumNegativePics and NumPositivePics),
+// with UsedByCurrPicS0 and UsedByCurrPicS1.
 struct HevcRpsDeltas {
   std::vector<int32_t> s0;
   std::vector<int32_t> s1;
+  std::vector<uint8_t> used_s0;
+  std::vector<uint8_t> used_s1;
   size_t num_delta_pocs() const { return s0.size() + s1.size(); }
+  // The pictures of the set the current picture may reference (its part of NumPicTotalCurr).
+  unsigned num_used() const {
+    unsigned n = 0;
+    for (uint8_t u : used_s0) n += u;
+    for (uint8_t u : used_s1) n += u;
+    return n;
+  }
 };
 
 // More pictures than a DPB can hold (MaxDpbSize is at most 16) is an error of the stream.
