@@ -87,35 +87,49 @@ std::vector<NalUnit> ffmpeg_trace(const fs::path& log) {
   return nals;
 }
 
-// Our elements of the same NAL units, from parse --format ndjson: those of every unit of
-// `unit_type`, in stream order, without what trace_headers does not print (the unit's length
-// fields, inferred values, emulation prevention bytes, the slice data).
-std::vector<NalUnit> our_elements(const fs::path& ndjson, unsigned unit_type) {
+// One element of a video unit's NAL unit in parse --format ndjson.
+struct VideoElement {
+  unsigned unit_type = 0;
+  std::string nal;   // "U.N": unit U, its NAL unit N
+  std::string name;  // the element's own name, its structures left out
+  const nlohmann::json* json = nullptr;
+};
+
+// `on(element)` for each element of the video units' NAL units, in stream order.
+template <class On>
+void for_each_video_element(const fs::path& ndjson, On on) {
   std::ifstream in(ndjson);
-  const std::regex in_nal(R"(^units\[(\d+)\]\.nal_units\[(\d+)\]\.(?:.*\.)?([^.]+)$)");
+  const std::regex in_nal(R"(^(units\[(\d+)\])\.nal_units\[(\d+)\]\.(?:.*\.)?([^.]+)$)");
   std::map<std::string, unsigned> type_of_unit;
-  std::vector<NalUnit> nals;
-  std::string current;
   for (std::string text; std::getline(in, text);) {
     const auto j = nlohmann::json::parse(text);
     const std::string path = j.value("path", "");
     if (path.ends_with(".v3c_unit_header.vuh_unit_type"))
       type_of_unit[path.substr(0, path.find('.'))] = j["value"].get<unsigned>();
     std::smatch m;
-    if (!std::regex_match(path, m, in_nal) || !j.contains("value") || j.contains("inferred"))
-      continue;
-    if (type_of_unit["units[" + m[1].str() + "]"] != unit_type) continue;
-    const std::string name = m[3];
-    if (name == "nal_unit_length" || name == "slice_segment_data" || name == "nal_unit_payload" ||
-        name.rfind("emulation_prevention_three_byte", 0) == 0)
-      continue;
-    const std::string nal = m[1].str() + "." + m[2].str();
-    if (nal != current) {
-      current = nal;
+    if (!std::regex_match(path, m, in_nal) || !is_video_unit(type_of_unit[m[1]])) continue;
+    on(VideoElement{type_of_unit[m[1]], m[2].str() + "." + m[3].str(), m[4], &j});
+  }
+}
+
+// Our elements of the same NAL units: those of every unit of `unit_type`, in stream order,
+// without what trace_headers does not print (the unit's length fields, inferred values,
+// emulation prevention bytes, the slice data).
+std::vector<NalUnit> our_elements(const fs::path& ndjson, unsigned unit_type) {
+  std::vector<NalUnit> nals;
+  std::string current;
+  for_each_video_element(ndjson, [&](const VideoElement& e) {
+    const nlohmann::json& j = *e.json;
+    if (e.unit_type != unit_type || !j.contains("value") || j.contains("inferred") ||
+        e.name == "nal_unit_length" || e.name == "slice_segment_data" ||
+        e.name == "nal_unit_payload" || e.name.rfind("emulation_prevention_three_byte", 0) == 0)
+      return;
+    if (e.nal != current) {
+      current = e.nal;
       nals.emplace_back();
     }
-    append(nals.back(), {as_ffmpeg_names_it(name), j["value"].get<int64_t>()});
-  }
+    append(nals.back(), {as_ffmpeg_names_it(e.name), j["value"].get<int64_t>()});
+  });
   std::erase_if(nals, [](const NalUnit& n) {
     return n.size() < 2 || n[1].name != "nal_unit_type" ||
            !shown(static_cast<unsigned>(n[1].value));
@@ -123,30 +137,21 @@ std::vector<NalUnit> our_elements(const fs::path& ndjson, unsigned unit_type) {
   return nals;
 }
 
-// The video NAL units of a parse whose elements do not cover their bits exactly once: the
-// header, the elements, the emulation prevention bytes and the slice data add up to
-// nal_unit_length bytes. With the number of video NAL units.
+// The video NAL units whose elements do not cover their bits exactly once (the header, the
+// elements, the emulation prevention bytes and the slice data add up to nal_unit_length
+// bytes), with the number of video NAL units.
 std::pair<size_t, size_t> video_nal_units_not_covered(const fs::path& ndjson) {
-  std::ifstream in(ndjson);
-  const std::regex in_nal(R"(^(units\[\d+\])\.nal_units\[(\d+)\]\.(.*)$)");
-  std::map<std::string, unsigned> type_of_unit;
   std::map<std::string, std::pair<uint64_t, uint64_t>> bits;  // NAL unit -> (size, elements)
-  for (std::string text; std::getline(in, text);) {
-    const auto j = nlohmann::json::parse(text);
-    const std::string path = j.value("path", "");
-    if (path.ends_with(".v3c_unit_header.vuh_unit_type"))
-      type_of_unit[path.substr(0, path.find('.'))] = j["value"].get<unsigned>();
-    std::smatch m;
-    if (!std::regex_match(path, m, in_nal) || !is_video_unit(type_of_unit[m[1]]) ||
-        !j.contains("len") || j.contains("inferred"))
-      continue;
-    auto& [size, covered] = bits[m[1].str() + "." + m[2].str()];
-    if (m[3] == "nal_unit_length") {
+  for_each_video_element(ndjson, [&](const VideoElement& e) {
+    const nlohmann::json& j = *e.json;
+    if (!j.contains("len") || j.contains("inferred")) return;
+    auto& [size, covered] = bits[e.nal];
+    if (e.name == "nal_unit_length") {
       size = 8 * j["value"].get<uint64_t>();
     } else {
       covered += j["len"].get<uint64_t>();
     }
-  }
+  });
   size_t wrong = 0;
   for (const auto& [nal, b] : bits) wrong += b.first != b.second;
   return {wrong, bits.size()};
