@@ -202,24 +202,13 @@ struct UnitWriter {
           {"unit", unit_index}, {"index", p.index}, {"planes", video::picture_md5s(p)}});
     }
     if (png) {
-      if (p.chroma_format != video::ChromaFormat::yuv420 &&
-          p.chroma_format != video::ChromaFormat::yuv444)
-        return io_error(std::string("YUV to RGB: chroma format ") +
-                        video::to_string(p.chroma_format) + " is not supported");
+      if (error = video::yuv_to_rgb_supported(p.chroma_format); !error.ok()) return false;
       const fs::path path = dir->path / fmt::format("{}_map{}_{:04}.png", png_stem,
                                                     map_base + p.index % interleaved_maps,
                                                     p.index / interleaved_maps);
       if (auto same = same_file_as_input(path, {input})) return io_error(*same);
       png->push([path, picture = video::owned_copy(p), level = png_level, in = input] {
-        video::RgbImage rgb;
-        std::string bytes;
-        Status st = video::yuv_to_rgb_bt709(picture, rgb);
-        if (st.ok()) st = video::png_bytes(rgb, level, bytes, path.string());
-        if (!st.ok()) {
-          print_error(st.error().message);
-          return false;
-        }
-        return write_whole_file(path, bytes, {in});
+        return write_texture_png(path, picture, level, in);
       });
       ++pngs;
     }

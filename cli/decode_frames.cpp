@@ -115,23 +115,10 @@ struct MeshFrames {
     });
     if (!textured) return !writers->failed();
     ++files;
-    writers->push(
-        [png, in, level = outputs->png_level,
-         picture = std::make_shared<video::Picture>(std::move(texture->second))]() mutable {
-          std::string bytes;
-          Status st;
-          {
-            video::RgbImage rgb;
-            st = video::yuv_to_rgb_bt709(*picture, rgb);
-            picture.reset();  // its samples are in rgb now
-            if (st.ok()) st = video::png_bytes(rgb, level, bytes, png.string());
-          }
-          if (!st.ok()) {
-            print_error(st.error().message);  // it names the file
-            return false;
-          }
-          return write_whole_file(png, bytes, {in});
-        });
+    writers->push([png, in, level = outputs->png_level,
+                   picture = std::make_shared<video::Picture>(std::move(texture->second))] {
+      return write_texture_png(png, *picture, level, in);
+    });
     pictures.erase(texture);
     return !writers->failed();
   }

@@ -10,6 +10,8 @@
 #include <cstring>
 
 #include "args.hpp"
+#include "v3c/decoder/video/png_writer.hpp"
+#include "v3c/decoder/video/yuv_to_rgb.hpp"
 
 namespace v3c::cli {
 namespace {
@@ -59,6 +61,22 @@ bool write_whole_file(const fs::path& path, std::string_view bytes,
     return false;
   }
   return out.commit();
+}
+
+bool write_texture_png(const fs::path& path, const video::Picture& picture, int level,
+                       const InputFile* input) {
+  std::string bytes;
+  Status st;
+  {
+    video::RgbImage rgb;
+    st = video::yuv_to_rgb_bt709(picture, rgb);
+    if (st.ok()) st = video::png_bytes(rgb, level, bytes, path.string());
+  }
+  if (!st.ok()) {
+    print_error(st.error().message);  // it names the file
+    return false;
+  }
+  return write_whole_file(path, bytes, {input});
 }
 
 const std::string& Output::last_opened() { return last_opened_name(); }

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "v3c/decoder/video/picture.hpp"
 #include "v3c/parser/input_file.hpp"
 #include "v3c/syntax/sinks/json_sink.hpp"
 #include "v3c/syntax/sinks/stats_sink.hpp"
@@ -60,6 +61,11 @@ std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
 // it failed, the error printed. Safe on worker threads.
 bool write_whole_file(const std::filesystem::path& path, std::string_view bytes,
                       std::initializer_list<const InputFile*> inputs);
+
+// A decoded picture as the PNG file `path` (BT.709 to RGB as the model converts its textures,
+// zlib level `level`), through write_whole_file; false when it failed, the error printed.
+bool write_texture_png(const std::filesystem::path& path, const video::Picture& picture, int level,
+                       const InputFile* input);
 
 void print_error(const std::string& message);
 void print_note(const std::string& message);  // "v3c: note: ..."

@@ -98,13 +98,16 @@ uint8_t to8(double v) {
 
 }  // namespace
 
+Status yuv_to_rgb_supported(ChromaFormat format) {
+  if (format == ChromaFormat::yuv420 || format == ChromaFormat::yuv444) return {};
+  return Status(Error{
+      std::string("YUV to RGB: chroma format ") + to_string(format) + " is not supported", {}, 0});
+}
+
 Status yuv_to_rgb_bt709(const Picture& picture, RgbImage& out) {
-  if (picture.planes.size() != 3 || (picture.chroma_format != ChromaFormat::yuv420 &&
-                                     picture.chroma_format != ChromaFormat::yuv444))
-    return Status(Error{std::string("YUV to RGB: chroma format ") +
-                            to_string(picture.chroma_format) + " is not supported",
-                        {},
-                        0});
+  if (Status st = yuv_to_rgb_supported(picture.chroma_format); !st.ok()) return st;
+  if (picture.planes.size() != 3)
+    return Status(Error{"YUV to RGB: a picture of 3 planes is needed", {}, 0});
   const Plane& luma = picture.planes[0];
   out.width = picture.width();
   out.height = picture.height();

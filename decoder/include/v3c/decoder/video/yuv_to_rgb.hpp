@@ -19,5 +19,7 @@ struct RgbImage {
 
 // 4:2:0 and 4:4:4 pictures of 8 to 16 bits; others fail.
 Status yuv_to_rgb_bt709(const Picture& picture, RgbImage& out);
+// Whether yuv_to_rgb_bt709 converts pictures of this format; the reason when it does not.
+Status yuv_to_rgb_supported(ChromaFormat format);
 
 }  // namespace v3c::video
