@@ -5,7 +5,6 @@
 #include "v3c/syntax/bit_writer.hpp"
 #include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/video/hevc_nal_unit_types.hpp"
-#include "v3c/syntax/video/hevc_slice_segment_header.hpp"
 #include "v3c/syntax/video/hevc_vps.hpp"
 
 namespace v3c {
@@ -127,14 +126,7 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
     } else {
       auto scope = sub.scope("slice_segment_layer_rbsp", "ITU-T H.265 7.3.2.9");
       HevcSliceSegmentHeader h;
-      TRY(hevc_slice_segment_header(sub, h, type, [&](uint32_t id) {
-        HevcSliceParameterSets found;
-        if (id < sets.pps.size() && sets.pps[id]) {
-          found.pps = &*sets.pps[id];
-          found.sps = sets.find_sps(found.pps->pps_seq_parameter_set_id);
-        }
-        return found;
-      }));
+      TRY(hevc_slice_segment_header(sub, h, type, [&](uint32_t id) { return sets.for_slice(id); }));
       // The slice data and its trailing bits, as coded: emulation prevention included.
       end = sub.file_bit();
       sub.note_bytes("slice_segment_data", end,

@@ -13,7 +13,6 @@
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/video/hevc_nal_unit_types.hpp"
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
-#include "v3c/syntax/video/hevc_slice_segment_header.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c::video {
@@ -49,11 +48,9 @@ Status read_slice_segment_header(const VideoNalUnit& nal, size_t index, uint64_t
   return hevc_slice_segment_header(
       r, s.header, nal.header.nal_unit_type,
       [&](uint32_t id) {
-        HevcSliceParameterSets found;
-        if (id < sets.pps.size() && sets.pps[id]) {
-          found.pps = s.pps = &*sets.pps[id];
-          found.sps = s.sps = sets.find_sps(found.pps->pps_seq_parameter_set_id);
-        }
+        const HevcSliceParameterSets found = sets.for_slice(id);
+        s.pps = found.pps;
+        s.sps = found.sps;
         return found;
       },
       false);

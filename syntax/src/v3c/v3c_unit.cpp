@@ -306,12 +306,14 @@ Status v3c_unit(V& v, U& u, uint64_t size, const UnitContext& ctx) {
   }
   if constexpr (V::reading) u.video.codec = video_codec_of(vps);
   HevcParameterSets* hevc = nullptr;
-  if (ctx.video_parameter_sets && ctx.depth == Depth::full && u.video.codec == VideoCodec::hevc) {
-    hevc = ctx.video_parameter_sets->of(u.header);
-    if (!hevc)
-      v.diagnose(Severity::info, "video-headers-not-shown",
-                 "more than " + std::to_string(HevcStreamParameterSets::kMaxStreams) +
-                     " video sub-bitstreams: the NAL units of this one are shown as bytes");
+  if constexpr (V::reading) {
+    if (ctx.video_parameter_sets && ctx.depth == Depth::full && u.video.codec == VideoCodec::hevc) {
+      hevc = ctx.video_parameter_sets->of(u.header);
+      if (!hevc)
+        v.diagnose(Severity::info, "video-headers-not-shown",
+                   "more than " + std::to_string(HevcStreamParameterSets::kMaxStreams) +
+                       " video sub-bitstreams: the NAL units of this one are shown as bytes");
+    }
   }
   return video_nal_units(v, u.video, hevc);
 }

@@ -16,6 +16,7 @@
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
 #include "v3c/syntax/v3c/v3c_unit_header.hpp"
 #include "v3c/syntax/video/hevc_pps.hpp"
+#include "v3c/syntax/video/hevc_slice_segment_header.hpp"
 #include "v3c/syntax/video/hevc_sps.hpp"
 
 namespace v3c {
@@ -31,6 +32,15 @@ struct HevcParameterSets {
   std::array<std::optional<HevcPps>, 64> pps;
 
   const HevcSps* find_sps(uint32_t id) const { return id < 16 && sps[id] ? &*sps[id] : nullptr; }
+  // The PPS with this id and the SPS it names (each nullptr when not received).
+  HevcSliceParameterSets for_slice(uint32_t pps_id) const {
+    HevcSliceParameterSets found;
+    if (pps_id < pps.size() && pps[pps_id]) {
+      found.pps = &*pps[pps_id];
+      found.sps = find_sps(found.pps->pps_seq_parameter_set_id);
+    }
+    return found;
+  }
 };
 
 // The parameter sets of each video sub-bitstream of a stream: its units of one type, atlas,
