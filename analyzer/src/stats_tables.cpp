@@ -71,7 +71,10 @@ bool table_lines(const BitAllocation& a, std::string_view table, Line line) {
 bool stats_csv_table(const BitAllocation& a, std::string_view table, const TextOut& out) {
   std::string text;
   const bool known = table_lines(a, table, [&](const std::vector<std::string>& fields, bool) {
-    for (size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_field(fields[i]);
+    for (size_t i = 0; i < fields.size(); ++i) {
+      if (i) text += ',';
+      text += csv_field(fields[i]);
+    }
     text += "\n";
     if (text.size() > (size_t{1} << 16)) {
       out(text);
