@@ -97,7 +97,10 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
                                   uint64_t payload_bytes, Bytes& payload, HevcParameterSets& sets) {
   const unsigned type = header.nal_unit_type;
   const bool slice = is_hevc_slice_segment(type);
-  if (!slice && type != HEVC_NAL_VPS && type != kHevcSpsNut && type != kHevcPpsNut)
+  // An empty payload has nothing to show: no failure per NAL unit for a stream of a million
+  // empty ones (their decoding reports them).
+  if ((!slice && type != HEVC_NAL_VPS && type != kHevcSpsNut && type != kHevcPpsNut) ||
+      payload_bytes == 0)
     return v.bytes("nal_unit_payload", payload, payload_bytes);
   const uint64_t start = v.file_bit();
   std::span<const uint8_t> raw;
