@@ -65,18 +65,20 @@ bool write_whole_file(const fs::path& path, std::string_view bytes,
 
 bool write_texture_png(const fs::path& path, const video::Picture& picture, int level,
                        const InputFile* input) {
-  std::string bytes;
-  Status st;
-  {
-    video::RgbImage rgb;
-    st = video::yuv_to_rgb_bt709(picture, rgb);
-    if (st.ok()) st = video::png_bytes(rgb, level, bytes, path.string());
-  }
-  if (!st.ok()) {
-    print_error(st.error().message);  // it names the file
-    return false;
-  }
-  return write_whole_file(path, bytes, {input});
+  video::RgbImage rgb;
+  Status st = video::yuv_to_rgb_bt709(picture, rgb);
+  bool written = false;
+  if (st.ok())
+    st = video::encode_png(
+        std::move(rgb), level,
+        [&](std::span<const uint8_t> bytes) {
+          written = true;
+          return write_whole_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()},
+                                  {input});
+        },
+        path.string());
+  if (!st.ok() && !written) print_error(st.error().message);  // it names the file
+  return st.ok();
 }
 
 const std::string& Output::last_opened() { return last_opened_name(); }

@@ -3,11 +3,8 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -97,7 +94,9 @@ struct PngEncoder {
 
 // libavcodec's PNG encoder, in process already for the video: loading OpenImageIO (some 260
 // libraries) costs more time and resident memory than the rest of a whole decode.
-Status png_bytes(const RgbImage& image, int level, std::string& bytes, const std::string& what) {
+Status encode_png(RgbImage&& image, int level,
+                  const std::function<bool(std::span<const uint8_t>)>& consume,
+                  const std::string& what) {
   if (image.pixels.size() != size_t{image.width} * image.height * 3 || image.pixels.empty())
     return fail(what, "the image has not width x height x 3 samples");
   if (level < 0 || level > 9) return fail(what, "a PNG compression level is 0 to 9");
@@ -136,18 +135,9 @@ Status png_bytes(const RgbImage& image, int level, std::string& bytes, const std
     encoder = {};  // in an unknown state
     return fail(what, "PNG encoding failed: " + av_message(e));
   }
-  bytes.assign(reinterpret_cast<const char*>(packet->data), size_t(packet->size));
-  return {};
-}
-
-Status write_png(const std::string& path, const RgbImage& image, int level) {
-  std::string bytes;
-  if (Status st = png_bytes(image, level, bytes, path); !st.ok()) return st;
-  std::FILE* out = std::fopen(path.c_str(), "wb");
-  if (!out) return fail(path, std::string("cannot write: ") + std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
-  const bool closed = std::fclose(out) == 0;
-  if (!written || !closed) return fail(path, std::string("cannot write: ") + std::strerror(errno));
+  image = {};  // encoded: its memory goes before the file is written
+  if (!consume(std::span<const uint8_t>(packet->data, size_t(packet->size))))
+    return fail(what, "cannot write");
   return {};
 }
 
