@@ -207,8 +207,8 @@ struct UnitWriter {
                                                     map_base + p.index % interleaved_maps,
                                                     p.index / interleaved_maps);
       if (auto same = same_file_as_input(path, {input})) return io_error(*same);
-      png->push([path, picture = video::owned_copy(p), level = png_level, in = input] {
-        return write_texture_png(path, picture, level, in);
+      png->push([path, picture = video::owned_copy(p), level = png_level, in = input]() mutable {
+        return write_texture_png(path, std::move(picture), level, in);
       });
       ++pngs;
     }

@@ -117,7 +117,7 @@ struct MeshFrames {
     ++files;
     writers->push([png, in, level = outputs->png_level,
                    picture = std::make_shared<video::Picture>(std::move(texture->second))] {
-      return write_texture_png(png, *picture, level, in);
+      return write_texture_png(png, std::move(*picture), level, in);
     });
     pictures.erase(texture);
     return !writers->failed();

@@ -63,10 +63,11 @@ bool write_whole_file(const fs::path& path, std::string_view bytes,
   return out.commit();
 }
 
-bool write_texture_png(const fs::path& path, const video::Picture& picture, int level,
+bool write_texture_png(const fs::path& path, video::Picture&& picture, int level,
                        const InputFile* input) {
   video::RgbImage rgb;
   Status st = video::yuv_to_rgb_bt709(picture, rgb);
+  picture = {};  // its samples are in rgb now
   bool written = false;
   if (st.ok())
     st = video::encode_png(

@@ -63,8 +63,9 @@ bool write_whole_file(const std::filesystem::path& path, std::string_view bytes,
                       std::initializer_list<const InputFile*> inputs);
 
 // A decoded picture as the PNG file `path` (BT.709 to RGB as the model converts its textures,
-// zlib level `level`), through write_whole_file; false when it failed, the error printed.
-bool write_texture_png(const std::filesystem::path& path, const video::Picture& picture, int level,
+// zlib level `level`), through write_whole_file; false when it failed, the error printed. The
+// picture is released once converted.
+bool write_texture_png(const std::filesystem::path& path, video::Picture&& picture, int level,
                        const InputFile* input);
 
 void print_error(const std::string& message);
