@@ -61,7 +61,7 @@ Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offse
     return r.fail("an HEVC NAL unit of " + std::to_string(nal_unit.size()) +
                   " bytes has no 2-byte header");
   TRY(video_nal_unit_header(r, info.header, VideoCodec::hevc));
-  if (info.header.nal_unit_type == kHevcSpsNut) {
+  if (info.header.nal_unit_type == HEVC_NAL_SPS) {
     HevcSps sps;
     TRY(read_rbsp(nal_unit, file_offset, r, sps.trailing_bits, [&](Reader& sub) {
       return hevc_seq_parameter_set_rbsp(sub, sps, info.header.nuh_layer_id);
@@ -69,7 +69,7 @@ Status read_hevc_nal_unit(std::span<const uint8_t> nal_unit, uint64_t file_offse
     auto& slot = sets.sps[sps.sps_seq_parameter_set_id];
     slot = std::move(sps);
     info.sps = &*slot;
-  } else if (info.header.nal_unit_type == kHevcPpsNut) {
+  } else if (info.header.nal_unit_type == HEVC_NAL_PPS) {
     HevcPps pps;
     TRY(read_rbsp(nal_unit, file_offset, r, pps.trailing_bits, [&](Reader& sub) {
       return hevc_pic_parameter_set_rbsp(sub, pps, [&](uint32_t id) { return sets.find_sps(id); });
@@ -99,7 +99,7 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
   const bool slice = is_hevc_slice_segment(type);
   // An empty payload has nothing to show: no failure per NAL unit for a stream of a million
   // empty ones (their decoding reports them).
-  if ((!slice && type != HEVC_NAL_VPS && type != kHevcSpsNut && type != kHevcPpsNut) ||
+  if ((!slice && type != HEVC_NAL_VPS && type != HEVC_NAL_SPS && type != HEVC_NAL_PPS) ||
       payload_bytes == 0)
     return v.bytes("nal_unit_payload", payload, payload_bytes);
   const uint64_t start = v.file_bit();
@@ -118,11 +118,11 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
     if (type == HEVC_NAL_VPS) {
       HevcVps vps;
       TRY(hevc_video_parameter_set_rbsp(sub, vps));
-    } else if (type == kHevcSpsNut) {
+    } else if (type == HEVC_NAL_SPS) {
       HevcSps sps;
       TRY(hevc_seq_parameter_set_rbsp(sub, sps, header.nuh_layer_id));
       if (sink) sets.sps[sps.sps_seq_parameter_set_id] = std::move(sps);
-    } else if (type == kHevcPpsNut) {
+    } else if (type == HEVC_NAL_PPS) {
       HevcPps pps;
       TRY(hevc_pic_parameter_set_rbsp(sub, pps, [&](uint32_t id) { return sets.find_sps(id); }));
       if (sink) sets.pps[pps.pps_pic_parameter_set_id] = std::move(pps);
@@ -136,9 +136,7 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
                      raw.subspan(static_cast<size_t>((end - start) / 8)));
       return {};
     }
-    if (bits.bits_left() > 0)
-      sub.diagnose(Severity::error, "trailing-data",
-                   std::to_string(bits.bits_left()) + " bits follow the rbsp_trailing_bits");
+    sub.diagnose_bits_after_trailing_bits();
     return {};
   };
   // A slice's header is read from the RBSP of the payload's first bytes, more of them when it
@@ -162,12 +160,7 @@ Status show_hevc_nal_unit_payload(Reader& v, const VideoNalUnitHeader& header,
     return {};
   }
   TRY(read(v.sink()));
-  const auto& removed = rbsp.map.removed_before;
-  for (size_t i = 0; i < removed.size(); ++i) {
-    const uint64_t bit = start + 8 * (removed[i] + i);
-    if (bit < end)
-      v.note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8, bit, 8, 3);
-  }
+  v.note_emulation_prevention(start, rbsp.map.removed_before, end);
   return {};
 }
 

@@ -55,8 +55,8 @@ void append(NalUnit& nal, Element e) {
 }
 
 bool shown(unsigned nal_unit_type) {
-  return nal_unit_type == HEVC_NAL_VPS || nal_unit_type == 33 || nal_unit_type == 34 ||
-         is_hevc_slice_segment(nal_unit_type);
+  return nal_unit_type == HEVC_NAL_VPS || nal_unit_type == HEVC_NAL_SPS ||
+         nal_unit_type == HEVC_NAL_PPS || is_hevc_slice_segment(nal_unit_type);
 }
 
 // The NAL units that trace_headers prints (parameter sets and slice segment headers), in

@@ -59,7 +59,7 @@ std::vector<uint8_t> with_picture_size(std::span<const uint8_t> stream, uint32_t
   for (std::span<const uint8_t> nal : video::split_annex_b(stream)) {
     std::vector<uint8_t> bytes(nal.begin(), nal.end());
     HevcNalUnitInfo info;
-    if (((nal[0] >> 1) & 0x3f) == kHevcSpsNut && read_hevc_nal_unit(nal, 0, sets, info).ok()) {
+    if (((nal[0] >> 1) & 0x3f) == HEVC_NAL_SPS && read_hevc_nal_unit(nal, 0, sets, info).ok()) {
       HevcSps sps = *info.sps;
       sps.pic_width_in_luma_samples = width;
       sps.pic_height_in_luma_samples = height;

@@ -395,8 +395,8 @@ VideoNalUnitHeader header(uint8_t type) {
 TEST(HevcTools, NamesTheToolsOfHandBuiltParameterSets) {
   const HevcSps sps = with_extensions(full_sps());
   std::vector<uint8_t> sps_nal, pps_nal;
-  ASSERT_TRUE(write_hevc_sps_nal_unit(header(kHevcSpsNut), sps, sps_nal).ok());
-  ASSERT_TRUE(write_hevc_pps_nal_unit(header(kHevcPpsNut), full_pps(), &sps, pps_nal).ok());
+  ASSERT_TRUE(write_hevc_sps_nal_unit(header(HEVC_NAL_SPS), sps, sps_nal).ok());
+  ASSERT_TRUE(write_hevc_pps_nal_unit(header(HEVC_NAL_PPS), full_pps(), &sps, pps_nal).ok());
   const std::vector<uint8_t> aud = {0x46, 0x01, 0x50};  // access unit delimiter: not read
   const std::vector<std::span<const uint8_t>> nals = {aud, sps_nal, pps_nal};
   Status st;
@@ -434,7 +434,7 @@ TEST(HevcTools, NamesTheToolsOfHandBuiltParameterSets) {
   v1.profile_tier_level.general = {};
   v1.profile_tier_level.general.profile_idc = 2;
   std::vector<uint8_t> v1_nal;
-  ASSERT_TRUE(write_hevc_sps_nal_unit(header(kHevcSpsNut), v1, v1_nal).ok());
+  ASSERT_TRUE(write_hevc_sps_nal_unit(header(HEVC_NAL_SPS), v1, v1_nal).ok());
   const std::vector<std::span<const uint8_t>> only = {v1_nal};
   EXPECT_TRUE(hevc_tools_enabled(only, st).empty());
   EXPECT_TRUE(st.ok());
@@ -444,7 +444,7 @@ TEST(HevcTools, NamesTheToolsOfHandBuiltParameterSets) {
 TEST(HevcNalUnit, EmulationPreventionIsRemovedAndPutBack) {
   const HevcSps sps = with_extensions(full_sps());
   std::vector<uint8_t> nal;
-  ASSERT_TRUE(write_hevc_sps_nal_unit(header(kHevcSpsNut), sps, nal).ok());
+  ASSERT_TRUE(write_hevc_sps_nal_unit(header(HEVC_NAL_SPS), sps, nal).ok());
   size_t epb = 0;
   for (size_t i = 2; i < nal.size(); ++i)
     if (nal[i] == 3 && nal[i - 1] == 0 && nal[i - 2] == 0) ++epb;
@@ -463,7 +463,7 @@ TEST(HevcNalUnit, EmulationPreventionIsRemovedAndPutBack) {
 TEST(HevcNalUnit, TruncatedSpsFailsWhereTheDataEnds) {
   const HevcSps sps = with_extensions(full_sps());
   std::vector<uint8_t> nal;
-  ASSERT_TRUE(write_hevc_sps_nal_unit(header(kHevcSpsNut), sps, nal).ok());
+  ASSERT_TRUE(write_hevc_sps_nal_unit(header(HEVC_NAL_SPS), sps, nal).ok());
   const uint64_t offset = 1000;  // file byte of the NAL unit header
   {
     // The header and sps_video_parameter_set_id .. sps_temporal_id_nesting_flag (one byte):
@@ -520,7 +520,7 @@ TEST(HevcNalUnit, ArbitraryBytesNeverCrashOrHang) {
   for (int k = 0; k < 4000; ++k) {
     std::vector<uint8_t> nal(2 + next() % 64);
     for (auto& b : nal) b = next();
-    nal[0] = static_cast<uint8_t>(k % 2 ? kHevcSpsNut << 1 : kHevcPpsNut << 1);
+    nal[0] = static_cast<uint8_t>(k % 2 ? HEVC_NAL_SPS << 1 : HEVC_NAL_PPS << 1);
     nal[1] = static_cast<uint8_t>(1 + (k % 3 == 0 ? 8 : 0));  // nuh_layer_id 0 or 1
     HevcNalUnitInfo info;
     if (!read_hevc_nal_unit(nal, 0, sets, info).ok()) ++failures;

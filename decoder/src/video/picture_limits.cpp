@@ -61,7 +61,7 @@ Status check_picture_limits(std::span<const std::span<const uint8_t>> nal_units,
   HevcParameterSets sets;
   for (size_t k = 0; k < nal_units.size(); ++k) {
     const std::span<const uint8_t> nal = nal_units[k];
-    if (nal.size() < 2 || ((nal[0] >> 1) & 0x3f) != kHevcSpsNut) continue;
+    if (nal.size() < 2 || ((nal[0] >> 1) & 0x3f) != HEVC_NAL_SPS) continue;
     HevcNalUnitInfo info;
     if (Status st = read_hevc_nal_unit(nal, 0, sets, info, nullptr, limits); !st.ok())
       return Status(Error{

@@ -169,7 +169,7 @@ struct ParameterSets {
 // sub-bitstream.
 Status read_parameter_set(const VideoNalUnit& nal, uint64_t header_offset, ParameterSets& ps,
                           ParameterSetMemo& memo, const Limits& limits) {
-  if (nal.header.nal_unit_type == kHevcSpsNut) {
+  if (nal.header.nal_unit_type == HEVC_NAL_SPS) {
     if (const auto* known = memo.find_sps(nal, limits)) {
       const uint32_t id = known->set.sps_seq_parameter_set_id;
       if (ps.sps_serials[id] != known->serial || !ps.sets.sps[id]) {
@@ -296,7 +296,7 @@ class PictureGrouper {
     // A layer above the base: part of the access unit it is in.
     if (h.nuh_layer_id != 0) return {};
     const uint64_t header_offset = offset + kLengthFieldBytes;
-    if (t == kHevcSpsNut || t == kHevcPpsNut)
+    if (t == HEVC_NAL_SPS || t == HEVC_NAL_PPS)
       TRY(in_nal_unit(read_parameter_set(nal, header_offset, sets_, memo_, limits_), index, t));
     if (is_hevc_slice_segment(t))
       return add_slice_segment(nal, index, header_offset + kHeaderBytes);

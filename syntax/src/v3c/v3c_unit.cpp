@@ -83,9 +83,7 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
     sub.continue_from(v);
     TRY(parse(sub));
     n.trailing_bits = sub.trailing_bits();
-    if (bits.bits_left() > 0)
-      sub.diagnose(Severity::error, "trailing-data",
-                   std::to_string(bits.bits_left()) + " bits follow the rbsp_trailing_bits");
+    sub.diagnose_bits_after_trailing_bits();
   } else {
     BitWriter out;
     Writer sub(&out, start);
@@ -101,9 +99,7 @@ Status nal_unit_rbsp(V& v, N& n, uint64_t payload_bytes, Parse parse) {
     }
     v.put_raw(bytes);
   }
-  for (size_t i = 0; i < removed.size(); ++i)
-    v.note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8,
-                   start + 8 * (removed[i] + i), 8, 3);
+  v.note_emulation_prevention(start, removed);
   return {};
 }
 

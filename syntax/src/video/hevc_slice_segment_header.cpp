@@ -86,9 +86,7 @@ unsigned num_pic_total_curr(const S& s, const HevcSps& sps, const HevcPps& pps,
       n += s.long_term[i].used_by_curr_pic_lt_flag;
     }
   }
-  if (pps.pps_extension_present_flag && pps.pps_scc_extension_flag &&
-      pps.scc.pps_curr_pic_ref_enabled_flag)
-    ++n;
+  if (pps.pps_scc_extension_flag && pps.scc.pps_curr_pic_ref_enabled_flag) ++n;
   return n;
 }
 

@@ -119,6 +119,16 @@ class Visitor {
                     uint64_t value) {
     emit(name, desc, width, bit, len, value, false, nullptr);
   }
+  // The emulation_prevention_three_bytes removed (Rbsp::map.removed_before) from a payload that
+  // starts at file bit `start`, each where it stands; only those before file bit `end`.
+  void note_emulation_prevention(uint64_t start, const std::vector<uint64_t>& removed_before,
+                                 uint64_t end = UINT64_MAX) {
+    for (size_t i = 0; i < removed_before.size(); ++i) {
+      const uint64_t bit = start + 8 * (removed_before[i] + i);
+      if (bit < end)
+        note_element(Name("emulation_prevention_three_byte", i), Desc::f, 8, bit, 8, 3);
+    }
+  }
   // The same for bytes (a payload shown as bytes after it was read).
   void note_bytes(const Name& name, uint64_t bit, std::span<const uint8_t> bytes) {
     if (!sink_) return;
@@ -384,6 +394,13 @@ class Reader final : public Visitor {
   bool more_rbsp_data(bool& present) const {
     present = br_.more_rbsp_data();
     return present;
+  }
+
+  // After an RBSP's rbsp_trailing_bits: bits left over are an error diagnostic (trailing-data).
+  void diagnose_bits_after_trailing_bits() {
+    if (br_.bits_left() > 0)
+      diagnose(Severity::error, "trailing-data",
+               std::to_string(br_.bits_left()) + " bits follow the rbsp_trailing_bits");
   }
 
   uint64_t position() const { return br_.position(); }

@@ -18,6 +18,8 @@ enum HevcNalUnitType : unsigned {
   HEVC_NAL_RSV_IRAP_VCL23 = 23,
   HEVC_NAL_RSV_VCL31 = 31,
   HEVC_NAL_VPS = 32,
+  HEVC_NAL_SPS = 33,
+  HEVC_NAL_PPS = 34,
   HEVC_NAL_AUD = 35,
   HEVC_NAL_EOS = 36,
   HEVC_NAL_EOB = 37,

@@ -15,16 +15,12 @@
 #include "v3c/syntax/status.hpp"
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
 #include "v3c/syntax/v3c/v3c_unit_header.hpp"
+#include "v3c/syntax/video/hevc_nal_unit_types.hpp"
 #include "v3c/syntax/video/hevc_pps.hpp"
 #include "v3c/syntax/video/hevc_slice_segment_header.hpp"
 #include "v3c/syntax/video/hevc_sps.hpp"
 
 namespace v3c {
-
-// nal_unit_type values of H.265 Table 7-1.
-constexpr uint8_t kHevcVpsNut = 32;
-constexpr uint8_t kHevcSpsNut = 33;
-constexpr uint8_t kHevcPpsNut = 34;
 
 // The SPS and PPS received so far, by id; a set re-sent replaces the earlier one.
 struct HevcParameterSets {
