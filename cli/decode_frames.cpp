@@ -96,7 +96,7 @@ struct MeshFrames {
     const bool ply = outputs->ply;
     const int precision = outputs->precision;
     const InputFile* in = input;
-    files += ply ? 1 : textured ? 2 : 1;
+    files += !ply && textured ? 2 : 1;  // the mesh file, and its MTL
     writers->push([=]() mutable {
       std::string bytes =
           ply ? decoder::ply_bytes(*mesh, {.texture_file = textured ? stem + ".png" : ""})
