@@ -212,5 +212,51 @@ TEST_F(HevcHeaders, AreWhatFfmpegsTraceHeadersPrints) {
   EXPECT_GE(slices, 40u);
 }
 
+// An SPS that cannot be read (zeros where its chroma_format_idc starts: an Exp-Golomb code of
+// more than 32 leading zeros) is an error naming its byte and structure; its NAL unit is shown
+// as bytes, and the slices that need it are errors too. Parsing goes on to the end (exit 0; 3
+// with --strict).
+TEST_F(HevcHeaders, ADamagedParameterSetIsAnErrorAtItsPlaceAndStaysBytes) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s11 = test::streams_dir() / "vdmc" / "s11_ra_inter_gvd" / "s11_ra_inter_gvd.vdmc";
+  const fs::path ndjson = dir_ / "s11.ndjson";
+  ASSERT_EQ(run("parse " + s11.string() + " --format ndjson -o " + ndjson.string()).code, 0);
+  std::string sps_nal;  // "U.N"
+  uint64_t bit = 0;
+  for_each_video_element(ndjson, [&](const VideoElement& e) {
+    if (sps_nal.empty() && e.name == "chroma_format_idc") {
+      sps_nal = e.nal;
+      bit = (*e.json)["bit"].get<uint64_t>();
+    }
+  });
+  ASSERT_FALSE(sps_nal.empty());
+  std::vector<uint8_t> data;
+  {
+    const std::string bytes = test::slurp(s11);
+    data.assign(bytes.begin(), bytes.end());
+  }
+  for (uint64_t i = bit / 8; i < bit / 8 + 6; ++i) data[i] = 0;
+  const fs::path damaged = write_copy("damaged.vdmc", data);
+  const fs::path out = dir_ / "damaged.ndjson";
+  const test::RunResult r =
+      run("parse " + damaged.string() + " --format ndjson -o " + out.string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("error: byte " + std::to_string(bit / 8)), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("seq_parameter_set_rbsp: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("which has not been received [video-header-failed]"), std::string::npos)
+      << r.err;
+  size_t payloads = 0, headers = 0;
+  for_each_video_element(out, [&](const VideoElement& e) {
+    if (e.nal == sps_nal) {
+      EXPECT_NE(e.name, "chroma_format_idc");
+      payloads += e.name == "nal_unit_payload";
+    }
+    headers += e.name == "first_slice_segment_in_pic_flag";
+  });
+  EXPECT_EQ(payloads, 1u);
+  EXPECT_GT(headers, 0u);  // the other sub-bitstream's slices are still shown
+  EXPECT_EQ(run("parse " + damaged.string() + " --strict -o /dev/null").code, 3);
+}
+
 }  // namespace
 }  // namespace v3c
