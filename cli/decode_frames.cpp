@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <future>
 #include <map>
+#include <memory>
 
 #include "args.hpp"
 #include "conformance_logs.hpp"
@@ -27,6 +29,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A texture's PNG file in bytes, or why it could not be made (the error names the file).
+struct EncodedPng {
+  Status status;
+  std::vector<uint8_t> bytes;
+};
+// A frame's texture: with worker threads, encoded on one as soon as its picture is decoded,
+// while the rest of the video decodes (`encoded`: broken, std::future_error, when the encoding
+// failed, its error printed); on one thread, the picture, encoded when its frame is written.
+struct Texture {
+  std::shared_future<EncodedPng> encoded;
+  std::shared_ptr<video::Picture> picture;
+};
+
 // Reconstruction for the mesh-frame logs and the mesh files: each frame reconstructed as it
 // leaves frame assembly, from the geometry (or packed) and texture pictures of its atlas, kept
 // until their frame takes them. The logs are written only when every frame reconstructs; mesh
@@ -34,7 +49,7 @@ namespace fs = std::filesystem;
 struct MeshFrames {
   std::map<uint32_t, std::map<uint64_t, video::Picture>> geometry;  // atlas -> output index
   std::map<uint32_t, uint64_t> geometry_pictures;                   // per atlas, so far
-  std::map<uint32_t, std::map<uint64_t, video::Picture>> textures;  // attribute 0, map 0
+  std::map<uint32_t, std::map<uint64_t, Texture>> textures;         // attribute 0, map 0
   std::map<uint32_t, uint64_t> texture_pictures;
   bool want_logs = false;  // the mesh-frame logs are wanted
   const FrameOutputs* outputs = nullptr;
@@ -59,19 +74,47 @@ struct MeshFrames {
     geometry[h.vuh_atlas_id][k] = video::owned_copy(p);
   }
   void texture(const V3cUnitHeader& h, const V3cParameterSet& vps, const video::Picture& p) {
-    if (!outputs->meshes || !outputs->textures) return;
-    if (h.vuh_unit_type == V3C_PVD) {
+    if (!outputs->meshes || !outputs->textures || !why_not.empty()) return;
+    const bool packed = h.vuh_unit_type == V3C_PVD;
+    if (!packed && (h.vuh_unit_type != V3C_AVD || h.vuh_attribute_index != 0 ||
+                    h.vuh_map_index != 0 || h.vuh_auxiliary_video_flag))
+      return;
+    const uint32_t atlas = h.vuh_atlas_id;
+    const uint64_t k = texture_pictures[atlas]++;
+    if (k < outputs->first_frame || k > outputs->last_frame) return;
+    auto picture = std::make_shared<video::Picture>();
+    if (packed) {
       // Packed video: its texture, cut out as the model cuts it (docs/deviations.md).
-      video::Picture texture;
-      if (!decoder::packed_texture(p, vps, h.vuh_atlas_id, texture).ok()) return;
-      textures[h.vuh_atlas_id][texture_pictures[h.vuh_atlas_id]++] = std::move(texture);
+      if (!decoder::packed_texture(p, vps, atlas, *picture).ok()) return;
+    } else {
+      *picture = video::owned_copy(p);
+    }
+    if (!writers->parallel()) {
+      textures[atlas][k].picture = std::move(picture);
       return;
     }
-    if (h.vuh_unit_type != V3C_AVD || h.vuh_attribute_index != 0 || h.vuh_map_index != 0 ||
-        h.vuh_auxiliary_video_flag)
-      return;
-    const uint64_t k = texture_pictures[h.vuh_atlas_id]++;
-    textures[h.vuh_atlas_id][k] = video::owned_copy(p);
+    auto encoded = std::make_shared<std::promise<EncodedPng>>();
+    textures[atlas][k].encoded = encoded->get_future().share();
+    const std::string what =
+        (*outputs->meshes /
+         (frame_file_stem(outputs->name_pattern, outputs->stem, atlas, k) + ".png"))
+            .string();
+    writers->push([encoded, picture, level = outputs->png_level, what] {
+      EncodedPng png;
+      video::RgbImage rgb;
+      png.status = video::yuv_to_rgb_bt709(*picture, rgb);
+      *picture = {};  // its samples are in rgb now
+      if (png.status.ok())
+        png.status = video::encode_png(
+            std::move(rgb), level,
+            [&](std::span<const uint8_t> bytes) {
+              png.bytes.assign(bytes.begin(), bytes.end());
+              return true;
+            },
+            what);
+      encoded->set_value(std::move(png));
+      return true;  // a failure is its frame's, reported when the frame writes its texture
+    });
   }
   // The frame's OBJ and MTL (or PLY) and PNG files, queued for the writers; false on an I/O
   // error (printed).
@@ -115,9 +158,26 @@ struct MeshFrames {
     });
     if (!textured) return !writers->failed();
     ++files;
-    writers->push([png, in, level = outputs->png_level,
-                   picture = std::make_shared<video::Picture>(std::move(texture->second))] {
-      return write_texture_png(png, std::move(*picture), level, in);
+    if (texture->second.picture) {
+      writers->push([png, in, level = outputs->png_level, picture = texture->second.picture] {
+        return write_texture_png(png, std::move(*picture), level, in);
+      });
+      pictures.erase(texture);
+      return !writers->failed();
+    }
+    // Its encoding was queued before, so it runs (or has run) on another worker.
+    writers->push([png, in, pending = texture->second.encoded] {
+      try {
+        const EncodedPng& encoded = pending.get();
+        if (!encoded.status.ok()) {
+          print_error(encoded.status.error().message);
+          return false;
+        }
+        return write_whole_file(
+            png, {reinterpret_cast<const char*>(encoded.bytes.data()), encoded.bytes.size()}, {in});
+      } catch (const std::future_error&) {
+        return false;  // the encoding's error is printed
+      }
     });
     pictures.erase(texture);
     return !writers->failed();

@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   // Pictures, images and meshes of a few MB are allocated and freed every frame: taken from the
   // heap instead of mapped afresh each time, most cost no page faults after the first frame.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  // One heap for every thread: memory a writer frees serves the decoder's next frame.
+  mallopt(M_ARENA_MAX, 1);
   const std::string command = args[0];
   args.erase(args.begin());
   const auto run = [&]() -> int (*)(const std::vector<std::string>&) {

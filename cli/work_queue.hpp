@@ -25,6 +25,8 @@ class WorkQueue {
 
   // Queues `job`; waits while the queue is full.
   void push(Job job);
+  // Whether jobs run on worker threads (not in push()).
+  bool parallel() const { return !workers_.empty(); }
   // Whether a job has failed so far.
   bool failed() const { return failed_; }
   // Waits for every queued job; false when one failed.

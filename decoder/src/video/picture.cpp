@@ -1,7 +1,5 @@
 #include "v3c/decoder/video/picture.hpp"
 
-#include <algorithm>
-
 namespace v3c::video {
 
 const char* to_string(ChromaFormat f) {
@@ -48,9 +46,9 @@ Picture owned_copy(const Picture& picture) {
     q.height = p.height;
     q.bit_depth = p.bit_depth;
     q.stride = p.row_bytes();
-    q.storage.resize(q.stride * q.height);
+    q.storage.reserve(q.stride * q.height);  // appended to, not zeroed first
     for (uint32_t y = 0; y < p.height; ++y)
-      std::copy_n(p.row(y), q.stride, q.storage.data() + size_t{y} * q.stride);
+      q.storage.insert(q.storage.end(), p.row(y), p.row(y) + q.stride);
     q.data = q.storage.data();
   }
   return out;
