@@ -10,20 +10,6 @@ namespace {
 
 Status failure(const std::string& what) { return Status(Error{"packed video: " + what, "", 0}); }
 
-// The w x h samples of `src` from its row y0 on (its first column on), packed.
-video::Plane rows_of(const video::Plane& src, uint32_t y0, uint32_t w, uint32_t h) {
-  video::Plane p;
-  p.width = w;
-  p.height = h;
-  p.bit_depth = src.bit_depth;
-  p.stride = p.row_bytes();
-  p.storage.resize(p.stride * h);
-  for (uint32_t y = 0; y < h; ++y)
-    std::copy_n(src.row(y0 + y), p.stride, p.storage.data() + size_t{y} * p.stride);
-  p.data = p.storage.data();
-  return p;
-}
-
 // The rectangle (0, 0) .. (width, height) of luma samples of `from`, every plane.
 Status crop(const video::Picture& from, uint32_t width, uint32_t height, video::Picture& out) {
   if (from.planes.empty() || width > from.width() || height > from.height())
@@ -37,7 +23,7 @@ Status crop(const video::Picture& from, uint32_t width, uint32_t height, video::
     // Chroma planes keep their subsampling.
     const uint32_t w = k == 0 ? width : (width * src.width + from.width() - 1) / from.width();
     const uint32_t h = k == 0 ? height : (height * src.height + from.height() - 1) / from.height();
-    out.planes.push_back(rows_of(src, 0, w, h));
+    out.planes.push_back(video::copy_rows(src, 0, w, h));
   }
   return {};
 }
@@ -65,7 +51,7 @@ Status packed_displacements(const video::Picture& packed, const PackingInformati
   out = video::Picture{};
   out.index = packed.index;
   out.chroma_format = video::ChromaFormat::yuv420;
-  out.planes.push_back(rows_of(luma, luma.height - h, w, h));
+  out.planes.push_back(video::copy_rows(luma, luma.height - h, w, h));
   return {};
 }
 

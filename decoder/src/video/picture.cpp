@@ -36,21 +36,24 @@ std::string raw_format_name(const Picture& p) {
   return name;
 }
 
+Plane copy_rows(const Plane& plane, uint32_t y0, uint32_t width, uint32_t height) {
+  Plane q;
+  q.width = width;
+  q.height = height;
+  q.bit_depth = plane.bit_depth;
+  q.stride = q.row_bytes();
+  q.storage.reserve(q.stride * height);  // appended to, not zeroed first
+  for (uint32_t y = y0; y < y0 + height; ++y)
+    q.storage.insert(q.storage.end(), plane.row(y), plane.row(y) + q.stride);
+  q.data = q.storage.data();
+  return q;
+}
+
 Picture owned_copy(const Picture& picture) {
   Picture out;
   out.index = picture.index;
   out.chroma_format = picture.chroma_format;
-  for (const Plane& p : picture.planes) {
-    Plane& q = out.planes.emplace_back();
-    q.width = p.width;
-    q.height = p.height;
-    q.bit_depth = p.bit_depth;
-    q.stride = p.row_bytes();
-    q.storage.reserve(q.stride * q.height);  // appended to, not zeroed first
-    for (uint32_t y = 0; y < p.height; ++y)
-      q.storage.insert(q.storage.end(), p.row(y), p.row(y) + q.stride);
-    q.data = q.storage.data();
-  }
+  for (const Plane& p : picture.planes) out.planes.push_back(copy_rows(p, 0, p.width, p.height));
   return out;
 }
 

@@ -45,6 +45,8 @@ struct Picture {
 // A copy holding its own samples (rows packed, no padding): one that outlives the decoder's
 // callback, whose planes point into the decoder's frame.
 Picture owned_copy(const Picture& picture);
+// The samples (0, y0) .. (width, y0 + height) of `plane` (inside it), in a plane of their own.
+Plane copy_rows(const Plane& plane, uint32_t y0, uint32_t width, uint32_t height);
 
 // FFmpeg's name of the raw layout of such pictures, e.g. "yuv420p10le": what a player needs to
 // read a .yuv file of them.
