@@ -196,7 +196,8 @@ class StreamSide {
   StreamSide(std::span<const uint8_t> file, Interner& names, const Limits& limits)
       : recorder_(file, names),
         sinks_({&recorder_, &stats_}),
-        parser_(file, ParseOptions{Depth::full, limits}, &sinks_) {}
+        parser_(file, ParseOptions{.depth = Depth::full, .limits = limits, .video_headers = true},
+                &sinks_) {}
 
   [[nodiscard]] Status read_header() {
     recorder_.clear();

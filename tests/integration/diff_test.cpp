@@ -160,12 +160,19 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// Whether bytes 0x00 0x00 0x03 (an emulation-prevention byte) start in bits [from, to) of `f`.
+bool emulation_prevention_between(const std::vector<uint8_t>& f, uint64_t from, uint64_t to) {
+  for (uint64_t i = from / 8; i + 2 < f.size() && i * 8 < to; ++i)
+    if (f[i] == 0 && f[i + 1] == 0 && f[i + 2] == 3) return true;
+  return false;
+}
+
 // One bit flipped at a time, all over a stream: the first difference holds that bit, in both
 // files, except in the cases docs/diff.md lists, where it still never comes after the bit.
 TEST(diff, EveryFlippedBitIsInTheFirstDifference) {
   V3C_REQUIRE_STREAMS();
   const auto a = test::read_file(vdmc("s13_ai_geometry_only"));
-  uint64_t flips = 0, exceptions = 0;
+  uint64_t flips = 0, exceptions = 0, video_header_elements = 0;
   for (uint64_t bit = 3; bit < 8 * a.size(); bit += 61, ++flips) {
     auto b = a;
     b[bit / 8] = static_cast<uint8_t>(b[bit / 8] ^ (0x80u >> (bit % 8)));
@@ -173,15 +180,31 @@ TEST(diff, EveryFlippedBitIsInTheFirstDifference) {
     ASSERT_TRUE(r.first_difference) << "bit " << bit;
     const Difference& d = *r.first_difference;
     ASSERT_TRUE(d.a) << "bit " << bit;
-    if (d.kind == Difference::Kind::value && covers(*d.a, bit) && covers(*d.b, bit)) continue;
+    if (d.kind == Difference::Kind::value && covers(*d.a, bit) && covers(*d.b, bit)) {
+      // The video units' headers are compared element by element.
+      if (d.path.find("slice_segment_header.") != std::string::npos ||
+          d.path.find("seq_parameter_set_rbsp.") != std::string::npos)
+        ++video_header_elements;
+      continue;
+    }
     ++exceptions;
     EXPECT_LE(d.a->bit, bit) << d.path;
-    // The VPS extension framing is chosen by looking ahead; otherwise B could not be parsed.
+    // The cases docs/diff.md lists: the VPS extension framing is chosen by looking ahead; an
+    // element read across emulation-prevention bytes spans more bits of the file than its
+    // length; a video NAL unit B cannot read stays payload bytes; else B cannot be parsed.
     const bool look_ahead = ends_with(d.path, "vps_extension_count");
-    EXPECT_TRUE(look_ahead || !r.complete()) << "bit " << bit << ": " << d.path;
+    const bool across_epb =
+        d.kind == Difference::Kind::value && emulation_prevention_between(a, d.a->bit, bit);
+    const bool video_nal_as_bytes = d.kind == Difference::Kind::structure && d.b &&
+                                    d.a->kind == DiffEvent::Kind::structure &&
+                                    ends_with(d.b->path, ".nal_unit_payload") &&
+                                    d.a->path.find(".nal_units[") != std::string::npos;
+    EXPECT_TRUE(look_ahead || across_epb || video_nal_as_bytes || !r.complete())
+        << "bit " << bit << ": " << d.path;
   }
   EXPECT_GT(flips, 800u);
   EXPECT_LT(exceptions, flips / 50);
+  EXPECT_GT(video_header_elements, 0u);
 }
 
 TEST(diff, RealPairBitCosts) {
