@@ -41,6 +41,12 @@ void Visitor::report(const Status& failure, const char* code) {
 // ---------------------------------------------------------------------------------------- Reader
 
 Status Reader::truncated(const Name& name, const std::string& desc, uint64_t start) {
+  // An Exp-Golomb read that fails inside the data stopped at its 33rd leading zero bit.
+  if (br_.position() < br_.end())
+    return fail_at(map_.file_bit(start),
+                   fmt::format("{} {} starts with more than 32 zero bits: longer than any code "
+                               "of a value up to 2^32 - 2, the largest the standard allows",
+                               to_string(name), desc));
   const uint64_t left = br_.end() - start;
   return fail_at(map_.file_bit(start),
                  fmt::format("unexpected end of data reading {} {}: {} bit{} left", to_string(name),

@@ -84,6 +84,29 @@ TEST(Visitor, TruncationNamesElementPathAndPosition) {
   EXPECT_EQ(st.error().bit, 800u + 3 + 1 + 1 + 4 + 16);
 }
 
+TEST(Visitor, AnExpGolombCodeOfMoreThan32LeadingZerosIsNamedSo) {
+  // a = 0, then b: 40 zero bits and a 1, with bits enough after it for any suffix.
+  std::vector<uint8_t> bytes(16, 0);
+  bytes[5] = 0x10;  // bit 43: 3 bits of a, then 40 zeros
+  BitReader br(bytes);
+  PositionMap map;
+  Reader r(br, map);
+  Small back;
+  const Status st = small(r, back);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.error().message.find("b ue(v) starts with more than 32 zero bits"),
+            std::string::npos)
+      << st.error().message;
+  EXPECT_EQ(st.error().bit, 3u);
+  // Cut inside the code: the end of the data.
+  BitReader cut(std::span<const uint8_t>(bytes.data(), 3));
+  Reader rc(cut, map);
+  const Status st2 = small(rc, back);
+  ASSERT_FALSE(st2.ok());
+  EXPECT_NE(st2.error().message.find("unexpected end of data reading b ue(v)"), std::string::npos)
+      << st2.error().message;
+}
+
 TEST(Visitor, AbsurdCountIsRejectedBeforeAllocation) {
   struct Counted {
     uint32_t n = 0;

@@ -435,6 +435,7 @@ class Reader final : public Visitor {
     }
     return {};
   }
+  // The read of `name` from `start` on ran past the end, or was an Exp-Golomb code too long.
   Status truncated(const Name& name, const std::string& desc, uint64_t start);
   static std::string value_too_large(const Name& name, uint64_t x);
   void diagnose_at(uint64_t pos, Severity s, const char* code, std::string msg);
