@@ -5,7 +5,7 @@ include(GoogleTest)
 # overridable at run time by the environment variable of the same name).
 add_library(v3c_test_support STATIC support/streams.cpp support/cli.cpp support/picture_log.cpp
   support/round_trip.cpp support/archive.cpp support/ply.cpp support/stage_dumps.cpp
-  support/html_page.cpp)
+  support/html_page.cpp support/tile_log.cpp)
 target_include_directories(v3c_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(v3c_test_support PUBLIC
   V3C_STREAMS_DIR_DEFAULT="${V3C_STREAMS_DIR}"

@@ -17,6 +17,7 @@
 #include "support/assemble.hpp"
 #include "support/picture_log.hpp"
 #include "support/streams.hpp"
+#include "support/tile_log.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/parser/stream.hpp"
 
@@ -132,17 +133,16 @@ TEST(FrameAssembly, VdmcFramesMatchTheReferenceDecoderLogs) {
     }
 
     // The patches of every tile the model logs.
-    for (const auto& t : matches(test::conformance_log(path, "tile_log"),
-                                 std::regex(R"(TileID =\s*(\d+), AtlasFrameOrderCntVal = (\d+), )"
-                                            R"(.*TileTotalMeshpatches =\s*(\d+))"))) {
+    for (const test::TileLogLine& t : test::tile_log(path)) {
       const auto f = std::find_if(a.frames.begin(), a.frames.end(), [&](const AssembledFrame& x) {
-        return x.atlas->frame_index == t[1];
+        return x.atlas->frame_index == t.order_cnt;
       });
-      ASSERT_NE(f, a.frames.end()) << "frame index " << t[1];
+      ASSERT_NE(f, a.frames.end()) << "frame index " << t.order_cnt;
       const auto tile = std::find_if(f->atlas->tiles.begin(), f->atlas->tiles.end(),
-                                     [&](const DecodedTile& x) { return x.tile_id == t[0]; });
-      ASSERT_NE(tile, f->atlas->tiles.end()) << "tile " << t[0] << " of frame " << t[1];
-      EXPECT_EQ(tile->patch_count(), t[2]) << "tile " << t[0] << " of frame " << t[1];
+                                     [&](const DecodedTile& x) { return x.tile_id == t.tile_id; });
+      ASSERT_NE(tile, f->atlas->tiles.end()) << "tile " << t.tile_id << " of frame " << t.order_cnt;
+      EXPECT_EQ(tile->patch_count(), t.patches)
+          << "tile " << t.tile_id << " of frame " << t.order_cnt;
     }
 
     // One picture of every logged video a frame, and no other picture.

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "support/streams.hpp"
+#include "support/tile_log.hpp"
 #include "v3c/analyzer/stats_output.hpp"
 
 namespace v3c::analyzer {
@@ -253,26 +254,15 @@ TEST(Stats, FrameBitsEqualTheReferenceTrace) {
   }
 }
 
-// Patches per atlas frame: the sum of TileTotalMeshpatches over the tiles of each
-// AtlasFrameOrderCntVal in the reference decoder's tile log.
-std::map<uint64_t, uint64_t> tile_log_patches(const fs::path& log) {
-  std::ifstream in(log);
-  const std::regex tile(R"(AtlasFrameOrderCntVal = (\d+),.*TileTotalMeshpatches = +(\d+))");
-  std::map<uint64_t, uint64_t> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::smatch m;
-    if (std::regex_search(line, m, tile)) out[std::stoull(m[1])] += std::stoull(m[2]);
-  }
-  return out;
-}
-
 TEST(Stats, PatchesPerFrameEqualTheTileLog) {
   V3C_REQUIRE_STREAMS();
   for (const auto& [name, row] : vdmc_manifest()) {
     SCOPED_TRACE(name);
     const fs::path dir = test::streams_dir() / "vdmc" / name;
-    const auto expected = tile_log_patches(dir / (name + "_GOF_0_conformance_dec_tile_log.txt"));
+    // The sum of TileTotalMeshpatches over the tiles of each AtlasFrameOrderCntVal.
+    std::map<uint64_t, uint64_t> expected;
+    for (const test::TileLogLine& t : test::tile_log(dir / (name + ".vdmc")))
+      expected[t.order_cnt] += t.patches;
     ASSERT_EQ(expected.size(), row.frames);
     const Analyzed a = analyze(dir / (name + ".vdmc"));
     for (const auto& [frame, patches] : expected) {
