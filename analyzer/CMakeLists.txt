@@ -5,6 +5,7 @@ add_library(v3c_analyzer
   src/bit_allocation_frames.cpp
   src/bit_node.cpp
   src/element_select.cpp
+  src/select_where.cpp
   src/html_report.cpp
   src/patch_tracker.cpp
   src/stats_analysis.cpp

@@ -42,6 +42,11 @@ Options:
                              "value","name" (named values only),"desc","bit","len"}]}, a
                              fact {"path","value","fact":true}; ndjson: one match object a
                              line
+  --where KEY=VALUE          with --select: only the matches inside a scope whose fact KEY is
+                             VALUE, the nearest scope with that fact deciding (repeatable:
+                             all must hold). Examples: --where atlas_frame_index=1 (the atlas
+                             tile layers of frame 1, headers included), --where submesh_id=0,
+                             --where submesh_type=P
   --values-only              with --select and text: print only the value, one a line
   -o, --output OUT           write to OUT instead of standard output
   --depth units|nal|full     stop expanding below V3C unit headers (units), below NAL unit
@@ -49,7 +54,7 @@ Options:
                              video NAL units' HEVC VPS, SPS, PPS and slice segment headers
                              too, their slice data as bytes)
   --strict                   exit with 3 when any diagnostic of severity error is raised (or
-                             a --select PATH matches nothing)
+                             a --select PATH matches nothing, or --where keeps nothing)
   -v, --verbose              print the warnings (and infos) on standard error too, not only
                              the errors
   --compact                  JSON: one line per unit instead of indented output (not with
@@ -77,8 +82,10 @@ bool read_patterns(const std::vector<std::string>& texts,
 class SelectOutput final : public ParseOutput {
  public:
   SelectOutput(std::vector<analyzer::SelectPattern> patterns,
-               std::unique_ptr<analyzer::MatchWriter> writer)
-      : writer_(std::move(writer)), sink_(std::move(patterns), *writer_) {}
+               std::vector<analyzer::SelectCondition> conditions,
+               std::unique_ptr<analyzer::MatchWriter> writer, uint64_t max_memory)
+      : writer_(std::move(writer)),
+        sink_(std::move(patterns), *writer_, std::move(conditions), max_memory) {}
   Sink* sink() override { return &sink_; }
   void begin(const ParseSummary&) override { writer_->begin(); }
   void header_done() override {}
@@ -90,6 +97,13 @@ class SelectOutput final : public ParseOutput {
     for (size_t k = 0; k < sink_.patterns().size(); ++k)
       if (sink_.matches_of(k) == 0) out.push_back(sink_.patterns()[k].text);
     return out;
+  }
+  bool overflowed() const { return sink_.conditions_overflowed(); }
+  // Elements matched, but none kept by the --where conditions.
+  bool all_filtered_out() const {
+    uint64_t matched = 0;
+    for (size_t k = 0; k < sink_.patterns().size(); ++k) matched += sink_.matches_of(k);
+    return matched > 0 && sink_.matches() == 0;
   }
 
  private:
@@ -112,7 +126,7 @@ int parse_command(const std::vector<std::string>& argv) {
       argv,
       {.name = "parse",
        .help = kHelp,
-       .with_value = with_limit_options({"--format", "--output", "--depth", "--select"}),
+       .with_value = with_limit_options({"--format", "--output", "--depth", "--select", "--where"}),
        .switches = {"--strict", "--compact", "--values-only", "--verbose"},
        .inputs = 1,
        .required = {},
@@ -128,6 +142,19 @@ int parse_command(const std::vector<std::string>& argv) {
   const std::string& format = *chosen;
   std::vector<analyzer::SelectPattern> patterns;
   if (!read_patterns(args.values("--select"), patterns)) return kUsage;
+  std::vector<analyzer::SelectCondition> conditions;
+  for (const std::string& text : args.values("--where")) {
+    analyzer::SelectCondition c;
+    if (Status st = analyzer::parse_select_condition(text, c); !st.ok()) {
+      print_error(fmt::format("--where '{}': {}", text, st.error().message));
+      return kUsage;
+    }
+    conditions.push_back(std::move(c));
+  }
+  if (!conditions.empty() && !selecting) {
+    print_error("--where goes with --select");
+    return kUsage;
+  }
   if (args.has("--compact") && (selecting || format != "json")) {
     print_error("--compact goes with --format json (without --select)");
     return kUsage;
@@ -160,7 +187,9 @@ int parse_command(const std::vector<std::string>& argv) {
   SelectOutput* select = nullptr;
   if (selecting) {
     auto s = std::make_unique<SelectOutput>(
-        std::move(patterns), make_match_writer(format, out.file(), args.has("--values-only")));
+        std::move(patterns), std::move(conditions),
+        make_match_writer(format, out.file(), args.has("--values-only")),
+        options.limits.max_memory);
     select = s.get();
     output = std::move(s);
   } else if (format == "json") {
@@ -214,6 +243,16 @@ int parse_command(const std::vector<std::string>& argv) {
       select ? select->unmatched() : std::vector<std::string>{};
   for (const std::string& p : unmatched)
     print_note(fmt::format("--select '{}' matches no element", p));
+  if (select && select->overflowed()) {
+    print_error(fmt::format(
+        "--where: the matches waiting for the facts of their scopes outgrew {} of memory; the "
+        "output stops there (narrow --select, or raise {})",
+        describe_bytes(options.limits.max_memory), kMaxMemoryOption));
+    return kInvalid;
+  }
+  const bool filtered_out = select && select->all_filtered_out();
+  if (filtered_out)
+    print_note("--where: no element --select matches is inside a scope with those facts");
 
   const size_t errors = diags.count(Severity::error);
   if (!fatal.ok() || summary.unit_errors > 0) return kInvalid;
@@ -222,7 +261,7 @@ int parse_command(const std::vector<std::string>& argv) {
                             errors, errors == 1 ? "" : "s"));
     return kInvalid;
   }
-  if (args.has("--strict") && !unmatched.empty()) return kInvalid;
+  if (args.has("--strict") && (!unmatched.empty() || filtered_out)) return kInvalid;
   return kOk;
 }
 

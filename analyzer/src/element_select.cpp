@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
+#include "select_where.hpp"
 #include "v3c/syntax/sinks/text_sinks.hpp"
 
 namespace v3c::analyzer {
@@ -134,6 +136,17 @@ Status parse_select_pattern(std::string_view text, SelectPattern& out) {
   return PatternParser(text).pattern(out);
 }
 
+Status parse_select_condition(std::string_view text, SelectCondition& out) {
+  const size_t eq = text.find('=');
+  if (eq == std::string_view::npos)
+    return Status(Error{"expected KEY=VALUE, such as atlas_frame_index=1", "", 0});
+  out.key = std::string(text.substr(0, eq));
+  out.value = std::string(text.substr(eq + 1));
+  if (out.key.empty() || !std::all_of(out.key.begin(), out.key.end(), is_name_char))
+    return Status(Error{"KEY must be a fact's name, such as atlas_frame_index", "", 0});
+  return {};
+}
+
 bool segment_matches(const SelectSegment& s, const Name& n) {
   if (s.kind != SelectSegment::Kind::name) return true;
   if (std::strcmp(s.name.c_str(), n.text) != 0) return false;
@@ -144,8 +157,11 @@ bool segment_matches(const SelectSegment& s, const Name& n) {
   return true;
 }
 
-SelectSink::SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out)
+SelectSink::SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out,
+                       std::vector<SelectCondition> conditions, uint64_t max_waiting)
     : patterns_(std::move(patterns)), out_(out) {
+  if (!conditions.empty())
+    where_ = std::make_unique<detail::WhereFilter>(std::move(conditions), out_, max_waiting);
   for (const SelectPattern& p : patterns_) {
     std::vector<bool> accepting(p.segments.size() + 1, true);
     for (size_t i = p.segments.size(); i-- > 0;)
@@ -157,6 +173,12 @@ SelectSink::SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out)
   counted_at_.assign(patterns_.size(), 0);
   for (size_t p = 0; p < patterns_.size(); ++p) add_state({static_cast<uint32_t>(p), 0});
 }
+
+SelectSink::~SelectSink() = default;
+
+uint64_t SelectSink::matches() const { return where_ ? where_->passed() : matches_; }
+
+bool SelectSink::conditions_overflowed() const { return where_ && where_->overflowed(); }
 
 void SelectSink::add_state(State s) {
   const auto& segments = patterns_[s.pattern].segments;
@@ -193,6 +215,7 @@ void SelectSink::begin(const Name& n) {
     return;
   }
   scopes_.push_back(n);
+  if (where_) where_->open_scope();
 }
 
 void SelectSink::end() {
@@ -204,6 +227,7 @@ void SelectSink::end() {
   states_.resize(frame_start_.back());
   frame_start_.pop_back();
   scopes_.pop_back();
+  if (where_) where_->close_scope();
 }
 
 bool SelectSink::matches_here(const Name& name) {
@@ -243,13 +267,17 @@ void append_name(std::string& out, const Name& n) {
 
 void SelectSink::fact(std::string_view key, std::string_view value, bool text) {
   if (dead_depth_ > 0) return;
+  if (where_) where_->fact(key, value);
   const std::string name(key);
   if (!matches_here(Name(name.c_str()))) return;
   path_.clear();
   for (const Name& n : scopes_) append_name(path_, n);
   append_name(path_, Name(name.c_str()));
   matches_++;
-  out_.fact(path_, value, text);
+  if (where_)
+    where_->fact_match(path_, value, text);
+  else
+    out_.fact(path_, value, text);
 }
 
 void SelectSink::write_match(const Element& e) {
@@ -257,7 +285,10 @@ void SelectSink::write_match(const Element& e) {
   for (const Name& n : scopes_) append_name(path_, n);
   append_name(path_, e.name);
   matches_++;
-  out_.match(path_, e);
+  if (where_)
+    where_->match(path_, e);
+  else
+    out_.match(path_, e);
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // and `v3c parse --select` on the real streams, checked against /work/shared/streams/MANIFEST.md.
 #include "v3c/analyzer/element_select.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,11 +17,14 @@
 
 #include "support/cli.hpp"
 #include "support/streams.hpp"
+#include "support/tile_log.hpp"
 
 namespace v3c {
 namespace {
 
+using analyzer::parse_select_condition;
 using analyzer::parse_select_pattern;
+using analyzer::SelectCondition;
 using analyzer::SelectPattern;
 using analyzer::SelectSegment;
 using analyzer::SelectSink;
@@ -226,6 +230,76 @@ TEST(ElementSelectSink, SelectsFactsOfScopes) {
   EXPECT_EQ(sink.matches(), 3u);
   EXPECT_EQ(sink.matches_of(0), 2u);
   EXPECT_EQ(sink.matches_of(1), 1u);
+}
+
+// Two atlas tile layers, each with its frame index as a fact after its header, inside a unit
+// with its size; the second layer's header holds a scope of its own.
+void play_layers(Sink& s) {
+  s.begin(Name("units", 1));
+  s.attribute("size", uint64_t{40});
+  for (uint64_t frame = 0; frame < 2; ++frame) {
+    s.begin(Name("nal_units", static_cast<int32_t>(frame)));
+    s.begin("atlas_tile_layer_rbsp");
+    s.begin("atlas_tile_header");
+    s.element(element("ath_type", 10 + frame));
+    if (frame == 1) {
+      s.begin("ref_list_struct");
+      s.attribute("atlas_frame_index", uint64_t{7});  // nearer than the layer's
+      s.element(element("num_ref_entries", 20));
+      s.end();
+    }
+    s.end();
+    s.attribute("atlas_frame_index", frame);
+    s.element(element("atdu_patch_mode", 30 + frame));
+    s.end();
+    s.end();
+  }
+  s.element(element("trailing", 40));  // in the unit, in no layer
+  s.end();
+}
+
+std::vector<uint64_t> selected_where(const std::vector<std::string>& texts,
+                                     const std::vector<SelectCondition>& conditions) {
+  std::vector<SelectPattern> patterns;
+  for (const auto& t : texts) patterns.push_back(pattern(t));
+  Recorder r;
+  SelectSink sink(std::move(patterns), r, conditions);
+  play_layers(sink);
+  EXPECT_EQ(sink.matches(), r.values.size() + r.facts.size());
+  return r.values;
+}
+
+// The nearest scope with the fact decides, for the elements before the fact too; a match in no
+// scope with the fact is dropped; conditions all hold; the matches keep stream order.
+TEST(ElementSelectSink, WhereKeepsTheMatchesOfScopesWhoseFactHasTheValue) {
+  const std::vector<std::string> all{"**.ath_type", "**.num_ref_entries", "**.atdu_patch_mode",
+                                     "**.trailing"};
+  EXPECT_EQ(selected_where(all, {}), (V{10, 30, 11, 20, 31, 40}));
+  EXPECT_EQ(selected_where(all, {{"atlas_frame_index", "0"}}), (V{10, 30}));
+  EXPECT_EQ(selected_where(all, {{"atlas_frame_index", "1"}}), (V{11, 31}));
+  EXPECT_EQ(selected_where(all, {{"atlas_frame_index", "7"}}), (V{20}));
+  EXPECT_EQ(selected_where(all, {{"size", "40"}}), (V{10, 30, 11, 20, 31, 40}));
+  EXPECT_EQ(selected_where(all, {{"size", "40"}, {"atlas_frame_index", "1"}}), (V{11, 31}));
+  EXPECT_EQ(selected_where(all, {{"size", "41"}, {"atlas_frame_index", "1"}}), V{});
+  EXPECT_EQ(selected_where(all, {{"submesh_id", "0"}}), V{});
+  // A fact selected is inside its own scope.
+  Recorder r;
+  SelectSink sink({pattern("atlas_frame_index")}, r, {{"atlas_frame_index", "1"}});
+  play_layers(sink);
+  EXPECT_EQ(r.facts, std::vector<std::string>{
+                         "units[1].nal_units[1].atlas_tile_layer_rbsp.atlas_frame_index = 1"});
+}
+
+TEST(ElementSelectCondition, IsKeyEqualsValue) {
+  SelectCondition c;
+  ASSERT_TRUE(parse_select_condition("atlas_frame_index=12", c).ok());
+  EXPECT_EQ(c.key, "atlas_frame_index");
+  EXPECT_EQ(c.value, "12");
+  ASSERT_TRUE(parse_select_condition("submesh_type=", c).ok());
+  EXPECT_EQ(c.value, "");
+  EXPECT_FALSE(parse_select_condition("atlas_frame_index", c).ok());
+  EXPECT_FALSE(parse_select_condition("=1", c).ok());
+  EXPECT_FALSE(parse_select_condition("a.b=1", c).ok());
 }
 
 TEST(ElementSelectSink, GivesTheFullPathOfAMatch) {
@@ -664,6 +738,63 @@ TEST_F(ElementSelectCli, PatchModesAndSeiPayloadTypesAreNamed) {
   ASSERT_FALSE(sei.empty());
   for (const std::string& line : sei)
     EXPECT_NE(line.find(" = 192 (vdmc_registered)"), std::string::npos) << line;
+}
+
+// "The patches of frame f" in one query, against the reference decoder's tile log: the tiles
+// of that frame (their types and order counts) and the patches they hold. s6: three tiles a
+// frame; s11: coding order not output order; s3: inter patches; s19: skip patches.
+TEST_F(ElementSelectCli, WhereSelectsTheTilesAndPatchesOfOneFrame) {
+  V3C_REQUIRE_STREAMS();
+  for (const char* name :
+       {"s6_ai_3submesh_2tiles", "s11_ra_inter_gvd", "s3_ld_inter_gvd", "s19_ld_skip"}) {
+    SCOPED_TRACE(name);
+    const std::vector<test::TileLogLine> log = test::tile_log(vdmc(name));
+    ASSERT_FALSE(log.empty());
+    for (uint64_t frame = 0; frame <= log.back().frame_index; ++frame) {
+      std::vector<uint64_t> types, order_cnts;
+      uint64_t patches = 0;
+      for (const test::TileLogLine& t : log) {
+        if (t.frame_index != frame) continue;
+        types.push_back(t.tile_type);
+        order_cnts.push_back(t.order_cnt);  // under 16 frames: the LSB is the whole count
+        patches += t.patches;
+      }
+      const RunResult r = run(fmt::format(
+          "parse {} --format json --select ath_type --select ath_atlas_frm_order_cnt_lsb "
+          "--select atdu_patch_mode --where atlas_frame_index={}",
+          vdmc(name).string(), frame));
+      ASSERT_EQ(r.code, 0) << r.err;
+      const Json doc = Json::parse(r.out);
+      std::vector<uint64_t> got_types, got_cnts;
+      uint64_t got_patches = 0;
+      for (const Json& m : doc["matches"]) {
+        const std::string path = m["path"];
+        if (path.ends_with(".ath_type")) got_types.push_back(m["value"]);
+        if (path.ends_with(".ath_atlas_frm_order_cnt_lsb")) got_cnts.push_back(m["value"]);
+        if (path.find(".atdu_patch_mode[") != std::string::npos &&
+            m["name"].get<std::string>().find("_END") == std::string::npos)
+          ++got_patches;
+      }
+      EXPECT_EQ(got_types, types) << "frame " << frame;
+      EXPECT_EQ(got_cnts, order_cnts) << "frame " << frame;
+      EXPECT_EQ(got_patches, patches) << "frame " << frame;
+    }
+  }
+  // A condition no scope meets: said so, and an error with --strict.
+  const std::string s6 = vdmc("s6_ai_3submesh_2tiles").string();
+  const RunResult none = run("parse " + s6 + " --select ath_type --where atlas_frame_index=9");
+  EXPECT_EQ(none.code, 0);
+  EXPECT_EQ(none.out, "");
+  EXPECT_NE(none.err.find("--where: no element"), std::string::npos) << none.err;
+  EXPECT_EQ(run("parse " + s6 + " --select ath_type --where atlas_frame_index=9 --strict").code, 3);
+  // The matches that wait for their scope's facts are held in bounded memory.
+  const RunResult big = run("parse " + s6 + " --select '**' --where size=1 --max-memory 64K");
+  EXPECT_EQ(big.code, 3);
+  EXPECT_NE(big.err.find("--where: the matches waiting for the facts of their scopes outgrew"),
+            std::string::npos)
+      << big.err;
+  EXPECT_EQ(run("parse " + s6 + " --where atlas_frame_index=1").code, 1);  // no --select
+  EXPECT_EQ(run("parse " + s6 + " --select ath_type --where atlas_frame_index").code, 1);
 }
 
 TEST_F(ElementSelectCli, APathThatMatchesNothingIsNamed) {

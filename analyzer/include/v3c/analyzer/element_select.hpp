@@ -12,6 +12,10 @@
 // of a scope (a unit's or NAL unit's offset and size, a video unit's codec, a submesh layer's
 // submesh_id, an atlas tile layer's atlas_frame_index, ...) are selected by name as elements are:
 // units[2].size, **.atlas_frame_index.
+//
+// A condition KEY=VALUE (--where) keeps only the matches inside a scope whose fact KEY is VALUE,
+// the nearest scope with that fact deciding (atlas_frame_index=1: the elements of the atlas tile
+// layers of frame 1, their headers included); a match inside no scope with the fact is dropped.
 #pragma once
 
 #include <array>
@@ -47,6 +51,17 @@ struct SelectPattern {
   std::vector<SelectSegment> segments;
 };
 
+struct SelectCondition {
+  std::string key;    // a fact's name: atlas_frame_index, submesh_id, offset, ...
+  std::string value;  // its value as the output prints it: 1, I, V3C_AD, ...
+};
+// "KEY=VALUE"; fails naming what is missing.
+[[nodiscard]] Status parse_select_condition(std::string_view text, SelectCondition& out);
+
+namespace detail {
+class WhereFilter;
+}
+
 // Parses `text` into `out`. A malformed pattern fails with a message naming the 1-based
 // character position: "expected ']' at position 9".
 [[nodiscard]] Status parse_select_pattern(std::string_view text, SelectPattern& out);
@@ -73,15 +88,24 @@ class MatchWriter {
 // is only built for a match.
 class SelectSink final : public Sink {
  public:
-  SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out);
+  // With `conditions`, matches wait for the facts of their scopes, in at most `max_waiting`
+  // bytes of memory.
+  SelectSink(std::vector<SelectPattern> patterns, MatchWriter& out,
+             std::vector<SelectCondition> conditions = {}, uint64_t max_waiting = 256u << 20);
+  ~SelectSink() override;
   void begin(const Name& n) override;
   void end() override;
   void element(const Element& e) override;
   void attribute(std::string_view key, uint64_t value) override;
   void attribute(std::string_view key, std::string_view value) override;
 
-  uint64_t matches() const { return matches_; }
-  // The elements pattern k matched (each written once, however many patterns match it).
+  // The matches written (those the conditions keep).
+  uint64_t matches() const;
+  // Whether the matches waiting for the conditions' facts outgrew their memory: the output
+  // stops there.
+  bool conditions_overflowed() const;
+  // The elements pattern k matched, before the conditions (each written once, however many
+  // patterns match it).
   uint64_t matches_of(size_t k) const { return pattern_matches_[k]; }
   const std::vector<SelectPattern>& patterns() const { return patterns_; }
 
@@ -116,6 +140,7 @@ class SelectSink final : public Sink {
   std::vector<uint64_t> pattern_matches_;
   std::vector<uint64_t> counted_at_;  // per pattern, the serial of the element last counted
   uint64_t elements_ = 0;
+  std::unique_ptr<detail::WhereFilter> where_;  // none without conditions
 };
 
 // "PATH = VALUE (NAME)" a line, or with `values_only` "VALUE"; b(8) payloads give their size,
