@@ -16,6 +16,7 @@
 #   V3C_FUZZ_FLAGS="..."  more libFuzzer flags, as words (scripts/fuzz-long.sh: -entropic=0)
 #   V3C_FUZZ_SEED_EXTRACT=PATH  the seed extractor to use (default: BUILD_DIR's; any build's
 #                         v3c_fuzz_seed_extract does, CI takes the one of its test build)
+#   V3C_FUZZ_JOBS=N       targets run at once (default: one a core)
 # Prints, per target, the executions and a summary table (markdown). A target stopped by SIGINT
 # (pkill -INT -f '_fuzzer -') ends with its executions so far and the result "stopped". A crash,
 # leak, timeout or out-of-memory input stays in WORK/artifacts/<target>/; the script says where
@@ -73,58 +74,81 @@ commit=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
 found=0
 table="| target | execs | seconds | exec/s | peak RSS (MB) | result |
 |---|---|---|---|---|---|"
-for t in "${targets[@]}"; do
-  bin=$fuzz/${t}_fuzzer
-  if [ ! -x "$bin" ]; then
-    echo "== fuzz: $bin is not built" >&2
-    exit 2
-  fi
-  corpus=$work/corpus/$t
-  artifacts=$work/artifacts/$t
-  log=$work/logs/$t.log
+# One target: its libFuzzer run, then its report in $work/results/<target> (lines printed, then
+# the table row), so that targets can run side by side and still report in order.
+run_target() {
+  local t=$1 bin=$fuzz/${1}_fuzzer out=$work/results/$1
+  local corpus=$work/corpus/$t artifacts=$work/artifacts/$t log=$work/logs/$t.log
   mkdir -p "$corpus" "$artifacts" "$work/logs" "$work/seeds/$t"
-  seeds=("$work/seeds/$t")
+  local seeds=("$work/seeds/$t")
   [ -d "$root/tests/fuzz/regressions/$t" ] && seeds+=("$root/tests/fuzz/regressions/$t")
-  args=(-timeout="$timeout" -rss_limit_mb="$rss" -max_len="$(max_len "$t")" -print_final_stats=1
-    -artifact_prefix="$artifacts/")
+  local args=(-timeout="$timeout" -rss_limit_mb="$rss" -max_len="$(max_len "$t")"
+    -print_final_stats=1 -artifact_prefix="$artifacts/")
   [ "$seconds" != 0 ] && args+=(-max_total_time="$seconds")
   [ -n "$runs" ] && args+=(-runs="$runs")
   # shellcheck disable=SC2206 # flags are words
   [ -n "${V3C_FUZZ_FLAGS:-}" ] && args+=(${V3C_FUZZ_FLAGS})
-  echo "== fuzz: $t (${seconds}s${runs:+, at most $runs runs})"
+  local start end rc=0
   start=$(date +%s.%N)
-  rc=0
   "$bin" "${args[@]}" "$corpus" "${seeds[@]}" >"$log" 2>&1 || rc=$?
   end=$(date +%s.%N)
+  local execs peak took rate result=ok finding
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   peak=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
   took=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }')
   rate=$(awk -v n="${execs:-0}" -v s="$took" 'BEGIN { printf "%.0f", (s > 0 ? n / s : 0) }')
-  result=ok
   finding=$(grep -o -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error|rewrite differs|out-of-memory|timeout' "$log" || true)
-  if [ "$rc" != 0 ] && [ -z "$finding" ] && grep -q 'libFuzzer: run interrupted' "$log"; then
-    # Stopped by SIGINT (pkill -INT -f '_fuzzer -'): libFuzzer printed its final stats, and what
-    # ran until then found nothing.
-    result=stopped
-  elif [ "$rc" != 0 ]; then
-    found=1
-    result=${finding:-exit $rc}
-    echo "   FOUND ($result); the log: $log"
-    for a in "$artifacts"/*; do
-      [ -f "$a" ] || continue
-      echo "   input: $a"
-      echo "   add it as a regression: cp '$a' $root/tests/fuzz/regressions/$t/<what-it-is>"
-    done
-    if [ -z "$execs" ]; then
-      execs=$(grep -o -E '^#[0-9]+' "$log" | tail -1 | tr -d '#' || true)
+  {
+    echo "== fuzz: $t (${seconds}s${runs:+, at most $runs runs})"
+    if [ "$rc" != 0 ] && [ -z "$finding" ] && grep -q 'libFuzzer: run interrupted' "$log"; then
+      # Stopped by SIGINT (pkill -INT -f '_fuzzer -'): libFuzzer printed its final stats, and
+      # what ran until then found nothing.
+      result=stopped
+    elif [ "$rc" != 0 ]; then
+      result=${finding:-exit $rc}
+      echo "   FOUND ($result); the log: $log"
+      for a in "$artifacts"/*; do
+        [ -f "$a" ] || continue
+        echo "   input: $a"
+        echo "   add it as a regression: cp '$a' $root/tests/fuzz/regressions/$t/<what-it-is>"
+      done
+      if [ -z "$execs" ]; then
+        execs=$(grep -o -E '^#[0-9]+' "$log" | tail -1 | tr -d '#' || true)
+      fi
     fi
-  fi
-  echo "   ${execs:-?} executions in ${took}s (${rate}/s), peak RSS ${peak:-?} MB: $result"
-  table+=$'\n'"| $t | ${execs:-?} | $took | $rate | ${peak:-?} | $result |"
+    echo "   ${execs:-?} executions in ${took}s (${rate}/s), peak RSS ${peak:-?} MB: $result"
+    echo "| $t | ${execs:-?} | $took | $rate | ${peak:-?} | $result |"
+  } >"$out"
   if [ "$keep" = 1 ]; then
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$(date -u +%FT%TZ)" "$commit" "$t" "${execs:-0}" \
       "$took" "$result" >>"$work/ledger.tsv"
   fi
+  [ "$result" = ok ] || [ "$result" = stopped ]
+}
+
+for t in "${targets[@]}"; do
+  if [ ! -x "$fuzz/${t}_fuzzer" ]; then
+    echo "== fuzz: $fuzz/${t}_fuzzer is not built" >&2
+    exit 2
+  fi
+done
+jobs=${V3C_FUZZ_JOBS:-$(nproc)}
+rm -rf "$work/results"
+mkdir -p "$work/results"
+running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  run_target "$t" &
+  running=$((running + 1))
+done
+wait || true
+for t in "${targets[@]}"; do
+  head -n -1 "$work/results/$t"
+  table+=$'\n'"$(tail -n 1 "$work/results/$t")"
+  grep -q '^   FOUND' "$work/results/$t" && found=1
 done
 echo
 echo "$table"

@@ -20,10 +20,11 @@ fi
 
 # -O1 without debug information keeps the CI build short on 2 cores (docs/benchmarks-build.md);
 # the flow-based warnings still run at -O1. A developer's build keeps RelWithDebInfo (-O2 -g).
-echo "== build (-O1, warnings as errors)"
+echo "== build (-O1, warnings as errors) at ${SECONDS}s"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
   -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build -j"$jobs"
+echo "== tests at ${SECONDS}s"
 (cd build && ctest -j"$jobs" --output-on-failure)
 
 # One clang build serves the sanitizer tests and the fuzz run: the code under test instrumented
@@ -34,24 +35,31 @@ cmake --build build -j"$jobs"
 seconds=${V3C_FUZZ_SECONDS:-5}
 fuzz=ON
 [ "$seconds" != 0 ] || fuzz=OFF
-echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer (clang; libFuzzer: $fuzz)"
+echo "== build with AddressSanitizer and UndefinedBehaviorSanitizer (clang; libFuzzer: $fuzz)" \
+  "at ${SECONDS}s"
 cmake -S . -B build-san -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DV3C_SANITIZE=ON -DV3C_FUZZ=$fuzz \
   -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_FUZZ_REPLAY=OFF -DV3C_BUILD_BENCH=OFF \
   -DV3C_STREAMS_DIR="$streams" >/dev/null
 cmake --build build-san -j"$jobs"
+echo "== sanitizer tests at ${SECONDS}s"
 # Checked once, in the first pass: the stream-wide checks of every frame's files and messages
-# (the same decoding runs here on every stream: Conform.ShippedVdmcSuitePassesWithS4NotSupported).
+# (the same decoding runs here on every stream: Conform.ShippedVdmcSuitePassesWithS4NotSupported),
+# the HTML reports' layout in Chromium (a browser's work, the same pages the other HTML tests
+# make here), and every command under every name of its input.
 once='Reconstruction.MeshFramesHashAsTheModelLogsThem'
 once+='|Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures'
 once+='|Verdicts.ADiagnosticRepeatedIsListedAHundredTimesAndCounted'
+once+='|html_report_browser\.|Conform.HtmlReportGridInChromium'
+once+='|DataSafety.AnOutputThatIsAnInputIsRefusedByEveryName'
 (cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E "install_consumer|$once")
 
 if [ "$fuzz" = ON ]; then
   read -r -a fuzz_targets <<<"${V3C_FUZZ_TARGETS:-}"
-  echo "== fuzz: ${V3C_FUZZ_TARGETS:-every target} for ${seconds}s each (clang, libFuzzer, ASan, UBSan)"
+  echo "== fuzz: ${V3C_FUZZ_TARGETS:-every target} for ${seconds}s each" \
+    "(clang, libFuzzer, ASan, UBSan) at ${SECONDS}s"
   V3C_STREAMS_DIR="$streams" V3C_FUZZ_SEED_EXTRACT=build/tests/fuzz/v3c_fuzz_seed_extract \
     bash scripts/fuzz.sh build-san "$seconds" "${fuzz_targets[@]}"
 fi
-echo "== all tests passed"
+echo "== all tests passed in ${SECONDS}s"
