@@ -36,6 +36,7 @@ WhereFilter::Pending* WhereFilter::add(std::string_view path, size_t extra_bytes
   if (overflowed_ || pending_bytes_ + bytes > max_bytes_) {
     overflowed_ = true;
     pending_.clear();
+    pending_bytes_ = 0;
     return nullptr;
   }
   pending_bytes_ += bytes;

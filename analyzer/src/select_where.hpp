@@ -29,7 +29,6 @@ class WhereFilter {
   uint64_t passed() const { return passed_; }
   // Whether the waiting matches outgrew max_bytes (the output stops where it was).
   bool overflowed() const { return overflowed_; }
-  const std::vector<SelectCondition>& conditions() const { return conditions_; }
 
  private:
   enum : int8_t { kUnknown = -1, kFails = 0, kHolds = 1 };
