@@ -112,9 +112,10 @@ Options:
   --png-level N              zlib compression of the PNG files, 0 (none) to 9 (smallest;
                              slowest); default 1, the fastest that compresses
   --threads N                threads writing the files (textures, meshes) while decoding goes
-                             on, each texture compressed as soon as it is decoded; default 0,
-                             one per core; 1: decoding and writing on one thread. The files
-                             are the same whatever N
+                             on, each texture compressed as soon as it is decoded (logs only:
+                             the attribute video decoded on a thread of its own while the
+                             frames reconstruct); default 0, one per core; 1: everything on
+                             one thread. The files and logs are the same whatever N
 )" V3C_LIMIT_OPTIONS_HELP R"(  -h, --help                 this help
 
 Exit codes: 0 ok, 1 usage, 2 input/output error, 3 a unit, frame or submesh failed to decode

@@ -7,6 +7,8 @@
 #include <future>
 #include <map>
 #include <memory>
+#include <optional>
+#include <thread>
 
 #include "args.hpp"
 #include "conformance_logs.hpp"
@@ -284,6 +286,40 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
   };
   int code = kOk;
+  const auto video_failed = [&](const Status& st, uint64_t unit_index, uint64_t unit_offset) {
+    if (st.ok()) return;
+    print_error(
+        fmt::format("unit {} at byte {}: {} (the picture log has its pictures up to the failure)",
+                    unit_index, unit_offset, st.error().message));
+    code = kInvalid;
+    if (outputs.not_supported && video::is_not_supported(st))
+      outputs.not_supported->push_back(st.error().message);
+  };
+  // Logs only (no mesh files, whose writers take the other cores), a V-DMC stream's attribute
+  // video, which only the picture log needs, decodes on a thread of its own while the frames
+  // reconstruct: one such unit at a time, its pictures in a collector of its own until it ends.
+  struct AttributeDecoding {
+    decoder::ConformanceLogCollector logs;
+    Status status;
+    uint64_t unit_index = 0, unit_offset = 0;
+    std::thread thread;
+  };
+  std::optional<AttributeDecoding> attribute;
+  const auto finish_attribute = [&] {
+    if (!attribute) return;
+    attribute->thread.join();
+    logs.add_pictures(std::move(attribute->logs));
+    video_failed(attribute->status, attribute->unit_index, attribute->unit_offset);
+    attribute.reset();
+  };
+  // Joined on every way out, before what it uses goes.
+  struct Joiner {
+    std::optional<AttributeDecoding>& a;
+    ~Joiner() {
+      if (a && a->thread.joinable()) a->thread.join();
+    }
+  } joiner{attribute};
+  const bool attribute_thread = !outputs.meshes && worker_threads(outputs.threads) > 0;
   for (UnitRef unit; fatal.ok() && !io_failed && stream.next(unit, fatal);) {
     if (!unit->payload_status.ok()) {
       print_error(fmt::format("unit {} at byte {}: {}", stream.unit_index(), stream.unit_offset(),
@@ -294,8 +330,35 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
     // The picture log (the V-DMC model's, or TMC2's of a V-PCC stream) and, of V-DMC streams,
     // the geometry and texture pictures of the reconstruction.
+    // The attribute video of a V-DMC stream only for the picture log and the textures.
+    const bool unneeded = vdmc && unit->unit.header.vuh_unit_type == V3C_AVD && !logging &&
+                          !(outputs.meshes && outputs.textures);
     if (vps && (vdmc ? reconstruct : logging) && is_video_unit(unit->unit.header.vuh_unit_type) &&
-        unit->payload_status.ok()) {
+        unit->payload_status.ok() && !unneeded) {
+      finish_attribute();
+      if (vdmc && logging && attribute_thread && unit->unit.header.vuh_unit_type == V3C_AVD) {
+        attribute.emplace();
+        attribute->unit_index = stream.unit_index();
+        attribute->unit_offset = stream.unit_offset();
+        // The unit and its VPS as they are now: the stream goes on meanwhile.
+        attribute->thread = std::thread(
+            [unit, vps = std::make_shared<V3cParameterSet>(*vps), a = &*attribute, &outputs] {
+              try {
+                a->status = video::decode_unit(
+                    unit->unit,
+                    [&](const video::Picture& p) {
+                      a->logs.add_picture(unit->unit.header, *vps, p);
+                      return true;
+                    },
+                    video::DecodeOptions{.limits = outputs.limits});
+              } catch (const std::bad_alloc&) {
+                a->status = Status(Error{"out of memory decoding the attribute video", "", 0});
+              }
+            });
+        assembler.add(unit, vps);
+        take();
+        continue;
+      }
       const Status st = video::decode_unit(
           unit->unit,
           [&](const video::Picture& p) {
@@ -307,20 +370,14 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
             return true;
           },
           video::DecodeOptions{.limits = outputs.limits});
-      if (!st.ok()) {
-        print_error(fmt::format(
-            "unit {} at byte {}: {} (the picture log has its pictures up to the failure)",
-            stream.unit_index(), stream.unit_offset(), st.error().message));
-        code = kInvalid;
-        if (outputs.not_supported && video::is_not_supported(st))
-          outputs.not_supported->push_back(st.error().message);
-      }
+      video_failed(st, stream.unit_index(), stream.unit_offset());
     }
     assembler.add(unit, vps);
     take();
   }
   assembler.finish();
   take();
+  finish_attribute();
   if (!writers.finish()) mesh_frames.io_failed = true;
   if (progress && frames) fmt::print(stderr, "\n");
   if (io_failed || mesh_frames.io_failed) return kIo;

@@ -100,9 +100,10 @@ Per V-DMC stream: the reference decoder's wall time and peak memory from its
 log, no mesh files), Release build, measured by \`bench/measure.cpp\` (wall time from start to
 exit, peak resident memory), the best of $RUNS runs; and the floor, \`ffmpeg -threads 1\` alone
 decoding the stream's geometry, attribute and packed video sub-bitstreams (\`v3c extract\`),
-summed. v3c decodes on one thread (libavcodec single-threaded too) and writes each frame's
-files on worker threads, one a core, each texture converted and compressed as soon as its
-picture is decoded (\`--threads 1\`: decoding and writing on one thread, its own column). Starting v3c, libavcodec's shared libraries loaded (\`v3c decode --help\`), takes
+summed. v3c decodes the video on one thread (libavcodec single-threaded) and writes each
+frame's files on worker threads, one a core, each texture converted and compressed as soon as
+its picture is decoded; with logs only, it decodes the attribute video on a thread of its own
+while the frames reconstruct (\`--threads 1\`: everything on one thread, its own column). Starting v3c, libavcodec's shared libraries loaded (\`v3c decode --help\`), takes
 $startup s of every run.
 
 Machine: $CPU_MODEL, $(nproc) cores; $(date -u '+%Y-%m-%d').

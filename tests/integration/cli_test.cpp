@@ -565,20 +565,35 @@ TEST_F(Cli, DecodePngOptionsApplyToFrameTextures) {
 // The files are the same whatever the number of threads writing them: the 9 frames of a
 // random-access stream (coded out of output order), written on the decoding thread and on three
 // workers.
+// One thread does everything; more write the files on workers (and, with logs only, decode the
+// attribute video on a thread of its own): the same files and logs, the reference decoder's.
 TEST_F(Cli, DecodeWritesTheSameFilesOnAnyNumberOfThreads) {
   V3C_REQUIRE_STREAMS();
   const fs::path s11 = test::streams_dir() / "vdmc" / "s11_ra_inter_gvd" / "s11_ra_inter_gvd.vdmc";
-  std::map<std::string, std::map<std::string, std::string>> files;  // threads -> name -> bytes
+  std::map<std::string, std::map<std::string, std::string>> files;  // run -> name -> bytes
   for (const std::string threads : {"1", "3"}) {
-    const fs::path out = dir_ / ("threads" + threads);
-    const test::RunResult r =
-        run("decode " + s11.string() + " -o " + out.string() + " --threads " + threads);
-    ASSERT_EQ(r.code, 0) << r.err;
-    for (const auto& e : fs::directory_iterator(out))
-      files[threads][e.path().filename().string()] = slurp(e.path());
+    for (const std::string meshes : {"", "-o "}) {
+      const fs::path out = dir_ / ("threads" + threads + (meshes.empty() ? "logs" : "files"));
+      const test::RunResult r =
+          run("decode " + s11.string() + " " + meshes + (meshes.empty() ? "" : out.string()) +
+              " --conformance-log " + out.string() + " --threads " + threads);
+      ASSERT_EQ(r.code, 0) << r.err;
+      for (const auto& e : fs::directory_iterator(out))
+        files[out.filename().string()][e.path().filename().string()] = slurp(e.path());
+    }
   }
-  EXPECT_EQ(files["1"].size(), 27u);  // an OBJ, an MTL and a PNG a frame
-  EXPECT_TRUE(files["1"] == files["3"]);
+  EXPECT_EQ(files["threads1files"].size(), 27u + 10u);  // OBJ, MTL and PNG a frame; 10 logs
+  EXPECT_TRUE(files["threads1files"] == files["threads3files"]);
+  EXPECT_EQ(files["threads1logs"].size(), 10u);
+  for (const auto& [name, bytes] : files["threads1logs"]) {
+    EXPECT_EQ(files["threads3logs"][name], bytes) << name;
+    EXPECT_EQ(files["threads3files"][name], bytes) << name;
+  }
+  for (const char* kind : {"picture_log", "rec_mframe_log"})
+    EXPECT_EQ(files["threads3logs"].at(
+                  fmt::format("s11_ra_inter_gvd_GOF_0_conformance_dec_{}.txt", kind)),
+              slurp(test::conformance_log(s11, kind)))
+        << kind;
 }
 
 TEST_F(Cli, DecodeReportsADamagedFrameAndDecodesTheOthers) {

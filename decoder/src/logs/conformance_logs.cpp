@@ -87,6 +87,26 @@ void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cPa
   it->height = picture.height();
 }
 
+void ConformanceLogCollector::add_pictures(ConformanceLogCollector&& other) {
+  for (auto& [id, from] : other.atlases_) {
+    auto& sections = atlases_[id].pictures;
+    for (PictureLogSection& s : from.pictures) {
+      auto it = std::find_if(sections.begin(), sections.end(), [&](const PictureLogSection& t) {
+        return t.kind == s.kind && (s.kind != PictureLogSection::Kind::attribute ||
+                                    t.attribute_index == s.attribute_index);
+      });
+      if (it == sections.end()) {
+        sections.push_back(std::move(s));
+        continue;
+      }
+      it->pictures.insert(it->pictures.end(), std::make_move_iterator(s.pictures.begin()),
+                          std::make_move_iterator(s.pictures.end()));
+      it->width = s.width;
+      it->height = s.height;
+    }
+  }
+}
+
 void ConformanceLogCollector::add_mesh_frame(uint32_t atlas_id, uint64_t frame_index,
                                              uint32_t submeshes, const Mesh& mesh,
                                              const Mesh& reconstructed) {

@@ -44,6 +44,9 @@ class ConformanceLogCollector {
   // attributes) go to the picture log.
   void add_picture(const V3cUnitHeader& unit, const V3cParameterSet& vps,
                    const video::Picture& picture);
+  // The V-DMC pictures `other` was given, after those given here: a video unit decoded on
+  // another thread, with a collector of its own.
+  void add_pictures(ConformanceLogCollector&& other);
   // A reconstructed frame's mesh-frame log entry, `mesh` the frame before post-reconstruction
   // and `reconstructed` after it, `submeshes` the base mesh's submesh slots.
   void add_mesh_frame(uint32_t atlas_id, uint64_t frame_index, uint32_t submeshes, const Mesh& mesh,
