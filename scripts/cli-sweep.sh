@@ -2,9 +2,10 @@
 # The commands no fuzz target runs, over a corpus, with the ASan and UBSan build of the CLI: for
 # every file, `v3c diff FILE FILE` (must exit 0, or 3 when the stream cannot be parsed: a stream
 # never differs from itself), `v3c diff FILE EXAMPLE --format json` (0, 3 or 4), `v3c parse FILE
-# --select PATH` (0 or 3) and `v3c stats FILE --format html` (0 or 3). Any sanitizer report, other
-# exit code or timeout (60 s) is a finding: the script lists each with the command that gives
-# it, keeps the stderr in OUT_DIR, and exits 1 when there was one (docs/fuzzing.md).
+# --select PATH`, without and with --where (0 or 3), and `v3c stats FILE --format html` (0 or 3).
+# Any sanitizer report, other exit code or timeout (60 s) is a finding: the script lists each
+# with the command that gives it, keeps the stderr in OUT_DIR, and exits 1 when there was one
+# (docs/fuzzing.md).
 #
 #   scripts/cli-sweep.sh ASAN_CLI OUT_DIR FILE_OR_DIR...
 #
@@ -55,8 +56,10 @@ while IFS= read -r f; do
   run diff_example "0 3 4" "$cli" diff "$f" "$example" --format json -o /dev/null
   run select "0 3" "$cli" parse "$f" --select 'units[*].nal_units[*].atlas_tile_header.ath_type' \
     -o /dev/null
+  run select_where "0 3" "$cli" parse "$f" --select '**' --where atlas_frame_index=1 \
+    --where size=4 --max-memory 1M -o /dev/null
   run stats_html "0 3" "$cli" stats "$f" --format html -o /dev/null
 done < <(find "$@" -type f | sort)
 rm -f "$out/stderr"
-echo "$files inputs, 4 commands each: $findings findings"
+echo "$files inputs, 5 commands each: $findings findings"
 [ "$findings" -eq 0 ]
