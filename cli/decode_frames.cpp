@@ -328,11 +328,11 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     }
     const V3cParameterSet* vps = stream.vps_of(unit->unit.header);
     vdmc = vdmc || (vps && vps->find_extension(VPS_EXT_VDMC));
-    // The picture log (the V-DMC model's, or TMC2's of a V-PCC stream) and, of V-DMC streams,
-    // the geometry and texture pictures of the reconstruction.
-    // The attribute video of a V-DMC stream only for the picture log and the textures.
+    // The attribute video of a V-DMC stream is only for the picture log and the textures.
     const bool unneeded = vdmc && unit->unit.header.vuh_unit_type == V3C_AVD && !logging &&
                           !(outputs.meshes && outputs.textures);
+    // The picture log (the V-DMC model's, or TMC2's of a V-PCC stream) and, of V-DMC streams,
+    // the geometry and texture pictures of the reconstruction.
     if (vps && (vdmc ? reconstruct : logging) && is_video_unit(unit->unit.header.vuh_unit_type) &&
         unit->payload_status.ok() && !unneeded) {
       finish_attribute();

@@ -103,7 +103,8 @@ decoding the stream's geometry, attribute and packed video sub-bitstreams (\`v3c
 summed. v3c decodes the video on one thread (libavcodec single-threaded) and writes each
 frame's files on worker threads, one a core, each texture converted and compressed as soon as
 its picture is decoded; with logs only, it decodes the attribute video on a thread of its own
-while the frames reconstruct (\`--threads 1\`: everything on one thread, its own column). Starting v3c, libavcodec's shared libraries loaded (\`v3c decode --help\`), takes
+while the frames reconstruct (\`--threads 1\`: everything on one thread, its own column).
+Starting v3c, libavcodec's shared libraries loaded (\`v3c decode --help\`), takes
 $startup s of every run.
 
 Machine: $CPU_MODEL, $(nproc) cores; $(date -u '+%Y-%m-%d').
