@@ -14,6 +14,19 @@ void append_lines(std::string& text, const std::vector<std::string>& lines) {
   for (const std::string& line : lines) text += line + "\n";
 }
 
+// The section of pictures of this kind (and, of an attribute, this attribute index), added
+// empty at the end when there is none yet.
+PictureLogSection& section_of(std::vector<PictureLogSection>& sections,
+                              PictureLogSection::Kind kind, uint32_t attribute_index,
+                              uint32_t attribute_type) {
+  auto it = std::find_if(sections.begin(), sections.end(), [&](const PictureLogSection& s) {
+    return s.kind == kind &&
+           (kind != PictureLogSection::Kind::attribute || s.attribute_index == attribute_index);
+  });
+  if (it != sections.end()) return *it;
+  return sections.emplace_back(PictureLogSection{kind, attribute_index, attribute_type, {}, 0, 0});
+}
+
 }  // namespace
 
 void ConformanceLogCollector::add(const AssembledFrame& frame) {
@@ -70,39 +83,25 @@ void ConformanceLogCollector::add_picture(const V3cUnitHeader& unit, const V3cPa
   } else {
     return;  // occupancy: no V-DMC stream has one
   }
-  auto& sections = atlases_[unit.vuh_atlas_id].pictures;
-  auto it = std::find_if(sections.begin(), sections.end(), [&](const PictureLogSection& s) {
-    return s.kind == kind &&
-           (kind != Kind::attribute || s.attribute_index == unit.vuh_attribute_index);
-  });
-  if (it == sections.end()) {
-    sections.push_back({kind, unit.vuh_attribute_index, type, {}, 0, 0});
-    it = sections.end() - 1;
-  }
+  PictureLogSection& section =
+      section_of(atlases_[unit.vuh_atlas_id].pictures, kind, unit.vuh_attribute_index, type);
   const std::vector<std::string> md5s = video::picture_md5s(picture);
   std::array<std::string, 3> planes;
   for (size_t k = 0; k < planes.size() && k < md5s.size(); ++k) planes[k] = md5s[k];
-  it->pictures.push_back(std::move(planes));
-  it->width = picture.width();
-  it->height = picture.height();
+  section.pictures.push_back(std::move(planes));
+  section.width = picture.width();
+  section.height = picture.height();
 }
 
 void ConformanceLogCollector::add_pictures(ConformanceLogCollector&& other) {
   for (auto& [id, from] : other.atlases_) {
-    auto& sections = atlases_[id].pictures;
     for (PictureLogSection& s : from.pictures) {
-      auto it = std::find_if(sections.begin(), sections.end(), [&](const PictureLogSection& t) {
-        return t.kind == s.kind && (s.kind != PictureLogSection::Kind::attribute ||
-                                    t.attribute_index == s.attribute_index);
-      });
-      if (it == sections.end()) {
-        sections.push_back(std::move(s));
-        continue;
-      }
-      it->pictures.insert(it->pictures.end(), std::make_move_iterator(s.pictures.begin()),
-                          std::make_move_iterator(s.pictures.end()));
-      it->width = s.width;
-      it->height = s.height;
+      PictureLogSection& to =
+          section_of(atlases_[id].pictures, s.kind, s.attribute_index, s.attribute_type);
+      to.pictures.insert(to.pictures.end(), std::make_move_iterator(s.pictures.begin()),
+                         std::make_move_iterator(s.pictures.end()));
+      to.width = s.width;
+      to.height = s.height;
     }
   }
 }
