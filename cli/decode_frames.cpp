@@ -20,9 +20,7 @@
 #include "v3c/decoder/mesh/mesh_files.hpp"
 #include "v3c/decoder/reconstruction/frame_reconstruction.hpp"
 #include "v3c/decoder/reconstruction/packed_video.hpp"
-#include "v3c/decoder/video/png_writer.hpp"
 #include "v3c/decoder/video/video_decoder.hpp"
-#include "v3c/decoder/video/yuv_to_rgb.hpp"
 #include "v3c/parser/stream.hpp"
 #include "work_queue.hpp"
 
@@ -103,17 +101,13 @@ struct MeshFrames {
             .string();
     writers->push([encoded, picture, level = outputs->png_level, what] {
       EncodedPng png;
-      video::RgbImage rgb;
-      png.status = video::yuv_to_rgb_bt709(*picture, rgb);
-      *picture = {};  // its samples are in rgb now
-      if (png.status.ok())
-        png.status = video::encode_png(
-            std::move(rgb), level,
-            [&](std::span<const uint8_t> bytes) {
-              png.bytes.assign(bytes.begin(), bytes.end());
-              return true;
-            },
-            what);
+      png.status = encode_texture_png(
+          std::move(*picture), level,
+          [&](std::span<const uint8_t> bytes) {
+            png.bytes.assign(bytes.begin(), bytes.end());
+            return true;
+          },
+          what);
       encoded->set_value(std::move(png));
       return true;  // a failure is its frame's, reported when the frame writes its texture
     });

@@ -63,21 +63,26 @@ bool write_whole_file(const fs::path& path, std::string_view bytes,
   return out.commit();
 }
 
+Status encode_texture_png(video::Picture&& picture, int level,
+                          const std::function<bool(std::span<const uint8_t>)>& consume,
+                          const std::string& what) {
+  video::RgbImage rgb;
+  TRY(video::yuv_to_rgb_bt709(picture, rgb));
+  picture = {};  // its samples are in rgb now
+  return video::encode_png(std::move(rgb), level, consume, what);
+}
+
 bool write_texture_png(const fs::path& path, video::Picture&& picture, int level,
                        const InputFile* input) {
-  video::RgbImage rgb;
-  Status st = video::yuv_to_rgb_bt709(picture, rgb);
-  picture = {};  // its samples are in rgb now
   bool written = false;
-  if (st.ok())
-    st = video::encode_png(
-        std::move(rgb), level,
-        [&](std::span<const uint8_t> bytes) {
-          written = true;
-          return write_whole_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()},
-                                  {input});
-        },
-        path.string());
+  const Status st = encode_texture_png(
+      std::move(picture), level,
+      [&](std::span<const uint8_t> bytes) {
+        written = true;
+        return write_whole_file(path, {reinterpret_cast<const char*>(bytes.data()), bytes.size()},
+                                {input});
+      },
+      path.string());
   if (!st.ok() && !written) print_error(st.error().message);  // it names the file
   return st.ok();
 }

@@ -3,8 +3,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -62,9 +64,14 @@ std::optional<std::string> same_file_as_input(const std::filesystem::path& path,
 bool write_whole_file(const std::filesystem::path& path, std::string_view bytes,
                       std::initializer_list<const InputFile*> inputs);
 
-// A decoded picture as the PNG file `path` (BT.709 to RGB as the model converts its textures,
-// zlib level `level`), through write_whole_file; false when it failed, the error printed. The
-// picture is released once converted.
+// A decoded picture as PNG bytes (BT.709 to RGB as the model converts its textures, zlib level
+// `level`), handed to `consume` as encode_png does; the picture is released once converted.
+// `what` names the file in an error.
+Status encode_texture_png(video::Picture&& picture, int level,
+                          const std::function<bool(std::span<const uint8_t>)>& consume,
+                          const std::string& what);
+// That PNG as the file `path`, through write_whole_file; false when it failed, the error
+// printed.
 bool write_texture_png(const std::filesystem::path& path, video::Picture&& picture, int level,
                        const InputFile* input);
 
