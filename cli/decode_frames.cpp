@@ -296,7 +296,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     decoder::ConformanceLogCollector logs;
     Status status;
     uint64_t unit_index = 0, unit_offset = 0;
-    std::thread thread;
+    std::jthread thread;  // last: joined first on every way out
   };
   std::optional<AttributeDecoding> attribute;
   const auto finish_attribute = [&] {
@@ -306,13 +306,6 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
     video_failed(attribute->status, attribute->unit_index, attribute->unit_offset);
     attribute.reset();
   };
-  // Joined on every way out, before what it uses goes.
-  struct Joiner {
-    std::optional<AttributeDecoding>& a;
-    ~Joiner() {
-      if (a && a->thread.joinable()) a->thread.join();
-    }
-  } joiner{attribute};
   const bool attribute_thread = !outputs.meshes && worker_threads(outputs.threads) > 0;
   for (UnitRef unit; fatal.ok() && !io_failed && stream.next(unit, fatal);) {
     if (!unit->payload_status.ok()) {
@@ -335,7 +328,7 @@ int decode_frames(const InputFile& input, const FrameOutputs& outputs) {
         attribute->unit_index = stream.unit_index();
         attribute->unit_offset = stream.unit_offset();
         // The unit and its VPS as they are now: the stream goes on meanwhile.
-        attribute->thread = std::thread(
+        attribute->thread = std::jthread(
             [unit, vps = std::make_shared<V3cParameterSet>(*vps), a = &*attribute, &outputs] {
               try {
                 a->status = video::decode_unit(
