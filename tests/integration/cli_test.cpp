@@ -565,6 +565,38 @@ TEST_F(Cli, DecodePngOptionsApplyToFrameTextures) {
 // The files are the same whatever the number of threads writing them: the 9 frames of a
 // random-access stream (coded out of output order), written on the decoding thread and on three
 // workers.
+// -o with --no-png does not decode the attribute video (nothing needs it): s1 with its
+// attribute video's SPS damaged decodes clean that way, and with textures it is an error.
+TEST_F(Cli, DecodeWithoutPngLeavesTheAttributeVideoUndecoded) {
+  V3C_REQUIRE_STREAMS();
+  const fs::path s1 = test::streams_dir() / "vdmc" / "s1_ai_gvd" / "s1_ai_gvd.vdmc";
+  // MANIFEST: unit 4 is the AVD unit; its NAL unit 1 the SPS.
+  const test::RunResult where = run("parse " + s1.string() +
+                                    " --select 'units[4].nal_units[1].offset' --select "
+                                    "'units[4].nal_units[1].size' --values-only");
+  ASSERT_EQ(where.code, 0) << where.err;
+  std::istringstream in(where.out);
+  uint64_t offset = 0, size = 0;
+  in >> offset >> size;
+  ASSERT_GT(size, 8u);
+  std::string bytes = slurp(s1);
+  for (uint64_t i = offset + 4; i < offset + size; ++i)
+    bytes[i] = char(0xFF);  // past its first 4 bytes
+  const fs::path damaged = dir_ / "damaged.vdmc";
+  std::ofstream(damaged, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  const test::RunResult textures =
+      run("decode " + damaged.string() + " -o " + (dir_ / "textures").string());
+  EXPECT_EQ(textures.code, 3) << textures.err;
+  EXPECT_NE(textures.err.find("AVD unit (atlas 0, attribute 0, map 0)"), std::string::npos)
+      << textures.err;
+  const test::RunResult meshes =
+      run("decode " + damaged.string() + " -o " + (dir_ / "meshes").string() + " --no-png");
+  EXPECT_EQ(meshes.code, 0) << meshes.err;
+  EXPECT_EQ(meshes.err.find("AVD unit"), std::string::npos) << meshes.err;
+  for (int f = 0; f < 4; ++f)
+    EXPECT_TRUE(fs::exists(dir_ / "meshes" / fmt::format("damaged_{:04}_dec.obj", f))) << f;
+}
+
 // One thread does everything; more write the files on workers (and, with logs only, decode the
 // attribute video on a thread of its own): the same files and logs, the reference decoder's.
 TEST_F(Cli, DecodeWritesTheSameFilesOnAnyNumberOfThreads) {
