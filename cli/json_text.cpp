@@ -1,5 +1,7 @@
 #include "json_text.hpp"
 
+#include <fmt/format.h>
+
 #include <iterator>
 
 namespace v3c::cli {

@@ -84,6 +84,7 @@ add_library(v3c_syntax
   src/visitor.cpp)
 add_library(v3c::syntax ALIAS v3c_syntax)
 set_target_properties(v3c_syntax PROPERTIES EXPORT_NAME syntax OUTPUT_NAME v3c_syntax)
+target_include_directories(v3c_syntax PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(v3c_syntax PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,5 +1,7 @@
 #include "v3c/syntax/sinks/text_sinks.hpp"
 
+#include <fmt/format.h>
+
 #include <nlohmann/json.hpp>
 
 namespace v3c {

@@ -1,6 +1,8 @@
 // The descriptors of vdmc_patches.hpp and their instantiations.
 #include "v3c/syntax/atlas/vdmc_patches.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 
 // Visits alternative T of a patch with `visit`: made when reading, looked up when writing (a
@@ -72,5 +74,9 @@ template Status vdmc_patch_information_data(Writer&, VdmcPatch&, unsigned int, u
                                             const AtlasTileContext&);
 template Status vdmc_patch_information_data(Writer&, const VdmcPatch&, unsigned int, unsigned int,
                                             const AtlasTileContext&);
+
+// The members of VdmcPatch, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<std::monostate, MeshPatchDataUnit, InterMeshPatchDataUnit,
+                                MergeMeshPatchDataUnit, SkipMeshPatchDataUnit>;
 
 }  // namespace v3c

@@ -1,6 +1,8 @@
 // The descriptors of vpcc_patches.hpp and their instantiations.
 #include "v3c/syntax/atlas/vpcc_patches.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c::detail {
 
 Status vpcc_no_miv_extension(const Visitor& v, const AtlasTileContext& ctx, const char* what) {
@@ -12,7 +14,7 @@ Status vpcc_no_miv_extension(const Visitor& v, const AtlasTileContext& ctx, cons
 // The index of alternative T in VpccPatch.
 template <class T, size_t I = 0>
 constexpr size_t vpcc_patch_index() {
-  if constexpr (std::is_same_v<T, std::variant_alternative_t<I, VpccPatch>>) {
+  if constexpr (std::is_same_v<T, std::variant_alternative_t<I, VpccPatch::Base>>) {
     return I;
   } else {
     return vpcc_patch_index<T, I + 1>();
@@ -325,5 +327,10 @@ template Status vpcc_patch_information_data(Writer&, VpccPatch&, unsigned int, u
                                             const AtlasTileContext&, VpccTileState&);
 template Status vpcc_patch_information_data(Writer&, const VpccPatch&, unsigned int, unsigned int,
                                             const AtlasTileContext&, VpccTileState&);
+
+// The members of VpccPatch, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<std::monostate, PatchDataUnit, InterPatchDataUnit,
+                                MergePatchDataUnit, SkipPatchDataUnit, RawPatchDataUnit,
+                                EomPatchDataUnit>;
 
 }  // namespace v3c

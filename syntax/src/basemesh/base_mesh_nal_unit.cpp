@@ -2,6 +2,8 @@
 #include "v3c/syntax/basemesh/base_mesh_nal_unit.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 
 template <class V, class R>
@@ -68,5 +70,10 @@ template Status base_mesh_rbsp(Reader&, NalUnitRbsp&, unsigned int, BaseMeshPara
 template Status base_mesh_rbsp(Writer&, BaseMeshRbsp&, unsigned int, BaseMeshParameterSets&);
 template Status base_mesh_rbsp(Writer&, NalUnitRbsp&, unsigned int, BaseMeshParameterSets&);
 template Status base_mesh_rbsp(Writer&, const NalUnitRbsp&, unsigned int, BaseMeshParameterSets&);
+
+// The members of BaseMeshRbsp, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<std::monostate, BaseMeshSequenceParameterSet,
+                                BaseMeshFrameParameterSet, BaseMeshSubmeshLayer,
+                                AccessUnitDelimiter, FillerData, EmptyRbsp, BaseMeshSeiRbsp>;
 
 }  // namespace v3c

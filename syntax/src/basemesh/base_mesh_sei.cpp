@@ -1,6 +1,8 @@
 // The descriptors of base_mesh_sei.hpp and their instantiations.
 #include "v3c/syntax/basemesh/base_mesh_sei.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 
 template <class V, class S>
@@ -103,5 +105,9 @@ namespace v3c {
 template Status base_mesh_sei_rbsp(Reader&, BaseMeshSeiRbsp&, unsigned int);
 template Status base_mesh_sei_rbsp(Writer&, BaseMeshSeiRbsp&, unsigned int);
 template Status base_mesh_sei_rbsp(Writer&, const BaseMeshSeiRbsp&, unsigned int);
+
+// The members of BaseMeshSeiPayloadData, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<ReservedSeiMessage, FillerPayload, UserDataRegisteredItuTT35,
+                                UserDataUnregistered, BaseMeshAttributeTransformationParams>;
 
 }  // namespace v3c

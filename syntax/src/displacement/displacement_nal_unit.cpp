@@ -2,6 +2,8 @@
 #include "v3c/syntax/displacement/displacement_nal_unit.hpp"
 #include "v3c/syntax/v3c/v3c_unit.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 
 template <class V, class R>
@@ -46,5 +48,9 @@ template Status displacement_rbsp(Writer&, const DisplacementRbsp&, unsigned int
                                   DisplacementParameterSets&);
 template Status displacement_rbsp(Writer&, const NalUnitRbsp&, unsigned int,
                                   DisplacementParameterSets&);
+
+// The members of DisplacementRbsp, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<std::monostate, DisplSequenceParameterSet, DisplFrameParameterSet,
+                                DisplacementLayer, FillerData, EmptyRbsp>;
 
 }  // namespace v3c

@@ -6,6 +6,8 @@
 #include <array>
 #include <utility>
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 namespace names {
 namespace {
@@ -277,5 +279,15 @@ template Status sei_rbsp(Measurer&, const SeiRbsp&, const SeiContext&);
 template Status sei_rbsp(Reader&, SeiRbsp&, const SeiContext&);
 template Status sei_rbsp(Writer&, SeiRbsp&, const SeiContext&);
 template Status sei_rbsp(Writer&, const SeiRbsp&, const SeiContext&);
+
+// The members of SeiPayloadData, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<
+    ReservedSeiMessage, BufferingPeriod, AtlasFrameTiming, FillerPayload, UserDataRegisteredItuTT35,
+    UserDataUnregistered, RecoveryPoint, NoReconstruction, TimeCode, SeiManifest,
+    SeiPrefixIndication, ActiveSubBitstreams, ComponentCodecMapping, SceneObjectInformation,
+    ObjectLabelInformation, PatchInformation, VolumetricRectangleInformation,
+    AtlasObjectInformation, ViewportCameraParameters, ViewportPosition, DecodedAtlasInformationHash,
+    AttributeTransformationParams, OccupancySynthesis, GeometrySmoothing, AttributeSmoothing,
+    VpccRegisteredSei, VdmcRegisteredSei>;
 
 }  // namespace v3c

@@ -1,6 +1,8 @@
 // The descriptors of vdmc_sei.hpp and their instantiations.
 #include "v3c/syntax/sei/vdmc_sei.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c::sei_detail {
 
 // Zippering method 1: distances, per submesh or per pair of submeshes.
@@ -411,5 +413,11 @@ template Status vdmc_registered_sei(Writer&, const VdmcRegisteredSei&, uint64_t)
 template Status zippering(Measurer&, const Zippering&);
 template Status zippering(Reader&, Zippering&);
 template Status zippering(Writer&, const Zippering&);
+
+// The members of VdmcSeiPayload, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<Zippering, SubmeshSoiRelationshipIndication,
+                                SubmeshDistortionIndication, LodExtractionInformation,
+                                TileSubmeshMapping, AttributeExtractionInformation,
+                                ReservedSeiMessage>;
 
 }  // namespace v3c

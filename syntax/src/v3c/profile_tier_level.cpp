@@ -1,6 +1,8 @@
 // The descriptors of profile_tier_level.hpp and their instantiations.
 #include "v3c/syntax/v3c/profile_tier_level.hpp"
 
+#include <fmt/format.h>
+
 namespace v3c {
 
 template <class V, class P>

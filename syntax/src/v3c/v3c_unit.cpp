@@ -5,6 +5,8 @@
 
 #include "v3c/syntax/video/hevc_parameter_sets.hpp"
 
+#include "out_of_line_variant_members.hpp"
+
 namespace v3c {
 
 const char* to_string(VideoCodec c) {
@@ -398,5 +400,12 @@ template Status video_sub_bitstream(Measurer&, const VideoSubBitstream&);
 template Status video_sub_bitstream(Reader&, VideoSubBitstream&);
 template Status video_sub_bitstream(Writer&, VideoSubBitstream&);
 template Status video_sub_bitstream(Writer&, const VideoSubBitstream&);
+
+// The members of NalUnitRbsp, compiled here only (out_of_line_variant.hpp).
+template class OutOfLineVariant<
+    std::monostate, AtlasSequenceParameterSet, AtlasFrameParameterSet, AtlasTileLayer,
+    AccessUnitDelimiter, FillerData, EmptyRbsp, SeiRbsp, AtlasAdaptationParameterSet,
+    BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet, BaseMeshSubmeshLayer, BaseMeshSeiRbsp,
+    DisplSequenceParameterSet, DisplFrameParameterSet, DisplacementLayer>;
 
 }  // namespace v3c

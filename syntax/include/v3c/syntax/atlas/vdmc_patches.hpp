@@ -9,13 +9,14 @@
 
 #include "v3c/syntax/atlas/mesh_patch_data_units.hpp"
 #include "v3c/syntax/atlas/tile_context.hpp"
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
 
 // One patch of a V-DMC tile; monostate until a patch is read into it.
-using VdmcPatch = std::variant<std::monostate, MeshPatchDataUnit, InterMeshPatchDataUnit,
-                               MergeMeshPatchDataUnit, SkipMeshPatchDataUnit>;
+using VdmcPatch = OutOfLineVariant<std::monostate, MeshPatchDataUnit, InterMeshPatchDataUnit,
+                                   MergeMeshPatchDataUnit, SkipMeshPatchDataUnit>;
 
 // The patch modes of V-DMC tiles, by tile type; 14 ends every tile (kPatchModeEnd). Scoped: the
 // V-PCC modes share the names with other values.

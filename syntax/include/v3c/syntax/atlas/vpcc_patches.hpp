@@ -20,6 +20,7 @@
 #include "v3c/syntax/atlas/common.hpp"
 #include "v3c/syntax/atlas/tile_context.hpp"
 #include "v3c/syntax/atlas/vpcc_extensions.hpp"
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
@@ -129,8 +130,8 @@ struct EomPatchDataUnit {
 
 // One patch: reading makes the alternative its patch mode names; monostate before that.
 using VpccPatch =
-    std::variant<std::monostate, PatchDataUnit, InterPatchDataUnit, MergePatchDataUnit,
-                 SkipPatchDataUnit, RawPatchDataUnit, EomPatchDataUnit>;
+    OutOfLineVariant<std::monostate, PatchDataUnit, InterPatchDataUnit, MergePatchDataUnit,
+                     SkipPatchDataUnit, RawPatchDataUnit, EomPatchDataUnit>;
 
 // The syntax structure of each alternative of VpccPatch, by index.
 constexpr const char* vpcc_patch_structure_name(size_t index) {

@@ -13,14 +13,15 @@
 #include "v3c/syntax/basemesh/base_mesh_sei.hpp"
 #include "v3c/syntax/basemesh/base_mesh_sequence_parameter_set.hpp"
 #include "v3c/syntax/basemesh/base_mesh_submesh_layer.hpp"
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
 
-using BaseMeshRbsp =
-    std::variant<std::monostate, BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet,
-                 BaseMeshSubmeshLayer, AccessUnitDelimiter, FillerData, EmptyRbsp, BaseMeshSeiRbsp>;
+using BaseMeshRbsp = OutOfLineVariant<std::monostate, BaseMeshSequenceParameterSet,
+                                      BaseMeshFrameParameterSet, BaseMeshSubmeshLayer,
+                                      AccessUnitDelimiter, FillerData, EmptyRbsp, BaseMeshSeiRbsp>;
 
 // The BMSPS and BMFPS received so far in one atlas, by id; a set re-sent replaces the earlier
 // one. `frames` counts base-mesh frames in decoding order.

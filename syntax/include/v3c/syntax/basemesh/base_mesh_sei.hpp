@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/sei/sei.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
@@ -70,8 +71,8 @@ struct BaseMeshAttributeTransformationParams {
 };
 
 using BaseMeshSeiPayloadData =
-    std::variant<ReservedSeiMessage, FillerPayload, UserDataRegisteredItuTT35, UserDataUnregistered,
-                 BaseMeshAttributeTransformationParams>;
+    OutOfLineVariant<ReservedSeiMessage, FillerPayload, UserDataRegisteredItuTT35,
+                     UserDataUnregistered, BaseMeshAttributeTransformationParams>;
 
 using BaseMeshSeiPayload = SeiPayloadOf<BaseMeshSeiPayloadData>;
 using BaseMeshSeiMessage = SeiMessageOf<BaseMeshSeiPayload>;

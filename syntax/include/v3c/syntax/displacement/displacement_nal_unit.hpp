@@ -11,14 +11,15 @@
 #include "v3c/syntax/displacement/dfps.hpp"
 #include "v3c/syntax/displacement/displacement_layer.hpp"
 #include "v3c/syntax/displacement/dsps.hpp"
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/v3c/nal_unit_types.hpp"
 #include "v3c/syntax/visitor.hpp"
 
 namespace v3c {
 
 using DisplacementRbsp =
-    std::variant<std::monostate, DisplSequenceParameterSet, DisplFrameParameterSet,
-                 DisplacementLayer, FillerData, EmptyRbsp>;
+    OutOfLineVariant<std::monostate, DisplSequenceParameterSet, DisplFrameParameterSet,
+                     DisplacementLayer, FillerData, EmptyRbsp>;
 
 // The displacement parameter sets received so far in one atlas, by id; a set re-sent replaces
 // the earlier one.

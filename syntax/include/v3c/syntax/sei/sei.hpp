@@ -14,6 +14,7 @@
 #include <variant>
 #include <vector>
 
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/sei/decoded_atlas_information_hash.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
@@ -28,14 +29,14 @@ namespace v3c {
 
 // One alternative per payload type; ReservedSeiMessage for every type kept as bytes.
 using SeiPayloadData =
-    std::variant<ReservedSeiMessage, BufferingPeriod, AtlasFrameTiming, FillerPayload,
-                 UserDataRegisteredItuTT35, UserDataUnregistered, RecoveryPoint, NoReconstruction,
-                 TimeCode, SeiManifest, SeiPrefixIndication, ActiveSubBitstreams,
-                 ComponentCodecMapping, SceneObjectInformation, ObjectLabelInformation,
-                 PatchInformation, VolumetricRectangleInformation, AtlasObjectInformation,
-                 ViewportCameraParameters, ViewportPosition, DecodedAtlasInformationHash,
-                 AttributeTransformationParams, OccupancySynthesis, GeometrySmoothing,
-                 AttributeSmoothing, VpccRegisteredSei, VdmcRegisteredSei>;
+    OutOfLineVariant<ReservedSeiMessage, BufferingPeriod, AtlasFrameTiming, FillerPayload,
+                     UserDataRegisteredItuTT35, UserDataUnregistered, RecoveryPoint,
+                     NoReconstruction, TimeCode, SeiManifest, SeiPrefixIndication,
+                     ActiveSubBitstreams, ComponentCodecMapping, SceneObjectInformation,
+                     ObjectLabelInformation, PatchInformation, VolumetricRectangleInformation,
+                     AtlasObjectInformation, ViewportCameraParameters, ViewportPosition,
+                     DecodedAtlasInformationHash, AttributeTransformationParams, OccupancySynthesis,
+                     GeometrySmoothing, AttributeSmoothing, VpccRegisteredSei, VdmcRegisteredSei>;
 
 using SeiPayload = SeiPayloadOf<SeiPayloadData>;
 using SeiMessage = SeiMessageOf<SeiPayload>;

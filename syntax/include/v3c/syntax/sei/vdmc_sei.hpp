@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/sei/sei_basic.hpp"
 #include "v3c/syntax/sei/sei_common.hpp"
 #include "v3c/syntax/visitor.hpp"
@@ -154,9 +155,9 @@ struct AttributeExtractionInformation {
 };
 
 using VdmcSeiPayload =
-    std::variant<Zippering, SubmeshSoiRelationshipIndication, SubmeshDistortionIndication,
-                 LodExtractionInformation, TileSubmeshMapping, AttributeExtractionInformation,
-                 ReservedSeiMessage>;
+    OutOfLineVariant<Zippering, SubmeshSoiRelationshipIndication, SubmeshDistortionIndication,
+                     LodExtractionInformation, TileSubmeshMapping, AttributeExtractionInformation,
+                     ReservedSeiMessage>;
 
 struct VdmcRegisteredSei {
   std::vector<uint8_t> vdmc_payload_type_byte;  // 0xFF-extended, as in the stream

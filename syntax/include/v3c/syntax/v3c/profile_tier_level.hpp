@@ -6,8 +6,6 @@
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "v3c/syntax/v3c/names.hpp"
 #include "v3c/syntax/visitor.hpp"
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "v3c/syntax/bytes.hpp"
+#include "v3c/syntax/out_of_line_variant.hpp"
 #include "v3c/syntax/rbsp.hpp"
 #include "v3c/syntax/v3c/nal_unit_header.hpp"
 #include "v3c/syntax/v3c/parameter_set_store.hpp"
@@ -31,11 +32,11 @@ enum class Depth : uint8_t {
 // (AtlasRbsp), base-mesh (BaseMeshRbsp) and AC-displacement (DisplacementRbsp) ones, which
 // share AccessUnitDelimiter, FillerData and EmptyRbsp; the unit type tells which syntax it is.
 using NalUnitRbsp =
-    std::variant<std::monostate, AtlasSequenceParameterSet, AtlasFrameParameterSet, AtlasTileLayer,
-                 AccessUnitDelimiter, FillerData, EmptyRbsp, SeiRbsp, AtlasAdaptationParameterSet,
-                 BaseMeshSequenceParameterSet, BaseMeshFrameParameterSet, BaseMeshSubmeshLayer,
-                 BaseMeshSeiRbsp, DisplSequenceParameterSet, DisplFrameParameterSet,
-                 DisplacementLayer>;
+    OutOfLineVariant<std::monostate, AtlasSequenceParameterSet, AtlasFrameParameterSet,
+                     AtlasTileLayer, AccessUnitDelimiter, FillerData, EmptyRbsp, SeiRbsp,
+                     AtlasAdaptationParameterSet, BaseMeshSequenceParameterSet,
+                     BaseMeshFrameParameterSet, BaseMeshSubmeshLayer, BaseMeshSeiRbsp,
+                     DisplSequenceParameterSet, DisplFrameParameterSet, DisplacementLayer>;
 
 struct NalUnit {
   uint64_t ssnu_nal_unit_size = 0;
