@@ -11,6 +11,10 @@ add_library(v3c::options ALIAS v3c_options)
 # Bit-exact decoding (docs/hashes.md): no fused multiply-adds, as the reference decoder
 # is built, whatever -march a build chooses.
 target_compile_options(v3c_options INTERFACE $<BUILD_INTERFACE:-ffp-contract=off>)
+# A program loads only the shared libraries it uses: a test of the syntax layer does not load
+# libavcodec, Draco and their dependencies (under the sanitizers, loading them and checking them
+# for leaks takes longer than most tests).
+target_link_options(v3c_options INTERFACE $<BUILD_INTERFACE:LINKER:--as-needed>)
 # The sanitizers instrument the code under test. The tests' own code (targets with the property
 # V3C_TEST_CODE: v3c_test_code()) is compiled plain at -O0 unless V3C_SANITIZE_TEST_CODE: it is
 # half of what a sanitizer build compiles and instrumenting it triples its compile time
