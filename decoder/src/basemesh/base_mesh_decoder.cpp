@@ -15,10 +15,10 @@
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
 #include "v3c/syntax/visitor.hpp"
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(std::string what) { return Status(Error{std::move(what), "", 0}); }
 
 const BaseMeshAttribute* find_attribute(const BaseMeshSequenceParameterSet& sps, uint8_t type) {
   for (const BaseMeshAttribute& a : sps.attributes)

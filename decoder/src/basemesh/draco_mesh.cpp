@@ -9,22 +9,24 @@
 #include <memory>
 #include <string>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{"Draco: " + what, "", 0}); }
 
 template <size_t N>
 Status read_attribute(const draco::PointCloud& pc, const draco::PointAttribute& a, const char* what,
                       std::vector<std::array<double, N>>& values,
                       std::vector<uint32_t>& per_point) {
   if (a.num_components() != N)
-    return failure(std::string("the ") + what + " attribute has " +
-                   std::to_string(a.num_components()) + " components, not " + std::to_string(N));
+    return failure(stage::draco, std::string("the ") + what + " attribute has " +
+                                     std::to_string(a.num_components()) + " components, not " +
+                                     std::to_string(N));
   values.resize(a.size());
   for (draco::AttributeValueIndex i(0); i < static_cast<uint32_t>(a.size()); ++i)
     if (!a.ConvertValue<double, N>(i, values[i.value()].data()))
-      return failure(std::string("a ") + what + " value does not convert to a number");
+      return failure(stage::draco,
+                     std::string("a ") + what + " value does not convert to a number");
   per_point.resize(pc.num_points());
   for (draco::PointIndex p(0); p < pc.num_points(); ++p)
     per_point[p.value()] = a.mapped_index(p).value();
@@ -37,7 +39,7 @@ Status as_int32(std::vector<std::array<double, N>>& values, const char* what) {
   for (auto& value : values)
     for (double& v : value) {
       if (!(v >= -2147483648.0 && v < 2147483648.0))
-        return failure(std::string("a ") + what + " value does not convert to int32");
+        return failure(stage::draco, std::string("a ") + what + " value does not convert to int32");
       v = std::trunc(v);
     }
   return {};
@@ -50,12 +52,12 @@ Status decode_draco(std::span<const uint8_t> bitstream, DracoGeometry& out) {
   draco::DecoderBuffer buffer;
   buffer.Init(reinterpret_cast<const char*>(bitstream.data()), bitstream.size());
   const auto type = draco::Decoder::GetEncodedGeometryType(&buffer);
-  if (!type.ok()) return failure(type.status().error_msg_string());
+  if (!type.ok()) return failure(stage::draco, type.status().error_msg_string());
   draco::Decoder decoder;
   std::unique_ptr<draco::PointCloud> pc;
   if (type.value() == draco::TRIANGULAR_MESH) {
     auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
-    if (!decoded.ok()) return failure(decoded.status().error_msg_string());
+    if (!decoded.ok()) return failure(stage::draco, decoded.status().error_msg_string());
     std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
     out.mesh = true;
     out.faces.resize(mesh->num_faces());
@@ -64,14 +66,14 @@ Status decode_draco(std::span<const uint8_t> bitstream, DracoGeometry& out) {
     pc = std::move(mesh);
   } else if (type.value() == draco::POINT_CLOUD) {
     auto decoded = decoder.DecodePointCloudFromBuffer(&buffer);
-    if (!decoded.ok()) return failure(decoded.status().error_msg_string());
+    if (!decoded.ok()) return failure(stage::draco, decoded.status().error_msg_string());
     pc = std::move(decoded).value();
   } else {
-    return failure("the bitstream codes no geometry type libdraco knows");
+    return failure(stage::draco, "the bitstream codes no geometry type libdraco knows");
   }
   out.points = pc->num_points();
   const draco::PointAttribute* position = pc->GetNamedAttribute(draco::GeometryAttribute::POSITION);
-  if (!position) return failure("the geometry has no position attribute");
+  if (!position) return failure(stage::draco, "the geometry has no position attribute");
   TRY(read_attribute<3>(*pc, *position, "position", out.positions, out.point_positions));
   if (const draco::PointAttribute* t = pc->GetNamedAttribute(draco::GeometryAttribute::TEX_COORD))
     TRY(read_attribute<2>(*pc, *t, "texture coordinate", out.texcoords, out.point_texcoords));
@@ -82,7 +84,8 @@ Status decode_draco_mesh(std::span<const uint8_t> bitstream, Mesh& out) {
   out = Mesh{};
   DracoGeometry g;
   TRY(decode_draco(bitstream, g));
-  if (!g.mesh) return failure("the bitstream codes a point cloud, not a triangle mesh");
+  if (!g.mesh)
+    return failure(stage::draco, "the bitstream codes a point cloud, not a triangle mesh");
   TRY(as_int32(g.positions, "position"));
   TRY(as_int32(g.texcoords, "texture coordinate"));
   out.positions = std::move(g.positions);

@@ -7,12 +7,11 @@
 #include <map>
 
 #include "../entropy/arithmetic_decoder.hpp"
+#include "../failure.hpp"
 #include "../mesh/first_index.hpp"
 
 namespace v3c::decoder {
 namespace {
-
-Status failure(std::string what) { return Status(Error{"motion: " + std::move(what), "", 0}); }
 
 struct Contexts {
   Context duplicates = kContextStart, signalled = kContextStart, trailing_zeros = kContextStart,
@@ -59,8 +58,8 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
                      const MotionTables& tables, unsigned bit_depth, Mesh& out) {
   const size_t n = reference.positions.size();
   if (tables.representative.size() != n || tables.neighbours.size() != n)
-    return failure("the reference submesh has no motion tables of its size");
-  if (payload.empty()) return failure("the payload has no header");
+    return failure(stage::motion, "the reference submesh has no motion tables of its size");
+  if (payload.empty()) return failure(stage::motion, "the payload has no header");
   // The header byte: mch_max_num_mvp_cand_minus1 u(2), mch_log2_motion_group_size u(3), a one
   // bit, zero bits; then mcp_vertex_count in 7-bit chunks, low first, each byte's low bit set
   // where another follows.
@@ -70,29 +69,31 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
   uint64_t count = 0;
   for (unsigned shift = 0;; shift += 7) {
     if (at >= payload.size() || shift > 56)
-      return failure("mcp_vertex_count runs past the payload");
+      return failure(stage::motion, "mcp_vertex_count runs past the payload");
     const uint8_t b = payload[at++];
     count |= static_cast<uint64_t>(b >> 1) << shift;
     if (!(b & 1)) break;
   }
   if (count != n)
-    return failure(fmt::format("mcp_vertex_count {} is not the reference's {} vertices", count, n));
+    return failure(stage::motion,
+                   fmt::format("mcp_vertex_count {} is not the reference's {} vertices", count, n));
   ArithmeticDecoder ad;
   ad.start(payload.subspan(at));
   Contexts ctx;
   uint64_t duplicates = 0, trailing = 0;
   TRY(exp_golomb0(
       ad, [&](unsigned) { return ad.decode(ctx.duplicates); }, "motion", duplicates));
-  if (duplicates > n) return failure("more signalled flags than vertices");
+  if (duplicates > n) return failure(stage::motion, "more signalled flags than vertices");
   std::vector<uint8_t> flags(duplicates);
   for (auto& f : flags) f = static_cast<uint8_t>(ad.decode(ctx.signalled));
   TRY(exp_golomb0(
       ad, [&](unsigned) { return ad.decode(ctx.trailing_zeros); }, "motion", trailing));
-  if (duplicates + trailing > n) return failure("more signalled flags than vertices");
+  if (duplicates + trailing > n)
+    return failure(stage::motion, "more signalled flags than vertices");
   const uint64_t not_signalled =
       uint64_t(std::count(flags.begin(), flags.end(), uint8_t{0})) + trailing;
   flags.resize(duplicates + trailing, 0);
-  if (not_signalled >= count) return failure("no vertex has its own motion vector");
+  if (not_signalled >= count) return failure(stage::motion, "no vertex has its own motion vector");
   const uint64_t signalled = count - not_signalled;
   const uint64_t groups = (signalled - 1) / group + 1;
   const uint64_t last = signalled - group * (groups - 1);
@@ -150,14 +151,15 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
       continue;
     }
     // The flags may leave more vertices with their own vector than the groups code.
-    if (coded >= signalled) return failure("more vertices with a motion vector than coded");
+    if (coded >= signalled)
+      return failure(stage::motion, "more vertices with a motion vector than coded");
     const uint64_t gi = coded / group, j = coded % group;
     ++coded;
     const Group& gr = g[gi];
     for (size_t k = 0; k < 3; ++k) {
       if (gr.skip || gr.skip_component[k]) continue;
       int64_t pred = 0;
-      if (gr.mode[k] == 3) return failure("prediction mode 3 has no definition");
+      if (gr.mode[k] == 3) return failure(stage::motion, "prediction mode 3 has no definition");
       if (gr.mode[k] != 0) {
         const auto& nb = tables.neighbours[v];
         int64_t sum = 0;
@@ -172,7 +174,7 @@ Status decode_motion(std::span<const uint8_t> payload, const Mesh& reference,
       }
       mv[v][k] = pred + gr.residuals[j][k];
       if (mv[v][k] > INT32_MAX || mv[v][k] < INT32_MIN)
-        return failure("a motion vector beyond 32 bits");
+        return failure(stage::motion, "a motion vector beyond 32 bits");
     }
   }
   out = reference;

@@ -2,10 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
 // The order count of an inter layer's reference: the first short-term entry of its reference
 // list that gives a non-negative order count, each entry's delta taken from the one before (only

@@ -6,12 +6,11 @@
 #include <bit>
 
 #include "../entropy/arithmetic_decoder.hpp"
+#include "../failure.hpp"
 #include "v3c/decoder/displacement/displacement_decoder.hpp"
 
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
 struct LodContexts {
   std::array<Context, 3> coded_subblock;          // by dimension

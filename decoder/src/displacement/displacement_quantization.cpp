@@ -7,10 +7,10 @@
 
 #include "v3c/decoder/displacement/displacement_decoder.hpp"
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
 // The signed per-LoD QP delta of a parameter set's quantisation parameters (0 where it has none).
 int64_t lod_delta(const DisplQuantizationParameters& q, size_t lod, size_t dim) {

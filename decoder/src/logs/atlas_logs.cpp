@@ -8,15 +8,11 @@
 
 #include "../atlas/texture_projection.hpp"
 #include "../element_at.hpp"
+#include "little_endian.hpp"
 #include "v3c/decoder/md5.hpp"
 
 namespace v3c::decoder {
 namespace {
-
-// Little-endian, `bytes` low bytes of v.
-void put(std::vector<uint8_t>& out, uint64_t v, unsigned bytes) {
-  for (unsigned i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
 
 // A floating-point value to 32 bits as the model's (uint32_t) cast gives it on x86-64 (through a
 // 64-bit integer); 0 where even that is out of range, which the model leaves undefined.

@@ -7,15 +7,12 @@
 #include <cstring>
 
 #include "../atlas/vdmc_parameters.hpp"
+#include "little_endian.hpp"
 #include "v3c/decoder/md5.hpp"
 
 namespace v3c::decoder {
 namespace {
 
-// Little-endian, `n` bytes of the value (as the model masks every byte).
-void put(std::vector<uint8_t>& out, uint64_t value, unsigned n = 1) {
-  for (unsigned i = 0; i < n; ++i) out.push_back(static_cast<uint8_t>(value >> (8 * i)));
-}
 void put_float(std::vector<uint8_t>& out, float value) {
   put(out, std::bit_cast<uint32_t>(value), 4);
 }

@@ -6,15 +6,11 @@
 #include <tuple>
 #include <variant>
 
+#include "little_endian.hpp"
 #include "v3c/decoder/md5.hpp"
 
 namespace v3c::decoder {
 namespace {
-
-// Little-endian, `bytes` low bytes of v.
-void put(std::vector<uint8_t>& out, uint64_t v, unsigned bytes) {
-  for (unsigned i = 0; i < bytes; ++i) out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-}
 
 // TMC2's PatchParams of one patch (PccLibCommon PCCCodec.h), as its decoder fills them.
 struct Tmc2Patch {

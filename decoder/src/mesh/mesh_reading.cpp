@@ -8,10 +8,10 @@
 #include <sstream>
 #include <string>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
 size_t size_of(const std::string& type) {
   static const std::map<std::string, size_t> sizes = {

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <string>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{"displacements: " + what, "", 0}); }
 
 // The in-block position of Morton index k: its even bits make y, its odd bits x.
 std::array<uint32_t, 2> morton_xy(uint64_t k) {
@@ -34,9 +34,10 @@ class PatchSamples {
   Status check() const {
     if (packing_.block_size == 0 || packing_.width == 0 || packing_.components == 0 ||
         packing_.components > 3)
-      return failure("the packing has no block size, width or components");
+      return failure(stage::displacements, "the packing has no block size, width or components");
     if (picture_.planes.empty() || (!stacked_ && picture_.planes.size() < packing_.components))
-      return failure(fmt::format("the picture has {} planes for {} components",
+      return failure(stage::displacements,
+                     fmt::format("the picture has {} planes for {} components",
                                  picture_.planes.size(), packing_.components));
     return {};
   }
@@ -57,7 +58,7 @@ class PatchSamples {
       const video::Plane& plane = picture_.planes[stacked_ ? 0 : c];
       const uint64_t row = stacked_ ? c * stack_height + y : y;
       if (x >= plane.width || row >= plane.height)
-        return failure("a vertex's sample is outside the picture");
+        return failure(stage::displacements, "a vertex's sample is outside the picture");
       d[c] = double(plane.sample(uint32_t(x), uint32_t(row))) - centre_;
     }
     return {};
@@ -105,7 +106,8 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
   if (uint64_t{packing.x} + blocks_per_row * b > luma.width ||
       uint64_t{packing.y} + area_height * (samples.stacked() ? packing.components : 1) >
           luma.height)
-    return failure(fmt::format("the patch's {} blocks at ({}, {}) reach past the {}x{} picture",
+    return failure(stage::displacements,
+                   fmt::format("the patch's {} blocks at ({}, {}) reach past the {}x{} picture",
                                blocks, packing.x, packing.y, luma.width, luma.height));
   out.assign(vertices, {0, 0, 0});
   size_t v = 0;
@@ -113,7 +115,8 @@ Status unpack_displacements(const video::Picture& picture, const DisplacementPac
     for (uint64_t i = 0; i < lod_vertices[l]; ++i, ++v) {
       uint64_t block = i / per_block + first_block[l], k = i % per_block;
       if (packing.reverse) {
-        if (block >= area_blocks) return failure("a vertex beyond the patch's blocks");
+        if (block >= area_blocks)
+          return failure(stage::displacements, "a vertex beyond the patch's blocks");
         block = area_blocks - 1 - block;
         k = per_block - 1 - k;
       }
@@ -127,11 +130,12 @@ Status unpack_lod_patch(const video::Picture& picture, const DisplacementPacking
                         uint32_t height, size_t vertices, std::vector<Displacement>& out) {
   const PatchSamples samples(picture, packing);
   TRY(samples.check());
-  if (height == 0) return failure("the LoD patch has no height");
+  if (height == 0) return failure(stage::displacements, "the LoD patch has no height");
   const uint64_t b = packing.block_size, per_block = samples.per_block();
   const uint64_t area_blocks = samples.blocks_per_row() * ((height + b - 1) / b);
   if ((vertices + per_block - 1) / per_block > area_blocks)
     return failure(
+        stage::displacements,
         fmt::format("{} vertices do not fit the LoD patch's {} blocks", vertices, area_blocks));
   for (uint64_t i = 0; i < vertices; ++i) {
     uint64_t block = i / per_block, k = i % per_block;
@@ -152,10 +156,10 @@ Status inverse_quantize(std::vector<Displacement>& d, std::span<const size_t> lo
   if (patch.inverse_quantization_skip) return {};
   const auto& scale = patch.quantization.inverse_scale;
   if (lod_end.size() > scale.size())
-    return failure(
-        fmt::format("{} levels of detail and a scale table of {}", lod_end.size(), scale.size()));
+    return failure(stage::displacements, fmt::format("{} levels of detail and a scale table of {}",
+                                                     lod_end.size(), scale.size()));
   if (!lod_end.empty() && lod_end.back() > d.size())
-    return failure("fewer displacements than subdivided vertices");
+    return failure(stage::displacements, "fewer displacements than subdivided vertices");
   components = std::min(components, 3u);
   size_t begin = 0;
   for (size_t l = 0; l < lod_end.size(); ++l) {
@@ -166,7 +170,8 @@ Status inverse_quantize(std::vector<Displacement>& d, std::span<const size_t> lo
   if (!patch.inverse_quantization_offset || patch.transform_method != 1) return {};
   const auto& offsets = patch.inverse_quantization_offsets;
   if (lod_end.size() > offsets.size())
-    return failure("fewer inverse-quantisation offsets than levels of detail");
+    return failure(stage::displacements,
+                   "fewer inverse-quantisation offsets than levels of detail");
   // The precisions are predicted level to level (the sign is not), in 8 bits as in the model.
   auto predicted = offsets;
   for (size_t l = 1; l < predicted.size(); ++l)

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../atlas/texture_projection.hpp"
+#include "../failure.hpp"
 #include "v3c/decoder/reconstruction/displacement_application.hpp"
 #include "v3c/decoder/reconstruction/displacements.hpp"
 #include "v3c/decoder/reconstruction/lifting.hpp"
@@ -19,8 +20,6 @@
 
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{what, "", 0}); }
 
 unsigned texcoord_bit_depth(const V3cParameterSet& vps, const AtlasSequenceParameterSet& asps,
                             uint32_t atlas_id) {

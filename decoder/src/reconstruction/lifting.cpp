@@ -3,14 +3,13 @@
 #include <cmath>
 #include <string>
 
+#include "../failure.hpp"
+#include "vec3.hpp"
+
 namespace v3c::decoder {
 namespace {
 
 using Row = std::array<double, 3>;
-
-Status failure(const std::string& what) { return Status(Error{"inverse lifting: " + what, "", 0}); }
-
-double dot(const Row& a, const Row& b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
 
 double at_or_zero(const std::vector<double>& v, size_t i) { return i < v.size() ? v[i] : 0.0; }
 
@@ -30,9 +29,10 @@ Status inverse_lifting(std::vector<Row>& s, const SubdividedMesh& mesh,
   const auto& levels = mesh.levels;
   if (levels.empty()) return {};
   if (s.size() < levels.back().points || mesh.parents.size() < levels.back().points)
-    return failure("fewer displacements than subdivided vertices");
+    return failure(stage::lifting, "fewer displacements than subdivided vertices");
   const size_t base = levels[0].points;
-  if (mesh.base_valences.size() < base) return failure("the base mesh has no valences");
+  if (mesh.base_valences.size() < base)
+    return failure(stage::lifting, "the base mesh has no valences");
   // The weight of a parent that is not a base vertex: the model's float constant.
   const double non_base_weight = double(1.0f / 6.0f);
   for (size_t it = 0; it + 1 < levels.size(); ++it) {

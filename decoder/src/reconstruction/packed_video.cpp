@@ -5,16 +5,16 @@
 #include <algorithm>
 #include <string>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{"packed video: " + what, "", 0}); }
 
 // The rectangle (0, 0) .. (width, height) of luma samples of `from`, every plane.
 Status crop(const video::Picture& from, uint32_t width, uint32_t height, video::Picture& out) {
   if (from.planes.empty() || width > from.width() || height > from.height())
-    return failure(fmt::format("a {}x{} region does not fit the {}x{} picture", width, height,
-                               from.width(), from.height()));
+    return failure(stage::packed_video, fmt::format("a {}x{} region does not fit the {}x{} picture",
+                                                    width, height, from.width(), from.height()));
   out = video::Picture{};
   out.index = from.index;
   out.chroma_format = from.chroma_format;
@@ -41,12 +41,13 @@ const PackingInformation* packed_video(const V3cParameterSet& vps, uint32_t atla
 Status packed_displacements(const video::Picture& packed, const PackingInformation& info,
                             video::Picture& out) {
   if (info.regions.size() < 2 || packed.planes.empty())
-    return failure("no displacement region (region 1)");
+    return failure(stage::packed_video, "no displacement region (region 1)");
   const PackedRegion& r = info.regions[1];
   const uint32_t w = r.pin_region_width_minus1 + 1u, h = r.pin_region_height_minus1 + 1u;
   const video::Plane& luma = packed.planes[0];
   if (w > luma.width || h > luma.height)
-    return failure(fmt::format("the displacement region {}x{} is larger than the {}x{} picture", w,
+    return failure(stage::packed_video,
+                   fmt::format("the displacement region {}x{} is larger than the {}x{} picture", w,
                                h, luma.width, luma.height));
   out = video::Picture{};
   out.index = packed.index;
@@ -57,14 +58,15 @@ Status packed_displacements(const video::Picture& packed, const PackingInformati
 
 Status packed_texture(const video::Picture& packed, const V3cParameterSet& vps, uint32_t atlas_id,
                       video::Picture& out) {
-  if (!packed_video(vps, atlas_id)) return failure("the VPS signals no packed video");
+  if (!packed_video(vps, atlas_id))
+    return failure(stage::packed_video, "the VPS signals no packed video");
   const VpsExtension* ext = vps.find_extension(VPS_EXT_VDMC);
   const VpsAtlas* atlas = vps.find_atlas(atlas_id);
   const auto k = atlas ? static_cast<size_t>(atlas - vps.atlases.data()) : 0;
   if (!ext || k >= ext->vdmc.atlases.size() ||
       ext->vdmc.atlases[k].vps_ext_attribute_frame_width.empty() ||
       ext->vdmc.atlases[k].vps_ext_attribute_frame_height.empty())
-    return failure("the VPS gives no attribute frame size");
+    return failure(stage::packed_video, "the VPS gives no attribute frame size");
   const VdmcAtlasExtension& a = ext->vdmc.atlases[k];
   return crop(packed, a.vps_ext_attribute_frame_width[0], a.vps_ext_attribute_frame_height[0], out);
 }
@@ -82,7 +84,7 @@ std::string UnpackedComponent::name() const {
 Status unpack_regions(const video::Picture& packed, const PackingInformation& info,
                       std::vector<UnpackedComponent>& out) {
   out.clear();
-  if (packed.planes.empty()) return failure("an empty picture");
+  if (packed.planes.empty()) return failure(stage::packed_video, "an empty picture");
   const uint32_t width = packed.width(), height = packed.height();
   auto same = [](const UnpackedComponent& c, const UnpackedComponent& d) {
     return c.unit_type == d.unit_type && c.map_index == d.map_index &&
@@ -97,15 +99,18 @@ Status unpack_regions(const video::Picture& packed, const PackingInformation& in
     UnpackedComponent c;
     c.unit_type = static_cast<uint8_t>(r.pin_region_type_id_minus2 + 2);
     if (c.unit_type < V3C_OVD || c.unit_type > V3C_AVD)
-      return failure(fmt::format("region {} is of unit type {}, not a video's", i, c.unit_type));
+      return failure(stage::packed_video,
+                     fmt::format("region {} is of unit type {}, not a video's", i, c.unit_type));
     if (r.pin_region_rotation_flag)
-      return failure(fmt::format("region {} is rotated: rotated regions are not unpacked", i));
+      return failure(stage::packed_video,
+                     fmt::format("region {} is rotated: rotated regions are not unpacked", i));
     const uint32_t w = r.pin_region_width_minus1 + 1u, h = r.pin_region_height_minus1 + 1u;
     if (uint64_t{r.pin_region_top_left_x} + w > width ||
         uint64_t{r.pin_region_top_left_y} + h > height)
-      return failure(fmt::format("region {} ({}x{} at {}, {}) is outside the {}x{} picture", i, w,
-                                 h, r.pin_region_top_left_x, r.pin_region_top_left_y, width,
-                                 height));
+      return failure(
+          stage::packed_video,
+          fmt::format("region {} ({}x{} at {}, {}) is outside the {}x{} picture", i, w, h,
+                      r.pin_region_top_left_x, r.pin_region_top_left_y, width, height));
     c.map_index = r.pin_region_map_index;
     c.auxiliary = r.pin_region_auxiliary_data_flag;
     if (c.unit_type == V3C_AVD) {

@@ -7,10 +7,11 @@
 #include <string>
 #include <unordered_map>
 
+#include "../failure.hpp"
+#include "vec3.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) { return Status(Error{"subdivision: " + what, "", 0}); }
 
 template <size_t D>
 using Vec = std::array<double, D>;
@@ -36,7 +37,6 @@ Vec<D> operator*(const Vec<D>& a, double s) {
   return r;
 }
 // The dot product, summed left to right as the model does.
-double dot(const Vec<3>& a, const Vec<3>& b) { return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]; }
 Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -143,7 +143,8 @@ class Subdivider {
     const size_t base = points_.size();
     for (const Triangle& t : triangles_)
       for (int32_t v : t)
-        if (v < 0 || size_t(v) >= base) return failure("a triangle names no vertex");
+        if (v < 0 || size_t(v) >= base)
+          return failure(stage::subdivision, "a triangle names no vertex");
     parents_.assign(base, {-1, -1});
     const bool adapt = adaptive.threshold > 0;
     const size_t count = methods.size();
@@ -243,7 +244,8 @@ class Subdivider {
   Status map_to_positions(size_t it) {
     const std::vector<Triangle>& by_position = (*adaptive.triangles)[it];
     if (by_position.size() != triangles_.size())
-      return failure("the texture-coordinate triangles are not the position triangles");
+      return failure(stage::subdivision,
+                     "the texture-coordinate triangles are not the position triangles");
     const std::vector<Vec<3>>& positions = *adaptive.positions;
     position_of_.assign(points_.size(), -1);
     for (size_t t = 0; t < triangles_.size(); ++t)
@@ -251,7 +253,7 @@ class Subdivider {
         const int32_t uv = triangles_[t][i], position = by_position[t][i];
         if (position < 0 || size_t(position) >= (*adaptive.reference)[it].size() ||
             size_t(position) >= positions.size())
-          return failure("a triangle names no vertex");
+          return failure(stage::subdivision, "a triangle names no vertex");
         int32_t& mapped = position_of_[size_t(uv)];
         if (it > 0 || mapped == -1) {
           mapped = position;
@@ -413,7 +415,8 @@ class Subdivider {
       const std::array<std::array<int32_t, 2>, 3> sides = {{{x, y}, {y, z}, {z, x}}};
       for (size_t k = 0; k < 3; ++k) {
         const auto it = vertex_of_edge_.find(key(sides[k][0], sides[k][1]));
-        if (it == vertex_of_edge_.end()) return failure("a triangle has a degenerate side");
+        if (it == vertex_of_edge_.end())
+          return failure(stage::subdivision, "a triangle has a degenerate side");
         m[k] = it->second;
       }
       triangles_[t] = {m[0], m[1], m[2]};
@@ -540,7 +543,8 @@ Status subdivide(const Mesh& base, std::span<const uint32_t> methods, uint64_t m
   const double triangles = double(base.triangles.size() + base.texcoord_triangles.size()) *
                            std::pow(4.0, double(methods.size()));
   if (triangles * 100 > double(max_bytes))
-    return failure(fmt::format("{} iterations of {} triangles need more than the {} bytes allowed",
+    return failure(stage::subdivision,
+                   fmt::format("{} iterations of {} triangles need more than the {} bytes allowed",
                                methods.size(), base.triangles.size(), max_bytes));
   out.mesh = base;
   std::vector<size_t> points, tris, uvs, uv_tris;

@@ -8,12 +8,10 @@
 #include <limits>
 #include <unordered_map>
 
+#include "../failure.hpp"
+
 namespace v3c::decoder {
 namespace {
-
-Status failure(const std::string& what) {
-  return Status(Error{"texture coordinates by projection: " + what, "", 0});
-}
 
 using Uv = std::array<double, 2>;
 
@@ -106,8 +104,10 @@ struct UvHash {
 Status project_texcoords(const TextureProjection& projection, const TexcoordProjectionFrame& f,
                          Mesh& mesh) {
   if (f.mapping == TexcoordProjectionFrame::Mapping::components)
-    return failure("sub-patches by connected components are not derived yet");
-  if (f.width == 0 || f.height == 0) return failure("the projected frame has no size");
+    return failure(stage::texcoord_projection,
+                   "sub-patches by connected components are not derived yet");
+  if (f.width == 0 || f.height == 0)
+    return failure(stage::texcoord_projection, "the projected frame has no size");
   const size_t count = projection.subpatches.size();
   std::vector<Subpatch> subpatches(count);
   // The sub-patch of each triangle.
@@ -115,24 +115,28 @@ Status project_texcoords(const TextureProjection& projection, const TexcoordProj
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     int64_t id = 0;
     if (f.mapping == TexcoordProjectionFrame::Mapping::face_group) {
-      if (t >= mesh.face_ids.size()) return failure("the base mesh has no face group ids");
+      if (t >= mesh.face_ids.size())
+        return failure(stage::texcoord_projection, "the base mesh has no face group ids");
       id = mesh.face_ids[t];
     } else {
       if (t >= mesh.texcoord_triangles.size())
-        return failure("the base mesh has no texture coordinates");
+        return failure(stage::texcoord_projection, "the base mesh has no texture coordinates");
       const int32_t c = mesh.texcoord_triangles[t][0];
       if (c < 0 || size_t(c) >= mesh.texcoords.size())
-        return failure("a texture coordinate is missing");
+        return failure(stage::texcoord_projection, "a texture coordinate is missing");
       id = static_cast<int64_t>(mesh.texcoords[size_t(c)][0]);
     }
     size_t k = 0;
     while (k < count && projection.subpatches[k].face_id != id) ++k;
-    if (k == count) return failure(fmt::format("triangle {} (face {}) is in no sub-patch", t, id));
+    if (k == count)
+      return failure(stage::texcoord_projection,
+                     fmt::format("triangle {} (face {}) is in no sub-patch", t, id));
     of_triangle[t] = k;
   }
   for (const auto& tri : mesh.triangles)
     for (int32_t v : tri)
-      if (v < 0 || size_t(v) >= mesh.positions.size()) return failure("a triangle names no vertex");
+      if (v < 0 || size_t(v) >= mesh.positions.size())
+        return failure(stage::texcoord_projection, "a triangle names no vertex");
 
   // Each sub-patch's scale, corner and size.
   for (size_t k = 0; k < count; ++k) {
@@ -142,7 +146,8 @@ Status project_texcoords(const TextureProjection& projection, const TexcoordProj
     s.raw = i.projection_id == f.raw_projection_id;
     if (s.raw) continue;
     if (i.projection_id > 5)
-      return failure(fmt::format("projection {} is not derived yet", i.projection_id));
+      return failure(stage::texcoord_projection,
+                     fmt::format("projection {} is not derived yet", i.projection_id));
     s.scale = projection.frame_scale;
     // As the model: one multiply a step, not a power.
     if (i.scale_present)
@@ -188,7 +193,8 @@ Status project_texcoords(const TextureProjection& projection, const TexcoordProj
       if (s.raw) {
         const size_t r = s.next_raw++;
         if (r >= s.info->u.size() || r >= s.info->v.size())
-          return failure("a raw sub-patch has fewer coordinates than corners");
+          return failure(stage::texcoord_projection,
+                         "a raw sub-patch has fewer coordinates than corners");
         c[k] = int32_t(uvs.size());
         uvs.push_back({double(s.info->u[r]), double(s.info->v[r])});
         continue;

@@ -9,15 +9,14 @@
 #include <optional>
 #include <string>
 
+#include "../failure.hpp"
+#include "vec3.hpp"
+
 namespace v3c::decoder {
 namespace {
 
-Status failure(const std::string& what) { return Status(Error{"zippering: " + what, "", 0}); }
-
-using Vec = std::array<double, 3>;
-
 // The model's distance: the squared distance, summed left to right, rounded up.
-double distance(const Vec& a, const Vec& b) {
+double distance(const Vec3& a, const Vec3& b) {
   const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
   return std::ceil((dx * dx + dy * dy) + dz * dz);
 }
@@ -98,12 +97,12 @@ Status zipper(const Zippering& sei, bool persisted, std::vector<Mesh>& submeshes
   const Instance in = instance_in_force(sei);
   if (in.code == 0) return {};
   if (const std::string missing = zippering_missing_tool(sei, persisted); !missing.empty())
-    return failure(missing);
+    return failure(stage::zippering, missing);
   const ZipperingInstance& n = *in.sei;
 
   // The border points, submesh 0's first: their vertices and positions before any is moved.
   std::vector<std::vector<int32_t>> borders(count);
-  std::vector<Vec> points;
+  std::vector<Vec3> points;
   std::vector<Match> of_point;
   std::vector<size_t> first(count + 1, 0);
   for (uint32_t s = 0; s < count; ++s) {
@@ -116,7 +115,8 @@ Status zipper(const Zippering& sei, bool persisted, std::vector<Mesh>& submeshes
   }
   first[count] = points.size();
   if (double(points.size()) * double(points.size()) > double(kMaxZipperingPairs))
-    return failure(fmt::format("{} border points are more than it matches", points.size()));
+    return failure(stage::zippering,
+                   fmt::format("{} border points are more than it matches", points.size()));
 
   // matches[s][b]: the point a border point is fused with ({count, 0}: none).
   std::vector<std::vector<Match>> matches(count);
@@ -220,15 +220,16 @@ Status zipper(const Zippering& sei, bool persisted, std::vector<Mesh>& submeshes
       const Match m = matches[s][b];
       if (m.submesh >= count) continue;
       if (m.point >= borders[m.submesh].size())
-        return failure(fmt::format("submesh {} has no border point {}", m.submesh, m.point));
-      Vec& p = submeshes[s].positions[size_t(borders[s][b])];
-      Vec& q = submeshes[m.submesh].positions[size_t(borders[m.submesh][m.point])];
+        return failure(stage::zippering,
+                       fmt::format("submesh {} has no border point {}", m.submesh, m.point));
+      Vec3& p = submeshes[s].positions[size_t(borders[s][b])];
+      Vec3& q = submeshes[m.submesh].positions[size_t(borders[m.submesh][m.point])];
       if (fused[m.submesh][m.point]) {
         p = q;
         continue;
       }
       fused[s][b] = fused[m.submesh][m.point] = 1;
-      const Vec mid = {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
+      const Vec3 mid = {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2};
       p = mid;
       q = mid;
     }

@@ -9,15 +9,12 @@
 #include <map>
 #include <vector>
 
+#include "../../failure.hpp"
 #include "../../mesh/first_index.hpp"
 #include "integer_sqrt.hpp"
 
 namespace v3c::decoder::edgebreaker {
 namespace {
-
-Status failure(std::string what) {
-  return Status(Error{"MPEG Edgebreaker: " + std::move(what), "", 0});
-}
 
 // A corner table: triangle t has the corners 3t, 3t+1, 3t+2; V the vertex (or attribute index)
 // of each corner, O its opposite corner, negative where there is none (-1 unknown, -2 a seam of
@@ -195,7 +192,8 @@ Status Decoder::connectivity() {
   for (size_t i = 0; i + 1 < s_.handles.size(); i += 2) {
     const int b = s_.handles[i], c = s_.handles[i + 1];
     const int at = b > 0 ? b : -b;
-    if (at >= ct_.size() || c < 0 || c >= ct_.size()) return failure("a handle names no corner");
+    if (at >= ct_.size() || c < 0 || c >= ct_.size())
+      return failure(stage::edgebreaker, "a handle names no corner");
     ct_.O[size_t(at)] = b > 0 ? c : -c;
     ct_.O[size_t(c)] = b;
   }
@@ -214,7 +212,7 @@ Status Decoder::connectivity() {
   }
   while (t < nt_) {
     if (next_symbol >= s_.clers.size())
-      return failure("the CLERS symbols end before the triangles");
+      return failure(stage::edgebreaker, "the CLERS symbols end before the triangles");
     const char s = s_.clers[next_symbol++];
     const int c = 3 * t;
     symbols_.push_back(s);
@@ -261,7 +259,8 @@ Status Decoder::connectivity() {
           ct_.match(c, c0 + 1);
           const int g = c0 + 2;
           if (ct_.o(g) == -1) {
-            if (stack.empty()) return failure("an S symbol finds no E before it");
+            if (stack.empty())
+              return failure(stage::edgebreaker, "an S symbol finds no E before it");
             ct_.match(g, stack.back());
             stack.pop_back();
           } else if (ct_.o(g) < 0) {  // an interior boundary
@@ -286,7 +285,8 @@ Status Decoder::connectivity() {
           --components;
           break;
         default:
-          return failure(fmt::format("'{}' is no CLERS symbol", symbols_[size_t(t)]));
+          return failure(stage::edgebreaker,
+                         fmt::format("'{}' is no CLERS symbol", symbols_[size_t(t)]));
       }
       c = c0;
       processed_.push_back(p_triangle ? Corners::p(c0) : c0);
@@ -302,9 +302,11 @@ Status Decoder::connectivity() {
       read_boundary(3 * fc_[size_t(components)] + 1, n);
     }
   }
-  if (broken_) return failure("the connectivity names more vertices than the mesh has");
+  if (broken_)
+    return failure(stage::edgebreaker, "the connectivity names more vertices than the mesh has");
   for (int32_t v : ct_.V)
-    if (!vertex_ok(v)) return failure("a corner has no vertex after the connectivity");
+    if (!vertex_ok(v))
+      return failure(stage::edgebreaker, "a corner has no vertex after the connectivity");
   return {};
 }
 
@@ -684,7 +686,7 @@ Status Decoder::decode_material_ids(const AttributeSymbols& a, std::vector<int32
     previous = tri;
   }
   if (different.overrun || values.overrun || right.overrun || left.overrun || facing.overrun)
-    return failure("the material id flags or values end before the triangles");
+    return failure(stage::edgebreaker, "the material id flags or values end before the triangles");
   return {};
 }
 
@@ -733,7 +735,8 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
   if (!in_range(added, size) || !in_range(deleted, size) ||
       !in_range(modified_triangles, int64_t(triangles.size() / 3)) ||
       !in_range(modified_points, size) || d.mesh_modify_idx.size() < modified_points.size())
-    return failure("the difference information names vertices or triangles the mesh has not");
+    return failure(stage::edgebreaker,
+                   "the difference information names vertices or triangles the mesh has not");
   // The first vertex of each position, and the triangles of each vertex, before the changes.
   FirstIndex<int64_t> first(g_.size());
   std::vector<int32_t> first_of(g_.size());
@@ -749,7 +752,8 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
         if (triangles[3 * size_t(t) + k] == x) triangles[3 * size_t(t) + k] = to;
   }
   for (size_t i = 0; i < modified_points.size(); ++i) {
-    if (d.mesh_modify_idx[i] > 2) return failure("mesh_modify_idx names no corner");
+    if (d.mesh_modify_idx[i] > 2)
+      return failure(stage::edgebreaker, "mesh_modify_idx names no corner");
     triangles[3 * size_t(modified_triangles[i]) + d.mesh_modify_idx[i]] =
         static_cast<int32_t>(modified_points[i]);
   }
@@ -769,7 +773,9 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
   g_.resize(kept);
   for (int32_t& v : triangles) {
     v = to[size_t(v)];
-    if (v < 0) return failure("reverse unification deletes a vertex a triangle still uses");
+    if (v < 0)
+      return failure(stage::edgebreaker,
+                     "reverse unification deletes a vertex a triangle still uses");
   }
   return {};
 }
@@ -778,19 +784,19 @@ Status Decoder::run(Mesh& out) {
   const MeshCodingHeader& h = coding_.header;
   const MeshPositionCodingPayload& p = coding_.position;
   if (h.mesh_deduplicate_method != 0 && !s_.position_is_duplicate.empty())
-    return failure("signalled duplicate vertices are not decoded yet");
+    return failure(stage::edgebreaker, "signalled duplicate vertices are not decoded yet");
   if (p.mesh_cc_with_boundary_count > p.mesh_triangle_count)
-    return failure("more components with a boundary than triangles");
+    return failure(stage::edgebreaker, "more components with a boundary than triangles");
   // Each triangle is a CLERS symbol or the P triangle of a component, which an E ends.
   if (p.mesh_triangle_count > 2 * uint64_t{s_.clers.size()} + 1)
-    return failure(
-        fmt::format("{} triangles from {} CLERS symbols", p.mesh_triangle_count, s_.clers.size()));
+    return failure(stage::edgebreaker, fmt::format("{} triangles from {} CLERS symbols",
+                                                   p.mesh_triangle_count, s_.clers.size()));
   nt_ = static_cast<int>(p.mesh_triangle_count);
   nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
                             p.mesh_position_coarse_residuals_count + p.mesh_position_start_count;
   if (vertices > (uint64_t{1} << 26) || p.mesh_triangle_count > (uint32_t{1} << 26))
-    return failure("more vertices or triangles than decoded here");
+    return failure(stage::edgebreaker, "more vertices or triangles than decoded here");
   nv_ = static_cast<int>(vertices);
   TRY(connectivity());
 
@@ -808,9 +814,9 @@ Status Decoder::run(Mesh& out) {
     decode_position(c);
     if (const int v = ct_.v(c); vertex_ok(v)) check_range(g_[size_t(v)]);
   }
-  if (out_of_range_) return failure("a decoded position beyond 20 bits");
+  if (out_of_range_) return failure(stage::edgebreaker, "a decoded position beyond 20 bits");
   if (fine_.overrun || coarse_.overrun || start_.overrun)
-    return failure("the position residuals end before the vertices");
+    return failure(stage::edgebreaker, "the position residuals end before the vertices");
 
   // Texture coordinates: the first TEXCOORD attribute; material ids; the others are not decoded
   // yet.
@@ -826,18 +832,20 @@ Status Decoder::run(Mesh& out) {
       continue;
     }
     if (a.mesh_attribute_type != MEB_ATTR_TEXCOORD || !uv_.empty())
-      return failure(
-          fmt::format("attribute {} (type {}) is not decoded yet", i, a.mesh_attribute_type));
+      return failure(stage::edgebreaker, fmt::format("attribute {} (type {}) is not decoded yet", i,
+                                                     a.mesh_attribute_type));
     const MeshAttributePayload& ap = coding_.attributes[i];
     const AttributeSymbols& as = s_.attributes[i];
     if (a.encoding.mesh_attribute_per_face_flag || a.encoding.mesh_attribute_reference_index_plus1)
-      return failure("per-face or referenced texture coordinates are not decoded");
+      return failure(stage::edgebreaker,
+                     "per-face or referenced texture coordinates are not decoded");
     own_index = a.encoding.mesh_attribute_separate_index_flag;
     const uint64_t values = uint64_t{ap.mesh_attribute_fine_residuals_count} +
                             ap.mesh_attribute_coarse_residuals_count +
                             ap.mesh_attribute_start_count;
     const uint64_t count = own_index ? values : (values ? uint64_t(nv_) : 0);
-    if (count > (uint64_t{1} << 26)) return failure("more texture coordinates than decoded here");
+    if (count > (uint64_t{1} << 26))
+      return failure(stage::edgebreaker, "more texture coordinates than decoded here");
     uv_.assign(count, Vec2{0, 0});
     uv_fine_ = {&as.fine, 2};
     uv_coarse_ = {&as.coarse, 2};
@@ -852,7 +860,8 @@ Status Decoder::run(Mesh& out) {
       texcoord_connectivity(aux, aux_starts);
       for (int32_t x : aux.V)
         if (x < 0 || size_t(x) >= uv_.size())
-          return failure("the texture coordinate index table names more values than coded");
+          return failure(stage::edgebreaker,
+                         "the texture coordinate index table names more values than coded");
       if (degree) {
         for (int c : degree_traversal(aux, int(uv_.size()), nt_, aux_starts))
           decode_texcoord(c, aux.V, &aux);
@@ -864,9 +873,10 @@ Status Decoder::run(Mesh& out) {
         }
       }
     }
-    if (out_of_range_) return failure("a decoded texture coordinate beyond 20 bits");
+    if (out_of_range_)
+      return failure(stage::edgebreaker, "a decoded texture coordinate beyond 20 bits");
     if (uv_fine_.overrun || uv_coarse_.overrun || uv_start_.overrun)
-      return failure("the texture coordinate residuals end before the values");
+      return failure(stage::edgebreaker, "the texture coordinate residuals end before the values");
   }
 
   // The output order: with mesh_reindex_output 1, vertices in prediction-degree order (texture

@@ -6,13 +6,10 @@
 #include <array>
 
 #include "../../entropy/arithmetic_decoder.hpp"
+#include "../../failure.hpp"
 
 namespace v3c::decoder::edgebreaker {
 namespace {
-
-Status failure(std::string what) {
-  return Status(Error{"MPEG Edgebreaker: " + std::move(what), "", 0});
-}
 
 // The context sets of one entropy packet. The residual sets are shared by every residual kind.
 struct Contexts {
@@ -78,8 +75,8 @@ class SymbolReader {
 
   Status count(uint64_t n, const char* what) const {
     if (n > max_values_)
-      return failure(
-          fmt::format("{} of {} is more than the {} values allowed", what, n, max_values_));
+      return failure(stage::edgebreaker, fmt::format("{} of {} is more than the {} values allowed",
+                                                     what, n, max_values_));
     return {};
   }
 
@@ -98,7 +95,8 @@ class SymbolReader {
         const unsigned bin = j < r.prefix_bins ? ad_.decode(ctx_.prefix[std::min(r.max_prefix, j)])
                                                : ad_.decode_bypass();
         if (!bin) break;
-        if (++prefix > kMaxPrefix) return failure("a residual's exp-Golomb prefix runs on");
+        if (++prefix > kMaxPrefix)
+          return failure(stage::edgebreaker, "a residual's exp-Golomb prefix runs on");
       }
       for (unsigned b = 0; b < r.k + prefix; ++b) {
         const unsigned bin = b < r.suffix_bins ? ad_.decode(ctx_.suffix[std::min(r.max_suffix, b)])
@@ -108,7 +106,8 @@ class SymbolReader {
     }
     const bool negative = ad_.decode_bypass();
     const uint64_t magnitude = offset + (((uint64_t{1} << prefix) - 1) << r.k) + suffix;
-    if (magnitude > uint64_t{INT32_MAX}) return failure("a residual beyond 32 bits");
+    if (magnitude > uint64_t{INT32_MAX})
+      return failure(stage::edgebreaker, "a residual beyond 32 bits");
     out = negative ? -static_cast<int32_t>(magnitude) : static_cast<int32_t>(magnitude);
     return {};
   }
@@ -139,7 +138,7 @@ class SymbolReader {
   Status handle_delta(std::array<Context, 4>& length, int64_t& out) {
     unsigned groups = 1;
     for (unsigned j = 0; ad_.decode(length[std::min(j, 3u)]); ++j)
-      if (++groups > 10) return failure("a handle delta longer than 30 bits");
+      if (++groups > 10) return failure(stage::edgebreaker, "a handle delta longer than 30 bits");
     uint64_t value = 0;
     for (unsigned b = 0; b < 3 * groups; ++b) value = (value << 1) | ad_.decode_bypass();
     uint64_t offset = 0;
@@ -165,7 +164,7 @@ class SymbolReader {
       second += d;
       const int64_t h1 = (3 * first + 2) * (positive ? 1 : -1), h2 = 3 * second + 1 + shift;
       if (h1 < INT32_MIN || h1 > INT32_MAX || h2 < INT32_MIN || h2 > INT32_MAX)
-        return failure("a handle corner beyond 32 bits");
+        return failure(stage::edgebreaker, "a handle corner beyond 32 bits");
       out[2 * i] = static_cast<int32_t>(h1);
       out[2 * i + 1] = static_cast<int32_t>(h2);
     }
@@ -225,10 +224,10 @@ class SymbolReader {
     uint64_t value = 0;
     while (ad_.decode(ctx_.prefix[std::min(7u, k - 2)])) {
       value += uint64_t{1} << k;
-      if (++k > 31) return failure("a material id's exp-Golomb prefix runs on");
+      if (++k > 31) return failure(stage::edgebreaker, "a material id's exp-Golomb prefix runs on");
     }
     for (unsigned b = k; b-- > 0;) value += uint64_t{ad_.decode(ctx_.suffix[std::min(7u, b)])} << b;
-    if (value > UINT32_MAX) return failure("a material id beyond 32 bits");
+    if (value > UINT32_MAX) return failure(stage::edgebreaker, "a material id beyond 32 bits");
     out = static_cast<uint32_t>(value);
     return {};
   }
@@ -250,8 +249,10 @@ Status duplicate_flags(uint32_t method, uint32_t count, const std::vector<uint32
   if (method != MEB_DEDUP_DEFAULT || count == 0) return {};
   const uint64_t split = idx.empty() ? 0 : uint64_t{*std::max_element(idx.begin(), idx.end())} + 1;
   if (split > count)
-    return failure(fmt::format(
-        "deduplicate indices name {} split vertices, more than the {} listed", split, count));
+    return failure(
+        stage::edgebreaker,
+        fmt::format("deduplicate indices name {} split vertices, more than the {} listed", split,
+                    count));
   out = values + (count - split);
   return {};
 }
@@ -333,7 +334,8 @@ Status decode_symbols(const MeshCoding& coding, uint64_t max_values, Symbols& ou
   const MeshCodingHeader& h = coding.header;
   const MeshPositionCodingPayload& p = coding.position;
   if (coding.attributes.size() != h.attributes.size())
-    return failure("the attribute payloads do not match the header's attributes");
+    return failure(stage::edgebreaker,
+                   "the attribute payloads do not match the header's attributes");
   SymbolReader r(max_values);
   r.start(p.mesh_geo_entropy_packet.view(), true);
   TRY(r.handles(p.mesh_handles_count, out.handles));
