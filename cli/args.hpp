@@ -9,7 +9,7 @@
 
 namespace v3c::cli {
 
-enum Exit : int { kOk = 0, kUsage = 1, kIo = 2, kInvalid = 3 };
+enum Exit : int { kOk = 0, kUsage = 1, kIo = 2, kInvalid = 3, kNonConforming = 4 };
 
 class Args {
  public:

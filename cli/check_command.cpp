@@ -16,7 +16,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-constexpr const char* kHelp = R"(Usage: v3c check FILE... [options]
+constexpr const char* kCheckHelp = R"(Usage: v3c check FILE... [options]
 
 Parses each V3C sample stream down to each syntax element and says whether it is valid: no
 framing or unit failure and no diagnostic of severity error (docs/diagnostics.md). One line a
@@ -162,7 +162,7 @@ int check_command(const std::vector<std::string>& argv) {
   const auto command_line =
       read_command_line(argv,
                         {.name = "check",
-                         .help = kHelp,
+                         .help = kCheckHelp,
                          .with_value = with_limit_options({"--format", "--output", "--max-errors"}),
                          .switches = {"--verbose"},
                          .inputs = 0,

@@ -21,9 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kNonConforming = 4;
-
-constexpr const char* kHelp = R"(Usage: v3c conform STREAM --reference-logs DIR [options]
+constexpr const char* kConformHelp = R"(Usage: v3c conform STREAM --reference-logs DIR [options]
        v3c conform SUITE.json [options]
        v3c conform --make-suite STREAM... -o SUITE.json [options]
 
@@ -88,14 +86,16 @@ failure), 1 usage, 2 input/output error, 3 the stream cannot be decoded (no log)
 not valid, 4 a log or stream does not conform.
 )";
 
-struct Verdict {
+struct LogVerdict {
   std::string file, kind;
   enum class Result { pass, fail, missing } result = Result::pass;
   conformance::LogComparison comparison;
 };
 
-const char* word(Verdict::Result r) {
-  return r == Verdict::Result::pass ? "pass" : r == Verdict::Result::fail ? "fail" : "missing";
+const char* word(LogVerdict::Result r) {
+  return r == LogVerdict::Result::pass   ? "pass"
+         : r == LogVerdict::Result::fail ? "fail"
+                                         : "missing";
 }
 
 }  // namespace
@@ -105,7 +105,7 @@ int conform_command(const std::vector<std::string>& argv) {
   const auto command_line = read_command_line(
       argv,
       {.name = "conform",
-       .help = kHelp,
+       .help = kConformHelp,
        .with_value = with_limit_options({"--reference-logs",
                                          "--format",
                                          "--output",
@@ -168,26 +168,26 @@ int conform_command(const std::vector<std::string>& argv) {
   for (const decoder::ConformanceLog& log : logs)
     ours[conformance_log_name(outputs.stem, log)] = &log;
 
-  std::vector<Verdict> verdicts;
+  std::vector<LogVerdict> verdicts;
   for (const fs::path& r : references) {
-    Verdict v;
+    LogVerdict v;
     v.file = r.filename().string();
     v.kind = conformance::parse_log_file_name(v.file)->kind;
     const auto it = ours.find(v.file);
     if (it == ours.end()) {
-      v.result = Verdict::Result::missing;
+      v.result = LogVerdict::Result::missing;
     } else {
       InputFile reference;
       if (!open_input(r.string(), reference)) return kIo;
       const auto bytes = reference.data();
       v.comparison = conformance::compare_logs(
           {reinterpret_cast<const char*>(bytes.data()), bytes.size()}, it->second->text);
-      v.result = v.comparison.equal() ? Verdict::Result::pass : Verdict::Result::fail;
+      v.result = v.comparison.equal() ? LogVerdict::Result::pass : LogVerdict::Result::fail;
     }
     verdicts.push_back(std::move(v));
   }
-  const bool conforms = std::all_of(verdicts.begin(), verdicts.end(), [](const Verdict& v) {
-    return v.result == Verdict::Result::pass;
+  const bool conforms = std::all_of(verdicts.begin(), verdicts.end(), [](const LogVerdict& v) {
+    return v.result == LogVerdict::Result::pass;
   });
 
   if (*format == "json") {
@@ -196,12 +196,12 @@ int conform_command(const std::vector<std::string>& argv) {
     j["reference_logs"] = reference_dir.string();
     j["verdict"] = conforms ? "pass" : "fail";
     j["logs"] = nlohmann::ordered_json::array();
-    for (const Verdict& v : verdicts) {
+    for (const LogVerdict& v : verdicts) {
       nlohmann::ordered_json l;
       l["kind"] = v.kind;
       l["reference_log"] = v.file;
       l["verdict"] = word(v.result);
-      if (v.result != Verdict::Result::missing) {
+      if (v.result != LogVerdict::Result::missing) {
         l["reference_records"] = v.comparison.expected_records;
         l["records"] = v.comparison.actual_records;
         l["equal_records"] = v.comparison.equal_records;
@@ -218,11 +218,11 @@ int conform_command(const std::vector<std::string>& argv) {
     fmt::print(out.file(), "{}\n", j.dump(2));
   } else {
     size_t passed = 0;
-    for (const Verdict& v : verdicts) {
-      passed += v.result == Verdict::Result::pass;
-      if (v.result == Verdict::Result::pass) {
+    for (const LogVerdict& v : verdicts) {
+      passed += v.result == LogVerdict::Result::pass;
+      if (v.result == LogVerdict::Result::pass) {
         fmt::print(out.file(), "pass     {} ({} lines)\n", v.kind, v.comparison.expected_records);
-      } else if (v.result == Verdict::Result::missing) {
+      } else if (v.result == LogVerdict::Result::missing) {
         fmt::print(out.file(), "missing  {}: v3c wrote no such log for this stream\n", v.kind);
       } else {
         const conformance::LogMismatch& m = *v.comparison.first;

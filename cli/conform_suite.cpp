@@ -29,8 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 namespace cf = conformance;
 
-constexpr int kNonConforming = 4;
-
 std::string machine() {
   utsname u{};
   std::string host = "unknown";

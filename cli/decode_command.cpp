@@ -35,7 +35,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c decode FILE -o DIR [--conformance-log DIR] [options]
+constexpr const char* kDecodeHelp =
+    R"(Usage: v3c decode FILE -o DIR [--conformance-log DIR] [options]
        v3c decode FILE --video|--base-mesh -o DIR [options]
        v3c decode FILE --conformance-log DIR [options]
 
@@ -269,7 +270,7 @@ int decode_command(const std::vector<std::string>& argv) {
   const auto command_line = read_command_line(
       argv,
       {.name = "decode",
-       .help = kHelp,
+       .help = kDecodeHelp,
        .with_value =
            with_limit_options({"--output", "--hashes", "--frames", "--png-level", "--format",
                                "--conformance-log", "--lod", "--precision", "--name", "--threads"}),

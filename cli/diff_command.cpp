@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kDiffer = 4;
 
-constexpr const char* kHelp = R"(Usage: v3c diff A B [options]
+constexpr const char* kDiffHelp = R"(Usage: v3c diff A B [options]
 
 Compares two V3C sample streams (V-PCC, V-DMC) unit by unit (unit i of A with unit i of B)
 and, inside each unit, element by element in stream order. An element is equal when its path,
@@ -49,7 +49,7 @@ int diff_command(const std::vector<std::string>& argv) {
   const auto command_line = read_command_line(
       argv,
       {.name = "diff",
-       .help = kHelp,
+       .help = kDiffHelp,
        .with_value = with_limit_options({"--format", "--output", "--max-differences"}),
        .switches = {},
        .inputs = 2,

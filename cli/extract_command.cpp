@@ -14,7 +14,7 @@
 namespace v3c::cli {
 namespace {
 
-constexpr const char* kHelp =
+constexpr const char* kExtractHelp =
     R"(Usage: v3c extract FILE --unit avd|gvd|ovd|pvd [options] -o OUT.hevc
 
 Writes the video sub-bitstream of the chosen V3C units as an Annex-B byte stream (every NAL
@@ -49,7 +49,7 @@ int extract_command(const std::vector<std::string>& argv) {
   const auto command_line =
       read_command_line(argv,
                         {.name = "extract",
-                         .help = kHelp,
+                         .help = kExtractHelp,
                          .with_value = {"--unit", "--atlas", "--attribute", "--map", "--output"},
                          .switches = {},
                          .inputs = 1,

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kHelp = R"(Usage: v3c hash FILE... [options]
+constexpr const char* kHashHelp = R"(Usage: v3c hash FILE... [options]
 
 The hashes of decoded files (docs/hashes.md):
   - a mesh (.ply, .obj): "md5", the reference decoder's conformance MD5 of it (positions,
@@ -45,7 +45,7 @@ int hash_command(const std::vector<std::string>& argv) {
   int exit = kOk;
   const auto command_line = read_command_line(argv,
                                               {.name = "hash",
-                                               .help = kHelp,
+                                               .help = kHashHelp,
                                                .with_value = {"--digits", "--format", "--output"},
                                                .switches = {},
                                                .inputs = 0,

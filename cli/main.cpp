@@ -16,7 +16,7 @@
 
 namespace {
 
-constexpr const char* kHelp = R"(Usage: v3c <command> [options]
+constexpr const char* kMainHelp = R"(Usage: v3c <command> [options]
 
 Bitstream conformance and analysis for V3C (ISO/IEC 23090-5: V-PCC) and V-DMC
 (ISO/IEC 23090-29).
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 2 && args[0] == "help") args = {args[1], "--help"};  // v3c help CMD
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    fmt::print(args.empty() ? stderr : stdout, "{}", kHelp);
+    fmt::print(args.empty() ? stderr : stdout, "{}", kMainHelp);
     return args.empty() ? v3c::cli::kUsage : v3c::cli::kOk;
   }
   if (args[0] == "--version") {

@@ -16,7 +16,7 @@
 namespace v3c::cli {
 namespace {
 
-constexpr const char* kHelp = R"(Usage: v3c parse FILE [options]
+constexpr const char* kParseHelp = R"(Usage: v3c parse FILE [options]
 
 Parses a V3C sample stream (V-PCC, V-DMC) down to each syntax element.
 
@@ -125,7 +125,7 @@ int parse_command(const std::vector<std::string>& argv) {
   const auto command_line = read_command_line(
       argv,
       {.name = "parse",
-       .help = kHelp,
+       .help = kParseHelp,
        .with_value = with_limit_options({"--format", "--output", "--depth", "--select", "--where"}),
        .switches = {"--strict", "--compact", "--values-only", "--verbose"},
        .inputs = 1,

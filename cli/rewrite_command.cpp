@@ -11,7 +11,7 @@
 namespace v3c::cli {
 namespace {
 
-constexpr const char* kHelp = R"(Usage: v3c rewrite FILE -o OUT [--hash-sei md5|crc|checksum]
+constexpr const char* kRewriteHelp = R"(Usage: v3c rewrite FILE -o OUT [--hash-sei md5|crc|checksum]
 
 Parses a V3C sample stream and writes it back through the syntax writer. For every valid
 stream OUT is byte-identical to FILE: a check of the parser and writer on real data. OUT is
@@ -37,7 +37,7 @@ int rewrite_command(const std::vector<std::string>& argv) {
   int exit = kOk;
   const auto command_line = read_command_line(argv,
                                               {.name = "rewrite",
-                                               .help = kHelp,
+                                               .help = kRewriteHelp,
                                                .with_value = {"--output", "--hash-sei"},
                                                .switches = {},
                                                .inputs = 1,

@@ -15,7 +15,7 @@
 namespace v3c::cli {
 namespace {
 
-constexpr const char* kHelp = R"(Usage: v3c stats FILE [options]
+constexpr const char* kStatsHelp = R"(Usage: v3c stats FILE [options]
 
 Where the bits of a V3C sample stream go: per V3C unit type, NAL unit type, syntax structure
 and element, per frame (by component: atlas, base mesh, displacement, each video), per video
@@ -44,7 +44,7 @@ int stats_command(const std::vector<std::string>& argv) {
   const auto command_line = read_command_line(
       argv,
       {.name = "stats",
-       .help = kHelp,
+       .help = kStatsHelp,
        .with_value = with_limit_options({"--format", "--output", "--table", "--csv-dir"}),
        .switches = {"--compact"},
        .inputs = 1,

@@ -55,7 +55,8 @@ constexpr VpccLevel kVpcc[] = {
     {"3.5", 105, 8, 24, 6, 65536, 512, 512, 500, 35651584, 4194304, 32768, 32768},
 };
 
-uint64_t number(const std::string& s) {
+// The number its leading digits make; 0 without any.
+uint64_t leading_number(const std::string& s) {
   uint64_t v = 0;
   std::from_chars(s.data(), s.data() + s.size(), v);
   return v;
@@ -125,7 +126,7 @@ LogValues values_of(const DecodedLog& log) {
   LogValues v;
   for (const LogEntry& e : log_entries(log.kind, log.atlas_id, log.text)) {
     if (!e.frame) continue;
-    const uint64_t n = number(e.value);
+    const uint64_t n = leading_number(e.value);
     uint64_t& m = v.largest[e.key][*e.frame];
     m = std::max(m, n);
     v.sums[e.key][*e.frame] += n;

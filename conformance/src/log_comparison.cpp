@@ -12,11 +12,11 @@ std::string without_spaces(std::string_view s) {
   return out;
 }
 
-bool frame_key(const std::string& key) {
+}  // namespace
+
+bool is_frame_key(const std::string& key) {
   return key == "IdxOutOrderCntVal" || key == "AtlasFrameIndex";
 }
-
-}  // namespace
 
 std::vector<LogRecord> parse_log(std::string_view text) {
   std::vector<LogRecord> out;
@@ -42,7 +42,7 @@ std::vector<LogRecord> parse_log(std::string_view text) {
         r.fields.emplace_back("", field);
       } else {
         r.fields.emplace_back(field.substr(0, eq), field.substr(eq + 1));
-        if (frame_key(r.fields.back().first)) frame = r.fields.back().second;
+        if (is_frame_key(r.fields.back().first)) frame = r.fields.back().second;
       }
     }
     r.frame = frame;

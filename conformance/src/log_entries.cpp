@@ -12,10 +12,6 @@
 namespace v3c::conformance {
 namespace {
 
-bool frame_key(const std::string& key) {
-  return key == "IdxOutOrderCntVal" || key == "AtlasFrameIndex";
-}
-
 // The ids a line is under, and the component name each gives.
 const char* qualifier(const std::string& key) {
   if (key == "SubmeshID") return "submesh";
@@ -68,7 +64,7 @@ std::vector<LogEntry> log_entries(std::string_view kind, uint32_t atlas_id, std:
     std::vector<std::pair<std::string, std::string>> ids;
     bool has_frame = false, only_ids = true, only_size = true;
     for (const auto& [key, value] : r.fields) {
-      if (frame_key(key)) {
+      if (is_frame_key(key)) {
         frame = number(value);
         has_frame = true;
       } else if (qualifier(key)) {
@@ -93,7 +89,7 @@ std::vector<LogEntry> log_entries(std::string_view kind, uint32_t atlas_id, std:
     // A picture section's size is the section's, not its last frame's.
     const std::optional<uint64_t> at = sections && only_size ? std::nullopt : frame;
     for (const auto& [key, value] : r.fields) {
-      if (frame_key(key) || qualifier(key)) continue;
+      if (is_frame_key(key) || qualifier(key)) continue;
       const std::string name = key.empty() ? "text" : key;
       const unsigned n = ++seen[{at, component, name}];
       out.push_back({std::string(kind), at, component,

@@ -142,7 +142,7 @@ constexpr NameRule kBaseMeshNames[] = {
 };
 
 // Elements the model reads with bitstream.read(), without a trace line.
-constexpr std::string_view kUntraced[] = {
+constexpr std::string_view kUntracedBaseMesh[] = {
     "smh_ref_mesh_frame_list_idx",
     "smh_additional_mfoc_lsb_present_flag",
     "smh_additional_mfoc_lsb_val",
@@ -217,8 +217,8 @@ void repair_sub_layer_values(std::vector<TraceElement>& trace,
 
 // The model traces the intra mesh-codec payload and the inter motion payload as their sizes
 // only (in comments), and some header elements not at all: check the sizes, then drop ours.
-void adjust(const TraceBlock& block, std::vector<TraceElement>& trace,
-            std::vector<RecordedElement>& ours) {
+void adjust_base_mesh(const TraceBlock& block, std::vector<TraceElement>& trace,
+                      std::vector<RecordedElement>& ours) {
   repair_sub_layer_values(trace, ours);
   std::vector<uint64_t> intra_trace;
   std::vector<uint64_t> inter_trace;
@@ -244,7 +244,8 @@ void adjust(const TraceBlock& block, std::vector<TraceElement>& trace,
   std::erase_if(ours, [](const RecordedElement& e) {
     if (e.within("base_mesh_submesh_data_unit_intra") || e.base == "bmsdu_motion_payload")
       return true;
-    return std::find(std::begin(kUntraced), std::end(kUntraced), e.base) != std::end(kUntraced);
+    return std::find(std::begin(kUntracedBaseMesh), std::end(kUntracedBaseMesh), e.base) !=
+           std::end(kUntracedBaseMesh);
   });
 }
 
@@ -252,7 +253,7 @@ void adjust(const TraceBlock& block, std::vector<TraceElement>& trace,
 
 const SubBitstreamTraceRules& base_mesh_trace_rules() {
   static const SubBitstreamTraceRules rules{"base-mesh sub-bitstream", "v3cUnitPayload(V3C_BMD)",
-                                            "BM_NALUSIZE", kBaseMeshNames, adjust};
+                                            "BM_NALUSIZE", kBaseMeshNames, adjust_base_mesh};
   return rules;
 }
 

@@ -148,16 +148,17 @@ constexpr NameRule kDisplacementNames[] = {
 
 // What the model reads without tracing: abs_delta_dfoc_st (bitstream.readUvlc() directly), the
 // arithmetic-coded payload of a data unit (a size only) and DSPS extension payloads (copied).
-constexpr std::string_view kUntraced[] = {"abs_delta_dfoc_st", "dduintra_coded_data",
-                                          "dduinter_coded_data", "dsps_extension_data_byte"};
+constexpr std::string_view kUntracedDisplacement[] = {
+    "abs_delta_dfoc_st", "dduintra_coded_data", "dduinter_coded_data", "dsps_extension_data_byte"};
 
-void adjust(const TraceBlock&, std::vector<TraceElement>& trace,
-            std::vector<RecordedElement>& ours) {
+void adjust_displacement(const TraceBlock&, std::vector<TraceElement>& trace,
+                         std::vector<RecordedElement>& ours) {
   // dh_displ_id of zero bits (one displacement, no signalled id): the model traces a u(0) line,
   // we infer the value, as for every element of no bits.
   std::erase_if(trace, [](const TraceElement& t) { return t.desc == "u(0)"; });
   std::erase_if(ours, [](const RecordedElement& e) {
-    return std::find(std::begin(kUntraced), std::end(kUntraced), e.base) != std::end(kUntraced);
+    return std::find(std::begin(kUntracedDisplacement), std::end(kUntracedDisplacement), e.base) !=
+           std::end(kUntracedDisplacement);
   });
 }
 
@@ -166,7 +167,7 @@ void adjust(const TraceBlock&, std::vector<TraceElement>& trace,
 const SubBitstreamTraceRules& displacement_trace_rules() {
   static const SubBitstreamTraceRules rules{"AC-displacement sub-bitstream",
                                             "v3cUnitPayload(V3C_ADD)", "DISPL_NALUSIZE",
-                                            kDisplacementNames, adjust};
+                                            kDisplacementNames, adjust_displacement};
   return rules;
 }
 

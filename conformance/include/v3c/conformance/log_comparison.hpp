@@ -24,6 +24,9 @@ struct LogRecord {
 
 std::vector<LogRecord> parse_log(std::string_view text);
 
+// Whether a key starts a frame's lines (IdxOutOrderCntVal, AtlasFrameIndex): LogRecord::frame.
+bool is_frame_key(const std::string& key);
+
 struct LogMismatch {
   size_t expected_line = 0, actual_line = 0;  // 0 where the record is missing on that side
   std::string frame;
