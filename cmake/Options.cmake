@@ -5,6 +5,12 @@ target_compile_options(v3c_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual>
   $<$<BOOL:${V3C_WERROR}>:$<BUILD_INTERFACE:-Werror>>)
+# A unity build (CMAKE_UNITY_BUILD, as CI builds) includes source files into one another; GCC
+# then warns of a class that one of them defines with members from its anonymous namespace, as
+# it would in a header.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(v3c_warnings INTERFACE $<BUILD_INTERFACE:-Wno-subobject-linkage>)
+endif()
 
 add_library(v3c_options INTERFACE)
 add_library(v3c::options ALIAS v3c_options)

@@ -18,11 +18,14 @@ else
   echo "== external streams NOT FOUND at $streams: the stream tests will be skipped"
 fi
 
-# -O1 without debug information keeps the CI build short on 2 cores (docs/benchmarks-build.md);
-# the flow-based warnings still run at -O1. A developer's build keeps RelWithDebInfo (-O2 -g).
-echo "== build (-O1, warnings as errors) at ${SECONDS}s"
+# -O1 without debug information and a unity build (source files compiled in groups of 8, each
+# header parsed once per group) keep the CI build short on 2 cores (docs/benchmarks-build.md);
+# the flow-based warnings still run at -O1. The sanitizer build below compiles one file at a
+# time, as a developer's build does, so that a file that misses an include still fails here.
+echo "== build (-O1, unity, warnings as errors) at ${SECONDS}s"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
-  -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" >/dev/null
+  -DCMAKE_UNITY_BUILD=ON -DV3C_WERROR=ON -DV3C_BUILD_TESTS=ON -DV3C_STREAMS_DIR="$streams" \
+  >/dev/null
 cmake --build build -j"$jobs"
 echo "== tests at ${SECONDS}s"
 (cd build && ctest -j"$jobs" --output-on-failure)
