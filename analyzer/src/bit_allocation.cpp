@@ -493,19 +493,21 @@ void BitAllocation::element_other(const Element& e) {
 
 void BitAllocation::attribute(std::string_view key, uint64_t value) {
   State& s = *s_;
-  if (s.in_unit && !s.in_nal && s.depth() - 1 == s.unit_depth && key == "offset")
+  namespace k = detail::attribute_key;
+  if (s.in_unit && !s.in_nal && s.depth() - 1 == s.unit_depth && key == k::offset)
     s.unit.byte_offset = value;
   if (!s.in_nal) return;
-  if (key == "atlas_frame_index" || key == "base_mesh_frame_index" ||
-      key == "displacement_frame_index")
+  if (key == k::atlas_frame_index || key == k::base_mesh_frame_index ||
+      key == k::displacement_frame_index)
     s.nal_frame = value;
-  else if (key == "submesh_id")
+  else if (key == k::submesh_id)
     s.nal_submesh = value;
 }
 
 void BitAllocation::attribute(std::string_view key, std::string_view value) {
   State& s = *s_;
-  if (s.in_nal && key == "submesh_type") s.nal_submesh_type = std::string(value);
+  if (s.in_nal && key == detail::attribute_key::submesh_type)
+    s.nal_submesh_type = std::string(value);
 }
 
 void BitAllocation::diagnostic(const Diagnostic& d) {
@@ -520,6 +522,13 @@ void BitAllocation::diagnostic(const Diagnostic& d) {
       ++outcome_.infos;
       break;
   }
+}
+
+std::vector<std::string_view> names_read() {
+  std::vector<std::string_view> names;
+  for (const auto& [name, role] : detail::kRoleNames) names.push_back(name);
+  for (std::string_view key : detail::attribute_key::all) names.push_back(key);
+  return names;
 }
 
 }  // namespace v3c::analyzer

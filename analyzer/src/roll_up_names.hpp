@@ -5,8 +5,10 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <iterator>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 
 #include "flat_index.hpp"
 #include "v3c/analyzer/bit_allocation.hpp"
@@ -42,39 +44,56 @@ enum class Role : uint8_t {
   mesh_position_count,  // mesh_position_start_count, fine and coarse residual counts
 };
 
+// The names of the roles, as the descriptors emit them.
+inline constexpr std::pair<std::string_view, Role> kRoleNames[] = {
+    {"units", Role::units},
+    {"nal_units", Role::nal_units},
+    {"v3c_unit_header", Role::v3c_unit_header},
+    {"nal_unit_header", Role::nal_unit_header},
+    {"atlas_tile_header", Role::atlas_tile_header},
+    {"patch_information_data", Role::patch_information_data},
+    {"ssvu_v3c_unit_size", Role::ssvu_v3c_unit_size},
+    {"vuh_unit_type", Role::vuh_unit_type},
+    {"vuh_atlas_id", Role::vuh_atlas_id},
+    {"vuh_attribute_index", Role::vuh_attribute_index},
+    {"vuh_map_index", Role::vuh_map_index},
+    {"ssnu_nal_unit_size", Role::nal_size},
+    {"nal_unit_length", Role::nal_size},
+    {"nal_unit_type", Role::nal_unit_type},
+    {"emulation_prevention_three_byte", Role::emulation_prevention_three_byte},
+    {"rbsp_stop_one_bit", Role::trailing_bit},
+    {"rbsp_alignment_zero_bit", Role::trailing_bit},
+    {"ath_atlas_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
+    {"smh_basemesh_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
+    {"dh_displ_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
+    {"ath_id", Role::ath_id},
+    {"ath_type", Role::ath_type},
+    {"asps_vdmc_extension_present_flag", Role::asps_vdmc_extension_present_flag},
+    {"atdu_patch_mode", Role::atdu_patch_mode},
+    {"mdu_lod_idx", Role::lod_idx},
+    {"imdu_lod_idx", Role::lod_idx},
+    {"mesh_triangle_count", Role::mesh_triangle_count},
+    {"mesh_position_start_count", Role::mesh_position_count},
+    {"mesh_position_fine_residuals_count", Role::mesh_position_count},
+    {"mesh_position_coarse_residuals_count", Role::mesh_position_count},
+};
+
+// The attributes (facts the syntax layer and the parser add to a unit or layer) it reads.
+namespace attribute_key {
+inline constexpr std::string_view offset = "offset";  // of a unit
+inline constexpr std::string_view atlas_frame_index = "atlas_frame_index";
+inline constexpr std::string_view base_mesh_frame_index = "base_mesh_frame_index";
+inline constexpr std::string_view displacement_frame_index = "displacement_frame_index";
+inline constexpr std::string_view submesh_id = "submesh_id";
+inline constexpr std::string_view submesh_type = "submesh_type";
+inline constexpr std::string_view all[] = {
+    offset,     atlas_frame_index, base_mesh_frame_index, displacement_frame_index,
+    submesh_id, submesh_type};
+}  // namespace attribute_key
+
 inline Role role_of_text(std::string_view n) {
-  static const std::unordered_map<std::string_view, Role> kRoles{
-      {"units", Role::units},
-      {"nal_units", Role::nal_units},
-      {"v3c_unit_header", Role::v3c_unit_header},
-      {"nal_unit_header", Role::nal_unit_header},
-      {"atlas_tile_header", Role::atlas_tile_header},
-      {"patch_information_data", Role::patch_information_data},
-      {"ssvu_v3c_unit_size", Role::ssvu_v3c_unit_size},
-      {"vuh_unit_type", Role::vuh_unit_type},
-      {"vuh_atlas_id", Role::vuh_atlas_id},
-      {"vuh_attribute_index", Role::vuh_attribute_index},
-      {"vuh_map_index", Role::vuh_map_index},
-      {"ssnu_nal_unit_size", Role::nal_size},
-      {"nal_unit_length", Role::nal_size},
-      {"nal_unit_type", Role::nal_unit_type},
-      {"emulation_prevention_three_byte", Role::emulation_prevention_three_byte},
-      {"rbsp_stop_one_bit", Role::trailing_bit},
-      {"rbsp_alignment_zero_bit", Role::trailing_bit},
-      {"ath_atlas_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
-      {"smh_basemesh_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
-      {"dh_displ_frm_order_cnt_lsb", Role::frm_order_cnt_lsb},
-      {"ath_id", Role::ath_id},
-      {"ath_type", Role::ath_type},
-      {"asps_vdmc_extension_present_flag", Role::asps_vdmc_extension_present_flag},
-      {"atdu_patch_mode", Role::atdu_patch_mode},
-      {"mdu_lod_idx", Role::lod_idx},
-      {"imdu_lod_idx", Role::lod_idx},
-      {"mesh_triangle_count", Role::mesh_triangle_count},
-      {"mesh_position_start_count", Role::mesh_position_count},
-      {"mesh_position_fine_residuals_count", Role::mesh_position_count},
-      {"mesh_position_coarse_residuals_count", Role::mesh_position_count},
-  };
+  static const std::unordered_map<std::string_view, Role> kRoles(std::begin(kRoleNames),
+                                                                 std::end(kRoleNames));
   const auto it = kRoles.find(n);
   return it == kRoles.end() ? Role::none : it->second;
 }

@@ -11,12 +11,14 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
 #include "support/streams.hpp"
 #include "support/tile_log.hpp"
 #include "v3c/analyzer/stats_output.hpp"
+#include "v3c/parser/stream_parser.hpp"
 
 namespace v3c::analyzer {
 namespace {
@@ -537,6 +539,34 @@ TEST(Stats, NalUnitsThatFailedToParseAreNotTracked) {
   ASSERT_FALSE(a.result.fatal.ok());
   EXPECT_NE(a.result.fatal.describe().find("runs past the end"), std::string::npos);
   EXPECT_EQ(a.json["total_bits"].get<uint64_t>(), a.allocation->total_bits());
+}
+
+// The names stats reads for more than their bits are names the descriptors emit: an element
+// or attribute renamed in its descriptor fails here instead of taking its row, split or frame
+// out of stats quietly.
+TEST(Stats, EveryNameItReadsIsEmittedByTheStreams) {
+  V3C_REQUIRE_STREAMS();
+  struct Names : Sink {
+    std::set<std::string, std::less<>> seen;
+    void begin(const Name& n) override { seen.emplace(n.text); }
+    void element(const Element& e) override { seen.emplace(e.name.text); }
+    void attribute(std::string_view key, uint64_t) override { seen.emplace(key); }
+    void attribute(std::string_view key, std::string_view) override { seen.emplace(key); }
+  } names;
+  for (const fs::path& path : test::all_v3c_streams()) {
+    InputFile input;
+    ASSERT_TRUE(input.open(path.string()).ok()) << path;
+    // With the video headers too: the streams' emulation prevention bytes are in them.
+    StreamParser parser(input.data(), ParseOptions{.depth = Depth::full, .video_headers = true},
+                        &names);
+    ASSERT_TRUE(parser.read_header().ok()) << path;
+    SampleStreamV3cUnit unit;
+    Status status;
+    while (parser.next(unit, status)) EXPECT_TRUE(status.ok()) << path << ": " << status.describe();
+  }
+  const std::vector<std::string_view> read = names_read();
+  EXPECT_GE(read.size(), 36u);
+  for (std::string_view name : read) EXPECT_TRUE(names.seen.contains(name)) << name;
 }
 
 }  // namespace

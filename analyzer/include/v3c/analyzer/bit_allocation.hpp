@@ -28,6 +28,12 @@ enum class Role : uint8_t;  // the names the bit allocation looks at (roll_up_na
 struct PairLink;            // a (structure node, event name) pair the events met (there too)
 }  // namespace detail
 
+// The names of scopes, elements and attributes the bit allocation reads for more than their
+// bits (unit and NAL unit sizes and headers, order counts, tile and patch types, LoDs, mesh
+// counts, a layer's frame and submesh), by text: each shall be a name the descriptors or the
+// parser emit, which a test checks on the real streams.
+std::vector<std::string_view> names_read();
+
 // One node of the roll-up: a unit type, NAL unit type, structure or element.
 struct BitNode {
   enum class Kind : uint8_t { file, unit_type, nal_unit_type, structure, element };
