@@ -49,12 +49,20 @@ echo "== sanitizer tests at ${SECONDS}s"
 # Checked once, in the first pass: the stream-wide checks of every frame's files and messages
 # (the same decoding runs here on every stream: Conform.ShippedVdmcSuitePassesWithS4NotSupported),
 # the HTML reports' layout in Chromium (a browser's work, the same pages the other HTML tests
-# make here), and every command under every name of its input.
+# make here), every command under every name of its input, the comparisons with FFmpeg's tools
+# (their work, one run per video unit; the same picture grouping and HEVC headers run here on
+# every stream: VideoPicturesStreams.CountsAndBitsMatchTheManifestAndPictureLogs,
+# diff_cli.EveryStreamWithItselfIsOneLine) and the unit facts selected on every stream by four
+# commands each (ElementSelectCli.UnitTypesAreTheManifestsInOrder selects here).
 once='Reconstruction.MeshFramesHashAsTheModelLogsThem'
 once+='|Cli.DecodeWritesTheReferenceDecodersMeshesAndTextures'
 once+='|Verdicts.ADiagnosticRepeatedIsListedAHundredTimesAndCounted'
 once+='|html_report_browser\.|Conform.HtmlReportGridInChromium'
 once+='|DataSafety.AnOutputThatIsAnInputIsRefusedByEveryName'
+once+='|VideoPicturesStreams.OutputOrderAndTypesMatchFfprobe'
+once+='|VideoPicturesStreams.NonVclUnitsBetweenPicturesAndTwoSequencesMatchFfprobe'
+once+='|HevcHeaders.AreWhatFfmpegsTraceHeadersPrints'
+once+='|ElementSelectCli.UnitSizesAreTheManifestsPayloadBytes'
 (cd build-san && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest -j"$jobs" --output-on-failure -E "install_consumer|$once")
 
