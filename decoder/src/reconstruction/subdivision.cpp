@@ -36,7 +36,6 @@ Vec<D> operator*(const Vec<D>& a, double s) {
   for (size_t k = 0; k < D; ++k) r[k] = a[k] * s;
   return r;
 }
-// The dot product, summed left to right as the model does.
 Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
