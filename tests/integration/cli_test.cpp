@@ -562,9 +562,6 @@ TEST_F(Cli, DecodePngOptionsApplyToFrameTextures) {
   EXPECT_TRUE(plain == textured.substr(textured.find('\n') + 1)) << "the OBJ files differ";
 }
 
-// The files are the same whatever the number of threads writing them: the 9 frames of a
-// random-access stream (coded out of output order), written on the decoding thread and on three
-// workers.
 // -o with --no-png does not decode the attribute video (nothing needs it): s1 with its
 // attribute video's SPS damaged decodes clean that way, and with textures it is an error.
 TEST_F(Cli, DecodeWithoutPngLeavesTheAttributeVideoUndecoded) {
