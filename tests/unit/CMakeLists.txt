@@ -92,3 +92,8 @@ v3c_add_test(log_comparison_test unit log_comparison_test.cpp)
 target_link_libraries(log_comparison_test PRIVATE v3c::conformance)
 v3c_add_test(log_entries_test unit log_entries_test.cpp)
 target_link_libraries(log_entries_test PRIVATE v3c::conformance)
+
+# The decoder's binary arithmetic decoder (a private header) against the model's procedure.
+v3c_add_test(arithmetic_decoder_test unit arithmetic_decoder_test.cpp)
+target_link_libraries(arithmetic_decoder_test PRIVATE v3c::decoder)
+target_include_directories(arithmetic_decoder_test PRIVATE ${PROJECT_SOURCE_DIR}/decoder/src)

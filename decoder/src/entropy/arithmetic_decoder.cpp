@@ -5,16 +5,19 @@ namespace v3c::decoder {
 void ArithmeticDecoder::start(std::span<const uint8_t> packet) {
   packet_ = packet;
   position_ = 0;
-  overrun_ = 0;
+  window_ = 0;
+  valid_ = 0;
+  shifts_ = 0;
   range_ = 0xFFFF0000u;
-  counter_ = 1;
-  code_ = next_byte() << 24;
-  code_ |= next_byte() << 16;
+  refill();
 }
 
-unsigned ArithmeticDecoder::decode_bypass() {
-  Context half = kContextStart;
-  return decode(half);
+void ArithmeticDecoder::refill() {
+  while (valid_ <= 56) {
+    const uint64_t byte = position_ < packet_.size() ? packet_[position_++] : 0xFF;
+    window_ |= byte << (56 - valid_);
+    valid_ += 8;
+  }
 }
 
 }  // namespace v3c::decoder

@@ -5,7 +5,9 @@
 // bytes, as the model does.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -42,47 +44,54 @@ inline constexpr std::array<uint16_t, 256> kStep = {
 
 }  // namespace detail
 
+// The model keeps a 32-bit code register fed a byte at a time; only its top 16 bits take part in
+// a decision (every split has its low 16 bits clear), and those are always the stream's next bits.
+// This decoder holds the same bits in a 64-bit window filled ahead, so that renormalisation is one
+// shift, and counts the model's byte reads to report its overrun.
 class ArithmeticDecoder {
  public:
   void start(std::span<const uint8_t> packet);
   unsigned decode(Context& context) {  // an adaptive bin (inline: it is the decoder's inner loop)
-    while (range_ <= 0x40000000u) {
-      if (--counter_ == 0) {
-        code_ |= next_byte() << 8;
-        counter_ = 8;
-      }
-      range_ <<= 1;
-      code_ <<= 1;
-    }
-    const uint32_t split = ((range_ >> 16) * context) & 0xFFFF0000u;
-    const unsigned bin = code_ >= split ? 1u : 0u;
-    if (bin) {
-      code_ -= split;
-      range_ -= split;
-    } else {
-      range_ = split;
-    }
+    const unsigned bin = decide(context);
     const unsigned k = context >> 8;
     context =
         static_cast<Context>(bin ? context - detail::kStep[k] : context + detail::kStep[255 - k]);
     return bin;
   }
-  unsigned decode_bypass();  // an equiprobable bin: the same steps, the state discarded
-  // Bytes taken past the end of the packet (0xFF each).
-  uint64_t overrun() const { return overrun_; }
+  // An equiprobable bin: the steps of a context of one half, the state discarded.
+  unsigned decode_bypass() { return decide(kContextStart); }
+  // Bytes the model takes past the end of the packet (0xFF each).
+  uint64_t overrun() const {
+    const uint64_t read = 2 + (shifts_ + 7) / 8;
+    return read > packet_.size() ? read - packet_.size() : 0;
+  }
 
  private:
-  uint32_t next_byte() {
-    if (position_ < packet_.size()) return packet_[position_++];
-    ++overrun_;
-    return 0xFF;
+  unsigned decide(Context context) {
+    // Shift until the range exceeds 2^30, as the model's bit-at-a-time loop.
+    const int shift = std::max(0, std::countl_zero(range_ - 1) - 1);
+    range_ <<= shift;
+    window_ <<= shift;
+    shifts_ += static_cast<unsigned>(shift);
+    valid_ -= shift;
+    if (valid_ < 32) refill();
+    const uint32_t split = ((range_ >> 16) * context) & 0xFFFF0000u;
+    const unsigned bin = static_cast<uint32_t>(window_ >> 32) >= split ? 1u : 0u;
+    if (bin) {
+      window_ -= uint64_t{split} << 32;
+      range_ -= split;
+    } else {
+      range_ = split;
+    }
+    return bin;
   }
+  void refill();
   std::span<const uint8_t> packet_;
   size_t position_ = 0;
-  uint64_t overrun_ = 0;
+  uint64_t window_ = 0;  // the code register's bits from bit 63 down, valid_ of them read
+  int valid_ = 0;
+  uint64_t shifts_ = 0;
   uint32_t range_ = 0;
-  uint32_t code_ = 0;
-  int counter_ = 0;
 };
 
 // Exp-Golomb of order 0 on the decoder: a unary prefix of 1 bins ended by a 0, `prefix(j)` decoding
