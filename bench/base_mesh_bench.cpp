@@ -17,9 +17,11 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "v3c/decoder/basemesh/base_mesh_decoder.hpp"
+#include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/parser/stream.hpp"
 
@@ -63,8 +65,10 @@ int bench_stream(const char* path, double min_seconds) {
   double intra_s = 0, inter_s = 0;
   uint64_t intra_triangles = 0, inter_triangles = 0, passes = 0;
   const auto start = Clock::now();
+  // One decoder for every pass, as one decodes a long stream: each pass starts again at the first
+  // frame, an intra frame, and P frames find the reference decoded before them in the same pass.
+  v3c::decoder::BaseMeshDecoder decoder;
   while (passes == 0 || seconds_since(start) < min_seconds) {
-    v3c::decoder::BaseMeshDecoder decoder;
     for (const v3c::decoder::MeshFrame& f : frames) {
       std::shared_ptr<const v3c::decoder::DecodedBaseMeshFrame> out;
       const auto t0 = Clock::now();
@@ -82,6 +86,31 @@ int bench_stream(const char* path, double min_seconds) {
     }
     ++passes;
   }
+  // The entropy decoding alone of the MPEG Edgebreaker intra submeshes (decode_symbols, which the
+  // timings above include): a bound on the whole decoding's speed that no work on the rest can
+  // pass, as its bins decode one after another.
+  double entropy_s = 0;
+  uint64_t entropy_triangles = 0;
+  const auto entropy_start = Clock::now();
+  while (entropy_triangles == 0 || seconds_since(entropy_start) < min_seconds) {
+    uint64_t triangles = 0;
+    for (const v3c::decoder::MeshFrame& f : frames)
+      for (const v3c::decoder::FrameLayer& l : f.layers) {
+        const auto* layer = std::get_if<v3c::BaseMeshSubmeshLayer>(&l.nal().structure);
+        if (!layer || layer->header.smh_type != v3c::I_BASEMESH || !l.base_mesh.sps ||
+            l.base_mesh.sps->bmsps_intra_mesh_codec_id != v3c::kMeshCodecMpegEdgebreaker)
+          continue;
+        v3c::decoder::edgebreaker::Symbols symbols;
+        const auto t0 = Clock::now();
+        const v3c::Status s =
+            v3c::decoder::edgebreaker::decode_symbols(layer->intra.payload.meb, 1u << 26, symbols);
+        entropy_s += seconds_since(t0);
+        if (!s.ok()) return fail(s.describe());
+        triangles += layer->intra.payload.meb.position.mesh_triangle_count;
+      }
+    if (triangles == 0) break;
+    entropy_triangles += triangles;
+  }
   std::printf("frames=%zu\npasses=%llu\n", frames.size(), static_cast<unsigned long long>(passes));
   std::printf("intra_triangles=%llu\nintra_seconds=%.6f\nintra_triangles_per_second=%.0f\n",
               static_cast<unsigned long long>(intra_triangles), intra_s,
@@ -89,6 +118,8 @@ int bench_stream(const char* path, double min_seconds) {
   std::printf("inter_triangles=%llu\ninter_seconds=%.6f\ninter_triangles_per_second=%.0f\n",
               static_cast<unsigned long long>(inter_triangles), inter_s,
               inter_s > 0 ? static_cast<double>(inter_triangles) / inter_s : 0.0);
+  std::printf("entropy_triangles_per_second=%.0f\n",
+              entropy_s > 0 ? static_cast<double>(entropy_triangles) / entropy_s : 0.0);
   return 0;
 }
 

@@ -47,7 +47,7 @@ Status draco_bitstream(const DracoPayload& payload, uint64_t bytes, std::vector<
 }  // namespace
 
 Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
-                                     const BaseMeshSequenceParameterSet& sps, Mesh& mesh) const {
+                                     const BaseMeshSequenceParameterSet& sps, Mesh& mesh) {
   if (sps.bmsps_codec_specific_parameters_present_flag)
     return failure("the BMSPS carries mesh codec prefix data, which is not supported yet");
   const uint64_t codec = sps.bmsps_intra_mesh_codec_id;
@@ -59,7 +59,7 @@ Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
     // model rescales them by an uninitialised bit depth, docs/deviations.md).
   } else if (codec == kMeshCodecMpegEdgebreaker) {
     const MeshCoding& coding = layer.intra.payload.meb;
-    edgebreaker::Symbols symbols;
+    edgebreaker::Symbols& symbols = symbols_;
     TRY(edgebreaker::decode_symbols(coding, limits_.max_count, symbols));
     const uint64_t elements = symbols.clers.size() + symbols.position_fine.size() / 3 +
                               symbols.position_coarse.size() / 3;
@@ -69,7 +69,7 @@ Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
           symbols.clers.size(), (symbols.position_fine.size() + symbols.position_coarse.size()) / 3,
           describe_bytes(elements * kBytesPerElement), describe_bytes(limits_.max_memory),
           kMaxMemoryOption));
-    TRY(edgebreaker::decode_mesh(coding, symbols, mesh));
+    TRY(mesh_decoder_.decode(coding, symbols, mesh));
     // From the codec's bit depth to the BMSPS's, where they differ: as the model, a multiply by
     // the reciprocal of the ratio.
     const unsigned qp = coding.header.position_encoding.mesh_position_bit_depth_minus1 + 1u;

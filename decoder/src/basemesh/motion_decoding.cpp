@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <span>
 
 #include "../entropy/arithmetic_decoder.hpp"
 #include "../failure.hpp"
@@ -30,11 +31,12 @@ struct Contexts {
 MotionTables motion_tables(const Mesh& intra, unsigned max_neighbours, bool representatives) {
   MotionTables t;
   const size_t n = intra.positions.size();
-  t.representative.resize(n);
-  FirstIndex<double> first(representatives ? n : 0);
-  for (size_t v = 0; v < n; ++v)
-    t.representative[v] = representatives ? first.add(intra.positions[v], static_cast<int32_t>(v))
-                                          : static_cast<int32_t>(v);
+  if (representatives) {
+    t.representative = first_indices(std::span<const std::array<double, 3>>(intra.positions));
+  } else {
+    t.representative.resize(n);
+    for (size_t v = 0; v < n; ++v) t.representative[v] = static_cast<int32_t>(v);
+  }
   t.neighbours.assign(n, {});
   auto add = [&](int32_t vertex, int32_t neighbour) {
     if (vertex <= neighbour || size_t(vertex) >= n || max_neighbours == 0) return;

@@ -6,7 +6,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
-#include <map>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "../../failure.hpp"
@@ -21,12 +22,14 @@ namespace {
 // an attribute table, -3 a boundary). Every accessor gives -1 outside the table.
 struct Corners {
   std::vector<int32_t> V, O;
+  // (Unsigned arithmetic: one compare for both bounds, a cheaper remainder; these are most of
+  // the time of the swings round a vertex.)
   int size() const { return static_cast<int>(V.size()); }
-  static int n(int c) { return c < 0 ? -1 : (c % 3 == 2 ? c - 2 : c + 1); }
-  static int p(int c) { return c < 0 ? -1 : (c % 3 == 0 ? c + 2 : c - 1); }
-  static int t(int c) { return c < 0 ? -1 : c / 3; }
-  int v(int c) const { return c < 0 || c >= size() ? -1 : V[static_cast<size_t>(c)]; }
-  int o(int c) const { return c < 0 || c >= size() ? -1 : O[static_cast<size_t>(c)]; }
+  static int n(int c) { return c < 0 ? -1 : (unsigned(c) % 3u == 2 ? c - 2 : c + 1); }
+  static int p(int c) { return c < 0 ? -1 : (unsigned(c) % 3u == 0 ? c + 2 : c - 1); }
+  static int t(int c) { return c < 0 ? -1 : int(unsigned(c) / 3u); }
+  int v(int c) const { return size_t(unsigned(c)) < V.size() ? V[size_t(c)] : -1; }
+  int o(int c) const { return size_t(unsigned(c)) < V.size() ? O[size_t(c)] : -1; }
   int r(int c) const { return o(n(c)); }
   int l(int c) const { return o(p(c)); }
   void set_v(int c, int x) {
@@ -46,15 +49,24 @@ using Vec2 = std::array<int64_t, 2>;
 
 // The prediction-degree traversal (as Draco's): from each start corner, faces by the stacks of
 // three priorities, a vertex's priority rising with each face that reaches it; one corner a
-// vertex, in visit order. Degrees are not reset between start corners.
-std::vector<int> degree_traversal(const Corners& ct, int vertices, int triangles,
-                                  const std::vector<int>& starts) {
-  std::vector<uint8_t> face(static_cast<size_t>(triangles), 0);
-  std::vector<uint8_t> seen(static_cast<size_t>(std::max(vertices, 0)), 0);
-  std::vector<int> degree(seen.size(), 0);
+// vertex, in visit order, into `out`. Degrees are not reset between start corners.
+struct TraversalBuffers {
+  std::vector<uint8_t> face, seen;
+  std::vector<int> degree;
   std::array<std::vector<int>, 3> stacks;
+};
+void degree_traversal(const Corners& ct, int vertices, int triangles,
+                      const std::vector<int>& starts, TraversalBuffers& b, std::vector<int>& out) {
+  std::vector<uint8_t>& face = b.face;
+  std::vector<uint8_t>& seen = b.seen;
+  std::vector<int>& degree = b.degree;
+  std::array<std::vector<int>, 3>& stacks = b.stacks;
+  face.assign(static_cast<size_t>(triangles), 0);
+  seen.assign(static_cast<size_t>(std::max(vertices, 0)), 0);
+  degree.assign(seen.size(), 0);
+  for (auto& stack : stacks) stack.clear();
+  out.clear();
   int best = 0;
-  std::vector<int> out;
   auto face_visited = [&](int f) { return f < 0 || f >= triangles || face[size_t(f)]; };
   auto visit_face = [&](int f) {
     if (f >= 0 && f < triangles) face[size_t(f)] = 1;
@@ -118,7 +130,6 @@ std::vector<int> degree_traversal(const Corners& ct, int vertices, int triangles
       }
     }
   }
-  return out;
 }
 
 // Reads one list entry after another; running out is an error.
@@ -139,10 +150,10 @@ struct Cursor {
   }
 };
 
+// One decoder decodes mesh after mesh, its tables kept from one to the next for their memory.
 class Decoder {
  public:
-  Decoder(const MeshCoding& coding, const Symbols& s) : coding_(coding), s_(s) {}
-  Status run(Mesh& out);
+  Status run(const MeshCoding& coding, const Symbols& s, Mesh& out);
 
  private:
   Status connectivity();
@@ -164,8 +175,8 @@ class Decoder {
   }
   static constexpr int64_t kMaxValue = int64_t{1} << 20;
 
-  const MeshCoding& coding_;
-  const Symbols& s_;
+  const MeshCoding* coding_ = nullptr;
+  const Symbols* s_ = nullptr;
   int nt_ = 0, nv_ = 0, nb_ = 0, components_ = 0;
   Corners ct_;
   std::vector<int8_t> mv_;
@@ -176,12 +187,16 @@ class Decoder {
   Cursor<uint32_t> start_{};
   // Texture coordinates.
   std::vector<Vec2> uv_;
-  std::vector<int8_t> uv_set_;
   Cursor<int32_t> uv_fine_{}, uv_coarse_{};
   Cursor<uint32_t> uv_start_{};
   Cursor<uint8_t> orientations_{}, seams_{};
   bool broken_ = false;  // an index out of its table: the stream is corrupt
   bool out_of_range_ = false;
+  // The traversals and the texture coordinates' own index table.
+  TraversalBuffers traversal_;
+  std::vector<int> visited_, order_, aux_starts_, aux_order_;
+  std::vector<uint8_t> done_;
+  Corners aux_;
 };
 
 Status Decoder::connectivity() {
@@ -189,8 +204,8 @@ Status Decoder::connectivity() {
   ct_.O.assign(size_t(nt_) * 3, -1);
   mv_.assign(size_t(nv_), 0);
   fc_.assign(size_t(std::max(nb_, 1)), 0);
-  for (size_t i = 0; i + 1 < s_.handles.size(); i += 2) {
-    const int b = s_.handles[i], c = s_.handles[i + 1];
+  for (size_t i = 0; i + 1 < s_->handles.size(); i += 2) {
+    const int b = s_->handles[i], c = s_->handles[i + 1];
     const int at = b > 0 ? b : -b;
     if (at >= ct_.size() || c < 0 || c >= ct_.size())
       return failure(stage::edgebreaker, "a handle names no corner");
@@ -211,9 +226,9 @@ Status Decoder::connectivity() {
     }
   }
   while (t < nt_) {
-    if (next_symbol >= s_.clers.size())
+    if (next_symbol >= s_->clers.size())
       return failure(stage::edgebreaker, "the CLERS symbols end before the triangles");
-    const char s = s_.clers[next_symbol++];
+    const char s = s_->clers[next_symbol++];
     const int c = 3 * t;
     symbols_.push_back(s);
     ++t;
@@ -441,14 +456,16 @@ void Decoder::decode_position(int c) {
 // up to a seam or a boundary. With the degree traversal the table keeps the real opposites and
 // every seam's two corners start the traversal too.
 void Decoder::texcoord_connectivity(Corners& aux, std::vector<int>& starts) {
-  const bool degree = coding_.header.mesh_vertex_traversal_method != 0;
+  const bool degree = coding_->header.mesh_vertex_traversal_method != 0;
   aux.V.assign(ct_.V.size(), -1);
   aux.O.assign(ct_.V.size(), -3);
+  starts.clear();
   if (degree) {
     aux.O = ct_.O;
     starts = starts_;
   }
-  std::vector<uint8_t> done(ct_.V.size(), 0);
+  std::vector<uint8_t>& done = done_;
+  done.assign(ct_.V.size(), 0);
   for (size_t i = processed_.size(); i-- > 0;) {
     const int corner = processed_[i];
     const int src = Corners::t(corner);
@@ -637,6 +654,7 @@ Status Decoder::decode_material_ids(const AttributeSymbols& a, std::vector<int32
     const int corner = processed_[i];
     const std::array<int, 3> k = {corner, Corners::n(corner), Corners::p(corner)};
     const int tri = Corners::t(corner);
+    if (tri < 0 || tri >= nt_) return failure(stage::edgebreaker, "a corner outside the triangles");
     if (!flag(different)) {
       ids[size_t(tri)] = previous_id;
       done[size_t(tri)] = 1;
@@ -715,7 +733,7 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
       }
     }
   }
-  const MeshDifferenceInformation& d = coding_.position.difference;
+  const MeshDifferenceInformation& d = coding_->position.difference;
   auto prefix_sums = [](const std::vector<int32_t>& deltas, uint32_t count) {
     std::vector<int64_t> out;
     int64_t sum = 0;
@@ -737,19 +755,16 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
       !in_range(modified_points, size) || d.mesh_modify_idx.size() < modified_points.size())
     return failure(stage::edgebreaker,
                    "the difference information names vertices or triangles the mesh has not");
-  // The first vertex of each position, and the triangles of each vertex, before the changes.
-  FirstIndex<int64_t> first(g_.size());
-  std::vector<int32_t> first_of(g_.size());
-  for (size_t i = 0; i < g_.size(); ++i) first_of[i] = first.add(g_[i], static_cast<int32_t>(i));
-  std::vector<std::vector<int32_t>> triangles_of(g_.size());
-  for (size_t i = 0; i < triangles.size(); ++i)
-    triangles_of[size_t(triangles[i])].push_back(static_cast<int32_t>(i / 3));
   for (int64_t a : added) g_.push_back(g_[size_t(a)]);
-  for (int64_t x : deleted) {
-    const int32_t to = first_of[size_t(x)];
-    for (int32_t t : triangles_of[size_t(x)])
-      for (size_t k = 0; k < 3; ++k)
-        if (triangles[3 * size_t(t) + k] == x) triangles[3 * size_t(t) + k] = to;
+  if (!deleted.empty()) {
+    // Each corner of a deleted vertex goes to the first vertex of its position (the positions
+    // before the added copies, as the model).
+    const size_t before = g_.size() - added.size();
+    const std::vector<int32_t> first_of = first_indices(std::span<const Vec3>(g_.data(), before));
+    std::vector<uint8_t> is_deleted(before, 0);
+    for (int64_t x : deleted) is_deleted[size_t(x)] = 1;
+    for (int32_t& v : triangles)
+      if (size_t(v) < before && is_deleted[size_t(v)]) v = first_of[size_t(v)];
   }
   for (size_t i = 0; i < modified_points.size(); ++i) {
     if (d.mesh_modify_idx[i] > 2)
@@ -780,17 +795,27 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
   return {};
 }
 
-Status Decoder::run(Mesh& out) {
-  const MeshCodingHeader& h = coding_.header;
-  const MeshPositionCodingPayload& p = coding_.position;
-  if (h.mesh_deduplicate_method != 0 && !s_.position_is_duplicate.empty())
+Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out) {
+  coding_ = &coding;
+  s_ = &symbols;
+  nt_ = nv_ = nb_ = components_ = 0;
+  broken_ = out_of_range_ = false;
+  for (auto* list : {&starts_, &read_corners_, &processed_, &visited_}) list->clear();
+  symbols_.clear();
+  uv_.clear();
+  fine_ = coarse_ = uv_fine_ = uv_coarse_ = {};
+  start_ = uv_start_ = {};
+  orientations_ = seams_ = {};
+  const MeshCodingHeader& h = coding_->header;
+  const MeshPositionCodingPayload& p = coding_->position;
+  if (h.mesh_deduplicate_method != 0 && !s_->position_is_duplicate.empty())
     return failure(stage::edgebreaker, "signalled duplicate vertices are not decoded yet");
   if (p.mesh_cc_with_boundary_count > p.mesh_triangle_count)
     return failure(stage::edgebreaker, "more components with a boundary than triangles");
   // Each triangle is a CLERS symbol or the P triangle of a component, which an E ends.
-  if (p.mesh_triangle_count > 2 * uint64_t{s_.clers.size()} + 1)
+  if (p.mesh_triangle_count > 2 * uint64_t{s_->clers.size()} + 1)
     return failure(stage::edgebreaker, fmt::format("{} triangles from {} CLERS symbols",
-                                                   p.mesh_triangle_count, s_.clers.size()));
+                                                   p.mesh_triangle_count, s_->clers.size()));
   nt_ = static_cast<int>(p.mesh_triangle_count);
   nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
@@ -801,14 +826,15 @@ Status Decoder::run(Mesh& out) {
   TRY(connectivity());
 
   const bool degree = h.mesh_vertex_traversal_method != 0;
-  std::vector<int> visited;
-  if (degree) visited = degree_traversal(ct_, nv_, nt_, starts_);
-  std::vector<int> order = degree ? visited : read_corners_;
-  if (!degree) std::reverse(order.begin(), order.end());
+  std::vector<int>& visited = visited_;
+  if (degree) degree_traversal(ct_, nv_, nt_, starts_, traversal_, visited);
+  std::vector<int>& order = order_;
+  order.assign(read_corners_.rbegin(), read_corners_.rend());
+  if (degree) order = visited;
   g_.assign(size_t(nv_), Vec3{0, 0, 0});
   mv_.assign(size_t(nv_), -1);
-  fine_ = {&s_.position_fine, 3};
-  coarse_ = {&s_.position_coarse, 3};
+  fine_ = {&s_->position_fine, 3};
+  coarse_ = {&s_->position_coarse, 3};
   start_ = {&p.mesh_position_start, 3};
   for (int c : order) {
     decode_position(c);
@@ -820,7 +846,8 @@ Status Decoder::run(Mesh& out) {
 
   // Texture coordinates: the first TEXCOORD attribute; material ids; the others are not decoded
   // yet.
-  Corners aux;
+  Corners& aux = aux_;
+  aux.V.clear();
   std::vector<int32_t> face_ids;
   bool own_index = false;
   for (size_t i = 0; i < h.attributes.size(); ++i) {
@@ -828,14 +855,14 @@ Status Decoder::run(Mesh& out) {
     if (a.mesh_attribute_type == MEB_ATTR_COLOR) continue;
     if (a.mesh_attribute_type == MEB_ATTR_MATERIAL_ID && face_ids.empty() &&
         a.encoding.mesh_attribute_prediction_method == 0) {
-      TRY(decode_material_ids(s_.attributes[i], face_ids));
+      TRY(decode_material_ids(s_->attributes[i], face_ids));
       continue;
     }
     if (a.mesh_attribute_type != MEB_ATTR_TEXCOORD || !uv_.empty())
       return failure(stage::edgebreaker, fmt::format("attribute {} (type {}) is not decoded yet", i,
                                                      a.mesh_attribute_type));
-    const MeshAttributePayload& ap = coding_.attributes[i];
-    const AttributeSymbols& as = s_.attributes[i];
+    const MeshAttributePayload& ap = coding_->attributes[i];
+    const AttributeSymbols& as = s_->attributes[i];
     if (a.encoding.mesh_attribute_per_face_flag || a.encoding.mesh_attribute_reference_index_plus1)
       return failure(stage::edgebreaker,
                      "per-face or referenced texture coordinates are not decoded");
@@ -856,15 +883,15 @@ Status Decoder::run(Mesh& out) {
     if (!own_index) {
       for (int c : order) decode_texcoord(c, ct_.V, nullptr);
     } else {
-      std::vector<int> aux_starts;
+      std::vector<int>& aux_starts = aux_starts_;
       texcoord_connectivity(aux, aux_starts);
       for (int32_t x : aux.V)
         if (x < 0 || size_t(x) >= uv_.size())
           return failure(stage::edgebreaker,
                          "the texture coordinate index table names more values than coded");
       if (degree) {
-        for (int c : degree_traversal(aux, int(uv_.size()), nt_, aux_starts))
-          decode_texcoord(c, aux.V, &aux);
+        degree_traversal(aux, int(uv_.size()), nt_, aux_starts, traversal_, aux_order_);
+        for (int c : aux_order_) decode_texcoord(c, aux.V, &aux);
       } else {
         for (size_t k = processed_.size(); k-- > 0;) {
           const int corner = processed_[k];
@@ -882,7 +909,7 @@ Status Decoder::run(Mesh& out) {
   // The output order: with mesh_reindex_output 1, vertices in prediction-degree order (texture
   // coordinates with their own index keep theirs).
   if (h.mesh_reindex_output == 1) {
-    if (!degree) visited = degree_traversal(ct_, nv_, nt_, starts_);
+    if (!degree) degree_traversal(ct_, nv_, nt_, starts_, traversal_, visited);
     std::vector<int32_t> index(size_t(nv_), 0);
     std::vector<Vec3> g(size_t(nv_), Vec3{0, 0, 0});
     std::vector<Vec2> uv(own_index ? 0 : uv_.size(), Vec2{0, 0});
@@ -920,12 +947,15 @@ Status Decoder::run(Mesh& out) {
   out.face_ids = std::move(face_ids);
   out.positions.reserve(g_.size());
   for (const Vec3& v : g_) out.positions.push_back({double(v[0]), double(v[1]), double(v[2])});
+  out.triangles.reserve(size_t(nt_));
   for (int t = 0; t < nt_; ++t)
     out.triangles.push_back(
         {ct_.V[size_t(3 * t)], ct_.V[size_t(3 * t + 1)], ct_.V[size_t(3 * t + 2)]});
   if (!uv_.empty()) {
+    out.texcoords.reserve(uv_.size());
     for (const Vec2& v : uv_) out.texcoords.push_back({double(v[0]), double(v[1])});
     const std::vector<int32_t>& tv = own_index ? aux.V : ct_.V;
+    out.texcoord_triangles.reserve(size_t(nt_));
     for (int t = 0; t < nt_; ++t)
       out.texcoord_triangles.push_back(
           {tv[size_t(3 * t)], tv[size_t(3 * t + 1)], tv[size_t(3 * t + 2)]});
@@ -935,9 +965,22 @@ Status Decoder::run(Mesh& out) {
 
 }  // namespace
 
+struct MeshDecoder::Impl {
+  Decoder decoder;
+};
+
+MeshDecoder::MeshDecoder() : impl_(std::make_unique<Impl>()) {}
+MeshDecoder::~MeshDecoder() = default;
+MeshDecoder::MeshDecoder(MeshDecoder&&) noexcept = default;
+MeshDecoder& MeshDecoder::operator=(MeshDecoder&&) noexcept = default;
+
+Status MeshDecoder::decode(const MeshCoding& coding, const Symbols& symbols, Mesh& out) {
+  if (!impl_) impl_ = std::make_unique<Impl>();  // moved from
+  return impl_->decoder.run(coding, symbols, out);
+}
+
 Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out) {
-  Decoder d(coding, symbols);
-  return d.run(out);
+  return MeshDecoder().decode(coding, symbols, out);
 }
 
 }  // namespace v3c::decoder::edgebreaker

@@ -80,7 +80,9 @@ class SymbolReader {
     return {};
   }
 
-  Status residual(const Residual& r, int32_t& out) {
+  // (Templates on the binarisation: its bounds are constants in the decoder's inner loop.)
+  template <Residual r>
+  Status residual(int32_t& out) {
     unsigned offset = 0;
     while (offset < r.max_offset && ad_.decode(ctx_.trunc[std::min(r.max_trunc, offset)])) ++offset;
     if (offset == 0) {
@@ -114,14 +116,15 @@ class SymbolReader {
 
   // `count` values of `components` each; component-major (all first components, then all
   // second ones...) or value-major, into [i * components + k].
-  Status residuals(const Residual& r, uint64_t count, uint32_t components, bool component_major,
+  template <Residual r>
+  Status residuals(uint64_t count, uint32_t components, bool component_major,
                    std::vector<int32_t>& out, const char* what) {
     TRY(this->count(count * components, what));
     out.assign(count * components, 0);
     for (uint64_t a = 0; a < (component_major ? components : count); ++a)
       for (uint64_t b = 0; b < (component_major ? count : components); ++b) {
         const uint64_t i = component_major ? b : a, k = component_major ? a : b;
-        TRY(residual(r, out[i * components + k]));
+        TRY(residual<r>(out[i * components + k]));
       }
     return {};
   }
@@ -280,30 +283,31 @@ Status attribute(SymbolReader& r, const MeshCodingHeader& header, const MeshAttr
   switch (a.mesh_attribute_type) {
     case MEB_ATTR_TEXCOORD:
       out.components = 2;
-      TRY(r.residuals(kTexcoordFine, fine, 2, false, out.fine, "the texcoord fine residuals"));
-      TRY(r.residuals(kTexcoordCoarse, coarse, 2, false, out.coarse,
-                      "the texcoord coarse residuals"));
+      TRY(r.residuals<kTexcoordFine>(fine, 2, false, out.fine, "the texcoord fine residuals"));
+      TRY(r.residuals<kTexcoordCoarse>(coarse, 2, false, out.coarse,
+                                       "the texcoord coarse residuals"));
       if (e.mesh_attribute_prediction_method == 0)
         TRY(r.flags(kStretchOrientation, p.extra.mesh_texcoord_stretch_orientations_count,
                     out.stretch_orientations, "mesh_texcoord_stretch_orientations_count"));
       return seams_and_duplicates();
     case MEB_ATTR_GENERIC:
       out.components = meb_num_components(a);
-      TRY(r.residuals(kGenericFine, fine, out.components, false, out.fine,
-                      "the generic fine residuals"));
-      TRY(r.residuals(kGenericCoarse, coarse, out.components, false, out.coarse,
-                      "the generic coarse residuals"));
+      TRY(r.residuals<kGenericFine>(fine, out.components, false, out.fine,
+                                    "the generic fine residuals"));
+      TRY(r.residuals<kGenericCoarse>(coarse, out.components, false, out.coarse,
+                                      "the generic coarse residuals"));
       return seams_and_duplicates();
     case MEB_ATTR_NORMAL: {
       out.components = a.mesh_normal_octahedral_flag ? 2 : 3;
-      TRY(r.residuals(kNormalFine, fine, out.components, true, out.fine,
-                      "the normal fine residuals"));
-      TRY(r.residuals(kNormalCoarse, coarse, out.components, true, out.coarse,
-                      "the normal coarse residuals"));
+      TRY(r.residuals<kNormalFine>(fine, out.components, true, out.fine,
+                                   "the normal fine residuals"));
+      TRY(r.residuals<kNormalCoarse>(coarse, out.components, true, out.coarse,
+                                     "the normal coarse residuals"));
       const MeshNormalOctahedralExtraData& o = p.extra.normal_octahedral;
       if (a.mesh_normal_octahedral_flag && o.mesh_normal_octahedral_second_residual_flag)
-        TRY(r.residuals(kOctahedralSecond, o.mesh_normal_octahedral_second_residual_count, 3, true,
-                        out.octahedral_second, "mesh_normal_octahedral_second_residual_count"));
+        TRY(r.residuals<kOctahedralSecond>(o.mesh_normal_octahedral_second_residual_count, 3, true,
+                                           out.octahedral_second,
+                                           "mesh_normal_octahedral_second_residual_count"));
       return seams_and_duplicates();
     }
     case MEB_ATTR_MATERIAL_ID: {
@@ -327,10 +331,22 @@ Status attribute(SymbolReader& r, const MeshCodingHeader& header, const MeshAttr
   }
 }
 
+// Empties every list, keeping its memory for the next mesh.
+template <class... Lists>
+void clear(Lists&... lists) {
+  (lists.clear(), ...);
+}
+
 }  // namespace
 
 Status decode_symbols(const MeshCoding& coding, uint64_t max_values, Symbols& out) {
-  out = Symbols{};
+  clear(out.handles, out.clers, out.position_fine, out.position_coarse, out.position_is_duplicate);
+  for (AttributeSymbols& a : out.attributes) {
+    a.components = 0;
+    clear(a.fine, a.coarse, a.octahedral_second, a.stretch_orientations, a.seams, a.is_duplicate,
+          a.material_values, a.material_not_equal, a.material_left, a.material_right,
+          a.material_facing);
+  }
   const MeshCodingHeader& h = coding.header;
   const MeshPositionCodingPayload& p = coding.position;
   if (coding.attributes.size() != h.attributes.size())
@@ -340,10 +356,10 @@ Status decode_symbols(const MeshCoding& coding, uint64_t max_values, Symbols& ou
   r.start(p.mesh_geo_entropy_packet.view(), true);
   TRY(r.handles(p.mesh_handles_count, out.handles));
   TRY(r.clers(p.mesh_clers_count, out.clers));
-  TRY(r.residuals(kPositionFine, p.mesh_position_fine_residuals_count, 3, true, out.position_fine,
-                  "mesh_position_fine_residuals_count"));
-  TRY(r.residuals(kPositionCoarse, p.mesh_position_coarse_residuals_count, 3, true,
-                  out.position_coarse, "mesh_position_coarse_residuals_count"));
+  TRY(r.residuals<kPositionFine>(p.mesh_position_fine_residuals_count, 3, true, out.position_fine,
+                                 "mesh_position_fine_residuals_count"));
+  TRY(r.residuals<kPositionCoarse>(p.mesh_position_coarse_residuals_count, 3, true,
+                                   out.position_coarse, "mesh_position_coarse_residuals_count"));
   uint64_t duplicates = 0;
   TRY(duplicate_flags(h.mesh_deduplicate_method, p.deduplicate.mesh_position_deduplicate_count,
                       p.deduplicate.mesh_position_deduplicate_idx,

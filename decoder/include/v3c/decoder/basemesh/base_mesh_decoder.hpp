@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "v3c/decoder/basemesh/decoded_base_mesh.hpp"
+#include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
+#include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/decoder/frames/frame_assembler.hpp"
 #include "v3c/syntax/limits.hpp"
 #include "v3c/syntax/status.hpp"
@@ -46,13 +48,16 @@ class BaseMeshDecoder {
                                          uint32_t entry, uint32_t index,
                                          const DecodedSubmesh*& out) const;
   [[nodiscard]] Status decode_intra(const BaseMeshSubmeshLayer& layer,
-                                    const BaseMeshSequenceParameterSet& sps, Mesh& mesh) const;
+                                    const BaseMeshSequenceParameterSet& sps, Mesh& mesh);
   [[nodiscard]] Status decode_inter(const BaseMeshSubmeshLayer& layer,
                                     const BaseMeshSequenceParameterSet& sps, int64_t order,
                                     DecodedSubmesh& s);
   // The submesh `index` of the most recent kept frame of order count `order`, or nullptr.
   const DecodedSubmesh* reference(int64_t order, uint32_t index) const;
   Limits limits_;
+  // MPEG Edgebreaker's working memory, kept from one submesh to the next.
+  edgebreaker::Symbols symbols_;
+  edgebreaker::MeshDecoder mesh_decoder_;
   std::deque<std::shared_ptr<const DecodedBaseMeshFrame>> kept_;
   // The motion tables of the kept meshes that P submeshes have referred to: made from an intra
   // mesh when a P submesh first refers to it, passed on to the P meshes decoded from it (whose

@@ -6,6 +6,8 @@
 // reference decoder takes from it: integer positions and texture coordinates as doubles.
 #pragma once
 
+#include <memory>
+
 #include "v3c/decoder/basemesh/edgebreaker/symbols.hpp"
 #include "v3c/decoder/mesh/mesh.hpp"
 #include "v3c/syntax/meshcodec/edgebreaker.hpp"
@@ -13,6 +15,22 @@
 
 namespace v3c::decoder::edgebreaker {
 
+// Decodes meshes one after another, its working tables kept from one mesh to the next so that a
+// stream's frames reuse their memory. One decoder a thread.
+class MeshDecoder {
+ public:
+  MeshDecoder();
+  ~MeshDecoder();
+  MeshDecoder(MeshDecoder&&) noexcept;
+  MeshDecoder& operator=(MeshDecoder&&) noexcept;
+  [[nodiscard]] Status decode(const MeshCoding& coding, const Symbols& symbols, Mesh& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One mesh, with a decoder of its own.
 [[nodiscard]] Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out);
 
 }  // namespace v3c::decoder::edgebreaker

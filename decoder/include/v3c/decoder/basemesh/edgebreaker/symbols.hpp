@@ -12,6 +12,7 @@
 
 namespace v3c::decoder::edgebreaker {
 
+// (decode_symbols reuses the lists of its output: a list added here goes in its clear() too.)
 struct AttributeSymbols {
   uint32_t components = 0;    // of each fine and coarse value
   std::vector<int32_t> fine;  // [i * components + k]
