@@ -20,8 +20,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace eb = v3c::decoder::edgebreaker;
   eb::Symbols symbols;
   if (!eb::decode_symbols(payload.meb, uint64_t{1} << 16, symbols).ok()) return 0;
+  eb::MeshDecoder decoder;
   v3c::decoder::Mesh mesh;
-  if (!eb::decode_mesh(payload.meb, symbols, mesh).ok()) return 0;
+  const bool decoded = decoder.decode(payload.meb, symbols, mesh).ok();
+  // A decoder keeps its tables, and decode_symbols its lists, for the next mesh: the same payload
+  // again, after whatever the first decoding left in them, gives the same result.
+  v3c::decoder::Mesh again;
+  if (!eb::decode_symbols(payload.meb, uint64_t{1} << 16, symbols).ok() ||
+      decoder.decode(payload.meb, symbols, again).ok() != decoded || again != mesh) {
+    std::fprintf(stderr, "edgebreaker: a second decoding with the same decoder differs\n");
+    std::abort();
+  }
+  if (!decoded) return 0;
   for (const auto& t : mesh.triangles)
     for (int32_t v : t)
       if (v < 0 || static_cast<size_t>(v) >= mesh.positions.size()) {

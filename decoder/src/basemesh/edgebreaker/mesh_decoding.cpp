@@ -979,8 +979,4 @@ Status MeshDecoder::decode(const MeshCoding& coding, const Symbols& symbols, Mes
   return impl_->decoder.run(coding, symbols, out);
 }
 
-Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out) {
-  return MeshDecoder().decode(coding, symbols, out);
-}
-
 }  // namespace v3c::decoder::edgebreaker

@@ -30,7 +30,4 @@ class MeshDecoder {
   std::unique_ptr<Impl> impl_;
 };
 
-// One mesh, with a decoder of its own.
-[[nodiscard]] Status decode_mesh(const MeshCoding& coding, const Symbols& symbols, Mesh& out);
-
 }  // namespace v3c::decoder::edgebreaker
