@@ -68,9 +68,8 @@ class ArithmeticDecoder {
 
  private:
   unsigned decide(Context context) {
-    // Shift until the range exceeds 2^30, as the model's bit-at-a-time loop. The range is a
-    // multiple of 2^16 and never 0, so range - 1 has a bit set (`| 1` says so to the compiler).
-    const int shift = std::max(0, std::countl_zero((range_ - 1) | 1u) - 1);
+    // Shift until the range exceeds 2^30, as the model's bit-at-a-time loop.
+    const int shift = std::max(0, std::countl_zero(range_ - 1) - 1);
     range_ <<= shift;
     window_ <<= shift;
     shifts_ += static_cast<unsigned>(shift);
