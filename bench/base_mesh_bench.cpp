@@ -91,6 +91,7 @@ int bench_stream(const char* path, double min_seconds) {
   // pass, as its bins decode one after another.
   double entropy_s = 0;
   uint64_t entropy_triangles = 0;
+  v3c::decoder::edgebreaker::Symbols symbols;  // its lists reused, as BaseMeshDecoder reuses them
   const auto entropy_start = Clock::now();
   while (entropy_triangles == 0 || seconds_since(entropy_start) < min_seconds) {
     uint64_t triangles = 0;
@@ -100,7 +101,6 @@ int bench_stream(const char* path, double min_seconds) {
         if (!layer || layer->header.smh_type != v3c::I_BASEMESH || !l.base_mesh.sps ||
             l.base_mesh.sps->bmsps_intra_mesh_codec_id != v3c::kMeshCodecMpegEdgebreaker)
           continue;
-        v3c::decoder::edgebreaker::Symbols symbols;
         const auto t0 = Clock::now();
         const v3c::Status s =
             v3c::decoder::edgebreaker::decode_symbols(layer->intra.payload.meb, 1u << 26, symbols);

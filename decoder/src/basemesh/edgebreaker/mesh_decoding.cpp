@@ -829,8 +829,10 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   std::vector<int>& visited = visited_;
   if (degree) degree_traversal(ct_, nv_, nt_, starts_, traversal_, visited);
   std::vector<int>& order = order_;
-  order.assign(read_corners_.rbegin(), read_corners_.rend());
-  if (degree) order = visited;
+  if (degree)
+    order = visited;
+  else
+    order.assign(read_corners_.rbegin(), read_corners_.rend());
   g_.assign(size_t(nv_), Vec3{0, 0, 0});
   mv_.assign(size_t(nv_), -1);
   fine_ = {&s_->position_fine, 3};
