@@ -24,6 +24,7 @@ add_library(v3c_decoder
   src/basemesh/draco_mesh.cpp
   src/basemesh/edgebreaker/integer_sqrt.cpp
   src/basemesh/edgebreaker/mesh_decoding.cpp
+  src/basemesh/edgebreaker/normal_arithmetic.cpp
   src/basemesh/edgebreaker/symbols.cpp
   src/basemesh/motion_decoding.cpp
   src/displacement/displacement_decoder.cpp

@@ -66,6 +66,9 @@ else
 fi
 rm -rf "$work/seeds"
 "${V3C_FUZZ_SEED_EXTRACT:-$fuzz/v3c_fuzz_seed_extract}" "$work/seeds" "${inputs[@]}"
+# The Edgebreaker test vectors code what no stream does (normals, signalled duplicates).
+mkdir -p "$work/seeds/edgebreaker"
+cp "$root"/tests/data/edgebreaker/*.eb "$work/seeds/edgebreaker/"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}

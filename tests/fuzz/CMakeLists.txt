@@ -42,6 +42,10 @@ function(v3c_fuzz_target name)
     if(name STREQUAL "stats" OR name STREQUAL "frames")  # what v3c_stream reads: its regressions too
       list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/v3c_stream)
     endif()
+    if(name STREQUAL "edgebreaker")  # the test vectors of what no stream codes (normals, ...)
+      file(GLOB vectors ${PROJECT_SOURCE_DIR}/tests/data/edgebreaker/*.eb)
+      list(APPEND inputs ${vectors})
+    endif()
     add_test(NAME fuzz_${name} COMMAND ${name}_replay --mutate 20 ${inputs})
     set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 300
       FIXTURES_REQUIRED fuzz_seeds)

@@ -1,6 +1,6 @@
 // edgebreaker: an MPEG Edgebreaker mesh-codec payload (the static mesh of an intra submesh data
 // unit), read and written back through mesh_codec_payload(), and what reads decoded: its entropy
-// layer and its mesh, every index of the mesh within its arrays.
+// layer and its mesh, every index of the mesh within its arrays (normals too).
 #include <cstdio>
 #include <cstdlib>
 #include "fuzz_main.hpp"
@@ -44,6 +44,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::fprintf(stderr, "edgebreaker: a texture coordinate triangle names no value\n");
         std::abort();
       }
+  for (const auto& t : mesh.normal_triangles)
+    for (int32_t v : t)
+      if (v < 0 || static_cast<size_t>(v) >= mesh.normals.size()) {
+        std::fprintf(stderr, "edgebreaker: a normal triangle names no normal\n");
+        std::abort();
+      }
+  if (mesh.normal_triangles.empty() && !mesh.normals.empty() &&
+      mesh.normals.size() != mesh.positions.size()) {
+    std::fprintf(stderr,
+                 "edgebreaker: normals that share the positions' index are not one a vertex\n");
+    std::abort();
+  }
   return 0;
 }
 

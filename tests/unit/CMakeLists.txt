@@ -56,6 +56,10 @@ endif()
 v3c_add_test(mesh_codec_test unit mesh_codec_test.cpp)
 target_link_libraries(mesh_codec_test PRIVATE ${V3C_DRACO_LIBRARY})
 
+# MPEG Edgebreaker decoding of normals, signalled duplicates and reverse unification against test
+# vectors of the test model's standalone codec (tests/data/edgebreaker).
+v3c_add_test(edgebreaker_vectors_test unit edgebreaker_vectors_test.cpp)
+
 # HEVC parameter sets: round trips, tools, failures.
 v3c_add_test(hevc_test unit hevc_test.cpp)
 

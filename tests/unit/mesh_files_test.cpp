@@ -39,6 +39,25 @@ TEST(MeshFiles, ObjHasTheModelsLinesAndNumbers) {
             "f 1 2 3\nf 3 2 4\n");
 }
 
+// Normals with their own index, as a decoded base mesh has them: faces name them as the model's
+// writer does (v/vt/vn, or v//vn without texture coordinates); normals that share the positions'
+// index are listed and not named.
+TEST(MeshFiles, ObjNamesNormalsByTheirOwnIndex) {
+  Mesh m = two_triangles();
+  m.normals = {{0, 0, 1}, {0.5, -0.5, 0}};
+  m.normal_triangles = {{0, 0, 1}, {1, 1, 0}};
+  const std::string faces = "f 1/1/1 2/2/1 3/3/2\nf 3/3/2 2/2/2 4/1/1\n";
+  const std::string with_uv = obj_text(m);
+  EXPECT_NE(with_uv.find("vt 1 1\nvn 0 0 1\nvn 0.5 -0.5 0\nf "), std::string::npos) << with_uv;
+  EXPECT_TRUE(with_uv.ends_with(faces)) << with_uv;
+  m.texcoords.clear();
+  m.texcoord_triangles.clear();
+  EXPECT_TRUE(obj_text(m).ends_with("f 1//1 2//1 3//2\nf 3//2 2//2 4//1\n")) << obj_text(m);
+  m.normal_triangles.clear();
+  m.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  EXPECT_TRUE(obj_text(m).ends_with("vn 0 0 1\nf 1 2 3\nf 3 2 4\n")) << obj_text(m);
+}
+
 template <class T>
 T read_at(const std::string& s, size_t& at) {
   T v{};

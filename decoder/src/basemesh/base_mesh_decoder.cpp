@@ -26,6 +26,27 @@ const BaseMeshAttribute* find_attribute(const BaseMeshSequenceParameterSet& sps,
   return nullptr;
 }
 
+// Decoded normals from the codec's bit depth to the BMSPS's, where they differ, as the positions.
+Status rescale_normals(const MeshCodingHeader& h, const BaseMeshSequenceParameterSet& sps,
+                       Mesh& mesh) {
+  if (mesh.normals.empty()) return {};
+  const BaseMeshAttribute* a = find_attribute(sps, MESH_ATTR_NORMAL);
+  if (!a)
+    return failure("the submesh has normals and the BMSPS no NORMAL attribute for their bit depth");
+  const auto coded = std::find_if(h.attributes.begin(), h.attributes.end(), [](const auto& x) {
+    return x.mesh_attribute_type == MEB_ATTR_NORMAL;
+  });
+  if (coded == h.attributes.end()) return {};
+  const unsigned qn = coded->encoding.mesh_attribute_bit_depth_minus1 + 1u;
+  const unsigned bd = a->bmsps_attribute_bit_depth_minus1 + 1u;
+  if (qn == bd) return {};
+  const double scale = double((uint64_t{1} << qn) - 1) / double((uint64_t{1} << bd) - 1);
+  const double inverse = 1.0 / scale;
+  for (auto& n : mesh.normals)
+    for (double& x : n) x = x * inverse;
+  return {};
+}
+
 // The Draco bitstream of a submesh: the payload as coded (written back from its parsed form,
 // which reproduces it byte for byte), after the test model's option byte.
 Status draco_bitstream(const DracoPayload& payload, uint64_t bytes, std::vector<uint8_t>& out) {
@@ -80,6 +101,7 @@ Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
       for (auto& p : mesh.positions)
         for (double& x : p) x = x * inverse;
     }
+    TRY(rescale_normals(coding.header, sps, mesh));
   } else {
     return failure(fmt::format("bmsps_intra_mesh_codec_id {} names no known mesh codec", codec));
   }

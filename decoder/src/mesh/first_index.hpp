@@ -16,15 +16,15 @@ namespace v3c::decoder {
 
 namespace detail {
 
-template <class T>
-std::array<T, 3> normalised(std::array<T, 3> p) {
+template <class T, size_t N>
+std::array<T, N> normalised(std::array<T, N> p) {
   if constexpr (std::is_floating_point_v<T>)
     for (T& x : p) x = x + T(0);  // -0.0 becomes 0.0
   return p;
 }
 
-template <class T>
-size_t position_hash(const std::array<T, 3>& p) {
+template <class T, size_t N>
+size_t position_hash(const std::array<T, N>& p) {
   uint64_t h = 0x9e3779b97f4a7c15u;
   for (T x : p) {
     uint64_t v = std::bit_cast<uint64_t>(
@@ -39,14 +39,14 @@ size_t position_hash(const std::array<T, 3>& p) {
 
 }  // namespace detail
 
-// [i]: the smallest j with positions[j] == positions[i].
-template <class T>
-std::vector<int32_t> first_indices(std::span<const std::array<T, 3>> positions) {
+// [i]: the smallest j with positions[j] == positions[i] (positions, or any fixed-size tuples).
+template <class T, size_t N>
+std::vector<int32_t> first_indices(std::span<const std::array<T, N>> positions) {
   std::vector<int32_t> out(positions.size());
   std::vector<int32_t> slots(std::bit_ceil(2 * positions.size() + 2), -1);
   const size_t mask = slots.size() - 1;
   for (size_t i = 0; i < positions.size(); ++i) {
-    const std::array<T, 3> key = detail::normalised(positions[i]);
+    const std::array<T, N> key = detail::normalised(positions[i]);
     size_t at = detail::position_hash(key) & mask;
     while (slots[at] >= 0 && !(detail::normalised(positions[size_t(slots[at])]) == key))
       at = (at + 1) & mask;

@@ -47,9 +47,22 @@ std::string obj_text(const Mesh& mesh, const ObjOptions& options) {
   }
   const bool with_texcoords =
       !mesh.texcoord_triangles.empty() && mesh.texcoord_triangles.size() == mesh.triangles.size();
+  // Faces name normals only by their own index (as the model writes: normals that share the
+  // positions' index are listed, not named).
+  const bool with_normals =
+      !mesh.normal_triangles.empty() && mesh.normal_triangles.size() == mesh.triangles.size();
   for (size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    if (with_texcoords) {
+    if (with_normals) {
+      const auto& n = mesh.normal_triangles[f];
+      out += 'f';
+      for (size_t k = 0; k < 3; ++k) {
+        fmt::format_to(it, " {}/", int64_t{t[k]} + 1);
+        if (with_texcoords) fmt::format_to(it, "{}", int64_t{mesh.texcoord_triangles[f][k]} + 1);
+        fmt::format_to(it, "/{}", int64_t{n[k]} + 1);
+      }
+      out += '\n';
+    } else if (with_texcoords) {
       const auto& u = mesh.texcoord_triangles[f];
       fmt::format_to(it, FMT_COMPILE("f {}/{} {}/{} {}/{}\n"), int64_t{t[0]} + 1, int64_t{u[0]} + 1,
                      int64_t{t[1]} + 1, int64_t{u[1]} + 1, int64_t{t[2]} + 1, int64_t{u[2]} + 1);

@@ -13,6 +13,7 @@
 #include "../../failure.hpp"
 #include "../../mesh/first_index.hpp"
 #include "integer_sqrt.hpp"
+#include "normal_arithmetic.hpp"
 
 namespace v3c::decoder::edgebreaker {
 namespace {
@@ -150,6 +151,48 @@ struct Cursor {
   }
 };
 
+// Signalled duplicates of one index table (mesh_deduplicate_method 1): a flag an entry in its
+// decoding order; a flagged entry names its split vertex, whose first entry is decoded and whose
+// later ones copy it (their corners then take the first's index, fan by fan).
+struct Duplicates {
+  const std::vector<uint8_t>* flags = nullptr;
+  const std::vector<uint32_t>* split = nullptr;
+  size_t next_flag = 0, next_split = 0;
+  std::vector<int32_t> first;                    // [split vertex]: its first index, -1 before
+  std::vector<std::pair<int, int32_t>> corners;  // (corner, the index it copies)
+  bool overrun = false;
+
+  void start(const std::vector<uint8_t>& f, const std::vector<uint32_t>& idx) {
+    flags = &f;
+    split = &idx;
+    next_flag = next_split = 0;
+    overrun = false;
+    corners.clear();
+    first.assign(idx.empty() ? 0 : size_t(*std::max_element(idx.begin(), idx.end())) + 1, -1);
+  }
+  bool active() const { return flags && !flags->empty(); }
+  // The entry of index v at corner c: the index it copies, or -1 to decode it.
+  int32_t copies(int c, int32_t v) {
+    if (!active()) return -1;
+    if (next_flag >= flags->size()) {
+      overrun = true;
+      return -1;
+    }
+    if (!(*flags)[next_flag++]) return -1;
+    if (next_split >= split->size()) {
+      overrun = true;
+      return -1;
+    }
+    const uint32_t s = (*split)[next_split++];
+    if (first[s] < 0) {
+      first[s] = v;
+      return -1;
+    }
+    corners.emplace_back(c, first[s]);
+    return first[s];
+  }
+};
+
 // One decoder decodes mesh after mesh, its tables kept from one to the next for their memory.
 class Decoder {
  public:
@@ -160,11 +203,20 @@ class Decoder {
   void close_star(int c, int n);
   void read_boundary(int b, int& n);
   void decode_position(int c);
-  void texcoord_connectivity(Corners& aux, std::vector<int>& starts);
+  void attribute_connectivity(Corners& aux, std::vector<int>& starts);
+  template <class Value, class Decode>
+  Status traverse_attribute(bool own_index, std::vector<Value>& values, Corners& aux,
+                            Duplicates& duplicates, Decode decode);
+  void apply_duplicates(Corners& table, const Duplicates& duplicates) const;
+  Status decode_texcoords(const MeshAttributeHeader& a, size_t i, Corners& aux);
   void decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux);
   void predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux, Vec2& acc);
+  Status decode_normals(const MeshAttributeHeader& a, size_t i, Corners& aux);
+  void decode_normal(int c, const std::vector<int32_t>& ni, const Corners* aux);
+  void reconstruct_normal(int t, const Normal& prediction, Cursor<int32_t>& residuals);
   Status decode_material_ids(const AttributeSymbols& a, std::vector<int32_t>& ids) const;
-  Status reverse_unification(std::vector<int32_t>& triangles, const std::vector<int32_t>& uv);
+  Status reverse_unification(std::vector<int32_t>& triangles, const std::vector<int32_t>& uv,
+                             bool with_normals);
   bool vertex_ok(int v) const { return v >= 0 && v < nv_; }
   // Decoded values are kept within 20 bits (signed), so that the prediction's products fit in 64
   // bits; a value beyond ends the decoding (out_of_range_).
@@ -190,13 +242,27 @@ class Decoder {
   Cursor<int32_t> uv_fine_{}, uv_coarse_{};
   Cursor<uint32_t> uv_start_{};
   Cursor<uint8_t> orientations_{}, seams_{};
+  // Normals (the first NORMAL attribute): how they are coded, their values.
+  struct NormalCoding {
+    uint32_t method = 0;  // mesh_attribute_prediction_method: 0 delta, 1 parallelogram, 2 cross
+    int qn = 1;           // bit depth
+    bool octahedral = false;
+    int qp_octa = 1;  // octahedral bit depth
+    bool second_residual = false;
+  };
+  NormalCoding nc_;
+  std::vector<Normal> normals_;
+  Cursor<int32_t> n_fine_{}, n_coarse_{}, n_second_{};
+  Cursor<uint32_t> n_start_{};
   bool broken_ = false;  // an index out of its table: the stream is corrupt
   bool out_of_range_ = false;
   // The traversals and the texture coordinates' own index table.
   TraversalBuffers traversal_;
   std::vector<int> visited_, order_, aux_starts_, aux_order_;
   std::vector<uint8_t> done_;
-  Corners aux_;
+  Corners aux_, normal_aux_;
+  Duplicates position_duplicates_, uv_duplicates_, normal_duplicates_;
+  std::vector<int32_t> skipped_;  // [corner]: the vertex a duplicate position copies, or -1
 };
 
 Status Decoder::connectivity() {
@@ -450,12 +516,12 @@ void Decoder::decode_position(int c) {
   g_[size_t(v)] = s ? Vec3{s[0], s[1], s[2]} : Vec3{0, 0, 0};
 }
 
-// Seams and the texture coordinates' own index table (an attribute with
-// mesh_attribute_separate_index_flag): one seam bit an interior edge, from the side of the lower
-// triangle, triangles in order; indices numbered by first reach, each swinging round its vertex
-// up to a seam or a boundary. With the degree traversal the table keeps the real opposites and
-// every seam's two corners start the traversal too.
-void Decoder::texcoord_connectivity(Corners& aux, std::vector<int>& starts) {
+// Seams and an attribute's own index table (texture coordinates or normals with
+// mesh_attribute_separate_index_flag, seams_ its seam bits): one seam bit an interior edge, from
+// the side of the lower triangle, triangles in order; indices numbered by first reach, each
+// swinging round its vertex up to a seam or a boundary. With the degree traversal the table keeps
+// the real opposites and every seam's two corners start the traversal too.
+void Decoder::attribute_connectivity(Corners& aux, std::vector<int>& starts) {
   const bool degree = coding_->header.mesh_vertex_traversal_method != 0;
   aux.V.assign(ct_.V.size(), -1);
   aux.O.assign(ct_.V.size(), -3);
@@ -635,6 +701,257 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
   check_range(uv_[size_t(t)]);
 }
 
+// Visits the corners of an attribute in its decoding order, decode(corner, index table, own table
+// or null): with the positions' index, the positions' order (a duplicate position's entry copies
+// the value of the vertex it repeats); with its own index table (made here from its seams),
+// that table's degree traversal, or the Edgebreaker order's corners, its own signalled
+// duplicates copying values and then joining their fans.
+template <class Value, class Decode>
+Status Decoder::traverse_attribute(bool own_index, std::vector<Value>& values, Corners& aux,
+                                   Duplicates& duplicates, Decode decode) {
+  mv_.assign(std::max(size_t(nv_), values.size()), -1);
+  auto copy = [&](int32_t to, int32_t from) {
+    if (size_t(to) < values.size() && size_t(from) < values.size())
+      values[size_t(to)] = values[size_t(from)];
+  };
+  if (!own_index) {
+    for (int c : order_) {
+      const int32_t from = skipped_.empty() ? -1 : skipped_[size_t(c)];
+      if (from < 0)
+        decode(c, ct_.V, nullptr);
+      else
+        copy(ct_.v(c), from);
+    }
+    return {};
+  }
+  attribute_connectivity(aux, aux_starts_);
+  for (int32_t x : aux.V)
+    if (x < 0 || size_t(x) >= values.size())
+      return failure(stage::edgebreaker, "an attribute's index table names more values than coded");
+  auto visit = [&](int c) {
+    const int32_t from = duplicates.copies(c, aux.v(c));
+    if (from < 0)
+      decode(c, aux.V, &aux);
+    else
+      copy(aux.v(c), from);
+  };
+  if (coding_->header.mesh_vertex_traversal_method != 0) {
+    degree_traversal(aux, int(values.size()), nt_, aux_starts_, traversal_, aux_order_);
+    for (int c : aux_order_) visit(c);
+  } else {
+    for (size_t k = processed_.size(); k-- > 0;) {
+      const int corner = processed_[k];
+      for (const int cur : {corner, Corners::n(corner), Corners::p(corner)})
+        if (mv_[size_t(aux.v(cur))] <= 0) visit(cur);
+    }
+  }
+  if (duplicates.overrun)
+    return failure(stage::edgebreaker, "an attribute's duplicate flags end before its values");
+  if (duplicates.active()) {
+    // The model joins the fans across every edge but the seams.
+    for (size_t c = 0; c < aux.O.size(); ++c)
+      if (aux.O[c] != -2 && ct_.O[c] >= 0) aux.O[c] = ct_.O[c];
+    apply_duplicates(aux, duplicates);
+  }
+  return {};
+}
+
+// Each duplicate's corner, and the corners of its fan (swinging one way, and the other from a
+// boundary), take the index of the vertex it repeats.
+void Decoder::apply_duplicates(Corners& table, const Duplicates& duplicates) const {
+  for (const auto& [corner, index] : duplicates.corners) {
+    table.set_v(corner, index);
+    int c = corner;
+    for (int guard = 0; guard <= table.size(); ++guard) {
+      c = Corners::n(table.o(Corners::n(c)));
+      if (c == corner || c < 0) break;
+      table.set_v(c, index);
+    }
+    if (c >= 0) continue;
+    c = corner;
+    for (int guard = 0; guard <= table.size(); ++guard) {
+      c = Corners::p(table.o(Corners::p(c)));
+      if (c == corner || c < 0) break;
+      table.set_v(c, index);
+    }
+  }
+}
+
+// The number of values of an attribute: with its own index, all it codes and the duplicates it
+// signals beyond its split vertices; else one a vertex (if it codes any).
+uint64_t attribute_values(const MeshAttributePayload& p, bool own_index, int vertices,
+                          const Duplicates& duplicates) {
+  const uint64_t coded = uint64_t{p.mesh_attribute_fine_residuals_count} +
+                         p.mesh_attribute_coarse_residuals_count + p.mesh_attribute_start_count;
+  const uint64_t added =
+      duplicates.active() ? duplicates.split->size() - duplicates.first.size() : 0;
+  return own_index ? coded + added : (coded ? uint64_t(vertices) : 0);
+}
+
+// An attribute's signalled duplicates, where it has its own index and the header deduplicates.
+void start_duplicates(Duplicates& d, const MeshCodingHeader& h, const MeshAttributePayload& p,
+                      const AttributeSymbols& s, bool own_index) {
+  static const std::vector<uint8_t> kNone;
+  const bool signalled = own_index && h.mesh_deduplicate_method == MEB_DEDUP_DEFAULT;
+  d.start(signalled ? s.is_duplicate : kNone, p.deduplicate.mesh_attribute_deduplicate_idx);
+}
+
+Status Decoder::decode_texcoords(const MeshAttributeHeader& a, size_t i, Corners& aux) {
+  const MeshAttributePayload& ap = coding_->attributes[i];
+  const AttributeSymbols& as = s_->attributes[i];
+  const bool own_index = a.encoding.mesh_attribute_separate_index_flag;
+  start_duplicates(uv_duplicates_, coding_->header, ap, as, own_index);
+  const uint64_t count = attribute_values(ap, own_index, nv_, uv_duplicates_);
+  if (count > (uint64_t{1} << 26))
+    return failure(stage::edgebreaker, "more texture coordinates than decoded here");
+  uv_.assign(count, Vec2{0, 0});
+  uv_fine_ = {&as.fine, 2};
+  uv_coarse_ = {&as.coarse, 2};
+  uv_start_ = {&ap.mesh_attribute_start, 2};
+  orientations_ = {&as.stretch_orientations, 1};
+  seams_ = {&as.seams, 1};
+  TRY(traverse_attribute(own_index, uv_, aux, uv_duplicates_,
+                         [&](int c, const std::vector<int32_t>& tc, const Corners* table) {
+                           decode_texcoord(c, tc, table);
+                         }));
+  if (out_of_range_)
+    return failure(stage::edgebreaker, "a decoded texture coordinate beyond 20 bits");
+  if (uv_fine_.overrun || uv_coarse_.overrun || uv_start_.overrun)
+    return failure(stage::edgebreaker, "the texture coordinate residuals end before the values");
+  return {};
+}
+
+Status Decoder::decode_normals(const MeshAttributeHeader& a, size_t i, Corners& aux) {
+  const MeshAttributePayload& ap = coding_->attributes[i];
+  const AttributeSymbols& as = s_->attributes[i];
+  const bool own_index = a.encoding.mesh_attribute_separate_index_flag;
+  const MeshNormalOctahedralExtraData& o = ap.extra.normal_octahedral;
+  nc_ = {a.encoding.mesh_attribute_prediction_method,
+         a.encoding.mesh_attribute_bit_depth_minus1 + 1, a.mesh_normal_octahedral_flag,
+         o.mesh_normal_octahedral_bit_depth_minus1 + 1,
+         a.mesh_normal_octahedral_flag && o.mesh_normal_octahedral_second_residual_flag};
+  if (nc_.method > 2)
+    return failure(stage::edgebreaker,
+                   fmt::format("normal prediction method {} is reserved", nc_.method));
+  if (nc_.qn > kMaxNormalBitDepth || (nc_.octahedral && nc_.qp_octa > kMaxNormalBitDepth))
+    return failure(stage::edgebreaker,
+                   fmt::format("normals of {} bits (octahedral {}) are beyond the {} decoded here",
+                               nc_.qn, nc_.qp_octa, kMaxNormalBitDepth));
+  start_duplicates(normal_duplicates_, coding_->header, ap, as, own_index);
+  const uint64_t count = attribute_values(ap, own_index, nv_, normal_duplicates_);
+  if (count > (uint64_t{1} << 26))
+    return failure(stage::edgebreaker, "more normals than decoded here");
+  normals_.assign(count, Normal{0, 0, 0});
+  const size_t components = nc_.octahedral ? 2 : 3;
+  n_fine_ = {&as.fine, components};
+  n_coarse_ = {&as.coarse, components};
+  n_second_ = {&as.octahedral_second, 3};
+  n_start_ = {&ap.mesh_attribute_start, 3};
+  seams_ = {&as.seams, 1};
+  TRY(traverse_attribute(own_index, normals_, aux, normal_duplicates_,
+                         [&](int c, const std::vector<int32_t>& ni, const Corners* table) {
+                           decode_normal(c, ni, table);
+                         }));
+  if (out_of_range_) return failure(stage::edgebreaker, "a decoded normal beyond 20 bits");
+  if (n_fine_.overrun || n_coarse_.overrun || n_start_.overrun || n_second_.overrun)
+    return failure(stage::edgebreaker, "the normal residuals end before the values");
+  return {};
+}
+
+// A normal from its prediction: the residual added, or in octahedral coordinates (then the
+// second residual, where coded, added in 3-D); floats, as the model.
+void Decoder::reconstruct_normal(int t, const Normal& prediction, Cursor<int32_t>& residuals) {
+  const int32_t* r = residuals.next();
+  Normal& n = normals_[size_t(t)];
+  if (nc_.octahedral) {
+    n = octahedral_reconstruction(prediction, r, nc_.qn, nc_.qp_octa);
+    if (nc_.second_residual) {
+      const int32_t* s = n_second_.next();
+      for (size_t k = 0; k < 3; ++k) n[k] = n[k] + static_cast<float>(s ? s[k] : 0);
+    }
+  } else {
+    for (size_t k = 0; k < 3; ++k) n[k] = prediction[k] + static_cast<float>(r ? r[k] : 0);
+  }
+  for (float x : n)
+    if (!(x > -float(kMaxValue) && x < float(kMaxValue))) out_of_range_ = true;
+}
+
+// The normal of corner c's vertex (ISO/IEC 23090-29 I.9.7, the test model's order): the sum of
+// the parallelogram estimates of up to four triangles of its fan whose corners are decoded, or of
+// the cross products of the positions round the fan, made a unit vector (fine residual); else
+// the normal of a decoded neighbour (coarse residual), else a start value.
+void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners* aux) {
+  const int t = ni[size_t(c)];
+  if (out_of_range_ || t < 0 || size_t(t) >= normals_.size() || mv_[size_t(t)] > 0) return;
+  mv_[size_t(t)] = 1;
+  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
+  auto index_at = [&](int corner) { return corner < 0 ? -1 : ni[size_t(corner)]; };
+  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
+  int a = c;
+  bool on_seam = seam_at(Corners::n(a));
+  int next = Corners::n(ct_.o(Corners::n(a)));
+  for (int guard = 0; next >= 0 && next != c && !on_seam && guard <= ct_.size(); ++guard) {
+    a = next;
+    on_seam = seam_at(Corners::n(a));
+    next = Corners::n(ct_.o(Corners::n(a)));
+  }
+  const bool boundary = !on_seam && next != c;
+  const int start = a;
+  const int32_t center = int32_t{1} << (nc_.qn - 1);
+  int count = 0;
+  Normal sum{0, 0, 0};
+  if (nc_.method == 1 || nc_.method == 2) {
+    for (int guard = 0; guard <= ct_.size(); ++guard) {
+      if (nc_.method == 1) {
+        if (count >= 4) break;
+        const int o = seam_at(a) ? -1 : index_at(ct_.o(a));
+        const int pv = index_at(Corners::p(a)), nv = index_at(Corners::n(a));
+        if (decoded(o) && decoded(pv) && decoded(nv)) {
+          const Normal &no = normals_[size_t(o)], &np = normals_[size_t(pv)],
+                       &nn = normals_[size_t(nv)];
+          for (size_t k = 0; k < 3; ++k) {
+            // The model: a float sum truncated to int32, centred, added as a float.
+            const float estimate = np[k] + nn[k] - no[k];
+            const int32_t e = static_cast<int32_t>(estimate) - center;
+            sum[k] = sum[k] + static_cast<float>(e);
+          }
+          ++count;
+        }
+      } else if (index_at(Corners::p(a)) > -1 && index_at(Corners::n(a)) > -1) {
+        const Vec3& gc = g_[size_t(ct_.v(a))];
+        const Vec3 p = g_[size_t(ct_.v(Corners::p(a)))] - gc,
+                   n = g_[size_t(ct_.v(Corners::n(a)))] - gc;
+        const int64_t cross[3] = {n[1] * p[2] - p[1] * n[2], n[2] * p[0] - p[2] * n[0],
+                                  n[0] * p[1] - p[0] * n[1]};
+        for (size_t k = 0; k < 3; ++k) sum[k] = sum[k] + static_cast<float>(cross[k]);
+        ++count;
+      }
+      on_seam = seam_at(Corners::p(a));
+      a = Corners::p(ct_.o(Corners::p(a)));
+      if (a < 0 || a == start || on_seam) break;
+    }
+  }
+  if (count > 0 && !(sum[0] == 0 && sum[1] == 0 && sum[2] == 0)) {
+    reconstruct_normal(t, scale_prediction(sum, nc_.qn), n_fine_);
+    return;
+  }
+  auto usable = [&](int corner) {
+    const int x = index_at(corner);
+    return x > -1 && mv_[size_t(x)] > -1 ? x : -1;
+  };
+  int from = usable(Corners::p(c));
+  if (from < 0) from = usable(Corners::n(c));
+  if (from < 0 && boundary) from = usable(Corners::p(start));
+  if (from >= 0) {
+    reconstruct_normal(t, normals_[size_t(from)], n_coarse_);
+    return;
+  }
+  const uint32_t* s = n_start_.next();
+  normals_[size_t(t)] =
+      s ? Normal{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])}
+        : Normal{0, 0, 0};
+}
+
 // Material ids, a triangle each in order: the previous triangle's unless flagged different,
 // else the id of the right, left or facing neighbour (the first decoded one found across each
 // edge or around its corners) as flags say, else a value coded as it is.
@@ -710,14 +1027,17 @@ Status Decoder::decode_material_ids(const AttributeSymbols& a, std::vector<int32
 
 // Reverse unification (mesh_position_reverse_unification_flag): a position used with more than
 // one texture coordinate is split, one copy a coordinate, unless a copy with that coordinate
-// exists; then the difference information adds copies of listed vertices, points the corners of
-// each deleted vertex at the first vertex of its coordinates, sets listed corners, and deletes
-// the listed vertices.
-Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
-                                    const std::vector<int32_t>& uv) {
-  if (uv.empty()) return {};  // the model does nothing without a texture coordinate index
-  std::vector<int32_t> to_uv(g_.size(), -1), to_position(uv_.size(), -1);
-  for (size_t i = 0; i < triangles.size(); ++i) {
+// (and the same normal, where normals share the positions' index) exists; then the difference
+// information adds copies of listed vertices, points the corners of each deleted vertex at the
+// first vertex of its coordinates, sets listed corners, and deletes the listed vertices; the
+// normals that share the index go with their positions.
+Status Decoder::reverse_unification(std::vector<int32_t>& triangles, const std::vector<int32_t>& uv,
+                                    bool with_normals) {
+  // The split needs texture coordinates with their own index; the difference information
+  // applies either way.
+  std::vector<int32_t> to_uv(uv.empty() ? 0 : g_.size(), -1),
+      to_position(uv.empty() ? 0 : uv_.size(), -1);
+  for (size_t i = 0; i < uv.size() && i < triangles.size(); ++i) {
     const int32_t pos = triangles[i], u = uv[i];
     if (to_uv[size_t(pos)] == -1) {
       to_uv[size_t(pos)] = u;
@@ -725,10 +1045,13 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
     } else if (to_uv[size_t(pos)] != u) {
       if (to_position[size_t(u)] == -1) {
         g_.push_back(g_[size_t(pos)]);
+        if (with_normals) normals_.push_back(normals_[size_t(pos)]);
         to_uv.push_back(u);
         to_position[size_t(u)] = static_cast<int32_t>(to_uv.size() - 1);
         triangles[i] = to_position[size_t(u)];
-      } else if (g_[size_t(pos)] == g_[size_t(to_position[size_t(u)])]) {
+      } else if (const auto other = size_t(to_position[size_t(u)]);
+                 g_[size_t(pos)] == g_[other] &&
+                 (!with_normals || normals_[size_t(pos)] == normals_[other])) {
         triangles[i] = to_position[size_t(u)];
       }
     }
@@ -755,12 +1078,29 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
       !in_range(modified_points, size) || d.mesh_modify_idx.size() < modified_points.size())
     return failure(stage::edgebreaker,
                    "the difference information names vertices or triangles the mesh has not");
-  for (int64_t a : added) g_.push_back(g_[size_t(a)]);
+  for (int64_t a : added) {
+    g_.push_back(g_[size_t(a)]);
+    if (with_normals) normals_.push_back(normals_[size_t(a)]);
+  }
   if (!deleted.empty()) {
     // Each corner of a deleted vertex goes to the first vertex of its position (the positions
-    // before the added copies, as the model).
+    // before the added copies, as the model), and of its normal where normals share the index
+    // (the model compares both truncated to integers).
     const size_t before = g_.size() - added.size();
-    const std::vector<int32_t> first_of = first_indices(std::span<const Vec3>(g_.data(), before));
+    std::vector<int32_t> first_of;
+    if (with_normals) {
+      std::vector<std::array<int64_t, 6>> keys(before);
+      for (size_t i = 0; i < before; ++i)
+        keys[i] = {g_[i][0],
+                   g_[i][1],
+                   g_[i][2],
+                   static_cast<int64_t>(normals_[i][0]),
+                   static_cast<int64_t>(normals_[i][1]),
+                   static_cast<int64_t>(normals_[i][2])};
+      first_of = first_indices(std::span<const std::array<int64_t, 6>>(keys));
+    } else {
+      first_of = first_indices(std::span<const Vec3>(g_.data(), before));
+    }
     std::vector<uint8_t> is_deleted(before, 0);
     for (int64_t x : deleted) is_deleted[size_t(x)] = 1;
     for (int32_t& v : triangles)
@@ -783,9 +1123,11 @@ Status Decoder::reverse_unification(std::vector<int32_t>& triangles,
       continue;
     }
     to[i] = static_cast<int32_t>(kept);
+    if (with_normals) normals_[kept] = normals_[i];
     g_[kept++] = g_[i];
   }
   g_.resize(kept);
+  if (with_normals) normals_.resize(kept);
   for (int32_t& v : triangles) {
     v = to[size_t(v)];
     if (v < 0)
@@ -808,8 +1150,6 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   orientations_ = seams_ = {};
   const MeshCodingHeader& h = coding_->header;
   const MeshPositionCodingPayload& p = coding_->position;
-  if (h.mesh_deduplicate_method != 0 && !s_->position_is_duplicate.empty())
-    return failure(stage::edgebreaker, "signalled duplicate vertices are not decoded yet");
   if (p.mesh_cc_with_boundary_count > p.mesh_triangle_count)
     return failure(stage::edgebreaker, "more components with a boundary than triangles");
   // Each triangle is a CLERS symbol or the P triangle of a component, which an E ends.
@@ -818,8 +1158,16 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
                                                    p.mesh_triangle_count, s_->clers.size()));
   nt_ = static_cast<int>(p.mesh_triangle_count);
   nb_ = static_cast<int>(p.mesh_cc_with_boundary_count);
+  static const std::vector<uint8_t> kNone;
+  position_duplicates_.start(
+      h.mesh_deduplicate_method == MEB_DEDUP_DEFAULT ? s_->position_is_duplicate : kNone,
+      p.deduplicate.mesh_position_deduplicate_idx);
+  const uint64_t added = position_duplicates_.active() ? position_duplicates_.split->size() -
+                                                             position_duplicates_.first.size()
+                                                       : 0;
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
-                            p.mesh_position_coarse_residuals_count + p.mesh_position_start_count;
+                            p.mesh_position_coarse_residuals_count + p.mesh_position_start_count +
+                            added;
   if (vertices > (uint64_t{1} << 26) || p.mesh_triangle_count > (uint32_t{1} << 26))
     return failure(stage::edgebreaker, "more vertices or triangles than decoded here");
   nv_ = static_cast<int>(vertices);
@@ -838,20 +1186,32 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   fine_ = {&s_->position_fine, 3};
   coarse_ = {&s_->position_coarse, 3};
   start_ = {&p.mesh_position_start, 3};
+  skipped_.assign(position_duplicates_.active() ? ct_.V.size() : 0, -1);
   for (int c : order) {
+    const int v = ct_.v(c);
+    // A duplicate takes the position of the vertex it repeats, unmarked (as the model).
+    if (const int32_t from = position_duplicates_.copies(c, v); from >= 0) {
+      if (vertex_ok(v) && vertex_ok(from)) g_[size_t(v)] = g_[size_t(from)];
+      skipped_[size_t(c)] = from;
+      continue;
+    }
     decode_position(c);
-    if (const int v = ct_.v(c); vertex_ok(v)) check_range(g_[size_t(v)]);
+    if (vertex_ok(v)) check_range(g_[size_t(v)]);
   }
+  if (position_duplicates_.overrun)
+    return failure(stage::edgebreaker, "the position duplicate flags end before the vertices");
   if (out_of_range_) return failure(stage::edgebreaker, "a decoded position beyond 20 bits");
   if (fine_.overrun || coarse_.overrun || start_.overrun)
     return failure(stage::edgebreaker, "the position residuals end before the vertices");
 
-  // Texture coordinates: the first TEXCOORD attribute; material ids; the others are not decoded
-  // yet.
+  // Texture coordinates and normals (the first attribute of each type), material ids; colours
+  // are not decoded (nothing the model outputs depends on them), the others not yet.
   Corners& aux = aux_;
   aux.V.clear();
+  normal_aux_.V.clear();
+  normals_.clear();
   std::vector<int32_t> face_ids;
-  bool own_index = false;
+  bool own_index = false, own_normal_index = false;
   for (size_t i = 0; i < h.attributes.size(); ++i) {
     const MeshAttributeHeader& a = h.attributes[i];
     if (a.mesh_attribute_type == MEB_ATTR_COLOR) continue;
@@ -860,90 +1220,77 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
       TRY(decode_material_ids(s_->attributes[i], face_ids));
       continue;
     }
-    if (a.mesh_attribute_type != MEB_ATTR_TEXCOORD || !uv_.empty())
+    const bool texcoord = a.mesh_attribute_type == MEB_ATTR_TEXCOORD && uv_.empty();
+    const bool normal = a.mesh_attribute_type == MEB_ATTR_NORMAL && normals_.empty();
+    if (!texcoord && !normal)
       return failure(stage::edgebreaker, fmt::format("attribute {} (type {}) is not decoded yet", i,
                                                      a.mesh_attribute_type));
-    const MeshAttributePayload& ap = coding_->attributes[i];
-    const AttributeSymbols& as = s_->attributes[i];
     if (a.encoding.mesh_attribute_per_face_flag || a.encoding.mesh_attribute_reference_index_plus1)
-      return failure(stage::edgebreaker,
-                     "per-face or referenced texture coordinates are not decoded");
-    own_index = a.encoding.mesh_attribute_separate_index_flag;
-    const uint64_t values = uint64_t{ap.mesh_attribute_fine_residuals_count} +
-                            ap.mesh_attribute_coarse_residuals_count +
-                            ap.mesh_attribute_start_count;
-    const uint64_t count = own_index ? values : (values ? uint64_t(nv_) : 0);
-    if (count > (uint64_t{1} << 26))
-      return failure(stage::edgebreaker, "more texture coordinates than decoded here");
-    uv_.assign(count, Vec2{0, 0});
-    uv_fine_ = {&as.fine, 2};
-    uv_coarse_ = {&as.coarse, 2};
-    uv_start_ = {&ap.mesh_attribute_start, 2};
-    orientations_ = {&as.stretch_orientations, 1};
-    seams_ = {&as.seams, 1};
-    mv_.assign(std::max(size_t(nv_), uv_.size()), -1);
-    if (!own_index) {
-      for (int c : order) decode_texcoord(c, ct_.V, nullptr);
+      return failure(stage::edgebreaker, fmt::format("per-face or referenced {} are not decoded",
+                                                     texcoord ? "texture coordinates" : "normals"));
+    if (texcoord) {
+      own_index = a.encoding.mesh_attribute_separate_index_flag;
+      TRY(decode_texcoords(a, i, aux));
     } else {
-      std::vector<int>& aux_starts = aux_starts_;
-      texcoord_connectivity(aux, aux_starts);
-      for (int32_t x : aux.V)
-        if (x < 0 || size_t(x) >= uv_.size())
-          return failure(stage::edgebreaker,
-                         "the texture coordinate index table names more values than coded");
-      if (degree) {
-        degree_traversal(aux, int(uv_.size()), nt_, aux_starts, traversal_, aux_order_);
-        for (int c : aux_order_) decode_texcoord(c, aux.V, &aux);
-      } else {
-        for (size_t k = processed_.size(); k-- > 0;) {
-          const int corner = processed_[k];
-          for (const int cur : {corner, Corners::n(corner), Corners::p(corner)})
-            if (mv_[size_t(aux.v(cur))] <= 0) decode_texcoord(cur, aux.V, &aux);
-        }
-      }
+      own_normal_index = a.encoding.mesh_attribute_separate_index_flag;
+      TRY(decode_normals(a, i, normal_aux_));
     }
-    if (out_of_range_)
-      return failure(stage::edgebreaker, "a decoded texture coordinate beyond 20 bits");
-    if (uv_fine_.overrun || uv_coarse_.overrun || uv_start_.overrun)
-      return failure(stage::edgebreaker, "the texture coordinate residuals end before the values");
   }
 
+  // The positions' duplicates join their fans once every attribute is decoded.
+  apply_duplicates(ct_, position_duplicates_);
+
   // The output order: with mesh_reindex_output 1, vertices in prediction-degree order (texture
-  // coordinates with their own index keep theirs).
+  // coordinates and normals with their own index keep theirs).
+  const bool shared_uv = !own_index && !uv_.empty();
+  const bool shared_normals = !own_normal_index && !normals_.empty();
   if (h.mesh_reindex_output == 1) {
     if (!degree) degree_traversal(ct_, nv_, nt_, starts_, traversal_, visited);
     std::vector<int32_t> index(size_t(nv_), 0);
     std::vector<Vec3> g(size_t(nv_), Vec3{0, 0, 0});
-    std::vector<Vec2> uv(own_index ? 0 : uv_.size(), Vec2{0, 0});
+    std::vector<Vec2> uv(shared_uv ? uv_.size() : 0, Vec2{0, 0});
+    std::vector<Normal> normals(shared_normals ? normals_.size() : 0, Normal{0, 0, 0});
     for (size_t i = 0; i < visited.size(); ++i) {
       const int v = ct_.v(visited[i]);
       index[size_t(v)] = static_cast<int32_t>(i);
       g[i] = g_[size_t(v)];
-      if (!own_index && !uv_.empty()) uv[i] = uv_[size_t(v)];
+      if (shared_uv) uv[i] = uv_[size_t(v)];
+      if (shared_normals) normals[i] = normals_[size_t(v)];
     }
     g_.swap(g);
-    if (!own_index) uv_.swap(uv);
+    if (shared_uv) uv_.swap(uv);
+    if (shared_normals) normals_.swap(normals);
     for (int32_t& v : ct_.V) v = index[size_t(v)];
   }
-  // With deduplication the model renumbers by first use in the triangles.
+  // With deduplication the model renumbers by first use in the triangles, the values that share
+  // the positions' index with them.
   if (h.mesh_deduplicate_method != 0) {
-    auto renumber = [](std::vector<int32_t>& corners, auto& values) {
-      std::vector<int32_t> to(values.size(), -1);
-      std::decay_t<decltype(values)> kept;
+    auto first_use = [](std::vector<int32_t>& corners, size_t count) {
+      std::vector<int32_t> to(count, -1), from;
       for (int32_t& c : corners) {
         if (to[size_t(c)] < 0) {
-          to[size_t(c)] = static_cast<int32_t>(kept.size());
-          kept.push_back(values[size_t(c)]);
+          to[size_t(c)] = static_cast<int32_t>(from.size());
+          from.push_back(c);
         }
         c = to[size_t(c)];
       }
+      return from;
+    };
+    auto gather = [](auto& values, const std::vector<int32_t>& from) {
+      std::decay_t<decltype(values)> kept;
+      kept.reserve(from.size());
+      for (int32_t i : from) kept.push_back(values[size_t(i)]);
       values.swap(kept);
     };
-    renumber(ct_.V, g_);
-    if (own_index) renumber(aux.V, uv_);
+    const std::vector<int32_t> from = first_use(ct_.V, g_.size());
+    gather(g_, from);
+    if (shared_uv) gather(uv_, from);
+    if (shared_normals) gather(normals_, from);
+    if (own_index) gather(uv_, first_use(aux.V, uv_.size()));
+    if (own_normal_index) gather(normals_, first_use(normal_aux_.V, normals_.size()));
   }
   if (h.position_encoding.mesh_position_reverse_unification_flag)
-    TRY(reverse_unification(ct_.V, own_index ? aux.V : std::vector<int32_t>{}));
+    TRY(reverse_unification(ct_.V, own_index ? aux.V : std::vector<int32_t>{}, shared_normals));
 
   out = Mesh{};
   out.face_ids = std::move(face_ids);
@@ -961,6 +1308,16 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
     for (int t = 0; t < nt_; ++t)
       out.texcoord_triangles.push_back(
           {tv[size_t(3 * t)], tv[size_t(3 * t + 1)], tv[size_t(3 * t + 2)]});
+  }
+  out.normals.reserve(normals_.size());
+  for (const Normal& n : normals_)
+    out.normals.push_back({double(n[0]), double(n[1]), double(n[2])});
+  if (own_normal_index) {
+    const std::vector<int32_t>& nv = normal_aux_.V;
+    out.normal_triangles.reserve(size_t(nt_));
+    for (int t = 0; t < nt_; ++t)
+      out.normal_triangles.push_back(
+          {nv[size_t(3 * t)], nv[size_t(3 * t + 1)], nv[size_t(3 * t + 2)]});
   }
   return {};
 }

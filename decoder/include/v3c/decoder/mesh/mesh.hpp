@@ -15,8 +15,11 @@ struct Mesh {
   std::vector<std::array<int32_t, 3>> triangles;  // into positions
   std::vector<std::array<double, 2>> texcoords;
   std::vector<std::array<int32_t, 3>> texcoord_triangles;  // into texcoords, one per triangle
-  std::vector<int32_t> face_ids;               // a material id a triangle, where coded (not hashed)
-  std::vector<std::array<double, 3>> normals;  // a normal a position, where made (not hashed)
+  std::vector<int32_t> face_ids;  // a material id a triangle, where coded (not hashed)
+  // Normals (not hashed), where made or decoded: a normal a position, or indexed by
+  // normal_triangles where they have their own index (a decoded base mesh's).
+  std::vector<std::array<double, 3>> normals;
+  std::vector<std::array<int32_t, 3>> normal_triangles;
 
   bool operator==(const Mesh&) const = default;
 };
