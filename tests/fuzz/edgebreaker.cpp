@@ -50,6 +50,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         std::fprintf(stderr, "edgebreaker: a normal triangle names no normal\n");
         std::abort();
       }
+  for (const auto& g : mesh.generic)
+    for (const auto& t : g.triangles)
+      for (int32_t v : t)
+        if (v < 0 ||
+            static_cast<size_t>(v) * static_cast<size_t>(g.components) >= g.values.size()) {
+          std::fprintf(stderr, "edgebreaker: a generic attribute's triangle names no value\n");
+          std::abort();
+        }
   if (mesh.normal_triangles.empty() && !mesh.normals.empty() &&
       mesh.normals.size() != mesh.positions.size()) {
     std::fprintf(stderr,

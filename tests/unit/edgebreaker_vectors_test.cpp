@@ -1,11 +1,13 @@
 // MPEG Edgebreaker decoding of what no V-DMC stream here codes, against test vectors made by the
 // test model v14.0's standalone encoder and decoded by its decoder (tests/data/edgebreaker):
 // normals by every predictor (delta, parallelogram, cross), octahedral or not, with and without
-// the second residual, several bit depths, both traversals, their own index table; signalled
-// duplicate vertices; reverse unification with normals and without texture coordinates.
-// expected.txt gives, per vector, the test model's decoded counts and two MD5s of its arrays:
-// positions, triangles, texture coordinates and their triangles in the conformance layout
-// (docs/hashes.md), and normals as little-endian doubles then their own triangles as int32.
+// the second residual, several bit depths, both traversals, their own index table; generic
+// attributes of 1 to 4 components; signalled duplicate vertices; reverse unification with normals
+// and without texture coordinates. expected.txt gives, per vector, the test model's decoded
+// counts and three MD5s of its arrays: positions, triangles, texture coordinates and their
+// triangles in the conformance layout (docs/hashes.md); normals as little-endian doubles then
+// their own triangles as int32; each generic attribute's values as doubles then its own
+// triangles.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -27,7 +29,7 @@ const std::string kDir = std::string(V3C_SOURCE_DIR) + "/tests/data/edgebreaker/
 struct Vector {
   std::string name;
   size_t vertices = 0, triangles = 0, texcoords = 0, normals = 0;
-  std::string conformance_md5, normals_md5;
+  std::string conformance_md5, normals_md5, generic_md5;
 };
 
 std::vector<Vector> vectors() {
@@ -38,20 +40,23 @@ std::vector<Vector> vectors() {
     std::istringstream fields(line);
     Vector v;
     fields >> v.name >> v.vertices >> v.triangles >> v.texcoords >> v.normals >>
-        v.conformance_md5 >> v.normals_md5;
+        v.conformance_md5 >> v.normals_md5 >> v.generic_md5;
     out.push_back(v);
   }
   return out;
 }
 
+template <class T>
+void append(std::vector<uint8_t>& bytes, T x) {
+  uint8_t b[sizeof(T)];
+  std::memcpy(b, &x, sizeof(T));
+  bytes.insert(bytes.end(), b, b + sizeof(T));
+}
+
 template <class T, size_t N>
 void append(std::vector<uint8_t>& bytes, const std::vector<std::array<T, N>>& values) {
   for (const auto& value : values)
-    for (T x : value) {
-      uint8_t b[sizeof(T)];
-      std::memcpy(b, &x, sizeof(T));
-      bytes.insert(bytes.end(), b, b + sizeof(T));
-    }
+    for (T x : value) append(bytes, x);
 }
 
 class EdgebreakerVector : public testing::TestWithParam<Vector> {};
@@ -86,6 +91,12 @@ TEST_P(EdgebreakerVector, DecodesAsTheTestModel) {
   append(normals, mesh.normals);
   append(normals, mesh.normal_triangles);
   EXPECT_EQ(v3c::decoder::md5_hex(normals), expected.normals_md5);
+  std::vector<uint8_t> generic;
+  for (const v3c::decoder::GenericAttribute& g : mesh.generic) {
+    for (double x : g.values) append(generic, x);
+    append(generic, g.triangles);
+  }
+  EXPECT_EQ(v3c::decoder::md5_hex(generic), expected.generic_md5);
   for (const auto& t : mesh.normal_triangles)
     for (int32_t n : t) ASSERT_LT(size_t(n), mesh.normals.size());
 }
@@ -93,6 +104,6 @@ TEST_P(EdgebreakerVector, DecodesAsTheTestModel) {
 INSTANTIATE_TEST_SUITE_P(TestModel, EdgebreakerVector, testing::ValuesIn(vectors()),
                          [](const testing::TestParamInfo<Vector>& p) { return p.param.name; });
 
-TEST(EdgebreakerVectors, AreAllThere) { EXPECT_GE(vectors().size(), 40u); }
+TEST(EdgebreakerVectors, AreAllThere) { EXPECT_GE(vectors().size(), 61u); }
 
 }  // namespace

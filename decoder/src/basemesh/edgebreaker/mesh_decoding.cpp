@@ -47,6 +47,11 @@ struct Corners {
 
 using Vec3 = std::array<int64_t, 3>;
 using Vec2 = std::array<int64_t, 2>;
+using Generic4 = std::array<float, 4>;  // a generic attribute's value (its first components)
+
+// Weights of 1, 2, 3 and 4 parallelogram predictions in 1/32 (thirds approximated): positions and
+// generic attributes.
+constexpr int64_t kWeights[4][4] = {{32, 0, 0, 0}, {16, 16, 0, 0}, {11, 10, 11, 0}, {8, 8, 8, 8}};
 
 // The prediction-degree traversal (as Draco's): from each start corner, faces by the stacks of
 // three priorities, a vertex's priority rising with each face that reaches it; one corner a
@@ -209,11 +214,23 @@ class Decoder {
                             Duplicates& duplicates, Decode decode);
   void apply_duplicates(Corners& table, const Duplicates& duplicates) const;
   Status decode_texcoords(const MeshAttributeHeader& a, size_t i, Corners& aux);
+  // The fan of corner c's vertex for an attribute's prediction: the right-most corner sharing
+  // it (swinging up to a seam or a boundary) and whether a boundary ended the swing.
+  struct Fan {
+    int start = -1;
+    bool boundary = false;
+  };
+  Fan fan_of(int c, const Corners* aux) const;
+  // The index whose value a coarse residual predicts from: the decoded one of c's previous
+  // corner, its next corner, or on a boundary the fan's last; -1 for none.
+  int coarse_source(int c, const std::vector<int32_t>& index, const Fan& fan) const;
   void decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux);
   void predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux, Vec2& acc);
   Status decode_normals(const MeshAttributeHeader& a, size_t i, Corners& aux);
   void decode_normal(int c, const std::vector<int32_t>& ni, const Corners* aux);
   void reconstruct_normal(int t, const Normal& prediction, Cursor<int32_t>& residuals);
+  Status decode_generic(const MeshAttributeHeader& a, size_t i);
+  void decode_generic_value(int c, const std::vector<int32_t>& gi, const Corners* aux);
   Status decode_material_ids(const AttributeSymbols& a, std::vector<int32_t>& ids) const;
   Status reverse_unification(std::vector<int32_t>& triangles, const std::vector<int32_t>& uv,
                              bool with_normals);
@@ -254,6 +271,21 @@ class Decoder {
   std::vector<Normal> normals_;
   Cursor<int32_t> n_fine_{}, n_coarse_{}, n_second_{};
   Cursor<uint32_t> n_start_{};
+  // Generic attributes, in the order coded (generic_count_ of generic_ in use; the one being
+  // decoded: its components, method and cursors).
+  struct GenericValues {
+    int components = 1;
+    bool own_index = false;
+    std::vector<Generic4> values;
+    Corners aux;
+    Duplicates duplicates;
+  };
+  std::vector<GenericValues> generic_;
+  size_t generic_count_ = 0;
+  GenericValues* gen_ = nullptr;
+  uint32_t gen_method_ = 0;
+  Cursor<int32_t> gen_fine_{}, gen_coarse_{};
+  Cursor<uint32_t> gen_start_{};
   bool broken_ = false;  // an index out of its table: the stream is corrupt
   bool out_of_range_ = false;
   // The traversals and the texture coordinates' own index table.
@@ -481,9 +513,6 @@ void Decoder::decode_position(int c) {
     a = Corners::p(ct_.o(Corners::p(a)));
   } while (a >= 0 && a != start);
   mv_[size_t(v)] = 1;
-  // Weights of 1, 2, 3 and 4 predictions in 1/32 (thirds approximated).
-  static constexpr int64_t kWeights[4][4] = {
-      {32, 0, 0, 0}, {16, 16, 0, 0}, {11, 10, 11, 0}, {8, 8, 8, 8}};
   auto weighted = [&](const std::array<Vec3, 4>& preds, int k, int shift) {
     Vec3 sum{0, 0, 0};
     for (int i = 0; i < k; ++i) sum = sum + kWeights[k - 1][i] * preds[size_t(i)];
@@ -650,16 +679,10 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
   if (out_of_range_ || t < 0 || size_t(t) >= uv_.size() || mv_[size_t(t)] > 0) return;
   mv_[size_t(t)] = 1;
   auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
-  int a = c;
-  bool on_seam = seam_at(Corners::n(a));
-  int next = Corners::n(ct_.o(Corners::n(a)));
-  while (next >= 0 && next != c && !on_seam) {
-    a = next;
-    on_seam = seam_at(Corners::n(a));
-    next = Corners::n(ct_.o(Corners::n(a)));
-  }
-  const bool boundary = !on_seam && next != c;
-  const int start = a;
+  const Fan fan = fan_of(c, aux);
+  const int start = fan.start;
+  int a = start;
+  bool on_seam = false;
   auto decoded_at = [&](int corner) {
     const int x = corner < 0 ? -1 : tc[size_t(corner)];
     return x > -1 && mv_[size_t(x)] > 0;
@@ -683,14 +706,7 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
     check_range(uv_[size_t(t)]);
     return;
   }
-  auto usable = [&](int corner) {
-    const int x = corner < 0 ? -1 : tc[size_t(corner)];
-    return x > -1 && mv_[size_t(x)] > -1 ? x : -1;
-  };
-  int from = usable(Corners::p(c));
-  if (from < 0) from = usable(Corners::n(c));
-  if (from < 0 && boundary) from = usable(Corners::p(start));
-  if (from >= 0) {
+  if (const int from = coarse_source(c, tc, fan); from >= 0) {
     const int32_t* r = uv_coarse_.next();
     uv_[size_t(t)] = {uv_[size_t(from)][0] + (r ? r[0] : 0), uv_[size_t(from)][1] + (r ? r[1] : 0)};
     check_range(uv_[size_t(t)]);
@@ -699,6 +715,30 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
   const uint32_t* st = uv_start_.next();
   uv_[size_t(t)] = st ? Vec2{st[0], st[1]} : Vec2{0, 0};
   check_range(uv_[size_t(t)]);
+}
+
+Decoder::Fan Decoder::fan_of(int c, const Corners* aux) const {
+  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
+  int a = c;
+  bool on_seam = seam_at(Corners::n(a));
+  int next = Corners::n(ct_.o(Corners::n(a)));
+  for (int guard = 0; next >= 0 && next != c && !on_seam && guard <= ct_.size(); ++guard) {
+    a = next;
+    on_seam = seam_at(Corners::n(a));
+    next = Corners::n(ct_.o(Corners::n(a)));
+  }
+  return {a, !on_seam && next != c};
+}
+
+int Decoder::coarse_source(int c, const std::vector<int32_t>& index, const Fan& fan) const {
+  auto usable = [&](int corner) {
+    const int x = corner < 0 ? -1 : index[size_t(corner)];
+    return x > -1 && mv_[size_t(x)] > -1 ? x : -1;
+  };
+  int from = usable(Corners::p(c));
+  if (from < 0) from = usable(Corners::n(c));
+  if (from < 0 && fan.boundary) from = usable(Corners::p(fan.start));
+  return from;
 }
 
 // Visits the corners of an attribute in its decoding order, decode(corner, index table, own table
@@ -887,16 +927,10 @@ void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners
   auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
   auto index_at = [&](int corner) { return corner < 0 ? -1 : ni[size_t(corner)]; };
   auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
-  int a = c;
-  bool on_seam = seam_at(Corners::n(a));
-  int next = Corners::n(ct_.o(Corners::n(a)));
-  for (int guard = 0; next >= 0 && next != c && !on_seam && guard <= ct_.size(); ++guard) {
-    a = next;
-    on_seam = seam_at(Corners::n(a));
-    next = Corners::n(ct_.o(Corners::n(a)));
-  }
-  const bool boundary = !on_seam && next != c;
-  const int start = a;
+  const Fan fan = fan_of(c, aux);
+  const int start = fan.start;
+  int a = start;
+  bool on_seam = false;
   const int32_t center = int32_t{1} << (nc_.qn - 1);
   int count = 0;
   Normal sum{0, 0, 0};
@@ -935,13 +969,7 @@ void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners
     reconstruct_normal(t, scale_prediction(sum, nc_.qn), n_fine_);
     return;
   }
-  auto usable = [&](int corner) {
-    const int x = index_at(corner);
-    return x > -1 && mv_[size_t(x)] > -1 ? x : -1;
-  };
-  int from = usable(Corners::p(c));
-  if (from < 0) from = usable(Corners::n(c));
-  if (from < 0 && boundary) from = usable(Corners::p(start));
+  const int from = coarse_source(c, ni, fan);
   if (from >= 0) {
     reconstruct_normal(t, normals_[size_t(from)], n_coarse_);
     return;
@@ -950,6 +978,109 @@ void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners
   normals_[size_t(t)] =
       s ? Normal{static_cast<float>(s[0]), static_cast<float>(s[1]), static_cast<float>(s[2])}
         : Normal{0, 0, 0};
+}
+
+Status Decoder::decode_generic(const MeshAttributeHeader& a, size_t i) {
+  const MeshAttributePayload& ap = coding_->attributes[i];
+  const AttributeSymbols& as = s_->attributes[i];
+  const int components = a.mesh_attribute_num_components_minus1 + 1;
+  if (components > 4)
+    return failure(stage::edgebreaker,
+                   fmt::format("a generic attribute of {} components (at most 4 are decoded, as "
+                               "the model decodes)",
+                               components));
+  gen_method_ = a.encoding.mesh_attribute_prediction_method;
+  if (gen_method_ > 1)
+    return failure(stage::edgebreaker,
+                   fmt::format("generic prediction method {} is reserved", gen_method_));
+  if (a.encoding.mesh_attribute_bit_depth_minus1 + 1 > kMaxNormalBitDepth)
+    return failure(stage::edgebreaker,
+                   fmt::format("generic values of {} bits are beyond the {} decoded here",
+                               a.encoding.mesh_attribute_bit_depth_minus1 + 1, kMaxNormalBitDepth));
+  if (generic_count_ == generic_.size()) generic_.emplace_back();
+  GenericValues& g = generic_[generic_count_++];
+  gen_ = &g;
+  g.components = components;
+  g.own_index = a.encoding.mesh_attribute_separate_index_flag;
+  g.aux.V.clear();
+  start_duplicates(g.duplicates, coding_->header, ap, as, g.own_index);
+  const uint64_t count = attribute_values(ap, g.own_index, nv_, g.duplicates);
+  if (count > (uint64_t{1} << 26))
+    return failure(stage::edgebreaker, "more generic values than decoded here");
+  g.values.assign(count, Generic4{0, 0, 0, 0});
+  gen_fine_ = {&as.fine, size_t(components)};
+  gen_coarse_ = {&as.coarse, size_t(components)};
+  gen_start_ = {&ap.mesh_attribute_start, size_t(components)};
+  seams_ = {&as.seams, 1};
+  TRY(traverse_attribute(g.own_index, g.values, g.aux, g.duplicates,
+                         [&](int c, const std::vector<int32_t>& gi, const Corners* table) {
+                           decode_generic_value(c, gi, table);
+                         }));
+  if (out_of_range_) return failure(stage::edgebreaker, "a decoded generic value beyond 20 bits");
+  if (gen_fine_.overrun || gen_coarse_.overrun || gen_start_.overrun)
+    return failure(stage::edgebreaker, "the generic residuals end before the values");
+  return {};
+}
+
+// The generic value of corner c's vertex (the test model's order, as normals): the weighted
+// parallelogram estimates of up to four triangles of its fan whose corners are decoded, in 1/32
+// (fine residual); else a decoded neighbour's value (coarse residual); else a start value. The
+// values are floats, the estimates truncated to int64, as the model.
+void Decoder::decode_generic_value(int c, const std::vector<int32_t>& gi, const Corners* aux) {
+  std::vector<Generic4>& values = gen_->values;
+  const int t = gi[size_t(c)];
+  if (out_of_range_ || t < 0 || size_t(t) >= values.size() || mv_[size_t(t)] > 0) return;
+  mv_[size_t(t)] = 1;
+  const size_t dim = size_t(gen_->components);
+  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
+  auto index_at = [&](int corner) { return corner < 0 ? -1 : gi[size_t(corner)]; };
+  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
+  const Fan fan = fan_of(c, aux);
+  const int start = fan.start;
+  int a = start;
+  bool on_seam = false;
+  Generic4& out = values[size_t(t)];
+  auto check = [&]() {
+    for (size_t k = 0; k < dim; ++k)
+      if (!(out[k] > -float(kMaxValue) && out[k] < float(kMaxValue))) out_of_range_ = true;
+  };
+  int count = 0;
+  std::array<std::array<int64_t, 4>, 4> estimates{};
+  if (gen_method_ == 1) {
+    for (int guard = 0; guard <= ct_.size() && count < 4; ++guard) {
+      const int o = seam_at(a) ? -1 : index_at(ct_.o(a));
+      const int pv = index_at(Corners::p(a)), nv = index_at(Corners::n(a));
+      if (decoded(o) && decoded(pv) && decoded(nv)) {
+        for (size_t k = 0; k < dim; ++k)
+          estimates[size_t(count)][k] = static_cast<int64_t>(
+              values[size_t(pv)][k] + values[size_t(nv)][k] - values[size_t(o)][k]);
+        ++count;
+      }
+      on_seam = seam_at(Corners::p(a));
+      a = Corners::p(ct_.o(Corners::p(a)));
+      if (a < 0 || a == start || on_seam) break;
+    }
+  }
+  if (count > 0) {
+    const int32_t* r = gen_fine_.next();
+    for (size_t k = 0; k < dim; ++k) {
+      int64_t sum = 0;
+      for (int e = 0; e < count; ++e) sum += kWeights[count - 1][e] * estimates[size_t(e)][k];
+      out[k] = static_cast<float>(((sum + 16) >> 5) + (r ? r[k] : 0));
+    }
+    check();
+    return;
+  }
+  const int from = coarse_source(c, gi, fan);
+  if (from >= 0) {
+    const int32_t* r = gen_coarse_.next();
+    const Generic4 base = values[size_t(from)];
+    for (size_t k = 0; k < dim; ++k) out[k] = static_cast<float>(r ? r[k] : 0) + base[k];
+    check();
+    return;
+  }
+  const uint32_t* st = gen_start_.next();
+  for (size_t k = 0; k < dim; ++k) out[k] = st ? static_cast<float>(st[k]) : 0.f;
 }
 
 // Material ids, a triangle each in order: the previous triangle's unless flagged different,
@@ -1210,6 +1341,7 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   aux.V.clear();
   normal_aux_.V.clear();
   normals_.clear();
+  generic_count_ = 0;
   std::vector<int32_t> face_ids;
   bool own_index = false, own_normal_index = false;
   for (size_t i = 0; i < h.attributes.size(); ++i) {
@@ -1222,13 +1354,18 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
     }
     const bool texcoord = a.mesh_attribute_type == MEB_ATTR_TEXCOORD && uv_.empty();
     const bool normal = a.mesh_attribute_type == MEB_ATTR_NORMAL && normals_.empty();
-    if (!texcoord && !normal)
+    const bool generic = a.mesh_attribute_type == MEB_ATTR_GENERIC;
+    if (!texcoord && !normal && !generic)
       return failure(stage::edgebreaker, fmt::format("attribute {} (type {}) is not decoded yet", i,
                                                      a.mesh_attribute_type));
     if (a.encoding.mesh_attribute_per_face_flag || a.encoding.mesh_attribute_reference_index_plus1)
-      return failure(stage::edgebreaker, fmt::format("per-face or referenced {} are not decoded",
-                                                     texcoord ? "texture coordinates" : "normals"));
-    if (texcoord) {
+      return failure(
+          stage::edgebreaker,
+          fmt::format("per-face or referenced {} are not decoded",
+                      texcoord ? "texture coordinates" : (normal ? "normals" : "generic values")));
+    if (generic) {
+      TRY(decode_generic(a, i));
+    } else if (texcoord) {
       own_index = a.encoding.mesh_attribute_separate_index_flag;
       TRY(decode_texcoords(a, i, aux));
     } else {
@@ -1260,6 +1397,13 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
     g_.swap(g);
     if (shared_uv) uv_.swap(uv);
     if (shared_normals) normals_.swap(normals);
+    for (size_t k = 0; k < generic_count_; ++k) {
+      GenericValues& gv = generic_[k];
+      if (gv.own_index || gv.values.empty()) continue;
+      std::vector<Generic4> values(gv.values.size(), Generic4{0, 0, 0, 0});
+      for (size_t i = 0; i < visited.size(); ++i) values[i] = gv.values[size_t(ct_.v(visited[i]))];
+      gv.values.swap(values);
+    }
     for (int32_t& v : ct_.V) v = index[size_t(v)];
   }
   // With deduplication the model renumbers by first use in the triangles, the values that share
@@ -1288,6 +1432,13 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
     if (shared_normals) gather(normals_, from);
     if (own_index) gather(uv_, first_use(aux.V, uv_.size()));
     if (own_normal_index) gather(normals_, first_use(normal_aux_.V, normals_.size()));
+    for (size_t k = 0; k < generic_count_; ++k) {
+      GenericValues& gv = generic_[k];
+      if (gv.own_index)
+        gather(gv.values, first_use(gv.aux.V, gv.values.size()));
+      else if (!gv.values.empty())
+        gather(gv.values, from);
+    }
   }
   if (h.position_encoding.mesh_position_reverse_unification_flag)
     TRY(reverse_unification(ct_.V, own_index ? aux.V : std::vector<int32_t>{}, shared_normals));
@@ -1312,6 +1463,18 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   out.normals.reserve(normals_.size());
   for (const Normal& n : normals_)
     out.normals.push_back({double(n[0]), double(n[1]), double(n[2])});
+  for (size_t k = 0; k < generic_count_; ++k) {
+    const GenericValues& gv = generic_[k];
+    GenericAttribute& o = out.generic.emplace_back();
+    o.components = gv.components;
+    o.values.reserve(gv.values.size() * size_t(gv.components));
+    for (const Generic4& v : gv.values)
+      for (size_t c = 0; c < size_t(gv.components); ++c) o.values.push_back(double(v[c]));
+    if (gv.own_index)
+      for (int t = 0; t < nt_; ++t)
+        o.triangles.push_back(
+            {gv.aux.V[size_t(3 * t)], gv.aux.V[size_t(3 * t + 1)], gv.aux.V[size_t(3 * t + 2)]});
+  }
   if (own_normal_index) {
     const std::vector<int32_t>& nv = normal_aux_.V;
     out.normal_triangles.reserve(size_t(nt_));

@@ -10,6 +10,16 @@
 
 namespace v3c::decoder {
 
+// A generic attribute of a decoded base mesh (MPEG Edgebreaker; not hashed): `components` values
+// a position, or an index's where it has its own index table (`triangles`, one per triangle).
+struct GenericAttribute {
+  int components = 1;
+  std::vector<double> values;  // [index * components + k]
+  std::vector<std::array<int32_t, 3>> triangles;
+
+  bool operator==(const GenericAttribute&) const = default;
+};
+
 struct Mesh {
   std::vector<std::array<double, 3>> positions;
   std::vector<std::array<int32_t, 3>> triangles;  // into positions
@@ -20,6 +30,7 @@ struct Mesh {
   // normal_triangles where they have their own index (a decoded base mesh's).
   std::vector<std::array<double, 3>> normals;
   std::vector<std::array<int32_t, 3>> normal_triangles;
+  std::vector<GenericAttribute> generic;  // a decoded base mesh's, in the order coded
 
   bool operator==(const Mesh&) const = default;
 };

@@ -3,9 +3,9 @@
 // traversal (Edgebreaker or prediction-degree order), position prediction (multi-parallelogram,
 // trapezoid, coarse fallbacks, start values), texture coordinates (seams, their own index table,
 // min-stretch prediction in fixed point), normals (delta, parallelogram and cross prediction,
-// octahedral coordinates), material ids, signalled duplicate vertices, reverse unification and
-// the re-indexing of the output, into the arrays the reference decoder takes from it: integer
-// positions, texture coordinates and normals as doubles.
+// octahedral coordinates), generic attributes, material ids, signalled duplicate vertices,
+// reverse unification and the re-indexing of the output, into the arrays the reference decoder
+// takes from it: integer positions, texture coordinates, normals and generic values as doubles.
 #pragma once
 
 #include <memory>
