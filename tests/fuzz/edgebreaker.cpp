@@ -58,7 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           std::fprintf(stderr, "edgebreaker: a generic attribute's triangle names no value\n");
           std::abort();
         }
-  if (mesh.normal_triangles.empty() && !mesh.normals.empty() &&
+  // (Without triangles, normals with their own index have no triangles either.)
+  if (!mesh.triangles.empty() && mesh.normal_triangles.empty() && !mesh.normals.empty() &&
       mesh.normals.size() != mesh.positions.size()) {
     std::fprintf(stderr,
                  "edgebreaker: normals that share the positions' index are not one a vertex\n");

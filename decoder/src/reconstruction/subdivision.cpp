@@ -546,10 +546,11 @@ Status subdivide(const Mesh& base, std::span<const uint32_t> methods, uint64_t m
                    fmt::format("{} iterations of {} triangles need more than the {} bytes allowed",
                                methods.size(), base.triangles.size(), max_bytes));
   out.mesh = base;
-  // Normals decoded with the base mesh do not go on into the reconstruction (no stream here has
-  // them to check it against: docs/architecture.md).
+  // Normals and generic values decoded with the base mesh do not go on into the reconstruction
+  // (no stream here has them to check it against: docs/architecture.md).
   out.mesh.normals.clear();
   out.mesh.normal_triangles.clear();
+  out.mesh.generic.clear();
   std::vector<size_t> points, tris, uvs, uv_tris;
   std::vector<std::vector<Vec<3>>> reference;
   std::vector<std::vector<Triangle>> reference_triangles;
