@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct Vector {
   size_t vertices = 0, triangles = 0, texcoords = 0, normals = 0;
   std::string conformance_md5, normals_md5, generic_md5;
 };
+
+void PrintTo(const Vector& v, std::ostream* os) { *os << v.name; }
 
 std::vector<Vector> vectors() {
   std::vector<Vector> out;
