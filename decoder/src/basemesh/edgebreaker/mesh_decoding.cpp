@@ -1335,8 +1335,9 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   if (fine_.overrun || coarse_.overrun || start_.overrun)
     return failure(stage::edgebreaker, "the position residuals end before the vertices");
 
-  // Texture coordinates and normals (the first attribute of each type), material ids; colours
-  // are not decoded (nothing the model outputs depends on them), the others not yet.
+  // Texture coordinates and normals (the first attribute of each type), generic attributes,
+  // material ids; colours are not decoded (nothing the model outputs depends on them), the rest
+  // (a second texture coordinate or normal attribute, predicted material ids) not yet.
   Corners& aux = aux_;
   aux.V.clear();
   normal_aux_.V.clear();
