@@ -3,12 +3,28 @@
 // layer and its mesh, every index of the mesh within its arrays (normals too).
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 #include "fuzz_main.hpp"
 #include "fuzz_support.hpp"
 #include "structure_mutation.hpp"
 
 #include "v3c/decoder/basemesh/edgebreaker/mesh_decoding.hpp"
 #include "v3c/syntax/meshcodec/mesh_codec_payload.hpp"
+
+namespace {
+
+// Every index of the triangles within [0, count), else a finding.
+void require_indices(const std::vector<std::array<int32_t, 3>>& triangles, size_t count,
+                     const char* what) {
+  for (const auto& t : triangles)
+    for (int32_t v : t)
+      if (v < 0 || static_cast<size_t>(v) >= count) {
+        std::fprintf(stderr, "edgebreaker: %s\n", what);
+        std::abort();
+      }
+}
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   v3c::fuzz::mesh_codec({data, size}, v3c::kMeshCodecMpegEdgebreaker);
@@ -32,32 +48,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::abort();
   }
   if (!decoded) return 0;
-  for (const auto& t : mesh.triangles)
-    for (int32_t v : t)
-      if (v < 0 || static_cast<size_t>(v) >= mesh.positions.size()) {
-        std::fprintf(stderr, "edgebreaker: a triangle names no vertex\n");
-        std::abort();
-      }
-  for (const auto& t : mesh.texcoord_triangles)
-    for (int32_t v : t)
-      if (v < 0 || static_cast<size_t>(v) >= mesh.texcoords.size()) {
-        std::fprintf(stderr, "edgebreaker: a texture coordinate triangle names no value\n");
-        std::abort();
-      }
-  for (const auto& t : mesh.normal_triangles)
-    for (int32_t v : t)
-      if (v < 0 || static_cast<size_t>(v) >= mesh.normals.size()) {
-        std::fprintf(stderr, "edgebreaker: a normal triangle names no normal\n");
-        std::abort();
-      }
+  require_indices(mesh.triangles, mesh.positions.size(), "a triangle names no vertex");
+  require_indices(mesh.texcoord_triangles, mesh.texcoords.size(),
+                  "a texture coordinate triangle names no value");
+  require_indices(mesh.normal_triangles, mesh.normals.size(), "a normal triangle names no normal");
   for (const auto& g : mesh.generic)
-    for (const auto& t : g.triangles)
-      for (int32_t v : t)
-        if (v < 0 ||
-            static_cast<size_t>(v) * static_cast<size_t>(g.components) >= g.values.size()) {
-          std::fprintf(stderr, "edgebreaker: a generic attribute's triangle names no value\n");
-          std::abort();
-        }
+    require_indices(g.triangles, g.values.size() / size_t(g.components),
+                    "a generic attribute's triangle names no value");
   // (Without triangles, normals with their own index have no triangles either.)
   if (!mesh.triangles.empty() && mesh.normal_triangles.empty() && !mesh.normals.empty() &&
       mesh.normals.size() != mesh.positions.size()) {

@@ -26,7 +26,17 @@ const BaseMeshAttribute* find_attribute(const BaseMeshSequenceParameterSet& sps,
   return nullptr;
 }
 
-// Decoded normals from the codec's bit depth to the BMSPS's, where they differ, as the positions.
+// Values from the codec's bit depth to the BMSPS's, where they differ: as the model, a multiply by
+// the reciprocal of the ratio.
+void rescale(std::vector<std::array<double, 3>>& values, unsigned coded, unsigned target) {
+  if (coded == target) return;
+  const double scale = double((uint64_t{1} << coded) - 1) / double((uint64_t{1} << target) - 1);
+  const double inverse = 1.0 / scale;
+  for (auto& v : values)
+    for (double& x : v) x = x * inverse;
+}
+
+// Decoded normals from the codec's bit depth to the BMSPS's, as the positions.
 Status rescale_normals(const MeshCodingHeader& h, const BaseMeshSequenceParameterSet& sps,
                        Mesh& mesh) {
   if (mesh.normals.empty()) return {};
@@ -37,13 +47,8 @@ Status rescale_normals(const MeshCodingHeader& h, const BaseMeshSequenceParamete
     return x.mesh_attribute_type == MEB_ATTR_NORMAL;
   });
   if (coded == h.attributes.end()) return {};
-  const unsigned qn = coded->encoding.mesh_attribute_bit_depth_minus1 + 1u;
-  const unsigned bd = a->bmsps_attribute_bit_depth_minus1 + 1u;
-  if (qn == bd) return {};
-  const double scale = double((uint64_t{1} << qn) - 1) / double((uint64_t{1} << bd) - 1);
-  const double inverse = 1.0 / scale;
-  for (auto& n : mesh.normals)
-    for (double& x : n) x = x * inverse;
+  rescale(mesh.normals, coded->encoding.mesh_attribute_bit_depth_minus1 + 1u,
+          a->bmsps_attribute_bit_depth_minus1 + 1u);
   return {};
 }
 
@@ -91,16 +96,8 @@ Status BaseMeshDecoder::decode_intra(const BaseMeshSubmeshLayer& layer,
           describe_bytes(elements * kBytesPerElement), describe_bytes(limits_.max_memory),
           kMaxMemoryOption));
     TRY(mesh_decoder_.decode(coding, symbols, mesh));
-    // From the codec's bit depth to the BMSPS's, where they differ: as the model, a multiply by
-    // the reciprocal of the ratio.
-    const unsigned qp = coding.header.position_encoding.mesh_position_bit_depth_minus1 + 1u;
-    const unsigned bd = sps.bmsps_geometry_3d_bit_depth_minus1 + 1u;
-    if (qp != bd) {
-      const double scale = double((uint64_t{1} << qp) - 1) / double((uint64_t{1} << bd) - 1);
-      const double inverse = 1.0 / scale;
-      for (auto& p : mesh.positions)
-        for (double& x : p) x = x * inverse;
-    }
+    rescale(mesh.positions, coding.header.position_encoding.mesh_position_bit_depth_minus1 + 1u,
+            sps.bmsps_geometry_3d_bit_depth_minus1 + 1u);
     TRY(rescale_normals(coding.header, sps, mesh));
   } else {
     return failure(fmt::format("bmsps_intra_mesh_codec_id {} names no known mesh codec", codec));

@@ -176,6 +176,8 @@ struct Duplicates {
     first.assign(idx.empty() ? 0 : size_t(*std::max_element(idx.begin(), idx.end())) + 1, -1);
   }
   bool active() const { return flags && !flags->empty(); }
+  // The entries beyond the table's own values: duplicates listed past their split vertices.
+  uint64_t added() const { return active() ? split->size() - first.size() : 0; }
   // The entry of index v at corner c: the index it copies, or -1 to decode it.
   int32_t copies(int c, int32_t v) {
     if (!active()) return -1;
@@ -224,6 +226,14 @@ class Decoder {
   // The index whose value a coarse residual predicts from: the decoded one of c's previous
   // corner, its next corner, or on a boundary the fan's last; -1 for none.
   int coarse_source(int c, const std::vector<int32_t>& index, const Fan& fan) const;
+  // Calls visit(corner) for the corners of the fan from its start, swinging left up to a seam, a
+  // boundary or the start again; visit returns false to stop.
+  template <class Visit>
+  void swing_fan(const Fan& fan, const Corners* aux, Visit visit) const;
+  // The indices of a parallelogram at corner a, true where all three are decoded: the opposite
+  // corner's (none across a seam), the previous and the next corner's.
+  bool parallelogram(int a, const std::vector<int32_t>& index, const Corners* aux, int& opposite,
+                     int& previous, int& next) const;
   void decode_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux);
   void predict_texcoord(int c, const std::vector<int32_t>& tc, const Corners* aux, Vec2& acc);
   Status decode_normals(const MeshAttributeHeader& a, size_t i, Corners& aux);
@@ -236,11 +246,11 @@ class Decoder {
                              bool with_normals);
   bool vertex_ok(int v) const { return v >= 0 && v < nv_; }
   // Decoded values are kept within 20 bits (signed), so that the prediction's products fit in 64
-  // bits; a value beyond ends the decoding (out_of_range_).
+  // bits; a value beyond (or a float NaN) ends the decoding (out_of_range_).
   template <class V>
   void check_range(const V& value) {
-    for (int64_t x : value)
-      if (x <= -kMaxValue || x >= kMaxValue) out_of_range_ = true;
+    for (auto x : value)
+      if (!(x > -kMaxValue && x < kMaxValue)) out_of_range_ = true;
   }
   static constexpr int64_t kMaxValue = int64_t{1} << 20;
 
@@ -678,25 +688,20 @@ void Decoder::decode_texcoord(int c, const std::vector<int32_t>& tc, const Corne
   const int t = tc[size_t(c)];
   if (out_of_range_ || t < 0 || size_t(t) >= uv_.size() || mv_[size_t(t)] > 0) return;
   mv_[size_t(t)] = 1;
-  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
   const Fan fan = fan_of(c, aux);
-  const int start = fan.start;
-  int a = start;
-  bool on_seam = false;
   auto decoded_at = [&](int corner) {
     const int x = corner < 0 ? -1 : tc[size_t(corner)];
     return x > -1 && mv_[size_t(x)] > 0;
   };
   int count = 0;
   Vec2 acc{0, 0};
-  do {
+  swing_fan(fan, aux, [&](int a) {
     if (decoded_at(a) && decoded_at(Corners::p(a)) && decoded_at(Corners::n(a))) {
       predict_texcoord(a, tc, aux, acc);
       ++count;
     }
-    on_seam = seam_at(Corners::p(a));
-    a = Corners::p(ct_.o(Corners::p(a)));
-  } while (a >= 0 && a != start && !on_seam && count < 8);
+    return count < 8;
+  });
   if (count > 0) {
     const int32_t* r = uv_fine_.next();
     for (size_t k = 0; k < 2; ++k) {
@@ -739,6 +744,27 @@ int Decoder::coarse_source(int c, const std::vector<int32_t>& index, const Fan& 
   if (from < 0) from = usable(Corners::n(c));
   if (from < 0 && fan.boundary) from = usable(Corners::p(fan.start));
   return from;
+}
+
+template <class Visit>
+void Decoder::swing_fan(const Fan& fan, const Corners* aux, Visit visit) const {
+  int a = fan.start;
+  for (int guard = 0; guard <= ct_.size(); ++guard) {
+    if (!visit(a)) return;
+    const bool on_seam = aux && aux->o(Corners::p(a)) == -2;
+    a = Corners::p(ct_.o(Corners::p(a)));
+    if (a < 0 || a == fan.start || on_seam) return;
+  }
+}
+
+bool Decoder::parallelogram(int a, const std::vector<int32_t>& index, const Corners* aux,
+                            int& opposite, int& previous, int& next) const {
+  auto index_at = [&](int corner) { return corner < 0 ? -1 : index[size_t(corner)]; };
+  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
+  opposite = aux && aux->o(a) == -2 ? -1 : index_at(ct_.o(a));
+  previous = index_at(Corners::p(a));
+  next = index_at(Corners::n(a));
+  return decoded(opposite) && decoded(previous) && decoded(next);
 }
 
 // Visits the corners of an attribute in its decoding order, decode(corner, index table, own table
@@ -823,9 +849,7 @@ uint64_t attribute_values(const MeshAttributePayload& p, bool own_index, int ver
                           const Duplicates& duplicates) {
   const uint64_t coded = uint64_t{p.mesh_attribute_fine_residuals_count} +
                          p.mesh_attribute_coarse_residuals_count + p.mesh_attribute_start_count;
-  const uint64_t added =
-      duplicates.active() ? duplicates.split->size() - duplicates.first.size() : 0;
-  return own_index ? coded + added : (coded ? uint64_t(vertices) : 0);
+  return own_index ? coded + duplicates.added() : (coded ? uint64_t(vertices) : 0);
 }
 
 // An attribute's signalled duplicates, where it has its own index and the header deduplicates.
@@ -912,8 +936,7 @@ void Decoder::reconstruct_normal(int t, const Normal& prediction, Cursor<int32_t
   } else {
     for (size_t k = 0; k < 3; ++k) n[k] = prediction[k] + static_cast<float>(r ? r[k] : 0);
   }
-  for (float x : n)
-    if (!(x > -float(kMaxValue) && x < float(kMaxValue))) out_of_range_ = true;
+  check_range(n);
 }
 
 // The normal of corner c's vertex (ISO/IEC 23090-29 I.9.7, the test model's order): the sum of
@@ -924,34 +947,30 @@ void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners
   const int t = ni[size_t(c)];
   if (out_of_range_ || t < 0 || size_t(t) >= normals_.size() || mv_[size_t(t)] > 0) return;
   mv_[size_t(t)] = 1;
-  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
   auto index_at = [&](int corner) { return corner < 0 ? -1 : ni[size_t(corner)]; };
-  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
   const Fan fan = fan_of(c, aux);
-  const int start = fan.start;
-  int a = start;
-  bool on_seam = false;
   const int32_t center = int32_t{1} << (nc_.qn - 1);
   int count = 0;
   Normal sum{0, 0, 0};
-  if (nc_.method == 1 || nc_.method == 2) {
-    for (int guard = 0; guard <= ct_.size(); ++guard) {
-      if (nc_.method == 1) {
-        if (count >= 4) break;
-        const int o = seam_at(a) ? -1 : index_at(ct_.o(a));
-        const int pv = index_at(Corners::p(a)), nv = index_at(Corners::n(a));
-        if (decoded(o) && decoded(pv) && decoded(nv)) {
-          const Normal &no = normals_[size_t(o)], &np = normals_[size_t(pv)],
-                       &nn = normals_[size_t(nv)];
-          for (size_t k = 0; k < 3; ++k) {
-            // The model: a float sum truncated to int32, centred, added as a float.
-            const float estimate = np[k] + nn[k] - no[k];
-            const int32_t e = static_cast<int32_t>(estimate) - center;
-            sum[k] = sum[k] + static_cast<float>(e);
-          }
-          ++count;
+  if (nc_.method == 1) {
+    swing_fan(fan, aux, [&](int a) {
+      int o = -1, pv = -1, nv = -1;
+      if (parallelogram(a, ni, aux, o, pv, nv)) {
+        const Normal &no = normals_[size_t(o)], &np = normals_[size_t(pv)],
+                     &nn = normals_[size_t(nv)];
+        for (size_t k = 0; k < 3; ++k) {
+          // The model: a float sum truncated to int32, centred, added as a float.
+          const float estimate = np[k] + nn[k] - no[k];
+          const int32_t e = static_cast<int32_t>(estimate) - center;
+          sum[k] = sum[k] + static_cast<float>(e);
         }
-      } else if (index_at(Corners::p(a)) > -1 && index_at(Corners::n(a)) > -1) {
+        ++count;
+      }
+      return count < 4;
+    });
+  } else if (nc_.method == 2) {
+    swing_fan(fan, aux, [&](int a) {
+      if (index_at(Corners::p(a)) > -1 && index_at(Corners::n(a)) > -1) {
         const Vec3& gc = g_[size_t(ct_.v(a))];
         const Vec3 p = g_[size_t(ct_.v(Corners::p(a)))] - gc,
                    n = g_[size_t(ct_.v(Corners::n(a)))] - gc;
@@ -960,10 +979,8 @@ void Decoder::decode_normal(int c, const std::vector<int32_t>& ni, const Corners
         for (size_t k = 0; k < 3; ++k) sum[k] = sum[k] + static_cast<float>(cross[k]);
         ++count;
       }
-      on_seam = seam_at(Corners::p(a));
-      a = Corners::p(ct_.o(Corners::p(a)));
-      if (a < 0 || a == start || on_seam) break;
-    }
+      return true;
+    });
   }
   if (count > 0 && !(sum[0] == 0 && sum[1] == 0 && sum[2] == 0)) {
     reconstruct_normal(t, scale_prediction(sum, nc_.qn), n_fine_);
@@ -1032,34 +1049,21 @@ void Decoder::decode_generic_value(int c, const std::vector<int32_t>& gi, const 
   if (out_of_range_ || t < 0 || size_t(t) >= values.size() || mv_[size_t(t)] > 0) return;
   mv_[size_t(t)] = 1;
   const size_t dim = size_t(gen_->components);
-  auto seam_at = [&](int corner) { return aux && aux->o(corner) == -2; };
-  auto index_at = [&](int corner) { return corner < 0 ? -1 : gi[size_t(corner)]; };
-  auto decoded = [&](int x) { return x > -1 && mv_[size_t(x)] > 0; };
   const Fan fan = fan_of(c, aux);
-  const int start = fan.start;
-  int a = start;
-  bool on_seam = false;
-  Generic4& out = values[size_t(t)];
-  auto check = [&]() {
-    for (size_t k = 0; k < dim; ++k)
-      if (!(out[k] > -float(kMaxValue) && out[k] < float(kMaxValue))) out_of_range_ = true;
-  };
+  Generic4& out = values[size_t(t)];  // its components past dim stay 0
   int count = 0;
   std::array<std::array<int64_t, 4>, 4> estimates{};
   if (gen_method_ == 1) {
-    for (int guard = 0; guard <= ct_.size() && count < 4; ++guard) {
-      const int o = seam_at(a) ? -1 : index_at(ct_.o(a));
-      const int pv = index_at(Corners::p(a)), nv = index_at(Corners::n(a));
-      if (decoded(o) && decoded(pv) && decoded(nv)) {
+    swing_fan(fan, aux, [&](int a) {
+      int o = -1, pv = -1, nv = -1;
+      if (parallelogram(a, gi, aux, o, pv, nv)) {
         for (size_t k = 0; k < dim; ++k)
           estimates[size_t(count)][k] = static_cast<int64_t>(
               values[size_t(pv)][k] + values[size_t(nv)][k] - values[size_t(o)][k]);
         ++count;
       }
-      on_seam = seam_at(Corners::p(a));
-      a = Corners::p(ct_.o(Corners::p(a)));
-      if (a < 0 || a == start || on_seam) break;
-    }
+      return count < 4;
+    });
   }
   if (count > 0) {
     const int32_t* r = gen_fine_.next();
@@ -1068,7 +1072,7 @@ void Decoder::decode_generic_value(int c, const std::vector<int32_t>& gi, const 
       for (int e = 0; e < count; ++e) sum += kWeights[count - 1][e] * estimates[size_t(e)][k];
       out[k] = static_cast<float>(((sum + 16) >> 5) + (r ? r[k] : 0));
     }
-    check();
+    check_range(out);
     return;
   }
   const int from = coarse_source(c, gi, fan);
@@ -1076,7 +1080,7 @@ void Decoder::decode_generic_value(int c, const std::vector<int32_t>& gi, const 
     const int32_t* r = gen_coarse_.next();
     const Generic4 base = values[size_t(from)];
     for (size_t k = 0; k < dim; ++k) out[k] = static_cast<float>(r ? r[k] : 0) + base[k];
-    check();
+    check_range(out);
     return;
   }
   const uint32_t* st = gen_start_.next();
@@ -1293,12 +1297,9 @@ Status Decoder::run(const MeshCoding& coding, const Symbols& symbols, Mesh& out)
   position_duplicates_.start(
       h.mesh_deduplicate_method == MEB_DEDUP_DEFAULT ? s_->position_is_duplicate : kNone,
       p.deduplicate.mesh_position_deduplicate_idx);
-  const uint64_t added = position_duplicates_.active() ? position_duplicates_.split->size() -
-                                                             position_duplicates_.first.size()
-                                                       : 0;
   const uint64_t vertices = uint64_t{p.mesh_position_fine_residuals_count} +
                             p.mesh_position_coarse_residuals_count + p.mesh_position_start_count +
-                            added;
+                            position_duplicates_.added();
   if (vertices > (uint64_t{1} << 26) || p.mesh_triangle_count > (uint32_t{1} << 26))
     return failure(stage::edgebreaker, "more vertices or triangles than decoded here");
   nv_ = static_cast<int>(vertices);
